@@ -1,0 +1,23 @@
+#pragma once
+// Reading texture images (TGA raw/RLE 24/32-bit with the origin bit honoured, PNG, JPG) through stb_image.
+#include <optional>
+#include <string>
+
+#include "assets/material.hpp"
+#include "core/diagnostics.hpp"
+#include "core/image.hpp"
+
+namespace lucerna {
+
+// Loads an image as RGBA8, bottom row first (ready for glTextureSubImage2D with OBJ's v-up UVs).
+// Returns nullopt and adds a warning naming the file if it is missing or corrupt.
+std::optional<Image> load_image(const std::string& path, Diagnostics& diagnostics);
+
+// A visible placeholder for missing textures: a magenta/black checker, 64x64.
+Image placeholder_image();
+
+// Decides whether an image in a bump slot is a tangent-space normal map (mostly blue: mean blue high, red and green
+// near 0.5) or a height map (grey).
+BumpKind classify_bump_image(const Image& image);
+
+}  // namespace lucerna

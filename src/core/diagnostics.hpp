@@ -1,0 +1,32 @@
+#pragma once
+// Warnings gathered while loading (ignored statements, missing textures, suspicious materials). Loaders append here
+// instead of printing, so `lucerna info --json` can list them and tests can assert on them.
+#include <string>
+#include <vector>
+
+namespace lucerna {
+
+struct Diagnostic {
+    std::string file;
+    int line = 0;  // 0 = the file as a whole
+    std::string message;
+    std::string text() const;  // "file:line: warning: message"
+};
+
+class Diagnostics {
+public:
+    void warn(std::string file, int line, std::string message);
+    const std::vector<Diagnostic>& items() const { return items_; }
+    bool empty() const { return items_.empty(); }
+    std::size_t size() const { return items_.size(); }
+    // True if any message contains `needle` (for tests and callers that look for one kind of warning).
+    bool contains(const std::string& needle) const;
+    void append(const Diagnostics& other);
+    // Also print each new warning to stderr as it arrives (the CLI turns this on).
+    static void set_echo(bool echo);
+
+private:
+    std::vector<Diagnostic> items_;
+};
+
+}  // namespace lucerna

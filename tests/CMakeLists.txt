@@ -1,0 +1,27 @@
+# Three test binaries, each a CTest label:
+#   unit   - CPU only (parsers, tangent math, image analysis): no GL, no shared assets
+#   gl     - headless rendering through EGL (llvmpipe in CI), on scenes our own code generates
+#   assets - tests on ../shared/assets (or $LUCERNA_ASSETS); they report SKIPPED when the folder is absent
+#   app    - the lucerna executable end to end (CLI, errors, exit codes)
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(lucerna_test_support STATIC support/test_support.cpp)
+target_include_directories(lucerna_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(lucerna_test_support PUBLIC lucerna_lib GTest::gtest PRIVATE lucerna_warnings)
+
+foreach(group unit gl assets app)
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${group}/*.cpp)
+  if(NOT sources)
+    continue()
+  endif()
+  add_executable(lucerna_${group}_tests ${sources})
+  target_link_libraries(lucerna_${group}_tests PRIVATE lucerna_test_support lucerna_warnings GTest::gtest_main)
+  target_compile_definitions(lucerna_${group}_tests PRIVATE
+    LUCERNA_EXE="$<TARGET_FILE:lucerna>" LUCERNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(lucerna_${group}_tests lucerna)
+  gtest_discover_tests(lucerna_${group}_tests
+    TEST_PREFIX "${group}."
+    PROPERTIES LABELS ${group}
+    DISCOVERY_TIMEOUT 60)
+endforeach()
