@@ -1,0 +1,33 @@
+// Diagnostic views shared by forward and deferred (linear values; the sRGB target encodes them on write, so
+// debug_view_color undoes that to show the raw value, e.g. normal (0,0,1) reads as (128,128,255)).
+vec3 srgb_to_linear(vec3 c) {
+    return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
+}
+
+// Heat colour for a light count: black at 0, blue -> green -> red up to 32 lights.
+vec3 light_count_color(uint count) {
+    float t = clamp(float(count) / 32.0, 0.0, 1.0);
+    if (count == 0u) return vec3(0.0);
+    return t < 0.5 ? mix(vec3(0.0, 0.0, 1.0), vec3(0.0, 1.0, 0.0), t * 2.0)
+                   : mix(vec3(0.0, 1.0, 0.0), vec3(1.0, 0.0, 0.0), t * 2.0 - 1.0);
+}
+
+float linear_depth01(float depth) {
+    // u_proj is a standard perspective matrix: recover view-space distance and map near..far to 0..1.
+    float z_ndc = depth * 2.0 - 1.0;
+    float a = u_proj[2][2], b = u_proj[3][2];
+    float view_z = b / (z_ndc + a);
+    float n = b / (a - 1.0), f = b / (a + 1.0);
+    return clamp((view_z - n) / (f - n), 0.0, 1.0);
+}
+
+vec3 debug_view_color(uint view, Surface s, float depth, uint light_count) {
+    vec3 c = vec3(0.0);
+    if (view == VIEW_ALBEDO) return s.albedo;  // albedo is already linear: shows as the texture looks
+    if (view == VIEW_NORMAL) c = s.normal * 0.5 + 0.5;
+    else if (view == VIEW_SPECULAR) return s.specular;
+    else if (view == VIEW_DEPTH) c = vec3(linear_depth01(depth));
+    else if (view == VIEW_POSITION) c = fract(s.position);
+    else if (view == VIEW_LIGHT_COUNT) c = light_count_color(light_count);
+    return srgb_to_linear(c);
+}

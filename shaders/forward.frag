@@ -1,0 +1,30 @@
+// Forward shading: every light in one pass (lights from a storage buffer, any number).
+#include "common/frame.glsl"
+#include "common/material.glsl"
+#include "common/lighting.glsl"
+#include "common/debug_views.glsl"
+
+in VertexData {
+    vec3 world_position;
+    vec3 normal;
+    vec2 uv;
+    vec4 tangent;
+} v_in;
+
+layout(location = 0) out vec4 o_color;
+
+void main() {
+    Surface s = material_surface(v_in.world_position, v_in.normal, v_in.uv, v_in.tangent, gl_FrontFacing);
+    vec3 V = view_vector(s.position);
+    uint view = u_counts.z;
+    if (view == VIEW_FINAL) {
+        vec3 c = shade_ambient_directional(s, V);
+        for (uint i = 0u; i < u_counts.x; ++i) c += shade_point_light(s, u_point_lights[i], V);
+        o_color = vec4(c, s.opacity);
+    } else {
+        uint count = 0u;
+        if (view == VIEW_LIGHT_COUNT)
+            for (uint i = 0u; i < u_counts.x; ++i) count += point_light_reaches(s, u_point_lights[i]) ? 1u : 0u;
+        o_color = vec4(debug_view_color(view, s, gl_FragCoord.z, count), 1.0);
+    }
+}

@@ -1,0 +1,26 @@
+// Vertex stage for every mesh pass (forward, G-buffer).
+#include "common/frame.glsl"
+
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+layout(location = 3) in vec4 a_tangent;
+
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
+
+out VertexData {
+    vec3 world_position;
+    vec3 normal;
+    vec2 uv;
+    vec4 tangent;
+} v_out;
+
+void main() {
+    vec4 world = u_model * vec4(a_position, 1.0);
+    v_out.world_position = world.xyz;
+    v_out.normal = u_normal_matrix * a_normal;
+    v_out.uv = a_uv;
+    v_out.tangent = vec4(mat3(u_model) * a_tangent.xyz, a_tangent.w);
+    gl_Position = u_view_proj * world;
+}

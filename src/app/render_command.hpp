@@ -1,0 +1,24 @@
+#pragma once
+#include <string>
+
+#include "app/scene_setup.hpp"
+
+namespace lucerna {
+
+struct RenderCommandOptions {
+    SceneOptions scene;
+    std::string output = "lucerna.png";
+    std::string size = "1280x720";
+    bool no_normal_maps = false;
+    bool no_specular_maps = false;
+    std::string tangents;  // "" = per material
+    std::string mode = "scene";
+    std::string view = "final";
+    bool debug_gl = false;
+    bool quiet = false;
+};
+
+// `lucerna render`: renders one frame headless (EGL) and writes a PNG. Returns the exit code.
+int run_render(const RenderCommandOptions& options);
+
+}  // namespace lucerna

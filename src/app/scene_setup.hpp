@@ -1,0 +1,29 @@
+#pragma once
+// What every command does before drawing: load the scene (or the built-in demo), add seeded lights, pick a camera.
+#include <optional>
+#include <string>
+
+#include "render/render_settings.hpp"
+#include "scene/asset_cache.hpp"
+#include "scene/scene.hpp"
+
+namespace lucerna {
+
+struct SceneOptions {
+    std::string scene;          // .obj or .json; empty = built-in demo
+    int lights = 0;             // extra seeded point lights
+    unsigned seed = 1;
+    std::string camera = "";    // "" = the scene's camera (or auto), "auto", or "x,y,z:x,y,z"
+};
+
+Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets);
+Camera choose_camera(const Scene& scene, const std::string& camera_option);
+
+// "1280x720" -> {1280, 720}; throws lucerna::Error on anything else.
+std::pair<int, int> parse_size(const std::string& text);
+// Option values shared by render, bench and view.
+TangentMode parse_tangents(const std::string& text);
+ModeOverride parse_mode(const std::string& text);
+ViewMode parse_view(const std::string& text);
+
+}  // namespace lucerna

@@ -1,0 +1,39 @@
+#include "render/draw_list.hpp"
+
+#include <algorithm>
+
+#include "scene/scene.hpp"
+
+namespace lucerna {
+
+DrawLists build_draw_lists(const Scene& scene, const glm::vec3& camera_position, ModeOverride mode) {
+    DrawLists lists;
+    for (const auto& object : scene.objects) {
+        const Mesh& mesh = object.mesh;
+        if (!mesh.geometry) continue;
+        const glm::mat4 model = object.transform.matrix();
+        const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model)));
+        const glm::vec3 center = glm::vec3(model * glm::vec4(mesh.geometry->bounds().center(), 1.0f));
+        const bool deferred = mode == ModeOverride::AllDeferred ||
+                              (mode == ModeOverride::Scene && mesh.render_mode == RenderMode::Deferred);
+        for (std::size_t set = 0; set < mesh.geometry->set_count(); ++set) {
+            if (mesh.geometry->set_triangle_count(set) == 0 || set >= mesh.materials.size()) continue;
+            DrawItem item{mesh.geometry.get(), set, &mesh.materials[set], model, normal_matrix,
+                          glm::length(center - camera_position)};
+            if (item.material->transparent())
+                lists.transparent.push_back(item);
+            else
+                (deferred ? lists.deferred_opaque : lists.forward_opaque).push_back(item);
+        }
+    }
+    auto by_material = [](const DrawItem& a, const DrawItem& b) {
+        return a.material != b.material ? a.material < b.material : a.geometry < b.geometry;
+    };
+    std::stable_sort(lists.forward_opaque.begin(), lists.forward_opaque.end(), by_material);
+    std::stable_sort(lists.deferred_opaque.begin(), lists.deferred_opaque.end(), by_material);
+    std::stable_sort(lists.transparent.begin(), lists.transparent.end(),
+                     [](const DrawItem& a, const DrawItem& b) { return a.view_depth > b.view_depth; });
+    return lists;
+}
+
+}  // namespace lucerna

@@ -1,0 +1,40 @@
+#include "render/forward_pass.hpp"
+
+namespace lucerna {
+
+void draw_items(const gl::Program& program, const std::vector<DrawItem>& items, const MaterialToggles& toggles,
+                FrameStats& stats) {
+    const GpuMaterial* current_material = nullptr;
+    const Geometry* current_geometry = nullptr;
+    const glm::mat4* current_model = nullptr;
+    for (const DrawItem& item : items) {
+        if (item.material != current_material) {
+            apply_material(program, *item.material, toggles);
+            current_material = item.material;
+            ++stats.material_changes;
+        }
+        if (!current_model || *current_model != item.model) {
+            program.set("u_model", item.model);
+            program.set("u_normal_matrix", item.normal_matrix);
+            current_model = &item.model;
+        }
+        if (item.geometry != current_geometry) {
+            item.geometry->bind();
+            current_geometry = item.geometry;
+        }
+        item.geometry->render(item.set);
+        ++stats.draw_calls;
+        stats.triangles += item.geometry->set_triangle_count(item.set);
+    }
+}
+
+void ForwardPass::execute(ShaderLibrary& shaders, const std::vector<DrawItem>& items, const RenderSettings& settings,
+                          FrameStats& stats) {
+    if (items.empty()) return;
+    const gl::Program& program = shaders.get({"mesh.vert", "forward.frag", {}});
+    program.use();
+    ++stats.program_changes;
+    draw_items(program, items, settings.toggles, stats);
+}
+
+}  // namespace lucerna

@@ -1,0 +1,50 @@
+#include "render/geometry.hpp"
+
+#include <cstddef>
+#include <span>
+
+namespace lucerna {
+
+Geometry::Geometry(const MeshData& mesh, const std::string& debug_name)
+    : material_sets_(mesh.material_sets),
+      material_set_ids_(mesh.material_set_ids),
+      triangle_count_(mesh.triangle_count()),
+      vertex_count_(mesh.vertices.size()),
+      bounds_(mesh.bounds) {
+    const std::string vb_name = debug_name + " vertices", ib_name = debug_name + " indices";
+    vertices_ = gl::Buffer::from(std::span(mesh.vertices), 0, vb_name.c_str());
+    indices_ = gl::Buffer::from(std::span(mesh.indices), 0, ib_name.c_str());
+    vao_ = gl::VertexArray::create(debug_name.c_str());
+    const GLuint vao = vao_.id();
+    glVertexArrayVertexBuffer(vao, 0, vertices_.id(), 0, sizeof(Vertex));
+    glVertexArrayElementBuffer(vao, indices_.id());
+    auto attribute = [vao](GLuint index, GLint size, std::size_t offset) {
+        glEnableVertexArrayAttrib(vao, index);
+        glVertexArrayAttribFormat(vao, index, size, GL_FLOAT, GL_FALSE, GLuint(offset));
+        glVertexArrayAttribBinding(vao, index, 0);
+    };
+    attribute(0, 3, offsetof(Vertex, position));
+    attribute(1, 3, offsetof(Vertex, normal));
+    attribute(2, 2, offsetof(Vertex, uv));
+    attribute(3, 4, offsetof(Vertex, tangent));
+    // A geometry without sets is drawn whole as one set with material 0.
+    if (material_sets_.empty()) {
+        material_sets_.push_back(std::uint32_t(triangle_count_));
+        material_set_ids_.push_back(0);
+    }
+}
+
+void Geometry::bind() const { glBindVertexArray(vao_.id()); }
+
+void Geometry::render() const {
+    bind();
+    glDrawElements(GL_TRIANGLES, GLsizei(triangle_count_ * 3), GL_UNSIGNED_INT, nullptr);
+}
+
+void Geometry::render(std::size_t set) const {
+    const std::size_t first_index = std::size_t(set_first_triangle(set)) * 3;
+    glDrawElements(GL_TRIANGLES, GLsizei(set_triangle_count(set) * 3), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(first_index * sizeof(GLuint)));
+}
+
+}  // namespace lucerna

@@ -1,0 +1,39 @@
+#include "render/gpu_timer.hpp"
+
+namespace lucerna {
+
+void GpuTimer::collect(Slot& slot, bool wait) {
+    if (!slot.pending || slot.used == 0) return;
+    if (!wait && !slot.queries[std::size_t(slot.used - 1)].second.available()) return;
+    results_.clear();
+    for (int i = 0; i < slot.used; ++i) {
+        auto& [name, query] = slot.queries[std::size_t(i)];
+        results_.emplace_back(name, double(query.result()) * 1e-6);
+    }
+    slot.pending = false;
+}
+
+void GpuTimer::begin_frame() {
+    frame_ = (frame_ + 1) % kLatency;
+    Slot& slot = slots_[std::size_t(frame_)];
+    collect(slot, true);  // issued kLatency frames ago: done on any sane driver, so this does not stall
+    slot.used = 0;
+}
+
+void GpuTimer::begin(const std::string& pass) {
+    Slot& slot = slots_[std::size_t(frame_ < 0 ? 0 : frame_)];
+    if (slot.used == int(slot.queries.size())) slot.queries.emplace_back(pass, gl::Query(GL_TIME_ELAPSED));
+    slot.queries[std::size_t(slot.used)].first = pass;
+    slot.queries[std::size_t(slot.used)].second.begin();
+    ++slot.used;
+    slot.pending = true;
+}
+
+void GpuTimer::end() { glEndQuery(GL_TIME_ELAPSED); }
+
+std::vector<std::pair<std::string, double>> GpuTimer::resolve_now() {
+    collect(slots_[std::size_t(frame_ < 0 ? 0 : frame_)], true);
+    return results_;
+}
+
+}  // namespace lucerna

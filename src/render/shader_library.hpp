@@ -1,0 +1,41 @@
+#pragma once
+// Programs built from shader files, cached by (vertex file, fragment file, defines). reload_changed() rebuilds the
+// programs whose files changed on disk; a program that fails to rebuild keeps the old one and reports the error.
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gl/program.hpp"
+
+namespace lucerna {
+
+struct ProgramKey {
+    std::string vertex;
+    std::string fragment;
+    std::vector<std::string> defines;
+    auto operator<=>(const ProgramKey&) const = default;
+};
+
+class ShaderLibrary {
+public:
+    explicit ShaderLibrary(std::filesystem::path root);
+    // Builds on first use; throws lucerna::Error with the compile log if the first build fails.
+    const gl::Program& get(const ProgramKey& key);
+    // Rebuilds programs whose source files changed; returns the error text of those that failed ("" if none).
+    std::string reload_changed();
+    const std::filesystem::path& root() const { return root_; }
+
+private:
+    struct Entry {
+        gl::Program program;
+        std::vector<std::filesystem::path> files;
+        std::filesystem::file_time_type newest{};
+    };
+    Entry build(const ProgramKey& key) const;
+    std::filesystem::path root_;
+    std::map<ProgramKey, std::unique_ptr<Entry>> programs_;
+};
+
+}  // namespace lucerna

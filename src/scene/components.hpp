@@ -1,0 +1,51 @@
+#pragma once
+// The scene's components, as in the lecture: Transform, Mesh {geometry, materials, render mode}, Light, Camera.
+#include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "render/geometry.hpp"
+#include "render/gpu_material.hpp"
+
+namespace lucerna {
+
+enum class RenderMode { Forward, Deferred };
+
+struct Transform {
+    glm::vec3 translation{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec3 scale{1.0f};
+    glm::mat4 matrix() const;
+};
+
+struct Mesh {
+    std::shared_ptr<const Geometry> geometry;
+    std::vector<GpuMaterial> materials;  // one per material set of the geometry (scene files may override each)
+    RenderMode render_mode = RenderMode::Forward;
+};
+
+struct Light {
+    enum class Type { Directional, Point };
+    Type type = Type::Point;
+    glm::vec3 position{0.0f};        // point lights
+    glm::vec3 direction{0, 1, 0};    // directional: towards the light
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+    float radius = 10.0f;            // point lights: no light beyond it
+};
+
+struct Camera {
+    glm::vec3 eye{0, 0, 5};
+    glm::vec3 target{0.0f};
+    glm::vec3 up{0, 1, 0};
+    float fov_y_degrees = 45.0f;
+    float near_plane = 0.05f;
+    float far_plane = 100.0f;
+
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+};
+
+}  // namespace lucerna

@@ -1,0 +1,282 @@
+#include "scene/scene_loader.hpp"
+
+#include <fstream>
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "scene/procedural_meshes.hpp"
+
+namespace lucerna {
+
+namespace {
+
+using nlohmann::json;
+
+// Reads JSON values with errors that say where: "scene.json: objects[2].scale: expected a number or [x,y,z]".
+struct Reader {
+    std::string file;
+    std::filesystem::path dir;
+
+    [[noreturn]] void fail(const std::string& where, const std::string& what) const {
+        throw Error(file, 0, where + ": " + what);
+    }
+    float number(const json& j, const std::string& where) const {
+        if (!j.is_number()) fail(where, "expected a number");
+        return j.get<float>();
+    }
+    glm::vec3 vec3(const json& j, const std::string& where) const {
+        if (j.is_number()) return glm::vec3(j.get<float>());
+        if (!j.is_array() || j.size() != 3) fail(where, "expected [x, y, z]");
+        return {number(j[0], where + "[0]"), number(j[1], where + "[1]"), number(j[2], where + "[2]")};
+    }
+    glm::vec2 vec2(const json& j, const std::string& where) const {
+        if (j.is_number()) return glm::vec2(j.get<float>());
+        if (!j.is_array() || j.size() != 2) fail(where, "expected [u, v]");
+        return {number(j[0], where + "[0]"), number(j[1], where + "[1]")};
+    }
+    std::string string(const json& j, const std::string& where) const {
+        if (!j.is_string()) fail(where, "expected a string");
+        return j.get<std::string>();
+    }
+    bool boolean(const json& j, const std::string& where) const {
+        if (!j.is_boolean()) fail(where, "expected true or false");
+        return j.get<bool>();
+    }
+    std::string path(const json& j, const std::string& where) const {
+        std::string p = string(j, where);
+        if (p.rfind("builtin:", 0) == 0) return p;
+        std::filesystem::path fp(p);
+        return (fp.is_absolute() ? fp : dir / fp).lexically_normal().string();
+    }
+    void check_keys(const json& j, const std::string& where, std::initializer_list<const char*> allowed) const {
+        for (const auto& [key, value] : j.items()) {
+            bool ok = false;
+            for (const char* a : allowed) ok = ok || key == a;
+            if (!ok) fail(where + "." + key, "unknown key");
+        }
+    }
+};
+
+void apply_material_override(const Reader& r, const json& j, const std::string& where, Material& m,
+                             TangentMode& tangents) {
+    if (!j.is_object()) r.fail(where, "expected an object of material properties");
+    r.check_keys(j, where, {"diffuse", "specular", "emission", "shininess", "opacity", "diffuse_map", "normal_map",
+                            "specular_map", "uv_scale", "uv_offset", "normal_factor", "flip_green", "tangents"});
+    auto map = [&](const char* key, std::optional<TextureMap>& slot) {
+        if (!j.contains(key)) return;
+        if (j[key].is_null()) {
+            slot.reset();
+            return;
+        }
+        TextureMap t;
+        t.path = r.path(j[key], where + "." + key);
+        t.name = j[key].get<std::string>();
+        slot = t;
+    };
+    if (j.contains("diffuse")) m.diffuse = r.vec3(j["diffuse"], where + ".diffuse");
+    if (j.contains("specular")) m.specular = r.vec3(j["specular"], where + ".specular");
+    if (j.contains("emission")) m.emission = r.vec3(j["emission"], where + ".emission");
+    if (j.contains("shininess")) m.shininess = r.number(j["shininess"], where + ".shininess");
+    if (j.contains("opacity")) m.opacity = r.number(j["opacity"], where + ".opacity");
+    if (j.contains("uv_scale")) m.uv_scale = r.vec2(j["uv_scale"], where + ".uv_scale");
+    if (j.contains("uv_offset")) m.uv_offset = r.vec2(j["uv_offset"], where + ".uv_offset");
+    if (j.contains("normal_factor")) m.normal_factor = r.number(j["normal_factor"], where + ".normal_factor");
+    if (j.contains("flip_green")) m.flip_green = r.boolean(j["flip_green"], where + ".flip_green");
+    if (j.contains("tangents")) {
+        const std::string t = r.string(j["tangents"], where + ".tangents");
+        if (t == "vertex") tangents = TangentMode::Vertex;
+        else if (t == "derivative") tangents = TangentMode::Derivative;
+        else r.fail(where + ".tangents", "expected \"derivative\" or \"vertex\"");
+    }
+    map("diffuse_map", m.diffuse_map);
+    map("normal_map", m.normal_map);
+    map("specular_map", m.specular_map);
+}
+
+std::shared_ptr<const Model> builtin_mesh(const Reader& r, AssetCache& assets, const std::string& name,
+                                          const std::string& where) {
+    if (name == "cube") return assets.model("builtin:cube", make_cube(1.0f));
+    if (name == "plane") return assets.model("builtin:plane", make_plane(1.0f, 1.0f));
+    if (name == "sphere") return assets.model("builtin:sphere", make_sphere(0.5f, 48, 24));
+    r.fail(where, "unknown built-in mesh '" + name + "' (cube, plane, sphere)");
+}
+
+SceneObject read_object(const Reader& r, const json& j, const std::string& where, AssetCache& assets,
+                        Diagnostics& diagnostics) {
+    if (!j.is_object()) r.fail(where, "expected an object");
+    r.check_keys(j, where, {"name", "obj", "mesh", "translation", "position", "rotation", "scale", "render_mode",
+                            "material", "materials"});
+    SceneObject object;
+    std::shared_ptr<const Model> model;
+    if (j.contains("obj")) {
+        const std::string path = r.path(j["obj"], where + ".obj");
+        model = assets.model(path);
+        diagnostics.append(model->diagnostics);
+        object.name = std::filesystem::path(path).stem().string();
+    } else if (j.contains("mesh")) {
+        model = builtin_mesh(r, assets, r.string(j["mesh"], where + ".mesh"), where + ".mesh");
+        object.name = j["mesh"].get<std::string>();
+    } else {
+        r.fail(where, "needs \"obj\": \"file.obj\" or \"mesh\": \"cube|plane|sphere\"");
+    }
+    if (j.contains("name")) object.name = r.string(j["name"], where + ".name");
+    for (const char* key : {"translation", "position"})
+        if (j.contains(key)) object.transform.translation = r.vec3(j[key], where + "." + key);
+    if (j.contains("rotation")) {  // Euler angles in degrees, applied X then Y then Z
+        const glm::vec3 deg = r.vec3(j["rotation"], where + ".rotation");
+        object.transform.rotation = glm::quat(glm::radians(deg));
+    }
+    if (j.contains("scale")) object.transform.scale = r.vec3(j["scale"], where + ".scale");
+
+    // Materials: start from the model's, apply "material" to every set, then "materials" per set (by material
+    // name or set index).
+    std::vector<Material> per_set;
+    std::vector<TangentMode> tangents(model->geometry->set_count(), TangentMode::Derivative);
+    for (std::size_t set = 0; set < model->geometry->set_count(); ++set) {
+        const auto id = model->geometry->material_set_ids()[set];
+        per_set.push_back(id < model->materials.size() ? model->materials[id] : Material{});
+    }
+    if (j.contains("material"))
+        for (std::size_t set = 0; set < per_set.size(); ++set)
+            apply_material_override(r, j["material"], where + ".material", per_set[set], tangents[set]);
+    if (j.contains("materials")) {
+        if (!j["materials"].is_object()) r.fail(where + ".materials", "expected {\"name or set index\": {...}}");
+        for (const auto& [key, value] : j["materials"].items()) {
+            bool matched = false;
+            for (std::size_t set = 0; set < per_set.size(); ++set) {
+                if (per_set[set].name == key || std::to_string(set) == key) {
+                    apply_material_override(r, value, where + ".materials." + key, per_set[set], tangents[set]);
+                    matched = true;
+                }
+            }
+            if (!matched) r.fail(where + ".materials." + key, "no material set with this name or index");
+        }
+    }
+    object.mesh.geometry = model->geometry;
+    for (std::size_t set = 0; set < per_set.size(); ++set) {
+        object.mesh.materials.push_back(make_gpu_material(per_set[set], assets.textures, diagnostics));
+        object.mesh.materials.back().tangents = tangents[set];
+    }
+    if (j.contains("render_mode")) {
+        const std::string mode = r.string(j["render_mode"], where + ".render_mode");
+        if (mode == "forward") object.mesh.render_mode = RenderMode::Forward;
+        else if (mode == "deferred") object.mesh.render_mode = RenderMode::Deferred;
+        else r.fail(where + ".render_mode", "expected \"forward\" or \"deferred\"");
+    }
+    return object;
+}
+
+Light read_light(const Reader& r, const json& j, const std::string& where) {
+    if (!j.is_object()) r.fail(where, "expected an object");
+    r.check_keys(j, where, {"type", "position", "direction", "color", "intensity", "radius"});
+    Light light;
+    const std::string type = j.contains("type") ? r.string(j["type"], where + ".type") : "point";
+    if (type == "point") light.type = Light::Type::Point;
+    else if (type == "directional") light.type = Light::Type::Directional;
+    else r.fail(where + ".type", "expected \"point\" or \"directional\"");
+    if (j.contains("position")) light.position = r.vec3(j["position"], where + ".position");
+    if (j.contains("direction")) light.direction = r.vec3(j["direction"], where + ".direction");
+    if (j.contains("color")) light.color = r.vec3(j["color"], where + ".color");
+    if (j.contains("intensity")) light.intensity = r.number(j["intensity"], where + ".intensity");
+    if (j.contains("radius")) light.radius = r.number(j["radius"], where + ".radius");
+    if (light.type == Light::Type::Point && !(light.radius > 0.0f)) r.fail(where + ".radius", "must be > 0");
+    if (light.type == Light::Type::Directional && glm::length(light.direction) < 1e-6f)
+        r.fail(where + ".direction", "must not be zero");
+    return light;
+}
+
+Scene load_json_scene(const std::filesystem::path& path, AssetCache& assets) {
+    std::ifstream in(path);
+    if (!in) throw Error(path.string(), 0, "cannot open scene file");
+    json root;
+    try {
+        root = json::parse(in);
+    } catch (const json::parse_error& e) {
+        // nlohmann reports a byte offset; turn it into a line number.
+        std::ifstream again(path);
+        std::string text((std::istreambuf_iterator<char>(again)), {});
+        const auto upto = std::min<std::size_t>(e.byte, text.size());
+        const int line = 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(upto), '\n'));
+        throw Error(path.string(), line, std::string("invalid JSON: ") + e.what());
+    }
+    Reader r{path.string(), path.parent_path()};
+    if (!root.is_object()) r.fail("(root)", "expected an object");
+    r.check_keys(root, "(root)", {"objects", "lights", "camera", "ambient", "name"});
+    Scene scene;
+    scene.name = path.filename().string();
+    if (root.contains("objects")) {
+        if (!root["objects"].is_array()) r.fail("objects", "expected an array");
+        for (std::size_t i = 0; i < root["objects"].size(); ++i)
+            scene.objects.push_back(
+                read_object(r, root["objects"][i], "objects[" + std::to_string(i) + "]", assets, scene.diagnostics));
+    }
+    if (scene.objects.empty()) r.fail("objects", "the scene has no objects");
+    if (root.contains("ambient")) scene.ambient = r.vec3(root["ambient"], "ambient");
+    if (root.contains("lights")) {
+        if (!root["lights"].is_array()) r.fail("lights", "expected an array");
+        for (std::size_t i = 0; i < root["lights"].size(); ++i)
+            scene.lights.push_back(read_light(r, root["lights"][i], "lights[" + std::to_string(i) + "]"));
+    } else {
+        add_default_lights(scene);
+    }
+    if (root.contains("camera")) {
+        const json& c = root["camera"];
+        if (!c.is_object()) r.fail("camera", "expected an object");
+        r.check_keys(c, "camera", {"eye", "target", "up", "fov"});
+        scene.camera = frame_bounds(scene.bounds());
+        if (c.contains("eye")) scene.camera.eye = r.vec3(c["eye"], "camera.eye");
+        if (c.contains("target")) scene.camera.target = r.vec3(c["target"], "camera.target");
+        if (c.contains("up")) scene.camera.up = r.vec3(c["up"], "camera.up");
+        if (c.contains("fov")) scene.camera.fov_y_degrees = r.number(c["fov"], "camera.fov");
+        const Bounds b = scene.bounds();
+        const float reach = glm::length(scene.camera.eye - b.center()) + b.radius();
+        scene.camera.near_plane = std::max(reach * 1e-3f, 1e-3f);
+        scene.camera.far_plane = reach * 2.0f;
+        scene.has_camera = true;
+    }
+    return scene;
+}
+
+}  // namespace
+
+void add_default_lights(Scene& scene) {
+    const Bounds b = scene.bounds();
+    Light key;
+    key.type = Light::Type::Directional;
+    key.direction = glm::normalize(glm::vec3(0.4f, 0.8f, 0.6f));
+    key.color = glm::vec3(1.0f, 0.97f, 0.92f);
+    key.intensity = 0.9f;
+    Light fill;
+    fill.type = Light::Type::Directional;
+    fill.direction = glm::normalize(glm::vec3(-0.6f, 0.2f, -0.4f));
+    fill.color = glm::vec3(0.6f, 0.7f, 1.0f);
+    fill.intensity = 0.25f;
+    Light rim;
+    rim.type = Light::Type::Point;
+    rim.position = b.center() + glm::vec3(-0.6f, 0.4f, 0.9f) * b.radius();
+    rim.radius = b.radius() * 2.5f;
+    rim.color = glm::vec3(1.0f, 0.9f, 0.8f);
+    rim.intensity = 0.6f;
+    scene.lights.insert(scene.lights.end(), {key, fill, rim});
+    scene.ambient = glm::vec3(0.06f);
+}
+
+Scene load_scene(const std::filesystem::path& path, AssetCache& assets) {
+    std::string ext = path.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext == ".json") return load_json_scene(path, assets);
+    if (ext != ".obj") throw Error(path.string(), 0, "unknown scene type (expected .obj or .json)");
+    Scene scene;
+    scene.name = path.filename().string();
+    auto model = assets.model(path);
+    scene.diagnostics.append(model->diagnostics);
+    SceneObject object;
+    object.name = path.stem().string();
+    object.mesh = assets.make_mesh(*model, scene.diagnostics);
+    scene.objects.push_back(std::move(object));
+    add_default_lights(scene);
+    return scene;
+}
+
+}  // namespace lucerna
