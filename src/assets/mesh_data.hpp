@@ -59,5 +59,8 @@ void compute_bounds(MeshData& mesh);
 void compute_tangents(MeshData& mesh);
 // Area-weighted smooth normals for all vertices (used when a file has none).
 void compute_normals(MeshData& mesh);
+// Same, but only vertices whose flag in `which` is non-zero get a new normal (the others keep theirs, e.g. normals
+// read from a file); all triangles still contribute.
+void compute_normals(MeshData& mesh, const std::vector<std::uint8_t>& which);
 
 }  // namespace lucerna

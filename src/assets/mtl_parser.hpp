@@ -19,5 +19,11 @@ std::vector<Material> parse_mtl(std::istream& in, const std::string& file, const
 // Parses one texture statement's arguments ("-s 2 2 1 bricks.tga -bm 0.5"), options before or after the file name.
 TextureMap parse_texture_statement(const std::string& args, const std::string& file, int line,
                                    const std::filesystem::path& base_dir);
+// Same, and warns about options it does not know (they are skipped) instead of staying silent.
+TextureMap parse_texture_statement(const std::string& args, const std::string& file, int line,
+                                   const std::filesystem::path& base_dir, Diagnostics& diagnostics);
+
+// Resolves a file name written in an OBJ/MTL file (backslashes allowed) against the folder of that file.
+std::string resolve_asset_path(const std::string& name, const std::filesystem::path& base_dir);
 
 }  // namespace lucerna

@@ -1,0 +1,13 @@
+#pragma once
+// `lucerna info FILE.obj [--json]`: what the loader made of a model (materials with their maps and options, material
+// sets, totals, bounds, warnings), as a table or as JSON.
+#include <ostream>
+#include <string>
+
+namespace lucerna {
+
+// Returns the process exit code: 0, or 1 after printing the error (file:line: message) to `err`.
+// Textures are loaded to report whether they load and what a bump map holds; their warnings are listed too.
+int run_info(const std::string& path, bool json, std::ostream& out, std::ostream& err);
+
+}  // namespace lucerna

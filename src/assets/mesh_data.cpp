@@ -1,0 +1,119 @@
+// Derived per-vertex data: bounds, smooth normals and tangent frames.
+#include <cmath>
+#include <limits>
+
+#include "assets/mesh_data.hpp"
+
+namespace lucerna {
+
+namespace {
+
+bool usable(const glm::vec3& v) {
+    const float len2 = glm::dot(v, v);
+    return std::isfinite(len2) && len2 > 1e-30f;
+}
+
+// Some unit vector perpendicular to n (n need not be unit).
+glm::vec3 any_perpendicular(const glm::vec3& n) {
+    const glm::vec3 a = std::fabs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    const glm::vec3 t = glm::cross(a, n);
+    return usable(t) ? glm::normalize(t) : glm::vec3(1, 0, 0);
+}
+
+}  // namespace
+
+std::vector<MaterialSetInfo> MeshData::set_infos() const {
+    std::vector<MaterialSetInfo> infos;
+    std::uint32_t first = 0;
+    for (std::size_t i = 0; i < material_sets.size(); ++i) {
+        MaterialSetInfo info;
+        info.material = i < material_set_ids.size() ? material_set_ids[i] : 0;
+        info.first_triangle = first;
+        info.upper_limit = material_sets[i];
+        info.triangle_count = info.upper_limit >= first ? info.upper_limit - first : 0;
+        infos.push_back(info);
+        first = info.upper_limit;
+    }
+    return infos;
+}
+
+void compute_bounds(MeshData& mesh) {
+    if (mesh.vertices.empty()) {
+        mesh.bounds = Bounds{};
+        return;
+    }
+    glm::vec3 lo(std::numeric_limits<float>::max()), hi(std::numeric_limits<float>::lowest());
+    for (const Vertex& v : mesh.vertices) {
+        lo = glm::min(lo, v.position);
+        hi = glm::max(hi, v.position);
+    }
+    mesh.bounds = {lo, hi};
+}
+
+void compute_normals(MeshData& mesh) {
+    compute_normals(mesh, std::vector<std::uint8_t>(mesh.vertices.size(), 1));
+}
+
+void compute_normals(MeshData& mesh, const std::vector<std::uint8_t>& which) {
+    const std::size_t n = mesh.vertices.size();
+    std::vector<glm::vec3> sum(n, glm::vec3(0.0f));
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+        if (i0 >= n || i1 >= n || i2 >= n) continue;
+        const glm::vec3& p0 = mesh.vertices[i0].position;
+        // The cross product's length is twice the area: summing it weights each face by its area.
+        const glm::vec3 face = glm::cross(mesh.vertices[i1].position - p0, mesh.vertices[i2].position - p0);
+        if (!std::isfinite(face.x + face.y + face.z)) continue;
+        sum[i0] += face;
+        sum[i1] += face;
+        sum[i2] += face;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        if (i >= which.size() || !which[i]) continue;
+        mesh.vertices[i].normal = usable(sum[i]) ? glm::normalize(sum[i]) : glm::vec3(0.0f, 0.0f, 1.0f);
+    }
+}
+
+void compute_tangents(MeshData& mesh) {
+    const std::size_t n = mesh.vertices.size();
+    std::vector<glm::vec3> tan_u(n, glm::vec3(0.0f));  // accumulated dP/du
+    std::vector<glm::vec3> tan_v(n, glm::vec3(0.0f));  // accumulated dP/dv
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+        const std::uint32_t idx[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
+        if (idx[0] >= n || idx[1] >= n || idx[2] >= n) continue;
+        const Vertex& a = mesh.vertices[idx[0]];
+        const Vertex& b = mesh.vertices[idx[1]];
+        const Vertex& c = mesh.vertices[idx[2]];
+        const glm::vec3 e1 = b.position - a.position, e2 = c.position - a.position;
+        const glm::vec2 d1 = b.uv - a.uv, d2 = c.uv - a.uv;
+        const float det = d1.x * d2.y - d2.x * d1.y;
+        if (!std::isfinite(det) || std::fabs(det) < 1e-20f) continue;  // degenerate UVs: no information
+        // Lengyel: solve [e1 e2] = [dP/du dP/dv] * [d1 d2] for the two partial derivatives.
+        const float r = 1.0f / det;
+        const glm::vec3 sdir = (e1 * d2.y - e2 * d1.y) * r;
+        const glm::vec3 tdir = (e2 * d1.x - e1 * d2.x) * r;
+        if (!std::isfinite(sdir.x + sdir.y + sdir.z + tdir.x + tdir.y + tdir.z)) continue;
+        for (std::uint32_t i : idx) {
+            tan_u[i] += sdir;
+            tan_v[i] += tdir;
+        }
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        Vertex& v = mesh.vertices[i];
+        const glm::vec3 nrm = usable(v.normal) ? glm::normalize(v.normal) : glm::vec3(0, 0, 1);
+        // Gram-Schmidt: the part of dP/du perpendicular to the normal.
+        glm::vec3 t = tan_u[i] - nrm * glm::dot(nrm, tan_u[i]);
+        float w = 1.0f;
+        if (usable(t)) {
+            t = glm::normalize(t);
+            // Mirrored UVs make dP/dv point against cross(N, T): record that as handedness -1.
+            w = glm::dot(glm::cross(nrm, t), tan_v[i]) < 0.0f ? -1.0f : 1.0f;
+        } else {
+            t = any_perpendicular(nrm);
+        }
+        v.tangent = glm::vec4(t, w);
+    }
+    mesh.has_tangents = true;
+}
+
+}  // namespace lucerna
