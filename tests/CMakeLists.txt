@@ -6,7 +6,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(lucerna_test_support STATIC support/test_support.cpp)
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(lucerna_test_support STATIC ${support_sources})
 target_include_directories(lucerna_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lucerna_test_support PUBLIC lucerna_lib GTest::gtest PRIVATE lucerna_warnings)
 

@@ -1,5 +1,8 @@
 #include "app/render_command.hpp"
 
+#include "app/command.hpp"
+#include "core/diagnostics.hpp"
+
 #include <chrono>
 #include <cstdio>
 
@@ -47,6 +50,36 @@ int run_render(const RenderCommandOptions& options) {
         return 1;
     }
     return 0;
+}
+
+void add_scene_options(CLI::App* command, SceneOptions& scene) {
+    command->add_option("scene", scene.scene, "an .obj file or a scene .json (default: the built-in demo scene)");
+    command->add_option("--lights", scene.lights, "add N point lights placed from the seed inside the scene bounds")
+        ->check(CLI::Range(0, 1 << 20));
+    command->add_option("--seed", scene.seed, "seed for --lights");
+    command->add_option("--camera", scene.camera, "auto (frame the bounds) or EYE:TARGET as x,y,z:x,y,z");
+}
+
+Command add_render_command(CLI::App& app) {
+    auto options = std::make_shared<RenderCommandOptions>();
+    auto* cmd = app.add_subcommand("render", "render one frame headless to a PNG");
+    add_scene_options(cmd, options->scene);
+    cmd->add_option("-o,--output", options->output, "output PNG")->capture_default_str();
+    cmd->add_option("--size", options->size, "WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_flag("--no-normal-maps", options->no_normal_maps, "ignore normal maps");
+    cmd->add_flag("--no-specular-maps", options->no_specular_maps, "ignore specular maps");
+    cmd->add_option("--tangents", options->tangents,
+                    "derivative (frame from screen-space derivatives) or vertex (precomputed); default per material");
+    cmd->add_option("--mode", options->mode, "forward, deferred, or scene (each mesh's render_mode)")
+        ->capture_default_str();
+    cmd->add_option("--view", options->view, "final, albedo, normal, specular, depth, position or lightcount")
+        ->capture_default_str();
+    cmd->add_flag("--debug-gl", options->debug_gl, "GL debug context; fail on any GL error");
+    cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
+    return {cmd, [options] {
+                Diagnostics::set_echo(true);
+                return run_render(*options);
+            }};
 }
 
 }  // namespace lucerna

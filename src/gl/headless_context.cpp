@@ -1,7 +1,6 @@
 #include "gl/headless_context.hpp"
 
-#include <EGL/egl.h>
-#include <EGL/eglext.h>
+#include <epoxy/egl.h>
 #include <epoxy/gl.h>
 
 #include <cstdlib>
@@ -30,31 +29,24 @@ EGLDisplay hardware_device_display() {
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     if (!has_extension(client, "EGL_EXT_device_enumeration") || !has_extension(client, "EGL_EXT_platform_device"))
         return EGL_NO_DISPLAY;
-    auto query_devices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-    auto query_device_string =
-        reinterpret_cast<PFNEGLQUERYDEVICESTRINGEXTPROC>(eglGetProcAddress("eglQueryDeviceStringEXT"));
-    auto get_platform_display =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
-    if (!query_devices || !query_device_string || !get_platform_display) return EGL_NO_DISPLAY;
     EGLint count = 0;
-    if (!query_devices(0, nullptr, &count) || count <= 0) return EGL_NO_DISPLAY;
-    std::vector<EGLDeviceEXT> devices(std::size_t(count));
-    query_devices(count, devices.data(), &count);
+    if (!eglQueryDevicesEXT(0, nullptr, &count) || count <= 0) return EGL_NO_DISPLAY;
+    std::vector<EGLDeviceEXT> devices(static_cast<std::size_t>(count));
+    eglQueryDevicesEXT(count, devices.data(), &count);
     for (EGLDeviceEXT device : devices) {
-        const char* ext = query_device_string(device, EGL_EXTENSIONS);
+        const char* ext = eglQueryDeviceStringEXT(device, EGL_EXTENSIONS);
         if (has_extension(ext, "EGL_MESA_device_software")) continue;
-        EGLDisplay display = get_platform_display(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
+        EGLDisplay display = eglGetPlatformDisplayEXT(EGL_PLATFORM_DEVICE_EXT, device, nullptr);
         if (display != EGL_NO_DISPLAY && eglInitialize(display, nullptr, nullptr)) return display;
     }
     return EGL_NO_DISPLAY;
 }
 
 EGLDisplay surfaceless_display() {
-    auto get_platform_display =
-        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     EGLDisplay display = EGL_NO_DISPLAY;
-    if (get_platform_display)
-        display = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
+    if (has_extension(client, "EGL_MESA_platform_surfaceless"))
+        display = eglGetPlatformDisplayEXT(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     if (display == EGL_NO_DISPLAY) display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
     if (display == EGL_NO_DISPLAY || !eglInitialize(display, nullptr, nullptr)) return EGL_NO_DISPLAY;
     return display;
@@ -74,11 +66,16 @@ HeadlessContext::HeadlessContext(const ContextOptions& options) {
     display_ = display;
     if (!eglBindAPI(EGL_OPENGL_API)) throw Error("EGL: desktop OpenGL is not available");
 
-    const EGLint config_attribs[] = {EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+    // We never draw to an EGL surface, so any OpenGL config will do; EGL_SURFACE_TYPE defaults to windows, which
+    // surfaceless and device displays lack, hence the pbuffer bit (or no config at all where that is allowed).
+    const EGLint config_attribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
     EGLConfig config = nullptr;
     EGLint num_configs = 0;
-    if (!eglChooseConfig(display, config_attribs, &config, 1, &num_configs) || num_configs == 0)
-        throw Error("EGL: no OpenGL-capable config");
+    if (!eglChooseConfig(display, config_attribs, &config, 1, &num_configs) || num_configs == 0) {
+        if (!has_extension(eglQueryString(display, EGL_EXTENSIONS), "EGL_KHR_no_config_context"))
+            throw Error("EGL: no OpenGL-capable config");
+        config = EGL_NO_CONFIG_KHR;
+    }
 
     const EGLint context_attribs[] = {EGL_CONTEXT_MAJOR_VERSION,
                                       4,

@@ -28,9 +28,9 @@ GpuMaterial make_gpu_material(const Material& material, TextureCache& cache, Dia
 
 std::uint32_t material_flags(const GpuMaterial& m, const MaterialToggles& toggles) {
     std::uint32_t flags = 0;
-    if (m.diffuse && toggles.diffuse_maps) flags |= kMatDiffuseMap;
-    if (m.normal && toggles.normal_maps) flags |= kMatNormalMap;
-    if (m.specular && toggles.specular_maps) flags |= kMatSpecularMap;
+    if (m.diffuse && m.use_diffuse_map && toggles.diffuse_maps) flags |= kMatDiffuseMap;
+    if (m.normal && m.use_normal_map && toggles.normal_maps) flags |= kMatNormalMap;
+    if (m.specular && m.use_specular_map && toggles.specular_maps) flags |= kMatSpecularMap;
     if (m.alpha) flags |= kMatAlphaMap;
     if (m.desc.flip_green) flags |= kMatFlipGreen;
     TangentMode tangents = toggles.override_tangents ? toggles.tangents : m.tangents;

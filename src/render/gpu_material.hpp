@@ -16,6 +16,10 @@ struct GpuMaterial {
     const CachedTexture* specular = nullptr;
     const CachedTexture* alpha = nullptr;
     TangentMode tangents = TangentMode::Derivative;  // per material; a render option may override it
+    // Per-material switches (the viewer's material panel); the global MaterialToggles apply on top.
+    bool use_diffuse_map = true;
+    bool use_normal_map = true;
+    bool use_specular_map = true;
 
     bool transparent() const { return desc.opacity < 1.0f || alpha != nullptr; }
 };

@@ -1,0 +1,42 @@
+#pragma once
+// Comparing rendered images: the largest channel difference and how many pixels exceed a tolerance. On failure the
+// images are written to $LUCERNA_TEST_OUTPUT (default: test-output/ in the working directory) for a person to see.
+#include <string>
+
+#include "core/image.hpp"
+
+namespace lucerna::test {
+
+struct ImageDiff {
+    int max_difference = 0;       // largest |a - b| over all pixels and RGB channels (0..255)
+    double fraction_over = 0.0;   // fraction of pixels with a channel difference above the tolerance
+    std::size_t pixels_over = 0;
+};
+
+ImageDiff compare_images(const Image& a, const Image& b, int tolerance);
+
+// Writes a.png, b.png and diff.png (difference x 16) under the output folder, prefixed by `name`; returns the folder.
+std::string save_for_inspection(const std::string& name, const Image& a, const Image& b);
+
+// Linear <-> sRGB byte, as the GPU's sRGB target does it.
+double srgb_encode(double linear);
+int to_srgb_byte(double linear);
+double srgb_byte_to_linear(int byte);
+
+// Mean of RGB over a rectangle of pixels (x0, y0 inclusive, bottom-up rows).
+struct Rgb {
+    double r = 0, g = 0, b = 0;
+};
+Rgb mean_rgb(const Image& image, int x0, int y0, int x1, int y1);
+
+}  // namespace lucerna::test
+
+// Expects images equal within `tol` per channel on all but `fraction` of the pixels.
+#define EXPECT_IMAGES_CLOSE(name, a, b, tol, fraction)                                                       \
+    do {                                                                                                     \
+        auto diff_ = ::lucerna::test::compare_images((a), (b), (tol));                                      \
+        EXPECT_LE(diff_.fraction_over, (fraction))                                                           \
+            << (name) << ": " << diff_.pixels_over << " pixels differ by more than " << (tol)                 \
+            << "/255 (max " << diff_.max_difference << "); images in "                                       \
+            << ::lucerna::test::save_for_inspection((name), (a), (b));                                       \
+    } while (0)
