@@ -21,7 +21,7 @@ void Diagnostics::warn(std::string file, int line, std::string message) {
 
 bool Diagnostics::contains(const std::string& needle) const {
     for (const auto& d : items_)
-        if (d.message.find(needle) != std::string::npos) return true;
+        if (d.text().find(needle) != std::string::npos) return true;
     return false;
 }
 

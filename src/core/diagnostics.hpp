@@ -19,7 +19,7 @@ public:
     const std::vector<Diagnostic>& items() const { return items_; }
     bool empty() const { return items_.empty(); }
     std::size_t size() const { return items_.size(); }
-    // True if any message contains `needle` (for tests and callers that look for one kind of warning).
+    // True if any warning (file, line or message) contains `needle`.
     bool contains(const std::string& needle) const;
     void append(const Diagnostics& other);
     // Also print each new warning to stderr as it arrives (the CLI turns this on).

@@ -45,7 +45,8 @@ protected:
     }
 };
 
-// 128/255 encodes 0.0039 rather than 0, a tilt of 0.22 degrees: at most 1/255 anywhere.
+// 128/255 decodes to 0.0039 rather than 0 in x and y, a tilt of 0.32 degrees: inside the specular highlight
+// (shininess 40) that moves a pixel by up to 2/255, so the tolerance is 2 on every pixel.
 TEST_F(MaterialInvariants, FlatNormalMapEqualsNoNormalMap) {
     Material plain = base_material();
     Material mapped = plain;
@@ -56,7 +57,7 @@ TEST_F(MaterialInvariants, FlatNormalMapEqualsNoNormalMap) {
         settings.toggles.tangents = mode;
         const Image a = render_plane(plain, settings);
         const Image b = render_plane(mapped, settings);
-        EXPECT_IMAGES_CLOSE(mode == TangentMode::Vertex ? "flat_normal_vertex" : "flat_normal_derivative", a, b, 1, 0.0);
+        EXPECT_IMAGES_CLOSE(mode == TangentMode::Vertex ? "flat_normal_vertex" : "flat_normal_derivative", a, b, 2, 0.0);
     }
 }
 
