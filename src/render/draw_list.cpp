@@ -20,8 +20,12 @@ DrawLists build_draw_lists(const Scene& scene, const glm::vec3& camera_position,
             if (mesh.geometry->set_triangle_count(set) == 0 || set >= mesh.materials.size()) continue;
             DrawItem item{mesh.geometry.get(), set, &mesh.materials[set], model, normal_matrix,
                           glm::length(center - camera_position)};
+            // The G-buffer has no room for emission or blending: such materials are drawn forward.
+            const bool emissive = glm::any(glm::greaterThan(item.material->desc.emission, glm::vec3(0.0f)));
             if (item.material->transparent())
                 lists.transparent.push_back(item);
+            else if (emissive)
+                lists.forward_opaque.push_back(item);
             else
                 (deferred ? lists.deferred_opaque : lists.forward_opaque).push_back(item);
         }

@@ -7,7 +7,10 @@ namespace lucerna {
 Renderer::Renderer(const std::filesystem::path& shader_root) : shaders_(shader_root) {}
 Renderer::~Renderer() = default;
 
-void Renderer::resize(int width, int height) { target_.resize(width, height); }
+void Renderer::resize(int width, int height) {
+    target_.resize(width, height);
+    deferred_.resize(target_);
+}
 
 FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const {
     FrameUniforms f{};
@@ -59,12 +62,15 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     const float one = 1.0f;
     glClearNamedFramebufferfv(target_.framebuffer().id(), GL_DEPTH, 0, &one);
 
-    // Until the deferred path lands, deferred meshes are shaded forward (same shading code, same image).
-    std::vector<DrawItem> opaque = std::move(lists.forward_opaque);
-    opaque.insert(opaque.end(), lists.deferred_opaque.begin(), lists.deferred_opaque.end());
+    // Deferred meshes first: they fill the depth buffer that forward and transparent meshes then test against.
+    deferred_.execute(shaders_, lists.deferred_opaque, int(light_scratch_.size()), settings, target_, timer_, stats_);
 
+    target_.bind();
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
     timer_.begin("forward");
-    forward_.execute(shaders_, opaque, settings, stats_);
+    forward_.execute(shaders_, lists.forward_opaque, settings, stats_);
     timer_.end();
 
     timer_.begin("transparent");

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "core/image.hpp"
+#include "render/deferred_pass.hpp"
 #include "render/forward_pass.hpp"
 #include "render/frame_resources.hpp"
 #include "render/gpu_timer.hpp"
@@ -27,6 +28,7 @@ public:
     Image read_color() const { return target_.read_color(); }
 
     const RenderTarget& target() const { return target_; }
+    const GBuffer& gbuffer() const { return deferred_.gbuffer(); }
     const FrameStats& stats() const { return stats_; }
     GpuTimer& timer() { return timer_; }
     ShaderLibrary& shaders() { return shaders_; }
@@ -41,6 +43,7 @@ private:
     FrameResources frame_;
     RenderTarget target_;
     ForwardPass forward_;
+    DeferredPass deferred_;
     GpuTimer timer_;
     FrameStats stats_;
     std::vector<PointLightGpu> light_scratch_;

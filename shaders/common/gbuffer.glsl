@@ -1,0 +1,61 @@
+// G-buffer layout (16 bytes per pixel, docs/gbuffer.md):
+//   0  SRGB8_ALPHA8   albedo.rgb (sRGB)    | a: shininess, high byte of 16 bits
+//   1  SRGB8_ALPHA8   specular.rgb (sRGB)  | a: shininess, low byte
+//   2  RG16           octahedral normal (world space, 16 bits per component)
+//   depth DEPTH32F    position is reconstructed from it
+const float GBUFFER_MAX_SHININESS = 2048.0;
+
+vec2 oct_sign(vec2 v) { return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }
+
+vec2 encode_normal(vec3 n) {
+    n /= abs(n.x) + abs(n.y) + abs(n.z);
+    vec2 p = n.z >= 0.0 ? n.xy : (1.0 - abs(n.yx)) * oct_sign(n.xy);
+    return p * 0.5 + 0.5;
+}
+
+vec3 decode_normal(vec2 e) {
+    vec2 f = e * 2.0 - 1.0;
+    vec3 n = vec3(f, 1.0 - abs(f.x) - abs(f.y));
+    float t = clamp(-n.z, 0.0, 1.0);
+    n.xy -= t * oct_sign(n.xy);
+    return normalize(n);
+}
+
+// Shininess in 16 bits split over two 8-bit alpha channels (0.03 steps up to 2048).
+vec2 encode_shininess(float s) {
+    float q = floor(clamp(s / GBUFFER_MAX_SHININESS, 0.0, 1.0) * 65535.0 + 0.5);
+    float hi = floor(q / 256.0);
+    return vec2(hi, q - hi * 256.0) / 255.0;
+}
+
+float decode_shininess(float hi, float lo) {
+    float q = floor(hi * 255.0 + 0.5) * 256.0 + floor(lo * 255.0 + 0.5);
+    return q / 65535.0 * GBUFFER_MAX_SHININESS;
+}
+
+layout(binding = 4) uniform sampler2D u_gbuffer_albedo;
+layout(binding = 5) uniform sampler2D u_gbuffer_specular;
+layout(binding = 6) uniform sampler2D u_gbuffer_normal;
+layout(binding = 7) uniform sampler2D u_gbuffer_depth;
+
+// World position of a pixel from its depth.
+vec3 reconstruct_position(vec2 frag_coord, float depth) {
+    vec4 ndc = vec4(frag_coord * u_viewport.zw * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+    vec4 world = u_inv_view_proj * ndc;
+    return world.xyz / world.w;
+}
+
+// The surface stored at a pixel (the same Surface the forward pass shades).
+Surface gbuffer_surface(ivec2 pixel, vec2 frag_coord, float depth) {
+    vec4 a = texelFetch(u_gbuffer_albedo, pixel, 0);
+    vec4 s = texelFetch(u_gbuffer_specular, pixel, 0);
+    Surface surface;
+    surface.albedo = a.rgb;
+    surface.specular = s.rgb;
+    surface.shininess = max(decode_shininess(a.a, s.a), 1.0);
+    surface.normal = decode_normal(texelFetch(u_gbuffer_normal, pixel, 0).xy);
+    surface.position = reconstruct_position(frag_coord, depth);
+    surface.emission = vec3(0.0);
+    surface.opacity = 1.0;
+    return surface;
+}

@@ -1,0 +1,15 @@
+// Point-light volumes: one instance per light, a unit icosphere scaled to enclose the light's radius.
+#include "common/frame.glsl"
+
+layout(location = 0) in vec3 a_position;
+
+uniform float u_volume_scale;  // icosphere inradius correction so the mesh encloses the sphere
+
+flat out uint v_light;
+
+void main() {
+    PointLight light = u_point_lights[gl_InstanceID];
+    vec3 world = light.position_radius.xyz + a_position * light.position_radius.w * u_volume_scale;
+    v_light = uint(gl_InstanceID);
+    gl_Position = u_view_proj * vec4(world, 1.0);
+}

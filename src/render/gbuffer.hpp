@@ -1,0 +1,32 @@
+#pragma once
+// The deferred path's targets: the G-buffer (albedo+shininess hi, specular+shininess lo, octahedral normal; depth is
+// the final target's, shared) and a float target where point-light volumes add up their light. Layout and sizes:
+// docs/gbuffer.md. Re-created only on resize.
+#include "gl/framebuffer.hpp"
+
+namespace lucerna {
+
+class GBuffer {
+public:
+    static constexpr GLenum kAlbedoFormat = GL_SRGB8_ALPHA8;
+    static constexpr GLenum kSpecularFormat = GL_SRGB8_ALPHA8;
+    static constexpr GLenum kNormalFormat = GL_RG16;
+    static constexpr int kBytesPerPixel = 4 + 4 + 4 + 4;  // three colour targets + the shared DEPTH32F
+
+    // `depth` is the final target's depth texture; must be called again whenever that target is re-created.
+    void resize(int width, int height, const gl::Texture& depth);
+    const gl::Framebuffer& geometry() const { return geometry_; }
+    const gl::Framebuffer& lights() const { return lights_; }
+    void bind_textures(unsigned first_unit, const gl::Texture& depth) const;
+    const gl::Texture& light_accumulation() const { return lights_.color(0); }
+    int width() const { return width_; }
+    int height() const { return height_; }
+
+private:
+    gl::Framebuffer geometry_;
+    gl::Framebuffer lights_;
+    int width_ = 0, height_ = 0;
+    GLuint depth_id_ = 0;
+};
+
+}  // namespace lucerna
