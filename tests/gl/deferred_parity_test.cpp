@@ -1,0 +1,71 @@
+// Forward and deferred give the same image. Tolerance: max channel difference <= 2/255 on >= 99.9% of pixels.
+// Why not 0: deferred stores albedo and specular as 8-bit sRGB and the normal as 2x16-bit octahedral, reconstructs
+// the position from 32-bit depth, and adds point lights in a 16-bit float target; each moves a channel by at most
+// about one step. The 0.1% allowance covers silhouette pixels where derivative-based normals (cotangent frame) differ
+// between the 2x2 quads of the two passes' rasterisation of the same triangle.
+#include <gtest/gtest.h>
+
+#include "scene/demo_scene.hpp"
+#include "scene/procedural_meshes.hpp"
+#include "support/gl_fixture.hpp"
+#include "support/image_compare.hpp"
+
+namespace lucerna::test {
+namespace {
+
+constexpr int kTolerance = 2;
+constexpr double kFraction = 0.001;
+
+class DeferredParity : public GlTest {
+protected:
+    static Image render_mode(const Scene& scene, const Camera& camera, ModeOverride mode, RenderSettings settings = {},
+                             int w = 160, int h = 90) {
+        settings.mode = mode;
+        return render(scene, camera, settings, w, h);
+    }
+};
+
+TEST_F(DeferredParity, DemoScene) {
+    Scene scene = make_demo_scene(assets());
+    const Image f = render_mode(scene, scene.camera, ModeOverride::AllForward, {}, 320, 180);
+    const Image d = render_mode(scene, scene.camera, ModeOverride::AllDeferred, {}, 320, 180);
+    EXPECT_IMAGES_CLOSE("demo_forward_vs_deferred", f, d, kTolerance, kFraction);
+}
+
+TEST_F(DeferredParity, DemoSceneWithManyLightsAndBothTangentModes) {
+    Scene scene = make_demo_scene(assets());
+    add_random_point_lights(scene, 64, 7);
+    for (TangentMode mode : {TangentMode::Derivative, TangentMode::Vertex}) {
+        RenderSettings settings;
+        settings.toggles.override_tangents = true;
+        settings.toggles.tangents = mode;
+        const Image f = render_mode(scene, scene.camera, ModeOverride::AllForward, settings, 320, 180);
+        const Image d = render_mode(scene, scene.camera, ModeOverride::AllDeferred, settings, 320, 180);
+        EXPECT_IMAGES_CLOSE(mode == TangentMode::Vertex ? "demo64_vertex" : "demo64_derivative", f, d, kTolerance,
+                            kFraction);
+    }
+}
+
+TEST_F(DeferredParity, EveryDebugViewAgrees) {
+    Scene scene = make_demo_scene(assets());
+    for (ViewMode view : {ViewMode::Albedo, ViewMode::Normal, ViewMode::Specular, ViewMode::Depth, ViewMode::LightCount}) {
+        RenderSettings settings;
+        settings.view = view;
+        const Image f = render_mode(scene, scene.camera, ModeOverride::AllForward, settings);
+        const Image d = render_mode(scene, scene.camera, ModeOverride::AllDeferred, settings);
+        EXPECT_IMAGES_CLOSE("view_" + std::to_string(int(view)), f, d, kTolerance, kFraction);
+    }
+}
+
+// A scene mixing modes: each mesh's render_mode decides; the picture equals all-forward.
+TEST_F(DeferredParity, MixedSceneEqualsAllForward) {
+    Scene scene = make_demo_scene(assets());
+    for (std::size_t i = 0; i < scene.objects.size(); ++i)
+        scene.objects[i].mesh.render_mode = (i % 2) ? RenderMode::Forward : RenderMode::Deferred;
+    const Image mixed = render_mode(scene, scene.camera, ModeOverride::Scene);
+    const Image f = render_mode(scene, scene.camera, ModeOverride::AllForward);
+    EXPECT_IMAGES_CLOSE("mixed_vs_forward", mixed, f, kTolerance, kFraction);
+}
+
+}  // namespace
+}  // namespace lucerna::test
