@@ -1,4 +1,6 @@
-// Forward shading: every light in one pass (lights from a storage buffer, any number).
+// Forward shading: every light in one pass (lights from a storage buffer, any number). With FORWARD_MULTIPASS the
+// classic multi-pass variant: pass 0 shades ambient and directional lights, each later pass one point light,
+// added with blending.
 #include "common/frame.glsl"
 #include "common/material.glsl"
 #include "common/lighting.glsl"
@@ -13,13 +15,22 @@ in VertexData {
 
 layout(location = 0) out vec4 o_color;
 
+#ifdef FORWARD_MULTIPASS
+uniform int u_light_index;  // -1: ambient and directional lights
+#endif
+
 void main() {
     Surface s = material_surface(v_in.world_position, v_in.normal, v_in.uv, v_in.tangent, gl_FrontFacing);
     vec3 V = view_vector(s.position);
     uint view = u_counts.z;
     if (view == VIEW_FINAL) {
+#ifdef FORWARD_MULTIPASS
+        vec3 c = u_light_index < 0 ? shade_ambient_directional(s, V)
+                                   : shade_point_light(s, u_point_lights[u_light_index], V);
+#else
         vec3 c = shade_ambient_directional(s, V);
         for (uint i = 0u; i < u_counts.x; ++i) c += shade_point_light(s, u_point_lights[i], V);
+#endif
         o_color = vec4(c, s.opacity);
     } else {
         uint count = 0u;

@@ -37,4 +37,27 @@ void ForwardPass::execute(ShaderLibrary& shaders, const std::vector<DrawItem>& i
     draw_items(program, items, settings.toggles, stats);
 }
 
+void ForwardPass::execute_multipass(ShaderLibrary& shaders, const std::vector<DrawItem>& items, int point_lights,
+                                    const RenderSettings& settings, FrameStats& stats) {
+    if (items.empty()) return;
+    const gl::Program& program = shaders.get({"mesh.vert", "forward.frag", {"FORWARD_MULTIPASS"}});
+    program.use();
+    ++stats.program_changes;
+    program.set("u_light_index", -1);
+    draw_items(program, items, settings.toggles, stats);
+    if (settings.view != ViewMode::Final) return;
+    // Later passes add light where the first pass left the visible surface: same depth, no depth writes.
+    glDepthFunc(GL_EQUAL);
+    glDepthMask(GL_FALSE);
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE);
+    for (int light = 0; light < point_lights; ++light) {
+        program.set("u_light_index", light);
+        draw_items(program, items, settings.toggles, stats);
+    }
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
+    glDepthFunc(GL_LESS);
+}
+
 }  // namespace lucerna

@@ -12,6 +12,9 @@ struct RenderSettings {
     ModeOverride mode = ModeOverride::Scene;
     ViewMode view = ViewMode::Final;
     glm::vec3 clear_color{0.0f};  // linear
+    // Forward meshes with one additive pass per point light (the classic forward renderer) instead of all lights in
+    // one shader. For benchmarks: it gives the same image, slower.
+    bool forward_multipass = false;
 };
 
 struct FrameStats {

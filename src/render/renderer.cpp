@@ -70,7 +70,10 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     timer_.begin("forward");
-    forward_.execute(shaders_, lists.forward_opaque, settings, stats_);
+    if (settings.forward_multipass)
+        forward_.execute_multipass(shaders_, lists.forward_opaque, int(light_scratch_.size()), settings, stats_);
+    else
+        forward_.execute(shaders_, lists.forward_opaque, settings, stats_);
     timer_.end();
 
     timer_.begin("transparent");

@@ -67,5 +67,17 @@ TEST_F(DeferredParity, MixedSceneEqualsAllForward) {
     EXPECT_IMAGES_CLOSE("mixed_vs_forward", mixed, f, kTolerance, kFraction);
 }
 
+// The classic multi-pass forward renderer adds each light into the 8-bit sRGB target, so every pass rounds once:
+// with the demo's 6 lights a channel may drift by up to 3/255 (one rounding step per overlapping light, half-step
+// each on average). Single-pass forward and deferred sum in float and round once.
+TEST_F(DeferredParity, ForwardMultipassMatchesSinglePass) {
+    Scene scene = make_demo_scene(assets());
+    RenderSettings multipass;
+    multipass.forward_multipass = true;
+    const Image single = render_mode(scene, scene.camera, ModeOverride::AllForward);
+    const Image multi = render_mode(scene, scene.camera, ModeOverride::AllForward, multipass);
+    EXPECT_IMAGES_CLOSE("multipass_vs_single", single, multi, 3, kFraction);
+}
+
 }  // namespace
 }  // namespace lucerna::test
