@@ -6,6 +6,10 @@
 #include <stb_image.h>
 
 #include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <limits>
+#include <vector>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -22,6 +26,46 @@ std::string stb_reason() {
     return r ? r : "unknown reason";
 }
 
+bool read_file(const std::string& path, std::vector<std::uint8_t>& out) {
+    std::ifstream in(path, std::ios::binary | std::ios::ate);
+    if (!in) return false;
+    const std::streamoff size = in.tellg();
+    if (size < 0) return false;
+    out.resize(std::size_t(size));
+    in.seekg(0);
+    return bool(in.read(reinterpret_cast<char*>(out.data()), size));
+}
+
+bool has_tga_extension(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".tga";
+}
+
+// stb_image pads a TGA whose data ends early with zeros instead of failing; check the data is all there.
+bool tga_truncated(const std::vector<std::uint8_t>& d) {
+    if (d.size() < 18) return true;
+    const std::size_t colormap = d[1] ? std::size_t(d[5] | d[6] << 8) * ((d[7] + 7u) / 8u) : 0;
+    const std::size_t width = d[12] | d[13] << 8, height = d[14] | d[15] << 8;
+    const std::size_t pixel_bytes = (d[16] + 7u) / 8u, pixels = width * height;
+    std::size_t p = 18 + d[0] + colormap;
+    switch (d[2]) {
+        case 1: case 2: case 3: return p + pixels * pixel_bytes > d.size();
+        case 9: case 10: case 11: break;
+        default: return false;  // not a TGA type stb reads; it reports that itself
+    }
+    // RLE: walk the packet headers. A packet is a run (one pixel repeated) or raw (count pixels).
+    for (std::size_t done = 0; done < pixels;) {
+        if (p >= d.size()) return true;
+        const std::uint8_t header = d[p++];
+        const std::size_t count = (header & 0x7fu) + 1u;
+        p += header & 0x80u ? pixel_bytes : count * pixel_bytes;
+        if (p > d.size()) return true;
+        done += count;
+    }
+    return false;
+}
+
 struct StbPixels {
     stbi_uc* data = nullptr;
     ~StbPixels() { stbi_image_free(data); }
@@ -35,8 +79,18 @@ std::optional<Image> load_image(const std::string& path, Diagnostics& diagnostic
         diagnostics.warn(path, 0, std::filesystem::exists(path, ec) ? "texture is not a file" : "texture not found");
         return std::nullopt;
     }
+    std::vector<std::uint8_t> bytes;
+    if (!read_file(path, bytes)) {
+        diagnostics.warn(path, 0, "cannot read texture file");
+        return std::nullopt;
+    }
+    if (bytes.size() > std::size_t(std::numeric_limits<int>::max())) {
+        diagnostics.warn(path, 0, "texture file too large");
+        return std::nullopt;
+    }
+    const int size = int(bytes.size());
     int w = 0, h = 0, channels = 0;
-    if (!stbi_info(path.c_str(), &w, &h, &channels)) {
+    if (!stbi_info_from_memory(bytes.data(), size, &w, &h, &channels)) {
         diagnostics.warn(path, 0, "cannot read texture: " + stb_reason());
         return std::nullopt;
     }
@@ -44,8 +98,12 @@ std::optional<Image> load_image(const std::string& path, Diagnostics& diagnostic
         diagnostics.warn(path, 0, "texture size " + std::to_string(w) + "x" + std::to_string(h) + " is not supported");
         return std::nullopt;
     }
+    if (has_tga_extension(path) && tga_truncated(bytes)) {
+        diagnostics.warn(path, 0, "TGA file is truncated (its pixel data ends early)");
+        return std::nullopt;
+    }
     StbPixels pixels;
-    pixels.data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+    pixels.data = stbi_load_from_memory(bytes.data(), size, &w, &h, &channels, 4);
     if (!pixels.data) {
         diagnostics.warn(path, 0, "cannot decode texture: " + stb_reason());
         return std::nullopt;

@@ -1,0 +1,154 @@
+// Normals, tangent frames, bounds and set ranges on meshes built in code.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "assets/mesh_data.hpp"
+
+namespace lucerna {
+namespace {
+
+// A grid in the plane spanned by `ax` and `ay` with normal `n`; uv = uv_map(i, j) for grid coordinates in [0, 1].
+template <typename UvMap>
+MeshData plane(glm::vec3 ax, glm::vec3 ay, glm::vec3 n, UvMap uv_map, int cells = 3) {
+    MeshData mesh;
+    for (int j = 0; j <= cells; ++j)
+        for (int i = 0; i <= cells; ++i) {
+            Vertex v;
+            const float s = float(i) / cells, t = float(j) / cells;
+            v.position = ax * s + ay * t;
+            v.normal = n;
+            v.uv = uv_map(s, t);
+            mesh.vertices.push_back(v);
+        }
+    for (int j = 0; j < cells; ++j)
+        for (int i = 0; i < cells; ++i) {
+            const std::uint32_t a = j * (cells + 1) + i, b = a + 1, c = a + cells + 1, d = c + 1;
+            mesh.indices.insert(mesh.indices.end(), {a, b, d, a, d, c});
+        }
+    return mesh;
+}
+
+void expect_frame(const Vertex& v, glm::vec3 tangent, float w) {
+    EXPECT_NEAR(glm::dot(glm::vec3(v.tangent), tangent), 1.0f, 1e-5f);
+    EXPECT_FLOAT_EQ(v.tangent.w, w);
+}
+
+TEST(Tangents, MatchTheAnalyticTangentOfAPlane) {
+    // uv = (x, y) on the z = 0 plane: T = +x, B = +y = cross(N, T), handedness +1.
+    MeshData mesh = plane({2, 0, 0}, {0, 2, 0}, {0, 0, 1}, [](float s, float t) { return glm::vec2(s, t); });
+    compute_tangents(mesh);
+    EXPECT_TRUE(mesh.has_tangents);
+    for (const Vertex& v : mesh.vertices) expect_frame(v, {1, 0, 0}, 1.0f);
+
+    // Non-uniform tiling and a plane in xz: uv = (3x, -2z) with N = +y. T = +x, dP/dv = -z = cross(+y, +x) -> +1.
+    MeshData xz = plane({1, 0, 0}, {0, 0, 1}, {0, 1, 0}, [](float s, float t) { return glm::vec2(3 * s, -2 * t); });
+    compute_tangents(xz);
+    for (const Vertex& v : xz.vertices) expect_frame(v, {1, 0, 0}, 1.0f);
+}
+
+TEST(Tangents, HandednessFlipsOnMirroredUvs) {
+    MeshData mirrored = plane({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, [](float s, float t) { return glm::vec2(1 - s, t); });
+    compute_tangents(mirrored);
+    for (const Vertex& v : mirrored.vertices) expect_frame(v, {-1, 0, 0}, -1.0f);
+
+    MeshData flipped_v = plane({1, 0, 0}, {0, 1, 0}, {0, 0, 1}, [](float s, float t) { return glm::vec2(s, -t); });
+    compute_tangents(flipped_v);
+    for (const Vertex& v : flipped_v.vertices) expect_frame(v, {1, 0, 0}, -1.0f);
+}
+
+TEST(Tangents, AreUnitAndOrthogonalToCurvedNormals) {
+    // A cylinder patch: smooth normals vary per vertex.
+    MeshData mesh;
+    const int n = 16;
+    for (int j = 0; j <= 4; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const float a = float(i) / n * 3.0f;
+            Vertex v;
+            v.position = {std::cos(a), std::sin(a), float(j)};
+            v.normal = {std::cos(a), std::sin(a), 0.0f};
+            v.uv = {float(i) / n, float(j) / 4};
+            mesh.vertices.push_back(v);
+        }
+    for (int j = 0; j < 4; ++j)
+        for (int i = 0; i < n; ++i) {
+            const std::uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+            mesh.indices.insert(mesh.indices.end(), {a, b, d, a, d, c});
+        }
+    compute_tangents(mesh);
+    for (const Vertex& v : mesh.vertices) {
+        const glm::vec3 t(v.tangent);
+        EXPECT_NEAR(glm::length(t), 1.0f, 1e-5f);
+        EXPECT_NEAR(glm::dot(t, v.normal), 0.0f, 1e-5f);
+        EXPECT_TRUE(v.tangent.w == 1.0f || v.tangent.w == -1.0f);
+    }
+}
+
+TEST(Tangents, DegenerateUvsStillGiveAPerpendicularUnitTangent) {
+    MeshData mesh = plane({1, 0, 0}, {0, 1, 0}, glm::normalize(glm::vec3(1, 1, 1)),
+                          [](float, float) { return glm::vec2(0.5f); }, 1);
+    compute_tangents(mesh);
+    for (const Vertex& v : mesh.vertices) {
+        EXPECT_NEAR(glm::length(glm::vec3(v.tangent)), 1.0f, 1e-5f);
+        EXPECT_NEAR(glm::dot(glm::vec3(v.tangent), v.normal), 0.0f, 1e-5f);
+    }
+}
+
+TEST(Normals, AreAreaWeightedAndCanBeRestricted) {
+    // Vertex 0 is shared by a large triangle in z = 0 and a small one in x = 0.
+    MeshData mesh;
+    for (glm::vec3 p : {glm::vec3(0, 0, 0), glm::vec3(10, 0, 0), glm::vec3(0, 10, 0), glm::vec3(0, 1, 0),
+                        glm::vec3(0, 0, 1)}) {
+        Vertex v;
+        v.position = p;
+        v.normal = {7, 7, 7};
+        mesh.vertices.push_back(v);
+    }
+    mesh.indices = {0, 1, 2, 0, 3, 4};
+    compute_normals(mesh);
+    const glm::vec3 expected = glm::normalize(glm::vec3(1, 0, 100));  // areas 50 and 0.5
+    EXPECT_NEAR(glm::dot(mesh.vertices[0].normal, expected), 1.0f, 1e-6f);
+    EXPECT_EQ(mesh.vertices[1].normal, glm::vec3(0, 0, 1));
+
+    for (auto& v : mesh.vertices) v.normal = {7, 7, 7};
+    compute_normals(mesh, {0, 1, 0, 0, 0});
+    EXPECT_EQ(mesh.vertices[0].normal, glm::vec3(7, 7, 7));
+    EXPECT_EQ(mesh.vertices[1].normal, glm::vec3(0, 0, 1));
+}
+
+TEST(Normals, DegenerateTrianglesGiveADefaultNormal) {
+    MeshData mesh;
+    mesh.vertices.resize(3);  // all at the origin
+    mesh.indices = {0, 1, 2};
+    compute_normals(mesh);
+    for (const Vertex& v : mesh.vertices) EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));
+}
+
+TEST(MeshData, BoundsAndSetInfos) {
+    MeshData mesh;
+    compute_bounds(mesh);
+    EXPECT_EQ(mesh.bounds.min, glm::vec3(0.0f));
+    for (glm::vec3 p : {glm::vec3(-1, 2, 3), glm::vec3(4, -5, 6)}) {
+        Vertex v;
+        v.position = p;
+        mesh.vertices.push_back(v);
+    }
+    compute_bounds(mesh);
+    EXPECT_EQ(mesh.bounds.min, glm::vec3(-1, -5, 3));
+    EXPECT_EQ(mesh.bounds.max, glm::vec3(4, 2, 6));
+    EXPECT_EQ(mesh.bounds.center(), glm::vec3(1.5f, -1.5f, 4.5f));
+
+    mesh.material_sets = {78, 5152, 11602};
+    mesh.material_set_ids = {2, 5, 3};
+    const auto infos = mesh.set_infos();
+    ASSERT_EQ(infos.size(), 3u);
+    EXPECT_EQ(infos[0].first_triangle, 0u);
+    EXPECT_EQ(infos[0].triangle_count, 78u);
+    EXPECT_EQ(infos[1].first_triangle, 78u);
+    EXPECT_EQ(infos[1].triangle_count, 5074u);
+    EXPECT_EQ(infos[2].material, 3u);
+    EXPECT_EQ(infos[2].upper_limit, 11602u);
+}
+
+}  // namespace
+}  // namespace lucerna

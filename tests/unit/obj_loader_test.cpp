@@ -1,0 +1,378 @@
+// OBJ loading on generated text: deduplication, triangulation, smoothing groups, materials and bad input.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "assets/obj_loader.hpp"
+#include "assets/obj_scan.hpp"
+#include "core/error.hpp"
+#include "support/test_support.hpp"
+
+namespace lucerna {
+namespace {
+
+using test::temp_dir;
+using test::write_file;
+
+const char* kCubePositions =
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+    "v 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
+// Six outward-facing quads over the shared positions above.
+const char* kCubeFaces =
+    "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+
+MeshData load(const std::string& text, const std::filesystem::path& base = {}, ObjLoadOptions options = {}) {
+    return load_obj_from_string(text, "test.obj", base.empty() ? std::filesystem::temp_directory_path() : base,
+                                options);
+}
+
+Error load_error(const std::string& text) {
+    try {
+        load(text);
+    } catch (const Error& e) {
+        return e;
+    }
+    ADD_FAILURE() << "no error for:\n" << text;
+    return Error("none");
+}
+
+TEST(ObjLoader, SmoothCubeSharesItsEightPositions) {
+    const MeshData mesh = load(std::string(kCubePositions) + kCubeFaces);
+    EXPECT_EQ(mesh.triangle_count(), 12u);
+    EXPECT_EQ(mesh.vertices.size(), 8u);
+    EXPECT_FALSE(mesh.has_normals);
+    EXPECT_FALSE(mesh.has_uvs);
+    // A corner's smooth normal points away from the centre (area-weighted over triangles, so only roughly along
+    // the diagonal: a corner touches one or two triangles of each side).
+    for (const Vertex& v : mesh.vertices) {
+        const glm::vec3 outward = v.position - glm::vec3(0.5f);
+        for (int k = 0; k < 3; ++k) EXPECT_GT(v.normal[k] * outward[k], 0.0f);
+        EXPECT_GT(glm::dot(v.normal, glm::normalize(outward)), 0.9f);
+        EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-5f);
+        EXPECT_EQ(v.uv, glm::vec2(0.0f));
+    }
+    EXPECT_EQ(mesh.bounds.min, glm::vec3(0.0f));
+    EXPECT_EQ(mesh.bounds.max, glm::vec3(1.0f));
+}
+
+TEST(ObjLoader, FlatCubeWithSmoothingOffHasFourVerticesPerSide) {
+    const MeshData mesh = load(std::string(kCubePositions) + "s off\n" + kCubeFaces);
+    EXPECT_EQ(mesh.triangle_count(), 12u);
+    EXPECT_EQ(mesh.vertices.size(), 24u);
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        const Vertex& a = mesh.vertices[mesh.indices[t]];
+        const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
+        const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
+        const glm::vec3 face = glm::normalize(glm::cross(b.position - a.position, c.position - a.position));
+        for (const Vertex* v : {&a, &b, &c}) EXPECT_NEAR(glm::dot(v->normal, face), 1.0f, 1e-6f);
+    }
+}
+
+TEST(ObjLoader, FileNormalsAndUvsSplitVerticesOnTheTuple) {
+    // Positions shared between sides, one normal per side, one uv per quad corner: (v, vt, vn) tuples are unique
+    // per side corner, so 24 vertices.
+    std::string text = std::string(kCubePositions) +
+                       "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                       "vn 0 0 -1\nvn 0 0 1\nvn 0 -1 0\nvn 1 0 0\nvn 0 1 0\nvn -1 0 0\n"
+                       "f 1/1/1 4/2/1 3/3/1 2/4/1\nf 5/1/2 6/2/2 7/3/2 8/4/2\nf 1/1/3 2/2/3 6/3/3 5/4/3\n"
+                       "f 2/1/4 3/2/4 7/3/4 6/4/4\nf 3/1/5 4/2/5 8/3/5 7/4/5\nf 4/1/6 1/2/6 5/3/6 8/4/6\n";
+    const MeshData mesh = load(text);
+    EXPECT_EQ(mesh.vertices.size(), 24u);
+    EXPECT_TRUE(mesh.has_normals);
+    EXPECT_TRUE(mesh.has_uvs);
+
+    // Same positions and uvs but no normals: (v, vt) pairs repeat across sides only where both match.
+    const MeshData no_normals = load(std::string(kCubePositions) + "vt 0 0\n" +
+                                     "f 1/1 4/1 3/1 2/1\nf 5/1 6/1 7/1 8/1\n");
+    EXPECT_EQ(no_normals.vertices.size(), 8u);
+}
+
+TEST(ObjLoader, PolygonsAreTriangulated) {
+    const std::string square = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
+    const MeshData quad = load(square + "f 1 2 3 4\n");
+    EXPECT_EQ(quad.triangle_count(), 2u);
+    EXPECT_EQ(quad.vertices.size(), 4u);
+    EXPECT_TRUE(quad.diagnostics.contains("triangulated"));
+
+    const MeshData pentagon = load("v 0 0 0\nv 2 0 0\nv 3 1 0\nv 1 2 0\nv -1 1 0\nf 1 2 3 4 5\n");
+    EXPECT_EQ(pentagon.triangle_count(), 3u);
+
+    std::string hexagon;
+    for (int i = 0; i < 6; ++i)
+        hexagon += "v " + std::to_string(std::cos(i * 1.0471976)) + " " + std::to_string(std::sin(i * 1.0471976)) +
+                   " 0\n";
+    EXPECT_EQ(load(hexagon + "f 1 2 3 4 5 6\n").triangle_count(), 4u);
+
+    const MeshData tri = load(square + "f 1 2 3\n");
+    EXPECT_FALSE(tri.diagnostics.contains("triangulated"));
+}
+
+TEST(ObjLoader, SmoothingGroupsDoNotShareNormals) {
+    // Two squares folded at x = 1 along a shared edge (positions 2 and 3).
+    const std::string positions = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 -1\nv 2 1 -1\n";
+    const MeshData same = load(positions + "s 1\nf 1 2 3 4\nf 2 5 6 3\n");
+    EXPECT_EQ(same.vertices.size(), 6u);
+
+    const MeshData different = load(positions + "s 1\nf 1 2 3 4\ns 2\nf 2 5 6 3\n");
+    EXPECT_EQ(different.vertices.size(), 8u);
+    const MeshData off = load(positions + "s 1\nf 1 2 3 4\ns off\nf 2 5 6 3\n");
+    EXPECT_EQ(off.vertices.size(), 8u);
+
+    // In separate groups each square keeps its own flat-looking normal at the shared edge.
+    const glm::vec3 n1(0, 0, 1), n2 = glm::normalize(glm::vec3(1, 0, 1));
+    for (const Vertex& v : different.vertices)
+        EXPECT_NEAR(std::max(glm::dot(v.normal, n1), glm::dot(v.normal, n2)), 1.0f, 1e-5f);
+    // In one group the edge vertices blend the two faces' normals.
+    int averaged = 0;
+    for (const Vertex& v : same.vertices)
+        if (v.position.x == 1.0f) {
+            EXPECT_NEAR(v.normal.y, 0.0f, 1e-6f);
+            EXPECT_LT(glm::dot(v.normal, n1), 0.999f);
+            EXPECT_LT(glm::dot(v.normal, n2), 0.999f);
+            EXPECT_GT(glm::dot(v.normal, glm::normalize(n1 + n2)), 0.95f);
+            ++averaged;
+        }
+    EXPECT_EQ(averaged, 2);
+}
+
+TEST(ObjLoader, FileNormalsWinOverSmoothingGroups) {
+    const MeshData mesh = load("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 2\ns off\nf 1//1 2//1 3//1\n");
+    EXPECT_TRUE(mesh.has_normals);
+    for (const Vertex& v : mesh.vertices) EXPECT_EQ(v.normal, glm::vec3(0, 0, 1));  // normalised
+}
+
+TEST(ObjLoader, PartialUvsAndNormalsAreWarned) {
+    const MeshData mesh = load("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0.5 0.5\nvn 0 0 1\n"
+                               "f 1/1/1 2/1/1 3/1/1\nf 2 4 3\n");
+    EXPECT_TRUE(mesh.has_uvs);
+    EXPECT_FALSE(mesh.has_normals);
+    EXPECT_TRUE(mesh.diagnostics.contains("no texture coordinates"));
+    EXPECT_TRUE(mesh.diagnostics.contains("have no normal"));
+}
+
+TEST(ObjLoader, RelativeAndForwardIndices) {
+    const MeshData rel = load("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n");
+    EXPECT_EQ(rel.triangle_count(), 1u);
+    EXPECT_EQ(rel.vertices[rel.indices[1]].position, glm::vec3(1, 0, 0));
+    const MeshData forward = load("f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n");
+    EXPECT_EQ(forward.triangle_count(), 1u);
+}
+
+TEST(ObjLoader, TrianglesAreGroupedByMaterialInOrderOfFirstUse) {
+    const auto dir = temp_dir("obj_groups");
+    write_file(dir / "m.mtl", "newmtl A\nKd 1 0 0\nnewmtl B\nKd 0 1 0\nnewmtl Unused\n");
+    const MeshData mesh = load(
+        "mtllib m.mtl\n"
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+        "usemtl B\nf 1 2 3\n"
+        "usemtl A\nf 2 4 3\nf 1 2 4\n"
+        "usemtl B\nf 1 3 4\n",
+        dir);
+    ASSERT_EQ(mesh.materials.size(), 3u);  // every MTL material is listed; no default needed
+    ASSERT_EQ(mesh.material_sets.size(), 2u);
+    EXPECT_EQ(mesh.materials[mesh.material_set_ids[0]].name, "B");
+    EXPECT_EQ(mesh.materials[mesh.material_set_ids[1]].name, "A");
+    EXPECT_EQ(mesh.material_sets[0], 2u);
+    EXPECT_EQ(mesh.material_sets[1], 4u);
+    const auto infos = mesh.set_infos();
+    EXPECT_EQ(infos[1].first_triangle, 2u);
+    EXPECT_EQ(infos[1].triangle_count, 2u);
+    EXPECT_EQ(infos[1].upper_limit, 4u);
+    // B's second run (f 1 3 4) follows its first triangle.
+    EXPECT_EQ(mesh.vertices[mesh.indices[3]].position, glm::vec3(0, 0, 0));
+    EXPECT_EQ(mesh.vertices[mesh.indices[4]].position, glm::vec3(0, 1, 0));
+    EXPECT_TRUE(mesh.diagnostics.empty()) << mesh.diagnostics.items()[0].text();
+}
+
+TEST(ObjLoader, FacesWithoutMaterialGetTheDefaultMaterial) {
+    const auto dir = temp_dir("obj_default");
+    write_file(dir / "m.mtl", "newmtl A\n");
+    const MeshData mesh = load("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nusemtl A\nf 1 3 2\n", dir);
+    ASSERT_EQ(mesh.materials.size(), 2u);
+    EXPECT_EQ(mesh.materials[1].name, "default");
+    EXPECT_EQ(mesh.material_set_ids, (std::vector<std::uint32_t>{1, 0}));
+
+    const MeshData none = load("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    ASSERT_EQ(none.materials.size(), 1u);
+    EXPECT_EQ(none.material_sets, std::vector<std::uint32_t>{1});
+}
+
+TEST(ObjLoader, DefaultMaterialNameDoesNotClashWithAnMtlMaterial) {
+    const auto dir = temp_dir("obj_default_clash");
+    write_file(dir / "m.mtl", "newmtl default\nKd 1 0 0\n");
+    const MeshData mesh = load("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nusemtl default\nf 1 3 2\n", dir);
+    ASSERT_EQ(mesh.materials.size(), 2u);
+    EXPECT_NE(mesh.materials[0].name, mesh.materials[1].name);
+}
+
+TEST(ObjLoader, UnknownMaterialIsWarnedWithItsLine) {
+    const auto dir = temp_dir("obj_unknown_mtl");
+    write_file(dir / "m.mtl", "newmtl A\n");
+    const MeshData mesh = load("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl Nope\nf 1 2 3\n", dir);
+    ASSERT_EQ(mesh.diagnostics.size(), 1u);
+    EXPECT_EQ(mesh.diagnostics.items()[0].line, 5);
+    EXPECT_TRUE(mesh.diagnostics.contains("Nope"));
+    EXPECT_EQ(mesh.materials[mesh.material_set_ids[0]].name, "default");
+}
+
+TEST(ObjLoader, MultipleMtllibStatementsAndFiles) {
+    const auto dir = temp_dir("obj_mtllibs");
+    write_file(dir / "a.mtl", "newmtl A\nKd 1 0 0\n");
+    write_file(dir / "b.mtl", "newmtl B\nKd 0 1 0\n");
+    write_file(dir / "sub/c.mtl", "newmtl C\nKd 0 0 1\nmap_Kd tex/c.png\n");
+    const MeshData mesh = load(
+        "mtllib a.mtl b.mtl\nmtllib sub\\c.mtl\nmtllib a.mtl\n"
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\n"
+        "usemtl A\nf 1 2 3\nusemtl B\nf 1 3 2\nusemtl C\nf 2 1 3\n",
+        dir);
+    ASSERT_EQ(mesh.materials.size(), 3u);
+    EXPECT_EQ(mesh.materials[0].name, "A");
+    EXPECT_EQ(mesh.materials[1].name, "B");
+    EXPECT_EQ(mesh.materials[2].name, "C");
+    EXPECT_EQ(mesh.material_sets.size(), 3u);
+    // Textures resolve against their own MTL's folder.
+    EXPECT_EQ(mesh.materials[2].diffuse_map->path, (dir / "sub/tex/c.png").string());
+    EXPECT_TRUE(mesh.diagnostics.empty()) << mesh.diagnostics.items()[0].text();
+}
+
+TEST(ObjLoader, MtlFileNameWithSpaces) {
+    const auto dir = temp_dir("obj_mtl_space");
+    write_file(dir / "my materials.mtl", "newmtl A\nKd 1 0 0\n");
+    const MeshData mesh = load("mtllib my materials.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl A\nf 1 2 3\n", dir);
+    ASSERT_EQ(mesh.materials.size(), 1u);
+    EXPECT_EQ(mesh.materials[0].name, "A");
+}
+
+TEST(ObjLoader, MissingMtlIsAWarningAndTheDefaultMaterialIsUsed) {
+    const auto dir = temp_dir("obj_missing_mtl");
+    const MeshData mesh = load("mtllib gone.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl A\nf 1 2 3\n", dir);
+    EXPECT_EQ(mesh.triangle_count(), 1u);
+    ASSERT_GE(mesh.diagnostics.size(), 2u);
+    EXPECT_EQ(mesh.diagnostics.items()[0].line, 1);
+    EXPECT_TRUE(mesh.diagnostics.contains("gone.mtl"));
+    ASSERT_EQ(mesh.materials.size(), 1u);
+    EXPECT_EQ(mesh.materials[0].name, "default");
+}
+
+TEST(ObjLoader, MalformedMtlFailsTheLoadNamingTheMtl) {
+    const auto dir = temp_dir("obj_bad_mtl");
+    write_file(dir / "m.mtl", "newmtl A\nKd 1 oops 1\n");
+    try {
+        load("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", dir);
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.file(), (dir / "m.mtl").string());
+        EXPECT_EQ(e.line(), 2);
+    }
+}
+
+TEST(ObjLoader, LoadFromFileResolvesMtlBesideTheObj) {
+    const auto dir = temp_dir("obj_file");
+    write_file(dir / "model/m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl A\nf 1 2 3\n");
+    write_file(dir / "model/m.mtl", "newmtl A\nmap_Kd a.png\n");
+    const MeshData mesh = load_obj(dir / "model/m.obj");
+    EXPECT_EQ(mesh.source, (dir / "model/m.obj").string());
+    EXPECT_EQ(mesh.materials[0].diffuse_map->path, (dir / "model/a.png").string());
+}
+
+TEST(ObjLoader, TangentsOnlyWhenAsked) {
+    const std::string tri = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n";
+    const MeshData with = load(tri);
+    EXPECT_TRUE(with.has_tangents);
+    EXPECT_NEAR(with.vertices[0].tangent.x, 1.0f, 1e-6f);
+    ObjLoadOptions off;
+    off.compute_tangents = false;
+    EXPECT_FALSE(load(tri, {}, off).has_tangents);
+}
+
+TEST(ObjLoader, CrLfLineEndings) {
+    const MeshData mesh = load("v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n");
+    EXPECT_EQ(mesh.triangle_count(), 1u);
+    EXPECT_EQ(load_error("v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 4\r\n").line(), 4);
+}
+
+TEST(ObjLoader, IgnoredStatementsAreWarnedOnce) {
+    const MeshData mesh = load("v 0 0 0\nv 1 0 0\nv 0 1 0\nvp 0.5\nvp 0.2\nfoo\nl 1 2\nf 1 2 3\n");
+    EXPECT_TRUE(mesh.diagnostics.contains("'vp' is not supported"));
+    EXPECT_TRUE(mesh.diagnostics.contains("2 statements"));
+    EXPECT_TRUE(mesh.diagnostics.contains("unknown statement 'foo'"));
+    EXPECT_TRUE(mesh.diagnostics.contains("line/point"));
+}
+
+// --- bad input ---------------------------------------------------------------------------------------------------
+
+TEST(ObjLoaderErrors, MissingFileAndFolder) {
+    const auto dir = temp_dir("obj_missing");
+    try {
+        load_obj(dir / "nope.obj");
+        FAIL();
+    } catch (const Error& e) {
+        EXPECT_EQ(e.file(), (dir / "nope.obj").string());
+        EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos);
+    }
+    EXPECT_THROW(load_obj(dir), Error);
+}
+
+TEST(ObjLoaderErrors, EmptyAndFacelessFiles) {
+    EXPECT_NE(std::string(load_error("").what()).find("empty file"), std::string::npos);
+    EXPECT_NE(std::string(load_error("# nothing\n\n").what()).find("no faces"), std::string::npos);
+    EXPECT_NE(std::string(load_error("v 0 0 0\nv 1 0 0\n").what()).find("no faces"), std::string::npos);
+    EXPECT_NE(std::string(load_error("v 0 0 0\nv 1 0 0\nl 1 2\n").what()).find("lines"), std::string::npos);
+    EXPECT_NE(std::string(load_error("v 0 0 0\nv 1 0 0\nf 1 2\n").what()).find("fewer than 3"), std::string::npos);
+}
+
+TEST(ObjLoaderErrors, TruncatedFile) {
+    const std::string full = std::string(kCubePositions) + kCubeFaces;
+    // Cut in the middle of a vertex line: "v 1 1" lacks z.
+    const std::string cut_vertex = full.substr(0, full.find("v 1 1 0") + 5);
+    EXPECT_EQ(load_error(cut_vertex).line(), 3);
+    // Cut inside the face list: the loaded part is fine, the last face lost vertices (still >= 3 here).
+    const std::string cut_faces = full.substr(0, full.rfind("f 4 1 5 8") + 7);
+    EXPECT_EQ(load(cut_faces).triangle_count(), 11u);
+}
+
+TEST(ObjLoaderErrors, GarbageBytesNeverCrash) {
+    std::string garbage;
+    unsigned state = 12345;
+    for (int i = 0; i < 20000; ++i) {
+        state = state * 1103515245u + 12345u;
+        garbage += char(state >> 24);
+    }
+    EXPECT_THROW(load(garbage), Error);
+    EXPECT_THROW(load(std::string("v 0 0 0\0\0\x01\xff\nf 1 1 1\n", 20)), Error);
+}
+
+TEST(ObjLoaderErrors, IndexOutOfRangeNamesTheLine) {
+    Error e = load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n");
+    EXPECT_EQ(e.file(), "test.obj");
+    EXPECT_EQ(e.line(), 5);
+    EXPECT_NE(std::string(e.what()).find("vertex index 9"), std::string::npos);
+    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n").line(), 4);        // no vt at all
+    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//2 3//1\n").line(), 5);
+    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nf -3 -2 -1\nv 0 1 0\n").line(), 3);  // relative before the first
+    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n").line(), 4);
+}
+
+TEST(ObjLoaderErrors, MalformedNumbersAndNaN) {
+    EXPECT_EQ(load_error("v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n").line(), 2);
+    EXPECT_EQ(load_error("v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n").line(), 2);
+    EXPECT_EQ(load_error("v 0 0 0\nv 1.#IND 0 0\nv 0 1 0\nf 1 2 3\n").line(), 2);
+    EXPECT_EQ(load_error("v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n").line(), 2);
+    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt abc 0\nf 1 2 3\n").line(), 4);
+    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0\nf 1 2 3\n").line(), 4);
+    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2x 3\n").line(), 4);
+    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/ 2 3\n").line(), 4);
+    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/2/3/4 2 3\n").line(), 4);
+    // Tiny numbers underflow to zero; that is fine.
+    EXPECT_EQ(load("v 1e-50 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").triangle_count(), 1u);
+}
+
+TEST(ObjLoaderErrors, HugeFaceIsRefused) {
+    std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf";
+    for (std::size_t i = 0; i < kMaxFaceVertices / 3 + 1; ++i) text += " 1 2 3";
+    EXPECT_EQ(load_error(text + "\n").line(), 4);
+}
+
+}  // namespace
+}  // namespace lucerna
