@@ -78,9 +78,9 @@ Surface material_surface(vec3 P, vec3 N_interp, vec2 uv_in, vec4 tangent, bool f
     s.albedo = u_diffuse;
     s.opacity = u_opacity;
     if ((u_material_flags & MAT_DIFFUSE_MAP) != 0u) {
-        vec4 texel = texture(u_diffuse_map, uv);
-        s.albedo *= texel.rgb;
-        s.opacity *= texel.a;
+        // The diffuse map's alpha is not opacity: many assets (Nanosuit) keep other data there. Opacity comes from
+        // d and map_d.
+        s.albedo *= texture(u_diffuse_map, uv).rgb;
     }
     if ((u_material_flags & MAT_ALPHA_MAP) != 0u) s.opacity *= texture(u_alpha_map, uv).r;
     s.specular = u_specular;

@@ -69,6 +69,8 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
+    // Opaque surfaces leave the cleared alpha (1) alone: the image is opaque whatever the shaders write there.
+    glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
     timer_.begin("forward");
     if (settings.forward_multipass)
         forward_.execute_multipass(shaders_, lists.forward_opaque, int(light_scratch_.size()), settings, stats_);
@@ -78,11 +80,13 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
 
     timer_.begin("transparent");
     glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    // Blend colour over what is there; keep the target's alpha at 1 so the PNG is opaque.
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     glDepthMask(GL_FALSE);
     forward_.execute(shaders_, lists.transparent, settings, stats_);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
+    glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     timer_.end();
 }
 
