@@ -27,3 +27,31 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 }
 
 }  // namespace lucerna::test
+
+#include <array>
+#include <cstdio>
+#include <sys/wait.h>
+
+namespace lucerna::test {
+
+CommandResult run_command(const std::string& command_line) {
+    CommandResult result;
+    FILE* pipe = popen((command_line + " 2>&1").c_str(), "r");
+    if (!pipe) return result;
+    std::array<char, 4096> buffer{};
+    std::size_t n = 0;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) result.output.append(buffer.data(), n);
+    const int status = pclose(pipe);
+    result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return result;
+}
+
+std::string lucerna_exe() {
+#ifdef LUCERNA_EXE
+    return std::string("'") + LUCERNA_EXE + "'";
+#else
+    return "lucerna";
+#endif
+}
+
+}  // namespace lucerna::test

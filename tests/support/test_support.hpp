@@ -24,3 +24,16 @@ void write_file(const std::filesystem::path& path, const std::string& text);
         if (::lucerna::test::assets_or_empty().empty())                                                 \
             GTEST_SKIP() << "shared assets not found (set LUCERNA_ASSETS or provide ../shared/assets)"; \
     } while (0)
+
+namespace lucerna::test {
+
+struct CommandResult {
+    int exit_code = -1;
+    std::string output;  // stdout and stderr together
+};
+// Runs a shell command line and captures its output (for end-to-end tests of the lucerna executable).
+CommandResult run_command(const std::string& command_line);
+// The lucerna executable built with the tests, quoted for a shell.
+std::string lucerna_exe();
+
+}  // namespace lucerna::test

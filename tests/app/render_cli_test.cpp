@@ -1,0 +1,110 @@
+// The lucerna executable end to end: `render` writes a PNG, bad input gives a clear error and a non-zero exit.
+#include <gtest/gtest.h>
+
+#include <stb_image.h>
+
+#include "support/test_support.hpp"
+
+namespace lucerna::test {
+namespace {
+
+struct PngInfo {
+    int width = 0, height = 0, channels = 0;
+};
+PngInfo png_info(const std::filesystem::path& path) {
+    PngInfo info;
+    if (!stbi_info(path.string().c_str(), &info.width, &info.height, &info.channels)) info.width = -1;
+    return info;
+}
+
+TEST(RenderCli, DemoSceneRendersToPng) {
+    const auto dir = temp_dir("cli_demo");
+    const auto out = dir / "demo.png";
+    const CommandResult r = run_command(lucerna_exe() + " render -o '" + out.string() + "' --size 160x90 --debug-gl");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const PngInfo info = png_info(out);
+    EXPECT_EQ(info.width, 160);
+    EXPECT_EQ(info.height, 90);
+    EXPECT_NE(r.output.find("160x90"), std::string::npos) << r.output;
+}
+
+TEST(RenderCli, EveryModeAndViewRuns) {
+    const auto dir = temp_dir("cli_modes");
+    for (const char* mode : {"forward", "deferred", "scene"})
+        for (const char* view : {"final", "albedo", "normal", "specular", "depth", "position", "lightcount"}) {
+            const auto out = dir / (std::string(mode) + "_" + view + ".png");
+            const CommandResult r = run_command(lucerna_exe() + " render -q --size 32x32 --lights 8 --debug-gl --mode " +
+                                                mode + " --view " + view + " -o '" + out.string() + "'");
+            EXPECT_EQ(r.exit_code, 0) << mode << " " << view << ": " << r.output;
+            EXPECT_EQ(png_info(out).width, 32);
+        }
+}
+
+TEST(RenderCli, ObjFileWithOptionsRenders) {
+    const auto dir = temp_dir("cli_obj");
+    write_file(dir / "quad.obj", "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+                                 "usemtl red\nf 1/1 2/2 3/3 4/4\n");
+    write_file(dir / "quad.mtl", "newmtl red\nKd 1 0 0\nKs 0.5 0.5 0.5\nNs 32\n");
+    const auto out = dir / "quad.png";
+    const CommandResult r =
+        run_command(lucerna_exe() + " render '" + (dir / "quad.obj").string() + "' -o '" + out.string() +
+                    "' --size 48x48 --camera 0,0,4:0,0,0 --tangents vertex --no-normal-maps --no-specular-maps "
+                    "--lights 3 --seed 9");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(png_info(out).width, 48);
+}
+
+TEST(RenderCli, MissingSceneFileIsAnErrorNamingIt) {
+    const CommandResult r = run_command(lucerna_exe() + " render /nonexistent/scene.obj -o /tmp/x.png");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find("/nonexistent/scene.obj"), std::string::npos) << r.output;
+}
+
+TEST(RenderCli, MalformedObjIsAnErrorNamingFileAndLine) {
+    const auto dir = temp_dir("cli_bad_obj");
+    write_file(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
+    const CommandResult r = run_command(lucerna_exe() + " render '" + (dir / "bad.obj").string() + "' -o /tmp/x.png");
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    EXPECT_NE(r.output.find("bad.obj:4"), std::string::npos) << r.output;
+}
+
+TEST(RenderCli, BadOptionValuesAreErrors) {
+    for (const char* args : {"--size 0x0", "--size big", "--camera 1,2:3", "--tangents sideways", "--mode both",
+                             "--view everything", "--lights -3"}) {
+        const CommandResult r = run_command(lucerna_exe() + " render -o /tmp/x.png " + args);
+        EXPECT_NE(r.exit_code, 0) << args;
+        EXPECT_FALSE(r.output.empty()) << args;
+    }
+}
+
+TEST(RenderCli, SceneJsonErrorsNameFileAndPlace) {
+    const auto dir = temp_dir("cli_bad_json");
+    write_file(dir / "typo.json", "{\"objects\": [{\"mesh\": \"cube\", \"scael\": 2}]}");
+    CommandResult r = run_command(lucerna_exe() + " render '" + (dir / "typo.json").string() + "' -o /tmp/x.png");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find("typo.json"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("objects[0].scael"), std::string::npos) << r.output;
+    write_file(dir / "broken.json", "{\n\"objects\": [\n{\"mesh\": \"cube\",,}\n]}");
+    r = run_command(lucerna_exe() + " render '" + (dir / "broken.json").string() + "' -o /tmp/x.png");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find("broken.json:3"), std::string::npos) << r.output;
+}
+
+TEST(RenderCli, UnwritableOutputIsAnError) {
+    const CommandResult r = run_command(lucerna_exe() + " render --size 16x16 -o /nonexistent/dir/out.png");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.output.find("/nonexistent/dir/out.png"), std::string::npos) << r.output;
+}
+
+TEST(InfoCli, JsonListsSetsOfAGeneratedObj) {
+    const auto dir = temp_dir("cli_info");
+    write_file(dir / "two.obj", "mtllib two.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nusemtl a\nf 1 2 3\nusemtl b\nf 2 4 3\n"
+                                "usemtl a\nf 1 3 2\n");
+    write_file(dir / "two.mtl", "newmtl a\nKd 1 0 0\nnewmtl b\nKd 0 1 0\n");
+    const CommandResult r = run_command(lucerna_exe() + " info --json '" + (dir / "two.obj").string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("\"material_sets\""), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace lucerna::test
