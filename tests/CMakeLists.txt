@@ -21,7 +21,9 @@ foreach(group unit gl assets app)
   target_link_libraries(lucerna_${group}_tests PRIVATE lucerna_test_support lucerna_warnings GTest::gtest_main)
   target_compile_definitions(lucerna_${group}_tests PRIVATE
     LUCERNA_EXE="$<TARGET_FILE:lucerna>" LUCERNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(lucerna_${group}_tests lucerna)
+  if(group STREQUAL "app")
+    add_dependencies(lucerna_${group}_tests lucerna)  # these tests run the executable
+  endif()
   gtest_discover_tests(lucerna_${group}_tests
     TEST_PREFIX "${group}."
     PROPERTIES LABELS ${group}

@@ -27,7 +27,12 @@ int run_render(const RenderCommandOptions& options) {
     settings.view = parse_view(options.view);
 
     const auto start = std::chrono::steady_clock::now();
-    gl::HeadlessContext context({.debug = options.debug_gl, .echo_debug = options.debug_gl});
+#ifdef NDEBUG
+    const bool debug = options.debug_gl;
+#else
+    const bool debug = true;  // debug builds always report GL errors
+#endif
+    gl::HeadlessContext context({.debug = debug, .echo_debug = debug});
     AssetCache assets;
     Scene scene = load_scene_or_demo(options.scene, assets);
     const Camera camera = choose_camera(scene, options.scene.camera);
@@ -44,7 +49,7 @@ int run_render(const RenderCommandOptions& options) {
                     options.output.c_str(), width, height, scene.objects.size(), scene.point_light_count(),
                     stats.draw_calls, stats.triangles, seconds, context.description().c_str());
     }
-    if (options.debug_gl && gl::debug_error_count() > 0) {
+    if (debug && gl::debug_error_count() > 0) {
         std::fprintf(stderr, "lucerna: %d GL errors (last: %s)\n", gl::debug_error_count(),
                      gl::last_debug_error().c_str());
         return 1;
