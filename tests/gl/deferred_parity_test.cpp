@@ -79,5 +79,18 @@ TEST_F(DeferredParity, ForwardMultipassMatchesSinglePass) {
     EXPECT_IMAGES_CLOSE("multipass_vs_single", single, multi, 3, kFraction);
 }
 
+// Resizing re-creates the targets (G-buffer included) and both paths still agree at the new size.
+TEST_F(DeferredParity, ResizeRecreatesTheGBuffer) {
+    Scene scene = make_demo_scene(assets());
+    for (auto [w, h] : {std::pair{64, 64}, std::pair{120, 40}, std::pair{64, 64}}) {
+        const Image f = render_mode(scene, scene.camera, ModeOverride::AllForward, {}, w, h);
+        const Image d = render_mode(scene, scene.camera, ModeOverride::AllDeferred, {}, w, h);
+        EXPECT_EQ(renderer().gbuffer().width(), w);
+        EXPECT_EQ(renderer().gbuffer().height(), h);
+        EXPECT_EQ(d.width, w);
+        EXPECT_IMAGES_CLOSE("resize_" + std::to_string(w), f, d, kTolerance, kFraction);
+    }
+}
+
 }  // namespace
 }  // namespace lucerna::test

@@ -139,5 +139,39 @@ TEST_F(MaterialInvariants, MissingTextureShowsPlaceholder) {
     EXPECT_GT(magenta, 64 * 64 / 4);
 }
 
+// A grey height map in the bump slot is reported and not shaded as a normal map (it would tilt every normal).
+TEST_F(MaterialInvariants, HeightMapInBumpSlotIsReportedAndIgnored) {
+    Material m = base_material();
+    m.normal_map = texture("test:height_map", make_checker(16, 4, {200, 200, 200, 255}, {60, 60, 60, 255}));
+    Diagnostics diagnostics;
+    const GpuMaterial gpu = make_gpu_material(m, assets().textures, diagnostics);
+    EXPECT_EQ(gpu.normal, nullptr);
+    EXPECT_EQ(gpu.desc.bump_kind, BumpKind::HeightMap);
+    EXPECT_TRUE(diagnostics.contains("height map")) << (diagnostics.empty() ? "" : diagnostics.items()[0].text());
+    EXPECT_IMAGES_CLOSE("height_map_ignored", render_plane(m), render_plane(base_material()), 0, 0.0);
+}
+
+// Each draw sets its material's uniforms once, and consecutive draws of one material (the draw lists are sorted by
+// material) set them only for the first.
+TEST_F(MaterialInvariants, MaterialUniformsAreSetOncePerMaterialRun) {
+    Scene scene = single_mesh_scene("runs", make_two_material_quad(1.0f, base_material(), base_material()));
+    const Mesh& mesh = scene.objects[0].mesh;
+    const GpuMaterial* a = &mesh.materials[0];
+    const GpuMaterial* b = &mesh.materials[1];
+    std::vector<DrawItem> items = {{mesh.geometry.get(), 0, a}, {mesh.geometry.get(), 0, a}, {mesh.geometry.get(), 1, b}};
+    renderer().resize(32, 32);
+    renderer().target().bind();  // a surfaceless context has no default framebuffer to draw into
+    const gl::Program& program = renderer().shaders().get({"mesh.vert", "forward.frag", {}});
+    program.use();
+    FrameStats stats;
+    draw_items(program, items, {}, stats);
+    EXPECT_EQ(stats.draw_calls, 3);
+    EXPECT_EQ(stats.material_changes, 2);
+    // A whole frame: two sets, two draws, two material changes.
+    render(scene, camera_looking_at_origin(5.0f), {}, 32, 32);
+    EXPECT_EQ(renderer().stats().draw_calls, 2);
+    EXPECT_EQ(renderer().stats().material_changes, 2);
+}
+
 }  // namespace
 }  // namespace lucerna::test
