@@ -3,6 +3,7 @@
 #   gl     - headless rendering through EGL (llvmpipe in CI), on scenes our own code generates
 #   assets - tests on ../shared/assets (or $LUCERNA_ASSETS); they report SKIPPED when the folder is absent
 #   app    - the lucerna executable end to end (CLI, errors, exit codes)
+#   gl_assets - rendering the shared scenes: labels gl and assets both
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -12,12 +13,13 @@ target_include_directories(lucerna_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(lucerna_test_support PUBLIC lucerna_lib GTest::gtest PkgConfig::STB PRIVATE lucerna_warnings)
 target_compile_definitions(lucerna_test_support PRIVATE LUCERNA_EXE="$<TARGET_FILE:lucerna>")
 
-foreach(group unit gl assets app)
+foreach(group unit gl assets gl_assets app)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${group}/*.cpp)
   if(NOT sources)
     continue()
   endif()
   add_executable(lucerna_${group}_tests ${sources})
+  string(REPLACE "_" ";" labels ${group})
   target_link_libraries(lucerna_${group}_tests PRIVATE lucerna_test_support lucerna_warnings GTest::gtest_main)
   target_compile_definitions(lucerna_${group}_tests PRIVATE
     LUCERNA_EXE="$<TARGET_FILE:lucerna>" LUCERNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -26,6 +28,6 @@ foreach(group unit gl assets app)
   endif()
   gtest_discover_tests(lucerna_${group}_tests
     TEST_PREFIX "${group}."
-    PROPERTIES LABELS ${group}
+    PROPERTIES LABELS "${labels}"
     DISCOVERY_TIMEOUT 60)
 endforeach()
