@@ -16,8 +16,10 @@ std::string g_last;
 
 void GLAPIENTRY on_message(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
                            const GLchar* message, const void*) {
-    (void)source;
     (void)id;
+    // Compile and link failures reach the caller as exceptions with the full log (Program::build); the shader
+    // compiler's debug messages repeat them and are not errors of the GL usage.
+    if (source == GL_DEBUG_SOURCE_SHADER_COMPILER) return;
     const bool error = type == GL_DEBUG_TYPE_ERROR || severity == GL_DEBUG_SEVERITY_HIGH;
     std::string text(message, length > 0 ? std::size_t(length) : std::char_traits<char>::length(message));
     if (error) {
