@@ -1,0 +1,103 @@
+// `lucerna bench`: forward, multi-pass forward and deferred shading timed side by side over a range of light counts.
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "app/bench/bench_options.hpp"
+#include "app/bench/bench_plot.hpp"
+#include "app/bench/bench_runner.hpp"
+#include "app/bench/report_files.hpp"
+#include "app/bench/report_table.hpp"
+#include "app/command.hpp"
+#include "core/diagnostics.hpp"
+#include "core/image.hpp"
+
+namespace lucerna {
+
+namespace {
+
+// The command line as typed (from /proc/self/cmdline), with the program shown as `lucerna`.
+std::string command_line() {
+    std::ifstream in("/proc/self/cmdline", std::ios::binary);
+    std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string out;
+    std::size_t start = 0;
+    bool first = true;
+    while (start < all.size()) {
+        std::size_t end = all.find('\0', start);
+        if (end == std::string::npos) end = all.size();
+        std::string arg = all.substr(start, end - start);
+        if (first) arg = "lucerna";
+        if (arg.empty() || arg.find_first_of(" \t'\"$\\") != std::string::npos) {
+            std::string quoted = "'";
+            for (char c : arg) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+            arg = quoted + "'";
+        }
+        out += (first ? "" : " ") + arg;
+        first = false;
+        start = end + 1;
+    }
+    return out.empty() ? "lucerna bench" : out;
+}
+
+int run_bench(CLI::App& cmd, bench::BenchOptions options) {
+    if (options.quick) {
+        if (!cmd.count("--size")) options.size = bench::QuickDefaults::size;
+        if (!cmd.count("--lights")) options.lights = bench::QuickDefaults::lights;
+        if (!cmd.count("--frames")) options.frames = bench::QuickDefaults::frames;
+        if (!cmd.count("--warmup")) options.warmup = bench::QuickDefaults::warmup;
+    }
+    const bench::BenchConfig config = bench::make_config(options);
+    const bench::BenchReport report = bench::run_benchmark(config, command_line());
+
+    std::fputs(bench::format_report(report).c_str(), stdout);
+    std::fflush(stdout);
+    if (!config.json.empty()) bench::write_text_file(config.json, bench::to_json(report));
+    if (!config.csv.empty()) bench::write_text_file(config.csv, bench::to_csv(report));
+    if (!config.plot.empty()) write_png(config.plot, bench::plot_frame_times(report));
+    return 0;
+}
+
+}  // namespace
+
+Command add_bench_command(CLI::App& app) {
+    auto options = std::make_shared<bench::BenchOptions>();
+    auto* cmd = app.add_subcommand("bench", "time forward, multi-pass forward and deferred shading side by side");
+    cmd->add_option("scene", options->scene, "an .obj file or a scene .json (default: the built-in demo scene)");
+    cmd->add_option("--lights", options->lights, "point light counts, comma-separated (they replace the scene's)")
+        ->delimiter(',')
+        ->capture_default_str();
+    cmd->add_option("--modes", options->modes, "modes, comma-separated: " + bench::mode_names())
+        ->delimiter(',')
+        ->capture_default_str();
+    cmd->add_option("--size", options->size, "WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("--frames", options->frames, "timed frames per mode and light count")->capture_default_str();
+    cmd->add_option("--warmup", options->warmup, "untimed frames first, per mode and light count")
+        ->capture_default_str();
+    cmd->add_option("--max-seconds", options->max_seconds,
+                    "per light count, stop timing after this many seconds once --min-frames are measured (0: off)");
+    cmd->add_option("--min-frames", options->min_frames, "frames measured per mode at least, with --max-seconds")
+        ->capture_default_str();
+    cmd->add_option("--seed", options->seed, "seed for the light positions and colours")->capture_default_str();
+    cmd->add_option("--camera", options->camera, "auto (frame the bounds) or EYE:TARGET as x,y,z:x,y,z");
+    cmd->add_option("--light-radius", options->light_radius,
+                    "every light's radius as a multiple of the scene's bounding-sphere radius")
+        ->capture_default_str();
+    cmd->add_option("--lights-per-pixel", options->lights_per_pixel,
+                    "instead: choose the radius per light count for this average number of lights per covered pixel");
+    cmd->add_option("--max-lights-multipass", options->max_lights_multipass,
+                    "skip forward-multipass above this many lights (default 1024; 0: no limit)");
+    cmd->add_option("--json", options->json, "write every result, samples included, as JSON");
+    cmd->add_option("--csv", options->csv, "write one row per mode and light count as CSV");
+    cmd->add_option("--plot", options->plot, "draw frame time against light count (log-log) as a PNG");
+    cmd->add_option("--save-images", options->save_images, "write each mode's checked image to this folder");
+    cmd->add_flag("--quick", options->quick,
+                  "a small run for CI: 320x180, lights 1,16,64, 3 frames after 1 warm-up (explicit options win)");
+    cmd->add_flag("--no-progress", options->no_progress, "no progress bar on stderr");
+    return {cmd, [cmd, options] {
+                Diagnostics::set_echo(true);
+                return run_bench(*cmd, *options);
+            }};
+}
+
+}  // namespace lucerna

@@ -1,0 +1,63 @@
+#include "app/bench/bench_options.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "app/scene_setup.hpp"
+#include "core/error.hpp"
+
+namespace lucerna::bench {
+
+BenchConfig make_config(const BenchOptions& options) {
+    BenchConfig config;
+    config.scene = options.scene;
+    config.scene_label = options.scene.empty() ? "demo" : std::filesystem::path(options.scene).filename().string();
+    config.camera = options.camera;
+    config.seed = options.seed;
+    std::tie(config.width, config.height) = parse_size(options.size);
+
+    if (options.frames < 1) throw Error("--frames must be at least 1");
+    if (options.warmup < 0) throw Error("--warmup must not be negative");
+    config.frames = options.frames;
+    config.warmup = options.warmup;
+    if (options.max_seconds < 0) throw Error("--max-seconds must not be negative");
+    if (options.min_frames < 1) throw Error("--min-frames must be at least 1");
+    config.max_seconds = options.max_seconds;
+    config.min_frames = std::min(options.min_frames, options.frames);
+
+    if (options.lights.empty()) throw Error("--lights: give at least one light count, e.g. 1,16,64");
+    for (int n : options.lights)
+        if (n < 1 || n > (1 << 16))
+            throw Error("--lights: " + std::to_string(n) + " is out of range (1 to 65536; the plot is log-log)");
+    config.lights = options.lights;
+    std::sort(config.lights.begin(), config.lights.end());
+    config.lights.erase(std::unique(config.lights.begin(), config.lights.end()), config.lights.end());
+
+    if (options.modes.empty()) throw Error("--modes: give at least one of " + mode_names());
+    for (const std::string& name : options.modes) {
+        const ModeSpec* spec = find_mode(name);
+        if (!spec) throw Error("--modes: unknown mode '" + name + "' (expected " + mode_names() + ")");
+        if (std::any_of(config.modes.begin(), config.modes.end(), [&](const ModeRun& m) { return m.spec == spec; }))
+            continue;
+        ModeRun run{spec, spec->default_max_lights};
+        if (spec->name == "forward-multipass" && options.max_lights_multipass >= 0)
+            run.max_lights = options.max_lights_multipass;
+        config.modes.push_back(run);
+    }
+    // Registry order, so tables and plots list modes alike whatever order they were given in.
+    std::sort(config.modes.begin(), config.modes.end(), [](const ModeRun& a, const ModeRun& b) { return a.spec < b.spec; });
+
+    if (!(options.light_radius > 0.0f) || options.light_radius > 100.0f)
+        throw Error("--light-radius must be in (0, 100] (a multiple of the scene's bounding-sphere radius)");
+    if (options.lights_per_pixel < 0) throw Error("--lights-per-pixel must not be negative");
+    config.light_radius = options.light_radius;
+    config.lights_per_pixel = options.lights_per_pixel;
+    config.progress = !options.no_progress;
+    config.json = options.json;
+    config.csv = options.csv;
+    config.plot = options.plot;
+    config.save_images = options.save_images;
+    return config;
+}
+
+}  // namespace lucerna::bench

@@ -1,0 +1,64 @@
+#pragma once
+// What `lucerna bench` was asked to do (BenchOptions, straight from the command line) and the validated plan it
+// runs (BenchConfig: sizes parsed, modes resolved against the registry, per-mode light limits applied).
+#include <string>
+#include <vector>
+
+#include "app/bench/bench_modes.hpp"
+
+namespace lucerna::bench {
+
+struct BenchOptions {
+    std::string scene;   // .obj / .json; empty = the built-in demo scene
+    std::string camera;  // as `lucerna render --camera`
+    unsigned seed = 1;
+    std::vector<int> lights{1, 16, 64, 256, 1024, 4096};
+    std::vector<std::string> modes{"forward", "forward-multipass", "deferred"};
+    std::string size = "1280x720";
+    int frames = 60;
+    int warmup = 10;
+    double max_seconds = 0;        // > 0: per light count, stop timing after this long (once min_frames are in)
+    int min_frames = 3;
+    float light_radius = 0.5f;     // x the scene's bounding-sphere radius (add_random_point_lights' default)
+    double lights_per_pixel = 0;   // > 0: choose the radius per light count for this average instead
+    int max_lights_multipass = -1; // -1: the mode's default; 0: no limit
+    bool quick = false;
+    bool no_progress = false;
+    std::string json, csv, plot, save_images;
+};
+
+// --quick: a configuration that runs in seconds (CI, smoke tests). Applied to every value not given explicitly.
+struct QuickDefaults {
+    static constexpr const char* size = "320x180";
+    static inline const std::vector<int> lights{1, 16, 64};
+    static constexpr int frames = 3;
+    static constexpr int warmup = 1;
+};
+
+struct ModeRun {
+    const ModeSpec* spec = nullptr;
+    int max_lights = 0;  // 0: no limit
+    bool runs_at(int lights) const { return max_lights == 0 || lights <= max_lights; }
+};
+
+struct BenchConfig {
+    std::string scene;  // as given ("" = demo)
+    std::string scene_label;
+    std::string camera;
+    unsigned seed = 1;
+    std::vector<int> lights;  // ascending, unique
+    std::vector<ModeRun> modes;
+    int width = 0, height = 0;
+    int frames = 0, warmup = 0;
+    double max_seconds = 0;
+    int min_frames = 3;
+    float light_radius = 0.5f;
+    double lights_per_pixel = 0;
+    bool progress = true;
+    std::string json, csv, plot, save_images;
+};
+
+// Throws lucerna::Error with a message naming the option on anything invalid.
+BenchConfig make_config(const BenchOptions& options);
+
+}  // namespace lucerna::bench

@@ -1,0 +1,35 @@
+#include "app/bench/bench_results.hpp"
+
+#include <algorithm>
+
+#include "core/error.hpp"
+
+namespace lucerna::bench {
+
+const LightSet& BenchReport::light_set(int lights) const {
+    for (const LightSet& set : light_sets)
+        if (set.lights == lights) return set;
+    throw Error("bench: no light set for " + std::to_string(lights) + " lights");
+}
+
+const ModeResult* BenchReport::find(const std::string& mode, int lights) const {
+    for (const ModeResult& r : results)
+        if (r.mode->name == mode && r.lights == lights) return &r;
+    return nullptr;
+}
+
+std::vector<std::string> BenchReport::pass_names() const {
+    // Merged so every result's own order is kept: a new name goes before the next of its passes already listed.
+    std::vector<std::string> names;
+    for (const ModeResult& r : results)
+        for (std::size_t i = 0; i < r.passes.size(); ++i) {
+            if (std::find(names.begin(), names.end(), r.passes[i].name) != names.end()) continue;
+            auto at = names.end();
+            for (std::size_t j = i + 1; j < r.passes.size() && at == names.end(); ++j)
+                at = std::find(names.begin(), names.end(), r.passes[j].name);
+            names.insert(at, r.passes[i].name);
+        }
+    return names;
+}
+
+}  // namespace lucerna::bench

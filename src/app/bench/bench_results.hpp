@@ -1,0 +1,66 @@
+#pragma once
+// Everything one `lucerna bench` run measured: the input to the table, JSON, CSV and plot writers.
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "app/bench/bench_options.hpp"
+#include "app/bench/environment.hpp"
+#include "app/bench/image_check.hpp"
+#include "app/bench/statistics.hpp"
+
+namespace lucerna::bench {
+
+// The seeded lights of one light count and how many of them reach a visible pixel on average.
+struct LightSet {
+    int lights = 0;
+    float radius = 0;                // world units, every light
+    double lights_per_pixel = 0;     // average over covered pixels
+    int max_lights_per_pixel = 0;
+    double covered_fraction = 0;     // covered pixels / all pixels
+};
+
+struct PassTimes {
+    std::string name;
+    std::vector<double> samples_ms;
+    Summary ms;
+};
+
+struct ModeResult {
+    const ModeSpec* mode = nullptr;
+    int lights = 0;
+    bool skipped = false;  // above the mode's light limit
+    std::vector<double> frame_samples_ms;
+    Summary frame_ms;                 // wall time of render() + glFinish()
+    Summary gpu_ms;                   // sum of the passes' GL_TIME_ELAPSED
+    std::vector<PassTimes> passes;    // in the order the renderer issues them
+    ImageCheck image;
+    std::optional<double> speedup;    // reference median / this median, only where the image matches
+    double speedup_unchecked = 0;     // the same ratio regardless of the image (JSON only)
+};
+
+struct SceneInfo {
+    std::string label;        // "demo" or the file name
+    std::string path;         // as given, "" for the demo
+    std::size_t objects = 0;
+    std::size_t triangles = 0;
+    float bounds_radius = 0;
+};
+
+struct BenchReport {
+    BenchConfig config;
+    Environment environment;
+    SceneInfo scene;
+    std::string command_line;
+    std::vector<LightSet> light_sets;  // one per light count, ascending
+    std::vector<ModeResult> results;   // light count major, then registry order
+    double seconds = 0;                // whole run
+
+    const LightSet& light_set(int lights) const;
+    const ModeResult* find(const std::string& mode, int lights) const;
+    // Names of every pass any result timed, in first-seen order.
+    std::vector<std::string> pass_names() const;
+};
+
+}  // namespace lucerna::bench

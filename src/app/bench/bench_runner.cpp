@@ -1,0 +1,201 @@
+#include "app/bench/bench_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <map>
+
+#include "app/bench/light_coverage.hpp"
+#include "app/bench/progress.hpp"
+#include "app/scene_setup.hpp"
+#include "core/paths.hpp"
+#include "gl/headless_context.hpp"
+#include "render/renderer.hpp"
+
+namespace lucerna::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+RenderSettings settings_for(const ModeSpec& mode) {
+    RenderSettings settings;
+    mode.configure(settings);
+    return settings;
+}
+
+// One frame as the benchmark times it: render() and glFinish(), then that frame's GPU pass times (the queries are
+// done once glFinish returns, so resolving them now does not stall anything that is timed).
+struct Frame {
+    double wall_ms = 0;
+    std::vector<std::pair<std::string, double>> passes;
+};
+
+Frame timed_frame(Renderer& renderer, const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+    const auto start = Clock::now();
+    renderer.render(scene, camera, settings);
+    glFinish();
+    Frame frame;
+    frame.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    frame.passes = renderer.timer().resolve_now();
+    return frame;
+}
+
+void record(ModeResult& result, const Frame& frame) {
+    result.frame_samples_ms.push_back(frame.wall_ms);
+    for (const auto& [name, ms] : frame.passes) {
+        auto it = std::find_if(result.passes.begin(), result.passes.end(), [&](const PassTimes& p) { return p.name == name; });
+        if (it == result.passes.end()) it = result.passes.insert(result.passes.end(), PassTimes{name, {}, {}});
+        it->samples_ms.push_back(ms);
+    }
+}
+
+void summarize(ModeResult& result) {
+    result.frame_ms = bench::summarize(result.frame_samples_ms);
+    std::vector<double> totals(result.frame_samples_ms.size(), 0.0);
+    for (PassTimes& pass : result.passes) {
+        pass.ms = bench::summarize(pass.samples_ms);
+        for (std::size_t i = 0; i < pass.samples_ms.size() && i < totals.size(); ++i) totals[i] += pass.samples_ms[i];
+    }
+    result.gpu_ms = bench::summarize(totals);
+}
+
+std::string image_name(const std::string& dir, const BenchConfig& config, const ModeSpec& mode, int lights) {
+    return (std::filesystem::path(dir) /
+            (config.scene_label + "_" + std::to_string(lights) + "_" + mode.name + ".png")).string();
+}
+
+}  // namespace
+
+BenchReport run_benchmark(const BenchConfig& config, const std::string& command_line) {
+    const auto run_start = Clock::now();
+    BenchReport report;
+    report.config = config;
+    report.command_line = command_line;
+
+    gl::HeadlessContext context;
+    report.environment = capture_environment(context.platform());
+
+    AssetCache assets;
+    SceneOptions scene_options;
+    scene_options.scene = config.scene;
+    scene_options.seed = config.seed;
+    Scene scene = load_scene_or_demo(scene_options, assets);
+    // The benchmark's lights replace the scene's point lights, so "N lights" is exactly N; directional lights stay.
+    std::erase_if(scene.lights, [](const Light& l) { return l.type == Light::Type::Point; });
+    const std::vector<Light> base_lights = scene.lights;
+    const Camera camera = choose_camera(scene, config.camera);
+    const Bounds bounds = scene.bounds();
+
+    report.scene.label = config.scene_label;
+    report.scene.path = config.scene;
+    report.scene.objects = scene.objects.size();
+    report.scene.bounds_radius = bounds.radius();
+
+    Renderer renderer(shader_dir());
+    renderer.resize(config.width, config.height);
+    if (!config.save_images.empty()) std::filesystem::create_directories(config.save_images);
+
+    // Depth does not depend on the lights: rebuild the visible surface once.
+    const ModeSpec& reference = reference_mode();
+    renderer.render(scene, camera, settings_for(reference));
+    glFinish();
+    report.scene.triangles = renderer.stats().triangles;
+    const float aspect = float(config.width) / float(config.height);
+    const glm::mat4 inv_view_proj = glm::inverse(camera.projection(aspect) * camera.view());
+    const std::vector<glm::vec3> positions =
+        visible_positions(read_depth(renderer), config.width, config.height, inv_view_proj);
+
+    long steps = 0;
+    for (int n : config.lights)
+        for (const ModeRun& m : config.modes)
+            if (m.runs_at(n)) steps += 1 + config.warmup + config.frames;
+    Progress progress(steps, config.progress);
+
+    for (int n : config.lights) {
+        const auto count_start = Clock::now();
+        // Seeded lights; every light gets the same radius, from the scene's size or for the asked average.
+        scene.lights = base_lights;
+        add_random_point_lights(scene, n, config.seed);
+        std::vector<glm::vec3> light_positions;
+        for (std::size_t i = base_lights.size(); i < scene.lights.size(); ++i)
+            light_positions.push_back(scene.lights[i].position);
+        float radius = config.light_radius * bounds.radius();
+        if (config.lights_per_pixel > 0)
+            radius = radius_for_average(positions, light_positions, config.lights_per_pixel, 2.0f * bounds.radius());
+        for (std::size_t i = base_lights.size(); i < scene.lights.size(); ++i) scene.lights[i].radius = radius;
+
+        const Coverage coverage = count_lights(positions, light_positions, radius);
+        LightSet set;
+        set.lights = n;
+        set.radius = radius;
+        set.lights_per_pixel = coverage.average;
+        set.max_lights_per_pixel = coverage.max;
+        set.covered_fraction = double(positions.size()) / (double(config.width) * double(config.height));
+        report.light_sets.push_back(set);
+
+        // Validation: one untimed frame per mode (it also compiles the mode's shaders), compared with forward.
+        renderer.render(scene, camera, settings_for(reference));
+        const Image reference_image = renderer.read_color();
+        if (!config.save_images.empty())
+            write_png(image_name(config.save_images, config, reference, n), reference_image);
+        std::vector<ModeResult> results;
+        for (const ModeRun& m : config.modes) {
+            ModeResult result;
+            result.mode = m.spec;
+            result.lights = n;
+            if (!m.runs_at(n)) {
+                result.skipped = true;
+                results.push_back(std::move(result));
+                continue;
+            }
+            const std::string what = std::to_string(n) + " lights, " + m.spec->name;
+            Image image = reference_image;
+            if (m.spec != &reference) {
+                renderer.render(scene, camera, settings_for(*m.spec));
+                image = renderer.read_color();
+            }
+            result.image = check_image(image, reference_image, m.spec->tolerance);
+            result.image.reference = m.spec == &reference;
+            if (!config.save_images.empty() && m.spec != &reference) write_png(image_name(config.save_images, config, *m.spec, n), image);
+            progress.step(what + " (check)");
+            results.push_back(std::move(result));
+        }
+
+        // Timing, interleaved: warm-up rounds first, then the measured ones; with --max-seconds whole rounds stop
+        // once this light count has run that long and every mode has --min-frames samples.
+        const long modes_here = long(std::count_if(results.begin(), results.end(), [](const ModeResult& r) { return !r.skipped; }));
+        for (int round = 0; round < config.warmup + config.frames; ++round) {
+            const int measured = round - config.warmup;
+            if (config.max_seconds > 0 && measured >= config.min_frames &&
+                std::chrono::duration<double>(Clock::now() - count_start).count() > config.max_seconds) {
+                progress.skip(long(config.warmup + config.frames - round) * modes_here);
+                break;
+            }
+            for (ModeResult& result : results) {
+                if (result.skipped) continue;
+                const Frame frame = timed_frame(renderer, scene, camera, settings_for(*result.mode));
+                if (round >= config.warmup) record(result, frame);
+                progress.step(std::to_string(n) + " lights, " + result.mode->name +
+                              (round < config.warmup ? " (warm-up)" : ""));
+            }
+        }
+
+        const ModeResult* forward = nullptr;
+        for (ModeResult& result : results) {
+            summarize(result);
+            if (result.mode == &reference && !result.skipped) forward = &result;
+        }
+        for (ModeResult& result : results) {
+            if (result.skipped || !forward || result.frame_ms.median <= 0) continue;
+            result.speedup_unchecked = forward->frame_ms.median / result.frame_ms.median;
+            if (result.image.matches) result.speedup = result.speedup_unchecked;
+        }
+        for (ModeResult& result : results) report.results.push_back(std::move(result));
+    }
+    progress.finish();
+    report.seconds = std::chrono::duration<double>(Clock::now() - run_start).count();
+    return report;
+}
+
+}  // namespace lucerna::bench

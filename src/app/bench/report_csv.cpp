@@ -1,0 +1,59 @@
+#include <cstdio>
+
+#include "app/bench/report_files.hpp"
+
+namespace lucerna::bench {
+
+namespace {
+
+std::string number(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return text;
+}
+
+// Quotes a field when it holds a comma, quote or line break (RFC 4180).
+std::string field(const std::string& s) {
+    if (s.find_first_of(",\"\n") == std::string::npos) return s;
+    std::string q = "\"";
+    for (char ch : s) q += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    return q + "\"";
+}
+
+}  // namespace
+
+std::string to_csv(const BenchReport& report) {
+    const std::vector<std::string> passes = report.pass_names();
+    std::string out = "scene,width,height,mode,lights,light_radius,lights_per_pixel,frames,skipped,frame_median_ms,"
+                      "frame_min_ms,frame_max_ms,gpu_median_ms,gpu_min_ms,gpu_max_ms";
+    for (const std::string& p : passes) out += ",gpu_" + p + "_median_ms,gpu_" + p + "_min_ms,gpu_" + p + "_max_ms";
+    out += ",speedup_vs_forward,image_hash,image_max_diff,image_mean_signed_diff,image_fraction_over_2,image_matches\n";
+    for (const ModeResult& r : report.results) {
+        const LightSet& set = report.light_set(r.lights);
+        std::string row = field(report.scene.label) + "," + std::to_string(report.config.width) + "," +
+                          std::to_string(report.config.height) + "," + field(r.mode->name) + "," +
+                          std::to_string(r.lights) + "," + number(set.radius) + "," + number(set.lights_per_pixel) +
+                          "," + std::to_string(r.frame_ms.count) + "," + (r.skipped ? "1" : "0");
+        auto summary = [&](const Summary& s) {
+            return r.skipped ? std::string(",,,") : "," + number(s.median) + "," + number(s.min) + "," + number(s.max);
+        };
+        row += summary(r.frame_ms) + summary(r.gpu_ms);
+        for (const std::string& name : passes) {
+            const PassTimes* found = nullptr;
+            for (const PassTimes& p : r.passes)
+                if (p.name == name) found = &p;
+            row += found ? summary(found->ms) : std::string(",,,");
+        }
+        char hash[20];
+        std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.image.hash));
+        row += "," + (r.speedup ? number(*r.speedup) : std::string()) + "," + (r.skipped ? "" : hash) + "," +
+               (r.skipped ? "" : std::to_string(r.image.max_diff)) + "," +
+               (r.skipped ? "" : number(r.image.mean_diff)) + "," +
+               (r.skipped ? "" : number(r.image.fraction_over_2)) + "," +
+               (r.skipped ? "" : r.image.matches ? "1" : "0");
+        out += row + "\n";
+    }
+    return out;
+}
+
+}  // namespace lucerna::bench

@@ -1,0 +1,108 @@
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "app/bench/report_files.hpp"
+#include "core/error.hpp"
+
+namespace lucerna::bench {
+
+namespace {
+
+using nlohmann::json;
+
+json summary_json(const Summary& s) {
+    return {{"median", s.median}, {"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"count", s.count}};
+}
+
+std::string hex64(std::uint64_t v) {
+    char text[20];
+    std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
+    return text;
+}
+
+}  // namespace
+
+std::string to_json(const BenchReport& report) {
+    const BenchConfig& c = report.config;
+    const Environment& e = report.environment;
+    json root;
+    root["tool"] = "lucerna bench";
+    root["format_version"] = 1;
+    root["command"] = report.command_line;
+    root["environment"] = {{"gl_renderer", e.gl_renderer},  {"gl_version", e.gl_version},
+                           {"gl_platform", e.gl_platform},  {"cpu", e.cpu},
+                           {"cpu_threads", e.cpu_threads},  {"lp_num_threads", e.lp_num_threads},
+                           {"commit", e.commit},            {"tree_modified", e.tree_modified},
+                           {"date_utc", e.date_utc}};
+    json modes = json::array();
+    for (const ModeRun& m : c.modes)
+        modes.push_back({{"name", m.spec->name},
+                         {"description", m.spec->description},
+                         {"max_lights", m.max_lights},
+                         {"tolerance",
+                          {{"channel", m.spec->tolerance.channel},
+                           {"fraction", m.spec->tolerance.fraction},
+                           {"why", m.spec->tolerance.why}}}});
+    root["config"] = {{"scene", report.scene.label},
+                      {"scene_path", report.scene.path},
+                      {"objects", report.scene.objects},
+                      {"triangles", report.scene.triangles},
+                      {"bounds_radius", report.scene.bounds_radius},
+                      {"width", c.width},
+                      {"height", c.height},
+                      {"frames", c.frames},
+                      {"warmup", c.warmup},
+                      {"seed", c.seed},
+                      {"camera", c.camera.empty() ? "scene" : c.camera},
+                      {"light_radius_scale", c.lights_per_pixel > 0 ? json(nullptr) : json(c.light_radius)},
+                      {"target_lights_per_pixel", c.lights_per_pixel > 0 ? json(c.lights_per_pixel) : json(nullptr)},
+                      {"lights", c.lights},
+                      {"modes", modes}};
+    json sets = json::array();
+    for (const LightSet& s : report.light_sets)
+        sets.push_back({{"lights", s.lights},
+                        {"radius", s.radius},
+                        {"lights_per_pixel", s.lights_per_pixel},
+                        {"max_lights_per_pixel", s.max_lights_per_pixel},
+                        {"covered_fraction", s.covered_fraction}});
+    root["light_sets"] = sets;
+
+    json results = json::array();
+    for (const ModeResult& r : report.results) {
+        json row{{"mode", r.mode->name}, {"lights", r.lights}, {"skipped", r.skipped}};
+        if (!r.skipped) {
+            row["frame_ms"] = summary_json(r.frame_ms);
+            row["frame_ms"]["samples"] = r.frame_samples_ms;
+            row["gpu_ms"] = summary_json(r.gpu_ms);
+            json passes = json::object();
+            for (const PassTimes& p : r.passes) {
+                passes[p.name] = summary_json(p.ms);
+                passes[p.name]["samples"] = p.samples_ms;
+            }
+            row["gpu_ms"]["passes"] = passes;
+            row["speedup_vs_forward"] = r.speedup ? json(*r.speedup) : json(nullptr);
+            row["speedup_unchecked"] = r.speedup_unchecked > 0 ? json(r.speedup_unchecked) : json(nullptr);
+            row["image"] = {{"hash_fnv1a64", hex64(r.image.hash)},
+                            {"reference", r.image.reference},
+                            {"max_diff", r.image.max_diff},
+                            {"mean_signed_diff", r.image.mean_diff},
+                            {"fraction_over_2", r.image.fraction_over_2},
+                            {"fraction_over_tolerance", r.image.fraction_over_tol},
+                            {"matches", r.image.matches}};
+        }
+        results.push_back(std::move(row));
+    }
+    root["results"] = results;
+    root["seconds"] = report.seconds;
+    return root.dump(2) + "\n";
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+    std::ofstream out(path, std::ios::binary);
+    out << text;
+    out.close();
+    if (!out) throw Error(path, 0, "cannot write (is the folder there and writable?)");
+}
+
+}  // namespace lucerna::bench

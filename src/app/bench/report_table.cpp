@@ -1,0 +1,188 @@
+#include "app/bench/report_table.hpp"
+
+#include <algorithm>
+#include <cstdarg>
+#include <cstdio>
+
+namespace lucerna::bench {
+
+namespace {
+
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string format(const char* fmt, ...) {
+    char buffer[1024];
+    va_list args;
+    va_start(args, fmt);
+    std::vsnprintf(buffer, sizeof buffer, fmt, args);
+    va_end(args);
+    return buffer;
+}
+
+// Milliseconds with three significant digits or more: 0.123, 12.3, 1234.
+std::string ms(double v) {
+    if (v < 1) return format("%.3f", v);
+    if (v < 10) return format("%.2f", v);
+    if (v < 100) return format("%.1f", v);
+    return format("%.0f", v);
+}
+
+std::string median_range(const Summary& s) {
+    return ms(s.median) + " [" + ms(s.min) + "-" + ms(s.max) + "]";
+}
+
+std::string pad(const std::string& s, std::size_t width, bool right = true) {
+    if (s.size() >= width) return s;
+    return right ? std::string(width - s.size(), ' ') + s : s + std::string(width - s.size(), ' ');
+}
+
+// Columns sized to their widest cell.
+class Table {
+public:
+    explicit Table(std::vector<std::string> header, std::vector<bool> left = {})
+        : rows_{std::move(header)}, left_(std::move(left)) {}
+    void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+    std::string str() const {
+        std::vector<std::size_t> widths;
+        for (const auto& row : rows_)
+            for (std::size_t c = 0; c < row.size(); ++c) {
+                if (widths.size() <= c) widths.push_back(0);
+                widths[c] = std::max(widths[c], row[c].size());
+            }
+        std::string out;
+        for (std::size_t r = 0; r < rows_.size(); ++r) {
+            std::string line;
+            for (std::size_t c = 0; c < rows_[r].size(); ++c) {
+                const bool left = c < left_.size() && left_[c];
+                line += (c ? "  " : "") + pad(rows_[r][c], widths[c], !left);
+            }
+            while (!line.empty() && line.back() == ' ') line.pop_back();
+            out += line + "\n";
+            if (r == 0) {
+                std::size_t total = 0;
+                for (std::size_t c = 0; c < widths.size(); ++c) total += widths[c] + (c ? 2 : 0);
+                out += std::string(total, '-') + "\n";
+            }
+        }
+        return out;
+    }
+
+private:
+    std::vector<std::vector<std::string>> rows_;
+    std::vector<bool> left_;
+};
+
+std::string image_cell(const ModeResult& r) {
+    if (r.image.reference) return "reference";
+    return format("max %d/255, %.3f%% >2", r.image.max_diff, 100.0 * r.image.fraction_over_2) +
+           (r.image.matches ? ", ok" : ", DIFFERS");
+}
+
+std::string per_pixel(double v) { return v == 0 ? "0" : v < 100 ? format("%.2f", v) : format("%.1f", v); }
+
+int max_lights(const BenchReport& report, const ModeSpec& mode) {
+    for (const ModeRun& m : report.config.modes)
+        if (m.spec == &mode) return m.max_lights;
+    return 0;
+}
+
+}  // namespace
+
+std::string format_header(const BenchReport& report) {
+    const BenchConfig& c = report.config;
+    const Environment& e = report.environment;
+    std::string out;
+    const std::string frames =
+        c.max_seconds > 0 ? format("%d-%d frames (until %.0f s per light count)", c.min_frames, c.frames, c.max_seconds)
+                          : format("%d frame%s", c.frames, c.frames == 1 ? "" : "s");
+    out += format("lucerna bench: %s (%zu objects, %zu triangles), %dx%d, %s per mode and light count after %d "
+                  "warm-up and 1 checked frame, modes interleaved\n",
+                  report.scene.label.c_str(), report.scene.objects, report.scene.triangles, c.width, c.height,
+                  frames.c_str(), c.warmup);
+    out += format("GL: %s | %s (EGL %s)\n", e.gl_renderer.c_str(), e.gl_version.c_str(), e.gl_platform.c_str());
+    out += format("CPU: %s, %u threads | LP_NUM_THREADS=%s | commit %s%s | %s\n", e.cpu.c_str(), e.cpu_threads,
+                  e.lp_num_threads.empty() ? "(unset)" : e.lp_num_threads.c_str(), e.commit.c_str(),
+                  e.tree_modified ? " (+ uncommitted changes)" : "", e.date_utc.c_str());
+    if (c.lights_per_pixel > 0)
+        out += format("Lights: seed %u, radius chosen per light count for %.3g lights per covered pixel\n", c.seed,
+                      c.lights_per_pixel);
+    else
+        out += format("Lights: seed %u, radius %.3g x the scene's bounding radius = %.4g world units\n", c.seed,
+                      double(c.light_radius), double(c.light_radius * report.scene.bounds_radius));
+    if (!report.light_sets.empty())
+        out += format("Covered pixels: %.1f%% (lights per pixel are averaged over them)\n",
+                      100.0 * report.light_sets.front().covered_fraction);
+    out += "Command: " + report.command_line + "\n";
+    return out;
+}
+
+std::string format_table(const BenchReport& report) {
+    Table table({"lights", "per px", "mode", "n", "frame ms median [min-max]", "GPU ms median [min-max]", "speed-up",
+                 "image vs forward"},
+                {false, false, true, false, false, false, false, true});
+    for (const ModeResult& r : report.results) {
+        const LightSet& set = report.light_set(r.lights);
+        std::vector<std::string> row{std::to_string(r.lights), per_pixel(set.lights_per_pixel), r.mode->name};
+        if (r.skipped) {
+            row.insert(row.end(), {"-", "skipped", "", "", format("(above %d lights)", max_lights(report, *r.mode))});
+        } else {
+            row.push_back(std::to_string(r.frame_ms.count));
+            row.push_back(median_range(r.frame_ms));
+            row.push_back(median_range(r.gpu_ms));
+            row.push_back(r.speedup ? format("%.2fx", *r.speedup) : r.speedup_unchecked > 0 ? "n/a (image)" : "-");
+            row.push_back(image_cell(r));
+        }
+        table.add(std::move(row));
+    }
+    return table.str();
+}
+
+std::string format_pass_table(const BenchReport& report) {
+    const std::vector<std::string> passes = report.pass_names();
+    std::vector<std::string> header{"lights", "mode"};
+    for (const std::string& p : passes) header.push_back(p);
+    Table table(header, {false, true});
+    for (const ModeResult& r : report.results) {
+        if (r.skipped) continue;
+        std::vector<std::string> row{std::to_string(r.lights), r.mode->name};
+        for (const std::string& name : passes) {
+            auto it = std::find_if(r.passes.begin(), r.passes.end(), [&](const PassTimes& p) { return p.name == name; });
+            row.push_back(it == r.passes.end() ? "-" : median_range(it->ms));
+        }
+        table.add(std::move(row));
+    }
+    return table.str();
+}
+
+std::string format_report(const BenchReport& report) {
+    std::string out = format_header(report) + "\n" + format_table(report) + "\nGPU time per pass (GL_TIME_ELAPSED), ms "
+                      "median [min-max]\n" + format_pass_table(report) + "\n";
+    out += "Speed-up: forward's median frame time / the mode's, shown only where the image matches forward.\n";
+    out += "Image tolerances (a pixel differs when a channel is off by more than the threshold):\n";
+    for (const ModeRun& m : report.config.modes)
+        if (m.spec != &reference_mode())
+            out += format("  %-18s %s\n", m.spec->name.c_str(), m.spec->tolerance.why.c_str());
+    for (const ModeRun& m : report.config.modes)
+        if (m.max_lights > 0 && report.config.lights.back() > m.max_lights)
+            out += format("%s is skipped above %d lights (--max-lights-multipass).\n", m.spec->name.c_str(),
+                          m.max_lights);
+    // A driver whose timer queries miss work: pass times far below the frame time.
+    std::string short_modes;
+    for (const ModeRun& m : report.config.modes)
+        for (const ModeResult& r : report.results)
+            if (r.mode == m.spec && !r.skipped && r.frame_ms.median > 5 && r.gpu_ms.median < 0.5 * r.frame_ms.median) {
+                short_modes += (short_modes.empty() ? "" : ", ") + m.spec->name;
+                break;
+            }
+    if (!short_modes.empty())
+        out += "Note: the GPU pass times of " + short_modes + " add up to under half the frame time somewhere: this "
+               "driver's GL_TIME_ELAPSED queries miss part of the work" +
+               (report.environment.gl_renderer.find("llvmpipe") != std::string::npos
+                    ? std::string(" (llvmpipe rasterises binned draws when the target is flushed, which may be "
+                                  "after the pass's query has ended)")
+                    : std::string()) +
+               ", so compare frame times across modes.\n";
+    out += format("Total run time %.0f s.\n", report.seconds);
+    return out;
+}
+
+}  // namespace lucerna::bench
