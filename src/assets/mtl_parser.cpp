@@ -88,7 +88,7 @@ private:
             return;
         }
         if (!current_) {
-            skip(keyword, "'" + std::string(keyword) + "' before the first newmtl ignored");
+            skip(keyword, "'" + text::printable(keyword) + "' before the first newmtl ignored");
             return;
         }
         Material& m = *current_;
@@ -103,7 +103,7 @@ private:
         else if (iequals(keyword, "illum")) m.illum = integer(keyword, args);
         else if (auto slot = texture_slot(keyword)) texture(m, *slot, keyword, args);
         else if (is_ignored(keyword)) skip(keyword, "'" + std::string(keyword) + "' is not supported; ignored");
-        else skip(keyword, "unknown statement '" + std::string(keyword) + "' ignored");
+        else skip(keyword, "unknown statement '" + text::printable(keyword) + "' ignored");
     }
 
     // Values up to a trailing comment.
@@ -121,7 +121,7 @@ private:
         float v = 0.0f;
         if (!text::parse_float(token, v))
             throw Error(file_, line_,
-                        std::string(keyword) + ": '" + std::string(token) + "' is not a valid (finite) number");
+                        std::string(keyword) + ": '" + text::printable(token) + "' is not a valid (finite) number");
         return v;
     }
 
@@ -137,7 +137,7 @@ private:
         int out = 0;
         if (v.empty() || !text::parse_int(v[0], out))
             throw Error(file_, line_, std::string(keyword) + " needs an integer" +
-                                          (v.empty() ? std::string() : ", got '" + std::string(v[0]) + "'"));
+                                          (v.empty() ? std::string() : ", got '" + text::printable(v[0]) + "'"));
         return out;
     }
 

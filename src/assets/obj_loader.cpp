@@ -55,10 +55,17 @@ std::string usemtl_key(const std::string& name) {
 
 void load_mtl_file(const std::string& path, const std::string& obj_name, int mtllib_line, MaterialLibrary& lib,
                    Diagnostics& diag) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    // Only regular files: an mtllib naming a device or a fifo (/dev/zero) must not hang or exhaust memory.
+    std::error_code ec;
+    const bool regular = std::filesystem::is_regular_file(path, ec);
+    std::ifstream in;
+    if (regular) in.open(path, std::ios::binary);
+    if (!regular || !in) {
+        const std::string why = !std::filesystem::exists(path, ec) ? "not found"
+                                : !regular                        ? "not a regular file"
+                                                                  : std::strerror(errno);
         diag.warn(obj_name, mtllib_line,
-                  "cannot open material file '" + path + "' (" + std::strerror(errno) +
+                  "cannot open material file '" + path + "' (" + why +
                       "); its materials fall back to the default material");
         return;
     }

@@ -77,8 +77,7 @@ private:
         for (;;) {
             const std::string_view t = text::next_token(args);
             if (t.empty() || t[0] == '#') break;
-            float value = 0.0f;
-            if (!text::parse_float(t, value))
+            if (!text::is_float(t))
                 throw Error(name_, line_,
                             std::string(kKindStatement[kind]) + ": '" + text::printable(t) +
                                 "' is not a valid (finite) number");

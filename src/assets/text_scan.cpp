@@ -1,10 +1,9 @@
 #include "assets/text_scan.hpp"
 
-#include <cerrno>
+#include <algorithm>
 #include <charconv>
 #include <climits>
 #include <cmath>
-#include <cstdlib>
 #include <cstring>
 
 namespace lucerna::text {
@@ -30,8 +29,12 @@ bool LineReader::refill() {
 bool LineReader::next(std::string_view& line) {
     for (;;) {
         const char* data = buffer_.data();
-        std::size_t i = begin_ + scanned_;
-        while (i < end_ && data[i] != '\n' && data[i] != '\r') ++i;
+        const std::size_t from = begin_ + scanned_;
+        // memchr is vectorised; a '\r' before the next '\n' ends the line there.
+        const void* nl = std::memchr(data + from, '\n', end_ - from);
+        const std::size_t stop = nl ? std::size_t(static_cast<const char*>(nl) - data) : end_;
+        const void* cr = std::memchr(data + from, '\r', stop - from);
+        const std::size_t i = cr ? std::size_t(static_cast<const char*>(cr) - data) : stop;
         if (i < end_) {
             // A '\r' as the last byte read may be the first half of "\r\n": look at the next byte first.
             if (data[i] == '\r' && i + 1 == end_ && !eof_) {
@@ -66,16 +69,6 @@ std::string_view trim(std::string_view s) {
     return s.substr(b, e - b);
 }
 
-std::string_view next_token(std::string_view& rest) {
-    std::size_t b = 0;
-    while (b < rest.size() && is_blank(rest[b])) ++b;
-    std::size_t e = b;
-    while (e < rest.size() && !is_blank(rest[e])) ++e;
-    std::string_view token = rest.substr(b, e - b);
-    rest.remove_prefix(e);
-    return token;
-}
-
 bool iequals(std::string_view a, std::string_view b) {
     if (a.size() != b.size()) return false;
     for (std::size_t i = 0; i < a.size(); ++i) {
@@ -87,9 +80,53 @@ bool iequals(std::string_view a, std::string_view b) {
     return true;
 }
 
+namespace {
+
+// [+-] digits [. digits] [(e|E) [+-] digits], at least one mantissa digit: what from_chars reads as a decimal number
+// (so "nan", "inf", "0x1p3" and "1.#IND" are out). Sets `magnitude` to an upper bound of the decimal exponent of the
+// value's leading digit (or a large number when unsure).
+bool float_syntax(std::string_view t, int& magnitude) {
+    std::size_t i = 0;
+    const std::size_t n = t.size();
+    if (i < n && (t[i] == '+' || t[i] == '-')) ++i;
+    int int_digits = 0, leading_zeros = 0, frac_zeros = 0, frac_digits = 0;
+    bool seen_nonzero = false;
+    for (; i < n && t[i] >= '0' && t[i] <= '9'; ++i) {
+        if (t[i] != '0') seen_nonzero = true;
+        if (seen_nonzero) ++int_digits;
+        else ++leading_zeros;
+    }
+    if (i < n && t[i] == '.') {
+        for (++i; i < n && t[i] >= '0' && t[i] <= '9'; ++i) {
+            if (!seen_nonzero && t[i] == '0') ++frac_zeros;
+            if (t[i] != '0') seen_nonzero = true;
+            ++frac_digits;
+        }
+    }
+    if (int_digits + leading_zeros + frac_digits == 0) return false;
+    long exponent = 0;
+    if (i < n && (t[i] == 'e' || t[i] == 'E')) {
+        ++i;
+        bool negative = false;
+        if (i < n && (t[i] == '+' || t[i] == '-')) negative = t[i++] == '-';
+        const std::size_t digits_start = i;
+        for (; i < n && t[i] >= '0' && t[i] <= '9'; ++i)
+            if (exponent < 100000) exponent = exponent * 10 + (t[i] - '0');
+        if (i == digits_start) return false;
+        if (negative) exponent = -exponent;
+    }
+    if (i != n) return false;
+    const long lead = int_digits > 0 ? int_digits - 1 : -(frac_zeros + 1);
+    magnitude = int(std::clamp(lead + exponent, -100000L, 100000L));
+    return true;
+}
+
+}  // namespace
+
 bool parse_float(std::string_view token, float& out) {
-    if (!token.empty() && token[0] == '+') token.remove_prefix(1);
-    if (token.empty() || token[0] == '+') return false;
+    int magnitude = 0;
+    if (!float_syntax(token, magnitude)) return false;
+    if (token[0] == '+') token.remove_prefix(1);  // from_chars takes no '+'
     double value = 0.0;
     const char* first = token.data();
     const char* last = first + token.size();
@@ -97,16 +134,23 @@ bool parse_float(std::string_view token, float& out) {
     if (ptr != last) return false;
     if (ec == std::errc::result_out_of_range) {
         // Underflow (1e-400) is a zero for our purposes; overflow is an error.
-        std::string copy(token);
-        errno = 0;
-        value = std::strtod(copy.c_str(), nullptr);
-        if (value != 0.0) return false;
+        if (magnitude > 0) return false;
+        value = 0.0;
     } else if (ec != std::errc()) {
         return false;
     }
     if (!std::isfinite(value) || std::fabs(value) > double(3.4028234663852886e38)) return false;
     out = float(value);
     return true;
+}
+
+bool is_float(std::string_view token) {
+    int magnitude = 0;
+    if (!float_syntax(token, magnitude)) return false;
+    // Below 10^38 a well-formed number always fits a float; only near FLT_MAX is a conversion needed.
+    if (magnitude < 38) return true;
+    float unused = 0.0f;
+    return parse_float(token, unused);
 }
 
 bool parse_int(std::string_view token, int& out) {

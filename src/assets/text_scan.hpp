@@ -13,7 +13,7 @@ namespace lucerna::text {
 // Memory is one block plus the longest line.
 class LineReader {
 public:
-    explicit LineReader(std::istream& in, std::size_t block_size = std::size_t(1) << 20);
+    explicit LineReader(std::istream& in, std::size_t block_size = std::size_t(1) << 16);
     // The next line without its ending; the view stays valid until the next call. False at the end.
     bool next(std::string_view& line);
     long line_number() const { return line_; }
@@ -37,12 +37,23 @@ inline bool is_blank(char c) { return c == ' ' || c == '\t'; }
 // Strips spaces and tabs at both ends.
 std::string_view trim(std::string_view s);
 // Returns the next space/tab-delimited token of `rest` and advances past it (empty when none is left).
-std::string_view next_token(std::string_view& rest);
+// Inline: the OBJ scan calls it for every number in the file.
+inline std::string_view next_token(std::string_view& rest) {
+    const char* p = rest.data();
+    const char* end = p + rest.size();
+    while (p < end && is_blank(*p)) ++p;
+    const char* start = p;
+    while (p < end && !is_blank(*p)) ++p;
+    rest = std::string_view(p, std::size_t(end - p));
+    return std::string_view(start, std::size_t(p - start));
+}
 // Case-insensitive ASCII comparison.
 bool iequals(std::string_view a, std::string_view b);
 
 // The whole token must be a finite number that fits a float ("1", "-.5", "1e-3", "+2"; not "nan", "1x", "1e99").
 bool parse_float(std::string_view token, float& out);
+// Whether parse_float would accept the token, mostly without converting it (the OBJ scan only validates).
+bool is_float(std::string_view token);
 // The whole token must be a decimal integer that fits an int (a leading '+' is allowed).
 bool parse_int(std::string_view token, int& out);
 

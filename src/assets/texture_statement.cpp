@@ -69,7 +69,7 @@ public:
 
 private:
     std::string got(std::size_t i) const {
-        return i < tokens_.size() ? "'" + std::string(tokens_[i].text) + "'" : "the end of the line";
+        return i < tokens_.size() ? "'" + text::printable(tokens_[i].text) + "'" : "the end of the line";
     }
 
     const std::vector<Token>& tokens_;
@@ -120,12 +120,12 @@ TextureMap parse(const std::string& args, const std::string& file, int line, con
         } else if (text::iequals(t, "-imfchan")) {
             const std::string_view c = reader.word(i, t);
             if (c.size() != 1 || std::string_view("rgbmlz").find(c[0]) == std::string_view::npos)
-                throw Error(file, line, "-imfchan expects one of r g b m l z, got '" + std::string(c) + "'");
+                throw Error(file, line, "-imfchan expects one of r g b m l z, got '" + text::printable(c) + "'");
             map.imfchan = std::string(c);
         } else if (text::iequals(t, "-type") || text::iequals(t, "-colorspace")) {
             reader.word(i, t);  // reflection map type / colour space extension: parsed, not used
         } else if (diagnostics) {
-            diagnostics->warn(file, line, "unknown texture option '" + std::string(t) + "' skipped");
+            diagnostics->warn(file, line, "unknown texture option '" + text::printable(t) + "' skipped");
         }
     }
 
