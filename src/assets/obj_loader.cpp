@@ -225,6 +225,8 @@ MeshData load_obj(const std::filesystem::path& path, const ObjLoadOptions& optio
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error(name, 0, "file not found");
     if (std::filesystem::is_directory(path, ec)) throw Error(name, 0, "is a folder, not an OBJ file");
+    // The file is read twice (scan, then tinyobjloader): it must be a regular file, not a pipe or a device.
+    if (!std::filesystem::is_regular_file(path, ec)) throw Error(name, 0, "is not a regular file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(name, 0, std::string("cannot open: ") + std::strerror(errno));
     return load_stream(in, name, path.parent_path(), options);

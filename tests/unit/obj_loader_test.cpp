@@ -251,6 +251,8 @@ TEST(ObjLoader, MissingMtlIsAWarningAndTheDefaultMaterialIsUsed) {
     ASSERT_GE(mesh.diagnostics.size(), 2u);
     EXPECT_EQ(mesh.diagnostics.items()[0].line, 1);
     EXPECT_TRUE(mesh.diagnostics.contains("gone.mtl"));
+    const MeshData device = load("mtllib /dev/zero\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", dir);
+    EXPECT_TRUE(device.diagnostics.contains("not a regular file"));
     ASSERT_EQ(mesh.materials.size(), 1u);
     EXPECT_EQ(mesh.materials[0].name, "default");
 }
@@ -312,6 +314,7 @@ TEST(ObjLoaderErrors, MissingFileAndFolder) {
         EXPECT_NE(std::string(e.what()).find("not found"), std::string::npos);
     }
     EXPECT_THROW(load_obj(dir), Error);
+    EXPECT_THROW(load_obj("/dev/zero"), Error);  // never read: it would not end
 }
 
 TEST(ObjLoaderErrors, EmptyAndFacelessFiles) {
