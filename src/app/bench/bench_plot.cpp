@@ -1,5 +1,6 @@
 #include "app/bench/bench_plot.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/bench/plot.hpp"
@@ -25,8 +26,16 @@ Image plot_frame_times(const BenchReport& report) {
     const Environment& e = report.environment;
     const std::string threads = e.lp_num_threads.empty() ? std::to_string(e.cpu_threads) + " CPU threads"
                                                          : "LP_NUM_THREADS=" + e.lp_num_threads;
-    std::snprintf(line, sizeof line, "%s, %s\nmedian of %d frames (whiskers: min-max), commit %s",
-                  short_renderer(e.gl_renderer).c_str(), threads.c_str(), c.frames, e.commit.c_str());
+    int fewest = 1 << 30, most = 0;
+    for (const ModeResult& r : report.results)
+        if (!r.skipped) {
+            fewest = std::min(fewest, r.frame_ms.count);
+            most = std::max(most, r.frame_ms.count);
+        }
+    const std::string frames = fewest >= most ? std::to_string(most) : std::to_string(fewest) + "-" + std::to_string(most);
+    std::snprintf(line, sizeof line, "%s, %s\nmedian of %s frame%s (whiskers: min-max), commit %s",
+                  short_renderer(e.gl_renderer).c_str(), threads.c_str(), frames.c_str(), most == 1 ? "" : "s",
+                  e.commit.c_str());
     spec.subtitle = line;
     spec.x_label = "point lights";
     spec.y_label = "frame time (ms)";

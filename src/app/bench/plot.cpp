@@ -161,15 +161,49 @@ Image render_log_log_plot(const PlotSpec& spec) {
             if (p.x > 0 && p.y > 0) canvas.marker(px(p.x), py(p.y), s.marker, 10.0f, s.colour, p.hollow, 2.0f, kWhite);
     }
 
-    // Legend, top left inside the plot (frame time rises with the light count, so that corner stays free).
+    // Legend: in the inside corner that covers the fewest drawn points (sampled along the polylines and whiskers).
     std::vector<std::string> notes;
     if (any_hollow && !spec.hollow_note.empty()) notes.push_back(spec.hollow_note);
     int legend_width = 0;
     for (const PlotSeries& s : spec.series) legend_width = std::max(legend_width, 44 + text_width(s.label, kScale));
     for (const std::string& n : notes) legend_width = std::max(legend_width, text_width(n, kScale));
     const int line_height = kTextHeight + 12;
-    const int lx = left + 14, ly = top + 14;
     const int lw = legend_width + 24, lh = int(spec.series.size() + notes.size()) * line_height + 12;
+    std::vector<std::pair<float, float>> drawn;
+    for (const PlotSeries& s : spec.series) {
+        const PlotPoint* previous = nullptr;
+        for (const PlotPoint& p : s.points) {
+            if (!(p.x > 0) || !(p.y > 0)) continue;
+            drawn.emplace_back(px(p.x), py(p.y));
+            if (p.y_low > 0 && p.y_high > p.y_low)
+                for (int i = 0; i <= 16; ++i)
+                    drawn.emplace_back(px(p.x), py(p.y_low) + (py(p.y_high) - py(p.y_low)) * float(i) / 16.0f);
+            if (previous)
+                for (int i = 1; i < 64; ++i) {
+                    const float t = float(i) / 64.0f;
+                    drawn.emplace_back(px(previous->x) + (px(p.x) - px(previous->x)) * t,
+                                       py(previous->y) + (py(p.y) - py(previous->y)) * t);
+                }
+            previous = &p;
+        }
+    }
+    const int margin = 14;
+    const std::pair<int, int> corners[] = {{left + margin, top + margin},
+                                           {right - margin - lw, top + margin},
+                                           {right - margin - lw, bottom - margin - lh},
+                                           {left + margin, bottom - margin - lh}};
+    int lx = corners[0].first, ly = corners[0].second;
+    std::size_t best = ~std::size_t(0);
+    for (const auto& [cx, cy] : corners) {
+        std::size_t covered = 0;
+        for (const auto& [dx, dy] : drawn)
+            covered += dx >= float(cx - 8) && dx <= float(cx + lw + 8) && dy >= float(cy - 8) && dy <= float(cy + lh + 8);
+        if (covered < best) {
+            best = covered;
+            lx = cx;
+            ly = cy;
+        }
+    }
     canvas.fill_rect(lx, ly, lx + lw, ly + lh, kWhite, 0.92f);
     canvas.rect_outline(lx, ly, lx + lw, ly + lh, Colour::hex(0xbbbbbb));
     int row_y = ly + 12;
