@@ -31,9 +31,12 @@ struct TextureStatus {
 
 const char* kind_name(BumpKind k) {
     switch (k) {
-        case BumpKind::NormalMap: return "normal map";
-        case BumpKind::HeightMap: return "height map";
-        case BumpKind::Unknown: break;
+        case BumpKind::NormalMap:
+            return "normal map";
+        case BumpKind::HeightMap:
+            return "height map";
+        case BumpKind::Unknown:
+            break;
     }
     return "unknown";
 }
@@ -90,8 +93,12 @@ std::string options_text(const TextureMap& t) {
     return s;
 }
 
-nlohmann::json vec_json(const glm::vec2& v) { return {v.x, v.y}; }
-nlohmann::json vec_json(const glm::vec3& v) { return {v.x, v.y, v.z}; }
+nlohmann::json vec_json(const glm::vec2& v) {
+    return {v.x, v.y};
+}
+nlohmann::json vec_json(const glm::vec3& v) {
+    return {v.x, v.y, v.z};
+}
 
 nlohmann::json to_json(const Report& r) {
     const MeshData& mesh = r.mesh;
@@ -110,22 +117,35 @@ nlohmann::json to_json(const Report& r) {
     j["materials"] = nlohmann::json::array();
     for (std::size_t i = 0; i < mesh.materials.size(); ++i) {
         const Material& m = mesh.materials[i];
-        nlohmann::json mj = {{"index", i},          {"name", m.name},           {"file", m.file},
-                             {"line", m.line},      {"ambient", vec_json(m.ambient)},
-                             {"diffuse", vec_json(m.diffuse)}, {"specular", vec_json(m.specular)},
-                             {"emission", vec_json(m.emission)}, {"shininess", m.shininess},
-                             {"ior", m.ior},        {"opacity", m.opacity},     {"illum", m.illum},
-                             {"uv_scale", vec_json(m.uv_scale)}, {"uv_offset", vec_json(m.uv_offset)},
-                             {"normal_factor", m.normal_factor}, {"bump_kind", kind_name(m.bump_kind)}};
+        nlohmann::json mj = {{"index", i},
+                             {"name", m.name},
+                             {"file", m.file},
+                             {"line", m.line},
+                             {"ambient", vec_json(m.ambient)},
+                             {"diffuse", vec_json(m.diffuse)},
+                             {"specular", vec_json(m.specular)},
+                             {"emission", vec_json(m.emission)},
+                             {"shininess", m.shininess},
+                             {"ior", m.ior},
+                             {"opacity", m.opacity},
+                             {"illum", m.illum},
+                             {"uv_scale", vec_json(m.uv_scale)},
+                             {"uv_offset", vec_json(m.uv_offset)},
+                             {"normal_factor", m.normal_factor},
+                             {"bump_kind", kind_name(m.bump_kind)}};
         mj["maps"] = nlohmann::json::object();
         for (const MapSlot& slot : kSlots) {
             const auto& map = m.*slot.map;
             if (!map) continue;
             const TextureStatus& st = r.textures.at(map->path);
-            nlohmann::json t = {{"name", map->name},          {"path", map->path},
-                                {"line", map->line},          {"scale", vec_json(map->scale)},
-                                {"offset", vec_json(map->offset)}, {"bump_multiplier", map->bump_multiplier},
-                                {"clamp", map->clamp},        {"imfchan", map->imfchan},
+            nlohmann::json t = {{"name", map->name},
+                                {"path", map->path},
+                                {"line", map->line},
+                                {"scale", vec_json(map->scale)},
+                                {"offset", vec_json(map->offset)},
+                                {"bump_multiplier", map->bump_multiplier},
+                                {"clamp", map->clamp},
+                                {"imfchan", map->imfchan},
                                 {"loaded", st.loaded}};
             if (st.loaded) {
                 t["width"] = st.width;
@@ -140,14 +160,13 @@ nlohmann::json to_json(const Report& r) {
     const auto sets = mesh.set_infos();
     for (std::size_t i = 0; i < sets.size(); ++i) {
         const auto& s = sets[i];
-        j["material_sets"].push_back({{"index", i},
-                                      {"material", s.material},
-                                      {"material_name", s.material < mesh.materials.size()
-                                                            ? mesh.materials[s.material].name
-                                                            : std::string()},
-                                      {"first_triangle", s.first_triangle},
-                                      {"triangle_count", s.triangle_count},
-                                      {"upper_limit", s.upper_limit}});
+        j["material_sets"].push_back(
+            {{"index", i},
+             {"material", s.material},
+             {"material_name", s.material < mesh.materials.size() ? mesh.materials[s.material].name : std::string()},
+             {"first_triangle", s.first_triangle},
+             {"triangle_count", s.triangle_count},
+             {"upper_limit", s.upper_limit}});
     }
     j["warnings"] = nlohmann::json::array();
     for (const auto& d : mesh.diagnostics.items())
@@ -158,8 +177,8 @@ nlohmann::json to_json(const Report& r) {
 void print_table(const Report& r, std::ostream& out) {
     const MeshData& mesh = r.mesh;
     out << mesh.source << "\n"
-        << "  vertices " << mesh.vertices.size() << ", triangles " << mesh.triangle_count()
-        << ", uvs " << (mesh.has_uvs ? "yes" : "no") << ", normals " << (mesh.has_normals ? "from file" : "computed")
+        << "  vertices " << mesh.vertices.size() << ", triangles " << mesh.triangle_count() << ", uvs "
+        << (mesh.has_uvs ? "yes" : "no") << ", normals " << (mesh.has_normals ? "from file" : "computed")
         << ", tangents " << (mesh.has_tangents ? "computed" : "no") << "\n"
         << "  bounds min " << vec3_text(mesh.bounds.min) << "  max " << vec3_text(mesh.bounds.max) << "  size "
         << vec3_text(mesh.bounds.size()) << "\n\n";
@@ -179,8 +198,10 @@ void print_table(const Report& r, std::ostream& out) {
             const TextureStatus& st = r.textures.at(map->path);
             out << "      " << slot.keyword << " " << map->name << options_text(*map) << "\n        -> " << map->path
                 << "  ";
-            if (st.loaded) out << "loaded " << st.width << "x" << st.height;
-            else out << "NOT LOADED";
+            if (st.loaded)
+                out << "loaded " << st.width << "x" << st.height;
+            else
+                out << "NOT LOADED";
             if (&map == &m.normal_map && st.loaded) out << ", " << kind_name(st.kind);
             out << "\n";
         }

@@ -7,12 +7,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
-#include <limits>
-#include <vector>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <limits>
+#include <vector>
 
 namespace lucerna {
 
@@ -50,9 +50,16 @@ bool tga_truncated(const std::vector<std::uint8_t>& d) {
     const std::size_t pixel_bytes = (d[16] + 7u) / 8u, pixels = width * height;
     std::size_t p = 18 + d[0] + colormap;
     switch (d[2]) {
-        case 1: case 2: case 3: return p + pixels * pixel_bytes > d.size();
-        case 9: case 10: case 11: break;
-        default: return false;  // not a TGA type stb reads; it reports that itself
+        case 1:
+        case 2:
+        case 3:
+            return p + pixels * pixel_bytes > d.size();
+        case 9:
+        case 10:
+        case 11:
+            break;
+        default:
+            return false;  // not a TGA type stb reads; it reports that itself
     }
     // RLE: walk the packet headers. A packet is a run (one pixel repeated) or raw (count pixels).
     for (std::size_t done = 0; done < pixels;) {
@@ -131,7 +138,8 @@ Image placeholder_image() {
 }
 
 BumpKind classify_bump_image(const Image& image) {
-    if (image.empty() || image.channels < 3 || image.pixels.size() < std::size_t(image.width) * image.height * image.channels)
+    if (image.empty() || image.channels < 3 ||
+        image.pixels.size() < std::size_t(image.width) * image.height * image.channels)
         return image.empty() ? BumpKind::Unknown : BumpKind::HeightMap;
     // A sample grid of at most ~256x256 pixels is plenty for channel means.
     const int step_x = std::max(1, image.width / 256), step_y = std::max(1, image.height / 256);

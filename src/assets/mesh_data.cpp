@@ -1,8 +1,8 @@
 // Derived per-vertex data: bounds, smooth normals and tangent frames.
+#include "assets/mesh_data.hpp"
+
 #include <cmath>
 #include <limits>
-
-#include "assets/mesh_data.hpp"
 
 namespace lucerna {
 

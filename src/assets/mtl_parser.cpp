@@ -1,11 +1,12 @@
 // MTL reader: the statements Lucerna renders, line numbers on every message, and warnings (not errors) for
 // everything else, so files with PBR extensions or exotic statements still load.
+#include "assets/mtl_parser.hpp"
+
 #include <algorithm>
 #include <map>
 #include <optional>
 #include <string_view>
 
-#include "assets/mtl_parser.hpp"
 #include "assets/text_scan.hpp"
 #include "core/error.hpp"
 
@@ -14,9 +15,9 @@ namespace lucerna {
 namespace {
 
 // Statements we recognise but do not use; they are reported once per file, like unknown ones.
-constexpr std::string_view kIgnored[] = {"Tf",     "Kt",    "map_Ns", "map_Ke", "disp",   "decal",  "refl",
-                                         "sharpness", "map_aat", "Pr",  "Pm",     "Ps",     "Pc",     "Pcr",
-                                         "aniso",  "anisor", "map_Pr", "map_Pm", "map_Ps"};
+constexpr std::string_view kIgnored[] = {"Tf",        "Kt",      "map_Ns", "map_Ke", "disp",  "decal", "refl",
+                                         "sharpness", "map_aat", "Pr",     "Pm",     "Ps",    "Pc",    "Pcr",
+                                         "aniso",     "anisor",  "map_Pr", "map_Pm", "map_Ps"};
 
 enum class Slot { Diffuse, Normal, Specular, Alpha, Ambient };
 
@@ -32,11 +33,16 @@ std::optional<Slot> texture_slot(std::string_view keyword) {
 
 std::optional<TextureMap>& slot_of(Material& m, Slot slot) {
     switch (slot) {
-        case Slot::Diffuse: return m.diffuse_map;
-        case Slot::Normal: return m.normal_map;
-        case Slot::Specular: return m.specular_map;
-        case Slot::Alpha: return m.alpha_map;
-        case Slot::Ambient: break;
+        case Slot::Diffuse:
+            return m.diffuse_map;
+        case Slot::Normal:
+            return m.normal_map;
+        case Slot::Specular:
+            return m.specular_map;
+        case Slot::Alpha:
+            return m.alpha_map;
+        case Slot::Ambient:
+            break;
     }
     return m.ambient_map;
 }
@@ -58,9 +64,9 @@ public:
         for (const auto& entry : skipped_) skipped.push_back(&entry.second);
         std::sort(skipped.begin(), skipped.end(), [](auto* a, auto* b) { return a->line < b->line; });
         for (const Skipped* s : skipped)
-            diag_.warn(file_, s->line,
-                       s->message + (s->count > 1 ? " (" + std::to_string(s->count) + " statements, first one here)"
-                                                  : ""));
+            diag_.warn(
+                file_, s->line,
+                s->message + (s->count > 1 ? " (" + std::to_string(s->count) + " statements, first one here)" : ""));
         return std::move(materials_);
     }
 
@@ -92,18 +98,30 @@ private:
             return;
         }
         Material& m = *current_;
-        if (iequals(keyword, "Ka")) m.ambient = colour(keyword, args, m.ambient);
-        else if (iequals(keyword, "Kd")) m.diffuse = colour(keyword, args, m.diffuse);
-        else if (iequals(keyword, "Ks")) m.specular = colour(keyword, args, m.specular);
-        else if (iequals(keyword, "Ke")) m.emission = colour(keyword, args, m.emission);
-        else if (iequals(keyword, "Ns")) m.shininess = number(keyword, args);
-        else if (iequals(keyword, "Ni")) m.ior = number(keyword, args);
-        else if (iequals(keyword, "d")) dissolve(m, args);
-        else if (iequals(keyword, "Tr")) m.opacity = opacity(keyword, 1.0f - number(keyword, args));
-        else if (iequals(keyword, "illum")) m.illum = integer(keyword, args);
-        else if (auto slot = texture_slot(keyword)) texture(m, *slot, keyword, args);
-        else if (is_ignored(keyword)) skip(keyword, "'" + std::string(keyword) + "' is not supported; ignored");
-        else skip(keyword, "unknown statement '" + text::printable(keyword) + "' ignored");
+        if (iequals(keyword, "Ka"))
+            m.ambient = colour(keyword, args, m.ambient);
+        else if (iequals(keyword, "Kd"))
+            m.diffuse = colour(keyword, args, m.diffuse);
+        else if (iequals(keyword, "Ks"))
+            m.specular = colour(keyword, args, m.specular);
+        else if (iequals(keyword, "Ke"))
+            m.emission = colour(keyword, args, m.emission);
+        else if (iequals(keyword, "Ns"))
+            m.shininess = number(keyword, args);
+        else if (iequals(keyword, "Ni"))
+            m.ior = number(keyword, args);
+        else if (iequals(keyword, "d"))
+            dissolve(m, args);
+        else if (iequals(keyword, "Tr"))
+            m.opacity = opacity(keyword, 1.0f - number(keyword, args));
+        else if (iequals(keyword, "illum"))
+            m.illum = integer(keyword, args);
+        else if (auto slot = texture_slot(keyword))
+            texture(m, *slot, keyword, args);
+        else if (is_ignored(keyword))
+            skip(keyword, "'" + std::string(keyword) + "' is not supported; ignored");
+        else
+            skip(keyword, "unknown statement '" + text::printable(keyword) + "' ignored");
     }
 
     // Values up to a trailing comment.
@@ -136,8 +154,9 @@ private:
         const auto v = values(args);
         int out = 0;
         if (v.empty() || !text::parse_int(v[0], out))
-            throw Error(file_, line_, std::string(keyword) + " needs an integer" +
-                                          (v.empty() ? std::string() : ", got '" + text::printable(v[0]) + "'"));
+            throw Error(file_, line_,
+                        std::string(keyword) + " needs an integer" +
+                            (v.empty() ? std::string() : ", got '" + text::printable(v[0]) + "'"));
         return out;
     }
 
@@ -211,13 +230,13 @@ private:
         }
         if (m.normal_map) m.normal_factor = m.normal_map->bump_multiplier;
         if (m.diffuse_map && m.diffuse == glm::vec3(0.0f))
-            diag_.warn(file_, m.diffuse_map->line,
-                       "map_Kd of material '" + m.name +
-                           "' is multiplied by a zero colour (Kd 0 0 0), so it renders black");
+            diag_.warn(
+                file_, m.diffuse_map->line,
+                "map_Kd of material '" + m.name + "' is multiplied by a zero colour (Kd 0 0 0), so it renders black");
         if (m.specular_map && m.specular == glm::vec3(0.0f))
-            diag_.warn(file_, m.specular_map->line,
-                       "map_Ks of material '" + m.name +
-                           "' is multiplied by a zero colour (Ks 0 0 0), so it has no effect");
+            diag_.warn(
+                file_, m.specular_map->line,
+                "map_Ks of material '" + m.name + "' is multiplied by a zero colour (Ks 0 0 0), so it has no effect");
         materials_.push_back(std::move(m));
         current_.reset();
     }

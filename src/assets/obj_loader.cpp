@@ -30,8 +30,9 @@ public:
 
 protected:
     pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override {
-        const off_type base = dir == std::ios_base::beg ? 0 : dir == std::ios_base::cur ? gptr() - eback()
-                                                                                        : egptr() - eback();
+        const off_type base = dir == std::ios_base::beg   ? 0
+                              : dir == std::ios_base::cur ? gptr() - eback()
+                                                          : egptr() - eback();
         const off_type target = base + off;
         if (target < 0 || target > egptr() - eback()) return pos_type(off_type(-1));
         setg(eback(), eback() + target, egptr());
@@ -62,11 +63,11 @@ void load_mtl_file(const std::string& path, const std::string& obj_name, int mtl
     if (regular) in.open(path, std::ios::binary);
     if (!regular || !in) {
         const std::string why = !std::filesystem::exists(path, ec) ? "not found"
-                                : !regular                        ? "not a regular file"
-                                                                  : std::strerror(errno);
-        diag.warn(obj_name, mtllib_line,
-                  "cannot open material file '" + path + "' (" + why +
-                      "); its materials fall back to the default material");
+                                : !regular                         ? "not a regular file"
+                                                                   : std::strerror(errno);
+        diag.warn(
+            obj_name, mtllib_line,
+            "cannot open material file '" + path + "' (" + why + "); its materials fall back to the default material");
         return;
     }
     const std::filesystem::path base = std::filesystem::path(path).parent_path();
@@ -85,8 +86,8 @@ void load_mtl_file(const std::string& path, const std::string& obj_name, int mtl
 }
 
 // Every mtllib statement may name several files; a name with spaces is tried whole first.
-MaterialLibrary load_materials(const ObjScan& scan, const std::string& obj_name,
-                               const std::filesystem::path& base_dir, Diagnostics& diag) {
+MaterialLibrary load_materials(const ObjScan& scan, const std::string& obj_name, const std::filesystem::path& base_dir,
+                               Diagnostics& diag) {
     MaterialLibrary lib;
     std::vector<std::string> loaded;
     auto load = [&](const std::string& path, int line) {
@@ -121,10 +122,12 @@ void warn_unknown_materials(const ObjScan& scan, const MaterialLibrary& lib, con
         if (u.text.empty()) {
             diag.warn(name, u.line, "usemtl without a name: the default material is used");
         } else if (!lib.ids.count(u.text)) {
-            diag.warn(name, u.line, "usemtl " + text::printable(u.text) + ": no such material in the MTL files; " +
-                                        "the default material is used");
+            diag.warn(name, u.line,
+                      "usemtl " + text::printable(u.text) + ": no such material in the MTL files; " +
+                          "the default material is used");
         } else if (first_mtllib == 0 || u.line < first_mtllib) {
-            diag.warn(name, u.line, "usemtl " + u.text + " comes before the first mtllib; the default material is used");
+            diag.warn(name, u.line,
+                      "usemtl " + u.text + " comes before the first mtllib; the default material is used");
         }
     }
 }
@@ -133,8 +136,8 @@ void warn_unknown_materials(const ObjScan& scan, const MaterialLibrary& lib, con
 class RegisterMaterials final : public tinyobj::MaterialReader {
 public:
     explicit RegisterMaterials(const MaterialLibrary& lib) : lib_(lib) {}
-    bool operator()(const std::string&, std::vector<tinyobj::material_t>* materials,
-                    std::map<std::string, int>* ids, std::string*, std::string*) override {
+    bool operator()(const std::string&, std::vector<tinyobj::material_t>* materials, std::map<std::string, int>* ids,
+                    std::string*, std::string*) override {
         // The MTL files were read before; the first mtllib statement registers all their materials.
         if (done_ || !materials || !ids) return true;
         done_ = true;
@@ -171,9 +174,15 @@ std::string first_line(const std::string& s) {
 
 // tinyobjloader's warnings that our scan and material handling already report (better, with lines) are dropped.
 void keep_new_warnings(const std::string& warn, const std::string& name, Diagnostics& diag) {
-    static const char* known[] = {"material [",       "Degenerated face", "Face with invalid vertex index",
-                                  "out of bounds",    "Failed to load material", "Material file [",
-                                  "Looks like empty filename", "Empty group name", "."};
+    static const char* known[] = {"material [",
+                                  "Degenerated face",
+                                  "Face with invalid vertex index",
+                                  "out of bounds",
+                                  "Failed to load material",
+                                  "Material file [",
+                                  "Looks like empty filename",
+                                  "Empty group name",
+                                  "."};
     std::istringstream lines(warn);
     std::string line;
     while (std::getline(lines, line)) {
@@ -192,9 +201,12 @@ MeshData load_stream(std::istream& in, const std::string& name, const std::files
     if (scan.bytes == 0) throw Error(name, 0, "empty file");
     if (scan.faces == 0) {
         std::string why = "no faces";
-        if (scan.lines_and_points) why += " (only lines/points, which are not rendered)";
-        else if (scan.dropped_faces) why += " (every face has fewer than 3 vertices)";
-        else if (scan.positions == 0) why += " (no vertices either: is this an OBJ file?)";
+        if (scan.lines_and_points)
+            why += " (only lines/points, which are not rendered)";
+        else if (scan.dropped_faces)
+            why += " (every face has fewer than 3 vertices)";
+        else if (scan.positions == 0)
+            why += " (no vertices either: is this an OBJ file?)";
         throw Error(name, 0, why);
     }
 

@@ -110,11 +110,10 @@ public:
                                        " face corners have no texture coordinates (they get uv 0 0)");
         if (corners_with_normal_ > 0 && corners_with_normal_ < corners)
             mesh_.diagnostics.warn(name_, 0,
-                                   std::to_string(corners - corners_with_normal_) + " of " +
-                                       std::to_string(corners) + " face corners have no normal (computed)");
+                                   std::to_string(corners - corners_with_normal_) + " of " + std::to_string(corners) +
+                                       " face corners have no normal (computed)");
         if (zero_normals_ > 0)
-            mesh_.diagnostics.warn(name_, 0,
-                                   std::to_string(zero_normals_) + " zero-length vn normals replaced by +Z");
+            mesh_.diagnostics.warn(name_, 0, std::to_string(zero_normals_) + " zero-length vn normals replaced by +Z");
         if (triangles_ < scan_.expected_triangles)
             mesh_.diagnostics.warn(name_, 0,
                                    std::to_string(scan_.expected_triangles - triangles_) +
@@ -134,8 +133,7 @@ private:
     }
 
     void check(const tinyobj::index_t& i) const {
-        const bool bad = i.vertex_index < 0 || std::size_t(i.vertex_index) >= positions_ ||
-                         i.texcoord_index < -1 ||
+        const bool bad = i.vertex_index < 0 || std::size_t(i.vertex_index) >= positions_ || i.texcoord_index < -1 ||
                          (i.texcoord_index >= 0 && std::size_t(i.texcoord_index) >= texcoords_) ||
                          i.normal_index < -1 || (i.normal_index >= 0 && std::size_t(i.normal_index) >= normals_);
         if (bad) throw Error(name_, 0, "face index out of range");
@@ -169,8 +167,10 @@ private:
         key.uv = i.texcoord_index;
         key.normal = i.normal_index;
         if (i.normal_index < 0) {
-            if (flat) key.flat = face_normal;
-            else key.group = group;
+            if (flat)
+                key.flat = face_normal;
+            else
+                key.group = group;
         }
         if (i.texcoord_index >= 0) ++corners_with_uv_;
         if (i.normal_index >= 0) ++corners_with_normal_;

@@ -1,10 +1,10 @@
 #pragma once
 // Turns tinyobjloader's output (separate position/uv/normal indices per face corner) into one indexed vertex array,
 // with triangles grouped by material and normals computed where the file has none.
+#include <tiny_obj_loader.h>
+
 #include <string>
 #include <vector>
-
-#include <tiny_obj_loader.h>
 
 #include "assets/mesh_data.hpp"
 #include "assets/obj_loader.hpp"

@@ -15,10 +15,9 @@ namespace {
 // Statements of the OBJ format (free-form geometry, rendering attributes) and tinyobjloader extensions that a
 // triangle renderer ignores; reported once per file.
 constexpr std::string_view kUnsupported[] = {
-    "vp",   "cstype", "deg",   "bmat",  "step",     "curv",     "curv2",    "surf",       "parm",
-    "trim", "hole",   "scrv",  "sp",    "end",      "con",      "mg",       "ctech",      "stech",
-    "bevel", "c_interp", "d_interp", "lod", "maplib", "usemap", "shadow_obj", "trace_obj", "call",
-    "csh",  "res",    "vw",    "t"};
+    "vp",     "cstype", "deg",        "bmat",      "step", "curv",  "curv2", "surf",  "parm",     "trim",     "hole",
+    "scrv",   "sp",     "end",        "con",       "mg",   "ctech", "stech", "bevel", "c_interp", "d_interp", "lod",
+    "maplib", "usemap", "shadow_obj", "trace_obj", "call", "csh",   "res",   "vw",    "t"};
 
 constexpr std::size_t kMaxListedUnknown = 10;
 
@@ -56,19 +55,29 @@ private:
         if (s.empty() || s[0] == '#') return;
         std::string_view args = s;
         const std::string_view keyword = text::next_token(args);
-        if (keyword == "v") vector_statement(args, kPosition, 3);
-        else if (keyword == "vt") vector_statement(args, kTexcoord, 1);
-        else if (keyword == "vn") vector_statement(args, kNormal, 3);
-        else if (keyword == "f") face(args);
+        if (keyword == "v")
+            vector_statement(args, kPosition, 3);
+        else if (keyword == "vt")
+            vector_statement(args, kTexcoord, 1);
+        else if (keyword == "vn")
+            vector_statement(args, kNormal, 3);
+        else if (keyword == "f")
+            face(args);
         else if (keyword == "l" || keyword == "p") {
             ++scan_.lines_and_points;
             tally(lines_points_);
-        } else if (keyword == "s") scan_.smoothing_statements = true;
-        else if (keyword == "usemtl") usemtl(args);
-        else if (keyword == "mtllib") scan_.mtllibs.push_back({std::string(text::trim(args)), line_});
-        else if (keyword == "g" || keyword == "o") return;
-        else if (keyword == "t") tag(args);
-        else other(keyword);
+        } else if (keyword == "s")
+            scan_.smoothing_statements = true;
+        else if (keyword == "usemtl")
+            usemtl(args);
+        else if (keyword == "mtllib")
+            scan_.mtllibs.push_back({std::string(text::trim(args)), line_});
+        else if (keyword == "g" || keyword == "o")
+            return;
+        else if (keyword == "t")
+            tag(args);
+        else
+            other(keyword);
     }
 
     // v x y z [w | r g b], vt u [v [w]], vn x y z: the first `required` values must be there, all must be numbers.
@@ -122,8 +131,8 @@ private:
             start = i + 1;
         }
         if (parts[0].empty()) bad_corner(t);
-        if (count == 2 && parts[1].empty()) bad_corner(t);       // "1/"
-        if (count == 3 && parts[2].empty()) bad_corner(t);       // "1/2/" or "1//"
+        if (count == 2 && parts[1].empty()) bad_corner(t);  // "1/"
+        if (count == 3 && parts[2].empty()) bad_corner(t);  // "1/2/" or "1//"
         index(parts[0], kPosition, t);
         if (count >= 2 && !parts[1].empty()) index(parts[1], kTexcoord, t);
         if (count == 3) index(parts[2], kNormal, t);
@@ -131,8 +140,7 @@ private:
 
     [[noreturn]] void bad_corner(std::string_view t) const {
         throw Error(name_, line_,
-                    "f: malformed vertex reference '" + text::printable(t) +
-                        "' (expected v, v/vt, v//vn or v/vt/vn)");
+                    "f: malformed vertex reference '" + text::printable(t) + "' (expected v, v/vt, v//vn or v/vt/vn)");
     }
 
     void index(std::string_view part, Kind kind, std::string_view corner_text) {
@@ -196,8 +204,8 @@ private:
     }
 
     void other(std::string_view keyword) {
-        const bool known = std::find(std::begin(kUnsupported), std::end(kUnsupported), keyword) !=
-                           std::end(kUnsupported);
+        const bool known =
+            std::find(std::begin(kUnsupported), std::end(kUnsupported), keyword) != std::end(kUnsupported);
         auto it = skipped_.find(text::printable(keyword));
         if (it == skipped_.end()) {
             if (!known && unknown_listed_ >= kMaxListedUnknown) {
@@ -234,16 +242,16 @@ private:
         std::vector<std::pair<std::string, Tally>> skipped(skipped_.begin(), skipped_.end());
         std::sort(skipped.begin(), skipped.end(), [](auto& a, auto& b) { return a.second.line < b.second.line; });
         for (const auto& [keyword, t] : skipped) {
-            const bool known = std::find(std::begin(kUnsupported), std::end(kUnsupported), keyword) !=
-                               std::end(kUnsupported);
+            const bool known =
+                std::find(std::begin(kUnsupported), std::end(kUnsupported), keyword) != std::end(kUnsupported);
             diag_.warn(name_, t.line,
                        (known ? "'" + keyword + "' is not supported; ignored"
                               : "unknown statement '" + keyword + "' ignored") +
                            (t.count > 1 ? " (" + std::to_string(t.count) + " statements, first one here)" : ""));
         }
         if (unlisted_)
-            diag_.warn(name_, 0, times(unlisted_, "more statement", "more statements") +
-                                     " with other unknown keywords ignored");
+            diag_.warn(name_, 0,
+                       times(unlisted_, "more statement", "more statements") + " with other unknown keywords ignored");
     }
 
     const std::string& name_;

@@ -93,8 +93,10 @@ bool float_syntax(std::string_view t, int& magnitude) {
     bool seen_nonzero = false;
     for (; i < n && t[i] >= '0' && t[i] <= '9'; ++i) {
         if (t[i] != '0') seen_nonzero = true;
-        if (seen_nonzero) ++int_digits;
-        else ++leading_zeros;
+        if (seen_nonzero)
+            ++int_digits;
+        else
+            ++leading_zeros;
     }
     if (i < n && t[i] == '.') {
         for (++i; i < n && t[i] >= '0' && t[i] <= '9'; ++i) {
@@ -181,6 +183,8 @@ std::string printable(std::string_view s, std::size_t max_chars) {
     return out;
 }
 
-int line_int(long line) { return line > INT_MAX ? INT_MAX : int(line); }
+int line_int(long line) {
+    return line > INT_MAX ? INT_MAX : int(line);
+}
 
 }  // namespace lucerna::text

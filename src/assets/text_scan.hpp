@@ -32,7 +32,9 @@ private:
     std::size_t bytes_ = 0;
 };
 
-inline bool is_blank(char c) { return c == ' ' || c == '\t'; }
+inline bool is_blank(char c) {
+    return c == ' ' || c == '\t';
+}
 
 // Strips spaces and tabs at both ends.
 std::string_view trim(std::string_view s);

@@ -18,8 +18,8 @@ std::filesystem::path nanosuit(const char* folder = "nanosuit") {
 }
 
 // The file's usemtl order is Glass, Leg, Hand, Glass (again), Arm, Helmet, Body; one set per material.
-const std::vector<std::pair<std::string, std::uint32_t>> kSets = {
-    {"Glass", 78}, {"Leg", 5074}, {"Hand", 6450}, {"Arm", 2268}, {"Helmet", 2416}, {"Body", 2772}};
+const std::vector<std::pair<std::string, std::uint32_t>> kSets = {{"Glass", 78}, {"Leg", 5074},    {"Hand", 6450},
+                                                                  {"Arm", 2268}, {"Helmet", 2416}, {"Body", 2772}};
 
 TEST(Nanosuit, SixMaterialSetsWithExactCounts) {
     LUCERNA_REQUIRE_ASSETS();
@@ -111,7 +111,8 @@ TEST(Nanosuit, TgaAndPngVariantsAgreeInOrientation) {
         for (int x = 8; x < 512; x += 41)
             for (int c = 0; c < 3; ++c) {
                 const double block = (png->at(2 * x, 2 * y)[c] + png->at(2 * x + 1, 2 * y)[c] +
-                                      png->at(2 * x, 2 * y + 1)[c] + png->at(2 * x + 1, 2 * y + 1)[c]) / 4.0;
+                                      png->at(2 * x, 2 * y + 1)[c] + png->at(2 * x + 1, 2 * y + 1)[c]) /
+                                     4.0;
                 error += std::abs(block - tga->at(x, y)[c]);
                 flipped_error += std::abs(block - tga->at(x, 511 - y)[c]);
                 ++n;

@@ -15,7 +15,7 @@ namespace {
 
 struct Loads {
     std::size_t triangles;
-    std::size_t vertices;  // 0 = not checked
+    std::size_t vertices;                                   // 0 = not checked
     std::vector<std::pair<std::string, std::size_t>> sets;  // material name, triangles
     std::vector<std::string> warnings;                      // substrings that must appear
 };
@@ -28,8 +28,12 @@ struct Expectation {
     std::optional<Fails> fails;
 };
 
-Expectation loads(Loads l) { return {std::move(l), std::nullopt}; }
-Expectation fails(int line, std::string message) { return {std::nullopt, Fails{line, std::move(message)}}; }
+Expectation loads(Loads l) {
+    return {std::move(l), std::nullopt};
+}
+Expectation fails(int line, std::string message) {
+    return {std::nullopt, Fails{line, std::move(message)}};
+}
 
 const std::map<std::string, Expectation>& expectations() {
     static const std::map<std::string, Expectation> table = {
@@ -37,8 +41,7 @@ const std::map<std::string, Expectation>& expectations() {
         {"catmark_torus_creases0.obj", fails(93, "normal index 128 is out of range")},
         {"colorspace-issue-184.obj", loads({1, 3, {{"default", 1}}, {"multiplied by a zero colour"}})},
         {"cornell_box.obj", loads({36, 72, {{"white", 30}, {"light", 2}, {"green", 2}, {"red", 2}}, {"triangulated"}})},
-        {"cornell_box_multimaterial.obj",
-         loads({36, 72, {{"white", 26}, {"light", 2}, {"green", 6}, {"red", 2}}, {}})},
+        {"cornell_box_multimaterial.obj", loads({36, 72, {{"white", 26}, {"light", 2}, {"green", 6}, {"red", 2}}, {}})},
         {"cube-vertex-w-component.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
         {"cube-vertexcol.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
         {"cube.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
@@ -86,7 +89,9 @@ const std::map<std::string, Expectation>& expectations() {
     return table;
 }
 
-std::filesystem::path fixtures() { return test::assets_or_empty() / "obj_fixtures"; }
+std::filesystem::path fixtures() {
+    return test::assets_or_empty() / "obj_fixtures";
+}
 
 TEST(ObjFixtures, EveryFileHasAnExpectation) {
     LUCERNA_REQUIRE_ASSETS();

@@ -44,8 +44,8 @@ TEST(SponzaTga, UncompressedBottomLeftTexturesLoadRightWayUp) {
         SCOPED_TRACE(name);
         const auto bytes = read_bytes(dir / name);
         const TgaHeader h = header(bytes);
-        EXPECT_EQ(h.type, 2);                   // uncompressed true-colour
-        EXPECT_EQ(h.descriptor & 0x20, 0);      // bottom-left origin
+        EXPECT_EQ(h.type, 2);               // uncompressed true-colour
+        EXPECT_EQ(h.descriptor & 0x20, 0);  // bottom-left origin
         (h.bpp == 24 ? seen24 : seen32)++;
 
         Diagnostics d;

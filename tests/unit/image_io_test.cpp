@@ -1,4 +1,6 @@
 // Image loading on generated TGA/PNG files (orientation, RLE, corrupt data) and bump map classification.
+#include "assets/image_io.hpp"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -6,7 +8,6 @@
 #include <fstream>
 #include <vector>
 
-#include "assets/image_io.hpp"
 #include "support/test_support.hpp"
 
 namespace lucerna {

@@ -1,10 +1,11 @@
 // `lucerna info` on generated files: JSON content, table output, errors.
+#include "app/info_command.hpp"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "app/info_command.hpp"
 #include "core/image.hpp"
 #include "support/test_support.hpp"
 
@@ -75,8 +76,8 @@ TEST(InfoCommand, TableListsTheSameThings) {
     std::ostringstream out, err;
     ASSERT_EQ(run_info(obj.string(), false, out, err), 0) << err.str();
     const std::string text = out.str();
-    for (const char* needle : {"triangles 3", "Materials (2)", "Red", "Blue", "map_Bump n.png -bm 0.5",
-                               "normal map", "NOT LOADED", "Material sets (2)", "Warnings ("})
+    for (const char* needle : {"triangles 3", "Materials (2)", "Red", "Blue", "map_Bump n.png -bm 0.5", "normal map",
+                               "NOT LOADED", "Material sets (2)", "Warnings ("})
         EXPECT_NE(text.find(needle), std::string::npos) << needle << "\n" << text;
     EXPECT_TRUE(err.str().empty());
 }

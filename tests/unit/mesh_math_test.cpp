@@ -85,8 +85,8 @@ TEST(Tangents, AreUnitAndOrthogonalToCurvedNormals) {
 }
 
 TEST(Tangents, DegenerateUvsStillGiveAPerpendicularUnitTangent) {
-    MeshData mesh = plane({1, 0, 0}, {0, 1, 0}, glm::normalize(glm::vec3(1, 1, 1)),
-                          [](float, float) { return glm::vec2(0.5f); }, 1);
+    MeshData mesh = plane(
+        {1, 0, 0}, {0, 1, 0}, glm::normalize(glm::vec3(1, 1, 1)), [](float, float) { return glm::vec2(0.5f); }, 1);
     compute_tangents(mesh);
     for (const Vertex& v : mesh.vertices) {
         EXPECT_NEAR(glm::length(glm::vec3(v.tangent)), 1.0f, 1e-5f);
@@ -97,8 +97,8 @@ TEST(Tangents, DegenerateUvsStillGiveAPerpendicularUnitTangent) {
 TEST(Normals, AreAreaWeightedAndCanBeRestricted) {
     // Vertex 0 is shared by a large triangle in z = 0 and a small one in x = 0.
     MeshData mesh;
-    for (glm::vec3 p : {glm::vec3(0, 0, 0), glm::vec3(10, 0, 0), glm::vec3(0, 10, 0), glm::vec3(0, 1, 0),
-                        glm::vec3(0, 0, 1)}) {
+    for (glm::vec3 p :
+         {glm::vec3(0, 0, 0), glm::vec3(10, 0, 0), glm::vec3(0, 10, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)}) {
         Vertex v;
         v.position = p;
         v.normal = {7, 7, 7};

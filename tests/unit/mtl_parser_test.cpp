@@ -1,9 +1,10 @@
 // MTL statements and texture options, on generated text.
+#include "assets/mtl_parser.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sstream>
 
-#include "assets/mtl_parser.hpp"
 #include "core/error.hpp"
 
 namespace lucerna {
@@ -250,7 +251,8 @@ TEST(MtlParser, MalformedNumbersThrowWithFileAndLine) {
 }
 
 TEST(MtlParser, MapMultipliedByZeroColourIsWarned) {
-    const auto p = parse("newmtl a\nKd 0 0 0\nKs 0 0 0\nmap_Kd d.png\nmap_Ks s.png\nnewmtl b\nKd 1 1 1\nmap_Kd d.png\n");
+    const auto p =
+        parse("newmtl a\nKd 0 0 0\nKs 0 0 0\nmap_Kd d.png\nmap_Ks s.png\nnewmtl b\nKd 1 1 1\nmap_Kd d.png\n");
     ASSERT_EQ(p.diagnostics.size(), 2u);
     EXPECT_EQ(p.diagnostics.items()[0].line, 4);
     EXPECT_NE(p.diagnostics.items()[0].message.find("multiplied by a zero colour"), std::string::npos);

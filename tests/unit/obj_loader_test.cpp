@@ -1,10 +1,11 @@
 // OBJ loading on generated text: deduplication, triangulation, smoothing groups, materials and bad input.
+#include "assets/obj_loader.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <set>
 
-#include "assets/obj_loader.hpp"
 #include "assets/obj_scan.hpp"
 #include "core/error.hpp"
 #include "support/test_support.hpp"
@@ -19,8 +20,7 @@ const char* kCubePositions =
     "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
     "v 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n";
 // Six outward-facing quads over the shared positions above.
-const char* kCubeFaces =
-    "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+const char* kCubeFaces = "f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
 
 MeshData load(const std::string& text, const std::filesystem::path& base = {}, ObjLoadOptions options = {}) {
     return load_obj_from_string(text, "test.obj", base.empty() ? std::filesystem::temp_directory_path() : base,
@@ -83,8 +83,8 @@ TEST(ObjLoader, FileNormalsAndUvsSplitVerticesOnTheTuple) {
     EXPECT_TRUE(mesh.has_uvs);
 
     // Same positions and uvs but no normals: (v, vt) pairs repeat across sides only where both match.
-    const MeshData no_normals = load(std::string(kCubePositions) + "vt 0 0\n" +
-                                     "f 1/1 4/1 3/1 2/1\nf 5/1 6/1 7/1 8/1\n");
+    const MeshData no_normals =
+        load(std::string(kCubePositions) + "vt 0 0\n" + "f 1/1 4/1 3/1 2/1\nf 5/1 6/1 7/1 8/1\n");
     EXPECT_EQ(no_normals.vertices.size(), 8u);
 }
 
@@ -100,8 +100,8 @@ TEST(ObjLoader, PolygonsAreTriangulated) {
 
     std::string hexagon;
     for (int i = 0; i < 6; ++i)
-        hexagon += "v " + std::to_string(std::cos(i * 1.0471976)) + " " + std::to_string(std::sin(i * 1.0471976)) +
-                   " 0\n";
+        hexagon +=
+            "v " + std::to_string(std::cos(i * 1.0471976)) + " " + std::to_string(std::sin(i * 1.0471976)) + " 0\n";
     EXPECT_EQ(load(hexagon + "f 1 2 3 4 5 6\n").triangle_count(), 4u);
 
     const MeshData tri = load(square + "f 1 2 3\n");
@@ -143,8 +143,9 @@ TEST(ObjLoader, FileNormalsWinOverSmoothingGroups) {
 }
 
 TEST(ObjLoader, PartialUvsAndNormalsAreWarned) {
-    const MeshData mesh = load("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0.5 0.5\nvn 0 0 1\n"
-                               "f 1/1/1 2/1/1 3/1/1\nf 2 4 3\n");
+    const MeshData mesh = load(
+        "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0.5 0.5\nvn 0 0 1\n"
+        "f 1/1/1 2/1/1 3/1/1\nf 2 4 3\n");
     EXPECT_TRUE(mesh.has_uvs);
     EXPECT_FALSE(mesh.has_normals);
     EXPECT_TRUE(mesh.diagnostics.contains("no texture coordinates"));
@@ -351,7 +352,7 @@ TEST(ObjLoaderErrors, IndexOutOfRangeNamesTheLine) {
     EXPECT_EQ(e.file(), "test.obj");
     EXPECT_EQ(e.line(), 5);
     EXPECT_NE(std::string(e.what()).find("vertex index 9"), std::string::npos);
-    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n").line(), 4);        // no vt at all
+    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n").line(), 4);  // no vt at all
     EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//2 3//1\n").line(), 5);
     EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nf -3 -2 -1\nv 0 1 0\n").line(), 3);  // relative before the first
     EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n").line(), 4);

@@ -1,9 +1,9 @@
 // Line reading and strict number parsing shared by the OBJ scan and the MTL parser.
+#include "assets/text_scan.hpp"
+
 #include <gtest/gtest.h>
 
 #include <sstream>
-
-#include "assets/text_scan.hpp"
 
 namespace lucerna::text {
 namespace {
@@ -52,11 +52,34 @@ TEST(Numbers, FloatsAreStrict) {
 
 TEST(Numbers, ValidationAgreesWithConversion) {
     float f = 0;
-    const char* tokens[] = {"0", "-0", "1.5", "+.5", "5.", ".", "1e", "1e+", "1e-5", "3.4e38", "3.5e38", "-3.4e38",
-                            "340282346638528859811704183484516925440", "340282366920938463463374607431768211456",
-                            "0.00000000000000000000000000000000000000000000001", "1e-99999999999", "1e99999999999",
-                            "12345678901234567890", "00000000000000000000000000000000000000000001", "1..2", "--1",
-                            "1e5.5", "e5", "+", "nan", "Infinity", "0x1p3", "1,5"};
+    const char* tokens[] = {"0",
+                            "-0",
+                            "1.5",
+                            "+.5",
+                            "5.",
+                            ".",
+                            "1e",
+                            "1e+",
+                            "1e-5",
+                            "3.4e38",
+                            "3.5e38",
+                            "-3.4e38",
+                            "340282346638528859811704183484516925440",
+                            "340282366920938463463374607431768211456",
+                            "0.00000000000000000000000000000000000000000000001",
+                            "1e-99999999999",
+                            "1e99999999999",
+                            "12345678901234567890",
+                            "00000000000000000000000000000000000000000001",
+                            "1..2",
+                            "--1",
+                            "1e5.5",
+                            "e5",
+                            "+",
+                            "nan",
+                            "Infinity",
+                            "0x1p3",
+                            "1,5"};
     for (const char* t : tokens) EXPECT_EQ(is_float(t), parse_float(t, f)) << t;
     EXPECT_TRUE(is_float("3.4e38"));
     EXPECT_FALSE(is_float("3.5e38"));
