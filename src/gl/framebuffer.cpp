@@ -4,6 +4,20 @@
 
 namespace lucerna::gl {
 
+namespace {
+// Render targets are sampled texel for texel (texelFetch) or blitted: one level, nearest, clamped.
+TextureDesc attachment(int width, int height, GLenum internal_format, const char* debug_name) {
+    return TextureDesc{.width = width,
+                       .height = height,
+                       .internal_format = internal_format,
+                       .levels = 1,
+                       .min_filter = GL_NEAREST,
+                       .mag_filter = GL_NEAREST,
+                       .wrap = GL_CLAMP_TO_EDGE,
+                       .debug_name = debug_name};
+}
+}  // namespace
+
 Framebuffer Framebuffer::create(const char* debug_name) {
     GLuint id = 0;
     glCreateFramebuffers(1, &id);
@@ -14,27 +28,13 @@ Framebuffer Framebuffer::create(const char* debug_name) {
 }
 
 const Texture& Framebuffer::add_color(int width, int height, GLenum internal_format, const char* debug_name) {
-    colors_.emplace_back(TextureDesc{.width = width,
-                                     .height = height,
-                                     .internal_format = internal_format,
-                                     .levels = 1,
-                                     .min_filter = GL_NEAREST,
-                                     .mag_filter = GL_NEAREST,
-                                     .wrap = GL_CLAMP_TO_EDGE,
-                                     .debug_name = debug_name});
+    colors_.emplace_back(attachment(width, height, internal_format, debug_name));
     glNamedFramebufferTexture(handle_.id(), GLenum(GL_COLOR_ATTACHMENT0 + colors_.size() - 1), colors_.back().id(), 0);
     return colors_.back();
 }
 
 const Texture& Framebuffer::set_depth(int width, int height, GLenum internal_format, const char* debug_name) {
-    depth_ = Texture(TextureDesc{.width = width,
-                                 .height = height,
-                                 .internal_format = internal_format,
-                                 .levels = 1,
-                                 .min_filter = GL_NEAREST,
-                                 .mag_filter = GL_NEAREST,
-                                 .wrap = GL_CLAMP_TO_EDGE,
-                                 .debug_name = debug_name});
+    depth_ = Texture(attachment(width, height, internal_format, debug_name));
     glNamedFramebufferTexture(handle_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
     return depth_;
 }
