@@ -246,20 +246,20 @@ void add_default_lights(Scene& scene) {
     key.type = Light::Type::Directional;
     key.direction = glm::normalize(glm::vec3(0.4f, 0.8f, 0.6f));
     key.color = glm::vec3(1.0f, 0.97f, 0.92f);
-    key.intensity = 2.2f;
+    key.intensity = 1.5f;
     Light fill;
     fill.type = Light::Type::Directional;
     fill.direction = glm::normalize(glm::vec3(-0.6f, 0.2f, -0.4f));
     fill.color = glm::vec3(0.6f, 0.7f, 1.0f);
-    fill.intensity = 0.6f;
+    fill.intensity = 0.4f;
     Light rim;
     rim.type = Light::Type::Point;
     rim.position = b.center() + glm::vec3(-0.6f, 0.4f, 0.9f) * b.radius();
     rim.radius = b.radius() * 2.5f;
     rim.color = glm::vec3(1.0f, 0.9f, 0.8f);
-    rim.intensity = 1.5f;
+    rim.intensity = 1.0f;
     scene.lights.insert(scene.lights.end(), {key, fill, rim});
-    scene.ambient = glm::vec3(0.08f);
+    scene.ambient = glm::vec3(0.06f);
 }
 
 Scene load_scene(const std::filesystem::path& path, AssetCache& assets) {
