@@ -1,0 +1,159 @@
+// The left-hand panel: scene and files, camera, rendering switches, lights, shader reload status.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "app/viewer/ui_context.hpp"
+
+namespace lucerna::viewer {
+
+namespace {
+
+const ImVec4 kErrorColor(1.0f, 0.45f, 0.4f, 1.0f);
+const ImVec4 kDimColor(0.7f, 0.7f, 0.7f, 1.0f);
+
+std::size_t triangle_count(const Scene& scene) {
+    std::size_t n = 0;
+    for (const auto& object : scene.objects)
+        if (object.mesh.geometry) n += object.mesh.geometry->triangle_count();
+    return n;
+}
+
+void scene_section(UiContext& ui, UiRequests& requests) {
+    char* path = ui.memory.open_path;
+    const Scene& scene = ui.scene;
+    ImGui::Text("%s", ui.scene_source.empty() ? "built-in demo scene" : ui.scene_source.c_str());
+    ImGui::TextColored(kDimColor, "%zu objects, %zu triangles, %zu lights", scene.objects.size(), triangle_count(scene),
+                       scene.lights.size());
+    ImGui::SetNextItemWidth(-110.0f);
+    const bool entered = ImGui::InputTextWithHint("##path", ".obj or scene .json", path, sizeof ui.memory.open_path,
+                                                  ImGuiInputTextFlags_EnterReturnsTrue);
+    ImGui::SameLine();
+    if ((ImGui::Button("Open") || entered) && path[0]) {
+        requests.open = true;
+        requests.open_path = path;
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Demo")) {
+        requests.open = true;
+        requests.open_path.clear();
+    }
+    ImGui::TextColored(kDimColor, "or drop a file onto the window");
+    if (!ui.status.error.empty()) {
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(kErrorColor, "%s", ui.status.error.c_str());
+        ImGui::PopTextWrapPos();
+        if (ImGui::SmallButton("Dismiss")) ui.status.error.clear();
+    }
+    if (!ui.status.info.empty()) ImGui::TextColored(kDimColor, "%s", ui.status.info.c_str());
+    const auto& warnings = scene.diagnostics.items();
+    if (!warnings.empty() && ImGui::TreeNode("warnings", "Load warnings (%zu)", warnings.size())) {
+        ImGui::PushTextWrapPos(0.0f);
+        for (const auto& w : warnings) ImGui::TextUnformatted(w.text().c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::TreePop();
+    }
+}
+
+void camera_section(UiContext& ui) {
+    CameraController& cc = ui.camera;
+    int fly = cc.fly_mode ? 1 : 0;
+    ImGui::RadioButton("Orbit", &fly, 0);
+    ImGui::SameLine();
+    ImGui::RadioButton("Fly (Tab)", &fly, 1);
+    cc.fly_mode = fly == 1;
+    ImGui::SameLine();
+    if (ImGui::Button("Frame (F)")) cc.frame_scene();
+    ImGui::SameLine();
+    if (ImGui::Button("Reset (R)")) cc.reset();
+    Camera& c = cc.camera();
+    const float step = 0.01f * std::max(cc.distance(), 1e-3f);
+    if (ImGui::DragFloat3("eye", &c.eye.x, step) | ImGui::DragFloat3("target", &c.target.x, step))
+        cc.update_clip_planes();
+    ImGui::SliderFloat("fov y", &c.fov_y_degrees, 10.0f, 120.0f, "%.0f deg");
+    ImGui::TextColored(kDimColor, cc.fly_mode ? "drag: look, WASD: move, Q/E: down/up, shift: fast"
+                                              : "drag: orbit, right/middle drag: pan, wheel: zoom");
+}
+
+void rendering_section(UiContext& ui, UiRequests& requests) {
+    RenderSettings& s = ui.state.settings;
+    static const char* modes[] = {"per mesh (scene)", "all forward", "all deferred"};
+    int mode = int(s.mode);
+    if (ImGui::Combo("mode", &mode, modes, IM_ARRAYSIZE(modes))) s.mode = ModeOverride(mode);
+    static const char* views[] = {"final", "albedo", "normal", "specular", "depth", "position", "light count"};
+    int view = int(s.view);
+    if (ImGui::Combo("view", &view, views, IM_ARRAYSIZE(views))) s.view = ViewMode(view);
+    ImGui::Checkbox("diffuse maps", &s.toggles.diffuse_maps);
+    ImGui::SameLine();
+    ImGui::Checkbox("normal", &s.toggles.normal_maps);
+    ImGui::SameLine();
+    ImGui::Checkbox("specular", &s.toggles.specular_maps);
+    static const char* tangents[] = {"per material", "derivative", "vertex"};
+    int t = s.toggles.override_tangents ? 1 + int(s.toggles.tangents) : 0;
+    if (ImGui::Combo("tangents", &t, tangents, IM_ARRAYSIZE(tangents))) {
+        s.toggles.override_tangents = t != 0;
+        if (t != 0) s.toggles.tangents = TangentMode(t - 1);
+    }
+    ImGui::ColorEdit3("background", &s.clear_color.x, ImGuiColorEditFlags_Float);
+    ImGui::Checkbox("vsync", &ui.state.vsync);
+    ImGui::SameLine();
+    bool& with_ui = ui.memory.screenshot_with_ui;
+    if (ImGui::Button("Screenshot (F12)")) {
+        requests.screenshot = true;
+        requests.screenshot_with_ui = with_ui;
+    }
+    ImGui::SameLine();
+    ImGui::Checkbox("with UI", &with_ui);
+    ImGui::TextColored(kDimColor, "F1: hide this interface");
+}
+
+void lights_section(UiContext& ui) {
+    LightSettings& l = ui.state.lights;
+    std::size_t point = ui.scene.point_light_count();
+    ImGui::Text("%zu point, %zu directional", point, ui.scene.lights.size() - point);
+    ImGui::SliderInt("extra lights", &l.extra, 0, 4096, "%d", ImGuiSliderFlags_Logarithmic);
+    int seed = int(l.seed);
+    if (ImGui::InputInt("seed", &seed)) l.seed = unsigned(std::max(seed, 0));
+    ImGui::SliderFloat("radius x", &l.radius_scale, 0.05f, 10.0f, "%.2f", ImGuiSliderFlags_Logarithmic);
+    ImGui::SliderFloat("intensity x", &l.intensity_scale, 0.0f, 10.0f, "%.2f");
+    ImGui::Checkbox("animate", &l.animate);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(100.0f);
+    ImGui::SliderFloat("speed", &l.speed, 0.0f, 5.0f, "%.1f");
+    ImGui::Checkbox("show light volumes", &l.show_markers);
+}
+
+void shader_section(UiContext& ui) {
+    ImGui::TextColored(kDimColor, "%s", ui.renderer.shaders().root().string().c_str());
+    ImGui::Text("hot reload: on save (%d rebuilds)", ui.shaders.reloads());
+    if (!ui.shaders.error().empty()) {
+        ImGui::TextColored(kErrorColor, "compile failed, previous program kept:");
+        ImGui::PushTextWrapPos(0.0f);
+        ImGui::TextColored(kErrorColor, "%s", ui.shaders.error().c_str());
+        ImGui::PopTextWrapPos();
+    }
+}
+
+}  // namespace
+
+UiRequests draw_main_panel(UiContext& ui) {
+    UiRequests requests;
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(10, 10), layout_condition(ui));
+    ImGui::SetNextWindowSize(ImVec2(360, 0), layout_condition(ui));  // height 0: fit the contents
+    ImGui::SetNextWindowSizeConstraints(ImVec2(200, 100),
+                                        ImVec2(std::max(200.0f, display.x - 20), std::max(100.0f, display.y - 20)));
+    ImGui::Begin("Lucerna");
+    if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) scene_section(ui, requests);
+    if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) camera_section(ui);
+    if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) rendering_section(ui, requests);
+    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lights_section(ui);
+    // Open by default only when something went wrong, so a broken shader is impossible to miss.
+    if (!ui.shaders.error().empty()) ImGui::SetNextItemOpen(true);
+    if (ImGui::CollapsingHeader("Shaders")) shader_section(ui);
+    ImGui::End();
+    return requests;
+}
+
+}  // namespace lucerna::viewer

@@ -1,0 +1,109 @@
+// The Materials window: per object its render mode, per material set its triangle count, map switches, shading
+// controls and texture thumbnails. Edits go straight into the scene's GpuMaterials and show on the next frame.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdint>
+
+#include "app/viewer/ui_context.hpp"
+
+namespace lucerna::viewer {
+
+namespace {
+
+const ImVec4 kDimColor(0.7f, 0.7f, 0.7f, 1.0f);
+
+void thumbnail(UiContext& ui, const char* label, const CachedTexture* texture) {
+    ImGui::BeginGroup();
+    if (texture) {
+        const ImTextureID id = reinterpret_cast<ImTextureID>(std::uintptr_t(ui.thumbnails.id_for(texture->texture)));
+        // Images are stored bottom row first: flip v so the thumbnail is upright.
+        ImGui::Image(id, ImVec2(64, 64), ImVec2(0, 1), ImVec2(1, 0));
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("%s %dx%d%s", label, texture->width, texture->height,
+                              texture->loaded ? "" : " (missing: placeholder)");
+    } else {
+        ImGui::Dummy(ImVec2(64, 64));
+    }
+    ImGui::TextColored(kDimColor, "%s", label);
+    ImGui::EndGroup();
+}
+
+// A map switch, greyed out when the material has no such map.
+void map_toggle(const char* label, bool* use, bool present) {
+    ImGui::BeginDisabled(!present);
+    ImGui::Checkbox(label, use);
+    ImGui::EndDisabled();
+}
+
+int map_count(const GpuMaterial& m) {
+    return int(m.diffuse != nullptr) + int(m.normal != nullptr) + int(m.specular != nullptr);
+}
+
+void material_controls(UiContext& ui, GpuMaterial& m) {
+    Material& d = m.desc;
+    ImGui::PushItemWidth(200.0f);
+    map_toggle("diffuse map", &m.use_diffuse_map, m.diffuse);
+    ImGui::SameLine();
+    map_toggle("normal map", &m.use_normal_map, m.normal);
+    ImGui::SameLine();
+    map_toggle("specular map", &m.use_specular_map, m.specular);
+    ImGui::SliderFloat("normal factor", &d.normal_factor, 0.0f, 4.0f, "%.2f");
+    ImGui::DragFloat2("uv scale", &d.uv_scale.x, 0.01f, -64.0f, 64.0f, "%.2f");
+    ImGui::Checkbox("flip green", &d.flip_green);
+    ImGui::SameLine();
+    int t = int(m.tangents);
+    ImGui::SetNextItemWidth(120.0f);
+    if (ImGui::Combo("tangents", &t, "derivative\0vertex\0")) m.tangents = TangentMode(t);
+    ImGui::SliderFloat("shininess", &d.shininess, 1.0f, 1024.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
+    ImGui::PopItemWidth();
+    thumbnail(ui, "diffuse", m.diffuse);
+    ImGui::SameLine();
+    thumbnail(ui, "normal", m.normal);
+    ImGui::SameLine();
+    thumbnail(ui, "specular", m.specular);
+}
+
+}  // namespace
+
+void draw_material_panel(UiContext& ui) {
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(display.x - 390, 290), layout_condition(ui));
+    ImGui::SetNextWindowSize(ImVec2(380, std::max(200.0f, display.y - 300)), layout_condition(ui));
+    ImGui::Begin("Materials");
+    for (std::size_t o = 0; o < ui.scene.objects.size(); ++o) {
+        SceneObject& object = ui.scene.objects[o];
+        Mesh& mesh = object.mesh;
+        if (!mesh.geometry) continue;
+        ImGui::PushID(int(o));
+        if (ImGui::TreeNodeEx("object", o == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0, "%s (%zu sets)",
+                              object.name.c_str(), mesh.geometry->set_count())) {
+            int mode = int(mesh.render_mode);
+            ImGui::RadioButton("forward", &mode, int(RenderMode::Forward));
+            ImGui::SameLine();
+            ImGui::RadioButton("deferred", &mode, int(RenderMode::Deferred));
+            mesh.render_mode = RenderMode(mode);
+            const std::size_t sets = std::min(mesh.materials.size(), mesh.geometry->set_count());
+            // The first object's most textured material starts open, so its thumbnails are in view.
+            std::size_t richest = 0;
+            for (std::size_t s = 1; s < sets; ++s)
+                if (map_count(mesh.materials[s]) > map_count(mesh.materials[richest])) richest = s;
+            for (std::size_t s = 0; s < sets; ++s) {
+                GpuMaterial& m = mesh.materials[s];
+                ImGui::PushID(int(s));
+                const ImGuiTreeNodeFlags open = o == 0 && s == richest ? ImGuiTreeNodeFlags_DefaultOpen : 0;
+                if (ImGui::TreeNodeEx("set", open, "%s: %u triangles", m.desc.name.c_str(),
+                                      mesh.geometry->set_triangle_count(s))) {
+                    material_controls(ui, m);
+                    ImGui::TreePop();
+                }
+                ImGui::PopID();
+            }
+            ImGui::TreePop();
+        }
+        ImGui::PopID();
+    }
+    ImGui::End();
+}
+
+}  // namespace lucerna::viewer

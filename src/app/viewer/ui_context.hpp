@@ -1,0 +1,62 @@
+#pragma once
+// What the ImGui panels see and what they ask for. Panels edit the state, the scene's materials and the camera in
+// place; anything that must wait for the frame to end (loading a file, saving a screenshot) comes back as a request.
+#include <imgui.h>
+
+#include <string>
+#include <vector>
+
+#include "app/viewer/camera_controller.hpp"
+#include "app/viewer/frame_history.hpp"
+#include "app/viewer/shader_watcher.hpp"
+#include "app/viewer/thumbnails.hpp"
+#include "app/viewer/viewer_state.hpp"
+#include "render/renderer.hpp"
+#include "scene/scene.hpp"
+
+namespace lucerna::viewer {
+
+struct StatusLine {
+    std::string error;  // last failure (file that did not load, screenshot that could not be written)
+    std::string info;   // last success worth saying (screenshot saved, scene loaded)
+};
+
+// Widget state that must survive from one frame to the next (ImGui is immediate mode).
+struct PanelMemory {
+    char open_path[1024] = "";
+    bool screenshot_with_ui = false;
+};
+
+struct UiContext {
+    ViewerState& state;
+    Scene& scene;
+    const std::string& scene_source;  // path, or "" for the demo
+    CameraController& camera;
+    Renderer& renderer;
+    const FrameHistory& history;
+    const ShaderWatcher& shaders;
+    Thumbnails& thumbnails;
+    StatusLine& status;
+    PanelMemory& memory;
+    bool relayout;  // first frame or the window changed size: panels go back to their places along the edges
+};
+
+// The condition for SetNextWindowPos/Size: forced on relayout, else only the first time (the user may move them).
+inline ImGuiCond layout_condition(const UiContext& ui) {
+    return ui.relayout ? ImGuiCond_Always : ImGuiCond_FirstUseEver;
+}
+
+struct UiRequests {
+    bool open = false;
+    std::string open_path;  // "" = the built-in demo
+    bool screenshot = false;
+    bool screenshot_with_ui = false;
+};
+
+// The panels, one file each: scene/camera/rendering/lights/shaders, materials, stats, light markers.
+UiRequests draw_main_panel(UiContext& ui);
+void draw_material_panel(UiContext& ui);
+void draw_stats_panel(UiContext& ui);
+void draw_light_markers(const Scene& scene, const Camera& camera, float width, float height);
+
+}  // namespace lucerna::viewer

@@ -1,0 +1,260 @@
+#include "app/viewer/viewer_app.hpp"
+
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <ctime>
+
+#include "app/viewer/window_pixels.hpp"
+#include "core/error.hpp"
+#include "core/paths.hpp"
+#include "gl/debug.hpp"
+#include "gl/headless_context.hpp"
+#include "scene/demo_scene.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace lucerna::viewer {
+
+ViewerApp::ViewerApp(const ViewerOptions& options, const ViewerState& state)
+    : options_(options),
+      state_(state),
+      window_({.width = options.width, .height = options.height, .title = "Lucerna", .debug = options.debug_gl}),
+      imgui_(window_.handle(), options.frames == 0),
+      renderer_(shader_dir()),
+      shader_watcher_(shader_dir()) {
+    window_.set_vsync(state_.vsync);
+    vsync_applied_ = state_.vsync;
+    glfwGetCursorPos(window_.handle(), &last_cursor_.x, &last_cursor_.y);
+
+    // The first scene is loaded exactly as `lucerna render` loads it; the seeded extra lights go through the light
+    // rig (the same add_random_point_lights call) so the Lights panel can change their count later.
+    state_.lights.extra = options.scene.lights;
+    state_.lights.seed = options.scene.seed;
+    SceneOptions first = options.scene;
+    first.lights = 0;
+    try {
+        install_scene(load_scene_or_demo(first, assets_), first.scene, first.camera);
+    } catch (const Error& e) {
+        if (options.frames > 0) throw;  // a scripted run must not quietly show something else
+        status_.error = e.what();
+        std::fprintf(stderr, "lucerna: error: %s (showing the demo scene)\n", e.what());
+        install_scene(load_scene_or_demo(SceneOptions{}, assets_), "", "");
+    }
+}
+
+void ViewerApp::install_scene(Scene scene, const std::string& source, const std::string& camera_option) {
+    const Camera home = choose_camera(scene, camera_option);  // may throw: nothing has changed yet
+    if (state_.normal_factor)
+        for (auto& object : scene.objects)
+            for (auto& material : object.mesh.materials) material.desc.normal_factor = *state_.normal_factor;
+    thumbnails_.clear();
+    lights_.capture(scene);
+    scene_ = std::move(scene);
+    scene_source_ = source;
+    camera_.set_home(home, scene_.bounds());
+    lights_.apply(scene_, state_.lights, 0.0);
+}
+
+void ViewerApp::open_scene(const std::string& path) {
+    try {
+        // Not load_scene_or_demo: it re-registers the built-in textures (freeing those the current scene uses)
+        // before loading a file, and a file that then failed to load would leave the kept scene without them.
+        Scene scene = path.empty() ? make_demo_scene(assets_) : load_scene(path, assets_);
+        install_scene(std::move(scene), path, "");
+        status_.error.clear();
+        status_.info = "opened " + (path.empty() ? std::string("the demo scene") : path);
+    } catch (const std::exception& e) {
+        status_.error = "could not open " + path + ": " + e.what() + " (kept the previous scene)";
+        std::fprintf(stderr, "lucerna: %s\n", status_.error.c_str());
+    }
+}
+
+void ViewerApp::handle_keys(const WindowEvents& events) {
+    const bool typing = state_.show_ui && imgui_.wants_keyboard();
+    for (int key : events.pressed) {
+        if (key == GLFW_KEY_F1)
+            state_.show_ui = !state_.show_ui;
+        else if (key == GLFW_KEY_F12) {
+            screenshot_requested_ = true;
+            screenshot_with_ui_ = glfwGetKey(window_.handle(), GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ||
+                                  glfwGetKey(window_.handle(), GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+        } else if (typing)
+            continue;
+        else if (key == GLFW_KEY_ESCAPE)
+            window_.request_close();
+        else if (key == GLFW_KEY_TAB)
+            camera_.fly_mode = !camera_.fly_mode;
+        else if (key == GLFW_KEY_F)
+            camera_.frame_scene();
+        else if (key == GLFW_KEY_R)
+            camera_.reset();
+    }
+}
+
+void ViewerApp::handle_camera(const WindowEvents& events, float seconds) {
+    GLFWwindow* w = window_.handle();
+    glm::dvec2 cursor;
+    glfwGetCursorPos(w, &cursor.x, &cursor.y);
+    const glm::vec2 delta(cursor - last_cursor_);
+    last_cursor_ = cursor;
+    auto key = [w](int k) { return glfwGetKey(w, k) == GLFW_PRESS; };
+    auto button = [w](int b) { return glfwGetMouseButton(w, b) == GLFW_PRESS; };
+    const bool shift = key(GLFW_KEY_LEFT_SHIFT) || key(GLFW_KEY_RIGHT_SHIFT);
+
+    if (!(state_.show_ui && imgui_.wants_mouse())) {
+        const bool left = button(GLFW_MOUSE_BUTTON_LEFT), right = button(GLFW_MOUSE_BUTTON_RIGHT),
+                   middle = button(GLFW_MOUSE_BUTTON_MIDDLE);
+        if (delta != glm::vec2(0.0f)) {
+            int window_height = 0;
+            glfwGetWindowSize(w, nullptr, &window_height);
+            if (camera_.fly_mode) {
+                if (left || right) camera_.look(delta);
+            } else if (middle || right || (left && shift)) {
+                camera_.pan(delta, window_height);
+            } else if (left) {
+                camera_.orbit(delta);
+            }
+        }
+        if (events.scroll != 0.0) camera_.zoom(float(events.scroll));
+    }
+    if (camera_.fly_mode && !(state_.show_ui && imgui_.wants_keyboard())) {
+        FlyKeys fly;
+        fly.forward = float(key(GLFW_KEY_W)) - float(key(GLFW_KEY_S));
+        fly.right = float(key(GLFW_KEY_D)) - float(key(GLFW_KEY_A));
+        fly.up = float(key(GLFW_KEY_E)) - float(key(GLFW_KEY_Q));
+        fly.fast = shift;
+        camera_.fly(fly, std::min(seconds, 0.1f));  // a long stall must not throw the camera across the scene
+    }
+}
+
+std::string ViewerApp::next_screenshot_name() const {
+    char stamp[32];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+    return "lucerna-" + std::string(stamp) + "-" + std::to_string(screenshots_taken_ + 1) + ".png";
+}
+
+bool ViewerApp::save(const std::string& path, bool from_window) {
+    try {
+        const Image image = from_window ? read_window(renderer_.width(), renderer_.height()) : renderer_.read_color();
+        write_png(path, image);
+        ++screenshots_taken_;
+        status_.info = "saved " + path;
+        if (options_.frames == 0 && !options_.quiet) {
+            std::printf("%s\n", status_.info.c_str());
+            std::fflush(stdout);
+        }
+        return true;
+    } catch (const Error& e) {
+        status_.error = e.what();
+        std::fprintf(stderr, "lucerna: error: %s\n", e.what());
+        return false;
+    }
+}
+
+void ViewerApp::take_screenshots(bool last, bool requested, bool with_ui) {
+    // Without UI the picture comes from the offscreen target, the very image `lucerna render` would write.
+    if (requested)
+        save(options_.screenshot.empty() || options_.frames > 0 ? next_screenshot_name() : options_.screenshot,
+             with_ui && state_.show_ui);
+    if (!last) return;
+    if (!options_.screenshot.empty() && !save(options_.screenshot, state_.show_ui)) failed_ = true;
+    if (!options_.window_screenshot.empty() && !save(options_.window_screenshot, true)) failed_ = true;
+}
+
+void ViewerApp::frame(bool last) {
+    const double frame_ms = frame_clock_.lap();
+    const Stopwatch cpu;
+    const WindowEvents events = window_.poll();
+    // Scripted runs ignore the mouse and keyboard: their pictures must depend on the options alone.
+    const bool interactive = options_.frames == 0;
+    if (interactive) handle_keys(events);
+    for (const auto& path : events.dropped) open_scene(path);
+    if (state_.vsync != vsync_applied_) {
+        window_.set_vsync(state_.vsync);
+        vsync_applied_ = state_.vsync;
+    }
+    if (shader_watcher_.poll(renderer_.shaders(), run_clock_.ms())) {
+        if (shader_watcher_.error().empty())
+            std::fprintf(stderr, "lucerna: shaders reloaded\n");
+        else
+            std::fprintf(stderr, "lucerna: shader reload failed, previous program kept:\n%s",
+                         shader_watcher_.error().c_str());
+    }
+    if (interactive) handle_camera(events, float(frame_ms * 1e-3));
+    lights_.apply(scene_, state_.lights, run_clock_.ms() * 1e-3);
+
+    const auto [width, height] = window_.framebuffer_size();
+    UiRequests requests;
+    if (width > 0 && height > 0) {  // zero while minimised
+        renderer_.resize(width, height);
+        renderer_.render(scene_, camera_.camera(), state_.settings);
+        present_to_window(renderer_.target().framebuffer(), width, height);
+        if (state_.show_ui) {
+            imgui_.begin_frame();
+            const bool relayout = width != laid_out_for_.x || height != laid_out_for_.y;
+            laid_out_for_ = {width, height};
+            UiContext ui{state_,          scene_,      scene_source_, camera_,       renderer_, history_,
+                         shader_watcher_, thumbnails_, status_,       panel_memory_, relayout};
+            requests = draw_main_panel(ui);
+            draw_stats_panel(ui);
+            draw_material_panel(ui);
+            if (state_.lights.show_markers) {
+                const ImVec2 size = ImGui::GetIO().DisplaySize;
+                draw_light_markers(scene_, camera_.camera(), size.x, size.y);
+            }
+            imgui_.end_frame();
+        }
+        take_screenshots(last, screenshot_requested_ || requests.screenshot,
+                         requests.screenshot ? requests.screenshot_with_ui : screenshot_with_ui_);
+        screenshot_requested_ = false;
+    }
+    history_.add(frame_ms, cpu.ms());
+    window_.swap();
+    if (requests.open) open_scene(requests.open_path);
+}
+
+int ViewerApp::run() {
+    const auto [width, height] = window_.framebuffer_size();
+    if (options_.frames > 0 && (width != options_.width || height != options_.height))
+        std::fprintf(stderr, "lucerna: warning: asked for %dx%d, the window's framebuffer is %dx%d\n", options_.width,
+                     options_.height, width, height);
+    int drawn = 0;
+    double after_first_ms = 0.0;
+    while (!window_.should_close() && (options_.frames == 0 || drawn < options_.frames)) {
+        ++drawn;
+        frame(drawn == options_.frames);
+        if (drawn > 1) continue;
+        after_first_ms = run_clock_.ms();  // the first frame compiles the shaders: not part of the FPS
+        // Said once the first frame is up (its programs built), so a script may start editing shaders then.
+        if (options_.frames == 0 && !options_.quiet) {
+            std::printf("lucerna view: %s, %dx%d, %s (F1: interface, Esc: quit)\n",
+                        scene_source_.empty() ? "demo scene" : scene_source_.c_str(), width, height,
+                        gl::renderer_string().c_str());
+            std::fflush(stdout);
+        }
+    }
+    glFinish();
+    if (options_.frames > 0 && drawn < options_.frames) {
+        std::fprintf(stderr, "lucerna: the window closed after %d of %d frames\n", drawn, options_.frames);
+        failed_ = true;
+    }
+    if (options_.frames > 0 && !options_.quiet) {
+        const double seconds = (run_clock_.ms() - after_first_ms) * 1e-3;
+        std::printf("view: %d frames at %dx%d, %.1f FPS after the first (%.2f ms CPU per frame), %s\n", drawn,
+                    renderer_.width(), renderer_.height(), drawn > 1 ? (drawn - 1) / seconds : 0.0, history_.cpu_ms(),
+                    gl::renderer_string().c_str());
+    }
+    if (options_.debug_gl && gl::debug_error_count() > 0) {
+        std::fprintf(stderr, "lucerna: %d GL errors (last: %s)\n", gl::debug_error_count(),
+                     gl::last_debug_error().c_str());
+        return 1;
+    }
+    return failed_ ? 1 : 0;
+}
+
+}  // namespace lucerna::viewer

@@ -1,0 +1,69 @@
+#include "app/viewer/viewer_state.hpp"
+
+#include <cstdlib>
+
+#include "app/scene_setup.hpp"
+#include "core/error.hpp"
+
+namespace lucerna::viewer {
+
+namespace {
+
+bool parse_on_off(const std::string& key, const std::string& value) {
+    if (value == "on" || value == "true" || value == "1") return true;
+    if (value == "off" || value == "false" || value == "0") return false;
+    throw Error("--set " + key + "=" + value + ": expected on or off");
+}
+
+float parse_float(const std::string& key, const std::string& value, float lo, float hi) {
+    char* end = nullptr;
+    const float f = std::strtof(value.c_str(), &end);
+    if (value.empty() || *end != '\0' || !(f >= lo && f <= hi))
+        throw Error("--set " + key + "=" + value + ": expected a number from " + std::to_string(lo) + " to " +
+                    std::to_string(hi));
+    return f;
+}
+
+}  // namespace
+
+void apply_setting(ViewerState& state, const std::string& key_value) {
+    const auto eq = key_value.find('=');
+    if (eq == std::string::npos || eq == 0) throw Error("--set '" + key_value + "': expected key=value");
+    const std::string key = key_value.substr(0, eq);
+    const std::string value = key_value.substr(eq + 1);
+    MaterialToggles& toggles = state.settings.toggles;
+
+    if (key == "normal_maps")
+        toggles.normal_maps = parse_on_off(key, value);
+    else if (key == "specular_maps")
+        toggles.specular_maps = parse_on_off(key, value);
+    else if (key == "diffuse_maps")
+        toggles.diffuse_maps = parse_on_off(key, value);
+    else if (key == "mode")
+        state.settings.mode = parse_mode(value);
+    else if (key == "view")
+        state.settings.view = parse_view(value);
+    else if (key == "tangents") {
+        toggles.override_tangents = value != "material";
+        if (toggles.override_tangents) toggles.tangents = parse_tangents(value);
+    } else if (key == "normal_factor")
+        state.normal_factor = parse_float(key, value, 0.0f, 100.0f);
+    else if (key == "vsync")
+        state.vsync = parse_on_off(key, value);
+    else if (key == "ui")
+        state.show_ui = parse_on_off(key, value);
+    else if (key == "animate")
+        state.lights.animate = parse_on_off(key, value);
+    else if (key == "markers")
+        state.lights.show_markers = parse_on_off(key, value);
+    else if (key == "light_radius")
+        state.lights.radius_scale = parse_float(key, value, 0.0f, 100.0f);
+    else if (key == "light_intensity")
+        state.lights.intensity_scale = parse_float(key, value, 0.0f, 100.0f);
+    else
+        throw Error("--set '" + key_value +
+                    "': unknown key (normal_maps, specular_maps, diffuse_maps, mode, view, tangents, normal_factor, "
+                    "vsync, ui, animate, markers, light_radius, light_intensity)");
+}
+
+}  // namespace lucerna::viewer

@@ -1,0 +1,35 @@
+#pragma once
+// What the viewer's interface controls, in one place: the command line (--mode, --view, --set key=value) sets the
+// starting values, the panels change them while it runs, and the frame loop reads them.
+#include <optional>
+#include <string>
+
+#include "render/render_settings.hpp"
+
+namespace lucerna::viewer {
+
+struct LightSettings {
+    int extra = 0;  // seeded point lights added to the scene's own (the shared --lights option)
+    unsigned seed = 1;
+    float radius_scale = 1.0f;
+    float intensity_scale = 1.0f;
+    bool animate = false;       // off by default so a scripted run draws exactly what `lucerna render` draws
+    float speed = 1.0f;         // radians per second of each light's little orbit
+    bool show_markers = false;  // a dot per point light and a circle for its reach (drawn with the UI)
+};
+
+struct ViewerState {
+    RenderSettings settings;
+    bool vsync = true;
+    bool show_ui = true;
+    LightSettings lights;
+    std::optional<float> normal_factor;  // --set normal_factor=F: applied to every material of each loaded scene
+};
+
+// Applies one "key=value" (the --set option). Throws lucerna::Error naming the key or value when it is not one of:
+// normal_maps, specular_maps, diffuse_maps, animate, markers = on|off; mode = forward|deferred|scene;
+// view = final|albedo|normal|specular|depth|position|lightcount; tangents = derivative|vertex|material;
+// normal_factor = F; vsync, ui = on|off; light_radius, light_intensity = F (scales).
+void apply_setting(ViewerState& state, const std::string& key_value);
+
+}  // namespace lucerna::viewer

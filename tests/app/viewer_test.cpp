@@ -1,0 +1,339 @@
+// End-to-end tests of `lucerna view`: the viewer opens a real window (GLFW/GLX) under Xvfb, draws scripted frames
+// and saves the last one; its pictures must match `lucerna render` of the same scene, size and camera.
+//
+// Tolerance: a channel difference of at most 2/255 on all but 0.5% of the pixels. Both programs run the same
+// Renderer with the same settings on the same driver (llvmpipe: Xvfb has no GPU, and the reference render is
+// pointed at Mesa's surfaceless EGL platform), so the images are expected to be identical (measured: max difference
+// 0 on llvmpipe). The allowance covers what may legitimately differ between a GLX window context and an EGL
+// context of one driver: a one-step rounding difference if a driver's blit decodes and re-encodes sRGB, and
+// derivative-based work (mip selection, screen-space tangent frames) at silhouettes and texel edges if the two
+// contexts rasterise with different tile or thread layouts. A real error (wrong camera, toggle ignored, double sRGB
+// encoding, a flipped image) changes far more than 0.5% of the pixels by far more than 2.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "assets/image_io.hpp"
+#include "support/image_compare.hpp"
+#include "support/test_support.hpp"
+
+namespace lucerna::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kTolerance = 2;
+constexpr double kFraction = 0.005;
+
+bool on_path(const std::string& program) {
+    const char* path = std::getenv("PATH");
+    std::stringstream dirs(path ? path : "/usr/bin:/bin");
+    for (std::string dir; std::getline(dirs, dir, ':');)
+        if (!dir.empty() && ::access((fs::path(dir) / program).c_str(), X_OK) == 0) return true;
+    return false;
+}
+
+// A private Xvfb for this test process (started on first use, stopped at exit). With -displayfd the server picks a
+// free display number itself, so parallel test processes never collide. Without Xvfb, an existing DISPLAY is used.
+class Display {
+public:
+    static Display& get() {
+        static Display display;
+        return display;
+    }
+    bool available() const { return !name_.empty(); }
+    bool own_server() const { return pid_ > 0; }
+    const std::string& name() const { return name_; }
+    const std::string& why_not() const { return why_not_; }
+
+    ~Display() {
+        if (pid_ > 0) {
+            ::kill(pid_, SIGTERM);
+            ::waitpid(pid_, nullptr, 0);
+        }
+    }
+
+private:
+    Display() {
+        if (on_path("Xvfb")) start_xvfb();
+        if (name_.empty()) {
+            const char* existing = std::getenv("DISPLAY");
+            if (existing && *existing) name_ = existing;
+        }
+        if (name_.empty()) {
+            why_not_ = "no X display: DISPLAY is unset and Xvfb is not installed (apt-get install xvfb)";
+            return;
+        }
+        ::setenv("DISPLAY", name_.c_str(), 1);
+    }
+
+    void start_xvfb() {
+        int fds[2];
+        if (::pipe(fds) != 0) return;
+        pid_ = ::fork();
+        if (pid_ == 0) {
+            ::close(fds[0]);
+            const int devnull = ::open("/dev/null", O_WRONLY);
+            if (devnull >= 0) ::dup2(devnull, STDERR_FILENO);  // Xvfb chatters about fonts and keymaps
+            const std::string fd = std::to_string(fds[1]);
+            ::execlp("Xvfb", "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1920x1080x24", "-nolisten", "tcp",
+                     static_cast<char*>(nullptr));
+            ::_exit(127);
+        }
+        ::close(fds[1]);
+        std::string number;
+        pollfd p{fds[0], POLLIN, 0};
+        char c = 0;
+        // The server writes its display number and a newline once it accepts connections.
+        while (::poll(&p, 1, 15000) > 0 && ::read(fds[0], &c, 1) == 1 && c != '\n') number += c;
+        ::close(fds[0]);
+        if (pid_ > 0 && !number.empty()) {
+            name_ = ":" + number;
+        } else if (pid_ > 0) {  // it did not come up: do not leave it behind
+            ::kill(pid_, SIGTERM);
+            ::waitpid(pid_, nullptr, 0);
+            pid_ = -1;
+        }
+    }
+
+    pid_t pid_ = -1;
+    std::string name_;
+    std::string why_not_;
+};
+
+std::string read_text(const fs::path& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+struct RunResult {
+    int code = -1;
+    std::string output;
+};
+
+// Runs the lucerna executable with `args` (shell words), capturing stdout and stderr.
+RunResult lucerna(const std::string& args, const fs::path& dir) {
+    const fs::path log = dir / "output.txt";
+    std::string env;
+    // The reference render uses the same driver as the Xvfb window (llvmpipe), not a GPU the machine may have.
+    if (Display::get().own_server() && args.rfind("render", 0) == 0) env = "LUCERNA_EGL=surfaceless ";
+    const std::string command = env + "'" + std::string(LUCERNA_EXE) + "' " + args + " > '" + log.string() + "' 2>&1";
+    RunResult run;
+    const int status = std::system(command.c_str());
+    run.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    run.output = read_text(log);
+    return run;
+}
+
+// Builds without the viewer (LUCERNA_BUILD_VIEWER=OFF, e.g. the asan preset) have no `view` command.
+bool viewer_built() {
+    static const bool built = lucerna("view --help", temp_dir("viewer_help")).code == 0;
+    return built;
+}
+
+#define REQUIRE_VIEWER()                                                                            \
+    do {                                                                                            \
+        if (!viewer_built()) GTEST_SKIP() << "this build has no viewer (LUCERNA_BUILD_VIEWER=OFF)"; \
+    } while (0)
+
+// Skips unless the viewer is built and there is an X display to open its window on.
+#define REQUIRE_DISPLAY()                                                          \
+    do {                                                                           \
+        REQUIRE_VIEWER();                                                          \
+        if (!Display::get().available()) GTEST_SKIP() << Display::get().why_not(); \
+    } while (0)
+
+Image load_png(const fs::path& path) {
+    Diagnostics diagnostics;
+    auto image = load_image(path.string(), diagnostics);
+    EXPECT_TRUE(image.has_value()) << path;
+    return image ? *image : Image{};
+}
+
+// Renders `scene_args` with the viewer (scripted) and with `lucerna render`, returning {viewer, window, render}.
+struct Pictures {
+    Image viewer;  // the viewer's --screenshot (its offscreen target)
+    Image window;  // the viewer's window back buffer after the blit
+    Image render;  // lucerna render
+};
+
+Pictures render_both(const std::string& name, const std::string& scene_args, const std::string& view_args,
+                     const std::string& render_args) {
+    const fs::path dir = temp_dir("viewer_" + name);
+    Pictures p;
+    const RunResult view =
+        lucerna("view " + scene_args + " --frames 3 --debug-gl " + view_args + " --screenshot '" +
+                    (dir / "view.png").string() + "' --window-screenshot '" + (dir / "window.png").string() + "'",
+                dir);
+    EXPECT_EQ(view.code, 0) << view.output;
+    const RunResult render =
+        lucerna("render " + scene_args + " -q " + render_args + " -o '" + (dir / "render.png").string() + "'", dir);
+    EXPECT_EQ(render.code, 0) << render.output;
+    if (view.code != 0 || render.code != 0) return p;
+    p.viewer = load_png(dir / "view.png");
+    p.window = load_png(dir / "window.png");
+    p.render = load_png(dir / "render.png");
+    ::testing::Test::RecordProperty(name + "_max_difference",
+                                    compare_images(p.viewer, p.render, kTolerance).max_difference);
+    ::testing::Test::RecordProperty(name + "_window_max_difference",
+                                    compare_images(p.window, p.render, kTolerance).max_difference);
+    return p;
+}
+
+void expect_matches(const std::string& name, const Pictures& p) {
+    ASSERT_FALSE(p.render.empty());
+    EXPECT_IMAGES_CLOSE(name + " viewer vs render", p.viewer, p.render, kTolerance, kFraction);
+    EXPECT_IMAGES_CLOSE(name + " window vs render", p.window, p.render, kTolerance, kFraction);
+}
+
+// Fraction of pixels that a switch changed by more than the tolerance: it must be clearly more than noise.
+void expect_changed(const std::string& name, const Image& a, const Image& b, double at_least) {
+    const auto diff = compare_images(a, b, 8);
+    EXPECT_GE(diff.fraction_over, at_least)
+        << name << ": the switch hardly changed the picture (max difference " << diff.max_difference << ")";
+}
+
+const std::string kSize = "--size 400x240";
+
+TEST(Viewer, DemoSceneMatchesRender) {
+    REQUIRE_DISPLAY();
+    const Pictures p = render_both("demo", kSize, "", "");
+    expect_matches("demo", p);
+}
+
+TEST(Viewer, SharedSceneOptionsMatchRender) {
+    REQUIRE_DISPLAY();
+    const std::string scene = kSize + " --lights 12 --seed 7 --camera 2,3,7:0,0.5,0";
+    const Pictures p = render_both("options", scene, "", "");
+    expect_matches("options", p);
+}
+
+TEST(Viewer, NormalMapToggleMatchesRender) {
+    REQUIRE_DISPLAY();
+    const Pictures on = render_both("normals_on", kSize, "--set normal_maps=on", "");
+    const Pictures off = render_both("normals_off", kSize, "--set normal_maps=off", "--no-normal-maps");
+    expect_matches("normal maps on", on);
+    expect_matches("normal maps off", off);
+    // The switch has to do something visible (the demo's brick wall has a normal map), in both programs alike.
+    expect_changed("viewer", on.viewer, off.viewer, 0.02);
+    expect_changed("render", on.render, off.render, 0.02);
+}
+
+TEST(Viewer, ModeAndDebugViewMatchRender) {
+    REQUIRE_DISPLAY();
+    const Pictures p =
+        render_both("deferred_normal", kSize, "--mode deferred --set view=normal", "--mode deferred --view normal");
+    expect_matches("deferred normal view", p);
+    const Pictures t =
+        render_both("specular_tangents", kSize, "--view specular --set tangents=vertex --set specular_maps=off",
+                    "--view specular --tangents vertex --no-specular-maps");
+    expect_matches("specular view", t);
+}
+
+TEST(Viewer, UiDrawsWithoutGlErrors) {
+    REQUIRE_DISPLAY();
+    const fs::path dir = temp_dir("viewer_ui");
+    const RunResult run = lucerna("view " + kSize + " --frames 4 --debug-gl --show-ui --set markers=on --screenshot '" +
+                                      (dir / "ui.png").string() + "'",
+                                  dir);
+    ASSERT_EQ(run.code, 0) << run.output;
+    const RunResult bare = lucerna("render " + kSize + " -q -o '" + (dir / "bare.png").string() + "'", dir);
+    ASSERT_EQ(bare.code, 0) << bare.output;
+    // With the UI shown the screenshot is the window, panels included: it must differ from the bare scene.
+    expect_changed("ui", load_png(dir / "ui.png"), load_png(dir / "bare.png"), 0.05);
+}
+
+TEST(Viewer, MissingSceneFailsAScriptedRun) {
+    REQUIRE_DISPLAY();
+    const fs::path dir = temp_dir("viewer_missing");
+    const RunResult run = lucerna("view '" + (dir / "nope.obj").string() + "' --frames 1", dir);
+    EXPECT_NE(run.code, 0);
+    EXPECT_NE(run.output.find("nope.obj"), std::string::npos) << run.output;
+}
+
+TEST(Viewer, RejectsUnknownSetting) {
+    // Options are checked before any window opens, so this needs no display.
+    REQUIRE_VIEWER();
+    const fs::path dir = temp_dir("viewer_bad_set");
+    const RunResult run = lucerna("view --frames 1 --set sparkle=on", dir);
+    EXPECT_NE(run.code, 0);
+    EXPECT_NE(run.output.find("sparkle"), std::string::npos) << run.output;
+    const RunResult bad_value = lucerna("view --frames 1 --set normal_maps=maybe", dir);
+    EXPECT_NE(bad_value.code, 0);
+    EXPECT_NE(bad_value.output.find("on or off"), std::string::npos) << bad_value.output;
+}
+
+// Waits until the file (the viewer's stdout/stderr) contains `needle` after its first `after` characters, or
+// `seconds` pass.
+bool wait_for_text(const fs::path& log, const std::string& needle, double seconds, std::size_t after = 0) {
+    for (int i = 0; i < int(seconds * 20); ++i) {
+        const std::string text = read_text(log);
+        if (text.size() > after && text.find(needle, after) != std::string::npos) return true;
+        ::usleep(50000);
+    }
+    return false;
+}
+
+TEST(Viewer, ShaderHotReloadReportsErrorsAndKeepsRunning) {
+    REQUIRE_DISPLAY();
+    const fs::path dir = temp_dir("viewer_reload");
+    const fs::path shaders = dir / "shaders";
+    fs::copy(fs::path(LUCERNA_SOURCE_DIR) / "shaders", shaders, fs::copy_options::recursive);
+    const fs::path frag = shaders / "forward.frag";
+    const std::string original = read_text(frag);
+    const fs::path log = dir / "log.txt";
+
+    const pid_t viewer = ::fork();
+    if (viewer == 0) {  // an interactive viewer (no --frames), as a person would run it while editing shaders
+        ::setenv("LUCERNA_SHADER_DIR", shaders.c_str(), 1);
+        const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        ::dup2(out, STDOUT_FILENO);
+        ::dup2(out, STDERR_FILENO);
+        ::execl(LUCERNA_EXE, LUCERNA_EXE, "view", "--size", "96x64", "--set", "ui=off", static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    ASSERT_GT(viewer, 0);
+    const bool started = wait_for_text(log, "lucerna view:", 60);
+    bool broke = false, recovered = false, alive = false;
+    if (started) {
+        write_file(frag, original + "\nthis does not compile\n");
+        broke = wait_for_text(log, "shader reload failed", 30);
+        alive = ::waitpid(viewer, nullptr, WNOHANG) == 0;
+        const std::size_t seen = read_text(log).size();  // only a reload after the fix counts
+        write_file(frag, original + "\n// edited\n");
+        recovered = wait_for_text(log, "shaders reloaded", 30, seen);
+    }
+    ::kill(viewer, SIGTERM);
+    ::waitpid(viewer, nullptr, 0);
+    const std::string output = read_text(log);
+    ASSERT_TRUE(started) << output;
+    EXPECT_TRUE(broke) << output;
+    EXPECT_NE(output.find("forward.frag"), std::string::npos) << "the error names the file:\n" << output;
+    EXPECT_TRUE(alive) << "a broken shader must not end the viewer:\n" << output;
+    EXPECT_TRUE(recovered) << output;
+}
+
+TEST(Viewer, NanosuitMatchesRender) {
+    LUCERNA_REQUIRE_ASSETS();
+    REQUIRE_DISPLAY();
+    const std::string scene = "'" + (assets_or_empty() / "nanosuit" / "nanosuit.obj").string() + "' " + kSize;
+    const Pictures on = render_both("nanosuit_on", scene, "", "");
+    const Pictures off = render_both("nanosuit_off", scene, "--set normal_maps=off", "--no-normal-maps");
+    expect_matches("nanosuit", on);
+    expect_matches("nanosuit without normal maps", off);
+    expect_changed("nanosuit viewer", on.viewer, off.viewer, 0.01);
+}
+
+}  // namespace
+}  // namespace lucerna::test
