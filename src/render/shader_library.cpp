@@ -7,7 +7,8 @@ namespace lucerna {
 
 namespace {
 std::filesystem::file_time_type newest_time(const std::vector<std::filesystem::path>& files) {
-    std::filesystem::file_time_type t{};
+    // min(), not {}: libstdc++'s file clock has its epoch in 2174, so today's file times are negative.
+    std::filesystem::file_time_type t = std::filesystem::file_time_type::min();
     for (const auto& f : files) {
         std::error_code ec;
         auto ft = std::filesystem::last_write_time(f, ec);
@@ -30,8 +31,9 @@ ShaderLibrary::Entry ShaderLibrary::build(const ProgramKey& key) const {
     }
     std::string name = key.vertex + "+" + key.fragment;
     for (const auto& d : key.defines) name += " " + d;
-    entry.program = gl::Program::build(stages, name);
+    // Stamp before compiling: an edit saved while the driver compiles must still count as newer.
     entry.newest = newest_time(entry.files);
+    entry.program = gl::Program::build(stages, name);
     return entry;
 }
 

@@ -7,10 +7,19 @@ namespace lucerna {
 TextureCache::TextureCache() = default;
 
 void TextureCache::add(const std::string& name, Image image) {
-    builtin_[name] = std::move(image);
-    textures_.erase({name, ColorSpace::Srgb});
-    textures_.erase({name, ColorSpace::Linear});
+    auto& stored = builtin_[name];
+    stored = std::move(image);
+    // Textures already made from an older image under this name are re-made in place, so materials holding a
+    // pointer to them stay valid and see the new image.
+    for (ColorSpace space : {ColorSpace::Srgb, ColorSpace::Linear})
+        if (auto it = textures_.find({name, space}); it != textures_.end()) {
+            *it->second = make(stored, space, name);
+            it->second->loaded = true;
+            if (space == ColorSpace::Linear) it->second->bump_kind = classify_bump_image(stored);
+        }
 }
+
+bool TextureCache::contains(const std::string& name) const { return builtin_.count(name) != 0; }
 
 CachedTexture TextureCache::make(const Image& image, ColorSpace space, const std::string& name) const {
     CachedTexture t;

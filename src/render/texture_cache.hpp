@@ -29,6 +29,7 @@ public:
     const CachedTexture& get(const std::string& path, ColorSpace space, Diagnostics& diagnostics);
     // Registers an in-memory image under a name ("builtin:bricks_normal"), replacing any earlier one.
     void add(const std::string& name, Image image);
+    bool contains(const std::string& name) const;  // a registered in-memory image
     std::size_t size() const { return textures_.size(); }
     float anisotropy = 8.0f;
 

@@ -8,6 +8,7 @@
 namespace lucerna {
 
 void register_builtin_textures(TextureCache& textures) {
+    if (textures.contains("builtin:bricks_diffuse")) return;  // generated once per cache
     const BrickPattern bricks{.size = 512, .rows = 8, .columns = 4, .mortar = 0.07f};
     textures.add("builtin:bricks_diffuse", make_brick_diffuse(bricks));
     textures.add("builtin:bricks_normal", make_brick_normal(bricks));
