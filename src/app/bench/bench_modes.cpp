@@ -4,14 +4,13 @@ namespace lucerna::bench {
 
 const std::vector<ModeSpec>& all_modes() {
     static const std::vector<ModeSpec> modes{
-        {"forward", "forward (1 pass)", "all point lights in one forward shader (ModeOverride::AllForward)",
+        {"forward", "all point lights in one forward shader (ModeOverride::AllForward)",
          [](RenderSettings& s) {
              s.mode = ModeOverride::AllForward;
              s.forward_multipass = false;
          },
          {0, 0.0, "the reference"}, 0, 0x1f77b4},
-        {"forward-multipass", "forward (1 pass per light)",
-         "one additive forward pass per point light (forward_multipass with AllForward)",
+        {"forward-multipass", "one additive forward pass per point light (forward_multipass with AllForward)",
          [](RenderSettings& s) {
              s.mode = ModeOverride::AllForward;
              s.forward_multipass = true;
@@ -20,7 +19,7 @@ const std::vector<ModeSpec>& all_modes() {
          // that reaches it (the parity test allows 3/255 for the demo's 6 lights). Many lights per pixel drift further;
          // such rows are flagged rather than the tolerance stretched.
          {3, 0.001, "each pass rounds into the 8-bit target: <= 3/255 on all but 0.1% of pixels"}, 1024, 0xff7f0e},
-        {"deferred", "deferred (G-buffer)", "G-buffer, instanced light volumes, compose (ModeOverride::AllDeferred)",
+        {"deferred", "G-buffer, instanced light volumes, compose (ModeOverride::AllDeferred)",
          [](RenderSettings& s) {
              s.mode = ModeOverride::AllDeferred;
              s.forward_multipass = false;

@@ -20,8 +20,7 @@ struct ImageTolerance {
 };
 
 struct ModeSpec {
-    std::string name;         // command-line name, e.g. "deferred"
-    std::string label;        // legend text
+    std::string name;         // command-line name, e.g. "deferred" (also the plot legend)
     std::string description;  // one line for --help and the report
     void (*configure)(RenderSettings&) = nullptr;
     ImageTolerance tolerance;

@@ -39,12 +39,12 @@ Image plot_frame_times(const BenchReport& report) {
     spec.subtitle = line;
     spec.x_label = "point lights";
     spec.y_label = "frame time (ms)";
-    spec.hollow_note = "hollow: image differs from forward";
+    spec.hollow_note = "hollow: differs from forward";
     static const Marker markers[] = {Marker::Circle, Marker::Square, Marker::Diamond, Marker::TriangleUp,
                                      Marker::TriangleDown};
     for (const ModeRun& m : c.modes) {
         PlotSeries series;
-        series.label = m.spec->label;
+        series.label = m.spec->name;  // as in the table
         series.colour = Colour::hex(m.spec->colour);
         series.marker = markers[(m.spec - &all_modes().front()) % 5];
         for (const ModeResult& r : report.results) {

@@ -89,7 +89,8 @@ Image render_log_log_plot(const PlotSpec& spec) {
             any_hollow = any_hollow || p.hollow;
         }
     if (x_max == 0) x_min = x_max = y_min = y_max = 1;
-    const LogAxis ax = make_axis(x_min, x_max, 1.6), ay = make_axis(y_min, y_max, 1.35);
+    const LogAxis ax = make_axis(x_min, x_max, 1.6);
+    LogAxis ay = make_axis(y_min, y_max, 1.35);
 
     // Layout: title and subtitle lines on top, y label and tick labels left, x tick labels and label below.
     std::vector<std::string> subtitle;
@@ -103,6 +104,61 @@ Image render_log_log_plot(const PlotSpec& spec) {
     const int top = 18 + line_step * int(1 + subtitle.size()) + 8;
     auto px = [&](double x) { return float(left) + float(ax.to_unit(x)) * float(right - left); };
     auto py = [&](double y) { return float(bottom) - float(ay.to_unit(y)) * float(bottom - top); };
+
+    // Legend: in the inside corner that covers the fewest drawn points (sampled along the polylines and whiskers);
+    // while every corner covers some, the y axis gets headroom (up to 1.5 decades) until the top corners are free.
+    std::vector<std::string> notes;
+    if (any_hollow && !spec.hollow_note.empty()) notes.push_back(spec.hollow_note);
+    int legend_width = 0;
+    for (const PlotSeries& s : spec.series) legend_width = std::max(legend_width, 44 + text_width(s.label, kScale));
+    for (const std::string& n : notes) legend_width = std::max(legend_width, text_width(n, kScale));
+    const int line_height = kTextHeight + 12;
+    const int lw = legend_width + 24, lh = int(spec.series.size() + notes.size()) * line_height + 12;
+    auto drawn_points = [&] {
+        std::vector<std::pair<float, float>> drawn;
+        for (const PlotSeries& s : spec.series) {
+            const PlotPoint* previous = nullptr;
+            for (const PlotPoint& p : s.points) {
+                if (!(p.x > 0) || !(p.y > 0)) continue;
+                drawn.emplace_back(px(p.x), py(p.y));
+                if (p.y_low > 0 && p.y_high > p.y_low)
+                    for (int i = 0; i <= 16; ++i)
+                        drawn.emplace_back(px(p.x), py(p.y_low) + (py(p.y_high) - py(p.y_low)) * float(i) / 16.0f);
+                if (previous)
+                    for (int i = 1; i < 64; ++i) {
+                        const float t = float(i) / 64.0f;
+                        drawn.emplace_back(px(previous->x) + (px(p.x) - px(previous->x)) * t,
+                                           py(previous->y) + (py(p.y) - py(previous->y)) * t);
+                    }
+                previous = &p;
+            }
+        }
+        return drawn;
+    };
+    const int margin = 14;
+    const std::pair<int, int> corners[] = {{left + margin, top + margin},
+                                           {right - margin - lw, top + margin},
+                                           {right - margin - lw, bottom - margin - lh},
+                                           {left + margin, bottom - margin - lh}};
+    int lx = corners[0].first, ly = corners[0].second;
+    const double data_top = ay.hi;
+    for (double headroom = 0; headroom <= 1.5 + 1e-9; headroom += 0.1) {
+        ay.hi = data_top + headroom;
+        const auto drawn = drawn_points();
+        std::size_t best = ~std::size_t(0);
+        for (const auto& [cx, cy] : corners) {
+            std::size_t covered = 0;
+            for (const auto& [dx, dy] : drawn)
+                covered += dx >= float(cx - 8) && dx <= float(cx + lw + 8) && dy >= float(cy - 8) &&
+                           dy <= float(cy + lh + 8);
+            if (covered < best) {
+                best = covered;
+                lx = cx;
+                ly = cy;
+            }
+        }
+        if (best == 0) break;
+    }
 
     // The title in a heavier weight: drawn twice, one pixel apart.
     canvas.text(left, 18, spec.title, kScale, kInk);
@@ -161,49 +217,6 @@ Image render_log_log_plot(const PlotSpec& spec) {
             if (p.x > 0 && p.y > 0) canvas.marker(px(p.x), py(p.y), s.marker, 10.0f, s.colour, p.hollow, 2.0f, kWhite);
     }
 
-    // Legend: in the inside corner that covers the fewest drawn points (sampled along the polylines and whiskers).
-    std::vector<std::string> notes;
-    if (any_hollow && !spec.hollow_note.empty()) notes.push_back(spec.hollow_note);
-    int legend_width = 0;
-    for (const PlotSeries& s : spec.series) legend_width = std::max(legend_width, 44 + text_width(s.label, kScale));
-    for (const std::string& n : notes) legend_width = std::max(legend_width, text_width(n, kScale));
-    const int line_height = kTextHeight + 12;
-    const int lw = legend_width + 24, lh = int(spec.series.size() + notes.size()) * line_height + 12;
-    std::vector<std::pair<float, float>> drawn;
-    for (const PlotSeries& s : spec.series) {
-        const PlotPoint* previous = nullptr;
-        for (const PlotPoint& p : s.points) {
-            if (!(p.x > 0) || !(p.y > 0)) continue;
-            drawn.emplace_back(px(p.x), py(p.y));
-            if (p.y_low > 0 && p.y_high > p.y_low)
-                for (int i = 0; i <= 16; ++i)
-                    drawn.emplace_back(px(p.x), py(p.y_low) + (py(p.y_high) - py(p.y_low)) * float(i) / 16.0f);
-            if (previous)
-                for (int i = 1; i < 64; ++i) {
-                    const float t = float(i) / 64.0f;
-                    drawn.emplace_back(px(previous->x) + (px(p.x) - px(previous->x)) * t,
-                                       py(previous->y) + (py(p.y) - py(previous->y)) * t);
-                }
-            previous = &p;
-        }
-    }
-    const int margin = 14;
-    const std::pair<int, int> corners[] = {{left + margin, top + margin},
-                                           {right - margin - lw, top + margin},
-                                           {right - margin - lw, bottom - margin - lh},
-                                           {left + margin, bottom - margin - lh}};
-    int lx = corners[0].first, ly = corners[0].second;
-    std::size_t best = ~std::size_t(0);
-    for (const auto& [cx, cy] : corners) {
-        std::size_t covered = 0;
-        for (const auto& [dx, dy] : drawn)
-            covered += dx >= float(cx - 8) && dx <= float(cx + lw + 8) && dy >= float(cy - 8) && dy <= float(cy + lh + 8);
-        if (covered < best) {
-            best = covered;
-            lx = cx;
-            ly = cy;
-        }
-    }
     canvas.fill_rect(lx, ly, lx + lw, ly + lh, kWhite, 0.92f);
     canvas.rect_outline(lx, ly, lx + lw, ly + lh, Colour::hex(0xbbbbbb));
     int row_y = ly + 12;
