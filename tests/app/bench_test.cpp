@@ -211,6 +211,29 @@ TEST(BenchCli, LightsPerPixelChoosesTheRadius) {
     EXPECT_LT(sets[1].at("radius").get<double>(), sets[0].at("radius").get<double>());
 }
 
+// --replot reads a run's JSON back: the same table, and the JSON it writes again equals the original.
+TEST(BenchCli, ReplotReproducesTheRun) {
+    const auto dir = temp_dir("bench_replot");
+    const CommandResult run = run_command(lucerna_exe() + " bench --quick --no-progress --size 64x36 --lights 1,4 --json '" +
+                                          (dir / "a.json").string() + "'");
+    ASSERT_EQ(run.exit_code, 0) << run.output;
+    const CommandResult replot =
+        run_command(lucerna_exe() + " bench --replot '" + (dir / "a.json").string() + "' --json '" +
+                    (dir / "b.json").string() + "' --csv '" + (dir / "b.csv").string() + "' --plot '" +
+                    (dir / "b.png").string() + "'");
+    ASSERT_EQ(replot.exit_code, 0) << replot.output;
+    EXPECT_EQ(json::parse(read_text(dir / "a.json")), json::parse(read_text(dir / "b.json")));
+    // The tables (everything from the column header on) are the same text.
+    const auto table = [](const std::string& out) { return out.substr(std::min(out.find("\nlights "), out.size())); };
+    EXPECT_EQ(table(run.output), table(replot.output));
+    EXPECT_TRUE(fs::exists(dir / "b.csv"));
+    EXPECT_TRUE(fs::exists(dir / "b.png"));
+
+    const CommandResult bad = run_command(lucerna_exe() + " bench --replot '" + (dir / "b.csv").string() + "'");
+    EXPECT_NE(bad.exit_code, 0);
+    EXPECT_NE(bad.output.find("not a lucerna bench JSON"), std::string::npos) << bad.output;
+}
+
 TEST(BenchCli, BadOptionsFailWithAMessage) {
     struct Case {
         const char* args;

@@ -40,7 +40,19 @@ std::string command_line() {
     return out.empty() ? "lucerna bench" : out;
 }
 
+void write_outputs(const bench::BenchReport& report, const bench::BenchOptions& options) {
+    std::fputs(bench::format_report(report).c_str(), stdout);
+    std::fflush(stdout);
+    if (!options.json.empty()) bench::write_text_file(options.json, bench::to_json(report));
+    if (!options.csv.empty()) bench::write_text_file(options.csv, bench::to_csv(report));
+    if (!options.plot.empty()) write_png(options.plot, bench::plot_frame_times(report));
+}
+
 int run_bench(CLI::App& cmd, bench::BenchOptions options) {
+    if (!options.replot.empty()) {
+        write_outputs(bench::report_from_json(options.replot), options);
+        return 0;
+    }
     if (options.quick) {
         if (!cmd.count("--size")) options.size = bench::QuickDefaults::size;
         if (!cmd.count("--lights")) options.lights = bench::QuickDefaults::lights;
@@ -48,13 +60,7 @@ int run_bench(CLI::App& cmd, bench::BenchOptions options) {
         if (!cmd.count("--warmup")) options.warmup = bench::QuickDefaults::warmup;
     }
     const bench::BenchConfig config = bench::make_config(options);
-    const bench::BenchReport report = bench::run_benchmark(config, command_line());
-
-    std::fputs(bench::format_report(report).c_str(), stdout);
-    std::fflush(stdout);
-    if (!config.json.empty()) bench::write_text_file(config.json, bench::to_json(report));
-    if (!config.csv.empty()) bench::write_text_file(config.csv, bench::to_csv(report));
-    if (!config.plot.empty()) write_png(config.plot, bench::plot_frame_times(report));
+    write_outputs(bench::run_benchmark(config, command_line()), options);
     return 0;
 }
 
@@ -91,6 +97,9 @@ Command add_bench_command(CLI::App& app) {
     cmd->add_option("--csv", options->csv, "write one row per mode and light count as CSV");
     cmd->add_option("--plot", options->plot, "draw frame time against light count (log-log) as a PNG");
     cmd->add_option("--save-images", options->save_images, "write each mode's checked image to this folder");
+    cmd->add_option("--replot", options->replot,
+                    "read a previous run's --json and print its table, writing --plot/--csv/--json again, without "
+                    "rendering");
     cmd->add_flag("--quick", options->quick,
                   "a small run for CI: 320x180, lights 1,16,64, 3 frames after 1 warm-up (explicit options win)");
     cmd->add_flag("--no-progress", options->no_progress, "no progress bar on stderr");

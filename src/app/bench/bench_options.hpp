@@ -25,6 +25,7 @@ struct BenchOptions {
     bool quick = false;
     bool no_progress = false;
     std::string json, csv, plot, save_images;
+    std::string replot;  // a previous run's JSON: print and write its results instead of running
 };
 
 // --quick: a configuration that runs in seconds (CI, smoke tests). Applied to every value not given explicitly.

@@ -33,9 +33,14 @@ Image plot_frame_times(const BenchReport& report) {
             most = std::max(most, r.frame_ms.count);
         }
     const std::string frames = fewest >= most ? std::to_string(most) : std::to_string(fewest) + "-" + std::to_string(most);
-    std::snprintf(line, sizeof line, "%s, %s\nmedian of %s frame%s (whiskers: min-max), commit %s",
-                  short_renderer(e.gl_renderer).c_str(), threads.c_str(), frames.c_str(), most == 1 ? "" : "s",
-                  e.commit.c_str());
+    char lights[96];
+    if (c.lights_per_pixel > 0)
+        std::snprintf(lights, sizeof lights, "radius for %.3g lights/pixel", c.lights_per_pixel);
+    else
+        std::snprintf(lights, sizeof lights, "radius %.3g x scene radius", double(c.light_radius));
+    std::snprintf(line, sizeof line, "%s, %s, commit %s\nmedian of %s frame%s (whiskers: min-max); %s",
+                  short_renderer(e.gl_renderer).c_str(), threads.c_str(), e.commit.c_str(), frames.c_str(),
+                  most == 1 ? "" : "s", lights);
     spec.subtitle = line;
     spec.x_label = "point lights";
     spec.y_label = "frame time (ms)";

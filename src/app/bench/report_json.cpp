@@ -75,12 +75,14 @@ std::string to_json(const BenchReport& report) {
             row["frame_ms"] = summary_json(r.frame_ms);
             row["frame_ms"]["samples"] = r.frame_samples_ms;
             row["gpu_ms"] = summary_json(r.gpu_ms);
-            json passes = json::object();
+            json passes = json::object(), order = json::array();
             for (const PassTimes& p : r.passes) {
                 passes[p.name] = summary_json(p.ms);
                 passes[p.name]["samples"] = p.samples_ms;
+                order.push_back(p.name);
             }
             row["gpu_ms"]["passes"] = passes;
+            row["gpu_ms"]["pass_order"] = order;  // the renderer's order (JSON objects have none)
             row["speedup_vs_forward"] = r.speedup ? json(*r.speedup) : json(nullptr);
             row["speedup_unchecked"] = r.speedup_unchecked > 0 ? json(r.speedup_unchecked) : json(nullptr);
             row["image"] = {{"hash_fnv1a64", hex64(r.image.hash)},
