@@ -1,6 +1,7 @@
 #include "support/test_support.hpp"
 
 #include <fstream>
+#include <unistd.h>
 
 #include "core/paths.hpp"
 
@@ -14,8 +15,11 @@ std::filesystem::path assets_or_empty() {
 }
 
 std::filesystem::path temp_dir(const std::string& name) {
-    auto dir = std::filesystem::temp_directory_path() / ("lucerna_test_" + name);
-    std::filesystem::remove_all(dir);
+    // One folder per process: CTest runs tests in parallel (each test in its own process), and two test runs on one
+    // machine must not share folders either.
+    auto dir = std::filesystem::temp_directory_path() / ("lucerna_test_" + name + "_" + std::to_string(::getpid()));
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
     std::filesystem::create_directories(dir);
     return dir;
 }

@@ -10,7 +10,7 @@ namespace lucerna::test {
 // The shared assets folder, or empty if it is not there.
 std::filesystem::path assets_or_empty();
 
-// A fresh temporary folder for one test (removed at exit of the test binary's process is not guaranteed).
+// A fresh, empty temporary folder for one test, private to this process.
 std::filesystem::path temp_dir(const std::string& name);
 
 // Writes text to a file, creating folders.
