@@ -14,7 +14,7 @@ void GBuffer::resize(int width, int height, const gl::Texture& depth) {
     geometry_.attach_depth(depth);
     geometry_.finish();
     lights_ = gl::Framebuffer::create("light accumulation");
-    lights_.add_color(width, height, GL_RGBA16F, "light accumulation");
+    lights_.add_color(width, height, GL_RGBA32F, "light accumulation");
     lights_.attach_depth(depth);
     lights_.finish();
 }

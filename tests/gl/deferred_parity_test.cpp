@@ -1,6 +1,6 @@
 // Forward and deferred give the same image. Tolerance: max channel difference <= 2/255 on >= 99.9% of pixels.
 // Why not 0: deferred stores albedo and specular as 8-bit sRGB and the normal as 2x16-bit octahedral, reconstructs
-// the position from 32-bit depth, and adds point lights in a 16-bit float target; each moves a channel by at most
+// the position from 32-bit depth, and adds point lights in a 32-bit float target; each moves a channel by at most
 // about one step. The 0.1% allowance covers silhouette pixels where derivative-based normals (cotangent frame) differ
 // between the 2x2 quads of the two passes' rasterisation of the same triangle.
 #include <gtest/gtest.h>
@@ -90,6 +90,19 @@ TEST_F(DeferredParity, ResizeRecreatesTheGBuffer) {
         EXPECT_EQ(d.width, w);
         EXPECT_IMAGES_CLOSE("resize_" + std::to_string(w), f, d, kTolerance, kFraction);
     }
+}
+
+// Hundreds of lights on one pixel: the light sum must not drift (a 16-bit float accumulation target did, by up to
+// 4/255 at ~150 lights per pixel; see docs/gbuffer.md).
+TEST_F(DeferredParity, HundredsOfOverlappingLightsDoNotDrift) {
+    Scene scene = make_demo_scene(assets());
+    scene.lights.erase(std::remove_if(scene.lights.begin(), scene.lights.end(),
+                                      [](const Light& l) { return l.type == Light::Type::Point; }),
+                       scene.lights.end());
+    add_random_point_lights(scene, 1024, 1);
+    const Image f = render_mode(scene, scene.camera, ModeOverride::AllForward, {}, 160, 90);
+    const Image d = render_mode(scene, scene.camera, ModeOverride::AllDeferred, {}, 160, 90);
+    EXPECT_IMAGES_CLOSE("many_lights", f, d, kTolerance, kFraction);
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ const std::vector<ModeSpec>& all_modes() {
          },
          // As tests/gl/deferred_parity_test.cpp: 8-bit sRGB albedo/specular, octahedral normals, position from
          // depth and a half-float light target each move a channel by about one step.
-         {2, 0.001, "8-bit G-buffer, float16 light sum: <= 2/255 on all but 0.1% of pixels"}, 0, 0x2ca02c},
+         {2, 0.001, "8-bit G-buffer, float32 light sum: <= 2/255 on all but 0.1% of pixels"}, 0, 0x2ca02c},
     };
     return modes;
 }
