@@ -7,6 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 jobs=$(nproc)
+scripts/format.sh --check
 
 echo "== release build"
 cmake --preset release >/dev/null

@@ -1,15 +1,14 @@
 #include "app/render_command.hpp"
 
-#include "app/command.hpp"
-#include "core/diagnostics.hpp"
-
 #include <chrono>
 #include <cstdio>
 
+#include "app/command.hpp"
+#include "core/diagnostics.hpp"
 #include "core/image.hpp"
+#include "core/paths.hpp"
 #include "gl/debug.hpp"
 #include "gl/headless_context.hpp"
-#include "core/paths.hpp"
 #include "render/renderer.hpp"
 
 namespace lucerna {

@@ -24,8 +24,8 @@ Camera choose_camera(const Scene& scene, const std::string& camera_option) {
 std::pair<int, int> parse_size(const std::string& text) {
     int w = 0, h = 0;
     char x = 0, extra = 0;
-    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w <= 0 ||
-        h <= 0 || w > 16384 || h > 16384)
+    if (std::sscanf(text.c_str(), "%d%c%d%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X') || w <= 0 || h <= 0 ||
+        w > 16384 || h > 16384)
         throw Error("--size '" + text + "': expected WIDTHxHEIGHT, e.g. 1280x720 (at most 16384 each)");
     return {w, h};
 }
@@ -45,8 +45,8 @@ ModeOverride parse_mode(const std::string& text) {
 
 ViewMode parse_view(const std::string& text) {
     static const std::pair<const char*, ViewMode> names[] = {
-        {"final", ViewMode::Final},       {"albedo", ViewMode::Albedo}, {"normal", ViewMode::Normal},
-        {"specular", ViewMode::Specular}, {"depth", ViewMode::Depth},   {"position", ViewMode::Position},
+        {"final", ViewMode::Final},          {"albedo", ViewMode::Albedo}, {"normal", ViewMode::Normal},
+        {"specular", ViewMode::Specular},    {"depth", ViewMode::Depth},   {"position", ViewMode::Position},
         {"lightcount", ViewMode::LightCount}};
     for (auto [name, mode] : names)
         if (text == name) return mode;

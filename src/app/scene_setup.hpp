@@ -10,10 +10,10 @@
 namespace lucerna {
 
 struct SceneOptions {
-    std::string scene;          // .obj or .json; empty = built-in demo
-    int lights = 0;             // extra seeded point lights
+    std::string scene;  // .obj or .json; empty = built-in demo
+    int lights = 0;     // extra seeded point lights
     unsigned seed = 1;
-    std::string camera = "";    // "" = the scene's camera (or auto), "auto", or "x,y,z:x,y,z"
+    std::string camera = "";  // "" = the scene's camera (or auto), "auto", or "x,y,z:x,y,z"
 };
 
 Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets);

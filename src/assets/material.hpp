@@ -8,10 +8,10 @@ namespace lucerna {
 
 // One texture statement (map_Kd, map_Bump, ...) with its options.
 struct TextureMap {
-    std::string name;       // as written in the MTL (after option parsing; spaces kept, backslashes turned into '/')
-    std::string path;       // resolved against the MTL's folder
-    glm::vec2 scale{1.0f};  // -s u v (tiling)
-    glm::vec2 offset{0.0f}; // -o u v
+    std::string name;        // as written in the MTL (after option parsing; spaces kept, backslashes turned into '/')
+    std::string path;        // resolved against the MTL's folder
+    glm::vec2 scale{1.0f};   // -s u v (tiling)
+    glm::vec2 offset{0.0f};  // -o u v
     float bump_multiplier = 1.0f;  // -bm (normal factor for bump/normal maps)
     bool clamp = false;            // -clamp on
     std::string imfchan;           // -imfchan r|g|b|m|l|z (kept for reporting)
@@ -43,7 +43,7 @@ struct Material {
     glm::vec2 uv_scale{1.0f};
     glm::vec2 uv_offset{0.0f};
     float normal_factor = 1.0f;
-    bool flip_green = false;      // DirectX-style (-Y) normal maps
+    bool flip_green = false;                 // DirectX-style (-Y) normal maps
     BumpKind bump_kind = BumpKind::Unknown;  // set when the normal map's image is inspected
 
     std::string file;  // MTL file and line of `newmtl` (empty/0 for built-in materials)

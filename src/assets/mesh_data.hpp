@@ -29,16 +29,16 @@ struct Bounds {
 };
 
 struct MaterialSetInfo {
-    std::uint32_t material = 0;        // index into materials
+    std::uint32_t material = 0;  // index into materials
     std::uint32_t first_triangle = 0;
     std::uint32_t triangle_count = 0;
-    std::uint32_t upper_limit = 0;     // first_triangle + triangle_count
+    std::uint32_t upper_limit = 0;  // first_triangle + triangle_count
 };
 
 struct MeshData {
     std::string source;  // file it came from ("" for generated meshes)
     std::vector<Vertex> vertices;
-    std::vector<std::uint32_t> indices;  // 3 per triangle
+    std::vector<std::uint32_t> indices;           // 3 per triangle
     std::vector<std::uint32_t> material_sets;     // upper limit per set, in triangles
     std::vector<std::uint32_t> material_set_ids;  // material index per set
     std::vector<Material> materials;

@@ -29,6 +29,8 @@ void Diagnostics::append(const Diagnostics& other) {
     items_.insert(items_.end(), other.items_.begin(), other.items_.end());
 }
 
-void Diagnostics::set_echo(bool echo) { g_echo = echo; }
+void Diagnostics::set_echo(bool echo) {
+    g_echo = echo;
+}
 
 }  // namespace lucerna

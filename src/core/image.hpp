@@ -10,7 +10,7 @@ namespace lucerna {
 struct Image {
     int width = 0;
     int height = 0;
-    int channels = 4;  // 1..4
+    int channels = 4;                  // 1..4
     std::vector<std::uint8_t> pixels;  // width * height * channels, bottom row first
 
     Image() = default;

@@ -44,7 +44,9 @@ void install_debug_output(bool echo) {
     glDebugMessageControl(GL_DONT_CARE, GL_DONT_CARE, GL_DEBUG_SEVERITY_NOTIFICATION, 0, nullptr, GL_FALSE);
 }
 
-int debug_error_count() { return g_errors; }
+int debug_error_count() {
+    return g_errors;
+}
 
 const std::string& last_debug_error() {
     std::lock_guard lock(g_mutex);

@@ -55,7 +55,9 @@ void Framebuffer::finish() {
         throw Error("internal: framebuffer incomplete (status 0x" + std::to_string(status) + ")");
 }
 
-void Framebuffer::bind() const { glBindFramebuffer(GL_FRAMEBUFFER, handle_.id()); }
+void Framebuffer::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, handle_.id());
+}
 
 Image Framebuffer::read_rgba8(int index, int width, int height) const {
     Image image(width, height, 4);

@@ -37,14 +37,30 @@ private:
 };
 
 namespace detail {
-inline void delete_buffer(GLuint id) { glDeleteBuffers(1, &id); }
-inline void delete_texture(GLuint id) { glDeleteTextures(1, &id); }
-inline void delete_framebuffer(GLuint id) { glDeleteFramebuffers(1, &id); }
-inline void delete_vertex_array(GLuint id) { glDeleteVertexArrays(1, &id); }
-inline void delete_program(GLuint id) { glDeleteProgram(id); }
-inline void delete_shader(GLuint id) { glDeleteShader(id); }
-inline void delete_query(GLuint id) { glDeleteQueries(1, &id); }
-inline void delete_sampler(GLuint id) { glDeleteSamplers(1, &id); }
+inline void delete_buffer(GLuint id) {
+    glDeleteBuffers(1, &id);
+}
+inline void delete_texture(GLuint id) {
+    glDeleteTextures(1, &id);
+}
+inline void delete_framebuffer(GLuint id) {
+    glDeleteFramebuffers(1, &id);
+}
+inline void delete_vertex_array(GLuint id) {
+    glDeleteVertexArrays(1, &id);
+}
+inline void delete_program(GLuint id) {
+    glDeleteProgram(id);
+}
+inline void delete_shader(GLuint id) {
+    glDeleteShader(id);
+}
+inline void delete_query(GLuint id) {
+    glDeleteQueries(1, &id);
+}
+inline void delete_sampler(GLuint id) {
+    glDeleteSamplers(1, &id);
+}
 }  // namespace detail
 
 // Labels an object for debuggers and GL debug messages (no-op where KHR_debug is missing).

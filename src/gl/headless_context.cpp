@@ -104,7 +104,9 @@ HeadlessContext::~HeadlessContext() {
     }
 }
 
-std::string HeadlessContext::description() const { return renderer_string() + " (" + version_string() + ")"; }
+std::string HeadlessContext::description() const {
+    return renderer_string() + " (" + version_string() + ")";
+}
 
 std::string renderer_string() {
     const auto* s = reinterpret_cast<const char*>(glGetString(GL_RENDERER));

@@ -17,7 +17,8 @@ public:
     HeadlessContext(const HeadlessContext&) = delete;
     HeadlessContext& operator=(const HeadlessContext&) = delete;
 
-    // "renderer (version)" as the driver reports it, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) (4.5 (Core Profile) Mesa 22.3.6)".
+    // "renderer (version)" as the driver reports it, e.g. "llvmpipe (LLVM 15.0.6, 256 bits) (4.5 (Core Profile)
+    // Mesa 22.3.6)".
     std::string description() const;
     const std::string& platform() const { return platform_; }  // "device" or "surfaceless"
 

@@ -44,11 +44,16 @@ std::string name_files(const std::string& log, const std::vector<std::string>& f
 
 const char* stage_name(GLenum stage) {
     switch (stage) {
-        case GL_VERTEX_SHADER: return "vertex";
-        case GL_FRAGMENT_SHADER: return "fragment";
-        case GL_COMPUTE_SHADER: return "compute";
-        case GL_GEOMETRY_SHADER: return "geometry";
-        default: return "shader";
+        case GL_VERTEX_SHADER:
+            return "vertex";
+        case GL_FRAGMENT_SHADER:
+            return "fragment";
+        case GL_COMPUTE_SHADER:
+            return "compute";
+        case GL_GEOMETRY_SHADER:
+            return "geometry";
+        default:
+            return "shader";
     }
 }
 

@@ -10,8 +10,8 @@ namespace lucerna::gl {
 
 struct ShaderStageSource {
     GLenum stage = GL_VERTEX_SHADER;
-    std::string source;                  // complete GLSL, includes resolved
-    std::vector<std::string> file_names; // #line file index -> file, for readable compile errors
+    std::string source;                   // complete GLSL, includes resolved
+    std::vector<std::string> file_names;  // #line file index -> file, for readable compile errors
 };
 
 // A linked program. Uniform locations are looked up once and cached; setters use glProgramUniform* (DSA) so the

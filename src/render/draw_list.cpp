@@ -18,8 +18,9 @@ DrawLists build_draw_lists(const Scene& scene, const glm::vec3& camera_position,
                               (mode == ModeOverride::Scene && mesh.render_mode == RenderMode::Deferred);
         for (std::size_t set = 0; set < mesh.geometry->set_count(); ++set) {
             if (mesh.geometry->set_triangle_count(set) == 0 || set >= mesh.materials.size()) continue;
-            DrawItem item{mesh.geometry.get(), set, &mesh.materials[set], model, normal_matrix,
-                          glm::length(center - camera_position)};
+            DrawItem item{mesh.geometry.get(),  set,
+                          &mesh.materials[set], model,
+                          normal_matrix,        glm::length(center - camera_position)};
             // The G-buffer has no room for emission or blending: such materials are drawn forward.
             const bool emissive = glm::any(glm::greaterThan(item.material->desc.emission, glm::vec3(0.0f)));
             if (item.material->transparent())

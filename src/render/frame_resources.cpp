@@ -12,7 +12,8 @@ void FrameResources::upload(const FrameUniforms& frame, const std::vector<PointL
     frame_ubo_.update(0, sizeof(frame), &frame);
     if (lights.size() > light_capacity_ || !light_ssbo_) {
         light_capacity_ = std::max<std::size_t>(64, std::bit_ceil(lights.size()));
-        light_ssbo_ = gl::Buffer(light_capacity_ * sizeof(PointLightGpu), nullptr, GL_DYNAMIC_STORAGE_BIT, "point lights");
+        light_ssbo_ =
+            gl::Buffer(light_capacity_ * sizeof(PointLightGpu), nullptr, GL_DYNAMIC_STORAGE_BIT, "point lights");
     }
     light_ssbo_.update(0, lights.size() * sizeof(PointLightGpu), lights.data());
 }

@@ -20,7 +20,8 @@ void GBuffer::resize(int width, int height, const gl::Texture& depth) {
 }
 
 void GBuffer::bind_textures(unsigned first_unit, const gl::Texture& depth) const {
-    for (int i = 0; i < geometry_.color_count(); ++i) glBindTextureUnit(first_unit + unsigned(i), geometry_.color(i).id());
+    for (int i = 0; i < geometry_.color_count(); ++i)
+        glBindTextureUnit(first_unit + unsigned(i), geometry_.color(i).id());
     glBindTextureUnit(first_unit + unsigned(geometry_.color_count()), depth.id());
 }
 

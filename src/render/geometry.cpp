@@ -34,7 +34,9 @@ Geometry::Geometry(const MeshData& mesh, const std::string& debug_name)
     }
 }
 
-void Geometry::bind() const { glBindVertexArray(vao_.id()); }
+void Geometry::bind() const {
+    glBindVertexArray(vao_.id());
+}
 
 void Geometry::render() const {
     bind();

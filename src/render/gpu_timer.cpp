@@ -29,7 +29,9 @@ void GpuTimer::begin(const std::string& pass) {
     slot.pending = true;
 }
 
-void GpuTimer::end() { glEndQuery(GL_TIME_ELAPSED); }
+void GpuTimer::end() {
+    glEndQuery(GL_TIME_ELAPSED);
+}
 
 std::vector<std::pair<std::string, double>> GpuTimer::resolve_now() {
     collect(slots_[std::size_t(frame_ < 0 ? 0 : frame_)], true);

@@ -23,8 +23,8 @@ Icosphere make_icosphere(int levels) {
                         glm::vec3(0, -1, t), glm::vec3(0, 1, t), glm::vec3(0, -1, -t), glm::vec3(0, 1, -t),
                         glm::vec3(t, 0, -1), glm::vec3(t, 0, 1), glm::vec3(-t, 0, -1), glm::vec3(-t, 0, 1)})
         s.vertices.push_back(glm::normalize(v));
-    s.indices = {0, 11, 5, 0, 5,  1,  0,  1,  7,  0,  7,  10, 0, 10, 11, 1, 5, 9, 5, 11, 4,  11, 10, 2,  10, 7, 6, 7, 1, 8,
-                 3, 9,  4, 3, 4,  2,  3,  2,  6,  3,  6,  8,  3, 8,  9,  4, 9, 5, 2, 4,  11, 6,  2,  10, 8,  6, 7, 9, 8, 1};
+    s.indices = {0, 11, 5, 0, 5, 1, 0, 1, 7, 0, 7, 10, 0, 10, 11, 1, 5, 9, 5, 11, 4,  11, 10, 2,  10, 7, 6, 7, 1, 8,
+                 3, 9,  4, 3, 4, 2, 3, 2, 6, 3, 6, 8,  3, 8,  9,  4, 9, 5, 2, 4,  11, 6,  2,  10, 8,  6, 7, 9, 8, 1};
     for (int level = 0; level < levels; ++level) {
         std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> midpoints;
         auto midpoint = [&](std::uint32_t a, std::uint32_t b) {
@@ -44,7 +44,8 @@ Icosphere make_icosphere(int levels) {
     }
     // Wind every face counter-clockwise seen from outside, so culling front faces leaves the far side.
     for (std::size_t i = 0; i < s.indices.size(); i += 3) {
-        const glm::vec3 a = s.vertices[s.indices[i]], b = s.vertices[s.indices[i + 1]], c = s.vertices[s.indices[i + 2]];
+        const glm::vec3 a = s.vertices[s.indices[i]], b = s.vertices[s.indices[i + 1]],
+                        c = s.vertices[s.indices[i + 2]];
         if (glm::dot(glm::cross(b - a, c - a), a + b + c) < 0.0f) std::swap(s.indices[i + 1], s.indices[i + 2]);
     }
     return s;

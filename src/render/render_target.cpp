@@ -17,6 +17,8 @@ void RenderTarget::bind() const {
     glViewport(0, 0, width_, height_);
 }
 
-Image RenderTarget::read_color() const { return framebuffer_.read_rgba8(0, width_, height_); }
+Image RenderTarget::read_color() const {
+    return framebuffer_.read_rgba8(0, width_, height_);
+}
 
 }  // namespace lucerna

@@ -38,7 +38,8 @@ void Renderer::upload_lights(const Scene& scene) {
     light_scratch_.clear();
     for (const Light& light : scene.lights)
         if (light.type == Light::Type::Point)
-            light_scratch_.push_back({glm::vec4(light.position, light.radius), glm::vec4(light.color * light.intensity, 1.0f)});
+            light_scratch_.push_back(
+                {glm::vec4(light.position, light.radius), glm::vec4(light.color * light.intensity, 1.0f)});
 }
 
 void Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {

@@ -23,7 +23,8 @@ ShaderLibrary::ShaderLibrary(std::filesystem::path root) : root_(std::move(root)
 ShaderLibrary::Entry ShaderLibrary::build(const ProgramKey& key) const {
     std::vector<gl::ShaderStageSource> stages;
     Entry entry;
-    for (auto [file, stage] : {std::pair{key.vertex, GLenum(GL_VERTEX_SHADER)}, std::pair{key.fragment, GLenum(GL_FRAGMENT_SHADER)}}) {
+    for (auto [file, stage] :
+         {std::pair{key.vertex, GLenum(GL_VERTEX_SHADER)}, std::pair{key.fragment, GLenum(GL_FRAGMENT_SHADER)}}) {
         if (file.empty()) continue;
         auto loaded = gl::load_shader_source(root_, file, stage, key.defines);
         stages.push_back(std::move(loaded.stage));

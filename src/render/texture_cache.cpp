@@ -19,20 +19,22 @@ void TextureCache::add(const std::string& name, Image image) {
         }
 }
 
-bool TextureCache::contains(const std::string& name) const { return builtin_.count(name) != 0; }
+bool TextureCache::contains(const std::string& name) const {
+    return builtin_.count(name) != 0;
+}
 
 CachedTexture TextureCache::make(const Image& image, ColorSpace space, const std::string& name) const {
     CachedTexture t;
-    t.texture = gl::Texture(gl::TextureDesc{.width = image.width,
-                                            .height = image.height,
-                                            .internal_format = space == ColorSpace::Srgb ? GLenum(GL_SRGB8_ALPHA8)
-                                                                                         : GLenum(GL_RGBA8),
-                                            .levels = 0,
-                                            .min_filter = GL_LINEAR_MIPMAP_LINEAR,
-                                            .mag_filter = GL_LINEAR,
-                                            .wrap = GL_REPEAT,
-                                            .anisotropy = anisotropy,
-                                            .debug_name = name.c_str()});
+    t.texture = gl::Texture(
+        gl::TextureDesc{.width = image.width,
+                        .height = image.height,
+                        .internal_format = space == ColorSpace::Srgb ? GLenum(GL_SRGB8_ALPHA8) : GLenum(GL_RGBA8),
+                        .levels = 0,
+                        .min_filter = GL_LINEAR_MIPMAP_LINEAR,
+                        .mag_filter = GL_LINEAR,
+                        .wrap = GL_REPEAT,
+                        .anisotropy = anisotropy,
+                        .debug_name = name.c_str()});
     t.texture.upload(image);
     t.width = image.width;
     t.height = image.height;

@@ -17,7 +17,7 @@ struct Model {
     std::shared_ptr<const Geometry> geometry;
     std::vector<Material> materials;  // by material index (material_set_ids point here)
     std::string source;
-    Diagnostics diagnostics;          // the loader's warnings for this file
+    Diagnostics diagnostics;  // the loader's warnings for this file
 };
 
 class AssetCache {

@@ -29,11 +29,11 @@ struct Mesh {
 struct Light {
     enum class Type { Directional, Point };
     Type type = Type::Point;
-    glm::vec3 position{0.0f};        // point lights
-    glm::vec3 direction{0, 1, 0};    // directional: towards the light
+    glm::vec3 position{0.0f};      // point lights
+    glm::vec3 direction{0, 1, 0};  // directional: towards the light
     glm::vec3 color{1.0f};
     float intensity = 1.0f;
-    float radius = 10.0f;            // point lights: no light beyond it
+    float radius = 10.0f;  // point lights: no light beyond it
 };
 
 struct Camera {

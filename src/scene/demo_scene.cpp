@@ -59,7 +59,8 @@ Scene make_demo_scene(AssetCache& assets) {
 
     // The room: floor and wall are one geometry (one vertex and one index buffer) with two material sets.
     MeshData room;
-    append_mesh(room, make_plane(8.0f, 8.0f, floor), glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1, 0, 0)));
+    append_mesh(room, make_plane(8.0f, 8.0f, floor),
+                glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1, 0, 0)));
     append_mesh(room, make_plane(8.0f, 4.0f, wall), glm::translate(glm::mat4(1.0f), glm::vec3(0, 2.0f, -4.0f)));
     SceneObject room_object{.name = "room"};
     room_object.mesh = assets.make_mesh(*assets.model("builtin:demo_room", room), scene.diagnostics);

@@ -62,9 +62,9 @@ MeshData make_cube(float size, const Material& material) {
     Builder b({material});
     const float h = size * 0.5f;
     // Each face: normal, and the in-plane axes u (right) and v (up) as seen from outside.
-    const glm::vec3 faces[6][3] = {{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},   {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
-                                   {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}},  {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
-                                   {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}},  {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}};
+    const glm::vec3 faces[6][3] = {{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}},  {{0, 0, -1}, {-1, 0, 0}, {0, 1, 0}},
+                                   {{1, 0, 0}, {0, 0, -1}, {0, 1, 0}}, {{-1, 0, 0}, {0, 0, 1}, {0, 1, 0}},
+                                   {{0, 1, 0}, {1, 0, 0}, {0, 0, -1}}, {{0, -1, 0}, {1, 0, 0}, {0, 0, 1}}};
     for (const auto& f : faces) {
         const glm::vec3 n = f[0], u = f[1], v = f[2];
         auto a = b.vertex((n - u - v) * h, n, {0, 0});
@@ -93,7 +93,8 @@ MeshData make_sphere(float radius, int segments, int rings, const std::vector<Ma
     for (int r = 0; r < rings; ++r) {
         const std::size_t set = std::min<std::size_t>(bands - 1, std::size_t(r) * bands / std::size_t(rings));
         for (int s = 0; s < segments; ++s) {
-            auto i0 = std::uint32_t(r * row + s), i1 = i0 + 1, i2 = i0 + std::uint32_t(row) + 1, i3 = i0 + std::uint32_t(row);
+            auto i0 = std::uint32_t(r * row + s), i1 = i0 + 1, i2 = i0 + std::uint32_t(row) + 1,
+                 i3 = i0 + std::uint32_t(row);
             if (r != 0) b.triangle(set, i0, i1, i2);
             if (r != rings - 1) b.triangle(set, i0, i2, i3);
         }

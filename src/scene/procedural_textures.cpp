@@ -12,7 +12,9 @@ void put(Image& image, int x, int y, glm::u8vec4 c) {
     p[0] = c.r, p[1] = c.g, p[2] = c.b, p[3] = c.a;
 }
 
-std::uint8_t to_byte(float v) { return std::uint8_t(std::clamp(std::lround(v * 255.0f), 0L, 255L)); }
+std::uint8_t to_byte(float v) {
+    return std::uint8_t(std::clamp(std::lround(v * 255.0f), 0L, 255L));
+}
 
 // Height of the brick field at texel (x, y): 1 on brick faces, falling to 0 in the mortar, with a bevel. Also
 // returns which brick it is so colours can vary per brick.

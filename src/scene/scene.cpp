@@ -30,7 +30,8 @@ Bounds Scene::bounds() const {
 }
 
 std::size_t Scene::point_light_count() const {
-    return std::size_t(std::count_if(lights.begin(), lights.end(), [](const Light& l) { return l.type == Light::Type::Point; }));
+    return std::size_t(
+        std::count_if(lights.begin(), lights.end(), [](const Light& l) { return l.type == Light::Type::Point; }));
 }
 
 Camera frame_bounds(const Bounds& bounds, float fov_y_degrees) {
@@ -88,7 +89,9 @@ void add_random_point_lights(Scene& scene, int count, unsigned seed) {
         glm::vec3 t(unit(rng), unit(rng), unit(rng));
         light.position = (b.min - margin) + t * (b.size() + 2.0f * margin);
         const float hue = unit(rng);
-        glm::vec3 rgb = glm::clamp(glm::abs(glm::fract(glm::vec3(hue) + glm::vec3(1.0f, 2.0f / 3.0f, 1.0f / 3.0f)) * 6.0f - 3.0f) - 1.0f, 0.0f, 1.0f);
+        glm::vec3 rgb = glm::clamp(
+            glm::abs(glm::fract(glm::vec3(hue) + glm::vec3(1.0f, 2.0f / 3.0f, 1.0f / 3.0f)) * 6.0f - 3.0f) - 1.0f, 0.0f,
+            1.0f);
         light.color = glm::mix(glm::vec3(1.0f), rgb, 0.7f);
         light.intensity = intensity;
         light.radius = radius;

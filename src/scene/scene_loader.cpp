@@ -61,8 +61,9 @@ struct Reader {
 void apply_material_override(const Reader& r, const json& j, const std::string& where, Material& m,
                              TangentMode& tangents) {
     if (!j.is_object()) r.fail(where, "expected an object of material properties");
-    r.check_keys(j, where, {"diffuse", "specular", "emission", "shininess", "opacity", "diffuse_map", "normal_map",
-                            "specular_map", "uv_scale", "uv_offset", "normal_factor", "flip_green", "tangents"});
+    r.check_keys(j, where,
+                 {"diffuse", "specular", "emission", "shininess", "opacity", "diffuse_map", "normal_map",
+                  "specular_map", "uv_scale", "uv_offset", "normal_factor", "flip_green", "tangents"});
     auto map = [&](const char* key, std::optional<TextureMap>& slot) {
         if (!j.contains(key)) return;
         if (j[key].is_null()) {
@@ -85,9 +86,12 @@ void apply_material_override(const Reader& r, const json& j, const std::string& 
     if (j.contains("flip_green")) m.flip_green = r.boolean(j["flip_green"], where + ".flip_green");
     if (j.contains("tangents")) {
         const std::string t = r.string(j["tangents"], where + ".tangents");
-        if (t == "vertex") tangents = TangentMode::Vertex;
-        else if (t == "derivative") tangents = TangentMode::Derivative;
-        else r.fail(where + ".tangents", "expected \"derivative\" or \"vertex\"");
+        if (t == "vertex")
+            tangents = TangentMode::Vertex;
+        else if (t == "derivative")
+            tangents = TangentMode::Derivative;
+        else
+            r.fail(where + ".tangents", "expected \"derivative\" or \"vertex\"");
     }
     map("diffuse_map", m.diffuse_map);
     map("normal_map", m.normal_map);
@@ -105,8 +109,9 @@ std::shared_ptr<const Model> builtin_mesh(const Reader& r, AssetCache& assets, c
 SceneObject read_object(const Reader& r, const json& j, const std::string& where, AssetCache& assets,
                         Diagnostics& diagnostics) {
     if (!j.is_object()) r.fail(where, "expected an object");
-    r.check_keys(j, where, {"name", "obj", "mesh", "translation", "position", "rotation", "scale", "render_mode",
-                            "material", "materials"});
+    r.check_keys(j, where,
+                 {"name", "obj", "mesh", "translation", "position", "rotation", "scale", "render_mode", "material",
+                  "materials"});
     SceneObject object;
     std::shared_ptr<const Model> model;
     if (j.contains("obj")) {
@@ -160,9 +165,12 @@ SceneObject read_object(const Reader& r, const json& j, const std::string& where
     }
     if (j.contains("render_mode")) {
         const std::string mode = r.string(j["render_mode"], where + ".render_mode");
-        if (mode == "forward") object.mesh.render_mode = RenderMode::Forward;
-        else if (mode == "deferred") object.mesh.render_mode = RenderMode::Deferred;
-        else r.fail(where + ".render_mode", "expected \"forward\" or \"deferred\"");
+        if (mode == "forward")
+            object.mesh.render_mode = RenderMode::Forward;
+        else if (mode == "deferred")
+            object.mesh.render_mode = RenderMode::Deferred;
+        else
+            r.fail(where + ".render_mode", "expected \"forward\" or \"deferred\"");
     }
     return object;
 }
@@ -172,9 +180,12 @@ Light read_light(const Reader& r, const json& j, const std::string& where) {
     r.check_keys(j, where, {"type", "position", "direction", "color", "intensity", "radius"});
     Light light;
     const std::string type = j.contains("type") ? r.string(j["type"], where + ".type") : "point";
-    if (type == "point") light.type = Light::Type::Point;
-    else if (type == "directional") light.type = Light::Type::Directional;
-    else r.fail(where + ".type", "expected \"point\" or \"directional\"");
+    if (type == "point")
+        light.type = Light::Type::Point;
+    else if (type == "directional")
+        light.type = Light::Type::Directional;
+    else
+        r.fail(where + ".type", "expected \"point\" or \"directional\"");
     if (j.contains("position")) light.position = r.vec3(j["position"], where + ".position");
     if (j.contains("direction")) light.direction = r.vec3(j["direction"], where + ".direction");
     if (j.contains("color")) light.color = r.vec3(j["color"], where + ".color");

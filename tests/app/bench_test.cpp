@@ -115,9 +115,9 @@ void check_csv(const fs::path& path) {
     ASSERT_EQ(lines.size(), 1u + 9u + 1u) << "header, 9 rows, final newline";
     EXPECT_TRUE(lines.back().empty());
     const std::vector<std::string> header = split(lines[0], ',');
-    for (const char* column : {"scene", "mode", "lights", "lights_per_pixel", "frame_median_ms", "gpu_median_ms",
-                               "gpu_gbuffer_median_ms", "speedup_vs_forward", "image_hash", "image_max_diff",
-                               "image_matches"})
+    for (const char* column :
+         {"scene", "mode", "lights", "lights_per_pixel", "frame_median_ms", "gpu_median_ms", "gpu_gbuffer_median_ms",
+          "speedup_vs_forward", "image_hash", "image_max_diff", "image_matches"})
         EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
     const auto col = [&](const char* name) {
         return std::size_t(std::find(header.begin(), header.end(), name) - header.begin());
@@ -157,9 +157,9 @@ void check_plot(const fs::path& path) {
 // The CI smoke run: one --quick run (seconds on llvmpipe), every output checked.
 TEST(BenchCli, QuickRunWritesTableJsonCsvAndPlot) {
     const auto dir = temp_dir("bench_quick");
-    const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress --json '" +
-                                        (dir / "out.json").string() + "' --csv '" + (dir / "out.csv").string() +
-                                        "' --plot '" + (dir / "out.png").string() + "'");
+    const CommandResult r =
+        run_command(lucerna_exe() + " bench --quick --no-progress --json '" + (dir / "out.json").string() +
+                    "' --csv '" + (dir / "out.csv").string() + "' --plot '" + (dir / "out.png").string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     {
         SCOPED_TRACE("table");
@@ -200,9 +200,9 @@ TEST(BenchCli, LightLimitSkipsMultipassAndModesKeepRegistryOrder) {
 
 TEST(BenchCli, LightsPerPixelChoosesTheRadius) {
     const auto dir = temp_dir("bench_per_pixel");
-    const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress --size 160x90 --lights 16,64 " +
-                                        "--modes forward,deferred --lights-per-pixel 2 --json '" +
-                                        (dir / "out.json").string() + "'");
+    const CommandResult r =
+        run_command(lucerna_exe() + " bench --quick --no-progress --size 160x90 --lights 16,64 " +
+                    "--modes forward,deferred --lights-per-pixel 2 --json '" + (dir / "out.json").string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     const json j = json::parse(read_text(dir / "out.json"));
     const json& sets = j.at("light_sets");
@@ -214,13 +214,13 @@ TEST(BenchCli, LightsPerPixelChoosesTheRadius) {
 // --replot reads a run's JSON back: the same table, and the JSON it writes again equals the original.
 TEST(BenchCli, ReplotReproducesTheRun) {
     const auto dir = temp_dir("bench_replot");
-    const CommandResult run = run_command(lucerna_exe() + " bench --quick --no-progress --size 64x36 --lights 1,4 --json '" +
-                                          (dir / "a.json").string() + "'");
+    const CommandResult run =
+        run_command(lucerna_exe() + " bench --quick --no-progress --size 64x36 --lights 1,4 --json '" +
+                    (dir / "a.json").string() + "'");
     ASSERT_EQ(run.exit_code, 0) << run.output;
-    const CommandResult replot =
-        run_command(lucerna_exe() + " bench --replot '" + (dir / "a.json").string() + "' --json '" +
-                    (dir / "b.json").string() + "' --csv '" + (dir / "b.csv").string() + "' --plot '" +
-                    (dir / "b.png").string() + "'");
+    const CommandResult replot = run_command(lucerna_exe() + " bench --replot '" + (dir / "a.json").string() +
+                                             "' --json '" + (dir / "b.json").string() + "' --csv '" +
+                                             (dir / "b.csv").string() + "' --plot '" + (dir / "b.png").string() + "'");
     ASSERT_EQ(replot.exit_code, 0) << replot.output;
     EXPECT_EQ(json::parse(read_text(dir / "a.json")), json::parse(read_text(dir / "b.json")));
     // The tables (everything from the column header on) are the same text.
@@ -239,10 +239,9 @@ TEST(BenchCli, BadOptionsFailWithAMessage) {
         const char* args;
         const char* message;
     };
-    for (const Case& c : {Case{"--modes forward,tiledx", "unknown mode 'tiledx'"},
-                          Case{"--lights 0,16", "out of range"},
-                          Case{"--size 12", "--size"},
-                          Case{"--frames 0", "--frames"}}) {
+    for (const Case& c :
+         {Case{"--modes forward,tiledx", "unknown mode 'tiledx'"}, Case{"--lights 0,16", "out of range"},
+          Case{"--size 12", "--size"}, Case{"--frames 0", "--frames"}}) {
         const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress " + c.args);
         EXPECT_NE(r.exit_code, 0) << c.args;
         EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << ":\n" << r.output;

@@ -1,6 +1,5 @@
 // The lucerna executable end to end: `render` writes a PNG, bad input gives a clear error and a non-zero exit.
 #include <gtest/gtest.h>
-
 #include <stb_image.h>
 
 #include "support/test_support.hpp"
@@ -33,8 +32,9 @@ TEST(RenderCli, EveryModeAndViewRuns) {
     for (const char* mode : {"forward", "deferred", "scene"})
         for (const char* view : {"final", "albedo", "normal", "specular", "depth", "position", "lightcount"}) {
             const auto out = dir / (std::string(mode) + "_" + view + ".png");
-            const CommandResult r = run_command(lucerna_exe() + " render -q --size 32x32 --lights 8 --debug-gl --mode " +
-                                                mode + " --view " + view + " -o '" + out.string() + "'");
+            const CommandResult r =
+                run_command(lucerna_exe() + " render -q --size 32x32 --lights 8 --debug-gl --mode " + mode +
+                            " --view " + view + " -o '" + out.string() + "'");
             EXPECT_EQ(r.exit_code, 0) << mode << " " << view << ": " << r.output;
             EXPECT_EQ(png_info(out).width, 32);
         }
@@ -42,8 +42,9 @@ TEST(RenderCli, EveryModeAndViewRuns) {
 
 TEST(RenderCli, ObjFileWithOptionsRenders) {
     const auto dir = temp_dir("cli_obj");
-    write_file(dir / "quad.obj", "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
-                                 "usemtl red\nf 1/1 2/2 3/3 4/4\n");
+    write_file(dir / "quad.obj",
+               "mtllib quad.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+               "usemtl red\nf 1/1 2/2 3/3 4/4\n");
     write_file(dir / "quad.mtl", "newmtl red\nKd 1 0 0\nKs 0.5 0.5 0.5\nNs 32\n");
     const auto out = dir / "quad.png";
     const CommandResult r =
@@ -98,8 +99,9 @@ TEST(RenderCli, UnwritableOutputIsAnError) {
 
 TEST(InfoCli, JsonListsSetsOfAGeneratedObj) {
     const auto dir = temp_dir("cli_info");
-    write_file(dir / "two.obj", "mtllib two.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nusemtl a\nf 1 2 3\nusemtl b\nf 2 4 3\n"
-                                "usemtl a\nf 1 3 2\n");
+    write_file(dir / "two.obj",
+               "mtllib two.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nusemtl a\nf 1 2 3\nusemtl b\nf 2 4 3\n"
+               "usemtl a\nf 1 3 2\n");
     write_file(dir / "two.mtl", "newmtl a\nKd 1 0 0\nnewmtl b\nKd 0 1 0\n");
     const CommandResult r = run_command(lucerna_exe() + " info --json '" + (dir / "two.obj").string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.output;

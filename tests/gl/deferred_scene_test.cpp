@@ -47,7 +47,8 @@ TEST_F(DeferredScene, ForwardMeshBehindDeferredIsOccluded) {
 }
 
 TEST_F(DeferredScene, TransparentQuadOverDeferredMeshBlends) {
-    const Image image = render(two_planes(0.5f, RenderMode::Deferred, 0.5f), camera_looking_at_origin(6.0f), {}, 64, 64);
+    const Image image =
+        render(two_planes(0.5f, RenderMode::Deferred, 0.5f), camera_looking_at_origin(6.0f), {}, 64, 64);
     // 50% green over red in linear light: (0.5, 0.5, 0) -> sRGB 188.
     const int expected = to_srgb_byte(0.5);
     EXPECT_NEAR(centre(image)[0], expected, 2);

@@ -41,8 +41,12 @@ TEST_F(GlWrappers, MoveAssignmentDeletesTheOldObject) {
 TEST_F(GlWrappers, TextureMipLevelsAndUpload) {
     EXPECT_EQ(gl::Texture::full_mip_levels(1024, 512), 11);
     EXPECT_EQ(gl::Texture::full_mip_levels(1, 1), 1);
-    gl::Texture t(gl::TextureDesc{.width = 16, .height = 8, .internal_format = GL_SRGB8_ALPHA8, .levels = 0,
-                                  .min_filter = GL_LINEAR_MIPMAP_LINEAR, .anisotropy = 8.0f});
+    gl::Texture t(gl::TextureDesc{.width = 16,
+                                  .height = 8,
+                                  .internal_format = GL_SRGB8_ALPHA8,
+                                  .levels = 0,
+                                  .min_filter = GL_LINEAR_MIPMAP_LINEAR,
+                                  .anisotropy = 8.0f});
     Image image(16, 8, 4);
     t.upload(image);
     GLint levels = 0;

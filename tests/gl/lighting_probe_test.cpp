@@ -108,7 +108,8 @@ TEST_F(LightingProbe, PointLightReachesNothingBeyondItsRadius) {
     plane.material.diffuse = glm::vec3(0.8f);
     plane.material.specular = glm::vec3(0.3f);
     plane.light_radius = 1.6f;  // the plane corner is ~1.9 from the light: some pixels out of reach
-    const Image image = render(plane.scene("probe_radius"), camera_looking_at_origin(kDistance, kFov), {}, kSize, kSize);
+    const Image image =
+        render(plane.scene("probe_radius"), camera_looking_at_origin(kDistance, kFov), {}, kSize, kSize);
     expect_probes_match(image, plane, 2, "radius");
 }
 
@@ -144,7 +145,8 @@ TEST_F(LightingProbe, TiltedNormalMapShadesLikeTiltedNormal) {
             settings.toggles.override_tangents = true;
             settings.toggles.tangents = mode;
             const std::string what = std::string(c.name) + (mode == TangentMode::Vertex ? "_vertex" : "_derivative");
-            const Image image = render(plane.scene(what), camera_looking_at_origin(kDistance, kFov), settings, kSize, kSize);
+            const Image image =
+                render(plane.scene(what), camera_looking_at_origin(kDistance, kFov), settings, kSize, kSize);
             expect_probes_match(image, plane, 2, what);
             // The tilt is visible: the untilted expectation is far off somewhere.
             LitPlane flat = plane;

@@ -57,7 +57,8 @@ TEST_F(MaterialInvariants, FlatNormalMapEqualsNoNormalMap) {
         settings.toggles.tangents = mode;
         const Image a = render_plane(plain, settings);
         const Image b = render_plane(mapped, settings);
-        EXPECT_IMAGES_CLOSE(mode == TangentMode::Vertex ? "flat_normal_vertex" : "flat_normal_derivative", a, b, 2, 0.0);
+        EXPECT_IMAGES_CLOSE(mode == TangentMode::Vertex ? "flat_normal_vertex" : "flat_normal_derivative", a, b, 2,
+                            0.0);
     }
 }
 
@@ -158,7 +159,8 @@ TEST_F(MaterialInvariants, MaterialUniformsAreSetOncePerMaterialRun) {
     const Mesh& mesh = scene.objects[0].mesh;
     const GpuMaterial* a = &mesh.materials[0];
     const GpuMaterial* b = &mesh.materials[1];
-    std::vector<DrawItem> items = {{mesh.geometry.get(), 0, a}, {mesh.geometry.get(), 0, a}, {mesh.geometry.get(), 1, b}};
+    std::vector<DrawItem> items = {
+        {mesh.geometry.get(), 0, a}, {mesh.geometry.get(), 0, a}, {mesh.geometry.get(), 1, b}};
     renderer().resize(32, 32);
     renderer().target().bind();  // a surfaceless context has no default framebuffer to draw into
     const gl::Program& program = renderer().shaders().get({"mesh.vert", "forward.frag", {}});

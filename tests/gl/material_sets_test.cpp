@@ -19,8 +19,8 @@ TEST_F(MaterialSets, TwoMaterialQuadShowsEachMaterialOnItsHalf) {
     EXPECT_EQ(quad.material_sets[1], 4u);
     Scene scene = single_mesh_scene("two_material_quad", quad);
     scene.ambient = glm::vec3(1.0f);  // unlit: colour = albedo
-    const Image image = render(scene, camera_looking_at_origin(2.0f / std::tan(glm::radians(15.0f)) * 0.5f, 30.0f),
-                               {}, 64, 64);
+    const Image image =
+        render(scene, camera_looking_at_origin(2.0f / std::tan(glm::radians(15.0f)) * 0.5f, 30.0f), {}, 64, 64);
     const Rgb left = mean_rgb(image, 4, 4, 27, 59);
     const Rgb right = mean_rgb(image, 36, 4, 59, 59);
     EXPECT_NEAR(left.r, 255, 1);
@@ -38,7 +38,8 @@ TEST_F(MaterialSets, MergedMeshesStayGroupedByMaterial) {
     // Three materials (a, b, a' as separate entries) -> three contiguous sets covering all triangles in order.
     ASSERT_EQ(mesh.material_sets.size(), 3u);
     EXPECT_EQ(mesh.material_sets.back(), mesh.triangle_count());
-    for (std::size_t i = 1; i < mesh.material_sets.size(); ++i) EXPECT_LT(mesh.material_sets[i - 1], mesh.material_sets[i]);
+    for (std::size_t i = 1; i < mesh.material_sets.size(); ++i)
+        EXPECT_LT(mesh.material_sets[i - 1], mesh.material_sets[i]);
 }
 
 }  // namespace

@@ -21,7 +21,8 @@ protected:
     static std::string cube_scene(const std::string& material, const std::string& mode = "forward") {
         return R"({"camera": {"eye": [1.5, 1.2, 2.5], "target": [0, 0, 0]}, "ambient": 0.05,
                    "lights": [{"type": "point", "position": [1, 1.5, 1.5], "radius": 6, "intensity": 1.5}],
-                   "objects": [{"mesh": "cube", "render_mode": ")" + mode + R"(", "material": )" + material + "}]}";
+                   "objects": [{"mesh": "cube", "render_mode": ")" +
+               mode + R"(", "material": )" + material + "}]}";
     }
 };
 
@@ -53,8 +54,10 @@ TEST_F(SceneFile, RenderModePerObjectIsRead) {
 }
 
 TEST_F(SceneFile, DeferredCubeFromFileEqualsForward) {
-    const Scene f = load("cube_f", cube_scene(R"({"normal_map": "builtin:bricks_normal", "specular": 0.5})", "forward"));
-    const Scene d = load("cube_d", cube_scene(R"({"normal_map": "builtin:bricks_normal", "specular": 0.5})", "deferred"));
+    const Scene f =
+        load("cube_f", cube_scene(R"({"normal_map": "builtin:bricks_normal", "specular": 0.5})", "forward"));
+    const Scene d =
+        load("cube_d", cube_scene(R"({"normal_map": "builtin:bricks_normal", "specular": 0.5})", "deferred"));
     EXPECT_IMAGES_CLOSE("scene_cube_modes", render(f, f.camera), render(d, d.camera), 2, 0.001);
 }
 

@@ -1,5 +1,7 @@
 // Shader files: #include resolution with file names in errors, and hot reload that keeps the old program when the
 // new source does not compile.
+#include "render/shader_library.hpp"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -8,7 +10,6 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "gl/shader_source.hpp"
-#include "render/shader_library.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/test_support.hpp"
 
@@ -31,7 +32,9 @@ TEST_F(ShaderFiles, IncludesResolveRelativeToTheIncludingFile) {
     const auto dir = temp_dir("shader_include");
     write_file(dir / "lib/colour.glsl", "vec4 colour() { return vec4(1.0); }\n");
     write_file(dir / "lib/outer.glsl", "#include \"colour.glsl\"\n");
-    write_file(dir / "main.frag", "#include \"lib/outer.glsl\"\n#include \"lib/colour.glsl\"\nout vec4 o;\nvoid main() { o = colour(); }\n");
+    write_file(
+        dir / "main.frag",
+        "#include \"lib/outer.glsl\"\n#include \"lib/colour.glsl\"\nout vec4 o;\nvoid main() { o = colour(); }\n");
     const auto source = gl::load_shader_source(dir, "main.frag", GL_FRAGMENT_SHADER, {"FOO 1"});
     EXPECT_EQ(source.dependencies.size(), 3u);  // colour.glsl once: included files have #pragma once semantics
     EXPECT_EQ(source.stage.source.rfind("#version 450 core\n#define FOO 1\n", 0), 0u);

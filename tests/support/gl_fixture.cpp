@@ -29,8 +29,12 @@ void GlTest::TearDown() {
     EXPECT_EQ(gl::debug_error_count(), 0) << "GL debug output reported an error: " << gl::last_debug_error();
 }
 
-AssetCache& GlTest::assets() { return state().assets; }
-Renderer& GlTest::renderer() { return state().renderer; }
+AssetCache& GlTest::assets() {
+    return state().assets;
+}
+Renderer& GlTest::renderer() {
+    return state().renderer;
+}
 
 Image GlTest::render(const Scene& scene, const Camera& camera, const RenderSettings& settings, int width, int height) {
     Renderer& r = renderer();

@@ -42,7 +42,8 @@ std::string save_for_inspection(const std::string& name, const Image& a, const I
     if (a.width == b.width && a.height == b.height && a.channels == b.channels) {
         Image diff = a;
         for (std::size_t i = 0; i < diff.pixels.size(); ++i)
-            diff.pixels[i] = (i % 4 == 3) ? 255 : std::uint8_t(std::min(255, 16 * std::abs(int(a.pixels[i]) - int(b.pixels[i]))));
+            diff.pixels[i] =
+                (i % 4 == 3) ? 255 : std::uint8_t(std::min(255, 16 * std::abs(int(a.pixels[i]) - int(b.pixels[i]))));
         write_png((dir / (safe + "_diff.png")).string(), diff);
     }
     return std::filesystem::absolute(dir).string();
@@ -53,7 +54,9 @@ double srgb_encode(double c) {
     return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055;
 }
 
-int to_srgb_byte(double linear) { return int(std::lround(srgb_encode(linear) * 255.0)); }
+int to_srgb_byte(double linear) {
+    return int(std::lround(srgb_encode(linear) * 255.0));
+}
 
 double srgb_byte_to_linear(int byte) {
     const double c = byte / 255.0;

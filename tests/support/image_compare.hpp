@@ -8,8 +8,8 @@
 namespace lucerna::test {
 
 struct ImageDiff {
-    int max_difference = 0;       // largest |a - b| over all pixels and RGB channels (0..255)
-    double fraction_over = 0.0;   // fraction of pixels with a channel difference above the tolerance
+    int max_difference = 0;      // largest |a - b| over all pixels and RGB channels (0..255)
+    double fraction_over = 0.0;  // fraction of pixels with a channel difference above the tolerance
     std::size_t pixels_over = 0;
 };
 
@@ -32,11 +32,10 @@ Rgb mean_rgb(const Image& image, int x0, int y0, int x1, int y1);
 }  // namespace lucerna::test
 
 // Expects images equal within `tol` per channel on all but `fraction` of the pixels.
-#define EXPECT_IMAGES_CLOSE(name, a, b, tol, fraction)                                                       \
-    do {                                                                                                     \
-        auto diff_ = ::lucerna::test::compare_images((a), (b), (tol));                                      \
-        EXPECT_LE(diff_.fraction_over, (fraction))                                                           \
-            << (name) << ": " << diff_.pixels_over << " pixels differ by more than " << (tol)                 \
-            << "/255 (max " << diff_.max_difference << "); images in "                                       \
-            << ::lucerna::test::save_for_inspection((name), (a), (b));                                       \
+#define EXPECT_IMAGES_CLOSE(name, a, b, tol, fraction)                                                            \
+    do {                                                                                                          \
+        auto diff_ = ::lucerna::test::compare_images((a), (b), (tol));                                            \
+        EXPECT_LE(diff_.fraction_over, (fraction))                                                                \
+            << (name) << ": " << diff_.pixels_over << " pixels differ by more than " << (tol) << "/255 (max "     \
+            << diff_.max_difference << "); images in " << ::lucerna::test::save_for_inspection((name), (a), (b)); \
     } while (0)

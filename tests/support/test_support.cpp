@@ -1,7 +1,8 @@
 #include "support/test_support.hpp"
 
-#include <fstream>
 #include <unistd.h>
+
+#include <fstream>
 
 #include "core/paths.hpp"
 
@@ -32,9 +33,10 @@ void write_file(const std::filesystem::path& path, const std::string& text) {
 
 }  // namespace lucerna::test
 
+#include <sys/wait.h>
+
 #include <array>
 #include <cstdio>
-#include <sys/wait.h>
 
 namespace lucerna::test {
 

@@ -8,7 +8,9 @@
 
 namespace {
 
-glm::dvec2 oct_sign(glm::dvec2 v) { return {v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0}; }
+glm::dvec2 oct_sign(glm::dvec2 v) {
+    return {v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0};
+}
 
 glm::dvec2 encode_normal(glm::dvec3 n) {
     n /= std::abs(n.x) + std::abs(n.y) + std::abs(n.z);
@@ -68,7 +70,8 @@ TEST(GBufferEncoding, ShininessIn16BitsIsWithinThreeHundredths) {
     for (double s : {1.0, 8.0, 32.0, 96.078431, 500.0, 2048.0}) {
         const double q = std::floor(std::clamp(s / 2048.0, 0.0, 1.0) * 65535.0 + 0.5);
         const double hi = std::floor(q / 256.0), lo = q - hi * 256.0;
-        const double decoded = (std::round(hi / 255.0 * 255.0) * 256.0 + std::round(lo / 255.0 * 255.0)) / 65535.0 * 2048.0;
+        const double decoded =
+            (std::round(hi / 255.0 * 255.0) * 256.0 + std::round(lo / 255.0 * 255.0)) / 65535.0 * 2048.0;
         EXPECT_NEAR(decoded, s, 2048.0 / 65535.0 / 2 + 1e-9);
     }
 }

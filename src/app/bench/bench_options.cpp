@@ -45,7 +45,8 @@ BenchConfig make_config(const BenchOptions& options) {
         config.modes.push_back(run);
     }
     // Registry order, so tables and plots list modes alike whatever order they were given in.
-    std::sort(config.modes.begin(), config.modes.end(), [](const ModeRun& a, const ModeRun& b) { return a.spec < b.spec; });
+    std::sort(config.modes.begin(), config.modes.end(),
+              [](const ModeRun& a, const ModeRun& b) { return a.spec < b.spec; });
 
     if (!(options.light_radius > 0.0f) || options.light_radius > 100.0f)
         throw Error("--light-radius must be in (0, 100] (a multiple of the scene's bounding-sphere radius)");

@@ -17,11 +17,11 @@ struct BenchOptions {
     std::string size = "1280x720";
     int frames = 60;
     int warmup = 10;
-    double max_seconds = 0;        // > 0: per light count, stop timing after this long (once min_frames are in)
+    double max_seconds = 0;  // > 0: per light count, stop timing after this long (once min_frames are in)
     int min_frames = 3;
-    float light_radius = 0.5f;     // x the scene's bounding-sphere radius (add_random_point_lights' default)
-    double lights_per_pixel = 0;   // > 0: choose the radius per light count for this average instead
-    int max_lights_multipass = -1; // -1: the mode's default; 0: no limit
+    float light_radius = 0.5f;      // x the scene's bounding-sphere radius (add_random_point_lights' default)
+    double lights_per_pixel = 0;    // > 0: choose the radius per light count for this average instead
+    int max_lights_multipass = -1;  // -1: the mode's default; 0: no limit
     bool quick = false;
     bool no_progress = false;
     std::string json, csv, plot, save_images;

@@ -32,7 +32,8 @@ Image plot_frame_times(const BenchReport& report) {
             fewest = std::min(fewest, r.frame_ms.count);
             most = std::max(most, r.frame_ms.count);
         }
-    const std::string frames = fewest >= most ? std::to_string(most) : std::to_string(fewest) + "-" + std::to_string(most);
+    const std::string frames =
+        fewest >= most ? std::to_string(most) : std::to_string(fewest) + "-" + std::to_string(most);
     char lights[96];
     if (c.lights_per_pixel > 0)
         std::snprintf(lights, sizeof lights, "radius for %.3g lights/pixel", c.lights_per_pixel);
@@ -54,8 +55,8 @@ Image plot_frame_times(const BenchReport& report) {
         series.marker = markers[(m.spec - &all_modes().front()) % 5];
         for (const ModeResult& r : report.results) {
             if (r.mode != m.spec || r.skipped) continue;
-            series.points.push_back({double(r.lights), r.frame_ms.median, r.frame_ms.min, r.frame_ms.max,
-                                     !r.image.matches});
+            series.points.push_back(
+                {double(r.lights), r.frame_ms.median, r.frame_ms.min, r.frame_ms.max, !r.image.matches});
         }
         spec.series.push_back(std::move(series));
     }

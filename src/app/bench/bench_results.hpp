@@ -15,10 +15,10 @@ namespace lucerna::bench {
 // The seeded lights of one light count and how many of them reach a visible pixel on average.
 struct LightSet {
     int lights = 0;
-    float radius = 0;                // world units, every light
-    double lights_per_pixel = 0;     // average over covered pixels
+    float radius = 0;             // world units, every light
+    double lights_per_pixel = 0;  // average over covered pixels
     int max_lights_per_pixel = 0;
-    double covered_fraction = 0;     // covered pixels / all pixels
+    double covered_fraction = 0;  // covered pixels / all pixels
 };
 
 struct PassTimes {
@@ -32,17 +32,17 @@ struct ModeResult {
     int lights = 0;
     bool skipped = false;  // above the mode's light limit
     std::vector<double> frame_samples_ms;
-    Summary frame_ms;                 // wall time of render() + glFinish()
-    Summary gpu_ms;                   // sum of the passes' GL_TIME_ELAPSED
-    std::vector<PassTimes> passes;    // in the order the renderer issues them
+    Summary frame_ms;               // wall time of render() + glFinish()
+    Summary gpu_ms;                 // sum of the passes' GL_TIME_ELAPSED
+    std::vector<PassTimes> passes;  // in the order the renderer issues them
     ImageCheck image;
-    std::optional<double> speedup;    // reference median / this median, only where the image matches
-    double speedup_unchecked = 0;     // the same ratio regardless of the image (JSON only)
+    std::optional<double> speedup;  // reference median / this median, only where the image matches
+    double speedup_unchecked = 0;   // the same ratio regardless of the image (JSON only)
 };
 
 struct SceneInfo {
-    std::string label;        // "demo" or the file name
-    std::string path;         // as given, "" for the demo
+    std::string label;  // "demo" or the file name
+    std::string path;   // as given, "" for the demo
     std::size_t objects = 0;
     std::size_t triangles = 0;
     float bounds_radius = 0;

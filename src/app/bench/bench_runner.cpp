@@ -44,7 +44,8 @@ Frame timed_frame(Renderer& renderer, const Scene& scene, const Camera& camera, 
 void record(ModeResult& result, const Frame& frame) {
     result.frame_samples_ms.push_back(frame.wall_ms);
     for (const auto& [name, ms] : frame.passes) {
-        auto it = std::find_if(result.passes.begin(), result.passes.end(), [&](const PassTimes& p) { return p.name == name; });
+        auto it = std::find_if(result.passes.begin(), result.passes.end(),
+                               [&](const PassTimes& p) { return p.name == name; });
         if (it == result.passes.end()) it = result.passes.insert(result.passes.end(), PassTimes{name, {}, {}});
         it->samples_ms.push_back(ms);
     }
@@ -61,8 +62,8 @@ void summarize(ModeResult& result) {
 }
 
 std::string image_name(const std::string& dir, const BenchConfig& config, const ModeSpec& mode, int lights) {
-    return (std::filesystem::path(dir) /
-            (config.scene_label + "_" + std::to_string(lights) + "_" + mode.name + ".png")).string();
+    return (std::filesystem::path(dir) / (config.scene_label + "_" + std::to_string(lights) + "_" + mode.name + ".png"))
+        .string();
 }
 
 }  // namespace
@@ -157,14 +158,16 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
             }
             result.image = check_image(image, reference_image, m.spec->tolerance);
             result.image.reference = m.spec == &reference;
-            if (!config.save_images.empty() && m.spec != &reference) write_png(image_name(config.save_images, config, *m.spec, n), image);
+            if (!config.save_images.empty() && m.spec != &reference)
+                write_png(image_name(config.save_images, config, *m.spec, n), image);
             progress.step(what + " (check)");
             results.push_back(std::move(result));
         }
 
         // Timing, interleaved: warm-up rounds first, then the measured ones; with --max-seconds whole rounds stop
         // once this light count has run that long and every mode has --min-frames samples.
-        const long modes_here = long(std::count_if(results.begin(), results.end(), [](const ModeResult& r) { return !r.skipped; }));
+        const long modes_here =
+            long(std::count_if(results.begin(), results.end(), [](const ModeResult& r) { return !r.skipped; }));
         for (int round = 0; round < config.warmup + config.frames; ++round) {
             const int measured = round - config.warmup;
             if (config.max_seconds > 0 && measured >= config.min_frames &&

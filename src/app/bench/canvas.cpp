@@ -57,8 +57,12 @@ void Canvas::fill_rect(int x0, int y0, int x1, int y1, Colour c, float alpha) {
         for (int x = std::max(0, x0); x < std::min(width_, x1); ++x) blend(x, y, c, alpha);
 }
 
-void Canvas::hline(int x0, int x1, int y, Colour c, float alpha) { fill_rect(std::min(x0, x1), y, std::max(x0, x1) + 1, y + 1, c, alpha); }
-void Canvas::vline(int x, int y0, int y1, Colour c, float alpha) { fill_rect(x, std::min(y0, y1), x + 1, std::max(y0, y1) + 1, c, alpha); }
+void Canvas::hline(int x0, int x1, int y, Colour c, float alpha) {
+    fill_rect(std::min(x0, x1), y, std::max(x0, x1) + 1, y + 1, c, alpha);
+}
+void Canvas::vline(int x, int y0, int y1, Colour c, float alpha) {
+    fill_rect(x, std::min(y0, y1), x + 1, std::max(y0, y1) + 1, c, alpha);
+}
 
 void Canvas::rect_outline(int x0, int y0, int x1, int y1, Colour c) {
     hline(x0, x1, y0, c);
@@ -90,14 +94,18 @@ void Canvas::marker(float x, float y, Marker shape, float size, Colour fill, boo
     auto sdf = [&](float px, float py) -> float {
         const float dx = px - x, dy = py - y;
         switch (shape) {
-            case Marker::Circle: return std::sqrt(dx * dx + dy * dy) - r;
-            case Marker::Square: return std::max(std::abs(dx), std::abs(dy)) - r * 0.85f;
-            case Marker::Diamond: return (std::abs(dx) + std::abs(dy)) * 0.70710678f - r * 0.8f;
+            case Marker::Circle:
+                return std::sqrt(dx * dx + dy * dy) - r;
+            case Marker::Square:
+                return std::max(std::abs(dx), std::abs(dy)) - r * 0.85f;
+            case Marker::Diamond:
+                return (std::abs(dx) + std::abs(dy)) * 0.70710678f - r * 0.8f;
             case Marker::TriangleUp:
             case Marker::TriangleDown: {
                 const float s = shape == Marker::TriangleUp ? 1.0f : -1.0f;
                 const float k = r * 1.15f;
-                const float v[3][2] = {{x, y - s * k}, {x + 0.866f * k, y + s * 0.5f * k}, {x - 0.866f * k, y + s * 0.5f * k}};
+                const float v[3][2] = {
+                    {x, y - s * k}, {x + 0.866f * k, y + s * 0.5f * k}, {x - 0.866f * k, y + s * 0.5f * k}};
                 const float d = polygon_distance(px, py, v, 3);
                 // The winding flips with s; polygon_distance's inside test needs one orientation.
                 if (s > 0) return d;
@@ -109,9 +117,9 @@ void Canvas::marker(float x, float y, Marker shape, float size, Colour fill, boo
     };
     const float extent = r * 1.3f + outline;
     fill_sdf(x - extent, y - extent, x + extent, y + extent, fill, 1.0f, sdf);
-    if (hollow) fill_sdf(x - extent, y - extent, x + extent, y + extent, background, 1.0f, [&](float px, float py) {
-        return sdf(px, py) + outline;
-    });
+    if (hollow)
+        fill_sdf(x - extent, y - extent, x + extent, y + extent, background, 1.0f,
+                 [&](float px, float py) { return sdf(px, py) + outline; });
 }
 
 void Canvas::text(int x, int y, std::string_view s, int scale, Colour c, bool vertical) {

@@ -18,9 +18,9 @@ std::vector<glm::vec3> visible_positions(const std::vector<float>& depth, int wi
 std::vector<float> read_depth(const Renderer& renderer);
 
 struct Coverage {
-    std::size_t pixels = 0;          // covered pixels counted
-    double average = 0;              // lights per covered pixel
-    int max = 0;                     // most lights on one pixel
+    std::size_t pixels = 0;  // covered pixels counted
+    double average = 0;      // lights per covered pixel
+    int max = 0;             // most lights on one pixel
 };
 
 // All lights share one radius. Exhaustive over every position (a uniform grid only skips far cells), threaded.

@@ -17,7 +17,7 @@ const Colour kMajorGrid = Colour::hex(0xd4d4d4);
 const Colour kMinorGrid = Colour::hex(0xeeeeee);
 const Colour kWhite{1, 1, 1};
 
-constexpr int kScale = 2;                        // text scale for labels
+constexpr int kScale = 2;  // text scale for labels
 constexpr int kTextHeight = kGlyphAscent * kScale;
 
 // log10 range of an axis, padded by `pad` (a factor) each side.
@@ -42,7 +42,7 @@ LogAxis make_axis(double min_value, double max_value, double pad) {
 
 struct Tick {
     double value;
-    bool major;    // a power of ten
+    bool major;  // a power of ten
     bool labelled;
 };
 
@@ -149,8 +149,8 @@ Image render_log_log_plot(const PlotSpec& spec) {
         for (const auto& [cx, cy] : corners) {
             std::size_t covered = 0;
             for (const auto& [dx, dy] : drawn)
-                covered += dx >= float(cx - 8) && dx <= float(cx + lw + 8) && dy >= float(cy - 8) &&
-                           dy <= float(cy + lh + 8);
+                covered +=
+                    dx >= float(cx - 8) && dx <= float(cx + lw + 8) && dy >= float(cy - 8) && dy <= float(cy + lh + 8);
             if (covered < best) {
                 best = covered;
                 lx = cx;

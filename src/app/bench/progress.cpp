@@ -22,10 +22,15 @@ std::string format_duration(double seconds) {
 }
 
 Progress::Progress(long total_steps, bool enabled)
-    : total_(std::max(1L, total_steps)), enabled_(enabled), tty_(::isatty(STDERR_FILENO) != 0),
-      start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
+    : total_(std::max(1L, total_steps)),
+      enabled_(enabled),
+      tty_(::isatty(STDERR_FILENO) != 0),
+      start_(std::chrono::steady_clock::now()),
+      last_draw_(start_) {}
 
-Progress::~Progress() { finish(); }
+Progress::~Progress() {
+    finish();
+}
 
 void Progress::step(const std::string& what) {
     ++done_;
@@ -48,8 +53,8 @@ void Progress::draw(const std::string& what) {
     const int filled = int(fraction * kWidth + 0.5);
     std::string bar(std::size_t(filled), '#');
     bar.resize(kWidth, '-');
-    const std::string eta = done_ > 0 && done_ < total_ ? ", " + format_duration(elapsed / fraction - elapsed) + " left"
-                                                        : "";
+    const std::string eta =
+        done_ > 0 && done_ < total_ ? ", " + format_duration(elapsed / fraction - elapsed) + " left" : "";
     std::fprintf(stderr, "%s[%s] %3d%% %ld/%ld, %s%s  %s%s", tty_ ? "\r" : "", bar.c_str(), int(fraction * 100.0),
                  done_, total_, format_duration(elapsed).c_str(), eta.c_str(), what.c_str(), tty_ ? "\033[K" : "\n");
     std::fflush(stderr);

@@ -24,8 +24,9 @@ std::string field(const std::string& s) {
 
 std::string to_csv(const BenchReport& report) {
     const std::vector<std::string> passes = report.pass_names();
-    std::string out = "scene,width,height,mode,lights,light_radius,lights_per_pixel,frames,skipped,frame_median_ms,"
-                      "frame_min_ms,frame_max_ms,gpu_median_ms,gpu_min_ms,gpu_max_ms";
+    std::string out =
+        "scene,width,height,mode,lights,light_radius,lights_per_pixel,frames,skipped,frame_median_ms,"
+        "frame_min_ms,frame_max_ms,gpu_median_ms,gpu_min_ms,gpu_max_ms";
     for (const std::string& p : passes) out += ",gpu_" + p + "_median_ms,gpu_" + p + "_min_ms,gpu_" + p + "_max_ms";
     out += ",speedup_vs_forward,image_hash,image_max_diff,image_mean_signed_diff,image_fraction_over_2,image_matches\n";
     for (const ModeResult& r : report.results) {
@@ -48,9 +49,11 @@ std::string to_csv(const BenchReport& report) {
         std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(r.image.hash));
         row += "," + (r.speedup ? number(*r.speedup) : std::string()) + "," + (r.skipped ? "" : hash) + "," +
                (r.skipped ? "" : std::to_string(r.image.max_diff)) + "," +
-               (r.skipped ? "" : number(r.image.mean_diff)) + "," +
-               (r.skipped ? "" : number(r.image.fraction_over_2)) + "," +
-               (r.skipped ? "" : r.image.matches ? "1" : "0");
+               (r.skipped ? "" : number(r.image.mean_diff)) + "," + (r.skipped ? "" : number(r.image.fraction_over_2)) +
+               "," +
+               (r.skipped         ? ""
+                : r.image.matches ? "1"
+                                  : "0");
         out += row + "\n";
     }
     return out;

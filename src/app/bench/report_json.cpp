@@ -30,10 +30,10 @@ std::string to_json(const BenchReport& report) {
     root["tool"] = "lucerna bench";
     root["format_version"] = 1;
     root["command"] = report.command_line;
-    root["environment"] = {{"gl_renderer", e.gl_renderer},  {"gl_version", e.gl_version},
-                           {"gl_platform", e.gl_platform},  {"cpu", e.cpu},
-                           {"cpu_threads", e.cpu_threads},  {"lp_num_threads", e.lp_num_threads},
-                           {"commit", e.commit},            {"tree_modified", e.tree_modified},
+    root["environment"] = {{"gl_renderer", e.gl_renderer}, {"gl_version", e.gl_version},
+                           {"gl_platform", e.gl_platform}, {"cpu", e.cpu},
+                           {"cpu_threads", e.cpu_threads}, {"lp_num_threads", e.lp_num_threads},
+                           {"commit", e.commit},           {"tree_modified", e.tree_modified},
                            {"date_utc", e.date_utc}};
     json modes = json::array();
     for (const ModeRun& m : c.modes)

@@ -77,7 +77,9 @@ std::string image_cell(const ModeResult& r) {
            (r.image.matches ? ", ok" : ", DIFFERS");
 }
 
-std::string per_pixel(double v) { return v == 0 ? "0" : v < 100 ? format("%.2f", v) : format("%.1f", v); }
+std::string per_pixel(double v) {
+    return v == 0 ? "0" : v < 100 ? format("%.2f", v) : format("%.1f", v);
+}
 
 int max_lights(const BenchReport& report, const ModeSpec& mode) {
     for (const ModeRun& m : report.config.modes)
@@ -94,10 +96,11 @@ std::string format_header(const BenchReport& report) {
     const std::string frames =
         c.max_seconds > 0 ? format("%d-%d frames (until %.0f s per light count)", c.min_frames, c.frames, c.max_seconds)
                           : format("%d frame%s", c.frames, c.frames == 1 ? "" : "s");
-    out += format("lucerna bench: %s (%zu objects, %zu triangles), %dx%d, %s per mode and light count after %d "
-                  "warm-up and 1 checked frame, modes interleaved\n",
-                  report.scene.label.c_str(), report.scene.objects, report.scene.triangles, c.width, c.height,
-                  frames.c_str(), c.warmup);
+    out += format(
+        "lucerna bench: %s (%zu objects, %zu triangles), %dx%d, %s per mode and light count after %d "
+        "warm-up and 1 checked frame, modes interleaved\n",
+        report.scene.label.c_str(), report.scene.objects, report.scene.triangles, c.width, c.height, frames.c_str(),
+        c.warmup);
     out += format("GL: %s | %s (EGL %s)\n", e.gl_renderer.c_str(), e.gl_version.c_str(), e.gl_platform.c_str());
     out += format("CPU: %s, %u threads | LP_NUM_THREADS=%s | commit %s%s | %s\n", e.cpu.c_str(), e.cpu_threads,
                   e.lp_num_threads.empty() ? "(unset)" : e.lp_num_threads.c_str(), e.commit.c_str(),
@@ -145,7 +148,8 @@ std::string format_pass_table(const BenchReport& report) {
         if (r.skipped) continue;
         std::vector<std::string> row{std::to_string(r.lights), r.mode->name};
         for (const std::string& name : passes) {
-            auto it = std::find_if(r.passes.begin(), r.passes.end(), [&](const PassTimes& p) { return p.name == name; });
+            auto it =
+                std::find_if(r.passes.begin(), r.passes.end(), [&](const PassTimes& p) { return p.name == name; });
             row.push_back(it == r.passes.end() ? "-" : median_range(it->ms));
         }
         table.add(std::move(row));
@@ -154,8 +158,10 @@ std::string format_pass_table(const BenchReport& report) {
 }
 
 std::string format_report(const BenchReport& report) {
-    std::string out = format_header(report) + "\n" + format_table(report) + "\nGPU time per pass (GL_TIME_ELAPSED), ms "
-                      "median [min-max]\n" + format_pass_table(report) + "\n";
+    std::string out = format_header(report) + "\n" + format_table(report) +
+                      "\nGPU time per pass (GL_TIME_ELAPSED), ms "
+                      "median [min-max]\n" +
+                      format_pass_table(report) + "\n";
     out += "Speed-up: forward's median frame time / the mode's, shown only where the image matches forward.\n";
     out += "Image tolerances (a pixel differs when a channel is off by more than the threshold):\n";
     for (const ModeRun& m : report.config.modes)
@@ -163,8 +169,8 @@ std::string format_report(const BenchReport& report) {
             out += format("  %-18s %s\n", m.spec->name.c_str(), m.spec->tolerance.why.c_str());
     for (const ModeRun& m : report.config.modes)
         if (m.max_lights > 0 && report.config.lights.back() > m.max_lights)
-            out += format("%s is skipped above %d lights (--max-lights-multipass).\n", m.spec->name.c_str(),
-                          m.max_lights);
+            out +=
+                format("%s is skipped above %d lights (--max-lights-multipass).\n", m.spec->name.c_str(), m.max_lights);
     // A driver whose timer queries miss work: pass times far below the frame time.
     std::string short_modes;
     for (const ModeRun& m : report.config.modes)
@@ -174,7 +180,8 @@ std::string format_report(const BenchReport& report) {
                 break;
             }
     if (!short_modes.empty())
-        out += "Note: the GPU pass times of " + short_modes + " add up to under half the frame time somewhere: this "
+        out += "Note: the GPU pass times of " + short_modes +
+               " add up to under half the frame time somewhere: this "
                "driver's GL_TIME_ELAPSED queries miss part of the work" +
                (report.environment.gl_renderer.find("llvmpipe") != std::string::npos
                     ? std::string(" (llvmpipe rasterises binned draws when the target is flushed, which may be "
