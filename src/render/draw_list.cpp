@@ -6,8 +6,10 @@
 
 namespace lucerna {
 
-DrawLists build_draw_lists(const Scene& scene, const glm::vec3& camera_position, ModeOverride mode) {
-    DrawLists lists;
+void build_draw_lists(const Scene& scene, const glm::vec3& camera_position, ModeOverride mode, DrawLists& lists) {
+    lists.forward_opaque.clear();
+    lists.deferred_opaque.clear();
+    lists.transparent.clear();
     for (const auto& object : scene.objects) {
         const Mesh& mesh = object.mesh;
         if (!mesh.geometry) continue;
@@ -38,7 +40,6 @@ DrawLists build_draw_lists(const Scene& scene, const glm::vec3& camera_position,
     std::stable_sort(lists.deferred_opaque.begin(), lists.deferred_opaque.end(), by_material);
     std::stable_sort(lists.transparent.begin(), lists.transparent.end(),
                      [](const DrawItem& a, const DrawItem& b) { return a.view_depth > b.view_depth; });
-    return lists;
 }
 
 }  // namespace lucerna

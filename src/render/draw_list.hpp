@@ -29,6 +29,7 @@ struct DrawLists {
 
 enum class ModeOverride { Scene, AllForward, AllDeferred };
 
-DrawLists build_draw_lists(const Scene& scene, const glm::vec3& camera_position, ModeOverride mode);
+// Refills `lists` (cleared first; its vectors keep their capacity, so a steady scene allocates nothing per frame).
+void build_draw_lists(const Scene& scene, const glm::vec3& camera_position, ModeOverride mode, DrawLists& lists);
 
 }  // namespace lucerna

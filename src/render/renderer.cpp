@@ -49,7 +49,8 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     frame_.upload(frame_uniforms(scene, camera, settings), light_scratch_);
     frame_.bind();
 
-    DrawLists lists = build_draw_lists(scene, camera.eye, settings.mode);
+    build_draw_lists(scene, camera.eye, settings.mode, lists_);
+    const DrawLists& lists = lists_;
 
     target_.bind();
     glEnable(GL_FRAMEBUFFER_SRGB);

@@ -47,6 +47,7 @@ private:
     GpuTimer timer_;
     FrameStats stats_;
     std::vector<PointLightGpu> light_scratch_;
+    DrawLists lists_;  // reused every frame
 };
 
 }  // namespace lucerna
