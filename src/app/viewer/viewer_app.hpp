@@ -9,7 +9,7 @@
 #include "app/scene_setup.hpp"
 #include "app/viewer/camera_controller.hpp"
 #include "app/viewer/frame_history.hpp"
-#include "app/viewer/imgui_layer.hpp"
+#include "app/viewer/gui_layer.hpp"
 #include "app/viewer/light_rig.hpp"
 #include "app/viewer/shader_watcher.hpp"
 #include "app/viewer/thumbnails.hpp"

@@ -1,4 +1,4 @@
-#include "app/viewer/imgui_layer.hpp"
+#include "app/viewer/gui_layer.hpp"
 
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
