@@ -86,7 +86,7 @@ Program Program::build(const std::vector<ShaderStageSource>& stages, const std::
 }
 
 GLint Program::location(const char* name) const {
-    auto it = locations_.find(name);
+    auto it = locations_.find(std::string_view(name));
     if (it != locations_.end()) return it->second;
     GLint loc = glGetUniformLocation(id(), name);
     locations_.emplace(name, loc);

@@ -1,6 +1,7 @@
 #pragma once
 #include <glm/glm.hpp>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -42,7 +43,12 @@ public:
 
 private:
     Handle<detail::delete_program> handle_;
-    mutable std::unordered_map<std::string, GLint> locations_;
+    // Transparent hashing: setters run per draw, and looking a `const char*` up must not build a std::string.
+    struct NameHash {
+        using is_transparent = void;
+        std::size_t operator()(std::string_view name) const { return std::hash<std::string_view>{}(name); }
+    };
+    mutable std::unordered_map<std::string, GLint, NameHash, std::equal_to<>> locations_;
 };
 
 }  // namespace lucerna::gl

@@ -50,7 +50,6 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     frame_.bind();
 
     build_draw_lists(scene, camera.eye, settings.mode, lists_);
-    const DrawLists& lists = lists_;
 
     target_.bind();
     glEnable(GL_FRAMEBUFFER_SRGB);
@@ -65,7 +64,7 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     glClearNamedFramebufferfv(target_.framebuffer().id(), GL_DEPTH, 0, &one);
 
     // Deferred meshes first: they fill the depth buffer that forward and transparent meshes then test against.
-    deferred_.execute(shaders_, lists.deferred_opaque, int(light_scratch_.size()), settings, target_, timer_, stats_);
+    deferred_.execute(shaders_, lists_.deferred_opaque, int(light_scratch_.size()), settings, target_, timer_, stats_);
 
     target_.bind();
     glEnable(GL_DEPTH_TEST);
@@ -75,9 +74,9 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
     timer_.begin("forward");
     if (settings.forward_multipass)
-        forward_.execute_multipass(shaders_, lists.forward_opaque, int(light_scratch_.size()), settings, stats_);
+        forward_.execute_multipass(shaders_, lists_.forward_opaque, int(light_scratch_.size()), settings, stats_);
     else
-        forward_.execute(shaders_, lists.forward_opaque, settings, stats_);
+        forward_.execute(shaders_, lists_.forward_opaque, settings, stats_);
     timer_.end();
 
     timer_.begin("transparent");
@@ -85,7 +84,7 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     // Blend colour over what is there; keep the target's alpha at 1 so the PNG is opaque.
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     glDepthMask(GL_FALSE);
-    forward_.execute(shaders_, lists.transparent, settings, stats_);
+    forward_.execute(shaders_, lists_.transparent, settings, stats_);
     glDepthMask(GL_TRUE);
     glDisable(GL_BLEND);
     glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
