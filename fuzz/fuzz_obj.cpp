@@ -17,10 +17,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         // Whatever loads must be consistent.
         for (std::uint32_t i : mesh.indices)
             if (i >= mesh.vertices.size()) __builtin_trap();
-        if (mesh.material_sets.size() != mesh.material_set_ids.size()) __builtin_trap();
-        for (std::uint32_t id : mesh.material_set_ids)
-            if (id >= mesh.materials.size()) __builtin_trap();
-        if (!mesh.material_sets.empty() && mesh.material_sets.back() != mesh.triangle_count()) __builtin_trap();
+        std::uint32_t next = 0;  // sets are contiguous and cover every index
+        for (const lucerna::MaterialSet& set : mesh.sets) {
+            if (set.material >= mesh.materials.size() || set.first_index != next || set.index_count % 3) __builtin_trap();
+            next += set.index_count;
+        }
+        if (next != mesh.indices.size()) __builtin_trap();
     } catch (const lucerna::Error&) {
     }
     return 0;

@@ -157,16 +157,17 @@ nlohmann::json to_json(const Report& r) {
         j["materials"].push_back(mj);
     }
     j["material_sets"] = nlohmann::json::array();
-    const auto sets = mesh.set_infos();
-    for (std::size_t i = 0; i < sets.size(); ++i) {
-        const auto& s = sets[i];
+    for (std::size_t i = 0; i < mesh.sets.size(); ++i) {
+        const MaterialSet& s = mesh.sets[i];
         j["material_sets"].push_back(
             {{"index", i},
              {"material", s.material},
              {"material_name", s.material < mesh.materials.size() ? mesh.materials[s.material].name : std::string()},
-             {"first_triangle", s.first_triangle},
-             {"triangle_count", s.triangle_count},
-             {"upper_limit", s.upper_limit}});
+             {"first_index", s.first_index},
+             {"index_count", s.index_count},
+             {"first_triangle", s.first_triangle()},
+             {"triangle_count", s.triangle_count()},
+             {"upper_limit", s.upper_limit()}});
     }
     j["warnings"] = nlohmann::json::array();
     for (const auto& d : mesh.diagnostics.items())
@@ -207,13 +208,13 @@ void print_table(const Report& r, std::ostream& out) {
         }
     }
 
-    const auto sets = mesh.set_infos();
-    out << "\nMaterial sets (" << sets.size() << ")\n  set  first      count      upper      material\n";
-    for (std::size_t i = 0; i < sets.size(); ++i) {
-        const auto& s = sets[i];
+    // The lecture's view: first triangle, triangle count and upper limit (material_sets[i]) of each set.
+    out << "\nMaterial sets (" << mesh.sets.size() << ")\n  set  first      count      upper      material\n";
+    for (std::size_t i = 0; i < mesh.sets.size(); ++i) {
+        const MaterialSet& s = mesh.sets[i];
         char buf[128];
-        std::snprintf(buf, sizeof buf, "  %-4zu %-10u %-10u %-10u ", i, s.first_triangle, s.triangle_count,
-                      s.upper_limit);
+        std::snprintf(buf, sizeof buf, "  %-4zu %-10u %-10u %-10u ", i, s.first_triangle(), s.triangle_count(),
+                      s.upper_limit());
         out << buf << (s.material < mesh.materials.size() ? mesh.materials[s.material].name : "?") << "\n";
     }
 

@@ -22,19 +22,10 @@ glm::vec3 any_perpendicular(const glm::vec3& n) {
 
 }  // namespace
 
-std::vector<MaterialSetInfo> MeshData::set_infos() const {
-    std::vector<MaterialSetInfo> infos;
-    std::uint32_t first = 0;
-    for (std::size_t i = 0; i < material_sets.size(); ++i) {
-        MaterialSetInfo info;
-        info.material = i < material_set_ids.size() ? material_set_ids[i] : 0;
-        info.first_triangle = first;
-        info.upper_limit = material_sets[i];
-        info.triangle_count = info.upper_limit >= first ? info.upper_limit - first : 0;
-        infos.push_back(info);
-        first = info.upper_limit;
-    }
-    return infos;
+void MeshData::close_set(std::uint32_t material) {
+    const std::uint32_t first = sets.empty() ? 0 : sets.back().first_index + sets.back().index_count;
+    const auto end = std::uint32_t(indices.size());
+    if (end > first) sets.push_back({first, end - first, material});
 }
 
 void compute_bounds(MeshData& mesh) {

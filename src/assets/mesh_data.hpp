@@ -1,7 +1,8 @@
 #pragma once
-// CPU-side geometry of one OBJ: one vertex array and one index array; triangles are grouped so that each material's
-// triangles are contiguous. Material set i covers triangles [material_sets[i-1], material_sets[i]) (from 0 for i = 0)
-// and uses materials[material_set_ids[i]].
+// CPU-side geometry of one mesh: one vertex array and one index array; triangles are grouped so that each material's
+// triangles are contiguous. Material set i draws indices [sets[i].first_index, sets[i].first_index +
+// sets[i].index_count) with materials[sets[i].material]. The lecture's view of the same thing (first triangle, count,
+// upper limit in triangles) is derived from it: MaterialSet::first_triangle() and friends.
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <string>
@@ -28,19 +29,23 @@ struct Bounds {
     float radius() const { return glm::length(size()) * 0.5f; }
 };
 
-struct MaterialSetInfo {
-    std::uint32_t material = 0;  // index into materials
-    std::uint32_t first_triangle = 0;
-    std::uint32_t triangle_count = 0;
-    std::uint32_t upper_limit = 0;  // first_triangle + triangle_count
+// One index range of a geometry drawn with one material (one draw call).
+struct MaterialSet {
+    std::uint32_t first_index = 0;  // into MeshData::indices
+    std::uint32_t index_count = 0;  // a multiple of 3
+    std::uint32_t material = 0;     // into MeshData::materials
+
+    std::uint32_t first_triangle() const { return first_index / 3; }
+    std::uint32_t triangle_count() const { return index_count / 3; }
+    std::uint32_t upper_limit() const { return (first_index + index_count) / 3; }  // the lecture's material_sets[i]
+    bool operator==(const MaterialSet&) const = default;
 };
 
 struct MeshData {
     std::string source;  // file it came from ("" for generated meshes)
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;           // 3 per triangle
-    std::vector<std::uint32_t> material_sets;     // upper limit per set, in triangles
-    std::vector<std::uint32_t> material_set_ids;  // material index per set
+    std::vector<MaterialSet> sets;                // contiguous, in index order, covering every index
     std::vector<Material> materials;
     bool has_uvs = false;
     bool has_normals = false;   // normals came from the file (else computed)
@@ -49,7 +54,8 @@ struct MeshData {
     Diagnostics diagnostics;
 
     std::size_t triangle_count() const { return indices.size() / 3; }
-    std::vector<MaterialSetInfo> set_infos() const;
+    // Appends a set for the indices added since the last set ended (nothing when none were added).
+    void close_set(std::uint32_t material);
 };
 
 // Recomputes bounds from the vertices.

@@ -71,11 +71,10 @@ public:
         std::size_t first = 0;
         for (std::size_t s = 0; s < set_count_.size(); ++s) {
             cursor_[s] = first;
-            first += set_count_[s];
-            mesh_.material_sets.push_back(std::uint32_t(first));
             // Slot 0 holds faces without a (known) material: they get the default material, appended last.
-            mesh_.material_set_ids.push_back(set_slot_[s] == 0 ? std::uint32_t(material_count_)
-                                                               : std::uint32_t(set_slot_[s] - 1));
+            const auto material = set_slot_[s] == 0 ? std::uint32_t(material_count_) : std::uint32_t(set_slot_[s] - 1);
+            mesh_.sets.push_back({std::uint32_t(first * 3), std::uint32_t(set_count_[s] * 3), material});
+            first += set_count_[s];
         }
         mesh_.vertices.reserve(positions_ + positions_ / 4);
     }

@@ -19,7 +19,7 @@ void build_draw_lists(const Scene& scene, const glm::vec3& camera_position, Mode
         const bool deferred = mode == ModeOverride::AllDeferred ||
                               (mode == ModeOverride::Scene && mesh.render_mode == RenderMode::Deferred);
         for (std::size_t set = 0; set < mesh.geometry->set_count(); ++set) {
-            if (mesh.geometry->set_triangle_count(set) == 0 || set >= mesh.materials.size()) continue;
+            if (mesh.geometry->set(set).index_count == 0 || set >= mesh.materials.size()) continue;
             DrawItem item{mesh.geometry.get(),  set,
                           &mesh.materials[set], model,
                           normal_matrix,        glm::length(center - camera_position)};

@@ -22,9 +22,9 @@ void draw_items(const gl::Program& program, const std::vector<DrawItem>& items, 
             item.geometry->bind();
             current_geometry = item.geometry;
         }
-        item.geometry->render(item.set);
+        item.geometry->draw_set(item.set);
         ++stats.draw_calls;
-        stats.triangles += item.geometry->set_triangle_count(item.set);
+        stats.triangles += item.geometry->set(item.set).triangle_count();
     }
 }
 

@@ -6,8 +6,7 @@
 namespace lucerna {
 
 Geometry::Geometry(const MeshData& mesh, const std::string& debug_name)
-    : material_sets_(mesh.material_sets),
-      material_set_ids_(mesh.material_set_ids),
+    : sets_(mesh.sets),
       triangle_count_(mesh.triangle_count()),
       vertex_count_(mesh.vertices.size()),
       bounds_(mesh.bounds) {
@@ -28,25 +27,17 @@ Geometry::Geometry(const MeshData& mesh, const std::string& debug_name)
     attribute(2, 2, offsetof(Vertex, uv));
     attribute(3, 4, offsetof(Vertex, tangent));
     // A geometry without sets is drawn whole as one set with material 0.
-    if (material_sets_.empty()) {
-        material_sets_.push_back(std::uint32_t(triangle_count_));
-        material_set_ids_.push_back(0);
-    }
+    if (sets_.empty() && !mesh.indices.empty()) sets_.push_back({0, std::uint32_t(mesh.indices.size()), 0});
 }
 
 void Geometry::bind() const {
     glBindVertexArray(vao_.id());
 }
 
-void Geometry::render() const {
-    bind();
-    glDrawElements(GL_TRIANGLES, GLsizei(triangle_count_ * 3), GL_UNSIGNED_INT, nullptr);
-}
-
-void Geometry::render(std::size_t set) const {
-    const std::size_t first_index = std::size_t(set_first_triangle(set)) * 3;
-    glDrawElements(GL_TRIANGLES, GLsizei(set_triangle_count(set) * 3), GL_UNSIGNED_INT,
-                   reinterpret_cast<const void*>(first_index * sizeof(GLuint)));
+void Geometry::draw_set(std::size_t set) const {
+    const MaterialSet& s = sets_[set];
+    glDrawElements(GL_TRIANGLES, GLsizei(s.index_count), GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(std::size_t(s.first_index) * sizeof(GLuint)));
 }
 
 }  // namespace lucerna

@@ -26,7 +26,7 @@ Mesh AssetCache::make_mesh(const Model& model, Diagnostics& diagnostics) {
     mesh.geometry = model.geometry;
     static const Material fallback{};
     for (std::size_t set = 0; set < model.geometry->set_count(); ++set) {
-        const std::uint32_t id = model.geometry->material_set_ids()[set];
+        const std::uint32_t id = model.geometry->set(set).material;
         const Material& material = id < model.materials.size() ? model.materials[id] : fallback;
         mesh.materials.push_back(make_gpu_material(material, textures, diagnostics));
     }

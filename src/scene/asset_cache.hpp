@@ -15,7 +15,7 @@ namespace lucerna {
 
 struct Model {
     std::shared_ptr<const Geometry> geometry;
-    std::vector<Material> materials;  // by material index (material_set_ids point here)
+    std::vector<Material> materials;  // by material index (MaterialSet::material points here)
     std::string source;
     Diagnostics diagnostics;  // the loader's warnings for this file
 };

@@ -29,13 +29,9 @@ struct Builder {
         triangle(set, a, c, d);
     }
     MeshData finish() {
-        std::uint32_t total = 0;
         for (std::size_t s = 0; s < set_indices.size(); ++s) {
-            if (set_indices[s].empty()) continue;
             mesh.indices.insert(mesh.indices.end(), set_indices[s].begin(), set_indices[s].end());
-            total += std::uint32_t(set_indices[s].size() / 3);
-            mesh.material_sets.push_back(total);
-            mesh.material_set_ids.push_back(std::uint32_t(s));
+            mesh.close_set(std::uint32_t(s));
         }
         mesh.has_uvs = mesh.has_normals = true;
         compute_bounds(mesh);
@@ -130,12 +126,10 @@ void append_mesh(MeshData& mesh, const MeshData& other, const glm::mat4& transfo
     // Regroup all triangles by material: existing sets first, then the new mesh's materials appended.
     std::map<std::uint32_t, std::vector<std::uint32_t>> by_material;
     auto collect = [&](const MeshData& m, std::uint32_t vertex_base, std::uint32_t material_base) {
-        std::uint32_t first = 0;
-        for (std::size_t s = 0; s < m.material_sets.size(); ++s) {
-            auto& out = by_material[material_base + m.material_set_ids[s]];
-            for (std::size_t i = std::size_t(first) * 3; i < std::size_t(m.material_sets[s]) * 3; ++i)
+        for (const MaterialSet& set : m.sets) {
+            auto& out = by_material[material_base + set.material];
+            for (std::size_t i = set.first_index; i < std::size_t(set.first_index) + set.index_count; ++i)
                 out.push_back(m.indices[i] + vertex_base);
-            first = m.material_sets[s];
         }
     };
     MeshData old = mesh;  // indices/sets of the first part
@@ -144,12 +138,10 @@ void append_mesh(MeshData& mesh, const MeshData& other, const glm::mat4& transfo
     collect(other, base, material_base);
     mesh.materials.insert(mesh.materials.end(), other.materials.begin(), other.materials.end());
     mesh.indices.clear();
-    mesh.material_sets.clear();
-    mesh.material_set_ids.clear();
+    mesh.sets.clear();
     for (auto& [material, indices] : by_material) {
         mesh.indices.insert(mesh.indices.end(), indices.begin(), indices.end());
-        mesh.material_sets.push_back(std::uint32_t(mesh.indices.size() / 3));
-        mesh.material_set_ids.push_back(material);
+        mesh.close_set(material);
     }
     mesh.has_uvs = other.has_uvs && (was_empty || mesh.has_uvs);
     mesh.has_normals = other.has_normals && (was_empty || mesh.has_normals);

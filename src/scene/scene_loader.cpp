@@ -139,7 +139,7 @@ SceneObject read_object(const Reader& r, const json& j, const std::string& where
     std::vector<Material> per_set;
     std::vector<TangentMode> tangents(model->geometry->set_count(), TangentMode::Derivative);
     for (std::size_t set = 0; set < model->geometry->set_count(); ++set) {
-        const auto id = model->geometry->material_set_ids()[set];
+        const auto id = model->geometry->set(set).material;
         per_set.push_back(id < model->materials.size() ? model->materials[id] : Material{});
     }
     if (j.contains("material"))

@@ -25,16 +25,14 @@ TEST(Nanosuit, SixMaterialSetsWithExactCounts) {
     LUCERNA_REQUIRE_ASSETS();
     const MeshData mesh = load_obj(nanosuit());
     EXPECT_EQ(mesh.triangle_count(), 19058u);
-    ASSERT_EQ(mesh.material_sets.size(), 6u);
-    ASSERT_EQ(mesh.material_set_ids.size(), 6u);
-    const auto infos = mesh.set_infos();
+    ASSERT_EQ(mesh.sets.size(), 6u);
     std::uint32_t first = 0;
     for (std::size_t i = 0; i < kSets.size(); ++i) {
-        EXPECT_EQ(mesh.materials[infos[i].material].name, kSets[i].first);
-        EXPECT_EQ(infos[i].triangle_count, kSets[i].second) << kSets[i].first;
-        EXPECT_EQ(infos[i].first_triangle, first);
+        EXPECT_EQ(mesh.materials[mesh.sets[i].material].name, kSets[i].first);
+        EXPECT_EQ(mesh.sets[i].triangle_count(), kSets[i].second) << kSets[i].first;
+        EXPECT_EQ(mesh.sets[i].first_index, first * 3);
         first += kSets[i].second;
-        EXPECT_EQ(mesh.material_sets[i], first);
+        EXPECT_EQ(mesh.sets[i].upper_limit(), first);
     }
     EXPECT_TRUE(mesh.has_uvs);
     EXPECT_TRUE(mesh.has_normals);

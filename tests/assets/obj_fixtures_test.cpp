@@ -133,11 +133,10 @@ TEST(ObjFixtures, EachLoadsOrFailsAsExpected) {
         if (l.vertices) {
             EXPECT_EQ(mesh.vertices.size(), l.vertices);
         }
-        const auto infos = mesh.set_infos();
-        ASSERT_EQ(infos.size(), l.sets.size());
-        for (std::size_t i = 0; i < infos.size(); ++i) {
-            EXPECT_EQ(mesh.materials[infos[i].material].name, l.sets[i].first) << "set " << i;
-            EXPECT_EQ(infos[i].triangle_count, l.sets[i].second) << "set " << i;
+        ASSERT_EQ(mesh.sets.size(), l.sets.size());
+        for (std::size_t i = 0; i < mesh.sets.size(); ++i) {
+            EXPECT_EQ(mesh.materials[mesh.sets[i].material].name, l.sets[i].first) << "set " << i;
+            EXPECT_EQ(mesh.sets[i].triangle_count(), l.sets[i].second) << "set " << i;
         }
         for (const auto& w : l.warnings) EXPECT_TRUE(mesh.diagnostics.contains(w)) << "missing warning: " << w;
         for (const auto& d : mesh.diagnostics.items()) EXPECT_FALSE(d.file.empty()) << d.message;

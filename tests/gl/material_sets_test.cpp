@@ -14,9 +14,9 @@ TEST_F(MaterialSets, TwoMaterialQuadShowsEachMaterialOnItsHalf) {
     Material red{.name = "red", .diffuse = {1.0f, 0.0f, 0.0f}};
     Material blue{.name = "blue", .diffuse = {0.0f, 0.0f, 1.0f}};
     MeshData quad = make_two_material_quad(2.0f, red, blue);
-    ASSERT_EQ(quad.material_sets.size(), 2u);
-    EXPECT_EQ(quad.material_sets[0], 2u);
-    EXPECT_EQ(quad.material_sets[1], 4u);
+    ASSERT_EQ(quad.sets.size(), 2u);
+    EXPECT_EQ(quad.sets[0], (MaterialSet{.first_index = 0, .index_count = 6, .material = 0}));
+    EXPECT_EQ(quad.sets[1], (MaterialSet{.first_index = 6, .index_count = 6, .material = 1}));
     Scene scene = single_mesh_scene("two_material_quad", quad);
     scene.ambient = glm::vec3(1.0f);  // unlit: colour = albedo
     const Image image =
@@ -36,10 +36,10 @@ TEST_F(MaterialSets, MergedMeshesStayGroupedByMaterial) {
     append_mesh(mesh, make_cube(1, b), glm::mat4(1.0f));
     append_mesh(mesh, make_plane(1, 1, a), glm::mat4(1.0f));
     // Three materials (a, b, a' as separate entries) -> three contiguous sets covering all triangles in order.
-    ASSERT_EQ(mesh.material_sets.size(), 3u);
-    EXPECT_EQ(mesh.material_sets.back(), mesh.triangle_count());
-    for (std::size_t i = 1; i < mesh.material_sets.size(); ++i)
-        EXPECT_LT(mesh.material_sets[i - 1], mesh.material_sets[i]);
+    ASSERT_EQ(mesh.sets.size(), 3u);
+    EXPECT_EQ(mesh.sets.back().upper_limit(), mesh.triangle_count());
+    for (std::size_t i = 1; i < mesh.sets.size(); ++i)
+        EXPECT_EQ(mesh.sets[i].first_index, mesh.sets[i - 1].first_index + mesh.sets[i - 1].index_count);
 }
 
 }  // namespace

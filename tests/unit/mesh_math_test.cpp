@@ -138,16 +138,23 @@ TEST(MeshData, BoundsAndSetInfos) {
     EXPECT_EQ(mesh.bounds.max, glm::vec3(4, 2, 6));
     EXPECT_EQ(mesh.bounds.center(), glm::vec3(1.5f, -1.5f, 4.5f));
 
-    mesh.material_sets = {78, 5152, 11602};
-    mesh.material_set_ids = {2, 5, 3};
-    const auto infos = mesh.set_infos();
-    ASSERT_EQ(infos.size(), 3u);
-    EXPECT_EQ(infos[0].first_triangle, 0u);
-    EXPECT_EQ(infos[0].triangle_count, 78u);
-    EXPECT_EQ(infos[1].first_triangle, 78u);
-    EXPECT_EQ(infos[1].triangle_count, 5074u);
-    EXPECT_EQ(infos[2].material, 3u);
-    EXPECT_EQ(infos[2].upper_limit, 11602u);
+    // close_set() turns the indices added since the last set into a set; the lecture's view is derived.
+    mesh.indices.assign(78 * 3, 0);
+    mesh.close_set(2);
+    mesh.close_set(4);  // nothing added: no empty set
+    mesh.indices.resize(5152 * 3);
+    mesh.close_set(5);
+    mesh.indices.resize(11602 * 3);
+    mesh.close_set(3);
+    ASSERT_EQ(mesh.sets.size(), 3u);
+    EXPECT_EQ(mesh.sets[0].first_triangle(), 0u);
+    EXPECT_EQ(mesh.sets[0].triangle_count(), 78u);
+    EXPECT_EQ(mesh.sets[0].material, 2u);
+    EXPECT_EQ(mesh.sets[1].first_triangle(), 78u);
+    EXPECT_EQ(mesh.sets[1].first_index, 234u);
+    EXPECT_EQ(mesh.sets[1].triangle_count(), 5074u);
+    EXPECT_EQ(mesh.sets[2].material, 3u);
+    EXPECT_EQ(mesh.sets[2].upper_limit(), 11602u);
 }
 
 }  // namespace

@@ -171,15 +171,14 @@ TEST(ObjLoader, TrianglesAreGroupedByMaterialInOrderOfFirstUse) {
         "usemtl B\nf 1 3 4\n",
         dir);
     ASSERT_EQ(mesh.materials.size(), 3u);  // every MTL material is listed; no default needed
-    ASSERT_EQ(mesh.material_sets.size(), 2u);
-    EXPECT_EQ(mesh.materials[mesh.material_set_ids[0]].name, "B");
-    EXPECT_EQ(mesh.materials[mesh.material_set_ids[1]].name, "A");
-    EXPECT_EQ(mesh.material_sets[0], 2u);
-    EXPECT_EQ(mesh.material_sets[1], 4u);
-    const auto infos = mesh.set_infos();
-    EXPECT_EQ(infos[1].first_triangle, 2u);
-    EXPECT_EQ(infos[1].triangle_count, 2u);
-    EXPECT_EQ(infos[1].upper_limit, 4u);
+    ASSERT_EQ(mesh.sets.size(), 2u);
+    EXPECT_EQ(mesh.materials[mesh.sets[0].material].name, "B");
+    EXPECT_EQ(mesh.materials[mesh.sets[1].material].name, "A");
+    EXPECT_EQ(mesh.sets[0].upper_limit(), 2u);
+    EXPECT_EQ(mesh.sets[1].upper_limit(), 4u);
+    EXPECT_EQ(mesh.sets[1].first_triangle(), 2u);
+    EXPECT_EQ(mesh.sets[1].first_index, 6u);
+    EXPECT_EQ(mesh.sets[1].triangle_count(), 2u);
     // B's second run (f 1 3 4) follows its first triangle.
     EXPECT_EQ(mesh.vertices[mesh.indices[3]].position, glm::vec3(0, 0, 0));
     EXPECT_EQ(mesh.vertices[mesh.indices[4]].position, glm::vec3(0, 1, 0));
@@ -192,11 +191,13 @@ TEST(ObjLoader, FacesWithoutMaterialGetTheDefaultMaterial) {
     const MeshData mesh = load("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nusemtl A\nf 1 3 2\n", dir);
     ASSERT_EQ(mesh.materials.size(), 2u);
     EXPECT_EQ(mesh.materials[1].name, "default");
-    EXPECT_EQ(mesh.material_set_ids, (std::vector<std::uint32_t>{1, 0}));
+    ASSERT_EQ(mesh.sets.size(), 2u);
+    EXPECT_EQ(mesh.sets[0].material, 1u);
+    EXPECT_EQ(mesh.sets[1].material, 0u);
 
     const MeshData none = load("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
     ASSERT_EQ(none.materials.size(), 1u);
-    EXPECT_EQ(none.material_sets, std::vector<std::uint32_t>{1});
+    EXPECT_EQ(none.sets, (std::vector<MaterialSet>{{.first_index = 0, .index_count = 3, .material = 0}}));
 }
 
 TEST(ObjLoader, DefaultMaterialNameDoesNotClashWithAnMtlMaterial) {
@@ -214,7 +215,7 @@ TEST(ObjLoader, UnknownMaterialIsWarnedWithItsLine) {
     ASSERT_EQ(mesh.diagnostics.size(), 1u);
     EXPECT_EQ(mesh.diagnostics.items()[0].line, 5);
     EXPECT_TRUE(mesh.diagnostics.contains("Nope"));
-    EXPECT_EQ(mesh.materials[mesh.material_set_ids[0]].name, "default");
+    EXPECT_EQ(mesh.materials[mesh.sets[0].material].name, "default");
 }
 
 TEST(ObjLoader, MultipleMtllibStatementsAndFiles) {
@@ -231,7 +232,7 @@ TEST(ObjLoader, MultipleMtllibStatementsAndFiles) {
     EXPECT_EQ(mesh.materials[0].name, "A");
     EXPECT_EQ(mesh.materials[1].name, "B");
     EXPECT_EQ(mesh.materials[2].name, "C");
-    EXPECT_EQ(mesh.material_sets.size(), 3u);
+    EXPECT_EQ(mesh.sets.size(), 3u);
     // Textures resolve against their own MTL's folder.
     EXPECT_EQ(mesh.materials[2].diffuse_map->path, (dir / "sub/tex/c.png").string());
     EXPECT_TRUE(mesh.diagnostics.empty()) << mesh.diagnostics.items()[0].text();

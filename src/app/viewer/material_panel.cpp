@@ -93,7 +93,7 @@ void draw_material_panel(UiContext& ui) {
                 ImGui::PushID(int(s));
                 const ImGuiTreeNodeFlags open = o == 0 && s == richest ? ImGuiTreeNodeFlags_DefaultOpen : 0;
                 if (ImGui::TreeNodeEx("set", open, "%s: %u triangles", m.desc.name.c_str(),
-                                      mesh.geometry->set_triangle_count(s))) {
+                                      mesh.geometry->set(s).triangle_count())) {
                     material_controls(ui, m);
                     ImGui::TreePop();
                 }
