@@ -19,7 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             if (i >= mesh.vertices.size()) __builtin_trap();
         std::uint32_t next = 0;  // sets are contiguous and cover every index
         for (const lucerna::MaterialSet& set : mesh.sets) {
-            if (set.material >= mesh.materials.size() || set.first_index != next || set.index_count % 3) __builtin_trap();
+            if (set.material >= mesh.materials.size() || set.first_index != next || set.index_count % 3)
+                __builtin_trap();
             next += set.index_count;
         }
         if (next != mesh.indices.size()) __builtin_trap();

@@ -44,8 +44,8 @@ struct MaterialSet {
 struct MeshData {
     std::string source;  // file it came from ("" for generated meshes)
     std::vector<Vertex> vertices;
-    std::vector<std::uint32_t> indices;           // 3 per triangle
-    std::vector<MaterialSet> sets;                // contiguous, in index order, covering every index
+    std::vector<std::uint32_t> indices;  // 3 per triangle
+    std::vector<MaterialSet> sets;       // contiguous, in index order, covering every index
     std::vector<Material> materials;
     bool has_uvs = false;
     bool has_normals = false;   // normals came from the file (else computed)
