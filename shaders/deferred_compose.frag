@@ -1,12 +1,12 @@
 // Deferred resolve: ambient and directional lights from the G-buffer plus the accumulated point lights, written to
 // the final target. Pixels without deferred geometry are left alone.
 #include "common/frame.glsl"
-#include "common/material.glsl"
+#include "common/surface.glsl"
 #include "common/lighting.glsl"
 #include "common/gbuffer.glsl"
 #include "common/debug_views.glsl"
 
-layout(binding = 8) uniform sampler2D u_light_accumulation;
+layout(binding = UNIT_LIGHT_ACCUMULATION) uniform sampler2D u_light_accumulation;
 
 layout(location = 0) out vec4 o_color;
 

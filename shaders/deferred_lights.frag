@@ -2,7 +2,7 @@
 // Back faces are drawn with depth test GEQUAL, so a pixel is touched only where the scene surface lies in front of
 // the volume's far side — this stays correct with the camera inside the volume.
 #include "common/frame.glsl"
-#include "common/material.glsl"
+#include "common/surface.glsl"
 #include "common/lighting.glsl"
 #include "common/gbuffer.glsl"
 

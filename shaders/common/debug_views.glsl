@@ -1,5 +1,8 @@
 // Diagnostic views shared by forward and deferred (linear values; the sRGB target encodes them on write, so
 // debug_view_color undoes that to show the raw value, e.g. normal (0,0,1) reads as (128,128,255)).
+#include "common/frame.glsl"
+#include "common/surface.glsl"
+
 vec3 srgb_to_linear(vec3 c) {
     return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
 }

@@ -3,6 +3,9 @@
 //   1  SRGB8_ALPHA8   specular.rgb (sRGB)  | a: shininess, low byte
 //   2  RG16           octahedral normal (world space, 16 bits per component)
 //   depth DEPTH32F    position is reconstructed from it
+#include "common/frame.glsl"
+#include "common/surface.glsl"
+
 const float GBUFFER_MAX_SHININESS = 2048.0;
 
 vec2 oct_sign(vec2 v) { return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0); }
@@ -33,10 +36,10 @@ float decode_shininess(float hi, float lo) {
     return q / 65535.0 * GBUFFER_MAX_SHININESS;
 }
 
-layout(binding = 4) uniform sampler2D u_gbuffer_albedo;
-layout(binding = 5) uniform sampler2D u_gbuffer_specular;
-layout(binding = 6) uniform sampler2D u_gbuffer_normal;
-layout(binding = 7) uniform sampler2D u_gbuffer_depth;
+layout(binding = UNIT_GBUFFER_ALBEDO) uniform sampler2D u_gbuffer_albedo;
+layout(binding = UNIT_GBUFFER_SPECULAR) uniform sampler2D u_gbuffer_specular;
+layout(binding = UNIT_GBUFFER_NORMAL) uniform sampler2D u_gbuffer_normal;
+layout(binding = UNIT_GBUFFER_DEPTH) uniform sampler2D u_gbuffer_depth;
 
 // World position of a pixel from its depth.
 vec3 reconstruct_position(vec2 frag_coord, float depth) {

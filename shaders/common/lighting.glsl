@@ -1,5 +1,7 @@
 // Blinn-Phong, in linear colour. The one implementation both forward and deferred paths include.
 // Mirrored on the CPU by tests/support/blinn_phong.hpp for probe-pixel tests.
+#include "common/frame.glsl"
+#include "common/surface.glsl"
 
 vec3 blinn_phong(Surface s, vec3 L, vec3 radiance, vec3 V) {
     float ndl = max(dot(s.normal, L), 0.0);

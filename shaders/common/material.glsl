@@ -1,40 +1,31 @@
 // Material inputs and the surface they describe at one fragment. Used by the forward pass and the G-buffer pass,
-// so both paths see exactly the same albedo, normal and specular.
-uniform vec3 u_diffuse;
-uniform vec3 u_specular;
-uniform vec3 u_emission;
-uniform float u_shininess;
-uniform float u_opacity;
-uniform vec2 u_uv_scale;
-uniform vec2 u_uv_offset;
-uniform float u_normal_factor;
-uniform uint u_material_flags;
+// so both paths see exactly the same albedo, normal and specular. The frame's materials are in one buffer, bound a
+// page at a time as a uniform block; a draw picks its own with u_material. A uniform block, not a storage buffer:
+// llvmpipe treats storage-buffer reads as varying per pixel and runs every map's branch, which measured 7x the
+// fragment cost of uniforms; uniform-block reads with a uniform index stay uniform, and cost the same.
+#include "common/bindings.h"
+#include "common/surface.glsl"
 
-layout(binding = 0) uniform sampler2D u_diffuse_map;   // sRGB
-layout(binding = 1) uniform sampler2D u_normal_map;    // linear, tangent space
-layout(binding = 2) uniform sampler2D u_specular_map;  // linear
-layout(binding = 3) uniform sampler2D u_alpha_map;     // linear
-
-// Mirrors lucerna::MaterialFlags (src/render/gpu_layouts.hpp).
-const uint MAT_DIFFUSE_MAP = 1u;
-const uint MAT_NORMAL_MAP = 2u;
-const uint MAT_SPECULAR_MAP = 4u;
-const uint MAT_ALPHA_MAP = 8u;
-const uint MAT_FLIP_GREEN = 16u;
-const uint MAT_VERTEX_TANGENTS = 32u;
-
-struct Surface {
-    vec3 position;  // world space
-    vec3 normal;    // world space, unit, perturbed by the normal map
-    vec3 albedo;    // linear
-    vec3 specular;  // linear, Ks times the specular map
-    vec3 emission;
-    float shininess;
-    float opacity;
+struct MaterialGpu {  // mirrors lucerna::MaterialGpu (src/render/gpu_layouts.hpp)
+    vec4 diffuse_opacity;         // rgb Kd (linear), a opacity (d)
+    vec4 specular_shininess;      // rgb Ks (linear), a shininess (Ns, at least 1)
+    vec4 emission_normal_factor;  // rgb Ke, a normal factor
+    vec4 uv_scale_offset;         // xy scale (tiling), zw offset
+    uvec4 flags;                  // x MAT_* flags
 };
 
+layout(std140, binding = BINDING_MATERIALS) uniform Materials {
+    MaterialGpu u_materials[MATERIALS_PER_PAGE];
+};
+uniform uint u_material;  // index into the bound page, set once per run of draws with the same material
+
+layout(binding = UNIT_DIFFUSE) uniform sampler2D u_diffuse_map;
+layout(binding = UNIT_NORMAL) uniform sampler2D u_normal_map;
+layout(binding = UNIT_SPECULAR) uniform sampler2D u_specular_map;
+layout(binding = UNIT_ALPHA) uniform sampler2D u_alpha_map;
+
 // Tiling and offset apply to every lookup, the normal map's included.
-vec2 material_uv(vec2 uv) { return uv * u_uv_scale + u_uv_offset; }
+vec2 material_uv(MaterialGpu m, vec2 uv) { return uv * m.uv_scale_offset.xy + m.uv_scale_offset.zw; }
 
 // Tangent frame from screen-space derivatives of position and UV (Schüler's cotangent frame): needs no vertex data.
 mat3 cotangent_frame(vec3 N, vec3 p, vec2 uv) {
@@ -51,12 +42,12 @@ mat3 cotangent_frame(vec3 N, vec3 p, vec2 uv) {
     return mat3(T * invmax, B * invmax, N);
 }
 
-vec3 perturb_normal(vec3 N, vec3 P, vec2 uv, vec4 tangent) {
+vec3 perturb_normal(MaterialGpu m, vec3 N, vec3 P, vec2 uv, vec4 tangent) {
     vec3 t = texture(u_normal_map, uv).xyz * 2.0 - 1.0;
-    if ((u_material_flags & MAT_FLIP_GREEN) != 0u) t.y = -t.y;
-    t.xy *= u_normal_factor;
+    if ((m.flags.x & MAT_FLIP_GREEN) != 0u) t.y = -t.y;
+    t.xy *= m.emission_normal_factor.a;
     mat3 tbn;
-    if ((u_material_flags & MAT_VERTEX_TANGENTS) != 0u) {
+    if ((m.flags.x & MAT_VERTEX_TANGENTS) != 0u) {
         vec3 T = normalize(tangent.xyz - N * dot(N, tangent.xyz));
         vec3 B = tangent.w * cross(N, T);
         tbn = mat3(T, B, N);
@@ -67,25 +58,28 @@ vec3 perturb_normal(vec3 N, vec3 P, vec2 uv, vec4 tangent) {
 }
 
 Surface material_surface(vec3 P, vec3 N_interp, vec2 uv_in, vec4 tangent, bool front_facing) {
+    MaterialGpu m = u_materials[u_material];
+    uint flags = m.flags.x;
     Surface s;
-    vec2 uv = material_uv(uv_in);
+    vec2 uv = material_uv(m, uv_in);
     vec3 N = normalize(N_interp);
     if (!front_facing) N = -N;  // two-sided: OBJ files do not promise a winding
     // Derivatives are taken unconditionally (outside non-uniform control flow) inside cotangent_frame's callers.
     s.normal = N;
-    if ((u_material_flags & MAT_NORMAL_MAP) != 0u && u_normal_factor != 0.0) s.normal = perturb_normal(N, P, uv, tangent);
+    if ((flags & MAT_NORMAL_MAP) != 0u && m.emission_normal_factor.a != 0.0)
+        s.normal = perturb_normal(m, N, P, uv, tangent);
     s.position = P;
-    s.albedo = u_diffuse;
-    s.opacity = u_opacity;
-    if ((u_material_flags & MAT_DIFFUSE_MAP) != 0u) {
+    s.albedo = m.diffuse_opacity.rgb;
+    s.opacity = m.diffuse_opacity.a;
+    if ((flags & MAT_DIFFUSE_MAP) != 0u) {
         // The diffuse map's alpha is not opacity: many assets (Nanosuit) keep other data there. Opacity comes from
         // d and map_d.
         s.albedo *= texture(u_diffuse_map, uv).rgb;
     }
-    if ((u_material_flags & MAT_ALPHA_MAP) != 0u) s.opacity *= texture(u_alpha_map, uv).r;
-    s.specular = u_specular;
-    if ((u_material_flags & MAT_SPECULAR_MAP) != 0u) s.specular *= texture(u_specular_map, uv).rgb;
-    s.emission = u_emission;
-    s.shininess = max(u_shininess, 1.0);
+    if ((flags & MAT_ALPHA_MAP) != 0u) s.opacity *= texture(u_alpha_map, uv).r;
+    s.specular = m.specular_shininess.rgb;
+    if ((flags & MAT_SPECULAR_MAP) != 0u) s.specular *= texture(u_specular_map, uv).rgb;
+    s.emission = m.emission_normal_factor.rgb;
+    s.shininess = max(m.specular_shininess.a, 1.0);
     return s;
 }

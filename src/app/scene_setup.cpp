@@ -10,7 +10,7 @@
 namespace lucerna {
 
 Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets) {
-    register_builtin_textures(assets.textures);
+    register_builtin_textures(assets.images);
     Scene scene = options.scene.empty() ? make_demo_scene(assets) : load_scene(options.scene, assets);
     add_random_point_lights(scene, options.lights, options.seed);
     return scene;

@@ -2,32 +2,30 @@
 
 #include <algorithm>
 
-#include "scene/scene.hpp"
-
 namespace lucerna {
 
-void build_draw_lists(const Scene& scene, const glm::vec3& camera_position, ModeOverride mode, DrawLists& lists) {
+void build_draw_lists(const Scene& scene, const SceneResources& resources, const glm::vec3& camera_position,
+                      ModeOverride mode, DrawLists& lists) {
     lists.forward_opaque.clear();
     lists.deferred_opaque.clear();
     lists.transparent.clear();
     for (const auto& object : scene.objects) {
         const Mesh& mesh = object.mesh;
-        if (!mesh.geometry) continue;
+        const Geometry* geometry = mesh.data ? resources.geometry(*mesh.data) : nullptr;
+        if (!geometry) continue;
         const glm::mat4 model = object.transform.matrix();
         const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model)));
-        const glm::vec3 center = glm::vec3(model * glm::vec4(mesh.geometry->bounds().center(), 1.0f));
+        const glm::vec3 center = glm::vec3(model * glm::vec4(mesh.data->bounds.center(), 1.0f));
         const bool deferred = mode == ModeOverride::AllDeferred ||
                               (mode == ModeOverride::Scene && mesh.render_mode == RenderMode::Deferred);
-        for (std::size_t set = 0; set < mesh.geometry->set_count(); ++set) {
-            if (mesh.geometry->set(set).index_count == 0 || set >= mesh.materials.size()) continue;
-            DrawItem item{mesh.geometry.get(),  set,
-                          &mesh.materials[set], model,
-                          normal_matrix,        glm::length(center - camera_position)};
-            // The G-buffer has no room for emission or blending: such materials are drawn forward.
-            const bool emissive = glm::any(glm::greaterThan(item.material->desc.emission, glm::vec3(0.0f)));
-            if (item.material->transparent())
+        for (std::uint32_t set = 0; set < geometry->set_count(); ++set) {
+            if (geometry->set(set).index_count == 0 || set >= mesh.materials.size()) continue;
+            const DrawItem item{geometry, set,           mesh.materials[set],
+                                model,    normal_matrix, glm::length(center - camera_position)};
+            const SceneMaterial& material = scene.materials[item.material];
+            if (material.transparent())
                 lists.transparent.push_back(item);
-            else if (emissive)
+            else if (material.emissive())  // the G-buffer has no room for emission
                 lists.forward_opaque.push_back(item);
             else
                 (deferred ? lists.deferred_opaque : lists.forward_opaque).push_back(item);

@@ -1,21 +1,20 @@
 #pragma once
-// The draws of a frame: one per (object, material set). Opaque draws are sorted by material so each material's
-// uniforms and textures are set once; transparent draws back to front for blending.
+// The draws of a frame: one per (object, material set). Opaque draws are sorted by material so each material is set
+// once per run; transparent draws back to front for blending.
 #include <glm/glm.hpp>
 #include <vector>
 
 #include "render/geometry.hpp"
-#include "render/gpu_material.hpp"
+#include "render/render_settings.hpp"
+#include "render/scene_resources.hpp"
+#include "scene/scene.hpp"
 
 namespace lucerna {
 
-struct Scene;
-enum class RenderMode;
-
 struct DrawItem {
     const Geometry* geometry = nullptr;
-    std::size_t set = 0;
-    const GpuMaterial* material = nullptr;
+    std::uint32_t set = 0;  // material set of the geometry
+    MaterialHandle material = 0;
     glm::mat4 model{1.0f};
     glm::mat3 normal_matrix{1.0f};
     float view_depth = 0.0f;  // distance of the object's centre from the camera
@@ -27,9 +26,9 @@ struct DrawLists {
     std::vector<DrawItem> transparent;  // always forward, after everything opaque
 };
 
-enum class ModeOverride { Scene, AllForward, AllDeferred };
-
 // Refills `lists` (cleared first; its vectors keep their capacity, so a steady scene allocates nothing per frame).
-void build_draw_lists(const Scene& scene, const glm::vec3& camera_position, ModeOverride mode, DrawLists& lists);
+// Geometries come from `resources`, which must have been synced with `scene`.
+void build_draw_lists(const Scene& scene, const SceneResources& resources, const glm::vec3& camera_position,
+                      ModeOverride mode, DrawLists& lists);
 
 }  // namespace lucerna

@@ -19,8 +19,8 @@ void FrameResources::upload(const FrameUniforms& frame, const std::vector<PointL
 }
 
 void FrameResources::bind() const {
-    glBindBufferBase(GL_UNIFORM_BUFFER, kFrameUniformBinding, frame_ubo_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, kPointLightBinding, light_ssbo_.id());
+    glBindBufferBase(GL_UNIFORM_BUFFER, BINDING_FRAME, frame_ubo_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BINDING_POINT_LIGHTS, light_ssbo_.id());
 }
 
 }  // namespace lucerna

@@ -1,5 +1,7 @@
 #include "render/gbuffer.hpp"
 
+#include "render/gpu_layouts.hpp"
+
 namespace lucerna {
 
 void GBuffer::resize(int width, int height, const gl::Texture& depth) {
@@ -19,10 +21,16 @@ void GBuffer::resize(int width, int height, const gl::Texture& depth) {
     lights_.finish();
 }
 
-void GBuffer::bind_textures(unsigned first_unit, const gl::Texture& depth) const {
-    for (int i = 0; i < geometry_.color_count(); ++i)
-        glBindTextureUnit(first_unit + unsigned(i), geometry_.color(i).id());
-    glBindTextureUnit(first_unit + unsigned(geometry_.color_count()), depth.id());
+void GBuffer::bind_textures(const gl::Texture& depth) const {
+    glBindTextureUnit(UNIT_GBUFFER_ALBEDO, geometry_.color(0).id());
+    glBindTextureUnit(UNIT_GBUFFER_SPECULAR, geometry_.color(1).id());
+    glBindTextureUnit(UNIT_GBUFFER_NORMAL, geometry_.color(2).id());
+    glBindTextureUnit(UNIT_GBUFFER_DEPTH, depth.id());
+}
+
+void GBuffer::unbind_textures() const {
+    for (unsigned unit : {UNIT_GBUFFER_ALBEDO, UNIT_GBUFFER_SPECULAR, UNIT_GBUFFER_NORMAL, UNIT_GBUFFER_DEPTH})
+        glBindTextureUnit(unit, 0);
 }
 
 }  // namespace lucerna

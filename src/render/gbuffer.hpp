@@ -17,7 +17,10 @@ public:
     void resize(int width, int height, const gl::Texture& depth);
     const gl::Framebuffer& geometry() const { return geometry_; }
     const gl::Framebuffer& lights() const { return lights_; }
-    void bind_textures(unsigned first_unit, const gl::Texture& depth) const;
+    // Binds the G-buffer targets and `depth` to their units (UNIT_GBUFFER_* in shaders/common/bindings.h).
+    void bind_textures(const gl::Texture& depth) const;
+    // Unbinds them again, so passes that then write depth have no feedback loop.
+    void unbind_textures() const;
     const gl::Texture& light_accumulation() const { return lights_.color(0); }
     int width() const { return width_; }
     int height() const { return height_; }

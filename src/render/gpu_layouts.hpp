@@ -1,15 +1,18 @@
 #pragma once
-// Buffer layouts shared with GLSL (shaders/common/frame.glsl, material.glsl). The static_asserts pin std140/std430
-// offsets so a change on one side that is not made on the other fails to compile.
+// Buffer layouts shared with GLSL. Binding points, units, flags, view ids and limits come from the one header that
+// GLSL includes too (shaders/common/bindings.h); the structs mirror common/frame.glsl and common/material.glsl, and
+// the static_asserts pin std140/std430 offsets so a change on one side that is not made on the other fails to build.
 #include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
 
+#include "common/bindings.h"
+
 namespace lucerna {
 
-constexpr int kMaxDirectionalLights = 4;
+constexpr int kMaxDirectionalLights = MAX_DIRECTIONAL_LIGHTS;
 
-struct FrameUniforms {  // std140, binding 0
+struct FrameUniforms {  // std140, uniform Frame
     glm::mat4 view;
     glm::mat4 proj;
     glm::mat4 view_proj;
@@ -26,26 +29,31 @@ static_assert(offsetof(FrameUniforms, dir_direction) == 288);
 static_assert(offsetof(FrameUniforms, counts) == 416);
 static_assert(sizeof(FrameUniforms) == 448);
 
-struct PointLightGpu {  // std430, binding 1
+struct PointLightGpu {  // std430, buffer PointLights
     glm::vec4 position_radius;
     glm::vec4 color;
 };
 static_assert(sizeof(PointLightGpu) == 32);
 
-enum MaterialFlags : std::uint32_t {
-    kMatDiffuseMap = 1u,
-    kMatNormalMap = 2u,
-    kMatSpecularMap = 4u,
-    kMatAlphaMap = 8u,
-    kMatFlipGreen = 16u,
-    kMatVertexTangents = 32u,
+struct MaterialGpu {  // std140 (vec4s only: the same bytes as std430), uniform Materials, one per scene material
+    glm::vec4 diffuse_opacity;
+    glm::vec4 specular_shininess;      // a: max(Ns, 1)
+    glm::vec4 emission_normal_factor;  // a: normal factor
+    glm::vec4 uv_scale_offset;
+    glm::uvec4 flags;  // x: MAT_* flags
+    bool operator==(const MaterialGpu&) const = default;
 };
+static_assert(offsetof(MaterialGpu, uv_scale_offset) == 48);
+static_assert(sizeof(MaterialGpu) == 80);
 
-// Binding points.
-constexpr unsigned kFrameUniformBinding = 0;
-constexpr unsigned kPointLightBinding = 1;
-constexpr unsigned kDiffuseUnit = 0, kNormalUnit = 1, kSpecularUnit = 2, kAlphaUnit = 3;
-
-enum class ViewMode : std::uint32_t { Final = 0, Albedo, Normal, Specular, Depth, Position, LightCount };
+enum class ViewMode : std::uint32_t {
+    Final = VIEW_FINAL,
+    Albedo = VIEW_ALBEDO,
+    Normal = VIEW_NORMAL,
+    Specular = VIEW_SPECULAR,
+    Depth = VIEW_DEPTH,
+    Position = VIEW_POSITION,
+    LightCount = VIEW_LIGHT_COUNT,
+};
 
 }  // namespace lucerna

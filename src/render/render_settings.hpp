@@ -1,11 +1,24 @@
 #pragma once
+// How to render a frame (command line, viewer, benchmark) and what the frame cost in draws and state changes.
+#include <cstddef>
 #include <glm/glm.hpp>
 
-#include "render/draw_list.hpp"
 #include "render/gpu_layouts.hpp"
-#include "render/gpu_material.hpp"
+#include "scene/scene_material.hpp"
 
 namespace lucerna {
+
+// Global switches applied on top of each material's own.
+struct MaterialToggles {
+    bool diffuse_maps = true;
+    bool normal_maps = true;
+    bool specular_maps = true;
+    bool override_tangents = false;
+    TangentMode tangents = TangentMode::Derivative;
+    bool operator==(const MaterialToggles&) const = default;
+};
+
+enum class ModeOverride { Scene, AllForward, AllDeferred };
 
 struct RenderSettings {
     MaterialToggles toggles;

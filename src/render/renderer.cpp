@@ -1,6 +1,6 @@
 #include "render/renderer.hpp"
 
-#include "scene/scene.hpp"
+#include "gl/pipeline_state.hpp"
 
 namespace lucerna {
 
@@ -9,7 +9,14 @@ Renderer::~Renderer() = default;
 
 void Renderer::resize(int width, int height) {
     target_.resize(width, height);
-    deferred_.resize(target_);
+    gbuffer_.resize(width, height, target_.framebuffer().depth());
+}
+
+std::array<RenderPass*, 5> Renderer::frame_passes(const RenderSettings& settings) {
+    RenderPass* forward = settings.forward_multipass ? static_cast<RenderPass*>(&multipass_forward_pass_)
+                                                     : static_cast<RenderPass*>(&forward_pass_);
+    // Deferred meshes first: they fill the depth buffer that forward and transparent meshes then test against.
+    return {&gbuffer_pass_, &light_volume_pass_, &compose_pass_, forward, &transparent_pass_};
 }
 
 FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const {
@@ -42,53 +49,39 @@ void Renderer::upload_lights(const Scene& scene) {
                 {glm::vec4(light.position, light.radius), glm::vec4(light.color * light.intensity, 1.0f)});
 }
 
+void Renderer::clear(const RenderSettings& settings) {
+    target_.bind();
+    gl::apply(gl::PipelineState{});  // clears honour the depth and colour write masks
+    const glm::vec4 color(settings.clear_color, 1.0f);
+    glClearNamedFramebufferfv(target_.framebuffer().id(), GL_COLOR, 0, &color.x);
+    const float one = 1.0f;
+    glClearNamedFramebufferfv(target_.framebuffer().id(), GL_DEPTH, 0, &one);
+}
+
 void Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
     stats_.reset();
     timer_.begin_frame();
+    resources_.sync(scene, settings.toggles);
     upload_lights(scene);
     frame_.upload(frame_uniforms(scene, camera, settings), light_scratch_);
     frame_.bind();
+    build_draw_lists(scene, resources_, camera.eye, settings.mode, lists_);
+    clear(settings);
 
-    build_draw_lists(scene, camera.eye, settings.mode, lists_);
-
-    target_.bind();
-    glEnable(GL_FRAMEBUFFER_SRGB);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    const glm::vec4 clear(settings.clear_color, 1.0f);
-    glClearNamedFramebufferfv(target_.framebuffer().id(), GL_COLOR, 0, &clear.x);
-    const float one = 1.0f;
-    glClearNamedFramebufferfv(target_.framebuffer().id(), GL_DEPTH, 0, &one);
-
-    // Deferred meshes first: they fill the depth buffer that forward and transparent meshes then test against.
-    deferred_.execute(shaders_, lists_.deferred_opaque, int(light_scratch_.size()), settings, target_, timer_, stats_);
-
-    target_.bind();
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    // Opaque surfaces leave the cleared alpha (1) alone: the image is opaque whatever the shaders write there.
-    glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-    timer_.begin("forward");
-    if (settings.forward_multipass)
-        forward_.execute_multipass(shaders_, lists_.forward_opaque, int(light_scratch_.size()), settings, stats_);
-    else
-        forward_.execute(shaders_, lists_.forward_opaque, settings, stats_);
-    timer_.end();
-
-    timer_.begin("transparent");
-    glEnable(GL_BLEND);
-    // Blend colour over what is there; keep the target's alpha at 1 so the PNG is opaque.
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    glDepthMask(GL_FALSE);
-    forward_.execute(shaders_, lists_.transparent, settings, stats_);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_BLEND);
-    glColorMaski(0, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    timer_.end();
+    FrameContext frame{.shaders = shaders_,
+                       .resources = resources_,
+                       .lists = lists_,
+                       .settings = settings,
+                       .target = target_,
+                       .gbuffer = gbuffer_,
+                       .stats = stats_,
+                       .point_lights = int(light_scratch_.size())};
+    for (RenderPass* pass : frame_passes(settings)) {
+        if (!pass->runs(frame)) continue;
+        timer_.begin(pass->name());
+        pass->execute(frame);
+        timer_.end();
+    }
 }
 
 }  // namespace lucerna

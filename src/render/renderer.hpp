@@ -1,22 +1,29 @@
 #pragma once
-// Renders a Scene from a Camera into an offscreen target: deferred meshes through the G-buffer (when present),
-// forward meshes, then transparent materials forward on top, sharing one depth buffer.
+// Renders a Scene from a Camera into an offscreen target. The renderer owns everything on the GPU: the scene's
+// geometry, textures and materials (SceneResources, synced every frame), the targets, and the passes. A frame is
+// the list of passes frame_passes() returns, run in order on one depth buffer: deferred meshes through the G-buffer
+// (when there are any), forward meshes, then transparent materials forward on top.
+#include <array>
 #include <filesystem>
-#include <memory>
 
 #include "core/image.hpp"
-#include "render/deferred_pass.hpp"
-#include "render/forward_pass.hpp"
+#include "render/draw_list.hpp"
 #include "render/frame_resources.hpp"
+#include "render/gbuffer.hpp"
 #include "render/gpu_timer.hpp"
+#include "render/passes/compose_pass.hpp"
+#include "render/passes/forward_pass.hpp"
+#include "render/passes/gbuffer_pass.hpp"
+#include "render/passes/light_volume_pass.hpp"
+#include "render/passes/multipass_forward_pass.hpp"
+#include "render/passes/transparent_pass.hpp"
 #include "render/render_settings.hpp"
 #include "render/render_target.hpp"
+#include "render/scene_resources.hpp"
 #include "render/shader_library.hpp"
+#include "scene/scene.hpp"
 
 namespace lucerna {
-
-struct Scene;
-struct Camera;
 
 class Renderer {
 public:
@@ -28,26 +35,37 @@ public:
     Image read_color() const { return target_.read_color(); }
 
     const RenderTarget& target() const { return target_; }
-    const GBuffer& gbuffer() const { return deferred_.gbuffer(); }
+    const GBuffer& gbuffer() const { return gbuffer_; }
     const FrameStats& stats() const { return stats_; }
     GpuTimer& timer() { return timer_; }
     ShaderLibrary& shaders() { return shaders_; }
+    SceneResources& resources() { return resources_; }
     int width() const { return target_.width(); }
     int height() const { return target_.height(); }
 
 private:
+    // The passes of a frame, in order.
+    std::array<RenderPass*, 5> frame_passes(const RenderSettings& settings);
     FrameUniforms frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const;
     void upload_lights(const Scene& scene);
+    void clear(const RenderSettings& settings);
 
     ShaderLibrary shaders_;
+    SceneResources resources_;
     FrameResources frame_;
     RenderTarget target_;
-    ForwardPass forward_;
-    DeferredPass deferred_;
+    GBuffer gbuffer_;
     GpuTimer timer_;
     FrameStats stats_;
     std::vector<PointLightGpu> light_scratch_;
     DrawLists lists_;  // reused every frame
+
+    GBufferPass gbuffer_pass_;
+    LightVolumePass light_volume_pass_;
+    ComposePass compose_pass_;
+    ForwardPass forward_pass_;
+    MultipassForwardPass multipass_forward_pass_;
+    TransparentPass transparent_pass_;
 };
 
 }  // namespace lucerna

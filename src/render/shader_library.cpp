@@ -24,13 +24,14 @@ ShaderLibrary::Entry ShaderLibrary::build(const ProgramKey& key) const {
     std::vector<gl::ShaderStageSource> stages;
     Entry entry;
     for (auto [file, stage] :
-         {std::pair{key.vertex, GLenum(GL_VERTEX_SHADER)}, std::pair{key.fragment, GLenum(GL_FRAGMENT_SHADER)}}) {
+         {std::pair{key.vertex, GLenum(GL_VERTEX_SHADER)}, std::pair{key.fragment, GLenum(GL_FRAGMENT_SHADER)},
+          std::pair{key.compute, GLenum(GL_COMPUTE_SHADER)}}) {
         if (file.empty()) continue;
         auto loaded = gl::load_shader_source(root_, file, stage, key.defines);
         stages.push_back(std::move(loaded.stage));
         entry.files.insert(entry.files.end(), loaded.dependencies.begin(), loaded.dependencies.end());
     }
-    std::string name = key.vertex + "+" + key.fragment;
+    std::string name = key.compute.empty() ? key.vertex + "+" + key.fragment : key.compute;
     for (const auto& d : key.defines) name += " " + d;
     // Stamp before compiling: an edit saved while the driver compiles must still count as newer.
     entry.newest = newest_time(entry.files);

@@ -1,6 +1,7 @@
 #pragma once
-// Programs built from shader files, cached by (vertex file, fragment file, defines). reload_changed() rebuilds the
-// programs whose files changed on disk; a program that fails to rebuild keeps the old one and reports the error.
+// Programs built from shader files, cached by (stage files, defines): vertex + fragment programs for drawing and
+// compute programs for GPU work that is not drawing (light culling). reload_changed() rebuilds the programs whose
+// files changed on disk; a program that fails to rebuild keeps the old one and reports the error.
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -15,7 +16,12 @@ struct ProgramKey {
     std::string vertex;
     std::string fragment;
     std::vector<std::string> defines;
+    std::string compute;  // set alone, for a compute program
     auto operator<=>(const ProgramKey&) const = default;
+
+    static ProgramKey compute_program(std::string file, std::vector<std::string> defines = {}) {
+        return {.defines = std::move(defines), .compute = std::move(file)};
+    }
 };
 
 class ShaderLibrary {

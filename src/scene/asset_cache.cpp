@@ -4,33 +4,33 @@
 
 namespace lucerna {
 
-std::shared_ptr<const Model> AssetCache::model(const std::string& name, const MeshData& mesh) {
-    auto m = std::make_shared<Model>();
-    m->geometry = std::make_shared<Geometry>(mesh, name);
-    m->materials = mesh.materials;
-    m->source = name;
-    m->diagnostics = mesh.diagnostics;
-    models_[name] = m;
-    return m;
+std::shared_ptr<const MeshData> AssetCache::model(const std::string& name, MeshData mesh) {
+    if (mesh.source.empty()) mesh.source = name;
+    if (mesh.sets.empty()) mesh.close_set(0);  // a mesh without sets is drawn whole with its first material
+    auto shared = std::make_shared<const MeshData>(std::move(mesh));
+    models_[name] = shared;
+    return shared;
 }
 
-std::shared_ptr<const Model> AssetCache::model(const std::filesystem::path& path) {
+std::shared_ptr<const MeshData> AssetCache::model(const std::filesystem::path& path) {
     const std::string key = std::filesystem::absolute(path).lexically_normal().string();
     if (auto it = models_.find(key); it != models_.end()) return it->second;
-    MeshData mesh = load_obj(path);
-    return model(key, mesh);
+    return model(key, load_obj(path));
 }
 
-Mesh AssetCache::make_mesh(const Model& model, Diagnostics& diagnostics) {
-    Mesh mesh;
-    mesh.geometry = model.geometry;
+const Material& set_material(const MeshData& mesh, std::size_t set) {
     static const Material fallback{};
-    for (std::size_t set = 0; set < model.geometry->set_count(); ++set) {
-        const std::uint32_t id = model.geometry->set(set).material;
-        const Material& material = id < model.materials.size() ? model.materials[id] : fallback;
-        mesh.materials.push_back(make_gpu_material(material, textures, diagnostics));
-    }
-    return mesh;
+    const std::uint32_t id = mesh.sets[set].material;
+    return id < mesh.materials.size() ? mesh.materials[id] : fallback;
+}
+
+Mesh AssetCache::make_mesh(std::shared_ptr<const MeshData> mesh, Scene& scene) {
+    Mesh out;
+    for (std::size_t set = 0; set < mesh->sets.size(); ++set)
+        out.materials.push_back(
+            scene.add_material(make_scene_material(set_material(*mesh, set), images, scene.diagnostics)));
+    out.data = std::move(mesh);
+    return out;
 }
 
 }  // namespace lucerna

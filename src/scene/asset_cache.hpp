@@ -1,38 +1,33 @@
 #pragma once
-// GPU resources shared by the scenes of one context: textures (by path) and models (by OBJ path), so reloading a
-// scene or placing one OBJ several times reads and uploads each file once.
+// What the scenes of one session share: images (by path) and meshes (by OBJ path or built-in name), so reloading a
+// scene or placing one OBJ several times reads each file once. CPU data only.
 #include <filesystem>
 #include <map>
 #include <memory>
 #include <string>
 
+#include "assets/image_library.hpp"
 #include "assets/mesh_data.hpp"
-#include "render/geometry.hpp"
-#include "render/texture_cache.hpp"
-#include "scene/components.hpp"
+#include "scene/scene.hpp"
 
 namespace lucerna {
 
-struct Model {
-    std::shared_ptr<const Geometry> geometry;
-    std::vector<Material> materials;  // by material index (MaterialSet::material points here)
-    std::string source;
-    Diagnostics diagnostics;  // the loader's warnings for this file
-};
-
 class AssetCache {
 public:
-    // Loads (once) and uploads an OBJ. Throws lucerna::Error for unusable files.
-    std::shared_ptr<const Model> model(const std::filesystem::path& path);
-    // Uploads a mesh built in code under a name ("builtin:cube").
-    std::shared_ptr<const Model> model(const std::string& name, const MeshData& mesh);
-    // A Mesh component for `model`: one GpuMaterial per material set, textures from the cache.
-    Mesh make_mesh(const Model& model, Diagnostics& diagnostics);
+    // Loads an OBJ (once). Throws lucerna::Error for unusable files; warnings stay in MeshData::diagnostics.
+    std::shared_ptr<const MeshData> model(const std::filesystem::path& path);
+    // Registers a mesh built in code under a name ("builtin:cube"), replacing an earlier one of that name.
+    std::shared_ptr<const MeshData> model(const std::string& name, MeshData mesh);
+    // A Mesh component for `mesh`: one new scene material per material set, its maps resolved through `images`.
+    Mesh make_mesh(std::shared_ptr<const MeshData> mesh, Scene& scene);
 
-    TextureCache textures;
+    ImageLibrary images;
 
 private:
-    std::map<std::string, std::shared_ptr<const Model>> models_;
+    std::map<std::string, std::shared_ptr<const MeshData>> models_;
 };
+
+// The material that set `set` of `mesh` starts from (the default material when the index is out of range).
+const Material& set_material(const MeshData& mesh, std::size_t set);
 
 }  // namespace lucerna

@@ -1,17 +1,21 @@
 #pragma once
-// The scene's components, as in the lecture: Transform, Mesh {geometry, materials, render mode}, Light, Camera.
+// The scene's components, as in the lecture: Transform, Mesh {geometry, materials, render mode}, Light, Camera. Plain
+// CPU data: the renderer turns them into GPU objects it owns.
+#include <cstdint>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "render/geometry.hpp"
-#include "render/gpu_material.hpp"
+#include "assets/mesh_data.hpp"
 
 namespace lucerna {
 
 enum class RenderMode { Forward, Deferred };
+
+// An index into Scene::materials.
+using MaterialHandle = std::uint32_t;
 
 struct Transform {
     glm::vec3 translation{0.0f};
@@ -21,8 +25,8 @@ struct Transform {
 };
 
 struct Mesh {
-    std::shared_ptr<const Geometry> geometry;
-    std::vector<GpuMaterial> materials;  // one per material set of the geometry (scene files may override each)
+    std::shared_ptr<const MeshData> data;   // one geometry: vertices, indices, material sets
+    std::vector<MaterialHandle> materials;  // one per material set of `data` (scene files may override each)
     RenderMode render_mode = RenderMode::Forward;
 };
 

@@ -7,7 +7,7 @@
 
 namespace lucerna {
 
-void register_builtin_textures(TextureCache& textures) {
+void register_builtin_textures(ImageLibrary& textures) {
     if (textures.contains("builtin:bricks_diffuse")) return;  // generated once per cache
     const BrickPattern bricks{.size = 512, .rows = 8, .columns = 4, .mortar = 0.07f};
     textures.add("builtin:bricks_diffuse", make_brick_diffuse(bricks));
@@ -27,7 +27,7 @@ TextureMap builtin(const std::string& name) {
 }  // namespace
 
 Scene make_demo_scene(AssetCache& assets) {
-    register_builtin_textures(assets.textures);
+    register_builtin_textures(assets.images);
     Scene scene;
     scene.name = "demo";
 
@@ -63,17 +63,17 @@ Scene make_demo_scene(AssetCache& assets) {
                 glm::rotate(glm::mat4(1.0f), glm::radians(-90.0f), glm::vec3(1, 0, 0)));
     append_mesh(room, make_plane(8.0f, 4.0f, wall), glm::translate(glm::mat4(1.0f), glm::vec3(0, 2.0f, -4.0f)));
     SceneObject room_object{.name = "room"};
-    room_object.mesh = assets.make_mesh(*assets.model("builtin:demo_room", room), scene.diagnostics);
+    room_object.mesh = assets.make_mesh(assets.model("builtin:demo_room", room), scene);
     scene.objects.push_back(std::move(room_object));
 
     SceneObject sphere{.name = "banded_sphere"};
-    sphere.mesh = assets.make_mesh(*assets.model("builtin:demo_sphere", make_sphere(0.9f, 64, 32, {blue, gold, red})),
-                                   scene.diagnostics);
+    sphere.mesh =
+        assets.make_mesh(assets.model("builtin:demo_sphere", make_sphere(0.9f, 64, 32, {blue, gold, red})), scene);
     sphere.transform.translation = glm::vec3(-1.3f, 0.9f, -0.6f);
     scene.objects.push_back(std::move(sphere));
 
     SceneObject cube{.name = "cube"};
-    cube.mesh = assets.make_mesh(*assets.model("builtin:demo_cube", make_cube(1.2f, crate)), scene.diagnostics);
+    cube.mesh = assets.make_mesh(assets.model("builtin:demo_cube", make_cube(1.2f, crate)), scene);
     cube.transform.translation = glm::vec3(1.5f, 0.6f, 0.4f);
     cube.transform.rotation = glm::angleAxis(glm::radians(30.0f), glm::vec3(0, 1, 0));
     scene.objects.push_back(std::move(cube));

@@ -9,7 +9,7 @@ namespace lucerna {
 
 // Registers the procedural textures ("builtin:bricks_diffuse", "builtin:bricks_normal", "builtin:bricks_specular",
 // "builtin:checker", "builtin:flat_normal") in the cache; scene files may use them too.
-void register_builtin_textures(TextureCache& textures);
+void register_builtin_textures(ImageLibrary& textures);
 
 Scene make_demo_scene(AssetCache& assets);
 

@@ -14,8 +14,8 @@ Bounds Scene::bounds() const {
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     bool any = false;
     for (const auto& object : objects) {
-        if (!object.mesh.geometry) continue;
-        const Bounds& b = object.mesh.geometry->bounds();
+        if (!object.mesh.data) continue;
+        const Bounds& b = object.mesh.data->bounds;
         const glm::mat4 m = object.transform.matrix();
         for (int i = 0; i < 8; ++i) {
             glm::vec3 corner((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
@@ -27,6 +27,11 @@ Bounds Scene::bounds() const {
     }
     if (!any) return Bounds{glm::vec3(-1.0f), glm::vec3(1.0f)};
     return Bounds{lo, hi};
+}
+
+MaterialHandle Scene::add_material(SceneMaterial material) {
+    materials.push_back(std::move(material));
+    return MaterialHandle(materials.size() - 1);
 }
 
 std::size_t Scene::point_light_count() const {

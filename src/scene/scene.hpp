@@ -4,6 +4,7 @@
 
 #include "core/diagnostics.hpp"
 #include "scene/components.hpp"
+#include "scene/scene_material.hpp"
 
 namespace lucerna {
 
@@ -13,9 +14,12 @@ struct SceneObject {
     Mesh mesh;
 };
 
+// Plain CPU data: objects with transforms and meshes, materials by handle, lights, camera. The renderer uploads
+// what it needs (src/render/scene_resources.hpp) and frees it when the scene drops it.
 struct Scene {
     std::string name;
     std::vector<SceneObject> objects;
+    std::vector<SceneMaterial> materials;  // Mesh::materials index this
     std::vector<Light> lights;
     Camera camera;
     bool has_camera = false;  // false: frame the bounds
@@ -25,6 +29,15 @@ struct Scene {
     // World-space bounds of all objects (transformed corners of each geometry's box).
     Bounds bounds() const;
     std::size_t point_light_count() const;
+    // Appends a material and returns its handle.
+    MaterialHandle add_material(SceneMaterial material);
+    // The material of set `set` of `object`.
+    SceneMaterial& material(const SceneObject& object, std::size_t set) {
+        return materials[object.mesh.materials[set]];
+    }
+    const SceneMaterial& material(const SceneObject& object, std::size_t set) const {
+        return materials[object.mesh.materials[set]];
+    }
 };
 
 // A camera that frames `bounds` from the front, slightly above and to the right.

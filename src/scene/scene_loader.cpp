@@ -98,22 +98,22 @@ void apply_material_override(const Reader& r, const json& j, const std::string& 
     map("specular_map", m.specular_map);
 }
 
-std::shared_ptr<const Model> builtin_mesh(const Reader& r, AssetCache& assets, const std::string& name,
-                                          const std::string& where) {
+std::shared_ptr<const MeshData> builtin_mesh(const Reader& r, AssetCache& assets, const std::string& name,
+                                             const std::string& where) {
     if (name == "cube") return assets.model("builtin:cube", make_cube(1.0f));
     if (name == "plane") return assets.model("builtin:plane", make_plane(1.0f, 1.0f));
     if (name == "sphere") return assets.model("builtin:sphere", make_sphere(0.5f, 48, 24));
     r.fail(where, "unknown built-in mesh '" + name + "' (cube, plane, sphere)");
 }
 
-SceneObject read_object(const Reader& r, const json& j, const std::string& where, AssetCache& assets,
-                        Diagnostics& diagnostics) {
+SceneObject read_object(const Reader& r, const json& j, const std::string& where, AssetCache& assets, Scene& scene) {
+    Diagnostics& diagnostics = scene.diagnostics;
     if (!j.is_object()) r.fail(where, "expected an object");
     r.check_keys(j, where,
                  {"name", "obj", "mesh", "translation", "position", "rotation", "scale", "render_mode", "material",
                   "materials"});
     SceneObject object;
-    std::shared_ptr<const Model> model;
+    std::shared_ptr<const MeshData> model;
     if (j.contains("obj")) {
         const std::string path = r.path(j["obj"], where + ".obj");
         model = assets.model(path);
@@ -137,11 +137,8 @@ SceneObject read_object(const Reader& r, const json& j, const std::string& where
     // Materials: start from the model's, apply "material" to every set, then "materials" per set (by material
     // name or set index).
     std::vector<Material> per_set;
-    std::vector<TangentMode> tangents(model->geometry->set_count(), TangentMode::Derivative);
-    for (std::size_t set = 0; set < model->geometry->set_count(); ++set) {
-        const auto id = model->geometry->set(set).material;
-        per_set.push_back(id < model->materials.size() ? model->materials[id] : Material{});
-    }
+    std::vector<TangentMode> tangents(model->sets.size(), TangentMode::Derivative);
+    for (std::size_t set = 0; set < model->sets.size(); ++set) per_set.push_back(set_material(*model, set));
     if (j.contains("material"))
         for (std::size_t set = 0; set < per_set.size(); ++set)
             apply_material_override(r, j["material"], where + ".material", per_set[set], tangents[set]);
@@ -158,10 +155,11 @@ SceneObject read_object(const Reader& r, const json& j, const std::string& where
             if (!matched) r.fail(where + ".materials." + key, "no material set with this name or index");
         }
     }
-    object.mesh.geometry = model->geometry;
+    object.mesh.data = model;
     for (std::size_t set = 0; set < per_set.size(); ++set) {
-        object.mesh.materials.push_back(make_gpu_material(per_set[set], assets.textures, diagnostics));
-        object.mesh.materials.back().tangents = tangents[set];
+        SceneMaterial material = make_scene_material(per_set[set], assets.images, diagnostics);
+        material.tangents = tangents[set];
+        object.mesh.materials.push_back(scene.add_material(std::move(material)));
     }
     if (j.contains("render_mode")) {
         const std::string mode = r.string(j["render_mode"], where + ".render_mode");
@@ -220,7 +218,7 @@ Scene load_json_scene(const std::filesystem::path& path, AssetCache& assets) {
         if (!root["objects"].is_array()) r.fail("objects", "expected an array");
         for (std::size_t i = 0; i < root["objects"].size(); ++i)
             scene.objects.push_back(
-                read_object(r, root["objects"][i], "objects[" + std::to_string(i) + "]", assets, scene.diagnostics));
+                read_object(r, root["objects"][i], "objects[" + std::to_string(i) + "]", assets, scene));
     }
     if (scene.objects.empty()) r.fail("objects", "the scene has no objects");
     if (root.contains("ambient")) scene.ambient = r.vec3(root["ambient"], "ambient");
@@ -284,7 +282,7 @@ Scene load_scene(const std::filesystem::path& path, AssetCache& assets) {
     scene.diagnostics.append(model->diagnostics);
     SceneObject object;
     object.name = path.stem().string();
-    object.mesh = assets.make_mesh(*model, scene.diagnostics);
+    object.mesh = assets.make_mesh(model, scene);
     scene.objects.push_back(std::move(object));
     add_default_lights(scene);
     return scene;

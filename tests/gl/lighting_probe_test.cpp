@@ -86,7 +86,7 @@ void expect_probes_match(const Image& image, const LitPlane& plane, int toleranc
 class LightingProbe : public GlTest {
 protected:
     static TextureMap texture(const std::string& name, Image image) {
-        assets().textures.add(name, std::move(image));
+        assets().images.add(name, std::move(image));
         TextureMap t;
         t.name = t.path = name;
         return t;

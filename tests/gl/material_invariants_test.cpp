@@ -30,7 +30,7 @@ protected:
         return render(scene, camera_looking_at_origin(5.0f, 30.0f), settings, 96, 96);
     }
     static TextureMap texture(const std::string& name, Image image) {
-        assets().textures.add(name, std::move(image));
+        assets().images.add(name, std::move(image));
         TextureMap t;
         t.name = t.path = name;
         return t;
@@ -145,33 +145,26 @@ TEST_F(MaterialInvariants, HeightMapInBumpSlotIsReportedAndIgnored) {
     Material m = base_material();
     m.normal_map = texture("test:height_map", make_checker(16, 4, {200, 200, 200, 255}, {60, 60, 60, 255}));
     Diagnostics diagnostics;
-    const GpuMaterial gpu = make_gpu_material(m, assets().textures, diagnostics);
-    EXPECT_EQ(gpu.normal, nullptr);
-    EXPECT_EQ(gpu.desc.bump_kind, BumpKind::HeightMap);
+    const SceneMaterial resolved = make_scene_material(m, assets().images, diagnostics);
+    EXPECT_EQ(resolved.maps.normal, nullptr);
+    EXPECT_EQ(resolved.desc.bump_kind, BumpKind::HeightMap);
     EXPECT_TRUE(diagnostics.contains("height map")) << (diagnostics.empty() ? "" : diagnostics.items()[0].text());
     EXPECT_IMAGES_CLOSE("height_map_ignored", render_plane(m), render_plane(base_material()), 0, 0.0);
 }
 
-// Each draw sets its material's uniforms once, and consecutive draws of one material (the draw lists are sorted by
-// material) set them only for the first.
-TEST_F(MaterialInvariants, MaterialUniformsAreSetOncePerMaterialRun) {
+// A material is set once per run of draws that use it: the draw lists are sorted by material, so two objects that
+// share their materials (one handle each, in Scene::materials) change material twice for four draws.
+TEST_F(MaterialInvariants, MaterialIsSetOncePerMaterialRun) {
     Scene scene = single_mesh_scene("runs", make_two_material_quad(1.0f, base_material(), base_material()));
-    const Mesh& mesh = scene.objects[0].mesh;
-    const GpuMaterial* a = &mesh.materials[0];
-    const GpuMaterial* b = &mesh.materials[1];
-    std::vector<DrawItem> items = {
-        {mesh.geometry.get(), 0, a}, {mesh.geometry.get(), 0, a}, {mesh.geometry.get(), 1, b}};
-    renderer().resize(32, 32);
-    renderer().target().bind();  // a surfaceless context has no default framebuffer to draw into
-    const gl::Program& program = renderer().shaders().get({"mesh.vert", "forward.frag", {}});
-    program.use();
-    FrameStats stats;
-    draw_items(program, items, {}, stats);
-    EXPECT_EQ(stats.draw_calls, 3);
-    EXPECT_EQ(stats.material_changes, 2);
-    // A whole frame: two sets, two draws, two material changes.
     render(scene, camera_looking_at_origin(5.0f), {}, 32, 32);
-    EXPECT_EQ(renderer().stats().draw_calls, 2);
+    EXPECT_EQ(renderer().stats().draw_calls, 2);  // two sets, one draw each
+    EXPECT_EQ(renderer().stats().material_changes, 2);
+
+    SceneObject twin = scene.objects[0];  // same mesh, same material handles
+    twin.transform.translation.x = 0.5f;
+    scene.objects.push_back(twin);
+    render(scene, camera_looking_at_origin(5.0f), {}, 32, 32);
+    EXPECT_EQ(renderer().stats().draw_calls, 4);
     EXPECT_EQ(renderer().stats().material_changes, 2);
 }
 

@@ -5,11 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
+#include <map>
+#include <sstream>
 #include <thread>
 
 #include "core/error.hpp"
 #include "core/paths.hpp"
+#include "gl/buffer.hpp"
 #include "gl/shader_source.hpp"
+#include "render/gpu_layouts.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/test_support.hpp"
 
@@ -25,6 +30,13 @@ protected:
         std::filesystem::last_write_time(file, before + std::chrono::seconds(2));
     }
 };
+
+std::string read_text(const std::filesystem::path& file) {
+    std::ifstream in(file);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
 
 const char* kVertex = "void main() { gl_Position = vec4(0.0, 0.0, 0.0, 1.0); }\n";
 
@@ -90,14 +102,45 @@ TEST_F(ShaderFiles, HotReloadKeepsTheOldProgramOnError) {
     EXPECT_FALSE(glIsProgram(first));
 }
 
+// Every stage file in shaders/ (common/ holds includes only) compiles on its own, found by listing the folder so a
+// new shader cannot be forgotten; the programs the renderer links are checked by every render test.
 TEST_F(ShaderFiles, EveryProjectShaderCompiles) {
-    ShaderLibrary library(shader_dir());
-    for (const ProgramKey& key : std::vector<ProgramKey>{{"mesh.vert", "forward.frag", {}},
-                                                         {"mesh.vert", "forward.frag", {"FORWARD_MULTIPASS"}},
-                                                         {"mesh.vert", "gbuffer.frag", {}},
-                                                         {"deferred_lights.vert", "deferred_lights.frag", {}},
-                                                         {"fullscreen.vert", "deferred_compose.frag", {}}})
-        EXPECT_NO_THROW(library.get(key)) << key.vertex << " + " << key.fragment;
+    const std::map<std::string, GLenum> stages = {
+        {".vert", GL_VERTEX_SHADER}, {".frag", GL_FRAGMENT_SHADER}, {".comp", GL_COMPUTE_SHADER}};
+    int compiled = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(shader_dir())) {
+        const auto stage = stages.find(entry.path().extension().string());
+        if (!entry.is_regular_file() || stage == stages.end()) continue;
+        for (const std::vector<std::string>& defines :
+             {std::vector<std::string>{}, std::vector<std::string>{"FORWARD_MULTIPASS"}}) {
+            const auto source = gl::load_shader_source(shader_dir(), entry.path().filename(), stage->second, defines);
+            EXPECT_NO_THROW(gl::Program::build({source.stage}, entry.path().filename().string()))
+                << entry.path() << (defines.empty() ? "" : " with " + defines[0]);
+        }
+        ++compiled;
+    }
+    EXPECT_GE(compiled, 7);  // mesh.vert, forward/gbuffer/deferred_* stages, fullscreen.vert at least
+}
+
+// Compute programs come from the same library: a kernel that writes a storage buffer runs and is read back.
+TEST_F(ShaderFiles, ComputeProgramsBuildAndRun) {
+    const auto dir = temp_dir("compute_shader");
+    write_file(dir / "fill.comp", R"(#include "common/bindings.h"
+layout(local_size_x = 64) in;
+layout(std430, binding = 0) writeonly buffer Out { uint values[]; };
+void main() { values[gl_GlobalInvocationID.x] = gl_GlobalInvocationID.x * 3u + MAT_NORMAL_MAP; }
+)");
+    write_file(dir / "common/bindings.h", read_text(shader_dir() / "common/bindings.h"));
+    ShaderLibrary library(dir);
+    const gl::Program& program = library.get(ProgramKey::compute_program("fill.comp"));
+    gl::Buffer buffer(256 * sizeof(std::uint32_t), nullptr, GL_DYNAMIC_STORAGE_BIT, "compute test");
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, buffer.id());
+    program.use();
+    glDispatchCompute(4, 1, 1);
+    glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+    std::vector<std::uint32_t> values(256);
+    glGetNamedBufferSubData(buffer.id(), 0, GLsizeiptr(values.size() * sizeof(std::uint32_t)), values.data());
+    for (std::uint32_t i = 0; i < values.size(); ++i) ASSERT_EQ(values[i], i * 3u + MAT_NORMAL_MAP) << i;
 }
 
 }  // namespace

@@ -12,7 +12,7 @@ struct GlState {
     gl::HeadlessContext context{{.debug = true, .echo_debug = true}};
     AssetCache assets;
     Renderer renderer{shader_dir()};
-    GlState() { register_builtin_textures(assets.textures); }
+    GlState() { register_builtin_textures(assets.images); }
 };
 GlState& state() {
     static GlState s;  // one context for the whole test binary: context creation and shader builds are slow
@@ -48,7 +48,7 @@ Scene single_mesh_scene(const std::string& name, const MeshData& mesh) {
     scene.name = name;
     scene.ambient = glm::vec3(0.0f);
     SceneObject object{.name = name};
-    object.mesh = state().assets.make_mesh(*state().assets.model("test:" + name, mesh), scene.diagnostics);
+    object.mesh = state().assets.make_mesh(state().assets.model("test:" + name, mesh), scene);
     scene.objects.push_back(std::move(object));
     return scene;
 }

@@ -16,7 +16,7 @@ const ImVec4 kDimColor(0.7f, 0.7f, 0.7f, 1.0f);
 std::size_t triangle_count(const Scene& scene) {
     std::size_t n = 0;
     for (const auto& object : scene.objects)
-        if (object.mesh.geometry) n += object.mesh.geometry->triangle_count();
+        if (object.mesh.data) n += object.mesh.data->triangle_count();
     return n;
 }
 

@@ -1,5 +1,5 @@
 // The Materials window: per object its render mode, per material set its triangle count, map switches, shading
-// controls and texture thumbnails. Edits go straight into the scene's GpuMaterials and show on the next frame.
+// controls and texture thumbnails. Edits go straight into the scene's materials and show on the next frame.
 #include <imgui.h>
 
 #include <algorithm>
@@ -13,15 +13,16 @@ namespace {
 
 const ImVec4 kDimColor(0.7f, 0.7f, 0.7f, 1.0f);
 
-void thumbnail(UiContext& ui, const char* label, const CachedTexture* texture) {
+void thumbnail(UiContext& ui, const char* label, const std::shared_ptr<const ImageAsset>& image, ColorSpace space) {
     ImGui::BeginGroup();
+    const gl::Texture* texture = image ? ui.renderer.resources().texture(*image, space) : nullptr;
     if (texture) {
-        const ImTextureID id = reinterpret_cast<ImTextureID>(std::uintptr_t(ui.thumbnails.id_for(texture->texture)));
+        const ImTextureID id = reinterpret_cast<ImTextureID>(std::uintptr_t(ui.thumbnails.id_for(*texture)));
         // Images are stored bottom row first: flip v so the thumbnail is upright.
         ImGui::Image(id, ImVec2(64, 64), ImVec2(0, 1), ImVec2(1, 0));
         if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("%s %dx%d%s", label, texture->width, texture->height,
-                              texture->loaded ? "" : " (missing: placeholder)");
+            ImGui::SetTooltip("%s %dx%d%s", label, image->image.width, image->image.height,
+                              image->loaded ? "" : " (missing: placeholder)");
     } else {
         ImGui::Dummy(ImVec2(64, 64));
     }
@@ -36,18 +37,18 @@ void map_toggle(const char* label, bool* use, bool present) {
     ImGui::EndDisabled();
 }
 
-int map_count(const GpuMaterial& m) {
-    return int(m.diffuse != nullptr) + int(m.normal != nullptr) + int(m.specular != nullptr);
+int map_count(const SceneMaterial& m) {
+    return int(m.maps.diffuse != nullptr) + int(m.maps.normal != nullptr) + int(m.maps.specular != nullptr);
 }
 
-void material_controls(UiContext& ui, GpuMaterial& m) {
+void material_controls(UiContext& ui, SceneMaterial& m) {
     Material& d = m.desc;
     ImGui::PushItemWidth(200.0f);
-    map_toggle("diffuse map", &m.use_diffuse_map, m.diffuse);
+    map_toggle("diffuse map", &m.use_diffuse_map, m.maps.diffuse != nullptr);
     ImGui::SameLine();
-    map_toggle("normal map", &m.use_normal_map, m.normal);
+    map_toggle("normal map", &m.use_normal_map, m.maps.normal != nullptr);
     ImGui::SameLine();
-    map_toggle("specular map", &m.use_specular_map, m.specular);
+    map_toggle("specular map", &m.use_specular_map, m.maps.specular != nullptr);
     ImGui::SliderFloat("normal factor", &d.normal_factor, 0.0f, 4.0f, "%.2f");
     ImGui::DragFloat2("uv scale", &d.uv_scale.x, 0.01f, -64.0f, 64.0f, "%.2f");
     ImGui::Checkbox("flip green", &d.flip_green);
@@ -57,11 +58,11 @@ void material_controls(UiContext& ui, GpuMaterial& m) {
     if (ImGui::Combo("tangents", &t, "derivative\0vertex\0")) m.tangents = TangentMode(t);
     ImGui::SliderFloat("shininess", &d.shininess, 1.0f, 1024.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
     ImGui::PopItemWidth();
-    thumbnail(ui, "diffuse", m.diffuse);
+    thumbnail(ui, "diffuse", m.maps.diffuse, ColorSpace::Srgb);
     ImGui::SameLine();
-    thumbnail(ui, "normal", m.normal);
+    thumbnail(ui, "normal", m.maps.normal, ColorSpace::Linear);
     ImGui::SameLine();
-    thumbnail(ui, "specular", m.specular);
+    thumbnail(ui, "specular", m.maps.specular, ColorSpace::Linear);
 }
 
 }  // namespace
@@ -74,26 +75,27 @@ void draw_material_panel(UiContext& ui) {
     for (std::size_t o = 0; o < ui.scene.objects.size(); ++o) {
         SceneObject& object = ui.scene.objects[o];
         Mesh& mesh = object.mesh;
-        if (!mesh.geometry) continue;
+        if (!mesh.data) continue;
         ImGui::PushID(int(o));
         if (ImGui::TreeNodeEx("object", o == 0 ? ImGuiTreeNodeFlags_DefaultOpen : 0, "%s (%zu sets)",
-                              object.name.c_str(), mesh.geometry->set_count())) {
+                              object.name.c_str(), mesh.data->sets.size())) {
             int mode = int(mesh.render_mode);
             ImGui::RadioButton("forward", &mode, int(RenderMode::Forward));
             ImGui::SameLine();
             ImGui::RadioButton("deferred", &mode, int(RenderMode::Deferred));
             mesh.render_mode = RenderMode(mode);
-            const std::size_t sets = std::min(mesh.materials.size(), mesh.geometry->set_count());
+            const std::size_t sets = std::min(mesh.materials.size(), mesh.data->sets.size());
             // The first object's most textured material starts open, so its thumbnails are in view.
             std::size_t richest = 0;
             for (std::size_t s = 1; s < sets; ++s)
-                if (map_count(mesh.materials[s]) > map_count(mesh.materials[richest])) richest = s;
+                if (map_count(ui.scene.material(object, s)) > map_count(ui.scene.material(object, richest)))
+                    richest = s;
             for (std::size_t s = 0; s < sets; ++s) {
-                GpuMaterial& m = mesh.materials[s];
+                SceneMaterial& m = ui.scene.material(object, s);
                 ImGui::PushID(int(s));
                 const ImGuiTreeNodeFlags open = o == 0 && s == richest ? ImGuiTreeNodeFlags_DefaultOpen : 0;
                 if (ImGui::TreeNodeEx("set", open, "%s: %u triangles", m.desc.name.c_str(),
-                                      mesh.geometry->set(s).triangle_count())) {
+                                      mesh.data->sets[s].triangle_count())) {
                     material_controls(ui, m);
                     ImGui::TreePop();
                 }

@@ -1,24 +1,11 @@
 #include "app/viewer/thumbnails.hpp"
 
-#include <algorithm>
-
 namespace lucerna::viewer {
 
-GLuint Thumbnails::id_for(const gl::Texture& texture) {
-    const GLenum format = texture.format();
-    if (format != GL_SRGB8_ALPHA8 && format != GL_RGBA8) return texture.id();  // no compatible view: show as is
+unsigned Thumbnails::id_for(const gl::Texture& texture) {
     auto it = views_.find(texture.id());
-    if (it == views_.end()) {
-        GLint levels = 1;
-        glGetTextureParameteriv(texture.id(), GL_TEXTURE_IMMUTABLE_LEVELS, &levels);
-        GLuint view = 0;
-        glGenTextures(1, &view);  // a view needs a name that was never bound, so not glCreateTextures
-        glTextureView(view, GL_TEXTURE_2D, texture.id(), GL_RGBA8, 0, GLuint(std::max(levels, 1)), 0, 1);
-        glTextureParameteri(view, GL_TEXTURE_SWIZZLE_A, GL_ONE);
-        glTextureParameteri(view, GL_TEXTURE_MIN_FILTER, levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-        it = views_.emplace(texture.id(), gl::Handle<gl::detail::delete_texture>(view)).first;
-    }
-    return it->second.id();
+    if (it == views_.end()) it = views_.emplace(texture.id(), gl::make_opaque_rgba8_view(texture)).first;
+    return it->second ? it->second.id() : texture.id();  // no compatible view: show as is
 }
 
 }  // namespace lucerna::viewer

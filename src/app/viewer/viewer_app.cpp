@@ -49,8 +49,7 @@ ViewerApp::ViewerApp(const ViewerOptions& options, const ViewerState& state)
 void ViewerApp::install_scene(Scene scene, const std::string& source, const std::string& camera_option) {
     const Camera home = choose_camera(scene, camera_option);  // may throw: nothing has changed yet
     if (state_.normal_factor)
-        for (auto& object : scene.objects)
-            for (auto& material : object.mesh.materials) material.desc.normal_factor = *state_.normal_factor;
+        for (auto& material : scene.materials) material.desc.normal_factor = *state_.normal_factor;
     thumbnails_.clear();
     lights_.capture(scene);
     scene_ = std::move(scene);
@@ -61,8 +60,7 @@ void ViewerApp::install_scene(Scene scene, const std::string& source, const std:
 
 void ViewerApp::open_scene(const std::string& path) {
     try {
-        // Not load_scene_or_demo: it re-registers the built-in textures (freeing those the current scene uses)
-        // before loading a file, and a file that then failed to load would leave the kept scene without them.
+        // Not load_scene_or_demo: a scene opened in the viewer gets no seeded lights from the command line.
         Scene scene = path.empty() ? make_demo_scene(assets_) : load_scene(path, assets_);
         install_scene(std::move(scene), path, "");
         status_.error.clear();
@@ -238,7 +236,7 @@ int ViewerApp::run() {
             std::fflush(stdout);
         }
     }
-    glFinish();
+    gl::finish();
     if (options_.frames > 0 && drawn < options_.frames) {
         std::fprintf(stderr, "lucerna: the window closed after %d of %d frames\n", drawn, options_.frames);
         failed_ = true;

@@ -1,8 +1,8 @@
-// Scene files: per-set material overrides really reach the shader (checked with the same invariants as the material
-// tests), render modes per object, and the built-in textures.
+// Scene files rendered: per-set material overrides really reach the shader (checked with the same invariants as the
+// material tests) and a deferred object from a file equals its forward twin. Parsing alone is tested without a GL
+// context in tests/unit/scene_file_test.cpp.
 #include <gtest/gtest.h>
 
-#include "core/error.hpp"
 #include "scene/scene_loader.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/image_compare.hpp"
@@ -31,9 +31,6 @@ TEST_F(SceneFile, BrickNormalMapOnACubeChangesThePicture) {
     const Scene bumpy = load("bumpy_cube", cube_scene(R"({"diffuse_map": "builtin:bricks_diffuse",
         "normal_map": "builtin:bricks_normal", "uv_scale": [2, 2], "specular": 0.4, "shininess": 32})"));
     ASSERT_EQ(bumpy.objects.size(), 1u);
-    const GpuMaterial& m = bumpy.objects[0].mesh.materials.at(0);
-    EXPECT_EQ(m.desc.uv_scale, glm::vec2(2.0f));
-    EXPECT_NE(m.normal, nullptr);
     EXPECT_GT(compare_images(render(plain, plain.camera), render(bumpy, bumpy.camera), 4).fraction_over, 0.05);
 }
 
@@ -44,44 +41,12 @@ TEST_F(SceneFile, NormalFactorZeroOverrideEqualsNoNormalMap) {
     EXPECT_IMAGES_CLOSE("scene_nf_zero", render(plain, plain.camera), render(zero, zero.camera), 0, 0.0);
 }
 
-TEST_F(SceneFile, RenderModePerObjectIsRead) {
-    const Scene scene = load("modes", R"({"objects": [{"mesh": "cube", "render_mode": "deferred"},
-                                                      {"mesh": "sphere", "position": [2, 0, 0]}]})");
-    ASSERT_EQ(scene.objects.size(), 2u);
-    EXPECT_EQ(scene.objects[0].mesh.render_mode, RenderMode::Deferred);
-    EXPECT_EQ(scene.objects[1].mesh.render_mode, RenderMode::Forward);
-    EXPECT_FALSE(scene.lights.empty());  // default rig when the file has no lights
-}
-
 TEST_F(SceneFile, DeferredCubeFromFileEqualsForward) {
     const Scene f =
         load("cube_f", cube_scene(R"({"normal_map": "builtin:bricks_normal", "specular": 0.5})", "forward"));
     const Scene d =
         load("cube_d", cube_scene(R"({"normal_map": "builtin:bricks_normal", "specular": 0.5})", "deferred"));
     EXPECT_IMAGES_CLOSE("scene_cube_modes", render(f, f.camera), render(d, d.camera), 2, 0.001);
-}
-
-TEST_F(SceneFile, ErrorsNameTheFileAndThePlace) {
-    EXPECT_THROW(load("no_objects", R"({"objects": []})"), Error);
-    try {
-        load("bad_mode", R"({"objects": [{"mesh": "cube", "render_mode": "sideways"}]})");
-        FAIL() << "expected an error";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("bad_mode.json"), std::string::npos) << e.what();
-        EXPECT_NE(std::string(e.what()).find("objects[0].render_mode"), std::string::npos) << e.what();
-    }
-    try {
-        load("bad_set", R"({"objects": [{"mesh": "cube", "materials": {"Nope": {"shininess": 3}}}]})");
-        FAIL() << "expected an error";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("materials.Nope"), std::string::npos) << e.what();
-    }
-    try {
-        load("missing_obj", R"({"objects": [{"obj": "missing.obj"}]})");
-        FAIL() << "expected an error";
-    } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find("missing.obj"), std::string::npos) << e.what();
-    }
 }
 
 }  // namespace

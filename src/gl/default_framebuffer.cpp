@@ -1,8 +1,8 @@
-#include "app/viewer/window_pixels.hpp"
+#include "gl/default_framebuffer.hpp"
 
-namespace lucerna::viewer {
+namespace lucerna::gl {
 
-void present_to_window(const gl::Framebuffer& source, int width, int height) {
+void present_to_default_framebuffer(const Framebuffer& source, int width, int height) {
     glDisable(GL_FRAMEBUFFER_SRGB);  // the renderer turns it on for its own target; here it would re-encode
     glDisable(GL_SCISSOR_TEST);      // scissoring clips blits too
     glBlitNamedFramebuffer(source.id(), 0, 0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
@@ -10,7 +10,7 @@ void present_to_window(const gl::Framebuffer& source, int width, int height) {
     glViewport(0, 0, width, height);
 }
 
-Image read_window(int width, int height) {
+Image read_default_framebuffer(int width, int height) {
     Image image(width, height, 4);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
     glReadBuffer(GL_BACK);
@@ -21,4 +21,8 @@ Image read_window(int width, int height) {
     return image;
 }
 
-}  // namespace lucerna::viewer
+void finish() {
+    glFinish();
+}
+
+}  // namespace lucerna::gl

@@ -1,0 +1,11 @@
+// What lighting needs to know about a surface point; filled from a material (common/material.glsl) in the forward
+// and G-buffer passes, or read back from the G-buffer (common/gbuffer.glsl) in the deferred passes.
+struct Surface {
+    vec3 position;  // world space
+    vec3 normal;    // world space, unit, perturbed by the normal map
+    vec3 albedo;    // linear
+    vec3 specular;  // linear, Ks times the specular map
+    vec3 emission;
+    float shininess;
+    float opacity;
+};

@@ -1,0 +1,28 @@
+#include "gl/pipeline_state.hpp"
+
+namespace lucerna::gl {
+
+namespace {
+void enable(GLenum cap, bool on) {
+    if (on)
+        glEnable(cap);
+    else
+        glDisable(cap);
+}
+}  // namespace
+
+void apply(const PipelineState& s) {
+    enable(GL_DEPTH_TEST, s.depth_test);
+    glDepthMask(s.depth_write ? GL_TRUE : GL_FALSE);
+    glDepthFunc(s.depth_func);
+    enable(GL_DEPTH_CLAMP, s.depth_clamp);
+    enable(GL_BLEND, s.blend != Blend::None);
+    if (s.blend == Blend::Alpha) glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    if (s.blend == Blend::Additive) glBlendFunc(GL_ONE, GL_ONE);
+    enable(GL_CULL_FACE, s.cull != Cull::None);
+    if (s.cull != Cull::None) glCullFace(s.cull == Cull::Front ? GL_FRONT : GL_BACK);
+    glColorMaski(0, s.color_mask.r, s.color_mask.g, s.color_mask.b, s.color_mask.a);
+    enable(GL_FRAMEBUFFER_SRGB, s.srgb_write);
+}
+
+}  // namespace lucerna::gl

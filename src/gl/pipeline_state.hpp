@@ -1,0 +1,34 @@
+#pragma once
+// The fixed-function state a pass draws with, as one description that apply() sets in full. Every pass applies its
+// own before drawing, so no pass depends on (or has to undo) what the previous one left.
+#include "gl/handle.hpp"
+
+namespace lucerna::gl {
+
+enum class Blend {
+    None,
+    Alpha,     // colour: src * a + dst * (1 - a); destination alpha kept
+    Additive,  // src + dst (light accumulation, multi-pass lights)
+};
+enum class Cull { None, Back, Front };
+
+struct ColorMask {
+    bool r = true, g = true, b = true, a = true;
+    static constexpr ColorMask rgb() { return {true, true, true, false}; }
+};
+
+struct PipelineState {
+    bool depth_test = true;
+    bool depth_write = true;
+    GLenum depth_func = GL_LESS;
+    bool depth_clamp = false;  // keep geometry beyond the far plane (light volumes seen from inside)
+    Blend blend = Blend::None;
+    Cull cull = Cull::None;
+    ColorMask color_mask{};       // draw buffer 0
+    bool srgb_write = true;       // encode linear colour into sRGB targets
+};
+
+// Sets every field of `state` (a few cheap calls; done once per pass, not per draw).
+void apply(const PipelineState& state);
+
+}  // namespace lucerna::gl

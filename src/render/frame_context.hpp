@@ -1,0 +1,32 @@
+#pragma once
+// Everything a pass may use while the frame runs: programs, the scene's GPU resources, the frame's draw lists and
+// settings, the targets, and the counters it adds to. Passes take only this.
+#include "render/draw_list.hpp"
+#include "render/gbuffer.hpp"
+#include "render/render_settings.hpp"
+#include "render/render_target.hpp"
+#include "render/scene_resources.hpp"
+#include "render/shader_library.hpp"
+
+namespace lucerna {
+
+struct FrameContext {
+    ShaderLibrary& shaders;
+    const SceneResources& resources;
+    const DrawLists& lists;
+    const RenderSettings& settings;
+    const RenderTarget& target;
+    GBuffer& gbuffer;
+    FrameStats& stats;
+    int point_lights = 0;
+
+    // Looks a program up (building it on first use), makes it current and counts the change.
+    const gl::Program& use_program(const ProgramKey& key) {
+        const gl::Program& program = shaders.get(key);
+        program.use();
+        ++stats.program_changes;
+        return program;
+    }
+};
+
+}  // namespace lucerna

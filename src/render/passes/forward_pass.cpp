@@ -1,0 +1,16 @@
+#include "render/passes/forward_pass.hpp"
+
+#include "render/draw_items.hpp"
+
+namespace lucerna {
+
+void ForwardPass::execute(FrameContext& frame) {
+    const auto& items = frame.lists.forward_opaque;
+    if (items.empty()) return;
+    frame.target.bind();
+    gl::apply(kState);
+    const gl::Program& program = frame.use_program({"mesh.vert", "forward.frag", {}});
+    draw_items(program, items, frame);
+}
+
+}  // namespace lucerna

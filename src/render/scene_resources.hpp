@@ -1,0 +1,58 @@
+#pragma once
+// The GPU side of a scene, owned by the renderer: one Geometry per mesh, textures for the materials' images, and
+// every material packed into one buffer (bound as uniform blocks of MATERIALS_PER_PAGE materials). sync() runs once per frame: it uploads what is new or changed
+// (viewer edits, re-registered images) and frees what the scene no longer uses.
+#include <array>
+#include <map>
+#include <memory>
+#include <vector>
+
+#include "gl/buffer.hpp"
+#include "gl/program.hpp"
+#include "render/geometry.hpp"
+#include "render/gpu_layouts.hpp"
+#include "render/gpu_textures.hpp"
+#include "render/render_settings.hpp"
+#include "scene/scene.hpp"
+
+namespace lucerna {
+
+// The material as the shaders read it: values, and flags for the maps that are present and switched on.
+MaterialGpu pack_material(const SceneMaterial& material, const MaterialToggles& toggles);
+
+class SceneResources {
+public:
+    void sync(const Scene& scene, const MaterialToggles& toggles);
+
+    // The geometry uploaded for `mesh` by the last sync (null if it was not in the scene).
+    const Geometry* geometry(const MeshData& mesh) const;
+    // Makes material `handle` current for `program`: its page of the material buffer (when it differs from the
+    // page bound last), its index in the page, and its maps on their units (empty where it has no such map).
+    void bind_material(const gl::Program& program, MaterialHandle handle) const;
+    // The texture made for an image, or null (UI thumbnails).
+    const gl::Texture* texture(const ImageAsset& image, ColorSpace space) const { return textures_.find(image, space); }
+    std::size_t geometry_count() const { return geometries_.size(); }
+    std::size_t texture_count() const { return textures_.size(); }
+    float& anisotropy() { return textures_.anisotropy; }
+
+private:
+    struct GeometryEntry {
+        std::weak_ptr<const MeshData> mesh;  // tells a new mesh at a freed one's address apart
+        std::unique_ptr<Geometry> geometry;
+        std::uint64_t used = 0;
+    };
+    void sync_geometry(const std::shared_ptr<const MeshData>& mesh);
+    void sync_materials(const Scene& scene, const MaterialToggles& toggles);
+
+    std::map<const MeshData*, GeometryEntry> geometries_;
+    GpuTextures textures_;
+    std::uint64_t frame_ = 0;
+    std::vector<MaterialGpu> packed_;    // this frame's materials
+    std::vector<MaterialGpu> uploaded_;  // what the buffer holds
+    std::vector<std::array<unsigned, 4>> units_;  // texture per unit (diffuse, normal, specular, alpha) per material
+    gl::Buffer material_buffer_;
+    std::size_t material_capacity_ = 0;     // a whole number of pages
+    mutable std::size_t bound_page_ = ~std::size_t(0);
+};
+
+}  // namespace lucerna

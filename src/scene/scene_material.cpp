@@ -1,0 +1,25 @@
+#include "scene/scene_material.hpp"
+
+namespace lucerna {
+
+SceneMaterial make_scene_material(const Material& material, ImageLibrary& images, Diagnostics& diagnostics) {
+    SceneMaterial m;
+    m.desc = material;
+    if (material.diffuse_map) m.maps.diffuse = images.get(material.diffuse_map->path, diagnostics);
+    if (material.specular_map) m.maps.specular = images.get(material.specular_map->path, diagnostics);
+    if (material.alpha_map) m.maps.alpha = images.get(material.alpha_map->path, diagnostics);
+    if (material.normal_map) {
+        auto image = images.get(material.normal_map->path, diagnostics);
+        m.desc.bump_kind = image->loaded ? image->bump_kind : BumpKind::Unknown;
+        if (image->loaded && image->bump_kind == BumpKind::HeightMap) {
+            diagnostics.warn(material.file, material.normal_map->line,
+                             "material '" + material.name + "': '" + material.normal_map->name +
+                                 "' looks like a height map, not a tangent-space normal map; not used for shading");
+        } else {
+            m.maps.normal = std::move(image);
+        }
+    }
+    return m;
+}
+
+}  // namespace lucerna

@@ -1,0 +1,38 @@
+#pragma once
+// A material as the scene uses it: the description (from MTL, code or a scene file), the images its maps resolved
+// to, the tangent method, and the per-material switches the viewer's material panel edits.
+#include <memory>
+
+#include "assets/image_library.hpp"
+#include "assets/material.hpp"
+#include "core/diagnostics.hpp"
+
+namespace lucerna {
+
+enum class TangentMode { Derivative, Vertex };
+
+struct MaterialMaps {
+    std::shared_ptr<const ImageAsset> diffuse;
+    std::shared_ptr<const ImageAsset> normal;  // null when absent or when the bump slot holds a height map
+    std::shared_ptr<const ImageAsset> specular;
+    std::shared_ptr<const ImageAsset> alpha;
+};
+
+struct SceneMaterial {
+    Material desc;
+    MaterialMaps maps;
+    TangentMode tangents = TangentMode::Derivative;  // per material; a render option may override it
+    bool use_diffuse_map = true;
+    bool use_normal_map = true;
+    bool use_specular_map = true;
+
+    bool transparent() const { return desc.opacity < 1.0f || maps.alpha != nullptr; }
+    // The G-buffer has no room for emission: emissive materials are drawn forward.
+    bool emissive() const { return glm::any(glm::greaterThan(desc.emission, glm::vec3(0.0f))); }
+};
+
+// Resolves the material's maps through `images`. A bump map that turns out to be a height map is reported (file and
+// line of its statement) and not used as a normal map; `desc.bump_kind` records what it was.
+SceneMaterial make_scene_material(const Material& material, ImageLibrary& images, Diagnostics& diagnostics);
+
+}  // namespace lucerna

@@ -1,0 +1,114 @@
+// Scene files parsed without a GL context: transforms, per-set material overrides (by name and by index), render
+// modes per object, built-in meshes and textures, lights and camera, and errors that name the file and the place.
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "scene/demo_scene.hpp"
+#include "scene/scene_loader.hpp"
+#include "support/test_support.hpp"
+
+namespace lucerna::test {
+namespace {
+
+class SceneFile : public ::testing::Test {
+protected:
+    void SetUp() override { register_builtin_textures(assets.images); }
+    Scene load(const std::string& name, const std::string& json) {
+        const auto dir = temp_dir("scene_" + name);
+        write_file(dir / (name + ".json"), json);
+        return load_scene(dir / (name + ".json"), assets);
+    }
+    AssetCache assets;
+};
+
+TEST_F(SceneFile, MaterialOverridesResolveTheirMaps) {
+    const Scene scene = load("bumpy", R"({"objects": [{"mesh": "cube", "material": {
+        "diffuse_map": "builtin:bricks_diffuse", "normal_map": "builtin:bricks_normal", "uv_scale": [2, 3],
+        "specular": 0.4, "shininess": 32, "tangents": "vertex", "flip_green": true}}]})");
+    ASSERT_EQ(scene.objects.size(), 1u);
+    ASSERT_EQ(scene.objects[0].mesh.materials.size(), 1u);
+    const SceneMaterial& m = scene.material(scene.objects[0], 0);
+    EXPECT_EQ(m.desc.uv_scale, glm::vec2(2.0f, 3.0f));
+    EXPECT_EQ(m.desc.specular, glm::vec3(0.4f));
+    EXPECT_EQ(m.desc.shininess, 32.0f);
+    EXPECT_TRUE(m.desc.flip_green);
+    EXPECT_EQ(m.tangents, TangentMode::Vertex);
+    ASSERT_NE(m.maps.normal, nullptr);
+    EXPECT_TRUE(m.maps.normal->loaded);
+    EXPECT_EQ(m.maps.normal->bump_kind, BumpKind::NormalMap);
+    ASSERT_NE(m.maps.diffuse, nullptr);
+    EXPECT_EQ(m.maps.diffuse->name, "builtin:bricks_diffuse");
+    EXPECT_TRUE(scene.diagnostics.empty()) << scene.diagnostics.items()[0].text();
+}
+
+TEST_F(SceneFile, OverridesBySetIndexTouchOnlyThatSet) {
+    const Scene scene = load("by_index", R"({"objects": [{"mesh": "cube", "position": [1, 2, 3], "scale": 2,
+        "materials": {"0": {"diffuse": [1, 0, 0]}}}, {"mesh": "cube"}]})");
+    ASSERT_EQ(scene.objects.size(), 2u);
+    EXPECT_EQ(scene.material(scene.objects[0], 0).desc.diffuse, glm::vec3(1, 0, 0));
+    EXPECT_NE(scene.material(scene.objects[1], 0).desc.diffuse, glm::vec3(1, 0, 0));
+    EXPECT_NE(scene.objects[0].mesh.materials[0], scene.objects[1].mesh.materials[0]);  // overrides stay per object
+    EXPECT_EQ(scene.objects[0].mesh.data, scene.objects[1].mesh.data);                // one mesh, read once
+    EXPECT_EQ(scene.objects[0].transform.translation, glm::vec3(1, 2, 3));
+    EXPECT_EQ(scene.objects[0].transform.scale, glm::vec3(2));
+}
+
+TEST_F(SceneFile, RenderModePerObjectIsRead) {
+    const Scene scene = load("modes", R"({"objects": [{"mesh": "cube", "render_mode": "deferred"},
+                                                      {"mesh": "sphere", "position": [2, 0, 0]}]})");
+    ASSERT_EQ(scene.objects.size(), 2u);
+    EXPECT_EQ(scene.objects[0].mesh.render_mode, RenderMode::Deferred);
+    EXPECT_EQ(scene.objects[1].mesh.render_mode, RenderMode::Forward);
+    EXPECT_FALSE(scene.lights.empty());  // default rig when the file has no lights
+}
+
+TEST_F(SceneFile, LightsAndCameraAreRead) {
+    const Scene scene = load("lights", R"({"objects": [{"mesh": "plane"}], "ambient": 0.1,
+        "camera": {"eye": [0, 1, 4], "target": [0, 0, 0], "fov": 60},
+        "lights": [{"type": "point", "position": [0, 1, 0], "radius": 3, "color": [1, 0.5, 0.25]},
+                   {"type": "directional", "direction": [0, 1, 0], "intensity": 0.5}]})");
+    ASSERT_EQ(scene.lights.size(), 2u);
+    EXPECT_EQ(scene.lights[0].type, Light::Type::Point);
+    EXPECT_EQ(scene.lights[0].radius, 3.0f);
+    EXPECT_EQ(scene.lights[1].type, Light::Type::Directional);
+    EXPECT_EQ(scene.ambient, glm::vec3(0.1f));
+    EXPECT_TRUE(scene.has_camera);
+    EXPECT_EQ(scene.camera.eye, glm::vec3(0, 1, 4));
+    EXPECT_EQ(scene.camera.fov_y_degrees, 60.0f);
+}
+
+TEST_F(SceneFile, MissingTextureFallsBackToThePlaceholderWithAWarning) {
+    const Scene scene = load("missing_map", R"({"objects": [{"mesh": "cube", "material": {
+        "diffuse_map": "no_such_texture.png"}}]})");
+    const SceneMaterial& m = scene.material(scene.objects[0], 0);
+    ASSERT_NE(m.maps.diffuse, nullptr);
+    EXPECT_FALSE(m.maps.diffuse->loaded);
+    EXPECT_FALSE(m.maps.diffuse->image.empty());  // the visible placeholder
+    EXPECT_TRUE(scene.diagnostics.contains("no_such_texture.png"));
+}
+
+TEST_F(SceneFile, ErrorsNameTheFileAndThePlace) {
+    EXPECT_THROW(load("no_objects", R"({"objects": []})"), Error);
+    auto message = [this](const std::string& name, const std::string& json) -> std::string {
+        try {
+            load(name, json);
+        } catch (const Error& e) {
+            return e.what();
+        }
+        return "no error";
+    };
+    std::string m = message("bad_mode", R"({"objects": [{"mesh": "cube", "render_mode": "sideways"}]})");
+    EXPECT_NE(m.find("bad_mode.json"), std::string::npos) << m;
+    EXPECT_NE(m.find("objects[0].render_mode"), std::string::npos) << m;
+    m = message("bad_set", R"({"objects": [{"mesh": "cube", "materials": {"Nope": {"shininess": 3}}}]})");
+    EXPECT_NE(m.find("materials.Nope"), std::string::npos) << m;
+    m = message("missing_obj", R"({"objects": [{"obj": "missing.obj"}]})");
+    EXPECT_NE(m.find("missing.obj"), std::string::npos) << m;
+    m = message("unknown_key", R"({"objects": [{"mesh": "cube", "colour": 1}]})");
+    EXPECT_NE(m.find("objects[0].colour"), std::string::npos) << m;
+    m = message("bad_json", "{\n\"objects\": [\n}\n");
+    EXPECT_NE(m.find("bad_json.json:3"), std::string::npos) << m;
+}
+
+}  // namespace
+}  // namespace lucerna::test
