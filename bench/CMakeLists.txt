@@ -1,5 +1,4 @@
 # Benchmarks: never part of the test run. Each bench/*.cpp is its own executable.
-find_package(benchmark QUIET)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)

@@ -1,9 +1,12 @@
-// `lucerna bench` end to end: --quick writes valid JSON, CSV and a PNG plot, deferred's image equals forward's within
-// its tolerance, light limits skip rows, and bad options fail clearly. Timing values are never asserted (only
+// `lucerna bench` end to end: --quick writes valid JSON and CSV with a 0-light floor row, deferred's image equals
+// forward's within its tolerance, light limits skip rows, bad options and unwritable outputs fail before the run,
+// and scripts/plot_bench.py draws runs (skipped when matplotlib is missing). Timing values are never asserted (only
 // their structure: counts, min <= median <= max); they depend on the machine.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -59,14 +62,20 @@ void check_json(const fs::path& path) {
     EXPECT_EQ(config.at("height"), 180);
     EXPECT_EQ(config.at("frames"), 3);
     EXPECT_EQ(config.at("warmup"), 1);
-    EXPECT_EQ(config.at("lights"), json::array({1, 16, 64}));
+    EXPECT_EQ(config.at("lights"), json::array({0, 1, 16, 64}));
     EXPECT_EQ(config.at("scene"), "demo");
 
     // Same seed, same radius: each light set extends the previous one, so coverage never shrinks.
     const json& sets = j.at("light_sets");
-    ASSERT_EQ(sets.size(), 3u);
+    ASSERT_EQ(sets.size(), 4u);
+    // The floor: no point lights, so none reaches any pixel.
+    EXPECT_EQ(sets[0].at("lights"), 0);
+    EXPECT_EQ(sets[0].at("lights_per_pixel"), 0.0);
+    EXPECT_EQ(sets[0].at("max_lights_per_pixel"), 0);
+    EXPECT_GT(sets[0].at("covered_fraction").get<double>(), 0.1);
     double previous = -1;
     for (const json& s : sets) {
+        if (s.at("lights") == 0) continue;
         const double per_pixel = s.at("lights_per_pixel").get<double>();
         EXPECT_GE(per_pixel, previous);
         EXPECT_LE(per_pixel, s.at("lights").get<double>());
@@ -78,8 +87,12 @@ void check_json(const fs::path& path) {
     EXPECT_GT(sets.back().at("lights_per_pixel").get<double>(), 1.0);
 
     const json& results = j.at("results");
-    ASSERT_EQ(results.size(), 9u);  // 3 modes x 3 light counts
+    ASSERT_EQ(results.size(), 12u);  // 3 modes x 4 light counts
     std::set<std::string> modes;
+    std::map<std::string, double> floor;
+    for (const json& r : results)
+        if (r.at("lights") == 0) floor[r.at("mode").get<std::string>()] = r.at("frame_ms").at("median").get<double>();
+    EXPECT_EQ(floor.size(), 3u) << "every mode has a floor row";
     for (const json& r : results) {
         const std::string what = r.at("mode").get<std::string>() + " @ " + std::to_string(r.at("lights").get<int>());
         modes.insert(r.at("mode").get<std::string>());
@@ -87,6 +100,16 @@ void check_json(const fs::path& path) {
         expect_summary(r.at("frame_ms"), 3, what + " frame");
         EXPECT_EQ(r.at("frame_ms").at("samples").size(), 3u) << what;
         expect_summary(r.at("gpu_ms"), 3, what + " gpu");
+        // "Over the floor": this row's median minus its mode's 0-light median; null on the floor row itself.
+        const json& over = r.at("frame_ms").at("over_floor");
+        if (r.at("lights") == 0) {
+            EXPECT_TRUE(over.is_null()) << what;
+        } else {
+            ASSERT_TRUE(over.is_number()) << what;
+            EXPECT_NEAR(over.get<double>(),
+                        r.at("frame_ms").at("median").get<double>() - floor.at(r.at("mode").get<std::string>()), 1e-9)
+                << what;
+        }
         EXPECT_FALSE(r.at("gpu_ms").at("passes").empty()) << what;
         const json& image = r.at("image");
         EXPECT_EQ(image.at("hash_fnv1a64").get<std::string>().size(), 16u) << what;
@@ -107,17 +130,20 @@ void check_json(const fs::path& path) {
         }
     }
     EXPECT_EQ(modes, (std::set<std::string>{"forward", "forward-multipass", "deferred"}));
-    for (const json& m : config.at("modes")) EXPECT_TRUE(m.at("tolerance").contains("channel")) << m.dump();
+    for (const json& m : config.at("modes")) {
+        EXPECT_TRUE(m.at("tolerance").contains("channel")) << m.dump();
+        EXPECT_EQ(m.at("plot_colour").get<std::string>().size(), 7u) << m.dump();  // "#rrggbb"
+    }
 }
 
 void check_csv(const fs::path& path) {
     const std::vector<std::string> lines = split(read_text(path), '\n');
-    ASSERT_EQ(lines.size(), 1u + 9u + 1u) << "header, 9 rows, final newline";
+    ASSERT_EQ(lines.size(), 1u + 12u + 1u) << "header, 12 rows, final newline";
     EXPECT_TRUE(lines.back().empty());
     const std::vector<std::string> header = split(lines[0], ',');
     for (const char* column :
-         {"scene", "mode", "lights", "lights_per_pixel", "frame_median_ms", "gpu_median_ms", "gpu_gbuffer_median_ms",
-          "speedup_vs_forward", "image_hash", "image_max_diff", "image_matches"})
+         {"scene", "mode", "lights", "lights_per_pixel", "frame_median_ms", "frame_over_floor_ms", "gpu_median_ms",
+          "gpu_gbuffer_median_ms", "speedup_vs_forward", "image_hash", "image_max_diff", "image_matches"})
         EXPECT_NE(std::find(header.begin(), header.end(), column), header.end()) << column;
     const auto col = [&](const char* name) {
         return std::size_t(std::find(header.begin(), header.end(), name) - header.begin());
@@ -127,6 +153,7 @@ void check_csv(const fs::path& path) {
         ASSERT_EQ(fields.size(), header.size()) << lines[i];
         EXPECT_EQ(fields[col("scene")], "demo");
         EXPECT_FALSE(fields[col("frame_median_ms")].empty()) << lines[i];
+        EXPECT_EQ(fields[col("frame_over_floor_ms")].empty(), fields[col("lights")] == "0") << lines[i];
         if (fields[col("mode")] == "deferred") {
             EXPECT_EQ(fields[col("image_matches")], "1") << lines[i];
         }
@@ -136,34 +163,50 @@ void check_csv(const fs::path& path) {
     }
 }
 
-void check_plot(const fs::path& path) {
+// The python that `lucerna bench --plot` uses (src/app/bench/plot_script.cpp), and whether it has matplotlib.
+std::string python() {
+    return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+}
+std::string plot_script() {
+    return std::string("'") + LUCERNA_SOURCE_DIR + "/scripts/plot_bench.py'";
+}
+bool have_matplotlib() {
+    return run_command(python() + " " + plot_script() + " --check").exit_code == 0;
+}
+#define REQUIRE_MATPLOTLIB() \
+    if (!have_matplotlib()) GTEST_SKIP() << python() << " has no matplotlib (apt-get install python3-matplotlib)"
+
+// A matplotlib PNG of the runs: readable, not blank, and the modes' colours (src/app/bench/bench_modes.cpp, passed
+// through the JSON) drawn in quantity. Anti-aliasing blends edges, so colours match within a few steps.
+void check_plot_png(const fs::path& path) {
     Diagnostics diagnostics;
     const std::optional<Image> plot = load_image(path.string(), diagnostics);
     ASSERT_TRUE(plot.has_value()) << "the plot is not a readable PNG";
-    EXPECT_EQ(plot->width, 960);
-    EXPECT_EQ(plot->height, 600);
-    // The modes' colours (src/app/bench/bench_modes.cpp) appear exactly at line and marker centres.
+    EXPECT_GE(plot->width, 600);
+    EXPECT_GE(plot->height, 400);
     for (std::uint32_t colour : {0x1f77b4u, 0xff7f0eu, 0x2ca02cu}) {
         std::size_t count = 0;
         for (int y = 0; y < plot->height; ++y)
             for (int x = 0; x < plot->width; ++x) {
                 const std::uint8_t* p = plot->at(x, y);
-                count += p[0] == (colour >> 16) && p[1] == ((colour >> 8) & 0xff) && p[2] == (colour & 0xff);
+                count += std::abs(p[0] - int(colour >> 16)) <= 6 && std::abs(p[1] - int((colour >> 8) & 0xff)) <= 6 &&
+                         std::abs(p[2] - int(colour & 0xff)) <= 6;
             }
-        EXPECT_GT(count, 50u) << std::hex << colour;
+        EXPECT_GT(count, 200u) << std::hex << colour;
     }
 }
 
 // The CI smoke run: one --quick run (seconds on llvmpipe), every output checked.
-TEST(BenchCli, QuickRunWritesTableJsonCsvAndPlot) {
+TEST(BenchCli, QuickRunWritesTableJsonAndCsvWithAFloorRow) {
     const auto dir = temp_dir("bench_quick");
-    const CommandResult r =
-        run_command(lucerna_exe() + " bench --quick --no-progress --json '" + (dir / "out.json").string() +
-                    "' --csv '" + (dir / "out.csv").string() + "' --plot '" + (dir / "out.png").string() + "'");
+    const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress --json '" +
+                                        (dir / "out.json").string() + "' --csv '" + (dir / "out.csv").string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.output;
     {
         SCOPED_TRACE("table");
         check_table(r.output);
+        EXPECT_NE(r.output.find("ms over 0 lights"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("floor"), std::string::npos) << r.output;
     }
     {
         SCOPED_TRACE("json");
@@ -172,10 +215,6 @@ TEST(BenchCli, QuickRunWritesTableJsonCsvAndPlot) {
     {
         SCOPED_TRACE("csv");
         check_csv(dir / "out.csv");
-    }
-    {
-        SCOPED_TRACE("plot");
-        check_plot(dir / "out.png");
     }
 }
 
@@ -218,16 +257,15 @@ TEST(BenchCli, ReplotReproducesTheRun) {
         run_command(lucerna_exe() + " bench --quick --no-progress --size 64x36 --lights 1,4 --json '" +
                     (dir / "a.json").string() + "'");
     ASSERT_EQ(run.exit_code, 0) << run.output;
-    const CommandResult replot = run_command(lucerna_exe() + " bench --replot '" + (dir / "a.json").string() +
-                                             "' --json '" + (dir / "b.json").string() + "' --csv '" +
-                                             (dir / "b.csv").string() + "' --plot '" + (dir / "b.png").string() + "'");
+    const CommandResult replot =
+        run_command(lucerna_exe() + " bench --replot '" + (dir / "a.json").string() + "' --json '" +
+                    (dir / "b.json").string() + "' --csv '" + (dir / "b.csv").string() + "'");
     ASSERT_EQ(replot.exit_code, 0) << replot.output;
     EXPECT_EQ(json::parse(read_text(dir / "a.json")), json::parse(read_text(dir / "b.json")));
     // The tables (everything from the column header on) are the same text.
     const auto table = [](const std::string& out) { return out.substr(std::min(out.find("\nlights "), out.size())); };
     EXPECT_EQ(table(run.output), table(replot.output));
     EXPECT_TRUE(fs::exists(dir / "b.csv"));
-    EXPECT_TRUE(fs::exists(dir / "b.png"));
 
     const CommandResult bad = run_command(lucerna_exe() + " bench --replot '" + (dir / "b.csv").string() + "'");
     EXPECT_NE(bad.exit_code, 0);
@@ -240,12 +278,109 @@ TEST(BenchCli, BadOptionsFailWithAMessage) {
         const char* message;
     };
     for (const Case& c :
-         {Case{"--modes forward,tiledx", "unknown mode 'tiledx'"}, Case{"--lights 0,16", "out of range"},
+         {Case{"--modes forward,tiledx", "unknown mode 'tiledx'"}, Case{"--lights -1,16", "out of range"},
           Case{"--size 12", "--size"}, Case{"--frames 0", "--frames"}}) {
         const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress " + c.args);
         EXPECT_NE(r.exit_code, 0) << c.args;
         EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << ":\n" << r.output;
     }
+}
+
+// Every output is tried before anything renders: a bad path fails in well under a second, naming the option and
+// the path, and no run header (GL: ...) is printed. Existing files are left as they were.
+TEST(BenchCli, UnwritableOutputsFailBeforeTheRun) {
+    const auto dir = temp_dir("bench_fail_fast");
+    write_file(dir / "keep.json", "keep");
+    write_file(dir / "a_file", "x");
+    const std::string missing = (dir / "no_such_folder" / "out").string();
+    struct Case {
+        std::string args, message;
+    };
+    const std::string keep = " --json '" + (dir / "keep.json").string() + "'";
+    for (const Case& c :
+         {Case{"--json '" + missing + ".json'", missing + ".json: --json: cannot write"},
+          Case{keep + " --csv '" + missing + ".csv'", "--csv: cannot write (the folder"},
+          Case{"--csv '" + dir.string() + "'", "--csv: is a folder"},
+          Case{"--plot '" + missing + ".png'", "--plot: cannot write"},
+          Case{"--plot '" + (dir / "plot.txt").string() + "'", "expected a .png, .svg or .pdf"},
+          Case{"--save-images '" + (dir / "a_file").string() + "'", "--save-images: cannot create"},
+          Case{"--replot '" + (dir / "keep.json").string() + "' --csv '" + missing + ".csv'", "--csv: cannot write"}}) {
+        const auto start = std::chrono::steady_clock::now();
+        const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress " + c.args);
+        const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        EXPECT_NE(r.exit_code, 0) << c.args;
+        EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << ":\n" << r.output;
+        EXPECT_EQ(r.output.find("GL: "), std::string::npos) << "the run started: " << c.args << "\n" << r.output;
+        EXPECT_LT(seconds, 5.0) << c.args;
+    }
+    EXPECT_EQ(read_text(dir / "keep.json"), "keep");
+    EXPECT_FALSE(fs::exists(dir / "plot.txt"));
+
+    const CommandResult no_script =
+        run_command("LUCERNA_PLOT_SCRIPT=/nonexistent/plot_bench.py " + lucerna_exe() +
+                    " bench --quick --no-progress --plot '" + (dir / "p.png").string() + "'");
+    EXPECT_NE(no_script.exit_code, 0);
+    EXPECT_NE(no_script.output.find("/nonexistent/plot_bench.py: the plot script is missing"), std::string::npos)
+        << no_script.output;
+    EXPECT_FALSE(fs::exists(dir / "p.png"));
+}
+
+// scripts/plot_bench.py on --quick runs: one run gives a PNG with every mode; two runs overlay (their labels come
+// from what differs, here the size), SVG included; `lucerna bench --replot --plot` runs the same script.
+TEST(BenchPlot, ScriptDrawsOneRunAndOverlaysTwo) {
+    REQUIRE_MATPLOTLIB();
+    const auto dir = temp_dir("bench_plot");
+    for (const char* size : {"96x54", "64x36"}) {
+        const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress --size " + size +
+                                            " --lights 0,1,4 --json '" + (dir / size).string() + ".json'");
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+    }
+    const std::string a = "'" + (dir / "96x54.json").string() + "'", b = "'" + (dir / "64x36.json").string() + "'";
+
+    const CommandResult one =
+        run_command(python() + " " + plot_script() + " " + a + " -o '" + (dir / "one.png").string() + "'");
+    ASSERT_EQ(one.exit_code, 0) << one.output;
+    ASSERT_GT(fs::file_size(dir / "one.png"), 10000u);
+    {
+        SCOPED_TRACE("one run");
+        check_plot_png(dir / "one.png");
+    }
+
+    const CommandResult two =
+        run_command(python() + " " + plot_script() + " " + a + " " + b + " -o '" + (dir / "two.svg").string() + "'");
+    ASSERT_EQ(two.exit_code, 0) << two.output;
+    const std::string svg = read_text(dir / "two.svg");
+    for (const char* text : {"96x54: forward", "64x36: deferred", "64x36: forward-multipass", "0 lights (floor)",
+                             "point lights", "frame time (ms)"})
+        EXPECT_NE(svg.find(text), std::string::npos) << "the overlay lacks '" << text << "'";
+
+    const CommandResult labelled = run_command(python() + " " + plot_script() + " " + a + " " + b +
+                                               " --label before --label after -o '" + (dir / "two.png").string() + "'");
+    ASSERT_EQ(labelled.exit_code, 0) << labelled.output;
+    {
+        SCOPED_TRACE("two runs");
+        check_plot_png(dir / "two.png");
+    }
+
+    const CommandResult bad = run_command(python() + " " + plot_script() + " '" + (dir / "two.svg").string() +
+                                          "' -o '" + (dir / "bad.png").string() + "'");
+    EXPECT_NE(bad.exit_code, 0);
+    EXPECT_NE(bad.output.find("not valid JSON"), std::string::npos) << bad.output;
+
+    const CommandResult replot =
+        run_command(lucerna_exe() + " bench --replot " + a + " --plot '" + (dir / "replot.png").string() + "'");
+    ASSERT_EQ(replot.exit_code, 0) << replot.output;
+    check_plot_png(dir / "replot.png");
+}
+
+// --plot during a run: the JSON is written first and the plot drawn from it.
+TEST(BenchPlot, BenchPlotOptionDrawsTheRun) {
+    REQUIRE_MATPLOTLIB();
+    const auto dir = temp_dir("bench_plot_option");
+    const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress --size 64x36 --lights 0,1,4 " +
+                                        "--plot '" + (dir / "run.png").string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    check_plot_png(dir / "run.png");
 }
 
 }  // namespace

@@ -1,16 +1,19 @@
 // `lucerna bench`: forward, multi-pass forward and deferred shading timed side by side over a range of light counts.
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 
 #include "app/bench/bench_options.hpp"
-#include "app/bench/bench_plot.hpp"
 #include "app/bench/bench_runner.hpp"
+#include "app/bench/output_check.hpp"
+#include "app/bench/plot_script.hpp"
 #include "app/bench/report_files.hpp"
 #include "app/bench/report_table.hpp"
 #include "app/command.hpp"
 #include "core/diagnostics.hpp"
-#include "core/image.hpp"
 
 namespace lucerna {
 
@@ -45,11 +48,26 @@ void write_outputs(const bench::BenchReport& report, const bench::BenchOptions& 
     std::fflush(stdout);
     if (!options.json.empty()) bench::write_text_file(options.json, bench::to_json(report));
     if (!options.csv.empty()) bench::write_text_file(options.csv, bench::to_csv(report));
-    if (!options.plot.empty()) write_png(options.plot, bench::plot_frame_times(report));
+    if (options.plot.empty()) return;
+    // The plot script reads the JSON: the one just written, else a temporary copy.
+    std::string json = options.json;
+    if (json.empty()) {
+        json =
+            (std::filesystem::temp_directory_path() / ("lucerna_bench_" + std::to_string(getpid()) + ".json")).string();
+        bench::write_text_file(json, bench::to_json(report));
+    }
+    try {
+        bench::run_plot_script(json, options.plot);
+    } catch (...) {
+        if (options.json.empty()) std::filesystem::remove(json);
+        throw;
+    }
+    if (options.json.empty()) std::filesystem::remove(json);
 }
 
 int run_bench(CLI::App& cmd, bench::BenchOptions options) {
     if (!options.replot.empty()) {
+        bench::check_outputs_writable(options);
         write_outputs(bench::report_from_json(options.replot), options);
         return 0;
     }
@@ -60,6 +78,7 @@ int run_bench(CLI::App& cmd, bench::BenchOptions options) {
         if (!cmd.count("--warmup")) options.warmup = bench::QuickDefaults::warmup;
     }
     const bench::BenchConfig config = bench::make_config(options);
+    bench::check_outputs_writable(options);  // before the run, so a long run never loses its results at the end
     write_outputs(bench::run_benchmark(config, command_line()), options);
     return 0;
 }
@@ -70,7 +89,8 @@ Command add_bench_command(CLI::App& app) {
     auto options = std::make_shared<bench::BenchOptions>();
     auto* cmd = app.add_subcommand("bench", "time forward, multi-pass forward and deferred shading side by side");
     cmd->add_option("scene", options->scene, "an .obj file or a scene .json (default: the built-in demo scene)");
-    cmd->add_option("--lights", options->lights, "point light counts, comma-separated (they replace the scene's)")
+    cmd->add_option("--lights", options->lights,
+                    "point light counts, comma-separated (they replace the scene's; 0: the floor, no point lights)")
         ->delimiter(',')
         ->capture_default_str();
     cmd->add_option("--modes", options->modes, "modes, comma-separated: " + bench::mode_names())
@@ -95,13 +115,15 @@ Command add_bench_command(CLI::App& app) {
                     "skip forward-multipass above this many lights (default 1024; 0: no limit)");
     cmd->add_option("--json", options->json, "write every result, samples included, as JSON");
     cmd->add_option("--csv", options->csv, "write one row per mode and light count as CSV");
-    cmd->add_option("--plot", options->plot, "draw frame time against light count (log-log) as a PNG");
+    cmd->add_option(
+        "--plot", options->plot,
+        "draw frame time against light count (log-log) as .png/.svg/.pdf, with scripts/plot_bench.py (matplotlib)");
     cmd->add_option("--save-images", options->save_images, "write each mode's checked image to this folder");
     cmd->add_option("--replot", options->replot,
                     "read a previous run's --json and print its table, writing --plot/--csv/--json again, without "
                     "rendering");
     cmd->add_flag("--quick", options->quick,
-                  "a small run for CI: 320x180, lights 1,16,64, 3 frames after 1 warm-up (explicit options win)");
+                  "a small run for CI: 320x180, lights 0,1,16,64, 3 frames after 1 warm-up (explicit options win)");
     cmd->add_flag("--no-progress", options->no_progress, "no progress bar on stderr");
     return {cmd, [cmd, options] {
                 Diagnostics::set_echo(true);

@@ -25,10 +25,10 @@ BenchConfig make_config(const BenchOptions& options) {
     config.max_seconds = options.max_seconds;
     config.min_frames = std::min(options.min_frames, options.frames);
 
-    if (options.lights.empty()) throw Error("--lights: give at least one light count, e.g. 1,16,64");
+    if (options.lights.empty()) throw Error("--lights: give at least one light count, e.g. 0,1,16,64");
     for (int n : options.lights)
-        if (n < 1 || n > (1 << 16))
-            throw Error("--lights: " + std::to_string(n) + " is out of range (1 to 65536; the plot is log-log)");
+        if (n < 0 || n > (1 << 16))
+            throw Error("--lights: " + std::to_string(n) + " is out of range (0 to 65536; 0 is the no-light floor)");
     config.lights = options.lights;
     std::sort(config.lights.begin(), config.lights.end());
     config.lights.erase(std::unique(config.lights.begin(), config.lights.end()), config.lights.end());

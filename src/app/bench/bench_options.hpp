@@ -12,7 +12,7 @@ struct BenchOptions {
     std::string scene;   // .obj / .json; empty = the built-in demo scene
     std::string camera;  // as `lucerna render --camera`
     unsigned seed = 1;
-    std::vector<int> lights{1, 16, 64, 256, 1024, 4096};
+    std::vector<int> lights{0, 1, 16, 64, 256, 1024, 4096};  // 0: the floor (no point lights)
     std::vector<std::string> modes{"forward", "forward-multipass", "deferred"};
     std::string size = "1280x720";
     int frames = 60;
@@ -24,14 +24,14 @@ struct BenchOptions {
     int max_lights_multipass = -1;  // -1: the mode's default; 0: no limit
     bool quick = false;
     bool no_progress = false;
-    std::string json, csv, plot, save_images;
-    std::string replot;  // a previous run's JSON: print and write its results instead of running
+    std::string json, csv, plot, save_images;  // checked writable before the run starts
+    std::string replot;                        // a previous run's JSON: print and write its results instead of running
 };
 
 // --quick: a configuration that runs in seconds (CI, smoke tests). Applied to every value not given explicitly.
 struct QuickDefaults {
     static constexpr const char* size = "320x180";
-    static inline const std::vector<int> lights{1, 16, 64};
+    static inline const std::vector<int> lights{0, 1, 16, 64};
     static constexpr int frames = 3;
     static constexpr int warmup = 1;
 };

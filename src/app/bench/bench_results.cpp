@@ -18,6 +18,14 @@ const ModeResult* BenchReport::find(const std::string& mode, int lights) const {
     return nullptr;
 }
 
+std::optional<double> BenchReport::over_floor_ms(const ModeResult& r) const {
+    if (r.skipped || r.lights == 0) return std::nullopt;
+    for (const ModeResult& floor : results)
+        if (floor.mode == r.mode && floor.lights == 0 && !floor.skipped)
+            return r.frame_ms.median - floor.frame_ms.median;
+    return std::nullopt;
+}
+
 std::vector<std::string> BenchReport::pass_names() const {
     // Merged so every result's own order is kept: a new name goes before the next of its passes already listed.
     std::vector<std::string> names;

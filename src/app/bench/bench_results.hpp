@@ -59,6 +59,9 @@ struct BenchReport {
 
     const LightSet& light_set(int lights) const;
     const ModeResult* find(const std::string& mode, int lights) const;
+    // What the lights cost: this row's median frame time minus its mode's 0-light floor row (nullopt without one,
+    // for the floor itself and for skipped rows).
+    std::optional<double> over_floor_ms(const ModeResult& r) const;
     // Names of every pass any result timed, in first-seen order.
     std::vector<std::string> pass_names() const;
 };

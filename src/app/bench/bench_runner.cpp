@@ -5,11 +5,12 @@
 #include <filesystem>
 #include <map>
 
-#include "app/bench/light_coverage.hpp"
+#include "app/bench/bench_coverage.hpp"
 #include "app/bench/progress.hpp"
 #include "app/scene_setup.hpp"
 #include "core/paths.hpp"
 #include "gl/headless_context.hpp"
+#include "render/light_coverage.hpp"
 #include "render/renderer.hpp"
 
 namespace lucerna::bench {
@@ -105,7 +106,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     const float aspect = float(config.width) / float(config.height);
     const glm::mat4 inv_view_proj = glm::inverse(camera.projection(aspect) * camera.view());
     const std::vector<glm::vec3> positions =
-        visible_positions(read_depth(renderer), config.width, config.height, inv_view_proj);
+        surface_from_depth(read_depth(renderer), config.width, config.height, inv_view_proj).covered_positions();
 
     long steps = 0;
     for (int n : config.lights)
@@ -115,18 +116,23 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
 
     for (int n : config.lights) {
         const auto count_start = Clock::now();
-        // Seeded lights; every light gets the same radius, from the scene's size or for the asked average.
+        // Seeded lights; every light gets the same radius, from the scene's size or for the asked average. With
+        // n = 0 this is the floor: geometry, materials, ambient and directional lights only.
         scene.lights = base_lights;
         add_random_point_lights(scene, n, config.seed);
         std::vector<glm::vec3> light_positions;
         for (std::size_t i = base_lights.size(); i < scene.lights.size(); ++i)
             light_positions.push_back(scene.lights[i].position);
         float radius = config.light_radius * bounds.radius();
-        if (config.lights_per_pixel > 0)
+        if (n == 0)
+            radius = 0;
+        else if (config.lights_per_pixel > 0)
             radius = radius_for_average(positions, light_positions, config.lights_per_pixel, 2.0f * bounds.radius());
         for (std::size_t i = base_lights.size(); i < scene.lights.size(); ++i) scene.lights[i].radius = radius;
 
-        const Coverage coverage = count_lights(positions, light_positions, radius);
+        std::vector<LightSphere> spheres;
+        for (const glm::vec3& p : light_positions) spheres.push_back({p, radius});
+        const CoverageStats coverage = count_lights(positions, spheres);
         LightSet set;
         set.lights = n;
         set.radius = radius;

@@ -26,7 +26,7 @@ std::string to_csv(const BenchReport& report) {
     const std::vector<std::string> passes = report.pass_names();
     std::string out =
         "scene,width,height,mode,lights,light_radius,lights_per_pixel,frames,skipped,frame_median_ms,"
-        "frame_min_ms,frame_max_ms,gpu_median_ms,gpu_min_ms,gpu_max_ms";
+        "frame_min_ms,frame_max_ms,frame_over_floor_ms,gpu_median_ms,gpu_min_ms,gpu_max_ms";
     for (const std::string& p : passes) out += ",gpu_" + p + "_median_ms,gpu_" + p + "_min_ms,gpu_" + p + "_max_ms";
     out += ",speedup_vs_forward,image_hash,image_max_diff,image_mean_signed_diff,image_fraction_over_2,image_matches\n";
     for (const ModeResult& r : report.results) {
@@ -38,7 +38,8 @@ std::string to_csv(const BenchReport& report) {
         auto summary = [&](const Summary& s) {
             return r.skipped ? std::string(",,,") : "," + number(s.median) + "," + number(s.min) + "," + number(s.max);
         };
-        row += summary(r.frame_ms) + summary(r.gpu_ms);
+        const std::optional<double> over_floor = report.over_floor_ms(r);
+        row += summary(r.frame_ms) + "," + (over_floor ? number(*over_floor) : std::string()) + summary(r.gpu_ms);
         for (const std::string& name : passes) {
             const PassTimes* found = nullptr;
             for (const PassTimes& p : r.passes)

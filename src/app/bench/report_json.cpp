@@ -15,6 +15,12 @@ json summary_json(const Summary& s) {
     return {{"median", s.median}, {"min", s.min}, {"max", s.max}, {"mean", s.mean}, {"count", s.count}};
 }
 
+std::string colour_hex(std::uint32_t rgb) {
+    char text[8];
+    std::snprintf(text, sizeof text, "#%06x", unsigned(rgb & 0xffffff));
+    return text;
+}
+
 std::string hex64(std::uint64_t v) {
     char text[20];
     std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
@@ -40,6 +46,7 @@ std::string to_json(const BenchReport& report) {
         modes.push_back({{"name", m.spec->name},
                          {"description", m.spec->description},
                          {"max_lights", m.max_lights},
+                         {"plot_colour", colour_hex(m.spec->colour)},
                          {"tolerance",
                           {{"channel", m.spec->tolerance.channel},
                            {"fraction", m.spec->tolerance.fraction},
@@ -74,6 +81,8 @@ std::string to_json(const BenchReport& report) {
         if (!r.skipped) {
             row["frame_ms"] = summary_json(r.frame_ms);
             row["frame_ms"]["samples"] = r.frame_samples_ms;
+            const std::optional<double> over_floor = report.over_floor_ms(r);
+            row["frame_ms"]["over_floor"] = over_floor ? json(*over_floor) : json(nullptr);
             row["gpu_ms"] = summary_json(r.gpu_ms);
             json passes = json::object(), order = json::array();
             for (const PassTimes& p : r.passes) {

@@ -1,6 +1,7 @@
 #include "app/bench/report_table.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 
@@ -119,17 +120,22 @@ std::string format_header(const BenchReport& report) {
 }
 
 std::string format_table(const BenchReport& report) {
-    Table table({"lights", "per px", "mode", "n", "frame ms median [min-max]", "GPU ms median [min-max]", "speed-up",
-                 "image vs forward"},
-                {false, false, true, false, false, false, false, true});
+    Table table({"lights", "per px", "mode", "n", "frame ms median [min-max]", "ms over 0 lights",
+                 "GPU ms median [min-max]", "speed-up", "image vs forward"},
+                {false, false, true, false, false, false, false, false, true});
     for (const ModeResult& r : report.results) {
         const LightSet& set = report.light_set(r.lights);
         std::vector<std::string> row{std::to_string(r.lights), per_pixel(set.lights_per_pixel), r.mode->name};
         if (r.skipped) {
-            row.insert(row.end(), {"-", "skipped", "", "", format("(above %d lights)", max_lights(report, *r.mode))});
+            row.insert(row.end(),
+                       {"-", "skipped", "", "", "", format("(above %d lights)", max_lights(report, *r.mode))});
         } else {
             row.push_back(std::to_string(r.frame_ms.count));
             row.push_back(median_range(r.frame_ms));
+            const std::optional<double> over_floor = report.over_floor_ms(r);
+            row.push_back(r.lights == 0 ? "floor"
+                          : over_floor  ? (*over_floor < 0 ? "-" : "+") + ms(std::abs(*over_floor))
+                                        : "");
             row.push_back(median_range(r.gpu_ms));
             row.push_back(r.speedup ? format("%.2fx", *r.speedup) : r.speedup_unchecked > 0 ? "n/a (image)" : "-");
             row.push_back(image_cell(r));
@@ -163,6 +169,10 @@ std::string format_report(const BenchReport& report) {
                       "median [min-max]\n" +
                       format_pass_table(report) + "\n";
     out += "Speed-up: forward's median frame time / the mode's, shown only where the image matches forward.\n";
+    if (!report.light_sets.empty() && report.light_sets.front().lights == 0)
+        out +=
+            "Over 0 lights: the median frame time minus the same mode's floor (0 point lights: geometry, "
+            "materials, ambient and directional light), i.e. what the point lights cost.\n";
     out += "Image tolerances (a pixel differs when a channel is off by more than the threshold):\n";
     for (const ModeRun& m : report.config.modes)
         if (m.spec != &reference_mode())
