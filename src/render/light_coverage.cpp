@@ -136,7 +136,8 @@ CoverageStats count_lights(const std::vector<glm::vec3>& positions, const std::v
     stats.pixels = positions.size();
     if (positions.empty() || lights.empty()) return stats;
     const LightGrid grid(lights);
-    const auto [total, most] = sum_and_max(positions.size(), [&](std::size_t i) { return grid.count_at(positions[i]); });
+    const auto [total, most] =
+        sum_and_max(positions.size(), [&](std::size_t i) { return grid.count_at(positions[i]); });
     stats.average = double(total) / double(positions.size());
     stats.max = most;
     return stats;

@@ -33,8 +33,7 @@ struct SurfaceImage {
 };
 
 // From a depth image of width x height (rows bottom-up) and the frame's inverse view-projection.
-SurfaceImage surface_from_depth(const std::vector<float>& depth, int width, int height,
-                                const glm::mat4& inv_view_proj);
+SurfaceImage surface_from_depth(const std::vector<float>& depth, int width, int height, const glm::mat4& inv_view_proj);
 
 // Lights bucketed in a uniform grid of cells at least as wide as the largest radius, so a query tests only the
 // cells around it. Huge radii degenerate it towards brute force, which stays exact.

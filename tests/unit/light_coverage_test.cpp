@@ -51,7 +51,8 @@ std::vector<LightSphere> random_lights(unsigned seed, int count) {
     std::uniform_real_distribution<float> pos(-4.0f, 4.0f);
     std::uniform_real_distribution<float> log_radius(-3.0f, 1.2f);  // 0.001 to 16: tiny to covering everything
     std::vector<LightSphere> lights;
-    for (int i = 0; i < count; ++i) lights.push_back({{pos(rng), pos(rng) * 0.5f, pos(rng)}, std::pow(10.0f, log_radius(rng))});
+    for (int i = 0; i < count; ++i)
+        lights.push_back({{pos(rng), pos(rng) * 0.5f, pos(rng)}, std::pow(10.0f, log_radius(rng))});
     lights.push_back({{0.0f, 0.0f, 6.5f}, 0.8f});   // around the camera (behind the near plane too)
     lights.push_back({{0.0f, 3.0f, 12.0f}, 2.0f});  // behind the camera: reaches nothing visible
     return lights;
