@@ -173,8 +173,11 @@ std::string plot_script() {
 bool have_matplotlib() {
     return run_command(python() + " " + plot_script() + " --check").exit_code == 0;
 }
-#define REQUIRE_MATPLOTLIB() \
-    if (!have_matplotlib()) GTEST_SKIP() << python() << " has no matplotlib (apt-get install python3-matplotlib)"
+// Skips (never passes) the test when the plot script cannot run.
+#define REQUIRE_MATPLOTLIB()                                                                                           \
+    do {                                                                                                               \
+        if (!have_matplotlib()) GTEST_SKIP() << python() << " has no matplotlib (apt-get install python3-matplotlib)"; \
+    } while (0)
 
 // A matplotlib PNG of the runs: readable, not blank, and the modes' colours (src/app/bench/bench_modes.cpp, passed
 // through the JSON) drawn in quantity. Anti-aliasing blends edges, so colours match within a few steps.
