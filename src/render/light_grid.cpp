@@ -32,7 +32,8 @@ LightGrid::LightGrid(const LightGridConfig& config, const glm::mat4& proj) : con
     slice_scale_ = float(config.slices) / log_ratio;
     slice_bias_ = -float(config.slices) * std::log(config.near_plane) / log_ratio;
 
-    const glm::mat4 inv_proj = glm::inverse(proj);
+    inv_proj_ = glm::inverse(proj);
+    const glm::mat4& inv_proj = inv_proj_;
     corner_rays_.resize(std::size_t(tiles_x_ + 1) * std::size_t(tiles_y_ + 1));
     for (int cy = 0; cy <= tiles_y_; ++cy)
         for (int cx = 0; cx <= tiles_x_; ++cx) {
@@ -96,10 +97,13 @@ CellBounds LightGrid::tile_bounds(int tx, int ty, float z0, float z1) const {
 
 LightGridUniforms LightGrid::uniforms(std::uint32_t index_capacity) const {
     LightGridUniforms u;
+    u.inv_proj = inv_proj_;
     u.dims = glm::uvec4(std::uint32_t(tiles_x_), std::uint32_t(tiles_y_), std::uint32_t(config_.slices),
                         std::uint32_t(config_.tile_size));
     u.depth = glm::vec4(config_.near_plane, config_.far_plane, slice_scale_, slice_bias_);
     u.counts = glm::uvec4(index_capacity, std::uint32_t(cell_count()), 0u, 0u);
+    const glm::vec2 size(float(config_.width), float(config_.height));
+    u.viewport = glm::vec4(size, 1.0f / size);
     return u;
 }
 

@@ -40,14 +40,19 @@ constexpr float kBoundsSlack = 1e-4f;
 
 // ---- GPU layouts (mirrored by GLSL; the static_asserts pin them) ----
 
+// GLSL: shaders/common/light_grid.glsl.
 struct LightGridUniforms {  // std140, binding light_grid::kGridUniformBinding
+    glm::mat4 inv_proj;     // cell corners are unprojected with it, as on the CPU
     glm::uvec4 dims;        // tiles_x, tiles_y, slices, tile_size
     glm::vec4 depth;        // near, far, slice_scale, slice_bias: slice = floor(log(z) * scale + bias)
     glm::uvec4 counts;      // x: index capacity, y: cell count, zw: unused
+    glm::vec4 viewport;     // width, height, 1 / width, 1 / height
 };
-static_assert(offsetof(LightGridUniforms, depth) == 16);
-static_assert(offsetof(LightGridUniforms, counts) == 32);
-static_assert(sizeof(LightGridUniforms) == 48);
+static_assert(offsetof(LightGridUniforms, dims) == 64);
+static_assert(offsetof(LightGridUniforms, depth) == 80);
+static_assert(offsetof(LightGridUniforms, counts) == 96);
+static_assert(offsetof(LightGridUniforms, viewport) == 112);
+static_assert(sizeof(LightGridUniforms) == 128);
 
 struct LightGridCell {         // std430 uvec2, binding light_grid::kCellBinding
     std::uint32_t offset = 0;  // into the index list, or light_grid::kAllLights
@@ -125,6 +130,7 @@ private:
     LightGridConfig config_;
     int tiles_x_ = 0, tiles_y_ = 0;
     float slice_scale_ = 0.0f, slice_bias_ = 0.0f;
+    glm::mat4 inv_proj_{1.0f};
     std::vector<glm::vec3> corner_rays_;  // (tiles_x + 1) * (tiles_y + 1)
 };
 
