@@ -74,8 +74,8 @@ CellBounds LightGrid::tile_bounds(int tx, int ty, float z0, float z1) const {
             cell.min = glm::min(cell.min, r * z);
             cell.max = glm::max(cell.max, r * z);
         }
-    const float extent = std::max(glm::max(glm::abs(cell.min).x, glm::abs(cell.max).x),
-                                  std::max(std::max(std::abs(cell.min.y), std::abs(cell.max.y)), z1));
+    const glm::vec3 reach = glm::max(glm::abs(cell.min), glm::abs(cell.max));  // max is exact: GLSL agrees
+    const float extent = std::max(std::max(reach.x, reach.y), z1);
     const float slack = light_grid::kBoundsSlack * extent;
     cell.min -= glm::vec3(slack);
     cell.max += glm::vec3(slack);
@@ -84,7 +84,7 @@ CellBounds LightGrid::tile_bounds(int tx, int ty, float z0, float z1) const {
     for (int i = 0; i < 4; ++i) {
         glm::vec3 n = glm::cross(rays[i], rays[(i + 1) % 4]);
         const float len = glm::length(n);
-        if (len < 1e-12f) {  // a zero-width edge tile: keep only the AABB
+        if (len < 1e-12f) {  // degenerate (cannot happen with ceil-divided tiles): keep only the AABB
             cell.planes[std::size_t(i)] = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
             continue;
         }

@@ -25,7 +25,7 @@ constexpr unsigned kGridUniformBinding = 1;  // uniform block, std140 LightGridU
 constexpr unsigned kCellBinding = 2;         // std430 LightGridCell[cell_count]
 constexpr unsigned kIndexBinding = 3;        // std430 uint[index_capacity]
 constexpr unsigned kCounterBinding = 4;      // std430 LightGridCounters
-constexpr unsigned kTileDepthBinding = 5;    // std430 vec2[tile_count]: view-distance min/max per tile
+constexpr unsigned kTileDepthBinding = 5;    // std430 vec2[tile_count]: view-distance min/max, min > max if empty
 // A cell whose list did not fit the index buffer gets this offset: its pixels loop over every light (correct,
 // slower), and the pass counts it. No light is ever dropped.
 constexpr std::uint32_t kAllLights = 0xFFFFFFFFu;
