@@ -6,7 +6,7 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libglfw3-dev libglm-dev libstb-dev libtinyobjloader-dev libimgui-dev
-  libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libepoxy-dev
+  libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev libcli11-dev libepoxy-dev libtinygltf-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri mesa-utils
   xvfb xauth x11-utils
   clang libclang-rt-14-dev clang-format

@@ -12,7 +12,9 @@ list(FILTER LUCERNA_LIB_SOURCES EXCLUDE REGEX ".*/app/viewer/.*")
 list(FILTER LUCERNA_LIB_SOURCES EXCLUDE REGEX ".*/app/bench/.*")
 
 add_library(lucerna_lib STATIC ${LUCERNA_LIB_SOURCES})
-target_include_directories(lucerna_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(lucerna_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${TINYGLTF_INCLUDE_DIR})
+# Third-party implementation: not ours to make warning-clean.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/assets/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")
 target_compile_definitions(lucerna_lib PUBLIC
   LUCERNA_DEFAULT_SHADER_DIR="${LUCERNA_SHADER_DIR}"
   LUCERNA_DEFAULT_ASSETS_DIR="${LUCERNA_ASSETS_DIR}"

@@ -43,8 +43,8 @@ bool has_tga_extension(const std::string& path) {
 }
 
 // stb_image pads a TGA whose data ends early with zeros instead of failing; check the data is all there.
-bool tga_truncated(const std::vector<std::uint8_t>& d) {
-    if (d.size() < 18) return true;
+bool tga_truncated(const std::uint8_t* d, std::size_t d_size) {
+    if (d_size < 18) return true;
     const std::size_t colormap = d[1] ? std::size_t(d[5] | d[6] << 8) * ((d[7] + 7u) / 8u) : 0;
     const std::size_t width = d[12] | d[13] << 8, height = d[14] | d[15] << 8;
     const std::size_t pixel_bytes = (d[16] + 7u) / 8u, pixels = width * height;
@@ -53,7 +53,7 @@ bool tga_truncated(const std::vector<std::uint8_t>& d) {
         case 1:
         case 2:
         case 3:
-            return p + pixels * pixel_bytes > d.size();
+            return p + pixels * pixel_bytes > d_size;
         case 9:
         case 10:
         case 11:
@@ -63,11 +63,11 @@ bool tga_truncated(const std::vector<std::uint8_t>& d) {
     }
     // RLE: walk the packet headers. A packet is a run (one pixel repeated) or raw (count pixels).
     for (std::size_t done = 0; done < pixels;) {
-        if (p >= d.size()) return true;
+        if (p >= d_size) return true;
         const std::uint8_t header = d[p++];
         const std::size_t count = (header & 0x7fu) + 1u;
         p += header & 0x80u ? pixel_bytes : count * pixel_bytes;
-        if (p > d.size()) return true;
+        if (p > d_size) return true;
         done += count;
     }
     return false;
@@ -91,13 +91,23 @@ std::optional<Image> load_image(const std::string& path, Diagnostics& diagnostic
         diagnostics.warn(path, 0, "cannot read texture file");
         return std::nullopt;
     }
-    if (bytes.size() > std::size_t(std::numeric_limits<int>::max())) {
+    return load_image_from_memory(bytes.data(), bytes.size(), path, diagnostics);
+}
+
+std::optional<Image> load_image_from_memory(const std::uint8_t* data, std::size_t size, const std::string& name,
+                                            Diagnostics& diagnostics) {
+    const std::string& path = name;
+    if (size == 0 || data == nullptr) {
+        diagnostics.warn(path, 0, "texture data is empty");
+        return std::nullopt;
+    }
+    if (size > std::size_t(std::numeric_limits<int>::max())) {
         diagnostics.warn(path, 0, "texture file too large");
         return std::nullopt;
     }
-    const int size = int(bytes.size());
+    const int length = int(size);
     int w = 0, h = 0, channels = 0;
-    if (!stbi_info_from_memory(bytes.data(), size, &w, &h, &channels)) {
+    if (!stbi_info_from_memory(data, length, &w, &h, &channels)) {
         diagnostics.warn(path, 0, "cannot read texture: " + stb_reason());
         return std::nullopt;
     }
@@ -105,12 +115,12 @@ std::optional<Image> load_image(const std::string& path, Diagnostics& diagnostic
         diagnostics.warn(path, 0, "texture size " + std::to_string(w) + "x" + std::to_string(h) + " is not supported");
         return std::nullopt;
     }
-    if (has_tga_extension(path) && tga_truncated(bytes)) {
+    if (has_tga_extension(path) && tga_truncated(data, size)) {
         diagnostics.warn(path, 0, "TGA file is truncated (its pixel data ends early)");
         return std::nullopt;
     }
     StbPixels pixels;
-    pixels.data = stbi_load_from_memory(bytes.data(), size, &w, &h, &channels, 4);
+    pixels.data = stbi_load_from_memory(data, length, &w, &h, &channels, 4);
     if (!pixels.data) {
         diagnostics.warn(path, 0, "cannot decode texture: " + stb_reason());
         return std::nullopt;

@@ -1,5 +1,7 @@
 #pragma once
 // Reading texture images (TGA raw/RLE 24/32-bit with the origin bit honoured, PNG, JPG) through stb_image.
+#include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -12,6 +14,11 @@ namespace lucerna {
 // Loads an image as RGBA8, bottom row first (ready for glTextureSubImage2D with OBJ's v-up UVs).
 // Returns nullopt and adds a warning naming the file if it is missing or corrupt.
 std::optional<Image> load_image(const std::string& path, Diagnostics& diagnostics);
+
+// Same, from encoded bytes (glTF data URIs and .glb buffer views). `name` stands for the file in warnings; a name
+// ending in .tga turns on the truncated-TGA check.
+std::optional<Image> load_image_from_memory(const std::uint8_t* data, std::size_t size, const std::string& name,
+                                            Diagnostics& diagnostics);
 
 // A visible placeholder for missing textures: a magenta/black checker, 64x64.
 Image placeholder_image();

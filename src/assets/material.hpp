@@ -1,12 +1,30 @@
 #pragma once
-// A material as read from an MTL file (or built in code / overridden by a scene file). Colours are linear.
+// A material as read from an MTL file or a glTF file (or built in code / overridden by a scene file). Colours are
+// linear. OBJ materials use the Blinn-Phong fields; glTF materials use the metallic-roughness fields and also fill
+// diffuse/opacity from the base colour so a Blinn-Phong path shows something sensible. Every default leaves an OBJ
+// material exactly as it was before glTF support.
 #include <glm/glm.hpp>
 #include <optional>
 #include <string>
 
 namespace lucerna {
 
-// One texture statement (map_Kd, map_Bump, ...) with its options.
+// How a texture is sampled (glTF samplers; OBJ maps keep the defaults, -clamp aside). glTF leaves filters undefined
+// when a sampler omits them; we then use trilinear filtering, as for OBJ textures.
+enum class WrapMode { Repeat, ClampToEdge, MirroredRepeat };
+enum class TextureFilter { Nearest, Linear };
+enum class MipmapFilter { None, Nearest, Linear };  // None: no mipmaps (glTF NEAREST/LINEAR min filters)
+struct SamplerDesc {
+    WrapMode wrap_s = WrapMode::Repeat;
+    WrapMode wrap_t = WrapMode::Repeat;
+    TextureFilter mag_filter = TextureFilter::Linear;
+    TextureFilter min_filter = TextureFilter::Linear;
+    MipmapFilter mipmap_filter = MipmapFilter::Linear;
+    bool mipmaps() const { return mipmap_filter != MipmapFilter::None; }
+    bool operator==(const SamplerDesc&) const = default;
+};
+
+// One texture statement (map_Kd, map_Bump, ...) with its options, or one glTF textureInfo.
 struct TextureMap {
     std::string name;        // as written in the MTL (after option parsing; spaces kept, backslashes turned into '/')
     std::string path;        // resolved against the MTL's folder
@@ -16,10 +34,26 @@ struct TextureMap {
     bool clamp = false;            // -clamp on
     std::string imfchan;           // -imfchan r|g|b|m|l|z (kept for reporting)
     int line = 0;                  // MTL line of the statement (0 = set in code)
+
+    // glTF only (OBJ maps keep these defaults). For glTF maps `scale`/`offset` hold KHR_texture_transform's values in
+    // glTF's own UV convention (origin top-left); `name` is the image's uri or name and `path` the resolved file
+    // ("" when the image is embedded).
+    int image = -1;         // index into GltfModel::images (the decoded picture); -1 = load `path` (OBJ)
+    int texcoord = 0;       // TEXCOORD_n set (KHR_texture_transform's texCoord already applied)
+    float rotation = 0.0f;  // KHR_texture_transform rotation, radians
+    bool gltf_uv = false;   // scale/offset/rotation are in glTF UV space (vertex v was flipped to v-up at load)
+    SamplerDesc sampler;
+
+    // The 3x3 UV transform to apply to our vertex UVs (v up) before sampling our bottom-up images:
+    // uv' = offset + scale * uv for OBJ (-s/-o); for glTF, KHR_texture_transform (T * R * S) conjugated by the v flip.
+    glm::mat3 uv_matrix() const;
 };
 
 // What a bump slot really holds, decided from its pixels (normal maps are mostly blue, height maps grey).
 enum class BumpKind { Unknown, NormalMap, HeightMap };
+
+enum class ShadingModel { BlinnPhong, MetallicRoughness };
+enum class AlphaMode { Opaque, Mask, Blend };  // glTF alphaMode; OBJ materials are Opaque (opacity decides blending)
 
 struct Material {
     std::string name = "default";
@@ -32,8 +66,8 @@ struct Material {
     float opacity = 1.0f;      // d (or 1 - Tr)
     int illum = 2;
 
-    std::optional<TextureMap> diffuse_map;   // map_Kd (sRGB)
-    std::optional<TextureMap> normal_map;    // map_Bump / map_bump / bump / norm (linear)
+    std::optional<TextureMap> diffuse_map;   // map_Kd (sRGB); glTF baseColorTexture (sRGB)
+    std::optional<TextureMap> normal_map;    // map_Bump / map_bump / bump / norm (linear); glTF normalTexture
     std::optional<TextureMap> specular_map;  // map_Ks (linear)
     std::optional<TextureMap> alpha_map;     // map_d (linear)
     std::optional<TextureMap> ambient_map;   // map_Ka (reported only: Nanosuit keeps a reflection map here)
@@ -46,10 +80,26 @@ struct Material {
     bool flip_green = false;                 // DirectX-style (-Y) normal maps
     BumpKind bump_kind = BumpKind::Unknown;  // set when the normal map's image is inspected
 
+    // glTF metallic-roughness (ShadingModel::MetallicRoughness). Defaults are glTF's.
+    ShadingModel shading = ShadingModel::BlinnPhong;
+    glm::vec4 base_color{1.0f};  // baseColorFactor, linear RGBA
+    float metallic = 1.0f;       // metallicFactor
+    float roughness = 1.0f;      // roughnessFactor (perceptual roughness)
+    // `emission` above holds emissiveFactor; KHR_materials_emissive_strength multiplies it (1 for OBJ).
+    float emissive_strength = 1.0f;
+    float occlusion_strength = 1.0f;  // occlusionTexture.strength
+    // normalTexture.scale goes to normal_factor.
+    AlphaMode alpha_mode = AlphaMode::Opaque;
+    float alpha_cutoff = 0.5f;  // MASK: alpha < cutoff is discarded
+    bool double_sided = false;  // glTF doubleSided (OBJ materials: the renderer's culling choice, unchanged)
+    std::optional<TextureMap> metallic_roughness_map;  // B = metallic, G = roughness (linear)
+    std::optional<TextureMap> occlusion_map;           // R = occlusion (linear)
+    std::optional<TextureMap> emissive_map;            // sRGB
+
     std::string file;  // MTL file and line of `newmtl` (empty/0 for built-in materials)
     int line = 0;
 
-    bool transparent() const { return opacity < 1.0f; }
+    bool transparent() const { return opacity < 1.0f || alpha_mode == AlphaMode::Blend; }
 };
 
 }  // namespace lucerna

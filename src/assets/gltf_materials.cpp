@@ -1,0 +1,214 @@
+// glTF materials -> lucerna::Material (metallic-roughness), with texture slots, samplers and KHR_texture_transform.
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "assets/gltf_internal.hpp"
+
+namespace lucerna::gltf {
+
+namespace {
+
+bool finite(double v) {
+    return std::isfinite(v);
+}
+
+// A factor in [lo, hi]: out-of-range or non-finite values warn and fall back.
+float factor(const Context& c, const std::string& where, double v, double fallback, double lo, double hi) {
+    if (!finite(v)) {
+        c.warn(where, "not a finite number; using " + std::to_string(fallback));
+        return float(fallback);
+    }
+    if (v < lo || v > hi) {
+        c.warn(where, std::to_string(v) + " out of range [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                          "]; clamped");
+        return float(std::clamp(v, lo, hi));
+    }
+    return float(v);
+}
+
+template <int N>
+bool read_vec(const Context& c, const std::string& where, const std::vector<double>& v, float (&out)[N]) {
+    if (v.empty()) return false;
+    if (v.size() != std::size_t(N)) {
+        c.warn(where, "needs " + std::to_string(N) + " numbers, has " + std::to_string(v.size()) + "; ignored");
+        return false;
+    }
+    for (double x : v)
+        if (!finite(x)) {
+            c.warn(where, "has a non-finite number; ignored");
+            return false;
+        }
+    for (int i = 0; i < N; ++i) out[i] = float(v[std::size_t(i)]);
+    return true;
+}
+
+WrapMode wrap(const Context& c, const std::string& where, int mode) {
+    switch (mode) {
+        case TINYGLTF_TEXTURE_WRAP_REPEAT:
+        case -1:
+            return WrapMode::Repeat;
+        case TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE:
+            return WrapMode::ClampToEdge;
+        case TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT:
+            return WrapMode::MirroredRepeat;
+        default:
+            c.warn(where, "unknown wrap mode " + std::to_string(mode) + "; using REPEAT");
+            return WrapMode::Repeat;
+    }
+}
+
+SamplerDesc sampler(const Context& c, int index, const std::string& where) {
+    SamplerDesc s;
+    if (index < 0) return s;
+    if (std::size_t(index) >= c.model.samplers.size()) {
+        c.warn(where, "sampler " + std::to_string(index) + " does not exist; using defaults");
+        return s;
+    }
+    const tinygltf::Sampler& src = c.model.samplers[std::size_t(index)];
+    const std::string path = "/samplers/" + std::to_string(index);
+    s.wrap_s = wrap(c, path + "/wrapS", src.wrapS);
+    s.wrap_t = wrap(c, path + "/wrapT", src.wrapT);
+    if (src.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST) s.mag_filter = TextureFilter::Nearest;
+    switch (src.minFilter) {
+        case TINYGLTF_TEXTURE_FILTER_NEAREST:
+            s.min_filter = TextureFilter::Nearest;
+            s.mipmap_filter = MipmapFilter::None;
+            break;
+        case TINYGLTF_TEXTURE_FILTER_LINEAR:
+            s.mipmap_filter = MipmapFilter::None;
+            break;
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+            s.min_filter = TextureFilter::Nearest;
+            s.mipmap_filter = MipmapFilter::Nearest;
+            break;
+        case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST:
+            s.mipmap_filter = MipmapFilter::Nearest;
+            break;
+        case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR:
+            s.min_filter = TextureFilter::Nearest;
+            break;
+        default:  // LINEAR_MIPMAP_LINEAR or undefined: trilinear
+            break;
+    }
+    return s;
+}
+
+// One textureInfo (TextureInfo, NormalTextureInfo and OcclusionTextureInfo share these fields).
+template <typename Info>
+std::optional<TextureMap> texture(const Context& c, const Info& info, const std::string& where) {
+    if (info.index < 0) return std::nullopt;
+    if (std::size_t(info.index) >= c.model.textures.size()) {
+        c.warn(where + "/index", "texture " + std::to_string(info.index) + " does not exist; slot left empty");
+        return std::nullopt;
+    }
+    const tinygltf::Texture& tex = c.model.textures[std::size_t(info.index)];
+    const std::string tex_path = "/textures/" + std::to_string(info.index);
+    if (tex.source < 0 || std::size_t(tex.source) >= c.out.images.size()) {
+        c.warn(tex_path + "/source", "image " + std::to_string(tex.source) + " does not exist; slot left empty");
+        return std::nullopt;
+    }
+    TextureMap map;
+    map.gltf_uv = true;
+    map.image = tex.source;
+    const GltfImage& img = c.out.images[std::size_t(tex.source)];
+    map.name = img.uri.empty() ? img.name : img.uri;
+    map.path = img.path;
+    map.texcoord = std::max(0, info.texCoord);
+    map.sampler = sampler(c, tex.sampler, tex_path + "/sampler");
+    map.clamp = map.sampler.wrap_s == WrapMode::ClampToEdge && map.sampler.wrap_t == WrapMode::ClampToEdge;
+    auto ext = info.extensions.find("KHR_texture_transform");
+    if (ext != info.extensions.end() && ext->second.IsObject()) {
+        const tinygltf::Value& t = ext->second;
+        const std::string tpath = where + "/extensions/KHR_texture_transform";
+        auto vec2 = [&](const char* key, glm::vec2& out) {
+            if (!t.Has(key)) return;
+            const tinygltf::Value& v = t.Get(key);
+            if (!v.IsArray() || v.ArrayLen() != 2 || !v.Get(0).IsNumber() || !v.Get(1).IsNumber() ||
+                !finite(v.Get(0).GetNumberAsDouble()) || !finite(v.Get(1).GetNumberAsDouble())) {
+                c.warn(tpath + "/" + key, "needs 2 finite numbers; ignored");
+                return;
+            }
+            out = glm::vec2(float(v.Get(0).GetNumberAsDouble()), float(v.Get(1).GetNumberAsDouble()));
+        };
+        vec2("offset", map.offset);
+        vec2("scale", map.scale);
+        if (t.Has("rotation")) {
+            const tinygltf::Value& r = t.Get("rotation");
+            if (r.IsNumber() && finite(r.GetNumberAsDouble()))
+                map.rotation = float(r.GetNumberAsDouble());
+            else
+                c.warn(tpath + "/rotation", "needs a finite number; ignored");
+        }
+        if (t.Has("texCoord") && t.Get("texCoord").IsNumber()) map.texcoord = std::max(0, t.Get("texCoord").GetNumberAsInt());
+    }
+    if (map.texcoord != 0)
+        c.warn(where + "/texCoord", "TEXCOORD_" + std::to_string(map.texcoord) +
+                                        " is not supported yet; the texture uses TEXCOORD_0");
+    return map;
+}
+
+AlphaMode alpha_mode(const Context& c, const std::string& where, const std::string& mode) {
+    if (mode.empty() || mode == "OPAQUE") return AlphaMode::Opaque;
+    if (mode == "MASK") return AlphaMode::Mask;
+    if (mode == "BLEND") return AlphaMode::Blend;
+    c.warn(where, "unknown alphaMode \"" + mode + "\"; using OPAQUE");
+    return AlphaMode::Opaque;
+}
+
+}  // namespace
+
+void read_materials(const Context& c) {
+    for (std::size_t i = 0; i < c.model.materials.size(); ++i) {
+        const tinygltf::Material& src = c.model.materials[i];
+        const std::string where = "/materials/" + std::to_string(i);
+        Material m;
+        m.name = src.name.empty() ? "material " + std::to_string(i) : src.name;
+        m.file = c.file;
+        m.shading = ShadingModel::MetallicRoughness;
+        const tinygltf::PbrMetallicRoughness& pbr = src.pbrMetallicRoughness;
+        const std::string pbr_path = where + "/pbrMetallicRoughness";
+        float base[4] = {1, 1, 1, 1};
+        if (read_vec(c, pbr_path + "/baseColorFactor", pbr.baseColorFactor, base)) {
+            for (float& b : base) b = std::clamp(b, 0.0f, 1.0f);
+        }
+        m.base_color = glm::vec4(base[0], base[1], base[2], base[3]);
+        m.metallic = factor(c, pbr_path + "/metallicFactor", pbr.metallicFactor, 1.0, 0.0, 1.0);
+        m.roughness = factor(c, pbr_path + "/roughnessFactor", pbr.roughnessFactor, 1.0, 0.0, 1.0);
+        m.diffuse_map = texture(c, pbr.baseColorTexture, pbr_path + "/baseColorTexture");
+        m.metallic_roughness_map = texture(c, pbr.metallicRoughnessTexture, pbr_path + "/metallicRoughnessTexture");
+        m.normal_map = texture(c, src.normalTexture, where + "/normalTexture");
+        if (m.normal_map) {
+            m.bump_kind = BumpKind::NormalMap;  // glTF normal textures are always tangent-space normal maps
+            m.normal_factor = factor(c, where + "/normalTexture/scale", src.normalTexture.scale, 1.0, -1e6, 1e6);
+            m.normal_map->bump_multiplier = m.normal_factor;
+        }
+        m.occlusion_map = texture(c, src.occlusionTexture, where + "/occlusionTexture");
+        if (m.occlusion_map)
+            m.occlusion_strength =
+                factor(c, where + "/occlusionTexture/strength", src.occlusionTexture.strength, 1.0, 0.0, 1.0);
+        m.emissive_map = texture(c, src.emissiveTexture, where + "/emissiveTexture");
+        float emissive[3] = {0, 0, 0};
+        read_vec(c, where + "/emissiveFactor", src.emissiveFactor, emissive);
+        m.emission = glm::clamp(glm::vec3(emissive[0], emissive[1], emissive[2]), 0.0f, 1.0f);
+        auto strength = src.extensions.find("KHR_materials_emissive_strength");
+        if (strength != src.extensions.end() && strength->second.Has("emissiveStrength")) {
+            const tinygltf::Value& v = strength->second.Get("emissiveStrength");
+            m.emissive_strength =
+                v.IsNumber() ? factor(c, where + "/extensions/KHR_materials_emissive_strength/emissiveStrength",
+                                      v.GetNumberAsDouble(), 1.0, 0.0, 1e6)
+                             : 1.0f;
+        }
+        m.alpha_mode = alpha_mode(c, where + "/alphaMode", src.alphaMode);
+        m.alpha_cutoff = factor(c, where + "/alphaCutoff", src.alphaCutoff, 0.5, 0.0, 1.0);
+        m.double_sided = src.doubleSided;
+        // Blinn-Phong view of the same material (used until the renderer shades metallic-roughness).
+        m.diffuse = glm::vec3(m.base_color);
+        m.opacity = m.alpha_mode == AlphaMode::Blend ? m.base_color.a : 1.0f;
+        m.specular = glm::vec3(0.04f);
+        c.out.materials.push_back(std::move(m));
+    }
+}
+
+}  // namespace lucerna::gltf
