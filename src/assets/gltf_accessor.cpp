@@ -1,6 +1,6 @@
 #include "assets/gltf_accessor.hpp"
 
-#include <tiny_gltf.h>
+#include "assets/tinygltf_config.hpp"
 
 #include <algorithm>
 #include <cstring>

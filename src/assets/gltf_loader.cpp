@@ -2,7 +2,7 @@
 // our image_io, then hand over to the material, mesh and node stages (gltf_internal.hpp).
 #include "assets/gltf_loader.hpp"
 
-#include <tiny_gltf.h>
+#include "assets/tinygltf_config.hpp"
 
 #include <algorithm>
 #include <cctype>

@@ -1,5 +1,5 @@
 // glTF materials -> lucerna::Material (metallic-roughness), with texture slots, samplers and KHR_texture_transform.
-#include <tiny_gltf.h>
+#include "assets/tinygltf_config.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 // Strips and fans become triangle lists, non-indexed primitives get indices, primitives without normals get flat
 // normals (the glTF rule; their tangents are then ignored) and normal-mapped primitives without TANGENT get
 // MikkTSpace tangents.
-#include <tiny_gltf.h>
+#include "assets/tinygltf_config.hpp"
 
 #include <cmath>
 #include <map>

@@ -1,5 +1,5 @@
 // glTF nodes (TRS or matrix), scenes' roots, cameras and KHR_lights_punctual lights; flattening to world space.
-#include <tiny_gltf.h>
+#include "assets/tinygltf_config.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,232 @@
+#include "support/gltf_writer.hpp"
+
+#include <stb_image_write.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+
+namespace lucerna::test {
+
+namespace {
+
+std::size_t type_size(const std::string& type) {
+    if (type == "SCALAR") return 1;
+    if (type == "VEC2") return 2;
+    if (type == "VEC3") return 3;
+    if (type == "VEC4") return 4;
+    return 16;
+}
+
+void append_u32(std::string& s, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) s += char((v >> (8 * i)) & 0xffu);
+}
+
+}  // namespace
+
+std::string base64(const std::uint8_t* data, std::size_t size) {
+    static const char* k = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i < size; i += 3) {
+        const std::uint32_t n = std::uint32_t(data[i]) << 16 | (i + 1 < size ? std::uint32_t(data[i + 1]) << 8 : 0) |
+                                (i + 2 < size ? data[i + 2] : 0);
+        out += k[(n >> 18) & 63];
+        out += k[(n >> 12) & 63];
+        out += i + 1 < size ? k[(n >> 6) & 63] : '=';
+        out += i + 2 < size ? k[n & 63] : '=';
+    }
+    return out;
+}
+
+std::vector<std::uint8_t> png_bytes(const Image& image) {
+    std::vector<std::uint8_t> out;
+    const int stride = image.width * image.channels;
+    // Image rows are bottom-up; PNG rows top-down: start at the last row with a negative stride.
+    const std::uint8_t* last = image.pixels.data() + std::size_t(image.height - 1) * std::size_t(stride);
+    stbi_write_png_to_func(
+        [](void* ctx, void* data, int size) {
+            auto* v = static_cast<std::vector<std::uint8_t>*>(ctx);
+            v->insert(v->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
+        },
+        &out, image.width, image.height, image.channels, last, -stride);
+    return out;
+}
+
+Image checker_image(int w, int h, int cell, const std::uint8_t a[4], const std::uint8_t b[4]) {
+    Image img(w, h, 4);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) std::memcpy(img.at(x, y), ((x / cell + y / cell) % 2) ? b : a, 4);
+    return img;
+}
+
+GltfWriter::GltfWriter() {
+    doc_["asset"] = {{"version", "2.0"}, {"generator", "lucerna tests"}};
+}
+
+int GltfWriter::add(const char* array, nlohmann::json value) {
+    doc_[array].push_back(std::move(value));
+    return int(doc_[array].size()) - 1;
+}
+
+int GltfWriter::add_view(const void* data, std::size_t size, std::size_t stride) {
+    while (bin_.size() % 4) bin_.push_back(0);
+    const std::size_t offset = bin_.size();
+    bin_.insert(bin_.end(), static_cast<const std::uint8_t*>(data), static_cast<const std::uint8_t*>(data) + size);
+    nlohmann::json v = {{"buffer", 0}, {"byteOffset", offset}, {"byteLength", size}};
+    if (stride) v["byteStride"] = stride;
+    return add("bufferViews", v);
+}
+
+int GltfWriter::add_accessor(int view, int component_type, std::size_t count, const std::string& type,
+                             bool normalized, std::size_t byte_offset) {
+    nlohmann::json a = {{"componentType", component_type}, {"count", count}, {"type", type}};
+    if (view >= 0) a["bufferView"] = view;
+    if (byte_offset) a["byteOffset"] = byte_offset;
+    if (normalized) a["normalized"] = true;
+    return add("accessors", a);
+}
+
+int GltfWriter::add_floats(const std::vector<float>& values, const std::string& type, bool with_bounds) {
+    const std::size_t n = type_size(type);
+    const int a = add_accessor(add_view(values.data(), values.size() * 4), 5126, values.size() / n, type);
+    if (with_bounds && !values.empty()) {
+        std::vector<float> lo(values.begin(), values.begin() + std::ptrdiff_t(n)), hi = lo;
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            lo[i % n] = std::min(lo[i % n], values[i]);
+            hi[i % n] = std::max(hi[i % n], values[i]);
+        }
+        doc_["accessors"][std::size_t(a)]["min"] = lo;
+        doc_["accessors"][std::size_t(a)]["max"] = hi;
+    }
+    return a;
+}
+
+int GltfWriter::add_indices(const std::vector<std::uint32_t>& indices, int component_type) {
+    std::vector<std::uint8_t> bytes;
+    const std::size_t size = component_type == 5121 ? 1 : component_type == 5123 ? 2 : 4;
+    for (std::uint32_t i : indices)
+        for (std::size_t b = 0; b < size; ++b) bytes.push_back(std::uint8_t(i >> (8 * b)));
+    return add_accessor(add_view(bytes.data(), bytes.size()), component_type, indices.size(), "SCALAR");
+}
+
+int GltfWriter::add_png_image(const Image& image, bool as_buffer_view) {
+    const std::vector<std::uint8_t> png = png_bytes(image);
+    if (as_buffer_view) return add("images", {{"bufferView", add_view(png.data(), png.size())}, {"mimeType", "image/png"}});
+    return add("images", {{"uri", "data:image/png;base64," + base64(png.data(), png.size())}});
+}
+
+int GltfWriter::add_image_uri(const std::string& uri) {
+    return add("images", {{"uri", uri}});
+}
+
+int GltfWriter::add_texture(int image, int sampler) {
+    nlohmann::json t = {{"source", image}};
+    if (sampler >= 0) t["sampler"] = sampler;
+    return add("textures", t);
+}
+
+std::string GltfWriter::gltf_embedded() const {
+    nlohmann::json d = doc_;
+    if (!bin_.empty())
+        d["buffers"] = {{{"byteLength", bin_.size()},
+                         {"uri", "data:application/octet-stream;base64," + base64(bin_.data(), bin_.size())}}};
+    return d.dump(1);
+}
+
+std::filesystem::path GltfWriter::write_gltf_bin(const std::filesystem::path& dir, const std::string& name) const {
+    nlohmann::json d = doc_;
+    if (!bin_.empty()) d["buffers"] = {{{"byteLength", bin_.size()}, {"uri", name + ".bin"}}};
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / (name + ".bin"), std::ios::binary)
+        .write(reinterpret_cast<const char*>(bin_.data()), std::streamsize(bin_.size()));
+    const auto path = dir / (name + ".gltf");
+    std::ofstream(path, std::ios::binary) << d.dump(1);
+    return path;
+}
+
+std::string GltfWriter::glb() const {
+    nlohmann::json d = doc_;
+    if (!bin_.empty()) d["buffers"] = {{{"byteLength", bin_.size()}}};
+    std::string json = d.dump();
+    while (json.size() % 4) json += ' ';
+    std::string bin(bin_.begin(), bin_.end());
+    while (bin.size() % 4) bin += '\0';
+    std::string out = "glTF";
+    append_u32(out, 2);
+    append_u32(out, std::uint32_t(12 + 8 + json.size() + (bin.empty() ? 0 : 8 + bin.size())));
+    append_u32(out, std::uint32_t(json.size()));
+    append_u32(out, 0x4E4F534Au);  // "JSON"
+    out += json;
+    if (!bin.empty()) {
+        append_u32(out, std::uint32_t(bin.size()));
+        append_u32(out, 0x004E4942u);  // "BIN\0"
+        out += bin;
+    }
+    return out;
+}
+
+GltfWriter two_primitive_quad(bool images_in_buffer) {
+    GltfWriter w;
+    // Quad corners (0,0) (1,0) (1,1) (0,1), glTF UVs with v down: v = 1 - y.
+    const std::vector<float> p0 = {0, 0, 0, 1, 0, 0, 1, 1, 0}, p1 = {0, 0, 0, 1, 1, 0, 0, 1, 0};
+    const std::vector<float> n3 = {0, 0, 1, 0, 0, 1, 0, 0, 1};
+    const std::vector<float> uv0 = {0, 1, 1, 1, 1, 0}, uv1 = {0, 1, 1, 0, 0, 0};
+    const std::uint8_t red[4] = {255, 0, 0, 255}, white[4] = {255, 255, 255, 255}, flat[4] = {128, 128, 255, 255};
+    const int base_img = w.add_png_image(checker_image(4, 4, 2, red, white), images_in_buffer);
+    const int normal_img = w.add_png_image(checker_image(2, 2, 1, flat, flat), images_in_buffer);
+    const int sampler = w.add("samplers", {{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", 33071}, {"wrapT", 33648}});
+    const int base_tex = w.add_texture(base_img, sampler), normal_tex = w.add_texture(normal_img);
+    w.add("materials",
+          {{"name", "textured"},
+           {"pbrMetallicRoughness",
+            {{"baseColorFactor", {0.5, 0.25, 1.0, 1.0}},
+             {"metallicFactor", 0.25},
+             {"roughnessFactor", 0.75},
+             {"baseColorTexture",
+              {{"index", base_tex},
+               {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0.0}}, {"scale", {2.0, 3.0}}, {"rotation", 0.5}}}}}}}}},
+           {"normalTexture", {{"index", normal_tex}, {"scale", 0.5}}}});
+    w.add("materials", {{"name", "glowing"},
+                        {"emissiveFactor", {1.0, 0.5, 0.0}},
+                        {"extensions", {{"KHR_materials_emissive_strength", {{"emissiveStrength", 4.0}}}}},
+                        {"alphaMode", "MASK"},
+                        {"alphaCutoff", 0.3},
+                        {"doubleSided", true},
+                        {"occlusionTexture", {{"index", normal_tex}, {"strength", 0.6}}},
+                        {"pbrMetallicRoughness", {{"metallicRoughnessTexture", {{"index", base_tex}}}}}});
+    w.doc()["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_emissive_strength"};
+    nlohmann::json prims = nlohmann::json::array();
+    for (int i = 0; i < 2; ++i) {
+        const auto& p = i == 0 ? p0 : p1;
+        const auto& uv = i == 0 ? uv0 : uv1;
+        prims.push_back({{"attributes",
+                          {{"POSITION", w.add_floats(p, "VEC3", true)},
+                           {"NORMAL", w.add_floats(n3, "VEC3")},
+                           {"TEXCOORD_0", w.add_floats(uv, "VEC2")}}},
+                         {"indices", w.add_indices({0, 1, 2}, 5123)},
+                         {"material", i}});
+    }
+    w.add("meshes", {{"name", "quad"}, {"primitives", prims}});
+    w.add("nodes", {{"name", "quad node"}, {"mesh", 0}});
+    w.add("scenes", {{"nodes", {0}}});
+    w.doc()["scene"] = 0;
+    return w;
+}
+
+GltfWriter node_hierarchy() {
+    GltfWriter w;
+    const int pos = w.add_floats({0, 0, 0, 1, 0, 0, 0, 1, 0}, "VEC3", true);
+    w.add("meshes", {{"primitives", {{{"attributes", {{"POSITION", pos}}}}}}});
+    const double s = std::sqrt(0.5);
+    w.add("nodes", {{"name", "parent"},
+                    {"translation", {1, 0, 0}},
+                    {"rotation", {0, 0, s, s}},
+                    {"scale", {2, 2, 2}},
+                    {"children", {1}}});
+    w.add("nodes", {{"name", "child"}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 1, 0, 1}}, {"mesh", 0}});
+    w.add("nodes", {{"name", "lone"}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1}}, {"mesh", 0}});
+    w.add("scenes", {{"nodes", {0, 2}}});
+    return w;
+}
+
+}  // namespace lucerna::test

@@ -1,0 +1,440 @@
+// glTF loading on files our own writer makes (tests/support/gltf_writer.*): materials and texture slots, one set per
+// primitive, hierarchy matrices, strips/fans, non-indexed primitives, and bad input with its JSON-path message.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "assets/gltf_loader.hpp"
+#include "core/error.hpp"
+#include "support/gltf_writer.hpp"
+#include "support/test_support.hpp"
+
+namespace lucerna {
+namespace {
+
+using test::GltfWriter;
+
+GltfModel load(const std::string& bytes, const std::filesystem::path& dir = {}) {
+    return load_gltf_from_memory(bytes, "model.gltf", dir);
+}
+
+// Loads and expects lucerna::Error with `needle` in its message.
+void expect_error(const std::string& bytes, const std::string& needle) {
+    try {
+        load(bytes);
+        FAIL() << "no error; expected: " << needle;
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
+        EXPECT_EQ(std::string(e.what()).rfind("model.gltf: ", 0), 0u) << e.what();
+    }
+}
+
+std::string dump_warnings(const GltfModel& m) {
+    std::string s;
+    for (const auto& d : m.diagnostics.items()) s += d.text() + "\n";
+    return s;
+}
+
+TEST(GltfLoader, QuadWithTwoPrimitivesGivesOneSetPerPrimitive) {
+    const GltfModel m = load(test::two_primitive_quad().gltf_embedded());
+    ASSERT_EQ(m.meshes.size(), 1u);
+    const MeshData& d = m.meshes[0].data;
+    ASSERT_EQ(d.sets.size(), 2u);
+    EXPECT_EQ(d.sets[0], (MaterialSet{0, 3, 0}));
+    EXPECT_EQ(d.sets[1], (MaterialSet{3, 3, 1}));
+    EXPECT_EQ(d.vertices.size(), 6u);
+    EXPECT_EQ(d.materials.size(), 2u);
+    EXPECT_EQ(m.meshes[0].material_indices, (std::vector<int>{0, 1}));
+    EXPECT_EQ(d.materials[1].name, "glowing");
+    EXPECT_TRUE(d.has_normals);
+    EXPECT_TRUE(d.has_uvs);
+    // glTF v (down) is flipped to our v (up): the corner at y = 1 has glTF v = 0 -> ours 1.
+    EXPECT_FLOAT_EQ(d.vertices[2].uv.y, 1.0f);
+    EXPECT_FLOAT_EQ(d.vertices[0].uv.y, 0.0f);
+    EXPECT_EQ(m.meshes[0].primitives.size(), 2u);
+    EXPECT_EQ(m.meshes[0].primitives[1].set, 1);
+    EXPECT_TRUE(m.diagnostics.empty()) << dump_warnings(m);
+}
+
+TEST(GltfLoader, MaterialFactorsAndTextureSlots) {
+    const GltfModel m = load(test::two_primitive_quad().gltf_embedded());
+    ASSERT_EQ(m.materials.size(), 2u);
+    const Material& a = m.materials[0];
+    EXPECT_EQ(a.shading, ShadingModel::MetallicRoughness);
+    EXPECT_EQ(a.base_color, glm::vec4(0.5f, 0.25f, 1.0f, 1.0f));
+    EXPECT_EQ(a.diffuse, glm::vec3(0.5f, 0.25f, 1.0f));  // the Blinn-Phong view of the base colour
+    EXPECT_FLOAT_EQ(a.metallic, 0.25f);
+    EXPECT_FLOAT_EQ(a.roughness, 0.75f);
+    ASSERT_TRUE(a.diffuse_map);
+    EXPECT_EQ(a.diffuse_map->image, 0);
+    EXPECT_TRUE(a.diffuse_map->gltf_uv);
+    EXPECT_EQ(a.diffuse_map->offset, glm::vec2(0.5f, 0.0f));
+    EXPECT_EQ(a.diffuse_map->scale, glm::vec2(2.0f, 3.0f));
+    EXPECT_FLOAT_EQ(a.diffuse_map->rotation, 0.5f);
+    EXPECT_EQ(a.diffuse_map->sampler.wrap_s, WrapMode::ClampToEdge);
+    EXPECT_EQ(a.diffuse_map->sampler.wrap_t, WrapMode::MirroredRepeat);
+    EXPECT_EQ(a.diffuse_map->sampler.mag_filter, TextureFilter::Nearest);
+    EXPECT_EQ(a.diffuse_map->sampler.min_filter, TextureFilter::Nearest);
+    EXPECT_FALSE(a.diffuse_map->sampler.mipmaps());
+    ASSERT_TRUE(a.normal_map);
+    EXPECT_FLOAT_EQ(a.normal_factor, 0.5f);
+    EXPECT_EQ(a.bump_kind, BumpKind::NormalMap);
+    EXPECT_TRUE(a.normal_map->sampler.mipmaps());  // no sampler: trilinear
+    EXPECT_FALSE(a.occlusion_map);
+    EXPECT_EQ(a.alpha_mode, AlphaMode::Opaque);
+    EXPECT_FALSE(a.double_sided);
+
+    const Material& b = m.materials[1];
+    EXPECT_EQ(b.emission, glm::vec3(1.0f, 0.5f, 0.0f));
+    EXPECT_FLOAT_EQ(b.emissive_strength, 4.0f);
+    EXPECT_EQ(b.alpha_mode, AlphaMode::Mask);
+    EXPECT_FLOAT_EQ(b.alpha_cutoff, 0.3f);
+    EXPECT_TRUE(b.double_sided);
+    ASSERT_TRUE(b.occlusion_map);
+    EXPECT_FLOAT_EQ(b.occlusion_strength, 0.6f);
+    ASSERT_TRUE(b.metallic_roughness_map);
+    EXPECT_EQ(b.metallic_roughness_map->image, 0);
+    EXPECT_FLOAT_EQ(b.metallic, 1.0f);  // glTF defaults
+    EXPECT_FLOAT_EQ(b.roughness, 1.0f);
+    EXPECT_FALSE(b.transparent());  // MASK is not blended
+}
+
+TEST(GltfLoader, EmbeddedImagesDecodeFromDataUrisAndBufferViews) {
+    for (bool in_buffer : {false, true}) {
+        const GltfModel m = load(test::two_primitive_quad(in_buffer).gltf_embedded());
+        ASSERT_EQ(m.images.size(), 2u);
+        ASSERT_TRUE(m.images[0].image) << dump_warnings(m);
+        EXPECT_TRUE(m.images[0].embedded);
+        EXPECT_EQ(m.images[0].image->width, 4);
+        // Bottom-left pixel of the checker (red cell), rows bottom-up after the round trip.
+        EXPECT_EQ(m.images[0].image->at(0, 0)[0], 255);
+        EXPECT_EQ(m.images[0].image->at(0, 0)[1], 0);
+        EXPECT_EQ(m.images[0].image->at(2, 0)[1], 255);  // white cell
+    }
+}
+
+TEST(GltfLoader, GlbAndGltfPlusBinLoadTheSame) {
+    const GltfWriter w = test::two_primitive_quad(true);
+    const GltfModel glb = load(w.glb());
+    const auto dir = test::temp_dir("gltf_bin");
+    const GltfModel bin = load_gltf(w.write_gltf_bin(dir, "quad"));
+    for (const GltfModel* m : {&glb, &bin}) {
+        ASSERT_EQ(m->meshes.size(), 1u);
+        EXPECT_EQ(m->meshes[0].data.indices.size(), 6u);
+        EXPECT_EQ(m->meshes[0].data.vertices[1].position, glm::vec3(1, 0, 0));
+        ASSERT_TRUE(m->images[0].image) << dump_warnings(*m);
+        EXPECT_TRUE(m->diagnostics.empty()) << dump_warnings(*m);
+    }
+}
+
+TEST(GltfLoader, ExternalImageFilesLoadAndMissingOnesWarn) {
+    GltfWriter w = test::two_primitive_quad();
+    const auto dir = test::temp_dir("gltf_images");
+    const std::uint8_t g[4] = {0, 255, 0, 255};
+    const std::vector<std::uint8_t> png = test::png_bytes(test::checker_image(2, 2, 1, g, g));
+    test::write_file(dir / "tex dir" / "green.png", std::string(png.begin(), png.end()));
+    w.doc()["images"][0] = {{"uri", "tex%20dir/green.png"}};
+    w.doc()["images"][1] = {{"uri", "missing.png"}};
+    std::ofstream(dir / "m.gltf") << w.gltf_embedded();
+    const GltfModel m = load_gltf(dir / "m.gltf");
+    ASSERT_TRUE(m.images[0].image) << dump_warnings(m);
+    EXPECT_EQ(m.images[0].image->at(0, 0)[1], 255);
+    EXPECT_FALSE(m.images[0].embedded);
+    EXPECT_FALSE(m.images[1].image);
+    EXPECT_TRUE(m.diagnostics.contains("/images/1: texture not found")) << dump_warnings(m);
+    EXPECT_EQ(m.materials[0].normal_map->path, (dir / "missing.png").string());
+}
+
+TEST(GltfLoader, CorruptEmbeddedImageWarnsAndKeepsTheSlot) {
+    GltfWriter w = test::two_primitive_quad();
+    w.doc()["images"][0] = {{"uri", "data:image/png;base64," + test::base64((const std::uint8_t*)"notapng", 7)}};
+    const GltfModel m = load(w.gltf_embedded());
+    EXPECT_FALSE(m.images[0].image);
+    EXPECT_TRUE(m.diagnostics.contains("/images/0: cannot read texture")) << dump_warnings(m);
+    EXPECT_TRUE(m.materials[0].diffuse_map);
+}
+
+TEST(GltfLoader, HierarchyWorldMatrices) {
+    const GltfModel m = load(test::node_hierarchy().gltf_embedded());
+    ASSERT_EQ(m.nodes.size(), 3u);
+    EXPECT_EQ(m.roots, (std::vector<int>{0, 2}));
+    Diagnostics d;
+    const GltfFlattened f = flatten_nodes(m, d);
+    EXPECT_TRUE(d.empty());
+    ASSERT_EQ(f.meshes.size(), 2u);
+    EXPECT_EQ(f.meshes[0].node, 1);
+    // child origin: T(1,0,0) * Rz(90) * S(2) * T(0,1,0) * 0 = (1,0,0) + Rz(90) (0,2,0) = (-1, 0, 0)
+    const glm::vec4 o = f.meshes[0].world * glm::vec4(0, 0, 0, 1);
+    EXPECT_NEAR(o.x, -1.0f, 1e-5f);
+    EXPECT_NEAR(o.y, 0.0f, 1e-5f);
+    const glm::vec4 x = f.meshes[0].world * glm::vec4(1, 0, 0, 0);  // +X -> 2 * +Y
+    EXPECT_NEAR(x.y, 2.0f, 1e-5f);
+    EXPECT_NEAR(x.x, 0.0f, 1e-5f);
+    EXPECT_EQ(f.meshes[1].world[3], glm::vec4(5, 6, 7, 1));
+    // Primitive without normals: flat normals, vertices per triangle; +Z for this counter-clockwise triangle.
+    EXPECT_EQ(m.meshes[0].data.vertices[0].normal, glm::vec3(0, 0, 1));
+    EXPECT_FALSE(m.meshes[0].data.has_normals);
+    // No material: the glTF default material is appended.
+    ASSERT_EQ(m.materials.size(), 1u);
+    EXPECT_EQ(m.materials[0].name, "default");
+}
+
+TEST(GltfLoader, NodeCycleWarnsAndTerminates) {
+    GltfWriter w = test::node_hierarchy();
+    w.doc()["nodes"][1]["children"] = {0};  // child -> parent: a cycle
+    const GltfModel m = load(w.gltf_embedded());
+    Diagnostics d;
+    const GltfFlattened f = flatten_nodes(m, d);
+    EXPECT_EQ(f.meshes.size(), 2u);
+    EXPECT_TRUE(d.contains("/nodes/0: reached twice")) << (d.empty() ? "" : d.items()[0].text());
+}
+
+TEST(GltfLoader, StripsFansAndNonIndexedPrimitives) {
+    GltfWriter w;
+    const std::vector<float> strip = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};  // zig-zag quad
+    const std::vector<float> fan = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, -1, 1, 0};
+    const std::vector<float> six = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 0, 0, 1, 1, 0, 0, 1, 0};
+    w.add("meshes", {{"primitives",
+                      {{{"attributes", {{"POSITION", w.add_floats(strip, "VEC3", true)}}}, {"mode", 5}},
+                       {{"attributes", {{"POSITION", w.add_floats(fan, "VEC3", true)}}},
+                        {"indices", w.add_indices({0, 1, 2, 3, 4}, 5121)},
+                        {"mode", 6}},
+                       {{"attributes", {{"POSITION", w.add_floats(six, "VEC3", true)}}}},
+                       {{"attributes", {{"POSITION", w.add_floats(six, "VEC3", true)}}}, {"mode", 1}}}}});
+    const GltfModel m = load(w.gltf_embedded());
+    const MeshData& d = m.meshes[0].data;
+    ASSERT_EQ(d.sets.size(), 3u);  // the lines primitive is skipped
+    EXPECT_EQ(d.sets[0].index_count, 6u);
+    EXPECT_EQ(d.sets[1].index_count, 9u);
+    EXPECT_EQ(d.sets[2].index_count, 6u);
+    EXPECT_EQ(m.meshes[0].primitives[3].set, -1);
+    EXPECT_TRUE(m.diagnostics.contains("/meshes/0/primitives/3/mode: lines (mode 1) are not supported"))
+        << dump_warnings(m);
+    // Every triangle of the strip and the fan faces +Z (winding kept counter-clockwise).
+    for (std::size_t t = 0; t < d.indices.size(); t += 3) {
+        const glm::vec3 a = d.vertices[d.indices[t]].position, b = d.vertices[d.indices[t + 1]].position,
+                        c = d.vertices[d.indices[t + 2]].position;
+        EXPECT_GT(glm::cross(b - a, c - a).z, 0.0f) << "triangle " << t / 3;
+    }
+}
+
+TEST(GltfLoader, NormalMappedPrimitiveWithoutTangentsGetsMikkTSpace) {
+    const GltfModel m = load(test::two_primitive_quad().gltf_embedded());
+    EXPECT_TRUE(m.meshes[0].primitives[0].tangents_generated);
+    EXPECT_FALSE(m.meshes[0].primitives[1].tangents_generated);  // material 1 has no normal map
+    const Vertex& v = m.meshes[0].data.vertices[0];
+    EXPECT_NEAR(v.tangent.x, 1.0f, 1e-5f);  // +u runs along +X
+    EXPECT_FLOAT_EQ(v.tangent.w, 1.0f);
+    EXPECT_TRUE(m.meshes[0].data.has_tangents);
+}
+
+TEST(GltfLoader, SuppliedTangentsAreKept) {
+    GltfWriter w = test::two_primitive_quad();
+    const int t = w.add_floats({0, 1, 0, -1, 0, 1, 0, -1, 0, 1, 0, -1}, "VEC4");
+    w.doc()["meshes"][0]["primitives"][0]["attributes"]["TANGENT"] = t;
+    const GltfModel m = load(w.gltf_embedded());
+    EXPECT_TRUE(m.meshes[0].primitives[0].tangents_supplied);
+    EXPECT_FALSE(m.meshes[0].primitives[0].tangents_generated);
+    EXPECT_EQ(m.meshes[0].data.vertices[0].tangent, glm::vec4(0, 1, 0, -1));
+}
+
+TEST(GltfLoader, NormalizedIntegerTexcoordsAndSparseAccessors) {
+    GltfWriter w = test::two_primitive_quad();
+    const std::uint16_t uv[6] = {0, 65535, 65535, 65535, 65535, 0};
+    const int a = w.add_accessor(w.add_view(uv, sizeof uv), 5123, 3, "VEC2", true);
+    w.doc()["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"] = a;
+    // Sparse POSITION for primitive 1: vertex 2 moved to (0, 2, 0).
+    const std::uint8_t idx[1] = {2};
+    const float val[3] = {0, 2, 0};
+    const int iv = w.add_view(idx, 1), vv = w.add_view(val, sizeof val);
+    auto& pos = w.doc()["accessors"][w.doc()["meshes"][0]["primitives"][1]["attributes"]["POSITION"].get<int>()];
+    pos["sparse"] = {{"count", 1},
+                     {"indices", {{"bufferView", iv}, {"componentType", 5121}}},
+                     {"values", {{"bufferView", vv}}}};
+    const GltfModel m = load(w.gltf_embedded());
+    const MeshData& d = m.meshes[0].data;
+    EXPECT_FLOAT_EQ(d.vertices[1].uv.x, 1.0f);
+    EXPECT_FLOAT_EQ(d.vertices[1].uv.y, 0.0f);
+    EXPECT_EQ(d.vertices[5].position, glm::vec3(0, 2, 0));
+}
+
+TEST(GltfLoader, ExtensionsRequiredAndUsed) {
+    GltfWriter w = test::two_primitive_quad();
+    w.doc()["extensionsUsed"].push_back("KHR_materials_clearcoat");
+    w.doc()["extensionsUsed"].push_back("EXT_meshopt_compression");
+    const GltfModel m = load(w.gltf_embedded());
+    EXPECT_TRUE(m.diagnostics.contains("unsupported extensions ignored: KHR_materials_clearcoat, EXT_meshopt_compression"))
+        << dump_warnings(m);
+    EXPECT_EQ(m.diagnostics.size(), 1u);
+    w.doc()["extensionsRequired"] = {"KHR_texture_transform", "KHR_draco_mesh_compression"};
+    expect_error(w.gltf_embedded(), "/extensionsRequired/1: required extension KHR_draco_mesh_compression is not supported");
+}
+
+TEST(GltfLoader, LightsAndCameras) {
+    GltfWriter w = test::node_hierarchy();
+    w.doc()["extensionsUsed"] = {"KHR_lights_punctual"};
+    w.doc()["extensions"]["KHR_lights_punctual"]["lights"] = {
+        {{"type", "point"}, {"color", {1, 0.5, 0.5}}, {"intensity", 4.0}},
+        {{"type", "directional"}, {"intensity", 2.0}},
+        {{"type", "spot"}, {"range", 7.0}, {"spot", {{"outerConeAngle", 0.5}}}}};
+    w.doc()["nodes"][2]["extensions"]["KHR_lights_punctual"]["light"] = 2;
+    w.doc()["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.6}, {"znear", 0.05}}}}};
+    w.doc()["nodes"][0]["camera"] = 0;
+    const GltfModel m = load(w.gltf_embedded());
+    ASSERT_EQ(m.lights.size(), 3u);
+    EXPECT_EQ(m.lights[0].type, GltfLight::Type::Point);
+    EXPECT_FLOAT_EQ(m.lights[0].radius, std::sqrt(256.0f * 4.0f));  // derived: no range
+    EXPECT_EQ(m.lights[1].type, GltfLight::Type::Directional);
+    EXPECT_EQ(m.lights[2].type, GltfLight::Type::Spot);
+    EXPECT_FLOAT_EQ(m.lights[2].radius, 7.0f);
+    EXPECT_TRUE(m.diagnostics.contains("spot light approximated as a point light")) << dump_warnings(m);
+    ASSERT_EQ(m.cameras.size(), 1u);
+    EXPECT_FLOAT_EQ(m.cameras[0].yfov, 0.6f);
+    EXPECT_FLOAT_EQ(m.cameras[0].zfar, 0.0f);
+    Diagnostics d;
+    const GltfFlattened f = flatten_nodes(m, d);
+    ASSERT_EQ(f.lights.size(), 1u);
+    EXPECT_EQ(f.lights[0].world[3], glm::vec4(5, 6, 7, 1));
+    ASSERT_EQ(f.cameras.size(), 1u);
+}
+
+// --- bad input: each case gives an error (or warning) naming the JSON path -------------------------------------
+
+TEST(GltfLoaderBadInput, MalformedJson) {
+    expect_error("{\"asset\": {\"version\": \"2.0\"", "cannot parse glTF");
+    expect_error("", "cannot parse glTF");
+    expect_error("glTF\x02\0\0\0garbage", "cannot parse glTF");
+}
+
+TEST(GltfLoaderBadInput, VersionOne) {
+    GltfWriter w;
+    w.doc()["asset"]["version"] = "1.0";
+    expect_error(w.gltf_embedded(), "/asset/version: glTF 1.0 is not supported");
+}
+
+TEST(GltfLoaderBadInput, MissingBufferFile) {
+    const auto dir = test::temp_dir("gltf_missing_bin");
+    const auto path = test::two_primitive_quad().write_gltf_bin(dir, "q");
+    std::filesystem::remove(dir / "q.bin");
+    EXPECT_THROW(load_gltf(path), Error);
+    try {
+        load_gltf(path);
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("q.bin"), std::string::npos) << e.what();
+    }
+}
+
+TEST(GltfLoaderBadInput, AccessorOutOfRange) {
+    GltfWriter w = test::two_primitive_quad();
+    w.doc()["accessors"][0]["count"] = 300;
+    expect_error(w.gltf_embedded(), "/meshes/0/primitives/0/attributes/POSITION (accessor 0): 300 elements need 3600 bytes");
+}
+
+TEST(GltfLoaderBadInput, MissingAccessorAndBufferView) {
+    GltfWriter w = test::two_primitive_quad();
+    w.doc()["meshes"][0]["primitives"][1]["indices"] = 99;
+    // tinygltf rejects this one itself (its message has no JSON path).
+    expect_error(w.gltf_embedded(), "cannot parse glTF: primitive indices accessor out of bounds");
+    GltfWriter v = test::two_primitive_quad();
+    v.doc()["accessors"][0]["bufferView"] = 77;
+    expect_error(v.gltf_embedded(), "bufferView 77 does not exist");
+}
+
+TEST(GltfLoaderBadInput, WrongComponentType) {
+    GltfWriter w = test::two_primitive_quad();
+    w.doc()["accessors"][0]["componentType"] = 5123;
+    expect_error(w.gltf_embedded(), "/meshes/0/primitives/0/attributes/POSITION (accessor 0): POSITION has component type UNSIGNED_SHORT");
+    GltfWriter f = test::two_primitive_quad();
+    const int a = f.doc()["meshes"][0]["primitives"][0]["indices"].get<int>();
+    f.doc()["accessors"][std::size_t(a)]["componentType"] = 5126;
+    expect_error(f.gltf_embedded(), "indices have component type FLOAT");
+}
+
+TEST(GltfLoaderBadInput, IndexPastVertexCount) {
+    GltfWriter w = test::two_primitive_quad();
+    w.doc()["meshes"][0]["primitives"][1]["indices"] = w.add_indices({0, 1, 512});
+    expect_error(w.gltf_embedded(), "model.gltf: /meshes/0/primitives/1/indices: index 512 past vertex count 3");
+}
+
+TEST(GltfLoaderBadInput, NonFinitePosition) {
+    GltfWriter w;
+    const float nan = std::nanf("");
+    const int p = w.add_floats({0, 0, 0, 1, nan, 0, 0, 1, 0}, "VEC3");
+    w.add("meshes", {{"primitives", {{{"attributes", {{"POSITION", p}}}}}}});
+    expect_error(w.gltf_embedded(), "/meshes/0/primitives/0/attributes/POSITION: vertex 1 is not finite");
+}
+
+TEST(GltfLoaderBadInput, NonFiniteNormalsWarnAndAreReplaced) {
+    GltfWriter w = test::two_primitive_quad();
+    const float inf = INFINITY;
+    w.doc()["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = w.add_floats({0, 0, inf, 0, 0, 1, 0, 0, 1}, "VEC3");
+    const GltfModel m = load(w.gltf_embedded());
+    EXPECT_TRUE(m.diagnostics.contains("/meshes/0/primitives/0/attributes/NORMAL: 1 non-finite values")) << dump_warnings(m);
+    EXPECT_EQ(m.meshes[0].data.vertices[0].normal, glm::vec3(0, 0, 1));
+}
+
+TEST(GltfLoaderBadInput, HugeCount) {
+    GltfWriter w = test::two_primitive_quad();
+    w.doc()["accessors"][0]["count"] = 4000000000u;
+    w.doc()["accessors"][0].erase("bufferView");
+    expect_error(w.gltf_embedded(), "count 4000000000 is too large");
+}
+
+TEST(GltfLoaderBadInput, BufferViewPastItsBuffer) {
+    GltfWriter w = test::two_primitive_quad();
+    w.doc()["bufferViews"][2]["byteLength"] = 100000;
+    expect_error(w.gltf_embedded(), "/bufferViews/2: bytes [");
+}
+
+TEST(GltfLoaderBadInput, MismatchedAttributeCount) {
+    GltfWriter w = test::two_primitive_quad();
+    w.doc()["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = w.add_floats({0, 0, 1, 0, 0, 1}, "VEC3");
+    expect_error(w.gltf_embedded(), "/meshes/0/primitives/0/attributes/NORMAL: count 2 differs from POSITION's 3");
+}
+
+TEST(GltfLoaderBadInput, BadReferencesWarn) {
+    GltfWriter w = test::two_primitive_quad();
+    w.doc()["materials"][0]["normalTexture"]["index"] = 42;
+    w.doc()["nodes"][0]["children"] = {0, 9};
+    w.doc()["meshes"][0]["primitives"][1]["material"] = 5;
+    const GltfModel m = load(w.gltf_embedded());
+    EXPECT_TRUE(m.diagnostics.contains("/materials/0/normalTexture/index: texture 42 does not exist")) << dump_warnings(m);
+    EXPECT_TRUE(m.diagnostics.contains("/nodes/0/children/0: a node cannot be its own child")) << dump_warnings(m);
+    EXPECT_TRUE(m.diagnostics.contains("/nodes/0/children/1: node 9 does not exist")) << dump_warnings(m);
+    EXPECT_TRUE(m.diagnostics.contains("/meshes/0/primitives/1/material: material 5 does not exist")) << dump_warnings(m);
+    EXPECT_FALSE(m.materials[0].normal_map);
+}
+
+TEST(GltfLoaderBadInput, MissingFile) {
+    EXPECT_THROW(load_gltf("/nonexistent/x.gltf"), Error);
+}
+
+TEST(TextureMapUv, ObjMatrixIsScaleThenOffset) {
+    TextureMap t;
+    t.scale = {2, 3};
+    t.offset = {0.5f, 0.25f};
+    const glm::vec3 p = t.uv_matrix() * glm::vec3(1, 1, 1);
+    EXPECT_FLOAT_EQ(p.x, 2.5f);
+    EXPECT_FLOAT_EQ(p.y, 3.25f);
+}
+
+TEST(TextureMapUv, GltfTransformAppliesInGltfSpaceThroughTheFlip) {
+    TextureMap t;
+    t.gltf_uv = true;
+    t.scale = {2, 2};
+    t.offset = {0.25f, 0.5f};
+    t.rotation = 0.3f;
+    // Reference in glTF space: uv' = offset + R * (scale * uv) with R: (c u + s v, -s u + c v).
+    const glm::vec2 g(0.2f, 0.7f);
+    const float c = std::cos(0.3f), s = std::sin(0.3f);
+    const glm::vec2 sg = g * 2.0f;
+    const glm::vec2 expect = glm::vec2(0.25f, 0.5f) + glm::vec2(c * sg.x + s * sg.y, -s * sg.x + c * sg.y);
+    const glm::vec3 ours = t.uv_matrix() * glm::vec3(g.x, 1.0f - g.y, 1.0f);  // our vertex UV is (u, 1 - v)
+    EXPECT_NEAR(ours.x, expect.x, 1e-5f);
+    EXPECT_NEAR(ours.y, 1.0f - expect.y, 1e-5f);  // our image lookup: v up
+}
+
+}  // namespace
+}  // namespace lucerna
