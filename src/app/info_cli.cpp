@@ -13,8 +13,8 @@ Command add_info_command(CLI::App& app) {
         bool json = false;
     };
     auto options = std::make_shared<Options>();
-    auto* cmd = app.add_subcommand("info", "list an OBJ's materials, material sets and warnings");
-    cmd->add_option("file", options->path, "the .obj file")->required();
+    auto* cmd = app.add_subcommand("info", "list an OBJ's or glTF's materials, material sets and warnings");
+    cmd->add_option("file", options->path, "the .obj, .gltf or .glb file")->required();
     cmd->add_flag("--json", options->json, "machine-readable output");
     return {cmd, [options] { return run_info(options->path, options->json, std::cout, std::cerr); }};
 }

@@ -5,6 +5,8 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "app/gltf_info.hpp"
+#include "assets/gltf_loader.hpp"
 #include "assets/image_io.hpp"
 #include "assets/obj_loader.hpp"
 #include "core/error.hpp"
@@ -225,6 +227,7 @@ void print_table(const Report& r, std::ostream& out) {
 }  // namespace
 
 int run_info(const std::string& path, bool json, std::ostream& out, std::ostream& err) {
+    if (is_gltf_path(path)) return run_gltf_info(path, json, out, err);
     try {
         const Report report = gather(path);
         if (json) {
