@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz preset, clang) and runs each for SECONDS (default 20), seeded with a copy of the
-# shared OBJ fixtures (the shared folder is read-only). Exits non-zero if a target crashes; the crashing input is
+# shared OBJ fixtures (the shared folder is read-only) for fuzz_obj/fuzz_mtl and with fuzz/corpus/gltf (files our
+# test glTF writer makes; regenerate with LUCERNA_GLTF_SEED_DIR, see tests/unit/gltf_seeds_test.cpp) for fuzz_gltf. Exits non-zero if a target crashes; the crashing input is
 # kept in build/fuzz/artifacts/.
 #   usage: scripts/fuzz.sh [SECONDS]
 set -euo pipefail
@@ -10,7 +11,7 @@ cd "$root"
 assets="${LUCERNA_ASSETS:-$root/../shared/assets}"
 
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz --target fuzz_obj fuzz_mtl
+cmake --build --preset fuzz --target fuzz_obj fuzz_mtl fuzz_gltf
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -18,11 +19,13 @@ artifacts="$root/build/fuzz/artifacts"
 mkdir -p "$artifacts"
 
 status=0
-for target in fuzz_obj fuzz_mtl; do
+for target in fuzz_obj fuzz_mtl fuzz_gltf; do
     ext="${target#fuzz_}"
     corpus="$work/$target"
     mkdir -p "$corpus"
-    if [ -d "$assets/obj_fixtures" ]; then
+    if [ "$target" = fuzz_gltf ]; then
+        cp "$root"/fuzz/corpus/gltf/* "$corpus"/
+    elif [ -d "$assets/obj_fixtures" ]; then
         cp "$assets"/obj_fixtures/*."$ext" "$corpus"/ 2>/dev/null || true
     else
         echo "fuzz.sh: no seed corpus ($assets/obj_fixtures missing); starting empty" >&2

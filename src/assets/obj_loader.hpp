@@ -5,8 +5,13 @@
 
 namespace lucerna {
 
+// How per-vertex tangents are made: Lengyel's accumulate-and-orthogonalise (compute_tangents, the default) or
+// MikkTSpace (mikktspace.hpp: matches normal maps baked by Blender/Substance; may split vertices at orientation seams).
+enum class VertexTangents { Lengyel, MikkTSpace };
+
 struct ObjLoadOptions {
     bool compute_tangents = true;  // fill Vertex::tangent (needed for --tangents vertex)
+    VertexTangents tangent_method = VertexTangents::Lengyel;
 };
 
 // Loads an OBJ and its MTL files into one MeshData with triangles grouped by material (one set per material, in order

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "assets/mikktspace.hpp"
 #include "core/error.hpp"
 
 namespace lucerna {
@@ -249,7 +250,12 @@ void build_mesh(const tinyobj::attrib_t& attrib, const std::vector<tinyobj::shap
         if (taken) fallback.name = "(default)";
         mesh.materials.push_back(std::move(fallback));
     }
-    if (options.compute_tangents) compute_tangents(mesh);
+    if (options.compute_tangents) {
+        if (options.tangent_method == VertexTangents::MikkTSpace)
+            compute_mikktspace_tangents(mesh);
+        else
+            compute_tangents(mesh);
+    }
     compute_bounds(mesh);
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "assets/mikktspace.hpp"
+#include "assets/obj_loader.hpp"
 
 namespace lucerna {
 namespace {
@@ -134,6 +135,17 @@ TEST(MikkTSpace, DegenerateInputStaysFinite) {
         EXPECT_NEAR(glm::length(glm::vec3(v.tangent)), 1.0f, 1e-5f);
         EXPECT_TRUE(v.tangent.w == 1.0f || v.tangent.w == -1.0f);
     }
+}
+
+TEST(MikkTSpace, ObjLoaderOffersItAsTheVertexTangentMethod) {
+    const std::string obj =
+        "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 1 0\nvt 0 0\nvt 0 1\nvt 1 1\nvn 0 0 1\n"
+        "f 1/1/1 2/2/1 3/3/1\nf 1/1/1 3/3/1 4/4/1\n";  // u mirrored: +u along -X
+    ObjLoadOptions options;
+    options.tangent_method = VertexTangents::MikkTSpace;
+    const MeshData m = load_obj_from_string(obj, "mirror.obj", ".", options);
+    EXPECT_TRUE(m.has_tangents);
+    for (const Vertex& v : m.vertices) expect_near(v.tangent, {-1, 0, 0, -1});
 }
 
 }  // namespace

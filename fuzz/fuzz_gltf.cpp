@@ -1,0 +1,43 @@
+// libFuzzer target: any bytes as a .gltf (JSON) or .glb (binary, by its magic). lucerna::Error is the expected way
+// to reject input; a crash, a sanitizer report or another exception escaping is a bug. Seeds: fuzz/corpus/gltf/,
+// written by our test glTF writer (see scripts/fuzz.sh).
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "assets/gltf_loader.hpp"
+#include "core/error.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string bytes(reinterpret_cast<const char*>(data), size);
+    try {
+        // No base folder: external URIs resolve to nothing and must fail cleanly.
+        const lucerna::GltfModel model = lucerna::load_gltf_from_memory(bytes, "fuzz.gltf", "/nonexistent-fuzz-dir");
+        for (const lucerna::GltfMesh& mesh : model.meshes) {
+            const lucerna::MeshData& d = mesh.data;
+            for (std::uint32_t i : d.indices)
+                if (i >= d.vertices.size()) __builtin_trap();
+            std::uint32_t next = 0;
+            for (const lucerna::MaterialSet& set : d.sets) {
+                if (set.material >= d.materials.size() || set.first_index != next || set.index_count % 3)
+                    __builtin_trap();
+                next += set.index_count;
+            }
+            if (next != d.indices.size()) __builtin_trap();
+            for (const lucerna::Vertex& v : d.vertices)
+                if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) || !std::isfinite(v.position.z) ||
+                    !std::isfinite(v.tangent.x) || (v.tangent.w != 1.0f && v.tangent.w != -1.0f))
+                    __builtin_trap();
+        }
+        for (const lucerna::Material& m : model.materials)
+            for (const auto* map : {&m.diffuse_map, &m.normal_map, &m.metallic_roughness_map, &m.occlusion_map,
+                                    &m.emissive_map})
+                if (*map && ((*map)->image < 0 || std::size_t((*map)->image) >= model.images.size())) __builtin_trap();
+        lucerna::Diagnostics d;
+        const lucerna::GltfFlattened flat = lucerna::flatten_nodes(model, d);
+        if (flat.meshes.size() > model.nodes.size()) __builtin_trap();
+    } catch (const lucerna::Error&) {
+    }
+    return 0;
+}

@@ -1,0 +1,35 @@
+// Writes the glTF fuzz seeds (fuzz/corpus/gltf/) from our test writer when LUCERNA_GLTF_SEED_DIR is set:
+//   LUCERNA_GLTF_SEED_DIR=fuzz/corpus/gltf build/release/tests/lucerna_unit_tests --gtest_filter='GltfSeeds.*'
+// Without it the test only checks that every seed it would write loads.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+
+#include "assets/gltf_loader.hpp"
+#include "support/gltf_writer.hpp"
+
+namespace lucerna {
+namespace {
+
+TEST(GltfSeeds, WriterFilesLoad) {
+    test::GltfWriter strip;
+    strip.add("meshes", {{"primitives",
+                          {{{"attributes", {{"POSITION", strip.add_floats({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, "VEC3", true)}}},
+                            {"mode", 5}}}}});
+    const std::vector<std::pair<std::string, std::string>> seeds = {
+        {"quad.gltf", test::two_primitive_quad(false).gltf_embedded()},
+        {"quad_views.gltf", test::two_primitive_quad(true).gltf_embedded()},
+        {"quad.glb", test::two_primitive_quad(true).glb()},
+        {"tree.gltf", test::node_hierarchy().gltf_embedded()},
+        {"tree.glb", test::node_hierarchy().glb()},
+        {"strip.gltf", strip.gltf_embedded()}};
+    const char* dir = std::getenv("LUCERNA_GLTF_SEED_DIR");
+    for (const auto& [name, bytes] : seeds) {
+        EXPECT_NO_THROW(load_gltf_from_memory(bytes, name, {})) << name;
+        if (dir) std::ofstream(std::filesystem::path(dir) / name, std::ios::binary) << bytes;
+    }
+}
+
+}  // namespace
+}  // namespace lucerna
