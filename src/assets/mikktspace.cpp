@@ -69,7 +69,7 @@ struct Tri {
 struct Group {
     int vertex = -1;
     bool orient = false;
-    std::vector<int> tris;
+    std::size_t first = 0, count = 0;  // range in Generator::group_tris_ (a group is built in one go)
 };
 
 class Generator {
@@ -92,17 +92,26 @@ private:
 
     void weld() {
         std::unordered_map<WeldKey, int, WeldHash> ids;
-        ids.reserve(tri_count_ * 2);
+        ids.reserve(tri_count_);
         tris_.resize(tri_count_);
+        // Hash each vertex index once; corners sharing an index share its welded id.
+        std::unordered_map<std::uint32_t, int> by_index;
+        std::vector<int> cache;
+        const bool dense = vertices_.size() <= tri_count_ * 6 + 64;
+        if (dense) cache.assign(vertices_.size(), -1);
         for (std::size_t f = 0; f < tri_count_; ++f)
             for (int i = 0; i < 3; ++i) {
                 const std::uint32_t index = indices_[first_ + f * 3 + std::size_t(i)];
-                const Vertex& v = vertices_[index];
-                const WeldKey key{{v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z,
-                                   v.uv.x, v.uv.y}};
-                auto [it, fresh] = ids.try_emplace(key, int(reps_.size()));
-                if (fresh) reps_.push_back(index);
-                tris_[f].w[i] = it->second;
+                int* slot = dense ? &cache[index] : &by_index.try_emplace(index, -1).first->second;
+                if (*slot < 0) {
+                    const Vertex& v = vertices_[index];
+                    const WeldKey key{{v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z,
+                                       v.uv.x, v.uv.y}};
+                    auto [it, fresh] = ids.try_emplace(key, int(reps_.size()));
+                    if (fresh) reps_.push_back(index);
+                    *slot = it->second;
+                }
+                tris_[f].w[i] = *slot;
             }
     }
 
@@ -133,27 +142,37 @@ private:
         }
     }
 
-    // Pairs each directed edge a->b with the first later triangle holding b->a (consistent winding only).
+    // Pairs each directed edge a->b with the first later triangle holding b->a (consistent winding only). Edges are
+    // sorted by (undirected edge, triangle), so the pairing order is the reference's.
     void build_neighbors() {
-        std::unordered_map<std::uint64_t, std::vector<std::pair<int, int>>> edges;
-        auto key = [](int a, int b) { return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b); };
+        struct Edge {
+            std::uint64_t key;
+            int tri, edge;
+        };
+        std::vector<Edge> edges;
+        edges.reserve(tris_.size() * 3);
         for (std::size_t f = 0; f < tris_.size(); ++f) {
             if (tris_[f].degenerate) continue;
-            for (int i = 0; i < 3; ++i) edges[key(tris_[f].w[i], tris_[f].w[(i + 1) % 3])].push_back({int(f), i});
-        }
-        for (std::size_t f = 0; f < tris_.size(); ++f) {
-            Tri& t = tris_[f];
-            if (t.degenerate) continue;
             for (int i = 0; i < 3; ++i) {
-                if (t.neighbor[i] >= 0) continue;
-                auto it = edges.find(key(t.w[(i + 1) % 3], t.w[i]));
-                if (it == edges.end()) continue;
-                for (auto [g, j] : it->second) {
-                    if (g <= int(f) || tris_[std::size_t(g)].neighbor[j] >= 0) continue;
-                    t.neighbor[i] = g;
-                    tris_[std::size_t(g)].neighbor[j] = int(f);
-                    break;
-                }
+                const auto a = std::uint32_t(tris_[f].w[i]), b = std::uint32_t(tris_[f].w[(i + 1) % 3]);
+                edges.push_back({(std::uint64_t(std::min(a, b)) << 32) | std::max(a, b), int(f), i});
+            }
+        }
+        std::sort(edges.begin(), edges.end(), [](const Edge& x, const Edge& y) {
+            return x.key != y.key ? x.key < y.key : x.tri != y.tri ? x.tri < y.tri : x.edge < y.edge;
+        });
+        for (std::size_t e = 0; e < edges.size(); ++e) {
+            Tri& t = tris_[std::size_t(edges[e].tri)];
+            const int i = edges[e].edge;
+            if (t.neighbor[i] >= 0) continue;
+            const int a = t.w[i], b = t.w[(i + 1) % 3];
+            for (std::size_t k = e + 1; k < edges.size() && edges[k].key == edges[e].key; ++k) {
+                Tri& u = tris_[std::size_t(edges[k].tri)];
+                const int j = edges[k].edge;
+                if (u.neighbor[j] >= 0 || u.w[j] != b || u.w[(j + 1) % 3] != a) continue;
+                t.neighbor[i] = edges[k].tri;
+                u.neighbor[j] = edges[e].tri;
+                break;
             }
         }
     }
@@ -179,7 +198,8 @@ private:
             if (i < 0 || t.group[i] >= 0) continue;
             if (t.any && t.group[0] < 0 && t.group[1] < 0 && t.group[2] < 0) t.orient = group.orient;
             if (t.orient != group.orient) continue;
-            group.tris.push_back(f);
+            group_tris_.push_back(f);
+            ++group.count;
             t.group[i] = g;
             if (t.neighbor[(i + 2) % 3] >= 0) stack.push_back(t.neighbor[(i + 2) % 3]);
             if (t.neighbor[i] >= 0) stack.push_back(t.neighbor[i]);
@@ -192,7 +212,8 @@ private:
             for (int i = 0; i < 3; ++i) {
                 if (tris_[f].group[i] >= 0) continue;
                 const int g = int(groups_.size());
-                groups_.push_back({tris_[f].w[i], tris_[f].orient, {int(f)}});
+                groups_.push_back({tris_[f].w[i], tris_[f].orient, group_tris_.size(), 1});
+                group_tris_.push_back(int(f));
                 tris_[f].group[i] = g;
                 grow(g, tris_[f].neighbor[i], tris_[f].neighbor[(i + 2) % 3]);
             }
@@ -221,47 +242,61 @@ private:
         std::vector<glm::vec4> out(tri_count_ * 3, glm::vec4(0.0f));
         std::vector<bool> done(tri_count_ * 3, false);
         constexpr float kThresholdCos = -1.0f;  // cos(180 degrees): the reference's default angular threshold
-        for (std::size_t g = 0; g < groups_.size(); ++g) {
-            const Group& group = groups_[g];
+        std::vector<glm::vec3> os, ot;          // per member, projected into the group vertex's normal plane
+        std::vector<std::vector<int>> subgroups;
+        std::vector<glm::vec3> subgroup_tangents;
+        std::vector<int> members, tris;
+        for (const Group& group : groups_) {
             const glm::vec3 n = normal(group.vertex);
-            std::vector<std::vector<int>> subgroups;
-            std::vector<glm::vec3> subgroup_tangents;
-            for (int f : group.tris) {
+            tris.assign(group_tris_.begin() + std::ptrdiff_t(group.first),
+                        group_tris_.begin() + std::ptrdiff_t(group.first + group.count));
+            os.clear();
+            ot.clear();
+            for (int f : tris) {
+                os.push_back(project(tris_[std::size_t(f)].os, n));
+                ot.push_back(project(tris_[std::size_t(f)].ot, n));
+            }
+            subgroups.clear();
+            subgroup_tangents.clear();
+            for (std::size_t a = 0; a < tris.size(); ++a) {
+                const int f = tris[a];
                 const Tri& t = tris_[std::size_t(f)];
-                const glm::vec3 os = project(t.os, n), ot = project(t.ot, n);
-                std::vector<int> members;
-                for (int m : group.tris) {
-                    const Tri& u = tris_[std::size_t(m)];
-                    const bool any = t.any || u.any;
-                    if (any || m == f ||
-                        (glm::dot(os, project(u.os, n)) > kThresholdCos && glm::dot(ot, project(u.ot, n)) > kThresholdCos))
-                        members.push_back(m);
-                }
+                // Members: triangles whose tangents are within the angular threshold (or that join anything).
+                members.clear();
+                for (std::size_t b = 0; b < tris.size(); ++b)
+                    if (t.any || tris_[std::size_t(tris[b])].any || a == b ||
+                        (glm::dot(os[a], os[b]) > kThresholdCos && glm::dot(ot[a], ot[b]) > kThresholdCos))
+                        members.push_back(tris[b]);
                 std::sort(members.begin(), members.end());
                 std::size_t s = 0;
                 while (s < subgroups.size() && subgroups[s] != members) ++s;
                 if (s == subgroups.size()) {
                     subgroup_tangents.push_back(evaluate(members, group.vertex));
-                    subgroups.push_back(std::move(members));
+                    subgroups.push_back(members);
                 }
-                const int i = corner_of(t, group.vertex);
-                const std::size_t corner = std::size_t(f) * 3 + std::size_t(i);
+                const std::size_t corner = std::size_t(f) * 3 + std::size_t(corner_of(t, group.vertex));
                 out[corner] = glm::vec4(subgroup_tangents[s], group.orient ? 1.0f : -1.0f);
                 done[corner] = true;
             }
         }
         // Degenerate triangles copy the tangent of the first good corner with the same welded vertex.
-        std::unordered_map<int, std::size_t> first_corner;
-        for (std::size_t c = 0; c < out.size(); ++c)
-            if (done[c]) first_corner.try_emplace(tris_[c / 3].w[c % 3], c);
+        std::vector<std::size_t> first_corner;
+        constexpr std::size_t kNone = ~std::size_t(0);
         for (std::size_t c = 0; c < out.size(); ++c) {
             if (done[c]) continue;
             const int w = tris_[c / 3].w[c % 3];
-            auto it = tris_[c / 3].degenerate ? first_corner.find(w) : first_corner.end();
-            if (it != first_corner.end())
-                out[c] = out[it->second];
-            else
-                out[c] = glm::vec4(any_perpendicular(normal(w)), 1.0f);
+            if (tris_[c / 3].degenerate) {
+                if (first_corner.empty()) {
+                    first_corner.assign(reps_.size(), kNone);
+                    for (std::size_t k = out.size(); k-- > 0;)
+                        if (done[k]) first_corner[std::size_t(tris_[k / 3].w[k % 3])] = k;
+                }
+                if (first_corner[std::size_t(w)] != kNone) {
+                    out[c] = out[first_corner[std::size_t(w)]];
+                    continue;
+                }
+            }
+            out[c] = glm::vec4(any_perpendicular(normal(w)), 1.0f);
         }
         for (glm::vec4& t : out)
             if (glm::length(glm::vec3(t)) < 0.5f) t = glm::vec4(any_perpendicular(glm::vec3(0, 0, 1)), t.w);
@@ -274,6 +309,7 @@ private:
     std::vector<std::uint32_t> reps_;
     std::vector<Tri> tris_;
     std::vector<Group> groups_;
+    std::vector<int> group_tris_;
 };
 
 }  // namespace
