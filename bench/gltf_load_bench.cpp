@@ -43,7 +43,8 @@ Counts run_tinygltf(const std::string& file) {
     tinygltf::Model model;
     std::string err, warn;
     const bool glb = std::filesystem::path(file).extension() == ".glb";
-    if (!(glb ? loader.LoadBinaryFromFile(&model, &err, &warn, file) : loader.LoadASCIIFromFile(&model, &err, &warn, file)))
+    if (!(glb ? loader.LoadBinaryFromFile(&model, &err, &warn, file)
+              : loader.LoadASCIIFromFile(&model, &err, &warn, file)))
         throw std::runtime_error(err);
     Counts c;
     for (const auto& m : model.meshes)
@@ -130,17 +131,23 @@ void write_grid(const std::string& path, int n) {
         {"buffers", {{{"byteLength", offset}, {"uri", std::filesystem::path(bin_path).filename().string()}}}},
         {"bufferViews", views},
         {"accessors",
-         {{{"bufferView", 0}, {"componentType", 5126}, {"count", nv}, {"type", "VEC3"},
-           {"min", {0, 0, -0.2}}, {"max", {10, 10, 0.2}}},
+         {{{"bufferView", 0},
+           {"componentType", 5126},
+           {"count", nv},
+           {"type", "VEC3"},
+           {"min", {0, 0, -0.2}},
+           {"max", {10, 10, 0.2}}},
           {{"bufferView", 1}, {"componentType", 5126}, {"count", nv}, {"type", "VEC3"}},
           {{"bufferView", 2}, {"componentType", 5126}, {"count", nv}, {"type", "VEC2"}},
           {{"bufferView", 3}, {"componentType", 5125}, {"count", idx.size()}, {"type", "SCALAR"}}}},
         {"images", {{{"uri", "no-such-normal-map.png"}}}},
         {"textures", {{{"source", 0}}}},
         {"materials", {{{"name", "grid"}, {"normalTexture", {{"index", 0}}}}}},
-        {"meshes", {{{"primitives", {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}},
-                                      {"indices", 3},
-                                      {"material", 0}}}}}}},
+        {"meshes",
+         {{{"primitives",
+            {{{"attributes", {{"POSITION", 0}, {"NORMAL", 1}, {"TEXCOORD_0", 2}}},
+              {"indices", 3},
+              {"material", 0}}}}}}},
         {"nodes", {{{"mesh", 0}}}},
         {"scenes", {{{"nodes", {0}}}}},
         {"scene", 0}};

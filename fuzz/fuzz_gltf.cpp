@@ -31,8 +31,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                     __builtin_trap();
         }
         for (const lucerna::Material& m : model.materials)
-            for (const auto* map : {&m.diffuse_map, &m.normal_map, &m.metallic_roughness_map, &m.occlusion_map,
-                                    &m.emissive_map})
+            for (const auto* map :
+                 {&m.diffuse_map, &m.normal_map, &m.metallic_roughness_map, &m.occlusion_map, &m.emissive_map})
                 if (*map && ((*map)->image < 0 || std::size_t((*map)->image) >= model.images.size())) __builtin_trap();
         lucerna::Diagnostics d;
         const lucerna::GltfFlattened flat = lucerna::flatten_nodes(model, d);

@@ -126,10 +126,11 @@ json to_json(const GltfModel& m, const GltfFlattened& flat, const Diagnostics& e
         triangles += mesh.data.triangle_count();
         primitives += mesh.primitives.size();
     }
-    j["totals"] = {{"nodes", m.nodes.size()},         {"meshes", m.meshes.size()},   {"primitives", primitives},
-                   {"vertices", vertices},            {"triangles", triangles},      {"materials", m.materials.size()},
-                   {"images", m.images.size()},       {"cameras", m.cameras.size()}, {"lights", m.lights.size()},
-                   {"mesh_instances", flat.meshes.size()}};
+    j["totals"] = {{"nodes", m.nodes.size()},   {"meshes", m.meshes.size()},
+                   {"primitives", primitives},  {"vertices", vertices},
+                   {"triangles", triangles},    {"materials", m.materials.size()},
+                   {"images", m.images.size()}, {"cameras", m.cameras.size()},
+                   {"lights", m.lights.size()}, {"mesh_instances", flat.meshes.size()}};
     j["roots"] = m.roots;
     j["nodes"] = json::array();
     for (std::size_t i = 0; i < m.nodes.size(); ++i) {
@@ -186,8 +187,12 @@ json to_json(const GltfModel& m, const GltfFlattened& flat, const Diagnostics& e
     j["images"] = json::array();
     for (std::size_t i = 0; i < m.images.size(); ++i) {
         const GltfImage& img = m.images[i];
-        json ij = {{"index", i},       {"name", img.name},         {"uri", img.uri},
-                   {"path", img.path}, {"mime_type", img.mime_type}, {"embedded", img.embedded},
+        json ij = {{"index", i},
+                   {"name", img.name},
+                   {"uri", img.uri},
+                   {"path", img.path},
+                   {"mime_type", img.mime_type},
+                   {"embedded", img.embedded},
                    {"loaded", bool(img.image)}};
         if (img.image) {
             ij["width"] = img.image->width;

@@ -1,10 +1,9 @@
 #include "assets/gltf_accessor.hpp"
 
-#include "assets/tinygltf_config.hpp"
-
 #include <algorithm>
 #include <cstring>
 
+#include "assets/tinygltf_config.hpp"
 #include "core/error.hpp"
 
 namespace lucerna::gltf {
@@ -177,8 +176,8 @@ Span view_span(const tinygltf::Model& model, int view_index, std::size_t offset,
         const unsigned long long end =
             (unsigned long long)offset + (unsigned long long)(count - 1) * stride + element_size;
         if (end > view.byteLength)
-            fail(std::to_string(count) + " elements need " + std::to_string(end) + " bytes but " + view_path +
-                 " has " + std::to_string(view.byteLength));
+            fail(std::to_string(count) + " elements need " + std::to_string(end) + " bytes but " + view_path + " has " +
+                 std::to_string(view.byteLength));
     }
     return {buffer.data() + view.byteOffset + offset, stride};
 }
@@ -214,10 +213,10 @@ void apply_sparse(const tinygltf::Model& model, const tinygltf::Accessor& a, int
     if (sp.indices.byteOffset < 0 || sp.values.byteOffset < 0) fail("negative sparse byteOffset");
     const std::size_t isize = std::size_t(component_size(index_type));
     const std::size_t csize = std::size_t(component_size(a.componentType));
-    const Span idx = view_span(model, sp.indices.bufferView, std::size_t(sp.indices.byteOffset),
-                               std::size_t(sp.count), isize, isize, false, fail);
-    const Span val = view_span(model, sp.values.bufferView, std::size_t(sp.values.byteOffset),
-                               std::size_t(sp.count), csize * std::size_t(components), csize, false, fail);
+    const Span idx = view_span(model, sp.indices.bufferView, std::size_t(sp.indices.byteOffset), std::size_t(sp.count),
+                               isize, isize, false, fail);
+    const Span val = view_span(model, sp.values.bufferView, std::size_t(sp.values.byteOffset), std::size_t(sp.count),
+                               csize * std::size_t(components), csize, false, fail);
     for (std::size_t i = 0; i < std::size_t(sp.count); ++i) {
         const std::uint32_t target = unsigned_component(idx.data + i * idx.stride, index_type);
         if (target >= a.count)
@@ -238,8 +237,7 @@ std::vector<float> read_floats(const tinygltf::Model& model, int index, const Ac
                                const std::string& file, const std::string& where, int& components) {
     const Fail fail{file, where + " (accessor " + std::to_string(index) + ")"};
     const tinygltf::Accessor& a = get_accessor(model, index, Fail{file, where});
-    if (!contains(request.types, a.type))
-        fail(std::string(request.what) + " has type " + type_name(a.type));
+    if (!contains(request.types, a.type)) fail(std::string(request.what) + " has type " + type_name(a.type));
     if (!contains(request.component_types, a.componentType))
         fail(std::string(request.what) + " has component type " + component_name(a.componentType));
     if (request.integers_must_be_normalized && a.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !a.normalized)
@@ -248,8 +246,8 @@ std::vector<float> read_floats(const tinygltf::Model& model, int index, const Ac
     const std::size_t csize = std::size_t(component_size(a.componentType));
     std::vector<float> out(a.count * std::size_t(components), 0.0f);
     if (a.bufferView >= 0) {
-        const Span span = view_span(model, a.bufferView, a.byteOffset, a.count, csize * std::size_t(components), csize,
-                                    true, fail);
+        const Span span =
+            view_span(model, a.bufferView, a.byteOffset, a.count, csize * std::size_t(components), csize, true, fail);
         for (std::size_t i = 0; i < a.count; ++i) {
             const std::uint8_t* p = span.data + i * span.stride;
             for (int c = 0; c < components; ++c)

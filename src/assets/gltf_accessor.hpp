@@ -16,9 +16,9 @@ namespace lucerna::gltf {
 constexpr std::size_t kMaxAccessorCount = std::size_t(1) << 26;
 
 struct AccessorRequest {
-    const char* what = "";                  // "POSITION", "indices", ... for messages
-    std::vector<int> types;                 // allowed TINYGLTF_TYPE_* (VEC3 ...)
-    std::vector<int> component_types;       // allowed TINYGLTF_COMPONENT_TYPE_*
+    const char* what = "";                     // "POSITION", "indices", ... for messages
+    std::vector<int> types;                    // allowed TINYGLTF_TYPE_* (VEC3 ...)
+    std::vector<int> component_types;          // allowed TINYGLTF_COMPONENT_TYPE_*
     bool integers_must_be_normalized = false;  // TEXCOORD/COLOR: integer components must be normalized
 };
 

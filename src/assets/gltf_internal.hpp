@@ -21,8 +21,8 @@ struct Context {
     }
 };
 
-void read_materials(const Context& c);                 // gltf_materials.cpp (needs images read first)
-void read_meshes(const Context& c);                    // gltf_meshes.cpp
-void read_nodes_cameras_lights(const Context& c);      // gltf_nodes.cpp
+void read_materials(const Context& c);             // gltf_materials.cpp (needs images read first)
+void read_meshes(const Context& c);                // gltf_meshes.cpp
+void read_nodes_cameras_lights(const Context& c);  // gltf_nodes.cpp
 
 }  // namespace lucerna::gltf

@@ -2,8 +2,6 @@
 // our image_io, then hand over to the material, mesh and node stages (gltf_internal.hpp).
 #include "assets/gltf_loader.hpp"
 
-#include "assets/tinygltf_config.hpp"
-
 #include <algorithm>
 #include <cctype>
 #include <fstream>
@@ -13,6 +11,7 @@
 
 #include "assets/gltf_internal.hpp"
 #include "assets/image_io.hpp"
+#include "assets/tinygltf_config.hpp"
 #include "core/error.hpp"
 
 namespace lucerna {
@@ -105,7 +104,8 @@ void read_images(const tinygltf::Model& model, const std::string& file, const st
             }
         } else if (!src.image.empty()) {  // data URI, bytes kept by keep_image_bytes
             img.embedded = true;
-            if (options.decode_images) decoded = load_image_from_memory(src.image.data(), src.image.size(), img.name, why);
+            if (options.decode_images)
+                decoded = load_image_from_memory(src.image.data(), src.image.size(), img.name, why);
         } else if (!src.uri.empty()) {
             img.uri = src.uri;
             if (src.uri.rfind("data:", 0) == 0) {
@@ -128,11 +128,13 @@ void read_images(const tinygltf::Model& model, const std::string& file, const st
 
 void report_unsupported(const tinygltf::Model& model, const std::string& file, GltfModel& out) {
     if (!model.skins.empty())
-        out.diagnostics.warn(file, 0, "/skins: " + std::to_string(model.skins.size()) +
-                                          " skins are not supported; meshes are shown in their bind pose");
+        out.diagnostics.warn(file, 0,
+                             "/skins: " + std::to_string(model.skins.size()) +
+                                 " skins are not supported; meshes are shown in their bind pose");
     if (!model.animations.empty())
-        out.diagnostics.warn(file, 0, "/animations: " + std::to_string(model.animations.size()) +
-                                          " animations are not supported; the static pose is shown");
+        out.diagnostics.warn(file, 0,
+                             "/animations: " + std::to_string(model.animations.size()) +
+                                 " animations are not supported; the static pose is shown");
 }
 
 }  // namespace
@@ -155,15 +157,16 @@ GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& nam
     bool ok = false;
     try {
         const std::string dir = base_dir.empty() ? std::string(".") : base_dir.string();
-        ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn,
-                                               reinterpret_cast<const unsigned char*>(bytes.data()),
-                                               static_cast<unsigned int>(bytes.size()), dir)
-                 : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(),
-                                              static_cast<unsigned int>(bytes.size()), dir);
+        ok =
+            glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
+                                              static_cast<unsigned int>(bytes.size()), dir)
+                : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
+                                             dir);
     } catch (const std::exception& e) {
         throw Error(name, 0, std::string("cannot parse glTF: ") + e.what());
     }
-    if (!ok) throw Error(name, 0, "cannot parse glTF: " + (err.empty() ? std::string("unknown error") : trim_lines(err)));
+    if (!ok)
+        throw Error(name, 0, "cannot parse glTF: " + (err.empty() ? std::string("unknown error") : trim_lines(err)));
 
     GltfModel out;
     out.source = name;

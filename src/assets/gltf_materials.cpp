@@ -1,10 +1,9 @@
 // glTF materials -> lucerna::Material (metallic-roughness), with texture slots, samplers and KHR_texture_transform.
-#include "assets/tinygltf_config.hpp"
-
 #include <algorithm>
 #include <cmath>
 
 #include "assets/gltf_internal.hpp"
+#include "assets/tinygltf_config.hpp"
 
 namespace lucerna::gltf {
 
@@ -21,8 +20,8 @@ float factor(const Context& c, const std::string& where, double v, double fallba
         return float(fallback);
     }
     if (v < lo || v > hi) {
-        c.warn(where, std::to_string(v) + " out of range [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                          "]; clamped");
+        c.warn(where,
+               std::to_string(v) + " out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]; clamped");
         return float(std::clamp(v, lo, hi));
     }
     return float(v);
@@ -141,11 +140,12 @@ std::optional<TextureMap> texture(const Context& c, const Info& info, const std:
             else
                 c.warn(tpath + "/rotation", "needs a finite number; ignored");
         }
-        if (t.Has("texCoord") && t.Get("texCoord").IsNumber()) map.texcoord = std::max(0, t.Get("texCoord").GetNumberAsInt());
+        if (t.Has("texCoord") && t.Get("texCoord").IsNumber())
+            map.texcoord = std::max(0, t.Get("texCoord").GetNumberAsInt());
     }
     if (map.texcoord != 0)
-        c.warn(where + "/texCoord", "TEXCOORD_" + std::to_string(map.texcoord) +
-                                        " is not supported yet; the texture uses TEXCOORD_0");
+        c.warn(where + "/texCoord",
+               "TEXCOORD_" + std::to_string(map.texcoord) + " is not supported yet; the texture uses TEXCOORD_0");
     return map;
 }
 

@@ -2,8 +2,6 @@
 // Strips and fans become triangle lists, non-indexed primitives get indices, primitives without normals get flat
 // normals (the glTF rule; their tangents are then ignored) and normal-mapped primitives without TANGENT get
 // MikkTSpace tangents.
-#include "assets/tinygltf_config.hpp"
-
 #include <cmath>
 #include <map>
 #include <set>
@@ -11,6 +9,7 @@
 #include "assets/gltf_accessor.hpp"
 #include "assets/gltf_internal.hpp"
 #include "assets/mikktspace.hpp"
+#include "assets/tinygltf_config.hpp"
 #include "core/error.hpp"
 
 namespace lucerna::gltf {
@@ -64,11 +63,11 @@ const char* mode_name(int mode) {
 const AccessorRequest kPosition{"POSITION", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false};
 const AccessorRequest kNormal{"NORMAL", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false};
 const AccessorRequest kTangent{"TANGENT", {TINYGLTF_TYPE_VEC4}, {TINYGLTF_COMPONENT_TYPE_FLOAT}, false};
-const AccessorRequest kTexcoord{"TEXCOORD_0",
-                                {TINYGLTF_TYPE_VEC2},
-                                {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                                 TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                                true};
+const AccessorRequest kTexcoord{
+    "TEXCOORD_0",
+    {TINYGLTF_TYPE_VEC2},
+    {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+    true};
 
 // Reads an optional attribute whose count must match POSITION's; returns false (and warns) when unusable.
 bool optional_attribute(const Context& c, const tinygltf::Primitive& p, const char* name, const AccessorRequest& req,
@@ -141,9 +140,9 @@ public:
             stream = read_indices(c_.model, p.indices, c_.file, where + "/indices");
             for (std::uint32_t index : stream)
                 if (index >= n)
-                    throw Error(c_.file, 0,
-                                where + "/indices: index " + std::to_string(index) + " past vertex count " +
-                                    std::to_string(n));
+                    throw Error(
+                        c_.file, 0,
+                        where + "/indices: index " + std::to_string(index) + " past vertex count " + std::to_string(n));
         } else {
             stream.resize(n);
             for (std::size_t i = 0; i < n; ++i) stream[i] = std::uint32_t(i);
@@ -218,7 +217,8 @@ public:
 private:
     int material_index(int index, const std::string& where) {
         if (index >= 0 && std::size_t(index) < c_.model.materials.size()) return index;
-        if (index >= 0) c_.warn(where + "/material", "material " + std::to_string(index) + " does not exist; default used");
+        if (index >= 0)
+            c_.warn(where + "/material", "material " + std::to_string(index) + " does not exist; default used");
         // glTF's default material: white, metallic 1, roughness 1. Appended once, after the file's materials.
         if (c_.out.materials.size() == c_.model.materials.size()) {
             Material m;

@@ -27,9 +27,9 @@ struct GltfImage {
 
 // How a primitive became a material set (for `info` and tests).
 struct GltfPrimitiveInfo {
-    int mode = 4;       // glTF mode: 4 triangles, 5 strip, 6 fan (0-3 points and lines are skipped)
-    int set = -1;       // index into GltfMesh::data.sets; -1 when skipped
-    int material = -1;  // index into GltfModel::materials (the default material's index when absent)
+    int mode = 4;          // glTF mode: 4 triangles, 5 strip, 6 fan (0-3 points and lines are skipped)
+    int set = -1;          // index into GltfMesh::data.sets; -1 when skipped
+    int material = -1;     // index into GltfModel::materials (the default material's index when absent)
     bool indexed = false;  // had an `indices` accessor
     bool normals_supplied = false;
     bool tangents_supplied = false;

@@ -1,12 +1,11 @@
 // glTF nodes (TRS or matrix), scenes' roots, cameras and KHR_lights_punctual lights; flattening to world space.
-#include "assets/tinygltf_config.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "assets/gltf_internal.hpp"
+#include "assets/tinygltf_config.hpp"
 
 namespace lucerna::gltf {
 
@@ -130,7 +129,8 @@ void read_cameras(const Context& c) {
             if (std::isfinite(o.znear) && o.znear >= 0.0) cam.znear = float(o.znear);
             cam.zfar = positive(o.zfar) && o.zfar > o.znear ? float(o.zfar) : cam.znear + 100.0f;
         } else {
-            if (src.type != "perspective") c.warn(where + "/type", "unknown camera type \"" + src.type + "\"; perspective");
+            if (src.type != "perspective")
+                c.warn(where + "/type", "unknown camera type \"" + src.type + "\"; perspective");
             const auto& p = src.perspective;
             if (positive(p.yfov) && p.yfov < 3.14159)
                 cam.yfov = float(p.yfov);

@@ -57,7 +57,7 @@ struct WeldHash {
 };
 
 struct Tri {
-    int w[3] = {-1, -1, -1};       // welded vertex ids
+    int w[3] = {-1, -1, -1};         // welded vertex ids
     int neighbor[3] = {-1, -1, -1};  // triangle across edge i (corner i to corner i+1)
     int group[3] = {-1, -1, -1};
     glm::vec3 os{0.0f}, ot{0.0f};  // UV derivative directions (normalized, sign-corrected)
@@ -105,8 +105,8 @@ private:
                 int* slot = dense ? &cache[index] : &by_index.try_emplace(index, -1).first->second;
                 if (*slot < 0) {
                     const Vertex& v = vertices_[index];
-                    const WeldKey key{{v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z,
-                                       v.uv.x, v.uv.y}};
+                    const WeldKey key{
+                        {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y}};
                     auto [it, fresh] = ids.try_emplace(key, int(reps_.size()));
                     if (fresh) reps_.push_back(index);
                     *slot = it->second;
@@ -118,8 +118,7 @@ private:
     void init_triangles() {
         for (Tri& t : tris_) {
             const glm::vec3 p0 = rep(t.w[0]).position, p1 = rep(t.w[1]).position, p2 = rep(t.w[2]).position;
-            t.degenerate = t.w[0] == t.w[1] || t.w[0] == t.w[2] || t.w[1] == t.w[2] || p0 == p1 || p0 == p2 ||
-                           p1 == p2;
+            t.degenerate = t.w[0] == t.w[1] || t.w[0] == t.w[2] || t.w[1] == t.w[2] || p0 == p1 || p0 == p2 || p1 == p2;
             if (t.degenerate) continue;
             const glm::vec2 t0 = rep(t.w[0]).uv, t1 = rep(t.w[1]).uv, t2 = rep(t.w[2]).uv;
             const float t21x = t1.x - t0.x, t21y = t1.y - t0.y, t31x = t2.x - t0.x, t31y = t2.y - t0.y;

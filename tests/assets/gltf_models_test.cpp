@@ -17,8 +17,8 @@ std::filesystem::path model(const char* name) {
     return test::assets_or_empty() / "gltf" / name;
 }
 
-#define REQUIRE_MODEL(path)                                                          \
-    LUCERNA_REQUIRE_ASSETS();                                                        \
+#define REQUIRE_MODEL(path)   \
+    LUCERNA_REQUIRE_ASSETS(); \
     if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not in the assets"
 
 TEST(GltfModels, NormalTangentTestLoadsAndGeneratesTangents) {
@@ -74,11 +74,11 @@ TEST(GltfModels, MirrorModelKeepsSuppliedTangentsAndMikkTSpaceAgrees) {
         mirrored += s.w < 0.0f;
     }
     const double n = double(d.indices.size());
-    std::printf("NormalTangentMirrorTest: %zu corners, %zu mirrored (w < 0); ours vs supplied: %.2f%% within 1 deg, "
-                "%.2f%% within 5 deg, worst %.2f deg, w agrees on %.2f%%\n",
-                d.indices.size(), mirrored, 100.0 * within_1deg / n, 100.0 * within_5deg / n, worst,
-                100.0 * same_w / n);
-    EXPECT_GT(mirrored, 0u);           // the model does mirror UVs
+    std::printf(
+        "NormalTangentMirrorTest: %zu corners, %zu mirrored (w < 0); ours vs supplied: %.2f%% within 1 deg, "
+        "%.2f%% within 5 deg, worst %.2f deg, w agrees on %.2f%%\n",
+        d.indices.size(), mirrored, 100.0 * within_1deg / n, 100.0 * within_5deg / n, worst, 100.0 * same_w / n);
+    EXPECT_GT(mirrored, 0u);              // the model does mirror UVs
     EXPECT_EQ(same_w, d.indices.size());  // handedness: all corners agree
     EXPECT_GT(within_1deg / n, 0.99);
 }

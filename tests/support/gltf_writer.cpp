@@ -77,8 +77,8 @@ int GltfWriter::add_view(const void* data, std::size_t size, std::size_t stride)
     return add("bufferViews", v);
 }
 
-int GltfWriter::add_accessor(int view, int component_type, std::size_t count, const std::string& type,
-                             bool normalized, std::size_t byte_offset) {
+int GltfWriter::add_accessor(int view, int component_type, std::size_t count, const std::string& type, bool normalized,
+                             std::size_t byte_offset) {
     nlohmann::json a = {{"componentType", component_type}, {"count", count}, {"type", type}};
     if (view >= 0) a["bufferView"] = view;
     if (byte_offset) a["byteOffset"] = byte_offset;
@@ -111,7 +111,8 @@ int GltfWriter::add_indices(const std::vector<std::uint32_t>& indices, int compo
 
 int GltfWriter::add_png_image(const Image& image, bool as_buffer_view) {
     const std::vector<std::uint8_t> png = png_bytes(image);
-    if (as_buffer_view) return add("images", {{"bufferView", add_view(png.data(), png.size())}, {"mimeType", "image/png"}});
+    if (as_buffer_view)
+        return add("images", {{"bufferView", add_view(png.data(), png.size())}, {"mimeType", "image/png"}});
     return add("images", {{"uri", "data:image/png;base64," + base64(png.data(), png.size())}});
 }
 
@@ -174,7 +175,8 @@ GltfWriter two_primitive_quad(bool images_in_buffer) {
     const std::uint8_t red[4] = {255, 0, 0, 255}, white[4] = {255, 255, 255, 255}, flat[4] = {128, 128, 255, 255};
     const int base_img = w.add_png_image(checker_image(4, 4, 2, red, white), images_in_buffer);
     const int normal_img = w.add_png_image(checker_image(2, 2, 1, flat, flat), images_in_buffer);
-    const int sampler = w.add("samplers", {{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", 33071}, {"wrapT", 33648}});
+    const int sampler =
+        w.add("samplers", {{"magFilter", 9728}, {"minFilter", 9728}, {"wrapS", 33071}, {"wrapT", 33648}});
     const int base_tex = w.add_texture(base_img, sampler), normal_tex = w.add_texture(normal_img);
     w.add("materials",
           {{"name", "textured"},
@@ -184,7 +186,8 @@ GltfWriter two_primitive_quad(bool images_in_buffer) {
              {"roughnessFactor", 0.75},
              {"baseColorTexture",
               {{"index", base_tex},
-               {"extensions", {{"KHR_texture_transform", {{"offset", {0.5, 0.0}}, {"scale", {2.0, 3.0}}, {"rotation", 0.5}}}}}}}}},
+               {"extensions",
+                {{"KHR_texture_transform", {{"offset", {0.5, 0.0}}, {"scale", {2.0, 3.0}}, {"rotation", 0.5}}}}}}}}},
            {"normalTexture", {{"index", normal_tex}, {"scale", 0.5}}}});
     w.add("materials", {{"name", "glowing"},
                         {"emissiveFactor", {1.0, 0.5, 0.0}},

@@ -20,8 +20,8 @@ public:
     // Appends bytes to the one binary buffer (4-byte aligned); returns the new bufferView.
     int add_view(const void* data, std::size_t size, std::size_t stride = 0);
     // An accessor over a view (componentType, count, "VEC3" ...). min/max are added when given.
-    int add_accessor(int view, int component_type, std::size_t count, const std::string& type,
-                     bool normalized = false, std::size_t byte_offset = 0);
+    int add_accessor(int view, int component_type, std::size_t count, const std::string& type, bool normalized = false,
+                     std::size_t byte_offset = 0);
     // View + accessor of floats; `type` decides the element size. POSITION accessors get min/max (required).
     int add_floats(const std::vector<float>& values, const std::string& type, bool with_bounds = false);
     // Unsigned indices as UNSIGNED_BYTE (5121), UNSIGNED_SHORT (5123) or UNSIGNED_INT (5125).

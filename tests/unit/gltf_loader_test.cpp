@@ -1,12 +1,13 @@
 // glTF loading on files our own writer makes (tests/support/gltf_writer.*): materials and texture slots, one set per
 // primitive, hierarchy matrices, strips/fans, non-indexed primitives, and bad input with its JSON-path message.
+#include "assets/gltf_loader.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "assets/gltf_loader.hpp"
 #include "core/error.hpp"
 #include "support/gltf_writer.hpp"
 #include "support/test_support.hpp"
@@ -250,9 +251,8 @@ TEST(GltfLoader, NormalizedIntegerTexcoordsAndSparseAccessors) {
     const float val[3] = {0, 2, 0};
     const int iv = w.add_view(idx, 1), vv = w.add_view(val, sizeof val);
     auto& pos = w.doc()["accessors"][w.doc()["meshes"][0]["primitives"][1]["attributes"]["POSITION"].get<int>()];
-    pos["sparse"] = {{"count", 1},
-                     {"indices", {{"bufferView", iv}, {"componentType", 5121}}},
-                     {"values", {{"bufferView", vv}}}};
+    pos["sparse"] = {
+        {"count", 1}, {"indices", {{"bufferView", iv}, {"componentType", 5121}}}, {"values", {{"bufferView", vv}}}};
     const GltfModel m = load(w.gltf_embedded());
     const MeshData& d = m.meshes[0].data;
     EXPECT_FLOAT_EQ(d.vertices[1].uv.x, 1.0f);
@@ -265,11 +265,13 @@ TEST(GltfLoader, ExtensionsRequiredAndUsed) {
     w.doc()["extensionsUsed"].push_back("KHR_materials_clearcoat");
     w.doc()["extensionsUsed"].push_back("EXT_meshopt_compression");
     const GltfModel m = load(w.gltf_embedded());
-    EXPECT_TRUE(m.diagnostics.contains("unsupported extensions ignored: KHR_materials_clearcoat, EXT_meshopt_compression"))
+    EXPECT_TRUE(
+        m.diagnostics.contains("unsupported extensions ignored: KHR_materials_clearcoat, EXT_meshopt_compression"))
         << dump_warnings(m);
     EXPECT_EQ(m.diagnostics.size(), 1u);
     w.doc()["extensionsRequired"] = {"KHR_texture_transform", "KHR_draco_mesh_compression"};
-    expect_error(w.gltf_embedded(), "/extensionsRequired/1: required extension KHR_draco_mesh_compression is not supported");
+    expect_error(w.gltf_embedded(),
+                 "/extensionsRequired/1: required extension KHR_draco_mesh_compression is not supported");
 }
 
 TEST(GltfLoader, LightsAndCameras) {
@@ -329,7 +331,8 @@ TEST(GltfLoaderBadInput, MissingBufferFile) {
 TEST(GltfLoaderBadInput, AccessorOutOfRange) {
     GltfWriter w = test::two_primitive_quad();
     w.doc()["accessors"][0]["count"] = 300;
-    expect_error(w.gltf_embedded(), "/meshes/0/primitives/0/attributes/POSITION (accessor 0): 300 elements need 3600 bytes");
+    expect_error(w.gltf_embedded(),
+                 "/meshes/0/primitives/0/attributes/POSITION (accessor 0): 300 elements need 3600 bytes");
 }
 
 TEST(GltfLoaderBadInput, MissingAccessorAndBufferView) {
@@ -345,7 +348,8 @@ TEST(GltfLoaderBadInput, MissingAccessorAndBufferView) {
 TEST(GltfLoaderBadInput, WrongComponentType) {
     GltfWriter w = test::two_primitive_quad();
     w.doc()["accessors"][0]["componentType"] = 5123;
-    expect_error(w.gltf_embedded(), "/meshes/0/primitives/0/attributes/POSITION (accessor 0): POSITION has component type UNSIGNED_SHORT");
+    expect_error(w.gltf_embedded(),
+                 "/meshes/0/primitives/0/attributes/POSITION (accessor 0): POSITION has component type UNSIGNED_SHORT");
     GltfWriter f = test::two_primitive_quad();
     const int a = f.doc()["meshes"][0]["primitives"][0]["indices"].get<int>();
     f.doc()["accessors"][std::size_t(a)]["componentType"] = 5126;
@@ -371,7 +375,8 @@ TEST(GltfLoaderBadInput, NonFiniteNormalsWarnAndAreReplaced) {
     const float inf = INFINITY;
     w.doc()["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = w.add_floats({0, 0, inf, 0, 0, 1, 0, 0, 1}, "VEC3");
     const GltfModel m = load(w.gltf_embedded());
-    EXPECT_TRUE(m.diagnostics.contains("/meshes/0/primitives/0/attributes/NORMAL: 1 non-finite values")) << dump_warnings(m);
+    EXPECT_TRUE(m.diagnostics.contains("/meshes/0/primitives/0/attributes/NORMAL: 1 non-finite values"))
+        << dump_warnings(m);
     EXPECT_EQ(m.meshes[0].data.vertices[0].normal, glm::vec3(0, 0, 1));
 }
 
@@ -400,10 +405,12 @@ TEST(GltfLoaderBadInput, BadReferencesWarn) {
     w.doc()["nodes"][0]["children"] = {0, 9};
     w.doc()["meshes"][0]["primitives"][1]["material"] = 5;
     const GltfModel m = load(w.gltf_embedded());
-    EXPECT_TRUE(m.diagnostics.contains("/materials/0/normalTexture/index: texture 42 does not exist")) << dump_warnings(m);
+    EXPECT_TRUE(m.diagnostics.contains("/materials/0/normalTexture/index: texture 42 does not exist"))
+        << dump_warnings(m);
     EXPECT_TRUE(m.diagnostics.contains("/nodes/0/children/0: a node cannot be its own child")) << dump_warnings(m);
     EXPECT_TRUE(m.diagnostics.contains("/nodes/0/children/1: node 9 does not exist")) << dump_warnings(m);
-    EXPECT_TRUE(m.diagnostics.contains("/meshes/0/primitives/1/material: material 5 does not exist")) << dump_warnings(m);
+    EXPECT_TRUE(m.diagnostics.contains("/meshes/0/primitives/1/material: material 5 does not exist"))
+        << dump_warnings(m);
     EXPECT_FALSE(m.materials[0].normal_map);
 }
 

@@ -14,9 +14,10 @@ namespace {
 
 TEST(GltfSeeds, WriterFilesLoad) {
     test::GltfWriter strip;
-    strip.add("meshes", {{"primitives",
-                          {{{"attributes", {{"POSITION", strip.add_floats({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, "VEC3", true)}}},
-                            {"mode", 5}}}}});
+    strip.add("meshes",
+              {{"primitives",
+                {{{"attributes", {{"POSITION", strip.add_floats({0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0}, "VEC3", true)}}},
+                  {"mode", 5}}}}});
     const std::vector<std::pair<std::string, std::string>> seeds = {
         {"quad.gltf", test::two_primitive_quad(false).gltf_embedded()},
         {"quad_views.gltf", test::two_primitive_quad(true).gltf_embedded()},

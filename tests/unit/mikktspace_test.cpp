@@ -1,11 +1,12 @@
 // MikkTSpace properties on small meshes: tangents follow +u, are unit and orthogonal to the normals, mirrored UVs
 // flip w, a planar quad gives the same tangents whichever diagonal splits it, UV seams are handled per side, and a
 // vertex shared by triangles of opposite UV orientation is split.
+#include "assets/mikktspace.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "assets/mikktspace.hpp"
 #include "assets/obj_loader.hpp"
 
 namespace lucerna {
@@ -25,7 +26,8 @@ MeshData quad(F uv, bool other_diagonal) {
     MeshData m;
     for (glm::vec2 p : {glm::vec2(0, 0), glm::vec2(1, 0), glm::vec2(1, 1), glm::vec2(0, 1)})
         m.vertices.push_back(vtx({p, 0}, uv(p)));
-    m.indices = other_diagonal ? std::vector<std::uint32_t>{0, 1, 3, 1, 2, 3} : std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3};
+    m.indices =
+        other_diagonal ? std::vector<std::uint32_t>{0, 1, 3, 1, 2, 3} : std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3};
     return m;
 }
 
@@ -98,7 +100,7 @@ TEST(MikkTSpace, UnitAndOrthogonalToNormalsOnACurvedMesh) {
 TEST(MikkTSpace, UvSeamSidesAreIndependent) {
     // Two triangles sharing positions along x = 1 but with split vertices: left side UVs normal, right mirrored.
     MeshData m;
-    m.vertices = {vtx({0, 0, 0}, {0, 0}), vtx({1, 0, 0}, {1, 0}), vtx({1, 1, 0}, {1, 1}),
+    m.vertices = {vtx({0, 0, 0}, {0, 0}),    vtx({1, 0, 0}, {1, 0}),    vtx({1, 1, 0}, {1, 1}),
                   vtx({1, 0, 0}, {1, 0.5f}), vtx({2, 0, 0}, {0, 0.5f}), vtx({1, 1, 0}, {1, 1.5f})};
     m.indices = {0, 1, 2, 3, 4, 5};
     EXPECT_EQ(compute_mikktspace_tangents(m), 0u);
@@ -116,7 +118,7 @@ TEST(MikkTSpace, VertexSharedByOppositeOrientationsIsSplit) {
     m.indices = {0, 1, 2, 0, 2, 3};
     const auto corners = mikktspace_corner_tangents(m.vertices, m.indices, 0, 6);
     EXPECT_EQ(corners[0].w, 1.0f);
-    EXPECT_EQ(corners[3].w, -1.0f);  // A in the folded triangle
+    EXPECT_EQ(corners[3].w, -1.0f);                 // A in the folded triangle
     EXPECT_EQ(compute_mikktspace_tangents(m), 2u);  // A and C get copies
     EXPECT_EQ(m.vertices.size(), 6u);
     EXPECT_NE(m.indices[3], 0u);
@@ -126,8 +128,9 @@ TEST(MikkTSpace, VertexSharedByOppositeOrientationsIsSplit) {
 
 TEST(MikkTSpace, DegenerateInputStaysFinite) {
     MeshData m;
-    m.vertices = {vtx({0, 0, 0}, {0, 0}), vtx({0, 0, 0}, {1, 0}), vtx({1, 1, 0}, {1, 1}),  // zero-area
-                  vtx({0, 0, 0}, {0.5f, 0.5f}), vtx({1, 0, 0}, {0.5f, 0.5f}), vtx({0, 1, 0}, {0.5f, 0.5f})};  // zero UV area
+    m.vertices = {
+        vtx({0, 0, 0}, {0, 0}),       vtx({0, 0, 0}, {1, 0}),       vtx({1, 1, 0}, {1, 1}),         // zero-area
+        vtx({0, 0, 0}, {0.5f, 0.5f}), vtx({1, 0, 0}, {0.5f, 0.5f}), vtx({0, 1, 0}, {0.5f, 0.5f})};  // zero UV area
     m.indices = {0, 1, 2, 3, 4, 5};
     compute_mikktspace_tangents(m);
     for (const Vertex& v : m.vertices) {
