@@ -244,6 +244,11 @@ std::vector<float> read_floats(const tinygltf::Model& model, int index, const Ac
         fail(std::string(request.what) + " uses " + component_name(a.componentType) + " without normalized: true");
     components = type_components(a.type);
     const std::size_t csize = std::size_t(component_size(a.componentType));
+    // Data-backed counts are bounded by the buffer's size (checked below); an accessor without a bufferView (zeros,
+    // or sparse) is not, so it gets a tighter limit before anything is allocated.
+    if (a.bufferView < 0 && a.count > kMaxUnbackedCount)
+        fail("accessor without bufferView has count " + std::to_string(a.count) + " (limit " +
+             std::to_string(kMaxUnbackedCount) + ")");
     std::vector<float> out(a.count * std::size_t(components), 0.0f);
     if (a.bufferView >= 0) {
         const Span span =

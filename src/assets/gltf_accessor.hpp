@@ -14,6 +14,8 @@ namespace lucerna::gltf {
 
 // Upper bound on any accessor's element count (a corrupt count must not allocate gigabytes).
 constexpr std::size_t kMaxAccessorCount = std::size_t(1) << 26;
+// Accessors without a bufferView (all zeros, or sparse) are not bounded by any buffer: a lower limit.
+constexpr std::size_t kMaxUnbackedCount = std::size_t(1) << 22;
 
 struct AccessorRequest {
     const char* what = "";                     // "POSITION", "indices", ... for messages

@@ -385,6 +385,10 @@ TEST(GltfLoaderBadInput, HugeCount) {
     w.doc()["accessors"][0]["count"] = 4000000000u;
     w.doc()["accessors"][0].erase("bufferView");
     expect_error(w.gltf_embedded(), "count 4000000000 is too large");
+    GltfWriter z = test::two_primitive_quad();
+    z.doc()["accessors"][0]["count"] = 50000000;  // under the general limit, but no data behind it
+    z.doc()["accessors"][0].erase("bufferView");
+    expect_error(z.gltf_embedded(), "accessor without bufferView has count 50000000");
 }
 
 TEST(GltfLoaderBadInput, BufferViewPastItsBuffer) {
