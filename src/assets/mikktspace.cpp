@@ -255,6 +255,27 @@ private:
                 os.push_back(project(tris_[std::size_t(f)].os, n));
                 ot.push_back(project(tris_[std::size_t(f)].ot, n));
             }
+            auto joins = [&](std::size_t a, std::size_t b) {
+                return tris_[std::size_t(tris[a])].any || tris_[std::size_t(tris[b])].any || a == b ||
+                       (glm::dot(os[a], os[b]) > kThresholdCos && glm::dot(ot[a], ot[b]) > kThresholdCos);
+            };
+            // Usual case (the default threshold admits everything but exactly opposite tangents): one sub-group
+            // holding the whole group.
+            bool one_subgroup = true;
+            for (std::size_t a = 0; a < tris.size() && one_subgroup; ++a)
+                for (std::size_t b = 0; b < tris.size() && one_subgroup; ++b) one_subgroup = joins(a, b);
+            if (one_subgroup) {
+                members = tris;
+                std::sort(members.begin(), members.end());
+                const glm::vec4 t(evaluate(members, group.vertex), group.orient ? 1.0f : -1.0f);
+                for (int f : tris) {
+                    const std::size_t corner =
+                        std::size_t(f) * 3 + std::size_t(corner_of(tris_[std::size_t(f)], group.vertex));
+                    out[corner] = t;
+                    done[corner] = true;
+                }
+                continue;
+            }
             subgroups.clear();
             subgroup_tangents.clear();
             for (std::size_t a = 0; a < tris.size(); ++a) {
@@ -263,9 +284,7 @@ private:
                 // Members: triangles whose tangents are within the angular threshold (or that join anything).
                 members.clear();
                 for (std::size_t b = 0; b < tris.size(); ++b)
-                    if (t.any || tris_[std::size_t(tris[b])].any || a == b ||
-                        (glm::dot(os[a], os[b]) > kThresholdCos && glm::dot(ot[a], ot[b]) > kThresholdCos))
-                        members.push_back(tris[b]);
+                    if (joins(a, b)) members.push_back(tris[b]);
                 std::sort(members.begin(), members.end());
                 std::size_t s = 0;
                 while (s < subgroups.size() && subgroups[s] != members) ++s;
