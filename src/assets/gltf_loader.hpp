@@ -9,15 +9,15 @@
 namespace lucerna {
 
 struct GltfLoadOptions {
-    bool decode_images = true;  // decode every image into GltfImage::image (else only metadata)
-    // Generate MikkTSpace tangents for primitives whose material has a normal map and that have no TANGENT.
+    bool decode_images = true;  // decode every image into GltfImage::image (else metadata only)
+    // MikkTSpace tangents for primitives whose material has a normal map and that have no TANGENT attribute.
     bool generate_tangents = true;
 };
 
 // Throws lucerna::Error("file: /json/path: message") for files that cannot be used: malformed JSON or GLB, missing
 // buffers, accessors out of range or of the wrong type, indices past the vertex count, non-finite positions,
 // required extensions we lack. Recoverable problems (unsupported used extensions, missing or corrupt images, points
-// and lines, morph targets, skins, spot lights, node cycles) are warnings in GltfModel::diagnostics.
+// and lines, morph targets, skins, spot lights, bad factors) are warnings in GltfModel::diagnostics.
 GltfModel load_gltf(const std::filesystem::path& path, const GltfLoadOptions& options = {});
 
 // Same, from memory (tests, fuzzer): `bytes` is a .gltf (JSON) or a .glb (binary, told apart by its magic); `name`
