@@ -148,7 +148,7 @@ bool is_gltf_path(const std::filesystem::path& path) {
 GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& name,
                                 const std::filesystem::path& base_dir, const GltfLoadOptions& options) {
     if (bytes.size() > std::size_t(std::numeric_limits<unsigned int>::max()))
-        throw Error(name, 0, "file too large for a glTF (4 GiB limit)");
+        throw Error(name, 0, "file too large: glTF files are limited to 4 GiB");
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&keep_image_bytes, nullptr);
     tinygltf::Model model;

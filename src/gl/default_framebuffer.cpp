@@ -21,8 +21,4 @@ Image read_default_framebuffer(int width, int height) {
     return image;
 }
 
-void finish() {
-    glFinish();
-}
-
 }  // namespace lucerna::gl

@@ -13,7 +13,4 @@ void present_to_default_framebuffer(const Framebuffer& source, int width, int he
 // The back buffer (what the next swap shows), bottom row first, alpha forced to opaque.
 Image read_default_framebuffer(int width, int height);
 
-// Waits until every command issued so far has finished (timing, screenshots).
-void finish();
-
 }  // namespace lucerna::gl

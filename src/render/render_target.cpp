@@ -17,6 +17,14 @@ void RenderTarget::bind() const {
     glViewport(0, 0, width_, height_);
 }
 
+std::vector<float> RenderTarget::read_depth() const {
+    std::vector<float> depth(std::size_t(width_) * std::size_t(height_));
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glGetTextureImage(framebuffer_.depth().id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(depth.size() * sizeof(float)),
+                      depth.data());
+    return depth;
+}
+
 Image RenderTarget::read_color() const {
     return framebuffer_.read_rgba8(0, width_, height_);
 }

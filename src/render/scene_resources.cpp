@@ -53,11 +53,12 @@ void SceneResources::sync_materials(const Scene& scene, const MaterialToggles& t
                           unit(m.maps.specular, ColorSpace::Linear), unit(m.maps.alpha, ColorSpace::Linear)});
     }
     textures_.end_frame();
-    bound_page_ = ~std::size_t(0);  // bind again at the first draw of the frame
+    bound_page_ = ~std::size_t(0);                         // bind again at the first draw of the frame
     if (packed_ == uploaded_ && material_buffer_) return;  // nothing edited: no upload
     if (packed_.size() > material_capacity_ || !material_buffer_) {
         // Whole pages, so every page bound as a uniform block is fully backed by the buffer.
-        const std::size_t pages = std::max<std::size_t>(1, (packed_.size() + MATERIALS_PER_PAGE - 1) / MATERIALS_PER_PAGE);
+        const std::size_t pages =
+            std::max<std::size_t>(1, (packed_.size() + MATERIALS_PER_PAGE - 1) / MATERIALS_PER_PAGE);
         material_capacity_ = pages * MATERIALS_PER_PAGE;
         material_buffer_ =
             gl::Buffer(material_capacity_ * sizeof(MaterialGpu), nullptr, GL_DYNAMIC_STORAGE_BIT, "materials");
@@ -81,7 +82,8 @@ void SceneResources::bind_material(const gl::Program& program, MaterialHandle ha
     }
     program.set("u_material", unsigned(handle % MATERIALS_PER_PAGE));
     const auto& units = units_[handle];
-    static_assert(UNIT_NORMAL == UNIT_DIFFUSE + 1 && UNIT_SPECULAR == UNIT_DIFFUSE + 2 && UNIT_ALPHA == UNIT_DIFFUSE + 3);
+    static_assert(UNIT_NORMAL == UNIT_DIFFUSE + 1 && UNIT_SPECULAR == UNIT_DIFFUSE + 2 &&
+                  UNIT_ALPHA == UNIT_DIFFUSE + 3);
     for (unsigned i = 0; i < 4; ++i) glBindTextureUnit(UNIT_DIFFUSE + i, units[i]);
 }
 

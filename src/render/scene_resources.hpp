@@ -1,7 +1,8 @@
 #pragma once
 // The GPU side of a scene, owned by the renderer: one Geometry per mesh, textures for the materials' images, and
-// every material packed into one buffer (bound as uniform blocks of MATERIALS_PER_PAGE materials). sync() runs once per frame: it uploads what is new or changed
-// (viewer edits, re-registered images) and frees what the scene no longer uses.
+// every material packed into one buffer (bound as uniform blocks of MATERIALS_PER_PAGE materials). sync() runs once per
+// frame: it uploads what is new or changed (viewer edits, re-registered images) and frees what the scene no longer
+// uses.
 #include <array>
 #include <map>
 #include <memory>
@@ -47,11 +48,11 @@ private:
     std::map<const MeshData*, GeometryEntry> geometries_;
     GpuTextures textures_;
     std::uint64_t frame_ = 0;
-    std::vector<MaterialGpu> packed_;    // this frame's materials
-    std::vector<MaterialGpu> uploaded_;  // what the buffer holds
+    std::vector<MaterialGpu> packed_;             // this frame's materials
+    std::vector<MaterialGpu> uploaded_;           // what the buffer holds
     std::vector<std::array<unsigned, 4>> units_;  // texture per unit (diffuse, normal, specular, alpha) per material
     gl::Buffer material_buffer_;
-    std::size_t material_capacity_ = 0;     // a whole number of pages
+    std::size_t material_capacity_ = 0;  // a whole number of pages
     mutable std::size_t bound_page_ = ~std::size_t(0);
 };
 

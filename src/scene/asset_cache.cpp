@@ -18,6 +18,11 @@ std::shared_ptr<const MeshData> AssetCache::model(const std::filesystem::path& p
     return model(key, load_obj(path));
 }
 
+std::shared_ptr<const MeshData> AssetCache::find(const std::string& name) const {
+    auto it = models_.find(name);
+    return it == models_.end() ? nullptr : it->second;
+}
+
 const Material& set_material(const MeshData& mesh, std::size_t set) {
     static const Material fallback{};
     const std::uint32_t id = mesh.sets[set].material;

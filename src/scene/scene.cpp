@@ -34,6 +34,17 @@ MaterialHandle Scene::add_material(SceneMaterial material) {
     return MaterialHandle(materials.size() - 1);
 }
 
+void Scene::append(Scene other) {
+    const auto base = MaterialHandle(materials.size());
+    for (SceneMaterial& m : other.materials) materials.push_back(std::move(m));
+    for (SceneObject& object : other.objects) {
+        for (MaterialHandle& handle : object.mesh.materials) handle += base;
+        objects.push_back(std::move(object));
+    }
+    lights.insert(lights.end(), other.lights.begin(), other.lights.end());
+    diagnostics.append(other.diagnostics);
+}
+
 std::size_t Scene::point_light_count() const {
     return std::size_t(
         std::count_if(lights.begin(), lights.end(), [](const Light& l) { return l.type == Light::Type::Point; }));

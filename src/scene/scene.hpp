@@ -31,6 +31,8 @@ struct Scene {
     std::size_t point_light_count() const;
     // Appends a material and returns its handle.
     MaterialHandle add_material(SceneMaterial material);
+    // Moves `other`'s objects (their materials re-numbered into this scene's) and lights into this scene.
+    void append(Scene other);
     // The material of set `set` of `object`.
     SceneMaterial& material(const SceneObject& object, std::size_t set) {
         return materials[object.mesh.materials[set]];

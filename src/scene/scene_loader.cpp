@@ -100,6 +100,8 @@ void apply_material_override(const Reader& r, const json& j, const std::string& 
 
 std::shared_ptr<const MeshData> builtin_mesh(const Reader& r, AssetCache& assets, const std::string& name,
                                              const std::string& where) {
+    // Generated once per cache: objects placing the same built-in mesh share it.
+    if (auto known = assets.find("builtin:" + name)) return known;
     if (name == "cube") return assets.model("builtin:cube", make_cube(1.0f));
     if (name == "plane") return assets.model("builtin:plane", make_plane(1.0f, 1.0f));
     if (name == "sphere") return assets.model("builtin:sphere", make_sphere(0.5f, 48, 24));

@@ -25,7 +25,7 @@ protected:
         Scene other = single_mesh_scene("green_plane", make_plane(2.0f, 2.0f, green));
         other.objects[0].mesh.render_mode = green_mode;
         other.objects[0].transform.translation = glm::vec3(0.5f, 0, green_z);
-        scene.objects.push_back(std::move(other.objects[0]));
+        scene.append(std::move(other));
         scene.ambient = glm::vec3(1.0f);  // unlit: colour = albedo
         return scene;
     }

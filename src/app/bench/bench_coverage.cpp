@@ -7,15 +7,6 @@
 
 namespace lucerna::bench {
 
-std::vector<float> read_depth(const Renderer& renderer) {
-    const int w = renderer.width(), h = renderer.height();
-    std::vector<float> depth(std::size_t(w) * std::size_t(h));
-    glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glGetTextureImage(renderer.target().framebuffer().depth().id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT,
-                      GLsizei(depth.size() * sizeof(float)), depth.data());
-    return depth;
-}
-
 float radius_for_average(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& lights, double target,
                          float max_radius) {
     if (positions.empty() || lights.empty()) return max_radius;

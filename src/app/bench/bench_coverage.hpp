@@ -4,15 +4,11 @@
 #include <glm/glm.hpp>
 #include <vector>
 
-namespace lucerna {
-class Renderer;
-}
+namespace lucerna {}
 
 namespace lucerna::bench {
 
 // The renderer's final depth buffer (GL_DEPTH_COMPONENT32F), rows bottom-up.
-// TODO(layering): a GL read belongs in render/ (e.g. Renderer::read_depth) once the renderer offers one.
-std::vector<float> read_depth(const Renderer& renderer);
 
 // The radius (one for every light) whose average over `positions` is closest to `target` lights per position, by
 // bisection on a subsample, no larger than `max_radius`.

@@ -32,7 +32,7 @@ struct ModeResult {
     int lights = 0;
     bool skipped = false;  // above the mode's light limit
     std::vector<double> frame_samples_ms;
-    Summary frame_ms;               // wall time of render() + glFinish()
+    Summary frame_ms;               // wall time of render() + gl::finish()
     Summary gpu_ms;                 // sum of the passes' GL_TIME_ELAPSED
     std::vector<PassTimes> passes;  // in the order the renderer issues them
     ImageCheck image;

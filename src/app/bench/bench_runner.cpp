@@ -9,6 +9,7 @@
 #include "app/bench/progress.hpp"
 #include "app/scene_setup.hpp"
 #include "core/paths.hpp"
+#include "gl/finish.hpp"
 #include "gl/headless_context.hpp"
 #include "render/light_coverage.hpp"
 #include "render/renderer.hpp"
@@ -25,8 +26,8 @@ RenderSettings settings_for(const ModeSpec& mode) {
     return settings;
 }
 
-// One frame as the benchmark times it: render() and glFinish(), then that frame's GPU pass times (the queries are
-// done once glFinish returns, so resolving them now does not stall anything that is timed).
+// One frame as the benchmark times it: render() and gl::finish(), then that frame's GPU pass times (the queries are
+// done once the finish returns, so resolving them now does not stall anything that is timed).
 struct Frame {
     double wall_ms = 0;
     std::vector<std::pair<std::string, double>> passes;
@@ -35,7 +36,7 @@ struct Frame {
 Frame timed_frame(Renderer& renderer, const Scene& scene, const Camera& camera, const RenderSettings& settings) {
     const auto start = Clock::now();
     renderer.render(scene, camera, settings);
-    glFinish();
+    gl::finish();
     Frame frame;
     frame.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     frame.passes = renderer.timer().resolve_now();
@@ -101,12 +102,13 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     // Depth does not depend on the lights: rebuild the visible surface once.
     const ModeSpec& reference = reference_mode();
     renderer.render(scene, camera, settings_for(reference));
-    glFinish();
+    gl::finish();
     report.scene.triangles = renderer.stats().triangles;
     const float aspect = float(config.width) / float(config.height);
     const glm::mat4 inv_view_proj = glm::inverse(camera.projection(aspect) * camera.view());
     const std::vector<glm::vec3> positions =
-        surface_from_depth(read_depth(renderer), config.width, config.height, inv_view_proj).covered_positions();
+        surface_from_depth(renderer.target().read_depth(), config.width, config.height, inv_view_proj)
+            .covered_positions();
 
     long steps = 0;
     for (int n : config.lights)

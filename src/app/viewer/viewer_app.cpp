@@ -13,6 +13,7 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "gl/debug.hpp"
+#include "gl/finish.hpp"
 #include "gl/headless_context.hpp"
 #include "scene/demo_scene.hpp"
 #include "scene/scene_loader.hpp"
