@@ -77,6 +77,10 @@ TEST_F(DeferredScene, LightOutsideTheViewChangesNothing) {
     Scene scene = single_mesh_scene("plane_far_light", make_plane(4.0f, 4.0f, white));
     scene.objects[0].mesh.render_mode = RenderMode::Deferred;
     scene.ambient = glm::vec3(0.2f);
+    Light near;  // lights part of the plane, so the picture is not one flat colour
+    near.position = glm::vec3(0.5f, 0.3f, 0.8f);
+    near.radius = 1.5f;
+    scene.lights = {near};
     RenderSettings settings;
     settings.mode = ModeOverride::AllDeferred;
     const Image without = render(scene, camera_looking_at_origin(4.0f), settings, 64, 64);
@@ -84,7 +88,7 @@ TEST_F(DeferredScene, LightOutsideTheViewChangesNothing) {
     far_away.position = glm::vec3(50, 0, 0);
     far_away.radius = 3.0f;
     far_away.intensity = 100.0f;
-    scene.lights = {far_away};
+    scene.lights.push_back(far_away);
     const Image with = render(scene, camera_looking_at_origin(4.0f), settings, 64, 64);
     EXPECT_IMAGES_CLOSE("light_outside_view", without, with, 0, 0.0);
 }

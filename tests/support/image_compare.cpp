@@ -5,8 +5,27 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 
 namespace lucerna::test {
+
+ImageContent image_content(const Image& image) {
+    std::map<std::uint32_t, std::size_t> counts;
+    const std::size_t pixels = std::size_t(image.width) * std::size_t(image.height);
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const std::uint8_t* p = image.pixels.data() + i * std::size_t(image.channels);
+        const std::uint32_t rgb = std::uint32_t(p[0]) | (image.channels > 1 ? std::uint32_t(p[1]) << 8 : 0u) |
+                                  (image.channels > 2 ? std::uint32_t(p[2]) << 16 : 0u);
+        if (counts.size() < 4096 || counts.count(rgb)) ++counts[rgb];
+    }
+    ImageContent c;
+    if (pixels == 0) return c;
+    std::size_t most = 0;
+    for (const auto& [rgb, n] : counts) most = std::max(most, n);
+    c.covered = 1.0 - double(most) / double(pixels);
+    c.distinct = counts.size();
+    return c;
+}
 
 ImageDiff compare_images(const Image& a, const Image& b, int tolerance) {
     ImageDiff d;

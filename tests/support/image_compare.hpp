@@ -15,6 +15,15 @@ struct ImageDiff {
 
 ImageDiff compare_images(const Image& a, const Image& b, int tolerance);
 
+// What an image holds beyond its most common colour (the background, usually): two blank images compare equal,
+// so every image comparison also checks that there is a picture.
+struct ImageContent {
+    double covered = 0.0;          // fraction of pixels that differ from the most common colour
+    std::size_t distinct = 0;      // distinct RGB values (capped at 4096)
+    bool blank() const { return covered < 0.01 || distinct < 3; }
+};
+ImageContent image_content(const Image& image);
+
 // Writes a.png, b.png and diff.png (difference x 16) under the output folder, prefixed by `name`; returns the folder.
 std::string save_for_inspection(const std::string& name, const Image& a, const Image& b);
 
@@ -31,9 +40,13 @@ Rgb mean_rgb(const Image& image, int x0, int y0, int x1, int y1);
 
 }  // namespace lucerna::test
 
-// Expects images equal within `tol` per channel on all but `fraction` of the pixels.
+// Expects images equal within `tol` per channel on all but `fraction` of the pixels, and the first one not blank
+// (at least 1% of its pixels away from the most common colour, at least 3 distinct colours).
 #define EXPECT_IMAGES_CLOSE(name, a, b, tol, fraction)                                                            \
     do {                                                                                                          \
+        const auto content_ = ::lucerna::test::image_content(a);                                                  \
+        EXPECT_FALSE(content_.blank()) << (name) << ": the image is blank (" << content_.covered * 100.0          \
+                                       << "% covered, " << content_.distinct << " colours)";                      \
         auto diff_ = ::lucerna::test::compare_images((a), (b), (tol));                                            \
         EXPECT_LE(diff_.fraction_over, (fraction))                                                                \
             << (name) << ": " << diff_.pixels_over << " pixels differ by more than " << (tol) << "/255 (max "     \
