@@ -1,5 +1,6 @@
-// OBJ loading time and peak memory: tinyobjloader's LoadObj alone vs lucerna::load_obj (validating scan + MTL +
-// tinyobjloader + deduplication/grouping/normals/tangents), on Nanosuit and on a generated grid of >= 1M triangles.
+// OBJ loading time and peak memory: tinyobjloader's LoadObj alone vs lucerna::load_obj (our single-pass parser + MTL
+// + deduplication/grouping/normals/tangents, i.e. a ready-to-upload MeshData) with 1 and 2 parser threads, on Nanosuit
+// and on a generated grid of >= 1M triangles.
 // Every measurement runs in a fresh child process (fork + exec of this program), so each peak RSS (wait4's
 // ru_maxrss) belongs to one case alone.
 //
@@ -22,7 +23,6 @@
 #include <vector>
 
 #include "assets/obj_loader.hpp"
-#include "assets/obj_scan.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
 
@@ -50,18 +50,12 @@ Counts run_tinyobj(const std::string& file) {
     return c;
 }
 
-Counts run_lucerna(const std::string& file, bool tangents) {
+Counts run_lucerna(const std::string& file, bool tangents, int threads) {
     lucerna::ObjLoadOptions options;
     options.compute_tangents = tangents;
+    options.threads = threads;
     const lucerna::MeshData mesh = lucerna::load_obj(file, options);
     return {mesh.triangle_count(), mesh.vertices.size()};
-}
-
-Counts run_scan(const std::string& file) {
-    std::ifstream in(file, std::ios::binary);
-    lucerna::Diagnostics d;
-    const lucerna::ObjScan scan = lucerna::scan_obj(in, file, d);
-    return {scan.expected_triangles, std::size_t(scan.positions)};
 }
 
 int child(const std::string& which, const std::string& file) {
@@ -70,12 +64,12 @@ int child(const std::string& which, const std::string& file) {
         Counts c;
         if (which == "tinyobj")
             c = run_tinyobj(file);
-        else if (which == "lucerna")
-            c = run_lucerna(file, true);
+        else if (which == "lucerna-1-thread")
+            c = run_lucerna(file, true, 1);
+        else if (which == "lucerna-2-threads")
+            c = run_lucerna(file, true, 2);
         else if (which == "lucerna-no-tangents")
-            c = run_lucerna(file, false);
-        else if (which == "scan-only")
-            c = run_scan(file);
+            c = run_lucerna(file, false, 2);
         else if (which != "noop")
             throw std::runtime_error("unknown case " + which);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -204,14 +198,14 @@ int main(int argc, char** argv) {
         std::string path;
     };
     // Cases alternate within each round, so drift in machine speed (shared VMs) hits all of them alike.
-    const char* cases[] = {"tinyobj", "scan-only", "lucerna-no-tangents", "lucerna"};
+    const char* cases[] = {"tinyobj", "lucerna-1-thread", "lucerna-2-threads", "lucerna-no-tangents"};
     int failures = 0;
     for (const Input& input : {Input{"nanosuit", nanosuit}, Input{"grid", grid}}) {
         if (!std::filesystem::exists(input.path)) {
             std::printf("%-10s (missing: %s)\n", input.label, input.path.c_str());
             continue;
         }
-        spawn(self, "lucerna", input.path);  // warm-up: file in the page cache, binaries paged in
+        spawn(self, "lucerna-2-threads", input.path);  // warm-up: file in the page cache, binaries paged in
         std::vector<std::vector<double>> times(std::size(cases));
         std::vector<Run> last(std::size(cases));
         std::vector<long> rss(std::size(cases), 0);
@@ -234,6 +228,6 @@ int main(int argc, char** argv) {
         }
     }
     std::printf(
-        "\nvertices: tinyobj = positions in the file; scan-only = positions; lucerna = deduplicated vertices\n");
+        "\nvertices: tinyobj = positions in the file; lucerna = deduplicated vertices (no-tangents: 2 threads)\n");
     return failures ? 1 : 0;
 }

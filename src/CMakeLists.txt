@@ -20,7 +20,7 @@ target_compile_definitions(lucerna_lib PUBLIC
   GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(lucerna_lib
   PUBLIC glm::glm PkgConfig::EPOXY nlohmann_json::nlohmann_json
-  PRIVATE lucerna_warnings tinyobjloader::tinyobjloader PkgConfig::STB PkgConfig::EGL Threads::Threads)
+  PRIVATE lucerna_warnings PkgConfig::STB PkgConfig::EGL Threads::Threads)
 
 set(LUCERNA_APP_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/app/main.cpp)
 file(GLOB_RECURSE LUCERNA_BENCH_CMD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/bench/*.cpp)

@@ -20,7 +20,9 @@ foreach(group unit gl assets gl_assets app)
   endif()
   add_executable(lucerna_${group}_tests ${sources})
   string(REPLACE "_" ";" labels ${group})
-  target_link_libraries(lucerna_${group}_tests PRIVATE lucerna_test_support lucerna_warnings GTest::gtest_main)
+  # tinyobjloader is the oracle of the differential tests only; the loader does not use it.
+  target_link_libraries(lucerna_${group}_tests PRIVATE lucerna_test_support lucerna_warnings GTest::gtest_main
+    tinyobjloader::tinyobjloader)
   target_compile_definitions(lucerna_${group}_tests PRIVATE
     LUCERNA_EXE="$<TARGET_FILE:lucerna>" LUCERNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   if(group STREQUAL "app")

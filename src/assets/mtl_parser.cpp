@@ -3,6 +3,7 @@
 #include "assets/mtl_parser.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <optional>
 #include <string_view>
@@ -47,10 +48,26 @@ std::optional<TextureMap>& slot_of(Material& m, Slot slot) {
     return m.ambient_map;
 }
 
+float srgb_to_linear(float c) {
+    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+glm::vec3 srgb_to_linear(glm::vec3 c) {
+    return {srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b)};
+}
+
+// The message of an Error without its "file:line: " prefix.
+std::string message_of(const Error& e) {
+    const std::string prefix = Error::format(e.file(), e.line(), "");
+    const std::string what = e.what();
+    return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
+}
+
 class MtlReader {
 public:
-    MtlReader(const std::string& file, const std::filesystem::path& base_dir, Diagnostics& diagnostics)
-        : file_(file), base_dir_(base_dir), diag_(diagnostics) {}
+    MtlReader(const std::string& file, const std::filesystem::path& base_dir, Diagnostics& diagnostics,
+              const MtlOptions& options)
+        : file_(file), base_dir_(base_dir), diag_(diagnostics), options_(options) {}
 
     std::vector<Material> read(std::istream& in) {
         text::LineReader reader(in);
@@ -86,11 +103,18 @@ private:
 
         if (iequals(keyword, "newmtl")) {
             finish();
-            if (args.empty()) throw Error(file_, line_, "newmtl needs a material name");
             current_ = Material{};
             current_->name = std::string(args);
+            if (args.empty()) {
+                diag_.warn(file_, line_,
+                           std::string("newmtl without a name: called '") + kUnnamedMaterial +
+                               "' (a usemtl without a name uses it)");
+                current_->name = kUnnamedMaterial;
+            }
             current_->file = file_;
             current_->line = line_;
+            d_line_ = 0;
+            ns_line_ = 0;
             return;
         }
         if (!current_) {
@@ -106,17 +130,21 @@ private:
             m.specular = colour(keyword, args, m.specular);
         else if (iequals(keyword, "Ke"))
             m.emission = colour(keyword, args, m.emission);
-        else if (iequals(keyword, "Ns"))
-            m.shininess = number(keyword, args);
-        else if (iequals(keyword, "Ni"))
-            m.ior = number(keyword, args);
-        else if (iequals(keyword, "d"))
+        else if (iequals(keyword, "Ns")) {
+            if (auto v = number(keyword, args)) {
+                m.shininess = *v;
+                ns_line_ = line_;
+            }
+        } else if (iequals(keyword, "Ni")) {
+            if (auto v = number(keyword, args)) m.ior = *v;
+        } else if (iequals(keyword, "d"))
             dissolve(m, args);
-        else if (iequals(keyword, "Tr"))
-            m.opacity = opacity(keyword, 1.0f - number(keyword, args));
-        else if (iequals(keyword, "illum"))
-            m.illum = integer(keyword, args);
-        else if (auto slot = texture_slot(keyword))
+        else if (iequals(keyword, "Tr")) {
+            // d wins over Tr whatever the order (as tinyobjloader and most readers have it).
+            if (auto v = number(keyword, args); v && d_line_ == 0) m.opacity = opacity(keyword, 1.0f - *v);
+        } else if (iequals(keyword, "illum")) {
+            if (auto v = integer(keyword, args)) m.illum = *v;
+        } else if (auto slot = texture_slot(keyword))
             texture(m, *slot, keyword, args);
         else if (is_ignored(keyword))
             skip(keyword, "'" + std::string(keyword) + "' is not supported; ignored");
@@ -135,29 +163,34 @@ private:
         return out;
     }
 
-    float parse(std::string_view keyword, std::string_view token) const {
+    // Malformed values are warned about and the statement is skipped (nullopt).
+    std::optional<float> parse(std::string_view keyword, std::string_view token) const {
         float v = 0.0f;
-        if (!text::parse_float(token, v))
-            throw Error(file_, line_,
-                        std::string(keyword) + ": '" + text::printable(token) + "' is not a valid (finite) number");
-        return v;
+        if (text::parse_float(token, v)) return v;
+        diag_.warn(file_, line_,
+                   std::string(keyword) + ": '" + text::printable(token) +
+                       "' is not a valid (finite) number; statement ignored");
+        return std::nullopt;
     }
 
-    float number(std::string_view keyword, std::string_view args) const {
+    std::optional<float> number(std::string_view keyword, std::string_view args) const {
         const auto v = values(args);
-        if (v.empty()) throw Error(file_, line_, std::string(keyword) + " needs a number");
+        if (v.empty()) {
+            diag_.warn(file_, line_, std::string(keyword) + " needs a number; statement ignored");
+            return std::nullopt;
+        }
         if (v.size() > 1) diag_.warn(file_, line_, std::string(keyword) + ": extra values ignored");
         return parse(keyword, v[0]);
     }
 
-    int integer(std::string_view keyword, std::string_view args) const {
+    std::optional<int> integer(std::string_view keyword, std::string_view args) const {
         const auto v = values(args);
         int out = 0;
-        if (v.empty() || !text::parse_int(v[0], out))
-            throw Error(file_, line_,
-                        std::string(keyword) + " needs an integer" +
-                            (v.empty() ? std::string() : ", got '" + text::printable(v[0]) + "'"));
-        return out;
+        if (!v.empty() && text::parse_int(v[0], out)) return out;
+        diag_.warn(file_, line_,
+                   std::string(keyword) + " needs an integer" +
+                       (v.empty() ? std::string() : ", got '" + text::printable(v[0]) + "'") + "; statement ignored");
+        return std::nullopt;
     }
 
     glm::vec3 colour(std::string_view keyword, std::string_view args, glm::vec3 current) {
@@ -166,12 +199,19 @@ private:
             skip(keyword, std::string(keyword) + " " + std::string(v[0]) + " colours are not supported; ignored");
             return current;
         }
-        if (v.size() != 1 && v.size() < 3)
-            throw Error(file_, line_, std::string(keyword) + " needs 1 or 3 numbers (r [g b])");
+        if (v.size() != 1 && v.size() < 3) {
+            diag_.warn(file_, line_, std::string(keyword) + " needs 1 or 3 numbers (r [g b]); statement ignored");
+            return current;
+        }
         if (v.size() > 3) diag_.warn(file_, line_, std::string(keyword) + ": extra values ignored");
-        const float r = parse(keyword, v[0]);
-        if (v.size() == 1) return glm::vec3(r);  // "Kd r" means grey
-        return {r, parse(keyword, v[1]), parse(keyword, v[2])};
+        const auto r = parse(keyword, v[0]);
+        if (!r) return current;
+        if (v.size() == 1) return glm::vec3(*r);  // "Kd r" means grey
+        const auto g = parse(keyword, v[1]);
+        if (!g) return current;
+        const auto b = parse(keyword, v[2]);
+        if (!b) return current;
+        return {*r, *g, *b};
     }
 
     float opacity(std::string_view keyword, float value) const {
@@ -185,7 +225,10 @@ private:
     void dissolve(Material& m, std::string_view args) {
         std::string_view rest = args;
         if (text::iequals(text::next_token(rest), "-halo")) args = text::trim(rest);  // halo: parsed, not used
-        m.opacity = opacity("d", number("d", args));
+        const auto v = number("d", args);
+        if (!v) return;
+        d_line_ = line_;
+        m.opacity = opacity("d", *v);
         if (m.opacity == 0.0f)
             diag_.warn(file_, line_,
                        "d 0 makes material '" + m.name +
@@ -194,7 +237,13 @@ private:
     }
 
     void texture(Material& m, Slot slot, std::string_view keyword, std::string_view args) {
-        TextureMap map = parse_texture_statement(std::string(args), file_, line_, base_dir_, diag_);
+        TextureMap map;
+        try {
+            map = parse_texture_statement(std::string(args), file_, line_, base_dir_, diag_);
+        } catch (const Error& e) {
+            diag_.warn(file_, line_, message_of(e) + "; statement ignored");
+            return;
+        }
         if (map.name.empty()) {
             diag_.warn(file_, line_, std::string(keyword) + " without a file name ignored");
             return;
@@ -229,6 +278,15 @@ private:
             m.uv_offset = src->offset;
         }
         if (m.normal_map) m.normal_factor = m.normal_map->bump_multiplier;
+        if (ns_line_ && m.shininess == 0.0f && m.specular != glm::vec3(0.0f))
+            diag_.info(file_, ns_line_,
+                       "Ns 0 with a non-zero Ks gives material '" + m.name +
+                           "' a flat specular term across its lit side (often written by accident)");
+        if (options_.colors == MtlColors::Srgb) {
+            m.ambient = srgb_to_linear(m.ambient);
+            m.diffuse = srgb_to_linear(m.diffuse);
+            m.specular = srgb_to_linear(m.specular);
+        }
         if (m.diffuse_map && m.diffuse == glm::vec3(0.0f))
             diag_.warn(
                 file_, m.diffuse_map->line,
@@ -244,7 +302,10 @@ private:
     const std::string& file_;
     const std::filesystem::path& base_dir_;
     Diagnostics& diag_;
+    const MtlOptions& options_;
     int line_ = 0;
+    int d_line_ = 0;   // line of the current material's `d` (0: none yet)
+    int ns_line_ = 0;  // line of its `Ns`
     std::optional<Material> current_;
     std::vector<Material> materials_;
     std::map<std::string, Skipped> skipped_;
@@ -252,9 +313,17 @@ private:
 
 }  // namespace
 
+const char* to_string(MtlColors colors) {
+    return colors == MtlColors::Srgb ? "srgb" : "linear";
+}
+
 std::vector<Material> parse_mtl(std::istream& in, const std::string& file, const std::filesystem::path& base_dir,
-                                Diagnostics& diagnostics) {
-    return MtlReader(file, base_dir, diagnostics).read(in);
+                                Diagnostics& diagnostics, const MtlOptions& options) {
+    const std::size_t first = diagnostics.size();
+    std::vector<Material> materials = MtlReader(file, base_dir, diagnostics, options).read(in);
+    if (options.strict)
+        if (const Diagnostic* w = diagnostics.first_warning(first)) throw Error(w->file, w->line, w->message);
+    return materials;
 }
 
 }  // namespace lucerna

@@ -11,10 +11,25 @@
 
 namespace lucerna {
 
+// How Ka/Kd/Ks values are read: linear (as Blender reads and writes them) or sRGB-encoded (as three.js's MTLLoader
+// reads them; converted to linear on reading).
+enum class MtlColors { Linear, Srgb };
+const char* to_string(MtlColors colors);  // "linear" / "srgb"
+
+struct MtlOptions {
+    bool strict = false;  // the first warning (not info) is thrown as a lucerna::Error with the same message
+    MtlColors colors = MtlColors::Linear;
+};
+
+// The name given to a material whose `newmtl` has none (a `usemtl` without a name finds it).
+inline constexpr const char* kUnnamedMaterial = "(unnamed)";
+
 // Parses MTL text. `file` names it in messages; texture paths are resolved against `base_dir`.
-// Malformed numbers throw lucerna::Error("file:line: ..."); unknown statements are warned about.
+// Problems are warnings with file:line and the statement is skipped (malformed numbers, missing values, bad texture
+// options) or given a default (`newmtl` without a name); unknown statements are warned about once per keyword.
+// `d` wins over `Tr` in either order; `Ns 0` with a non-zero `Ks` is an info-level note.
 std::vector<Material> parse_mtl(std::istream& in, const std::string& file, const std::filesystem::path& base_dir,
-                                Diagnostics& diagnostics);
+                                Diagnostics& diagnostics, const MtlOptions& options = {});
 
 // Parses one texture statement's arguments ("-s 2 2 1 bricks.tga -bm 0.5"), options before or after the file name.
 TextureMap parse_texture_statement(const std::string& args, const std::string& file, int line,

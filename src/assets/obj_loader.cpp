@@ -1,18 +1,23 @@
-// OBJ loading: our validating scan, our MTL parser, tinyobjloader for the geometry, our mesh building.
+// OBJ loading: the file mapped once, parsed in parallel chunks (obj_parse), merged in file order (obj_merge), its MTL
+// files read (mtl_parser), the mesh built (obj_build); the strict option turns the first warning into the error.
 #include "assets/obj_loader.hpp"
 
-#include <tiny_obj_loader.h>
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
+#include <exception>
 #include <fstream>
-#include <map>
-#include <regex>
 #include <sstream>
+#include <thread>
 
-#include "assets/mtl_parser.hpp"
-#include "assets/obj_mesh_builder.hpp"
-#include "assets/obj_scan.hpp"
+#include "assets/obj_build.hpp"
+#include "assets/obj_merge.hpp"
+#include "assets/obj_parse.hpp"
+#include "assets/text_encoding.hpp"
 #include "assets/text_scan.hpp"
 #include "core/error.hpp"
 
@@ -20,48 +25,85 @@ namespace lucerna {
 
 namespace {
 
-// A read-only, seekable stream over memory, so load_obj_from_string does not copy the text.
-class MemoryBuffer : public std::streambuf {
-public:
-    MemoryBuffer(const char* data, std::size_t size) {
-        char* p = const_cast<char*>(data);  // never written: this buffer has no put area
-        setg(p, p, p + size);
-    }
+// Below this a second thread costs more than it saves.
+constexpr std::size_t kMinChunkBytes = std::size_t(1) << 20;
 
-protected:
-    pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override {
-        const off_type base = dir == std::ios_base::beg   ? 0
-                              : dir == std::ios_base::cur ? gptr() - eback()
-                                                          : egptr() - eback();
-        const off_type target = base + off;
-        if (target < 0 || target > egptr() - eback()) return pos_type(off_type(-1));
-        setg(eback(), eback() + target, egptr());
-        return pos_type(target);
-    }
-    pos_type seekpos(pos_type pos, std::ios_base::openmode which) override {
-        return seekoff(off_type(pos), std::ios_base::beg, which);
-    }
-};
-
-// Materials of every mtllib, in tinyobjloader's material id order, and the names usemtl finds them by.
-struct MaterialLibrary {
-    std::vector<Material> materials;
-    std::map<std::string, int> ids;  // first token of the name (what tinyobjloader's usemtl reads) -> index
-};
-
-std::string usemtl_key(const std::string& name) {
-    std::string_view rest = name;
-    return std::string(text::next_token(rest));
+void throw_if_strict(const Diagnostics& diag, const ObjLoadOptions& options) {
+    if (!options.strict) return;
+    if (const Diagnostic* w = diag.first_warning()) throw Error(w->file, w->line, w->message);
 }
 
-void load_mtl_file(const std::string& path, const std::string& obj_name, int mtllib_line, MaterialLibrary& lib,
-                   Diagnostics& diag) {
+// Pages of a read-only file mapping that the parser has passed are dropped, so the mapped file does not add its
+// whole size to the peak memory.
+struct PageRelease {
+    const char* from;
+};
+
+void release_pages(const char* upto, void* arg) {
+    auto* r = static_cast<PageRelease*>(arg);
+    const auto page = std::uintptr_t(sysconf(_SC_PAGESIZE));
+    const std::uintptr_t a = (std::uintptr_t(r->from) + page - 1) / page * page;
+    const std::uintptr_t b = std::uintptr_t(upto) / page * page;
+    if (b > a) madvise(reinterpret_cast<void*>(a), b - a, MADV_DONTNEED);
+    if (b > std::uintptr_t(r->from)) r->from = reinterpret_cast<const char*>(b);
+}
+
+std::vector<obj::Chunk> parse_parallel(const char* text, std::size_t size, int threads, bool mapped) {
+    std::size_t parts = threads > 0 ? std::size_t(threads) : std::max(1u, std::thread::hardware_concurrency());
+    parts = std::max<std::size_t>(1, std::min(parts, size / kMinChunkBytes));
+    const std::vector<std::size_t> bounds = obj::chunk_bounds(text, size, parts);
+    std::vector<obj::Chunk> chunks(bounds.size() - 1);
+    std::vector<std::exception_ptr> errors(chunks.size());
+    auto work = [&](std::size_t i) {
+        try {
+            PageRelease release{text + bounds[i]};
+            obj::parse_chunk(text + bounds[i], bounds[i + 1] - bounds[i], chunks[i], mapped ? release_pages : nullptr,
+                             &release);
+        } catch (...) {
+            errors[i] = std::current_exception();
+        }
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t i = 1; i < chunks.size(); ++i) pool.emplace_back(work, i);
+    work(0);
+    for (auto& t : pool) t.join();
+    for (auto& e : errors)
+        if (e) std::rethrow_exception(e);
+    return chunks;
+}
+
+std::string read_small_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// A text as UTF-8: BOMs skipped, UTF-16 decoded into `storage`.
+std::string_view as_utf8(std::string_view bytes, std::string& storage, const std::string& name, Diagnostics& diag) {
+    const text::Encoding e = text::detect_encoding(bytes);
+    switch (e) {
+        case text::Encoding::Utf8:
+            return bytes;
+        case text::Encoding::Utf8Bom:
+            return bytes.substr(3);
+        case text::Encoding::Utf16Le:
+        case text::Encoding::Utf16Be:
+            storage = text::utf16_to_utf8(bytes.substr(2), e == text::Encoding::Utf16Be);
+            diag.info(name, 0, std::string("decoded from ") + text::encoding_name(e));
+            return storage;
+    }
+    return bytes;
+}
+
+void load_mtl_file(const std::string& path, const std::string& obj_name, int mtllib_line, obj::MaterialLibrary& lib,
+                   const ObjLoadOptions& options, Diagnostics& diag) {
     // Only regular files: an mtllib naming a device or a fifo (/dev/zero) must not hang or exhaust memory.
     std::error_code ec;
     const bool regular = std::filesystem::is_regular_file(path, ec);
-    std::ifstream in;
-    if (regular) in.open(path, std::ios::binary);
-    if (!regular || !in) {
+    std::ifstream probe;
+    if (regular) probe.open(path, std::ios::binary);
+    if (!regular || !probe) {
         const std::string why = !std::filesystem::exists(path, ec) ? "not found"
                                 : !regular                         ? "not a regular file"
                                                                    : std::strerror(errno);
@@ -70,9 +112,16 @@ void load_mtl_file(const std::string& path, const std::string& obj_name, int mtl
             "cannot open material file '" + path + "' (" + why + "); its materials fall back to the default material");
         return;
     }
+    probe.close();
+    std::string storage;
+    const std::string bytes = read_small_file(path);
+    std::istringstream in(std::string(as_utf8(bytes, storage, path, diag)));
     const std::filesystem::path base = std::filesystem::path(path).parent_path();
-    for (Material& m : parse_mtl(in, path, base, diag)) {
-        const std::string key = usemtl_key(m.name);
+    MtlOptions mtl_options;
+    mtl_options.colors = options.mtl_colors;
+    for (Material& m : parse_mtl(in, path, base, diag, mtl_options)) {
+        std::string_view rest = m.name;
+        const std::string key(text::next_token(rest));  // usemtl reads one token
         auto [it, fresh] = lib.ids.emplace(key, int(lib.materials.size()));
         if (!fresh) {
             const Material& first = lib.materials[std::size_t(it->second)];
@@ -81,22 +130,43 @@ void load_mtl_file(const std::string& path, const std::string& obj_name, int mtl
                           std::to_string(first.line) + ") is used");
             continue;
         }
+        if (m.name == kUnnamedMaterial) lib.ids.emplace("", it->second);
         lib.materials.push_back(std::move(m));
     }
 }
 
-// Every mtllib statement may name several files; a name with spaces is tried whole first.
-MaterialLibrary load_materials(const ObjScan& scan, const std::string& obj_name, const std::filesystem::path& base_dir,
-                               Diagnostics& diag) {
-    MaterialLibrary lib;
+// An mtllib's file names: split at blanks, `\ ` is a blank inside a name (and `\\` a backslash).
+std::vector<std::string> mtllib_names(const std::string& args) {
+    std::vector<std::string> names;
+    std::string current;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const char c = args[i];
+        if (c == '\\' && i + 1 < args.size() && (text::is_blank(args[i + 1]) || args[i + 1] == '\\')) {
+            current += args[++i];
+        } else if (text::is_blank(c)) {
+            if (!current.empty()) names.push_back(std::move(current));
+            current.clear();
+        } else {
+            current += c;
+        }
+    }
+    if (!current.empty()) names.push_back(std::move(current));
+    return names;
+}
+
+// Every mtllib statement (wherever it is in the file) may name several files; a name with spaces is tried whole.
+obj::MaterialLibrary load_materials(const obj::Geometry& g, const std::string& obj_name,
+                                    const std::filesystem::path& base_dir, const ObjLoadOptions& options,
+                                    Diagnostics& diag) {
+    obj::MaterialLibrary lib;
     std::vector<std::string> loaded;
     auto load = [&](const std::string& path, int line) {
         for (const auto& p : loaded)
             if (p == path) return;
         loaded.push_back(path);
-        load_mtl_file(path, obj_name, line, lib, diag);
+        load_mtl_file(path, obj_name, line, lib, options, diag);
     };
-    for (const ObjStatement& s : scan.mtllibs) {
+    for (const obj::Statement& s : g.mtllibs) {
         if (s.text.empty()) {
             diag.warn(obj_name, s.line, "mtllib without a file name ignored");
             continue;
@@ -107,128 +177,89 @@ MaterialLibrary load_materials(const ObjScan& scan, const std::string& obj_name,
             load(whole, s.line);
             continue;
         }
-        std::string_view rest = s.text;
-        for (std::string_view t = text::next_token(rest); !t.empty(); t = text::next_token(rest))
-            load(resolve_asset_path(std::string(t), base_dir), s.line);
+        for (const std::string& n : mtllib_names(s.text)) load(resolve_asset_path(n, base_dir), s.line);
     }
     return lib;
 }
 
-void warn_unknown_materials(const ObjScan& scan, const MaterialLibrary& lib, const std::string& name,
-                            Diagnostics& diag) {
-    // tinyobjloader only knows the materials once it has read an mtllib line.
-    const int first_mtllib = scan.mtllibs.empty() ? 0 : scan.mtllibs.front().line;
-    for (const ObjStatement& u : scan.usemtls) {
-        if (u.text.empty()) {
-            diag.warn(name, u.line, "usemtl without a name: the default material is used");
-        } else if (!lib.ids.count(u.text)) {
-            diag.warn(name, u.line,
-                      "usemtl " + text::printable(u.text) + ": no such material in the MTL files; " +
-                          "the default material is used");
-        } else if (first_mtllib == 0 || u.line < first_mtllib) {
-            diag.warn(name, u.line,
-                      "usemtl " + u.text + " comes before the first mtllib; the default material is used");
-        }
-    }
+[[noreturn]] void throw_no_faces(const obj::Geometry& g, const std::string& name, const Diagnostics& diag) {
+    // When faces were dropped for bad indices the first such warning says why: it becomes the error.
+    for (const Diagnostic& d : diag.items())
+        if (d.message.find("face dropped") != std::string::npos)
+            throw Error(d.file, d.line, d.message + " (no faces left to draw)");
+    std::string why = "no faces";
+    if (g.lines_points)
+        why += " (only lines/points, which are not rendered)";
+    else if (g.dropped_faces)
+        why += " (every face has fewer than 3 vertices)";
+    else if (g.positions.empty())
+        why += " (no vertices either: is this an OBJ file?)";
+    throw Error(name, 0, why);
 }
 
-// Hands our materials to tinyobjloader by name, so its usemtl handling assigns our material ids.
-class RegisterMaterials final : public tinyobj::MaterialReader {
-public:
-    explicit RegisterMaterials(const MaterialLibrary& lib) : lib_(lib) {}
-    bool operator()(const std::string&, std::vector<tinyobj::material_t>* materials, std::map<std::string, int>* ids,
-                    std::string*, std::string*) override {
-        // The MTL files were read before; the first mtllib statement registers all their materials.
-        if (done_ || !materials || !ids) return true;
-        done_ = true;
-        materials->resize(lib_.materials.size());
-        for (const auto& [key, id] : lib_.ids) (*ids)[key] = id;
-        return true;
-    }
-
-private:
-    const MaterialLibrary& lib_;
-    bool done_ = false;
-};
-
-int line_in(const std::string& message) {
-    static const std::regex line_number(R"(line:? (\d+))");
-    std::smatch m;
-    if (!std::regex_search(message, m, line_number)) return 0;
-    return text::line_int(std::strtol(m[1].str().c_str(), nullptr, 10));
-}
-
-std::string first_line(const std::string& s) {
-    const auto end = s.find('\n');
-    return end == std::string::npos ? s : s.substr(0, end);
-}
-
-[[noreturn]] void throw_tinyobj_error(const std::string& name, const std::string& err) {
-    const int line = line_in(err);
-    if (err.find("`l' line") != std::string::npos) throw Error(name, line, "l: invalid vertex index");
-    if (err.find("`p' line") != std::string::npos) throw Error(name, line, "p: invalid vertex index");
-    if (err.find("`f' line") != std::string::npos) throw Error(name, line, "f: invalid vertex index");
-    if (err.find("`vw' line") != std::string::npos) throw Error(name, line, "vw: negative joint id");
-    throw Error(name, line, "cannot parse: " + text::printable(first_line(err), 200));
-}
-
-// tinyobjloader's warnings that our scan and material handling already report (better, with lines) are dropped.
-void keep_new_warnings(const std::string& warn, const std::string& name, Diagnostics& diag) {
-    static const char* known[] = {"material [",
-                                  "Degenerated face",
-                                  "Face with invalid vertex index",
-                                  "out of bounds",
-                                  "Failed to load material",
-                                  "Material file [",
-                                  "Looks like empty filename",
-                                  "Empty group name",
-                                  "."};
-    std::istringstream lines(warn);
-    std::string line;
-    while (std::getline(lines, line)) {
-        if (text::trim(line).empty()) continue;
-        bool dup = false;
-        for (const char* k : known) dup |= line.rfind(k, 0) == 0;
-        if (!dup) diag.warn(name, line_in(line), "tinyobjloader: " + text::printable(line, 200));
-    }
-}
-
-MeshData load_stream(std::istream& in, const std::string& name, const std::filesystem::path& base_dir,
-                     const ObjLoadOptions& options) {
+MeshData load_text(const char* data, std::size_t size, const std::string& name, const std::filesystem::path& base_dir,
+                   const ObjLoadOptions& options, bool mapped) {
     MeshData mesh;
     mesh.source = name;
-    const ObjScan scan = scan_obj(in, name, mesh.diagnostics);
-    if (scan.bytes == 0) throw Error(name, 0, "empty file");
-    if (scan.faces == 0) {
-        std::string why = "no faces";
-        if (scan.lines_and_points)
-            why += " (only lines/points, which are not rendered)";
-        else if (scan.dropped_faces)
-            why += " (every face has fewer than 3 vertices)";
-        else if (scan.positions == 0)
-            why += " (no vertices either: is this an OBJ file?)";
-        throw Error(name, 0, why);
+    if (size == 0) throw Error(name, 0, "empty file");
+    std::string decoded;
+    const std::string_view text = as_utf8(std::string_view(data, size), decoded, name, mesh.diagnostics);
+    const bool still_mapped = mapped && text.data() >= data && text.data() < data + size;
+
+    obj::Geometry g = obj::merge_chunks(parse_parallel(text.data(), text.size(), options.threads, still_mapped), name,
+                                        mesh.diagnostics);
+    std::string().swap(decoded);
+    throw_if_strict(mesh.diagnostics, options);
+    if (g.faces == 0) throw_no_faces(g, name, mesh.diagnostics);
+
+    obj::MaterialLibrary lib = load_materials(g, name, base_dir, options, mesh.diagnostics);
+    throw_if_strict(mesh.diagnostics, options);
+    try {
+        obj::build_mesh(g, std::move(lib), options.compute_tangents, name, mesh);
+    } catch (const Error&) {
+        throw_if_strict(mesh.diagnostics, options);
+        if (mesh.indices.empty()) throw_no_faces(g, name, mesh.diagnostics);
+        throw;
     }
-
-    MaterialLibrary lib = load_materials(scan, name, base_dir, mesh.diagnostics);
-    warn_unknown_materials(scan, lib, name, mesh.diagnostics);
-
-    in.clear();
-    in.seekg(0);
-    if (!in) throw Error(name, 0, "cannot rewind the input for parsing");
-    tinyobj::attrib_t attrib;
-    std::vector<tinyobj::shape_t> shapes;
-    std::vector<tinyobj::material_t> tiny_materials;
-    RegisterMaterials reader(lib);
-    std::string warn, err;
-    const bool ok = tinyobj::LoadObj(&attrib, &shapes, &tiny_materials, &warn, &err, &in, &reader,
-                                     /*triangulate=*/true, /*default_vcols_fallback=*/false);
-    if (!ok) throw_tinyobj_error(name, err);
-    keep_new_warnings(warn, name, mesh.diagnostics);
-
-    build_mesh(attrib, shapes, std::move(lib.materials), scan, options, name, mesh);
+    throw_if_strict(mesh.diagnostics, options);
     return mesh;
 }
+
+// A read-only mapping of a whole file, unmapped on scope exit.
+class MappedFile {
+public:
+    MappedFile(const std::string& name, int fd, std::size_t size) : size_(size) {
+        if (size == 0) return;
+        void* p = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+        if (p == MAP_FAILED) throw Error(name, 0, std::string("cannot map the file: ") + std::strerror(errno));
+        data_ = static_cast<const char*>(p);
+        madvise(p, size, MADV_SEQUENTIAL);
+    }
+    ~MappedFile() {
+        if (data_) munmap(const_cast<char*>(data_), size_);
+    }
+    MappedFile(const MappedFile&) = delete;
+    MappedFile& operator=(const MappedFile&) = delete;
+    const char* data() const { return data_; }
+
+private:
+    const char* data_ = nullptr;
+    std::size_t size_ = 0;
+};
+
+class FileDescriptor {
+public:
+    explicit FileDescriptor(int fd) : fd_(fd) {}
+    ~FileDescriptor() {
+        if (fd_ >= 0) close(fd_);
+    }
+    FileDescriptor(const FileDescriptor&) = delete;
+    FileDescriptor& operator=(const FileDescriptor&) = delete;
+    int get() const { return fd_; }
+
+private:
+    int fd_;
+};
 
 }  // namespace
 
@@ -237,18 +268,20 @@ MeshData load_obj(const std::filesystem::path& path, const ObjLoadOptions& optio
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) throw Error(name, 0, "file not found");
     if (std::filesystem::is_directory(path, ec)) throw Error(name, 0, "is a folder, not an OBJ file");
-    // The file is read twice (scan, then tinyobjloader): it must be a regular file, not a pipe or a device.
+    // Mapped whole: it must be a regular file, not a pipe or a device.
     if (!std::filesystem::is_regular_file(path, ec)) throw Error(name, 0, "is not a regular file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(name, 0, std::string("cannot open: ") + std::strerror(errno));
-    return load_stream(in, name, path.parent_path(), options);
+    FileDescriptor fd(open(name.c_str(), O_RDONLY | O_CLOEXEC));
+    if (fd.get() < 0) throw Error(name, 0, std::string("cannot open: ") + std::strerror(errno));
+    struct stat st {};
+    if (fstat(fd.get(), &st) != 0) throw Error(name, 0, std::string("cannot read: ") + std::strerror(errno));
+    const auto size = std::size_t(st.st_size);
+    MappedFile file(name, fd.get(), size);
+    return load_text(file.data(), size, name, path.parent_path(), options, true);
 }
 
 MeshData load_obj_from_string(const std::string& obj_text, const std::string& name,
                               const std::filesystem::path& base_dir, const ObjLoadOptions& options) {
-    MemoryBuffer buffer(obj_text.data(), obj_text.size());
-    std::istream in(&buffer);
-    return load_stream(in, name, base_dir, options);
+    return load_text(obj_text.data(), obj_text.size(), name, base_dir, options, false);
 }
 
 }  // namespace lucerna

@@ -1,19 +1,27 @@
 #pragma once
 #include <filesystem>
+#include <string>
 
 #include "assets/mesh_data.hpp"
+#include "assets/mtl_parser.hpp"
 
 namespace lucerna {
 
 struct ObjLoadOptions {
     bool compute_tangents = true;  // fill Vertex::tangent (needed for --tangents vertex)
+    bool strict = false;           // every warning (not info) becomes a lucerna::Error with the same message
+    MtlColors mtl_colors = MtlColors::Linear;  // how Ka/Kd/Ks are read
+    int threads = 0;                           // parser threads; 0 = one per core (small files use one)
 };
 
 // Loads an OBJ and its MTL files into one MeshData with triangles grouped by material (one set per material, in order
-// of first use; a material used by several `usemtl` runs, like Nanosuit's Glass, gives one set).
-// Throws lucerna::Error("file:line: ...") for files that cannot be used (missing, empty, no faces, index out of range,
-// malformed numbers). Recoverable problems (unknown statements, missing MTL or texture files, maps multiplied by a
-// zero colour, faces with more than 3 vertices that were triangulated) go to MeshData::diagnostics.
+// of first use; a material used by several `usemtl` runs, like Nanosuit's Glass, gives one set). One pass over the
+// file (memory-mapped; parsed in parallel chunks when large), no intermediate copy of the text.
+// Throws lucerna::Error("file:line: ...") only when nothing can be drawn (missing, unreadable or empty file, no faces)
+// or, with `strict`, at the first warning. Everything else loads with a file:line warning in MeshData::diagnostics:
+// malformed numbers (read as 0), faces with bad vertex indices (dropped), bad vt / vn indices (no uv / computed
+// normal), unknown statements, missing MTL or texture files, unnamed materials. UTF-8 (with or without BOM) and
+// UTF-16 with BOM, LF / CRLF / CR line endings and `\` line continuations are read.
 MeshData load_obj(const std::filesystem::path& path, const ObjLoadOptions& options = {});
 
 // Same, from memory (for tests and the fuzzer). `name` is used in messages; MTL files are looked up in `base_dir`.

@@ -37,8 +37,9 @@ Expectation fails(int line, std::string message) {
 
 const std::map<std::string, Expectation>& expectations() {
     static const std::map<std::string, Expectation> table = {
-        // `f a/b/c` refers to normals, but the file has no vn.
-        {"catmark_torus_creases0.obj", fails(93, "normal index 128 is out of range")},
+        // `f a/b/c` refers to normals, but the file has no vn (issue 10: loads with computed normals; was an error).
+        {"catmark_torus_creases0.obj",
+         loads({64, 0, {{"default", 64}}, {":62: warning: f: normal index 1 is out of range"}})},
         {"colorspace-issue-184.obj", loads({1, 3, {{"default", 1}}, {"multiplied by a zero colour"}})},
         {"cornell_box.obj", loads({36, 72, {{"white", 30}, {"light", 2}, {"green", 2}, {"red", 2}}, {"triangulated"}})},
         {"cornell_box_multimaterial.obj", loads({36, 72, {{"white", 26}, {"light", 2}, {"green", 6}, {"red", 2}}, {}})},
@@ -46,7 +47,8 @@ const std::map<std::string, Expectation>& expectations() {
         {"cube-vertexcol.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
         {"cube.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
         {"invalid-face-definition.obj", fails(0, "every face has fewer than 3 vertices")},
-        {"invalid-relative-texture-index.obj", fails(2, "texture coordinate index -2 points before the first")},
+        // No v at all: the faces are dropped for that (the bad relative vt is warned about too).
+        {"invalid-relative-texture-index.obj", fails(2, "vertex index 1 is out of range")},
         {"invalid-relative-vertex-index.obj", fails(1, "vertex index -4 points before the first")},
         {"issue-138.obj", loads({12, 24, {{"test1", 2}, {"test2", 10}}, {"'Tf' is not supported"}})},
         {"issue-140-zero-face-idx.obj", fails(16, "index 0 is invalid")},
@@ -57,8 +59,9 @@ const std::map<std::string, Expectation>& expectations() {
         {"issue-244-mtl-searchpaths.obj", loads({2, 6, {{"default", 2}}, {"issue-244.mtl", "usemtl None"}})},
         {"issue-248-texres-texopt.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
         {"issue-295-trianguation-failure.obj", loads({28, 44, {{"default", 28}}, {}})},
-        // tinyobjloader's ear clipping gives up on parts of these collinear-vertex polygons.
-        {"issue-319-002.obj", loads({8, 16, {{"default", 8}}, {"6 triangles lost"}})},
+        // tinyobjloader's ear clipping gave up on parts of these collinear-vertex polygons (6 of 14 triangles lost);
+        // ours keeps all n - 2 triangles of every face (issue 10).
+        {"issue-319-002.obj", loads({14, 20, {{"default", 14}}, {}})},
         {"issue-319-003.obj", loads({8, 10, {{"default", 8}}, {}})},
         {"issue-330.obj", loads({3, 5, {{"default", 3}}, {}})},
         {"issue-356-leading-spaces-newmtl.obj", fails(0, "no faces")},
@@ -78,11 +81,16 @@ const std::map<std::string, Expectation>& expectations() {
         {"points-prim.obj", fails(0, "only lines/points")},
         {"refl.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {"'refl' is not supported"}})},
         {"skin-weight.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {"'vw' is not supported"}})},
-        // Its vn lines are commented out but the faces still use them.
-        {"smoothing-group-two-squares.obj", fails(22, "normal index 5 is out of range")},
+        // Its vn lines are commented out but the faces still use them (issue 10: computed normals; was an error).
+        {"smoothing-group-two-squares.obj",
+         loads({3, 5, {{"default", 3}}, {":21: warning: f: normal index 1 is out of range"}})},
         // Two quads in s 1 share an edge, the s off quad is flat: 6 + 4 vertices.
         {"smoothing-normal.obj", loads({6, 10, {{"white", 6}}, {}})},
-        {"test-nan.obj", fails(12, "'nan' is not a valid (finite) number")},
+        // Issue 10: the nan values read as 0 with a warning (was an error).
+        {"test-nan.obj", loads({36,
+                                0,
+                                {{"white", 30}, {"light", 2}, {"green", 2}, {"red", 2}},
+                                {":12: warning: v: 'nan' is not a valid (finite) number"}})},
         {"texture-options-issue-85.obj", loads({1, 3, {{"default", 1}}, {"'map_Ns' is not supported"}})},
         {"usemtl-issue-104.obj", loads({6, 12, {{"default", 6}}, {}})},
     };
@@ -133,7 +141,10 @@ TEST(ObjFixtures, EachLoadsOrFailsAsExpected) {
         if (l.vertices) {
             EXPECT_EQ(mesh.vertices.size(), l.vertices);
         }
-        ASSERT_EQ(mesh.sets.size(), l.sets.size());
+        std::string actual;  // what loaded, for the failure message
+        for (const auto& set : mesh.sets)
+            actual += " {" + mesh.materials[set.material].name + ", " + std::to_string(set.triangle_count()) + "}";
+        ASSERT_EQ(mesh.sets.size(), l.sets.size()) << actual;
         for (std::size_t i = 0; i < mesh.sets.size(); ++i) {
             EXPECT_EQ(mesh.materials[mesh.sets[i].material].name, l.sets[i].first) << "set " << i;
             EXPECT_EQ(mesh.sets[i].triangle_count(), l.sets[i].second) << "set " << i;

@@ -22,11 +22,22 @@ Parsed parse(const std::string& text, const std::filesystem::path& base = "/base
     return p;
 }
 
-// The error a malformed MTL text throws (fails the test if none).
+// The error a malformed MTL text throws with the strict option (fails the test if none). Without it the same text
+// parses, with that message as its first warning.
 Error parse_error(const std::string& text) {
+    Parsed forgiving = parse(text);
+    const Diagnostic* w = forgiving.diagnostics.first_warning();
+    EXPECT_TRUE(w) << "no warning for: " << text;
     try {
-        parse(text);
+        Diagnostics d;
+        std::istringstream in(text);
+        MtlOptions strict;
+        strict.strict = true;
+        parse_mtl(in, "test.mtl", "/base", d, strict);
     } catch (const Error& e) {
+        if (w) {
+            EXPECT_EQ(std::string(e.what()), Error::format(w->file, w->line, w->message));
+        }
         return e;
     }
     ADD_FAILURE() << "no error for: " << text;
@@ -231,7 +242,8 @@ TEST(MtlParser, StatementsBeforeNewmtlAreWarned) {
     EXPECT_TRUE(p.diagnostics.contains("before the first newmtl"));
 }
 
-TEST(MtlParser, MalformedNumbersThrowWithFileAndLine) {
+// Changed by issue 10: these are warnings (statement skipped) unless the strict option is given.
+TEST(MtlParser, MalformedNumbersThrowWithFileAndLineWhenStrict) {
     Error e = parse_error("newmtl a\nKs 1 1 1\nKd 1 x 1\n");
     EXPECT_EQ(e.file(), "test.mtl");
     EXPECT_EQ(e.line(), 3);
@@ -287,6 +299,50 @@ TEST(MtlParser, SecondMapInTheSameSlotReplacesTheFirst) {
     const auto p = parse("newmtl a\nmap_Bump a.png\nnorm b.png\n");
     EXPECT_EQ(p.materials[0].normal_map->name, "b.png");
     EXPECT_TRUE(p.diagnostics.contains("replaces"));
+}
+
+TEST(MtlParser, MalformedValueKeepsThePreviousOne) {
+    const auto p = parse("newmtl a\nKd 0.5 0.5 0.5\nKd 1 x 1\nNs 10\nNs nan\n");
+    EXPECT_EQ(p.materials[0].diffuse, glm::vec3(0.5f));
+    EXPECT_FLOAT_EQ(p.materials[0].shininess, 10.0f);
+    EXPECT_EQ(p.diagnostics.size(), 2u);
+}
+
+TEST(MtlParser, DissolveWinsOverTrInEitherOrder) {
+    for (const char* text : {"newmtl a\nd 0.25\nTr 0.1\n", "newmtl a\nTr 0.1\nd 0.25\n"}) {
+        const auto p = parse(text);
+        EXPECT_FLOAT_EQ(p.materials[0].opacity, 0.25f) << text;
+    }
+    // A later material starts without a d again.
+    EXPECT_FLOAT_EQ(parse("newmtl a\nd 0.5\nnewmtl b\nTr 0.1\n").materials[1].opacity, 0.9f);
+}
+
+TEST(MtlParser, NsZeroWithSpecularIsAnInfoNote) {
+    const auto p = parse("newmtl a\nKs 0.5 0.5 0.5\nNs 0\nnewmtl b\nNs 0\n");
+    ASSERT_EQ(p.diagnostics.size(), 1u);
+    EXPECT_EQ(p.diagnostics.items()[0].severity, Severity::Info);
+    EXPECT_EQ(p.diagnostics.items()[0].line, 3);
+    EXPECT_EQ(p.diagnostics.first_warning(), nullptr);
+    MtlOptions strict;
+    strict.strict = true;
+    Diagnostics d;
+    std::istringstream in("newmtl a\nKs 0.5 0.5 0.5\nNs 0\n");
+    EXPECT_NO_THROW(parse_mtl(in, "test.mtl", "/base", d, strict));
+}
+
+TEST(MtlParser, SrgbColoursAreConvertedToLinear) {
+    Diagnostics d;
+    std::istringstream in("newmtl a\nKd 0.5 0 1\nKs 0.04 0.04 0.04\nKa 0.2\nKe 0.5 0.5 0.5\n");
+    MtlOptions srgb;
+    srgb.colors = MtlColors::Srgb;
+    const auto m = parse_mtl(in, "test.mtl", "/base", d, srgb);
+    EXPECT_NEAR(m[0].diffuse.r, 0.21404f, 1e-4f);  // the sRGB transfer function at 0.5
+    EXPECT_EQ(m[0].diffuse.g, 0.0f);
+    EXPECT_NEAR(m[0].diffuse.b, 1.0f, 1e-6f);
+    EXPECT_NEAR(m[0].specular.r, 0.04f / 12.92f, 1e-6f);  // the linear segment
+    EXPECT_NEAR(m[0].ambient.g, 0.0331048f, 1e-5f);
+    EXPECT_EQ(m[0].emission, glm::vec3(0.5f));  // Ke is left alone
+    EXPECT_STREQ(to_string(MtlColors::Srgb), "srgb");
 }
 
 TEST(MtlParser, EmptyInputGivesNoMaterials) {

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <set>
 
-#include "assets/obj_scan.hpp"
 #include "core/error.hpp"
 #include "support/test_support.hpp"
 
@@ -27,14 +26,37 @@ MeshData load(const std::string& text, const std::filesystem::path& base = {}, O
                                 options);
 }
 
-Error load_error(const std::string& text) {
+Error load_error(const std::string& text, bool strict = false) {
     try {
-        load(text);
+        ObjLoadOptions options;
+        options.strict = strict;
+        load(text, {}, options);
     } catch (const Error& e) {
         return e;
     }
     ADD_FAILURE() << "no error for:\n" << text;
     return Error("none");
+}
+
+// What the forgiving default makes of a flawed file: it loads, with a warning on `line` containing `message`; the
+// strict option refuses it with that same message and line. Returns the mesh.
+MeshData warned(const std::string& text, int line, const std::string& message) {
+    MeshData mesh;
+    try {
+        mesh = load(text);
+    } catch (const Error& e) {
+        ADD_FAILURE() << "did not load: " << e.what();
+        return mesh;
+    }
+    const Diagnostic* w = mesh.diagnostics.first_warning();
+    EXPECT_TRUE(w) << "no warning for:\n" << text;
+    if (!w) return mesh;
+    EXPECT_EQ(w->line, line) << w->text();
+    EXPECT_NE(w->message.find(message), std::string::npos) << w->text();
+    const Error e = load_error(text, true);
+    EXPECT_EQ(e.line(), line);
+    EXPECT_EQ(std::string(e.what()), Error::format("test.obj", w->line, w->message));
+    return mesh;
 }
 
 TEST(ObjLoader, SmoothCubeSharesItsEightPositions) {
@@ -259,11 +281,18 @@ TEST(ObjLoader, MissingMtlIsAWarningAndTheDefaultMaterialIsUsed) {
     EXPECT_EQ(mesh.materials[0].name, "default");
 }
 
-TEST(ObjLoader, MalformedMtlFailsTheLoadNamingTheMtl) {
+// Changed by issue 10: a malformed MTL value is a warning (the statement is skipped); strict refuses the load.
+TEST(ObjLoader, MalformedMtlIsWarnedAndStrictFailsNamingTheMtl) {
     const auto dir = temp_dir("obj_bad_mtl");
     write_file(dir / "m.mtl", "newmtl A\nKd 1 oops 1\n");
+    const std::string obj = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    const MeshData mesh = load(obj, dir);
+    EXPECT_TRUE(mesh.diagnostics.contains("'oops'"));
+    EXPECT_EQ(mesh.materials[0].diffuse, Material{}.diffuse);
     try {
-        load("mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", dir);
+        ObjLoadOptions strict;
+        strict.strict = true;
+        load(obj, dir, strict);
         FAIL() << "no error";
     } catch (const Error& e) {
         EXPECT_EQ(e.file(), (dir / "m.mtl").string());
@@ -329,9 +358,12 @@ TEST(ObjLoaderErrors, EmptyAndFacelessFiles) {
 
 TEST(ObjLoaderErrors, TruncatedFile) {
     const std::string full = std::string(kCubePositions) + kCubeFaces;
-    // Cut in the middle of a vertex line: "v 1 1" lacks z.
+    // Cut in the middle of a vertex line: "v 1 1" lacks z (changed by issue 10: z reads as 0 with a warning; the
+    // faces then index vertices that are not there and are dropped, so nothing is left to draw).
     const std::string cut_vertex = full.substr(0, full.find("v 1 1 0") + 5);
-    EXPECT_EQ(load_error(cut_vertex).line(), 3);
+    EXPECT_EQ(load_error(cut_vertex, true).line(), 3);
+    EXPECT_EQ(load_error(cut_vertex + "\nf 1 2 3\n", true).line(), 3);
+    EXPECT_EQ(warned(cut_vertex + "\nf 1 2 3\n", 3, "v needs 3 numbers, got 2").triangle_count(), 1u);
     // Cut inside the face list: the loaded part is fine, the last face lost vertices (still >= 3 here).
     const std::string cut_faces = full.substr(0, full.rfind("f 4 1 5 8") + 7);
     EXPECT_EQ(load(cut_faces).triangle_count(), 11u);
@@ -345,38 +377,56 @@ TEST(ObjLoaderErrors, GarbageBytesNeverCrash) {
         garbage += char(state >> 24);
     }
     EXPECT_THROW(load(garbage), Error);
-    EXPECT_THROW(load(std::string("v 0 0 0\0\0\x01\xff\nf 1 1 1\n", 20)), Error);
+    // Changed by issue 10: the bad number reads as 0 with a warning, and the (degenerate) face loads.
+    const std::string binary("v 0 0 0\0\0\x01\xff\nf 1 1 1\n", 20);
+    warned(binary, 1, "is not a valid (finite) number");
 }
 
+// Changed by issue 10: a face with a bad vertex index is dropped with a warning (the file fails only when no face
+// is left); bad vt / vn indices give no uv / a computed normal. Strict refuses all of them on the same line.
 TEST(ObjLoaderErrors, IndexOutOfRangeNamesTheLine) {
-    Error e = load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n");
+    const MeshData one = warned("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n", 5, "vertex index 9 is out of range");
+    EXPECT_EQ(one.triangle_count(), 1u);
+    Error e = load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
     EXPECT_EQ(e.file(), "test.obj");
-    EXPECT_EQ(e.line(), 5);
+    EXPECT_EQ(e.line(), 4);
     EXPECT_NE(std::string(e.what()).find("vertex index 9"), std::string::npos);
-    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n").line(), 4);  // no vt at all
-    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//2 3//1\n").line(), 5);
+    EXPECT_NE(std::string(e.what()).find("no faces left"), std::string::npos);
+    const MeshData no_vt = warned("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n", 4, "texture coordinate index 1");
+    EXPECT_FALSE(no_vt.has_uvs);
+    const MeshData no_vn = warned("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//2 3//1\n", 5, "normal index 2");
+    EXPECT_FALSE(no_vn.has_normals);
+    for (const Vertex& v : no_vn.vertices) EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
     EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nf -3 -2 -1\nv 0 1 0\n").line(), 3);  // relative before the first
     EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n").line(), 4);
+    warned("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 0 1 2\n", 5, "index 0 is invalid");
 }
 
+// Changed by issue 10: malformed numbers read as 0 with a warning (never nan / inf); malformed face corners drop the
+// face. Strict refuses each on the same line with the same message.
 TEST(ObjLoaderErrors, MalformedNumbersAndNaN) {
-    EXPECT_EQ(load_error("v 0 0 0\nv 1 nan 0\nv 0 1 0\nf 1 2 3\n").line(), 2);
-    EXPECT_EQ(load_error("v 0 0 0\nv inf 0 0\nv 0 1 0\nf 1 2 3\n").line(), 2);
-    EXPECT_EQ(load_error("v 0 0 0\nv 1.#IND 0 0\nv 0 1 0\nf 1 2 3\n").line(), 2);
-    EXPECT_EQ(load_error("v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n").line(), 2);
-    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt abc 0\nf 1 2 3\n").line(), 4);
-    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0\nf 1 2 3\n").line(), 4);
-    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2x 3\n").line(), 4);
-    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/ 2 3\n").line(), 4);
-    EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/2/3/4 2 3\n").line(), 4);
+    const std::string ok_face = "f 1 2 3\n";
+    for (const char* bad : {"nan", "inf", "-inf", "1.#IND", "1e39", "3.1+e2", "0x1p3", "+-1", "1e", "."}) {
+        const MeshData mesh = warned("v 0 0 0\nv 1 " + std::string(bad) + " 0\nv 0 1 0\n" + ok_face, 2,
+                                     "'" + std::string(bad) + "' is not a valid (finite) number");
+        for (const Vertex& v : mesh.vertices) EXPECT_TRUE(std::isfinite(v.position.y)) << bad;
+    }
+    warned("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt abc 0\n" + ok_face, 4, "'abc'");
+    warned("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0\n" + ok_face, 4, "vn needs 3 numbers, got 2");
+    for (const char* corner : {"2x", "1/", "1/2/3/4", "1//", "/1", "a"}) {
+        warned("v 0 0 0\nv 1 0 0\nv 0 1 0\n" + ok_face + "f 1 " + corner + " 3\n", 5, "malformed vertex reference");
+        EXPECT_EQ(load_error("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 " + std::string(corner) + " 3\n").line(), 4);
+    }
     // Tiny numbers underflow to zero; that is fine.
     EXPECT_EQ(load("v 1e-50 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").triangle_count(), 1u);
 }
 
-TEST(ObjLoaderErrors, HugeFaceIsRefused) {
+// Changed by issue 10: huge faces load (triangulation is bounded: above 256 corners a concave face is fanned).
+TEST(ObjLoaderErrors, HugeFaceLoadsBounded) {
     std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf";
-    for (std::size_t i = 0; i < kMaxFaceVertices / 3 + 1; ++i) text += " 1 2 3";
-    EXPECT_EQ(load_error(text + "\n").line(), 4);
+    for (std::size_t i = 0; i < 400; ++i) text += " 1 2 3";
+    const MeshData mesh = warned(text + "\n", 4, "triangulated as a fan");
+    EXPECT_EQ(mesh.triangle_count(), 1198u);
 }
 
 }  // namespace
