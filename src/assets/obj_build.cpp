@@ -41,8 +41,7 @@ struct Repeated {
     }
     void emit(const std::string& name, Diagnostics& d) const {
         if (count)
-            d.warn(name, line,
-                   message + (count > 1 ? " (" + std::to_string(count) + " corners, first one here)" : ""));
+            d.warn(name, line, message + (count > 1 ? " (" + std::to_string(count) + " corners, first one here)" : ""));
     }
 };
 
@@ -120,8 +119,7 @@ public:
     }
 
     void allocate() {
-        if (triangles_ == 0)
-            throw Error(name_, 0, "no faces left to draw (every face has an invalid vertex index)");
+        if (triangles_ == 0) throw Error(name_, 0, "no faces left to draw (every face has an invalid vertex index)");
         if (triangles_ > std::numeric_limits<std::uint32_t>::max() / 3)
             throw Error(name_, 0, "too many triangles for 32-bit indices");
         mesh_.indices.resize(triangles_ * 3);
@@ -187,8 +185,8 @@ public:
                                        " face corners have no texture coordinates (they get uv 0 0)");
         if (corners_with_normal_ > 0 && corners_with_normal_ < corners_)
             mesh_.diagnostics.warn(name_, 0,
-                                   std::to_string(corners_ - corners_with_normal_) + " of " +
-                                       std::to_string(corners_) + " face corners have no normal (computed)");
+                                   std::to_string(corners_ - corners_with_normal_) + " of " + std::to_string(corners_) +
+                                       " face corners have no normal (computed)");
         if (zero_normals_ > 0)
             mesh_.diagnostics.warn(name_, 0, std::to_string(zero_normals_) + " zero-length vn normals replaced by +Z");
         if (large_fans_.count)

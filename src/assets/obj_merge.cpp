@@ -153,16 +153,17 @@ Geometry merge_chunks(std::vector<Chunk> chunks, const std::string& name, Diagno
     std::sort(unknown.begin(), unknown.end(), [](auto& a, auto& b) { return a.second.line < b.second.line; });
     std::size_t listed = 0, unlisted = 0;
     for (const auto& [keyword, t] : unknown) {
-        const bool known = std::find(std::begin(kUnsupported), std::end(kUnsupported), keyword) != std::end(kUnsupported);
+        const bool known =
+            std::find(std::begin(kUnsupported), std::end(kUnsupported), keyword) != std::end(kUnsupported);
         if (!known && listed >= kMaxListedUnknown) {
             unlisted += t.count;
             continue;
         }
         if (!known) ++listed;
-        diagnostics.warn(name, t.line,
-                         (known ? "'" + keyword + "' is not supported; ignored"
-                                : "unknown statement '" + keyword + "' ignored") +
-                             (t.count > 1 ? " (" + std::to_string(t.count) + " statements, first one here)" : ""));
+        diagnostics.warn(
+            name, t.line,
+            (known ? "'" + keyword + "' is not supported; ignored" : "unknown statement '" + keyword + "' ignored") +
+                (t.count > 1 ? " (" + std::to_string(t.count) + " statements, first one here)" : ""));
     }
     if (unlisted)
         diagnostics.warn(name, 0,

@@ -209,8 +209,8 @@ private:
                 if (!index(s, t, value)) return bad_corner(b, t, line);
                 if (value == 0) {
                     static const char* kinds[] = {"vertex", "texture coordinate", "normal"};
-                    note(line, std::string("f: ") + kinds[k] +
-                                   " index 0 is invalid (OBJ indices start at 1); face dropped");
+                    note(line,
+                         std::string("f: ") + kinds[k] + " index 0 is invalid (OBJ indices start at 1); face dropped");
                     return false;
                 }
                 if (value > 0) {
@@ -220,8 +220,8 @@ private:
                     const std::size_t count = k == 0   ? c_.positions.size() / 3
                                               : k == 1 ? c_.texcoords.size() / 2
                                                        : c_.normals.size() / 3;
-                    c_.relative.push_back({std::uint32_t(c_.corners.size() * 3 + std::size_t(k)),
-                                           std::uint32_t(count)});
+                    c_.relative.push_back(
+                        {std::uint32_t(c_.corners.size() * 3 + std::size_t(k)), std::uint32_t(count)});
                 }
             }
             if (s == t) break;

@@ -15,10 +15,10 @@
 
 namespace lucerna::obj {
 
-constexpr std::int32_t kNoIndex = INT32_MIN;              // corner without vt / vn
-constexpr std::uint32_t kInherit = 0xffffffffu;           // smoothing group / material of the previous chunk
-constexpr std::int32_t kInheritMaterial = -1;             // Face::material before merging
-constexpr std::int32_t kBadIndex = INT32_MIN + 1;         // Corner::v that was already reported: drop the face
+constexpr std::int32_t kNoIndex = INT32_MIN;       // corner without vt / vn
+constexpr std::uint32_t kInherit = 0xffffffffu;    // smoothing group / material of the previous chunk
+constexpr std::int32_t kInheritMaterial = -1;      // Face::material before merging
+constexpr std::int32_t kBadIndex = INT32_MIN + 1;  // Corner::v that was already reported: drop the face
 
 // One face corner: 0-based indices into positions / texcoords / normals, or kNoIndex.
 struct Corner {
@@ -26,8 +26,8 @@ struct Corner {
 };
 
 struct Face {
-    std::uint32_t corner_end = 0;  // corners [previous face's corner_end, corner_end) of the chunk
-    std::int32_t line = 0;         // chunk-local line (global after merging)
+    std::uint32_t corner_end = 0;              // corners [previous face's corner_end, corner_end) of the chunk
+    std::int32_t line = 0;                     // chunk-local line (global after merging)
     std::int32_t material = kInheritMaterial;  // chunk: index into Chunk::usemtls; merged: material slot (0 = none)
     std::uint32_t group = kInherit;            // smoothing group, 0 = off
 };
@@ -69,14 +69,14 @@ struct Chunk {
     std::vector<Corner> corners;
     std::vector<Face> faces;
     std::vector<Relative> relative;
-    std::vector<Statement> usemtls;  // every usemtl statement of the chunk (name = first token)
-    std::vector<Statement> mtllibs;  // arguments as written
-    std::vector<Note> notes;         // in line order
-    std::map<std::string, Tally> unknown;    // keyword -> statements (unsupported or unknown)
+    std::vector<Statement> usemtls;        // every usemtl statement of the chunk (name = first token)
+    std::vector<Statement> mtllibs;        // arguments as written
+    std::vector<Note> notes;               // in line order
+    std::map<std::string, Tally> unknown;  // keyword -> statements (unsupported or unknown)
     Tally dropped_faces, polygons, lines_points;
     bool smoothing_statements = false;
     std::uint32_t last_group = kInherit;  // smoothing group after the chunk's last `s` (kInherit: none)
-    int lines = 0;  // physical lines in the chunk
+    int lines = 0;                        // physical lines in the chunk
 };
 
 // Parses [text, text + size). `release` (may be null) is called now and then with the end of what was consumed, so

@@ -17,8 +17,7 @@ using test::write_file;
 const std::string kTri = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 
 MeshData load(const std::string& text, const std::filesystem::path& base = {}, ObjLoadOptions options = {}) {
-    return load_obj_from_string(text, "t.obj", base.empty() ? std::filesystem::temp_directory_path() : base,
-                                options);
+    return load_obj_from_string(text, "t.obj", base.empty() ? std::filesystem::temp_directory_path() : base, options);
 }
 
 std::string strict_error(const std::string& text, const std::filesystem::path& base = {}) {
@@ -91,8 +90,9 @@ TEST(ObjForgiving, UnnamedMaterialGetsAGeneratedName) {
     ASSERT_EQ(mesh.sets.size(), 1u);
     EXPECT_EQ(mesh.materials[mesh.sets[0].material].name, kUnnamedMaterial);
     EXPECT_EQ(mesh.materials[mesh.sets[0].material].diffuse, glm::vec3(0, 0, 1));
-    EXPECT_EQ(first_warning(mesh), (dir / "m.mtl").string() + ":1: newmtl without a name: called '(unnamed)' (a "
-                                                                "usemtl without a name uses it)");
+    EXPECT_EQ(first_warning(mesh), (dir / "m.mtl").string() +
+                                       ":1: newmtl without a name: called '(unnamed)' (a "
+                                       "usemtl without a name uses it)");
     EXPECT_EQ(strict_error(obj, dir), first_warning(mesh));
 }
 
@@ -123,7 +123,9 @@ TEST(ObjForgiving, ConcavePolygonIsEarClipped) {
         area += z;
         // No triangle covers the notch's centre (1.5, 1.5).
         const glm::vec2 q(1.5f, 1.5f);
-        auto side = [&](glm::vec3 p0, glm::vec3 p1) { return (p1.x - p0.x) * (q.y - p0.y) - (p1.y - p0.y) * (q.x - p0.x); };
+        auto side = [&](glm::vec3 p0, glm::vec3 p1) {
+            return (p1.x - p0.x) * (q.y - p0.y) - (p1.y - p0.y) * (q.x - p0.x);
+        };
         EXPECT_FALSE(side(a, b) > 0 && side(b, c) > 0 && side(c, a) > 0);
     }
     EXPECT_FLOAT_EQ(area, 3.0f);
