@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "assets/big_arrays.hpp"
 #include "assets/obj_triangulate.hpp"
 #include "assets/text_scan.hpp"
 #include "core/error.hpp"
@@ -122,6 +123,8 @@ public:
         if (triangles_ == 0) throw Error(name_, 0, "no faces left to draw (every face has an invalid vertex index)");
         if (triangles_ > std::numeric_limits<std::uint32_t>::max() / 3)
             throw Error(name_, 0, "too many triangles for 32-bit indices");
+        mesh_.indices.reserve(triangles_ * 3);
+        advise_huge_pages(mesh_.indices);
         mesh_.indices.resize(triangles_ * 3);
         cursor_.resize(set_count_.size());
         std::size_t first = 0;
@@ -132,10 +135,14 @@ public:
             mesh_.sets.push_back({std::uint32_t(first * 3), std::uint32_t(set_count_[s] * 3), material});
             first += set_count_[s];
         }
-        mesh_.vertices.reserve(positions_ + positions_ / 8);
-        keys_.reserve(positions_ + positions_ / 8);
-        next_.reserve(positions_ + positions_ / 8);
-        normal_state_.reserve(positions_ + positions_ / 8);
+        const std::size_t expected = positions_ + positions_ / 8;
+        mesh_.vertices.reserve(expected);
+        keys_.reserve(expected);
+        next_.reserve(expected);
+        normal_state_.reserve(expected);
+        advise_huge_pages(mesh_.vertices);
+        advise_huge_pages(keys_);
+        advise_huge_pages(next_);
     }
 
     // Pass 2: vertices (deduplicated, in order of first use) and indices, each triangle into its material's range.

@@ -230,7 +230,9 @@ class MappedFile {
 public:
     MappedFile(const std::string& name, int fd, std::size_t size) : size_(size) {
         if (size == 0) return;
-        void* p = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+        // Populated up front: one call maps every page instead of a fault per few pages (the parser drops the pages
+        // behind it again, see release_pages).
+        void* p = mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
         if (p == MAP_FAILED) throw Error(name, 0, std::string("cannot map the file: ") + std::strerror(errno));
         data_ = static_cast<const char*>(p);
         madvise(p, size, MADV_SEQUENTIAL);

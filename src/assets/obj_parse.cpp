@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstring>
 
+#include "assets/big_arrays.hpp"
 #include "assets/text_scan.hpp"
 
 namespace lucerna::obj {
@@ -24,23 +25,21 @@ public:
     void run(const char* text, std::size_t size, void (*release)(const char*, void*), void* release_arg) {
         const char* p = text;
         const char* end = text + size;
-        const char* nl = nullptr;  // the next '\n' at or after p (end when none): found once per '\n', not per line
+        reserve(text, size);
         const char* released = text;
         while (p < end) {
-            if (!nl || nl < p) {
-                nl = static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)));
-                if (!nl) nl = end;
-            }
-            const char* e = nl;
-            const char* next = nl < end ? nl + 1 : end;
-            if (const void* cr = std::memchr(p, '\r', std::size_t(nl - p))) {
-                e = static_cast<const char*>(cr);
-                next = e + 1 == nl ? nl + 1 : e + 1;  // "\r\n" is one line ending, a lone '\r' is one too
-            }
+            const char* next = nullptr;
+            const char* e = line_end(p, end, next);
             const int line = ++c_.lines;
             if (e > p && e[-1] == '\\') {
-                p = continued(p, e, next, end, nl);
+                p = continued(p, e, next, end);
                 statement(joined_.data(), joined_.data() + joined_.size(), line);
+            } else if (e == end) {
+                // The last line has no ending: copied, so that every line parsed is followed by a byte that ends
+                // a number ('\n', '\r' or the string's '\0'), which the digit loops rely on instead of bounds checks.
+                joined_.assign(p, std::size_t(e - p));
+                statement(joined_.data(), joined_.data() + joined_.size(), line);
+                p = next;
             } else {
                 statement(p, e, line);
                 p = next;
@@ -53,22 +52,32 @@ public:
     }
 
 private:
+    // The end of the line starting at p ('\n', "\r\n" or a lone '\r'); `next` is where the next line starts. The next
+    // '\n' and '\r' are found once each and remembered, so a file without '\r' is searched for it once.
+    const char* line_end(const char* p, const char* end, const char*& next) {
+        if (nl_ < p) {
+            nl_ = static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)));
+            if (!nl_) nl_ = end;
+        }
+        if (cr_ < p) {
+            cr_ = static_cast<const char*>(std::memchr(p, '\r', std::size_t(end - p)));
+            if (!cr_) cr_ = end;
+        }
+        if (cr_ < nl_) {
+            next = cr_ + 1 == nl_ ? nl_ + 1 : cr_ + 1;  // "\r\n" is one line ending, a lone '\r' is one too
+            return cr_;
+        }
+        next = nl_ < end ? nl_ + 1 : end;
+        return nl_;
+    }
+
     // Joins a line ending in `\` with the lines that follow (the backslash and line ending become a space).
-    const char* continued(const char* p, const char* e, const char* next, const char* end, const char*& nl) {
+    const char* continued(const char* p, const char* e, const char* next, const char* end) {
         joined_.assign(p, std::size_t(e - 1 - p));
         joined_ += ' ';
         p = next;
         while (p < end) {
-            if (nl < p) {
-                nl = static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)));
-                if (!nl) nl = end;
-            }
-            e = nl;
-            next = nl < end ? nl + 1 : end;
-            if (const void* cr = std::memchr(p, '\r', std::size_t(nl - p))) {
-                e = static_cast<const char*>(cr);
-                next = e + 1 == nl ? nl + 1 : e + 1;
-            }
+            e = line_end(p, end, next);
             ++c_.lines;
             const bool more = e > p && e[-1] == '\\';
             joined_.append(p, std::size_t((more ? e - 1 : e) - p));
@@ -77,6 +86,45 @@ private:
             joined_ += ' ';
         }
         return p;
+    }
+
+    // Capacity from the statement mix of 16 samples of 4 KiB spread over the text (files often list all v, then all
+    // vt, vn and f), so the arrays are not regrown and copied.
+    void reserve(const char* text, std::size_t size) {
+        constexpr std::size_t kSamples = 16, kSampleBytes = 4096;
+        if (size < kSamples * kSampleBytes * 4) return;
+        std::size_t v = 0, vt = 0, vn = 0, f = 0, corners = 0, sampled = 0;
+        for (std::size_t k = 0; k < kSamples; ++k) {
+            const char* p = text + size / kSamples * k;
+            const char* end = p + kSampleBytes;
+            while (p < end && *p != '\n') ++p;  // to the next line start
+            const char* from = p;
+            for (; p < end; ++p) {
+                if (p[-1] != '\n') continue;
+                if (p[0] == 'v') {
+                    v += p[1] == ' ';
+                    vt += p[1] == 't';
+                    vn += p[1] == 'n';
+                } else if (p[0] == 'f') {
+                    ++f;
+                    for (const char* q = p + 1; q < end && *q != '\n'; ++q) corners += q[-1] == ' ' && *q != ' ';
+                }
+            }
+            sampled += std::size_t(p - from);
+        }
+        if (sampled == 0) return;
+        // A margin for what the samples missed: capacity that is never touched costs no memory.
+        const double scale = double(size) / double(sampled) * 1.25;
+        c_.positions.reserve(std::size_t(double(v) * scale) * 3);
+        c_.texcoords.reserve(std::size_t(double(vt) * scale) * 2);
+        c_.normals.reserve(std::size_t(double(vn) * scale) * 3);
+        c_.faces.reserve(std::size_t(double(f) * scale));
+        c_.corners.reserve(std::size_t(double(corners) * scale));
+        advise_huge_pages(c_.positions);
+        advise_huge_pages(c_.texcoords);
+        advise_huge_pages(c_.normals);
+        advise_huge_pages(c_.faces);
+        advise_huge_pages(c_.corners);
     }
 
     static const char* skip_blanks(const char* s, const char* e) {
@@ -133,10 +181,38 @@ private:
         c_.unknown[text::printable(keyword)].add(line);
     }
 
+    // Clinger's fast path: [-]digits[.digits] with a mantissa up to 2^24 and at most 10 decimals is exact in float
+    // arithmetic, so one division gives the correctly rounded value (what from_chars gives). False: not that shape.
+    static bool simple_number(const char*& s, const char* e, float& out) {
+        static constexpr float kPow10[] = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
+        const char* p = s;
+        const bool negative = *p == '-';
+        p += negative;
+        std::uint64_t m = 0;
+        int digits = 0, decimals = 0;
+        // *e ends the digits (see run()), so the loops need no bounds check; 19 digits cannot overflow m.
+        const char* first = p;
+        for (; unsigned(*p - '0') < 10u; ++p) m = m * 10 + unsigned(*p - '0');
+        digits = int(p - first);
+        if (*p == '.') {
+            const char* dot = ++p;
+            for (; unsigned(*p - '0') < 10u; ++p) m = m * 10 + unsigned(*p - '0');
+            decimals = int(p - dot);
+            digits += decimals;
+        }
+        if (digits == 0 || digits > 19 || (p < e && !is_blank(*p)) || m > (std::uint64_t(1) << 24) || decimals > 10)
+            return false;
+        const float v = float(m) / kPow10[decimals];
+        out = negative ? -v : v;
+        s = p;
+        return true;
+    }
+
     // One number of a v/vt/vn line; `token` is set to the text read.
     static Num number(const char*& s, const char* e, float& out, std::string_view& token) {
         s = skip_blanks(s, e);
         if (s == e || *s == '#') return Num::End;
+        if (simple_number(s, e, out)) return Num::Ok;
         const char* b = s;
         const char* q = *s == '+' ? s + 1 : s;  // from_chars takes no '+'
         // A digit or '.' first: from_chars would also read "nan", "inf" and "-inf".
@@ -183,40 +259,29 @@ private:
         dst.insert(dst.end(), v, v + stored);
     }
 
-    // [+-]digits into an int; false for anything else (empty, overflow).
-    static bool index(const char*& s, const char* e, std::int64_t& out) {
-        bool negative = false;
-        if (s < e && (*s == '-' || *s == '+')) negative = *s++ == '-';
-        const char* b = s;
-        std::int64_t v = 0;
-        while (s < e && *s >= '0' && *s <= '9') {
-            v = v * 10 + (*s++ - '0');
-            if (v > INT32_MAX) return false;
-        }
-        if (s == b) return false;
-        out = negative ? -v : v;
-        return true;
-    }
-
-    // v, v/vt, v//vn or v/vt/vn; 1-based or negative (relative to the elements defined so far).
-    bool corner(const char* s, const char* t, int line) {
+    // v, v/vt, v//vn or v/vt/vn at s (1-based or negative: relative to the elements defined so far); s is left after
+    // it. One pass, no tokenising first: this runs for every face corner of the file.
+    bool corner(const char*& s, const char* e, int line) {
         std::int32_t idx[3] = {kNoIndex, kNoIndex, kNoIndex};
         const char* b = s;
         for (int k = 0; k < 3; ++k) {
-            const bool optional = k == 1 && s < t && *s == '/';  // "v//vn"
-            if (!optional) {
-                std::int64_t value = 0;
-                if (!index(s, t, value)) return bad_corner(b, t, line);
+            if (!(k == 1 && *s == '/')) {  // "v//vn" has no vt
+                const bool negative = *s == '-';
+                if (*s == '-' || *s == '+') ++s;
+                const char* d = s;
+                std::uint64_t value = 0;
+                for (; unsigned(*s - '0') < 10u; ++s) value = value * 10 + unsigned(*s - '0');  // *e ends digits
+                if (s == d || s - d > 10 || value > std::uint64_t(INT32_MAX)) return bad_corner(b, e, line);
                 if (value == 0) {
                     static const char* kinds[] = {"vertex", "texture coordinate", "normal"};
                     note(line,
                          std::string("f: ") + kinds[k] + " index 0 is invalid (OBJ indices start at 1); face dropped");
                     return false;
                 }
-                if (value > 0) {
+                if (!negative) {
                     idx[k] = std::int32_t(value - 1);
                 } else {
-                    idx[k] = std::int32_t(value);
+                    idx[k] = -std::int32_t(value);
                     const std::size_t count = k == 0   ? c_.positions.size() / 3
                                               : k == 1 ? c_.texcoords.size() / 2
                                                        : c_.normals.size() / 3;
@@ -224,16 +289,17 @@ private:
                         {std::uint32_t(c_.corners.size() * 3 + std::size_t(k)), std::uint32_t(count)});
                 }
             }
-            if (s == t) break;
-            if (*s != '/' || k == 2) return bad_corner(b, t, line);
+            if (s == e || is_blank(*s)) break;
+            if (*s != '/' || k == 2) return bad_corner(b, e, line);
             ++s;
-            if (s == t) return bad_corner(b, t, line);  // "1/" or "1/2/"
+            if (s == e || is_blank(*s)) return bad_corner(b, e, line);  // "1/" or "1/2/"
         }
         c_.corners.push_back({idx[0], idx[1], idx[2]});
         return true;
     }
 
-    bool bad_corner(const char* b, const char* t, int line) {
+    bool bad_corner(const char* b, const char* e, int line) {
+        const char* t = token_end(b, e);
         note(line, "f: malformed vertex reference '" + text::printable(std::string_view(b, std::size_t(t - b))) +
                        "' (expected v, v/vt, v//vn or v/vt/vn); face dropped");
         return false;
@@ -245,13 +311,11 @@ private:
         for (;;) {
             s = skip_blanks(s, e);
             if (s == e || *s == '#') break;
-            const char* t = token_end(s, e);
-            if (!corner(s, t, line)) {
+            if (!corner(s, e, line)) {
                 c_.corners.resize(first);
                 c_.relative.resize(relative);
                 return;
             }
-            s = t;
         }
         const std::size_t n = c_.corners.size() - first;
         if (n < 3) {
@@ -284,6 +348,8 @@ private:
     }
 
     Chunk& c_;
+    const char* nl_ = nullptr;  // the next '\n' (end when none); null before the first search
+    const char* cr_ = nullptr;  // the next '\r'
     std::string joined_;
     std::int32_t material_ = kInheritMaterial;
     std::uint32_t group_ = kInherit;

@@ -124,6 +124,33 @@ bool ear_clip(const glm::vec3* p, std::size_t n, const Plane& plane, std::vector
     return true;
 }
 
+// Quads are most faces of most files: their own path, no modulo and no ring.
+Triangulation quad(const glm::vec3* p, std::vector<std::uint32_t>& out) {
+    const glm::vec3 d02 = p[2] - p[0], d13 = p[3] - p[1];
+    const glm::vec3 normal = glm::cross(d02, d13);  // Newell's normal of a quad (twice its area)
+    const glm::vec3 m = glm::abs(normal);
+    const Plane plane = m.x >= m.y && m.x >= m.z ? Plane{1, 2, normal.x < 0.0f ? -1.0f : 1.0f}
+                        : m.y >= m.z             ? Plane{2, 0, normal.y < 0.0f ? -1.0f : 1.0f}
+                                                 : Plane{0, 1, normal.z < 0.0f ? -1.0f : 1.0f};
+    const P2 q[4] = {project(p[0], plane), project(p[1], plane), project(p[2], plane), project(p[3], plane)};
+    static constexpr std::uint32_t kPrev[4] = {3, 0, 1, 2}, kNext[4] = {1, 2, 3, 0}, kOpposite[4] = {2, 3, 0, 1};
+    for (std::uint32_t r = 0; r < 4; ++r) {
+        if (cross(q[kPrev[r]], q[r], q[kNext[r]]) * plane.orientation >= 0.0f) continue;
+        // Concave at r: the diagonal from the reflex corner lies inside.
+        push(out, r, kNext[r], kOpposite[r]);
+        push(out, r, kOpposite[r], kPrev[r]);
+        return Triangulation::EarClipped;
+    }
+    if (glm::dot(d02, d02) < glm::dot(d13, d13)) {  // the shorter diagonal, as tinyobjloader
+        push(out, 0, 1, 2);
+        push(out, 0, 2, 3);
+    } else {
+        push(out, 0, 1, 3);
+        push(out, 1, 2, 3);
+    }
+    return Triangulation::Fan;
+}
+
 }  // namespace
 
 Triangulation triangulate(const glm::vec3* p, std::size_t n, std::vector<std::uint32_t>& out,
@@ -133,26 +160,8 @@ Triangulation triangulate(const glm::vec3* p, std::size_t n, std::vector<std::ui
         push(out, 0, 1, 2);
         return Triangulation::Triangle;
     }
+    if (n == 4) return quad(p, out);
     const Plane plane = best_plane(p, n);
-    if (n == 4) {
-        const P2 q[4] = {project(p[0], plane), project(p[1], plane), project(p[2], plane), project(p[3], plane)};
-        for (std::uint32_t r = 0; r < 4; ++r) {
-            if (cross(q[(r + 3) % 4], q[r], q[(r + 1) % 4]) * plane.orientation >= 0.0f) continue;
-            // Concave at r: the diagonal from the reflex corner lies inside.
-            push(out, r, (r + 1) % 4, (r + 2) % 4);
-            push(out, r, (r + 2) % 4, (r + 3) % 4);
-            return Triangulation::EarClipped;
-        }
-        const glm::vec3 d02 = p[2] - p[0], d13 = p[3] - p[1];
-        if (glm::dot(d02, d02) < glm::dot(d13, d13)) {
-            push(out, 0, 1, 2);
-            push(out, 0, 2, 3);
-        } else {
-            push(out, 0, 1, 3);
-            push(out, 1, 2, 3);
-        }
-        return Triangulation::Fan;
-    }
     if (convex(p, n, plane)) {
         fan(n, out);
         return Triangulation::Fan;
