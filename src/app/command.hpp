@@ -17,6 +17,9 @@ Command add_view_command(CLI::App& app);   // src/app/viewer/ (only when built w
 
 // --lights, --seed, --camera and the positional scene, shared by render, bench and view.
 struct SceneOptions;
+struct ObjLoadOptions;
 void add_scene_options(CLI::App* command, SceneOptions& scene);
+// --strict and --mtl-colors (part of add_scene_options; `info` and `bench` add them on their own).
+void add_obj_options(CLI::App* command, ObjLoadOptions& obj);
 
 }  // namespace lucerna

@@ -4,6 +4,7 @@
 
 #include "app/command.hpp"
 #include "app/info_command.hpp"
+#include "assets/obj_loader.hpp"
 
 namespace lucerna {
 
@@ -11,12 +12,14 @@ Command add_info_command(CLI::App& app) {
     struct Options {
         std::string path;
         bool json = false;
+        ObjLoadOptions obj;
     };
     auto options = std::make_shared<Options>();
     auto* cmd = app.add_subcommand("info", "list an OBJ's materials, material sets and warnings");
     cmd->add_option("file", options->path, "the .obj file")->required();
     cmd->add_flag("--json", options->json, "machine-readable output");
-    return {cmd, [options] { return run_info(options->path, options->json, std::cout, std::cerr); }};
+    add_obj_options(cmd, options->obj);
+    return {cmd, [options] { return run_info(options->path, options->json, std::cout, std::cerr, options->obj); }};
 }
 
 }  // namespace lucerna

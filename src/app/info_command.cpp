@@ -44,11 +44,12 @@ const char* kind_name(BumpKind k) {
 // Everything the report shows, gathered once for both output formats.
 struct Report {
     MeshData mesh;
+    MtlColors mtl_colors = MtlColors::Linear;
     std::map<std::string, TextureStatus> textures;  // by resolved path
 };
 
-Report gather(const std::string& path) {
-    Report r{load_obj(path), {}};
+Report gather(const std::string& path, const ObjLoadOptions& options) {
+    Report r{load_obj(path, options), options.mtl_colors, {}};
     Diagnostics texture_warnings;
     for (Material& m : r.mesh.materials) {
         for (const MapSlot& slot : kSlots) {
@@ -109,6 +110,7 @@ nlohmann::json to_json(const Report& r) {
     j["has_uvs"] = mesh.has_uvs;
     j["has_normals"] = mesh.has_normals;
     j["has_tangents"] = mesh.has_tangents;
+    j["mtl_colors"] = to_string(r.mtl_colors);
     j["bounds"] = {{"min", vec_json(mesh.bounds.min)},
                    {"max", vec_json(mesh.bounds.max)},
                    {"center", vec_json(mesh.bounds.center())},
@@ -182,7 +184,9 @@ void print_table(const Report& r, std::ostream& out) {
         << (mesh.has_uvs ? "yes" : "no") << ", normals " << (mesh.has_normals ? "from file" : "computed")
         << ", tangents " << (mesh.has_tangents ? "computed" : "no") << "\n"
         << "  bounds min " << vec3_text(mesh.bounds.min) << "  max " << vec3_text(mesh.bounds.max) << "  size "
-        << vec3_text(mesh.bounds.size()) << "\n\n";
+        << vec3_text(mesh.bounds.size()) << "\n"
+        << "  MTL colours (Ka Kd Ks) read as " << (r.mtl_colors == MtlColors::Srgb ? "sRGB" : "linear")
+        << " (--mtl-colors)\n\n";
 
     out << "Materials (" << mesh.materials.size() << ")\n";
     for (std::size_t i = 0; i < mesh.materials.size(); ++i) {
@@ -224,9 +228,9 @@ void print_table(const Report& r, std::ostream& out) {
 
 }  // namespace
 
-int run_info(const std::string& path, bool json, std::ostream& out, std::ostream& err) {
+int run_info(const std::string& path, bool json, std::ostream& out, std::ostream& err, const ObjLoadOptions& options) {
     try {
-        const Report report = gather(path);
+        const Report report = gather(path, options);
         if (json) {
             // Names come from user files: replace invalid UTF-8 rather than throwing.
             out << to_json(report).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";

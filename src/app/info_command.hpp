@@ -4,10 +4,14 @@
 #include <ostream>
 #include <string>
 
+#include "assets/obj_loader.hpp"
+
 namespace lucerna {
 
 // Returns the process exit code: 0, or 1 after printing the error (file:line: message) to `err`.
 // Textures are loaded to report whether they load and what a bump map holds; their warnings are listed too.
-int run_info(const std::string& path, bool json, std::ostream& out, std::ostream& err);
+// `options` are the OBJ load options (--strict, --mtl-colors); the report says which MTL colour space was used.
+int run_info(const std::string& path, bool json, std::ostream& out, std::ostream& err,
+             const ObjLoadOptions& options = {});
 
 }  // namespace lucerna

@@ -62,6 +62,16 @@ void add_scene_options(CLI::App* command, SceneOptions& scene) {
         ->check(CLI::Range(0, 1 << 20));
     command->add_option("--seed", scene.seed, "seed for --lights");
     command->add_option("--camera", scene.camera, "auto (frame the bounds) or EYE:TARGET as x,y,z:x,y,z");
+    add_obj_options(command, scene.obj);
+}
+
+void add_obj_options(CLI::App* command, ObjLoadOptions& obj) {
+    command->add_flag("--strict", obj.strict, "refuse OBJ/MTL files with any warning (the warning is the error)");
+    command
+        ->add_option_function<std::string>(
+            "--mtl-colors", [&obj](const std::string& v) { obj.mtl_colors = parse_mtl_colors(v); },
+            "read MTL Ka/Kd/Ks as linear (default, as Blender) or srgb (as three.js)")
+        ->check(CLI::IsMember({"linear", "srgb"}));
 }
 
 Command add_render_command(CLI::App& app) {

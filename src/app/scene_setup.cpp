@@ -11,6 +11,7 @@ namespace lucerna {
 
 Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets) {
     register_builtin_textures(assets.textures);
+    assets.obj_options = options.obj;
     Scene scene = options.scene.empty() ? make_demo_scene(assets) : load_scene(options.scene, assets);
     add_random_point_lights(scene, options.lights, options.seed);
     return scene;
@@ -51,6 +52,12 @@ ViewMode parse_view(const std::string& text) {
     for (auto [name, mode] : names)
         if (text == name) return mode;
     throw Error("--view '" + text + "': expected final, albedo, normal, specular, depth, position or lightcount");
+}
+
+MtlColors parse_mtl_colors(const std::string& text) {
+    if (text == "linear") return MtlColors::Linear;
+    if (text == "srgb") return MtlColors::Srgb;
+    throw Error("--mtl-colors '" + text + "': expected linear or srgb");
 }
 
 }  // namespace lucerna

@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 
+#include "assets/obj_loader.hpp"
 #include "render/render_settings.hpp"
 #include "scene/asset_cache.hpp"
 #include "scene/scene.hpp"
@@ -14,6 +15,7 @@ struct SceneOptions {
     int lights = 0;     // extra seeded point lights
     unsigned seed = 1;
     std::string camera = "";  // "" = the scene's camera (or auto), "auto", or "x,y,z:x,y,z"
+    ObjLoadOptions obj;       // --strict, --mtl-colors
 };
 
 Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets);
@@ -25,5 +27,6 @@ std::pair<int, int> parse_size(const std::string& text);
 TangentMode parse_tangents(const std::string& text);
 ModeOverride parse_mode(const std::string& text);
 ViewMode parse_view(const std::string& text);
+MtlColors parse_mtl_colors(const std::string& text);  // "linear" | "srgb"
 
 }  // namespace lucerna

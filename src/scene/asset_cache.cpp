@@ -17,7 +17,7 @@ std::shared_ptr<const Model> AssetCache::model(const std::string& name, const Me
 std::shared_ptr<const Model> AssetCache::model(const std::filesystem::path& path) {
     const std::string key = std::filesystem::absolute(path).lexically_normal().string();
     if (auto it = models_.find(key); it != models_.end()) return it->second;
-    MeshData mesh = load_obj(path);
+    MeshData mesh = load_obj(path, obj_options);
     return model(key, mesh);
 }
 

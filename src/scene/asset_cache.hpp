@@ -7,6 +7,7 @@
 #include <string>
 
 #include "assets/mesh_data.hpp"
+#include "assets/obj_loader.hpp"
 #include "render/geometry.hpp"
 #include "render/texture_cache.hpp"
 #include "scene/components.hpp"
@@ -30,6 +31,7 @@ public:
     Mesh make_mesh(const Model& model, Diagnostics& diagnostics);
 
     TextureCache textures;
+    ObjLoadOptions obj_options;  // how model() loads OBJ files (--strict, --mtl-colors)
 
 private:
     std::map<std::string, std::shared_ptr<const Model>> models_;

@@ -95,6 +95,28 @@ TEST(InfoCommand, ErrorsGoToErrWithExitCodeOne) {
     EXPECT_NE(err2.str().find("none.obj"), std::string::npos);
 }
 
+TEST(InfoCommand, SaysWhichMtlColourSpaceWasUsedAndHonoursStrict) {
+    const auto dir = test::temp_dir("info_colours");
+    test::write_file(dir / "m.mtl", "newmtl A\nKd 0.5 0.5 0.5\n");
+    test::write_file(dir / "m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nfoo\nusemtl A\nf 1 2 3\n");
+    ObjLoadOptions srgb;
+    srgb.mtl_colors = MtlColors::Srgb;
+    std::ostringstream out, err;
+    ASSERT_EQ(run_info((dir / "m.obj").string(), true, out, err, srgb), 0) << err.str();
+    const auto j = nlohmann::json::parse(out.str());
+    EXPECT_EQ(j["mtl_colors"], "srgb");
+    EXPECT_NEAR(j["materials"][0]["diffuse"][0].get<float>(), 0.214f, 1e-3f);
+    std::ostringstream table, err2;
+    ASSERT_EQ(run_info((dir / "m.obj").string(), false, table, err2), 0);
+    EXPECT_NE(table.str().find("read as linear"), std::string::npos) << table.str();
+
+    ObjLoadOptions strict;
+    strict.strict = true;
+    std::ostringstream out3, err3;
+    EXPECT_EQ(run_info((dir / "m.obj").string(), false, out3, err3, strict), 1);
+    EXPECT_NE(err3.str().find("m.obj:4: unknown statement 'foo'"), std::string::npos) << err3.str();
+}
+
 TEST(InfoCommand, BinaryNamesStillGiveValidJson) {
     const auto dir = test::temp_dir("info_binary");
     test::write_file(dir / "m.mtl", "newmtl caf\xe9\xff\nKd 1 1 1\n");

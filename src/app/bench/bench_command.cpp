@@ -103,6 +103,7 @@ Command add_bench_command(CLI::App& app) {
     cmd->add_flag("--quick", options->quick,
                   "a small run for CI: 320x180, lights 1,16,64, 3 frames after 1 warm-up (explicit options win)");
     cmd->add_flag("--no-progress", options->no_progress, "no progress bar on stderr");
+    add_obj_options(cmd, options->obj);
     return {cmd, [cmd, options] {
                 Diagnostics::set_echo(true);
                 return run_bench(*cmd, *options);

@@ -14,6 +14,7 @@ BenchConfig make_config(const BenchOptions& options) {
     config.scene_label = options.scene.empty() ? "demo" : std::filesystem::path(options.scene).filename().string();
     config.camera = options.camera;
     config.seed = options.seed;
+    config.obj = options.obj;
     std::tie(config.width, config.height) = parse_size(options.size);
 
     if (options.frames < 1) throw Error("--frames must be at least 1");

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/bench/bench_modes.hpp"
+#include "assets/obj_loader.hpp"
 
 namespace lucerna::bench {
 
@@ -26,6 +27,7 @@ struct BenchOptions {
     bool no_progress = false;
     std::string json, csv, plot, save_images;
     std::string replot;  // a previous run's JSON: print and write its results instead of running
+    ObjLoadOptions obj;  // --strict, --mtl-colors
 };
 
 // --quick: a configuration that runs in seconds (CI, smoke tests). Applied to every value not given explicitly.
@@ -57,6 +59,7 @@ struct BenchConfig {
     double lights_per_pixel = 0;
     bool progress = true;
     std::string json, csv, plot, save_images;
+    ObjLoadOptions obj;
 };
 
 // Throws lucerna::Error with a message naming the option on anything invalid.

@@ -81,6 +81,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     SceneOptions scene_options;
     scene_options.scene = config.scene;
     scene_options.seed = config.seed;
+    scene_options.obj = config.obj;
     Scene scene = load_scene_or_demo(scene_options, assets);
     // The benchmark's lights replace the scene's point lights, so "N lights" is exactly N; directional lights stay.
     std::erase_if(scene.lights, [](const Light& l) { return l.type == Light::Type::Point; });
