@@ -114,7 +114,7 @@ TEST(InfoCommand, SaysWhichMtlColourSpaceWasUsedAndHonoursStrict) {
     strict.strict = true;
     std::ostringstream out3, err3;
     EXPECT_EQ(run_info((dir / "m.obj").string(), false, out3, err3, strict), 1);
-    EXPECT_NE(err3.str().find("m.obj:4: unknown statement 'foo'"), std::string::npos) << err3.str();
+    EXPECT_NE(err3.str().find("m.obj:5: unknown statement 'foo'"), std::string::npos) << err3.str();
 }
 
 TEST(InfoCommand, BinaryNamesStillGiveValidJson) {
