@@ -1,0 +1,120 @@
+// Differential test: our OBJ loader against tinyobjloader (the oracle, see support/obj_oracle.hpp for what is compared
+// and the deliberate differences) on every fixture, Nanosuit and a generated grid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "assets/obj_loader.hpp"
+#include "core/error.hpp"
+#include "support/obj_oracle.hpp"
+#include "support/test_support.hpp"
+
+namespace lucerna {
+namespace {
+
+std::string read(const std::filesystem::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+// Fixtures that are not compared, and the deliberate difference that says why (a substring of the reason).
+const std::map<std::string, std::string>& not_compared() {
+    static const std::map<std::string, std::string> table = {
+        {"catmark_torus_creases0.obj", "'t' is not supported"},  // and vn indices without vn lines
+        {"smoothing-group-two-squares.obj", "is out of range"},      // vn lines commented out
+        {"test-nan.obj", "is not a valid (finite) number"},
+        {"skin-weight.obj", "'vw' is not supported"},                // tinyobjloader's vw parsing may refuse it
+    };
+    return table;
+}
+
+void expect_agreement(const std::string& label, const std::string& text, const std::filesystem::path& dir,
+                      bool must_compare) {
+    SCOPED_TRACE(label);
+    MeshData ours;
+    try {
+        ours = load_obj_from_string(text, label, dir);
+    } catch (const Error& e) {
+        EXPECT_FALSE(must_compare) << e.what();
+        return;
+    }
+    const test::OracleComparison c = test::compare_with_tinyobj(text, dir, ours);
+    if (must_compare) {
+        EXPECT_TRUE(c.compared) << c.skipped;
+    }
+    for (const auto& m : c.mismatches) ADD_FAILURE() << m;
+}
+
+TEST(ObjDifferential, EveryFixture) {
+    LUCERNA_REQUIRE_ASSETS();
+    const auto dir = test::assets_or_empty() / "obj_fixtures";
+    std::size_t compared = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+        if (entry.path().extension() != ".obj") continue;
+        const std::string name = entry.path().filename().string();
+        SCOPED_TRACE(name);
+        const std::string text = read(entry.path());
+        MeshData ours;
+        try {
+            ours = load_obj_from_string(text, name, dir);
+        } catch (const Error&) {
+            continue;  // refused by us (no faces): obj_fixtures_test lists these
+        }
+        const test::OracleComparison c = test::compare_with_tinyobj(text, dir, ours);
+        for (const auto& m : c.mismatches) ADD_FAILURE() << m;
+        const auto listed = not_compared().find(name);
+        if (listed == not_compared().end()) {
+            EXPECT_TRUE(c.compared) << "not compared: " << c.skipped;
+        } else {
+            EXPECT_FALSE(c.compared) << "listed as not compared, but was";
+            EXPECT_NE(c.skipped.find(listed->second), std::string::npos) << c.skipped;
+        }
+        compared += c.compared;
+    }
+    EXPECT_GE(compared, 25u);
+}
+
+TEST(ObjDifferential, Nanosuit) {
+    LUCERNA_REQUIRE_ASSETS();
+    const auto path = test::assets_or_empty() / "nanosuit" / "nanosuit.obj";
+    expect_agreement("nanosuit.obj", read(path), path.parent_path(), true);
+}
+
+// A wavy grid with uvs and normals, four materials in stripes, quads and triangles, relative indices in part.
+TEST(ObjDifferential, GeneratedGrid) {
+    const auto dir = test::temp_dir("obj_differential_grid");
+    test::write_file(dir / "grid.mtl",
+                     "newmtl a\nKd 1 0 0\nNs 10\nnewmtl b\nKd 0 1 0\nd 0.5\nnewmtl c\nKs 1 1 1\nnewmtl d\nTr 0.25\n");
+    const int n = 60;
+    std::ostringstream s;
+    s << "mtllib grid.mtl\n";
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            const double x = i * 0.1, y = j * 0.1;
+            s << "v " << x << " " << y << " " << 0.2 * std::sin(x) * std::cos(y) << "\n";
+            s << "vt " << double(i) / n << " " << double(j) / n << "\n";
+            s << "vn " << -0.2 * std::cos(x) * std::cos(y) << " " << 0.2 * std::sin(x) * std::sin(y) << " 1\n";
+        }
+    for (int j = 0; j < n; ++j) {
+        s << "usemtl " << "abcd"[j % 4] << "\n";
+        for (int i = 0; i < n; ++i) {
+            const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 2, d = a + n + 1;
+            if ((i + j) % 3 == 0)
+                s << "f " << a << "/" << a << "/" << a << " " << b << "/" << b << "/" << b << " " << c << "/" << c
+                  << "/" << c << "\nf " << a << "/" << a << "/" << a << " " << c << "/" << c << "/" << c << " " << d
+                  << "/" << d << "/" << d << "\n";
+            else
+                s << "f " << a << "/" << a << "/" << a << " " << b << "/" << b << "/" << b << " " << c << "/" << c
+                  << "/" << c << " " << d << "/" << d << "/" << d << "\n";
+        }
+    }
+    expect_agreement("grid.obj", s.str(), dir, true);
+}
+
+}  // namespace
+}  // namespace lucerna
