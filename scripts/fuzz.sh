@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz preset, clang) and runs each for SECONDS (default 20), seeded with a copy of the
-# shared OBJ fixtures (the shared folder is read-only). Exits non-zero if a target crashes; the crashing input is
-# kept in build/fuzz/artifacts/.
+# shared OBJ fixtures (OBJ, differential and MTL targets) and of the small shared textures (image target); the shared
+# folder is read-only. Exits non-zero if a target crashes, trips a sanitizer or (fuzz_obj_differential) finds a
+# mismatch with tinyobjloader outside the listed differences; the input is kept in build/fuzz/artifacts/.
+# `scripts/fuzz.sh 600` is the long run (>= 1M executions per target on the 2-core machine; see docs/testing.md).
 #   usage: scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 seconds="${1:-20}"
@@ -10,7 +12,8 @@ cd "$root"
 assets="${LUCERNA_ASSETS:-$root/../shared/assets}"
 
 cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz --target fuzz_obj fuzz_mtl
+targets=(fuzz_obj fuzz_obj_differential fuzz_mtl fuzz_image)
+cmake --build --preset fuzz --target "${targets[@]}"
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -18,18 +21,23 @@ artifacts="$root/build/fuzz/artifacts"
 mkdir -p "$artifacts"
 
 status=0
-for target in fuzz_obj fuzz_mtl; do
-    ext="${target#fuzz_}"
+for target in "${targets[@]}"; do
     corpus="$work/$target"
     mkdir -p "$corpus"
-    if [ -d "$assets/obj_fixtures" ]; then
-        cp "$assets"/obj_fixtures/*."$ext" "$corpus"/ 2>/dev/null || true
-    else
-        echo "fuzz.sh: no seed corpus ($assets/obj_fixtures missing); starting empty" >&2
-    fi
+    max_len=65536
+    case "$target" in
+        fuzz_mtl) seeds=("$assets"/obj_fixtures/*.mtl) ;;
+        fuzz_image)
+            seeds=()
+            while IFS= read -r f; do seeds+=("$f"); done < <(find "$assets/textures" "$assets/nanosuit_tga" \
+                -maxdepth 1 -size -256k \( -name '*.tga' -o -name '*.png' -o -name '*.jpg' \) 2>/dev/null)
+            max_len=262144 ;;
+        *) seeds=("$assets"/obj_fixtures/*.obj) ;;
+    esac
+    cp "${seeds[@]}" "$corpus"/ 2>/dev/null || echo "fuzz.sh: no seeds for $target ($assets); starting empty" >&2
     echo "fuzz.sh: $target for ${seconds}s ($(ls "$corpus" | wc -l) seeds)"
     if ! "build/fuzz/fuzz/$target" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-            -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/$target-" 2>"$work/$target.log"; then
+            -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$artifacts/$target-" 2>"$work/$target.log"; then
         tail -n 60 "$work/$target.log" >&2
         echo "fuzz.sh: $target FAILED; inputs in $artifacts" >&2
         status=1

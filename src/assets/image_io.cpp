@@ -91,6 +91,11 @@ std::optional<Image> load_image(const std::string& path, Diagnostics& diagnostic
         diagnostics.warn(path, 0, "cannot read texture file");
         return std::nullopt;
     }
+    return decode_image(bytes, path, diagnostics);
+}
+
+std::optional<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::string& path,
+                                  Diagnostics& diagnostics) {
     if (bytes.size() > std::size_t(std::numeric_limits<int>::max())) {
         diagnostics.warn(path, 0, "texture file too large");
         return std::nullopt;

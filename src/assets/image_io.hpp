@@ -1,7 +1,9 @@
 #pragma once
 // Reading texture images (TGA raw/RLE 24/32-bit with the origin bit honoured, PNG, JPG) through stb_image.
+#include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "assets/material.hpp"
 #include "core/diagnostics.hpp"
@@ -12,6 +14,10 @@ namespace lucerna {
 // Loads an image as RGBA8, bottom row first (ready for glTextureSubImage2D with OBJ's v-up UVs).
 // Returns nullopt and adds a warning naming the file if it is missing or corrupt.
 std::optional<Image> load_image(const std::string& path, Diagnostics& diagnostics);
+
+// Same, from the file's bytes (for the fuzzer); `path` names it in warnings and its extension marks a TGA.
+std::optional<Image> decode_image(const std::vector<std::uint8_t>& bytes, const std::string& path,
+                                  Diagnostics& diagnostics);
 
 // A visible placeholder for missing textures: a magenta/black checker, 64x64.
 Image placeholder_image();

@@ -1,8 +1,11 @@
 // Derived per-vertex data: bounds, smooth normals and tangent frames.
 #include "assets/mesh_data.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <thread>
 
 namespace lucerna {
 
@@ -65,11 +68,13 @@ void compute_normals(MeshData& mesh, const std::vector<std::uint8_t>& which) {
     }
 }
 
-void compute_tangents(MeshData& mesh) {
+namespace {
+
+// Lengyel: dP/du and dP/dv of triangles [first, last), accumulated per vertex.
+void accumulate_tangents(const MeshData& mesh, std::size_t first, std::size_t last, glm::vec3* tan_u,
+                         glm::vec3* tan_v) {
     const std::size_t n = mesh.vertices.size();
-    std::vector<glm::vec3> tan_u(n, glm::vec3(0.0f));  // accumulated dP/du
-    std::vector<glm::vec3> tan_v(n, glm::vec3(0.0f));  // accumulated dP/dv
-    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+    for (std::size_t t = first * 3; t < last * 3; t += 3) {
         const std::uint32_t idx[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
         if (idx[0] >= n || idx[1] >= n || idx[2] >= n) continue;
         const Vertex& a = mesh.vertices[idx[0]];
@@ -79,7 +84,7 @@ void compute_tangents(MeshData& mesh) {
         const glm::vec2 d1 = b.uv - a.uv, d2 = c.uv - a.uv;
         const float det = d1.x * d2.y - d2.x * d1.y;
         if (!std::isfinite(det) || std::fabs(det) < 1e-20f) continue;  // degenerate UVs: no information
-        // Lengyel: solve [e1 e2] = [dP/du dP/dv] * [d1 d2] for the two partial derivatives.
+        // Solve [e1 e2] = [dP/du dP/dv] * [d1 d2] for the two partial derivatives.
         const float r = 1.0f / det;
         const glm::vec3 sdir = (e1 * d2.y - e2 * d1.y) * r;
         const glm::vec3 tdir = (e2 * d1.x - e1 * d2.x) * r;
@@ -89,7 +94,11 @@ void compute_tangents(MeshData& mesh) {
             tan_v[i] += tdir;
         }
     }
-    for (std::size_t i = 0; i < n; ++i) {
+}
+
+void finish_tangents(MeshData& mesh, std::size_t first, std::size_t last, const glm::vec3* tan_u,
+                     const glm::vec3* tan_v) {
+    for (std::size_t i = first; i < last; ++i) {
         Vertex& v = mesh.vertices[i];
         const glm::vec3 nrm = usable(v.normal) ? glm::normalize(v.normal) : glm::vec3(0, 0, 1);
         // Gram-Schmidt: the part of dP/du perpendicular to the normal.
@@ -104,6 +113,45 @@ void compute_tangents(MeshData& mesh) {
         }
         v.tangent = glm::vec4(t, w);
     }
+}
+
+}  // namespace
+
+void compute_tangents(MeshData& mesh, int threads) {
+    const std::size_t n = mesh.vertices.size();
+    const std::size_t triangles = mesh.indices.size() / 3;
+    // Large meshes are split in two halves whatever `threads` is, so the sums (and the result) do not depend on it;
+    // threads only decide whether the halves run at the same time.
+    const std::size_t parts = triangles >= 200000 ? 2 : 1;
+    const bool parallel = threads > 1 && parts > 1;
+    std::vector<std::vector<glm::vec3>> tan_u(parts, std::vector<glm::vec3>(n, glm::vec3(0.0f)));
+    std::vector<std::vector<glm::vec3>> tan_v(parts, std::vector<glm::vec3>(n, glm::vec3(0.0f)));
+    std::vector<std::thread> pool;
+    for (std::size_t p = 1; p < parts; ++p) {
+        if (parallel)
+            pool.emplace_back(accumulate_tangents, std::cref(mesh), triangles * p / parts, triangles * (p + 1) / parts,
+                              tan_u[p].data(), tan_v[p].data());
+        else
+            accumulate_tangents(mesh, triangles * p / parts, triangles * (p + 1) / parts, tan_u[p].data(),
+                                tan_v[p].data());
+    }
+    accumulate_tangents(mesh, 0, triangles / parts, tan_u[0].data(), tan_v[0].data());
+    for (auto& t : pool) t.join();
+    pool.clear();
+    for (std::size_t p = 1; p < parts; ++p)
+        for (std::size_t i = 0; i < n; ++i) {
+            tan_u[0][i] += tan_u[p][i];
+            tan_v[0][i] += tan_v[p][i];
+        }
+    for (std::size_t p = 1; p < parts; ++p) {
+        if (parallel)
+            pool.emplace_back(finish_tangents, std::ref(mesh), n * p / parts, n * (p + 1) / parts, tan_u[0].data(),
+                              tan_v[0].data());
+        else
+            finish_tangents(mesh, n * p / parts, n * (p + 1) / parts, tan_u[0].data(), tan_v[0].data());
+    }
+    finish_tangents(mesh, 0, n / parts, tan_u[0].data(), tan_v[0].data());
+    for (auto& t : pool) t.join();
     mesh.has_tangents = true;
 }
 

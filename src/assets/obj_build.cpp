@@ -76,10 +76,14 @@ public:
                                      statements[kind] + " statements)" + consequence[kind]);
         };
         for (Chunk& c : g_.chunks) {
+            // Checking each corner is needed only when some index of the chunk is out of range.
+            const bool check = c.bad_relative > 0 || std::size_t(c.max_index[0] + 1) > positions_ ||
+                               std::size_t(c.max_index[1] + 1) > texcoords_ ||
+                               std::size_t(c.max_index[2] + 1) > normals_;
             std::uint32_t begin = 0;
             for (Face& f : c.faces) {
                 bool drop = false;
-                for (std::uint32_t k = begin; k < f.corner_end; ++k) {
+                for (std::uint32_t k = check ? begin : f.corner_end; k < f.corner_end; ++k) {
                     Corner& corner = c.corners[k];
                     if (corner.v == kBadIndex) {
                         drop = true;
@@ -318,8 +322,8 @@ std::vector<int> resolve_usemtls(const Geometry& g, const MaterialLibrary& lib, 
 
 }  // namespace
 
-void build_mesh(Geometry& geometry, MaterialLibrary library, bool compute_tangents_too, const std::string& name,
-                MeshData& mesh) {
+void build_mesh(Geometry& geometry, MaterialLibrary library, bool compute_tangents_too, int threads,
+                const std::string& name, MeshData& mesh) {
     const std::vector<int> slots = resolve_usemtls(geometry, library, name, mesh.diagnostics);
     Builder builder(geometry, library.materials.size(), name, mesh);
     builder.count(slots);
@@ -335,7 +339,7 @@ void build_mesh(Geometry& geometry, MaterialLibrary library, bool compute_tangen
         if (taken) fallback.name = "(default)";
         mesh.materials.push_back(std::move(fallback));
     }
-    if (compute_tangents_too) compute_tangents(mesh);
+    if (compute_tangents_too) compute_tangents(mesh, threads);
     compute_bounds(mesh);
 }
 

@@ -18,8 +18,8 @@ struct MaterialLibrary {
 };
 
 // Fills everything in `mesh` but `source`; appends to mesh.diagnostics. Throws lucerna::Error when no triangle is
-// left or the mesh does not fit 32-bit indices.
-void build_mesh(Geometry& geometry, MaterialLibrary library, bool compute_tangents, const std::string& name,
-                MeshData& mesh);
+// left or the mesh does not fit 32-bit indices. `threads` (>= 1) may share the tangent computation.
+void build_mesh(Geometry& geometry, MaterialLibrary library, bool compute_tangents, int threads,
+                const std::string& name, MeshData& mesh);
 
 }  // namespace lucerna::obj

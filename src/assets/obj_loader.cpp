@@ -48,8 +48,12 @@ void release_pages(const char* upto, void* arg) {
     if (b > std::uintptr_t(r->from)) r->from = reinterpret_cast<const char*>(b);
 }
 
+int thread_count(int requested) {
+    return requested > 0 ? requested : int(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 std::vector<obj::Chunk> parse_parallel(const char* text, std::size_t size, int threads, bool mapped) {
-    std::size_t parts = threads > 0 ? std::size_t(threads) : std::max(1u, std::thread::hardware_concurrency());
+    std::size_t parts = std::size_t(thread_count(threads));
     parts = std::max<std::size_t>(1, std::min(parts, size / kMinChunkBytes));
     const std::vector<std::size_t> bounds = obj::chunk_bounds(text, size, parts);
     std::vector<obj::Chunk> chunks(bounds.size() - 1);
@@ -215,7 +219,7 @@ MeshData load_text(const char* data, std::size_t size, const std::string& name, 
     obj::MaterialLibrary lib = load_materials(g, name, base_dir, options, mesh.diagnostics);
     throw_if_strict(mesh.diagnostics, options);
     try {
-        obj::build_mesh(g, std::move(lib), options.compute_tangents, name, mesh);
+        obj::build_mesh(g, std::move(lib), options.compute_tangents, thread_count(options.threads), name, mesh);
     } catch (const Error&) {
         throw_if_strict(mesh.diagnostics, options);
         if (mesh.indices.empty()) throw_no_faces(g, name, mesh.diagnostics);

@@ -85,6 +85,7 @@ Geometry merge_chunks(std::vector<Chunk> chunks, const std::string& name, Diagno
                                                  consequence[kind]);
                 value = kind == 0 ? kBadIndex : kNoIndex;
                 ++g.bad_relative;
+                ++c.bad_relative;
             } else {
                 value = std::int32_t(absolute);
             }
@@ -116,13 +117,14 @@ Geometry merge_chunks(std::vector<Chunk> chunks, const std::string& name, Diagno
         dropped.merge(c.dropped_faces, line_offset);
         polygons.merge(c.polygons, line_offset);
         lines_points.merge(c.lines_points, line_offset);
-        for (const auto& [keyword, t] : c.unknown) {
+        for (const auto& entry : c.unknown) {  // (no structured binding: clang 14 cannot capture one)
+            const std::string& keyword = entry.first;
             auto it = std::find_if(unknown.begin(), unknown.end(), [&](auto& u) { return u.first == keyword; });
             if (it == unknown.end()) {
                 unknown.emplace_back(keyword, Tally{});
                 it = std::prev(unknown.end());
             }
-            it->second.merge(t, line_offset);
+            it->second.merge(entry.second, line_offset);
         }
         g.smoothing_statements |= c.smoothing_statements;
         g.faces += c.faces.size();

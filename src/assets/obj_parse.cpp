@@ -2,8 +2,12 @@
 // straight out of the caller's buffer; only continued (`\`) lines are copied.
 #include "assets/obj_parse.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
 #include "assets/big_arrays.hpp"
 #include "assets/text_scan.hpp"
@@ -17,6 +21,20 @@ using text::is_blank;
 constexpr std::size_t kReleaseEvery = std::size_t(8) << 20;
 
 enum class Num { Ok, End, Bad };
+
+// The first '\n' in [p, end), or end. Inline and 16 bytes a step: lines are a few dozen bytes, where a call to memchr
+// per line costs more than the search.
+inline const char* find_newline(const char* p, const char* end) {
+#ifdef __SSE2__
+    const __m128i nl = _mm_set1_epi8('\n');
+    for (; end - p >= 16; p += 16) {
+        const int m = _mm_movemask_epi8(_mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)), nl));
+        if (m) return p + __builtin_ctz(unsigned(m));
+    }
+#endif
+    while (p < end && *p != '\n') ++p;
+    return p;
+}
 
 class Parser {
 public:
@@ -55,10 +73,7 @@ private:
     // The end of the line starting at p ('\n', "\r\n" or a lone '\r'); `next` is where the next line starts. The next
     // '\n' and '\r' are found once each and remembered, so a file without '\r' is searched for it once.
     const char* line_end(const char* p, const char* end, const char*& next) {
-        if (nl_ < p) {
-            nl_ = static_cast<const char*>(std::memchr(p, '\n', std::size_t(end - p)));
-            if (!nl_) nl_ = end;
-        }
+        if (nl_ < p) nl_ = find_newline(p, end);
         if (cr_ < p) {
             cr_ = static_cast<const char*>(std::memchr(p, '\r', std::size_t(end - p)));
             if (!cr_) cr_ = end;
@@ -280,6 +295,7 @@ private:
                 }
                 if (!negative) {
                     idx[k] = std::int32_t(value - 1);
+                    c_.max_index[k] = std::max(c_.max_index[k], idx[k]);
                 } else {
                     idx[k] = -std::int32_t(value);
                     const std::size_t count = k == 0   ? c_.positions.size() / 3

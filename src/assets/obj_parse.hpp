@@ -74,6 +74,8 @@ struct Chunk {
     std::vector<Note> notes;               // in line order
     std::map<std::string, Tally> unknown;  // keyword -> statements (unsupported or unknown)
     Tally dropped_faces, polygons, lines_points;
+    std::int32_t max_index[3] = {-1, -1, -1};  // largest positive (0-based) v, vt, vn index of the chunk's faces
+    std::size_t bad_relative = 0;              // set when merging: relative indices that pointed before the first
     bool smoothing_statements = false;
     std::uint32_t last_group = kInherit;  // smoothing group after the chunk's last `s` (kInherit: none)
     int lines = 0;                        // physical lines in the chunk

@@ -26,9 +26,9 @@ std::string read(const std::filesystem::path& p) {
 const std::map<std::string, std::string>& not_compared() {
     static const std::map<std::string, std::string> table = {
         {"catmark_torus_creases0.obj", "'t' is not supported"},  // and vn indices without vn lines
-        {"smoothing-group-two-squares.obj", "is out of range"},      // vn lines commented out
+        {"smoothing-group-two-squares.obj", "is out of range"},  // vn lines commented out
         {"test-nan.obj", "is not a valid (finite) number"},
-        {"skin-weight.obj", "'vw' is not supported"},                // tinyobjloader's vw parsing may refuse it
+        {"skin-weight.obj", "'vw' is not supported"},  // tinyobjloader's vw parsing may refuse it
     };
     return table;
 }
@@ -101,7 +101,8 @@ TEST(ObjDifferential, GeneratedGrid) {
             s << "vn " << -0.2 * std::cos(x) * std::cos(y) << " " << 0.2 * std::sin(x) * std::sin(y) << " 1\n";
         }
     for (int j = 0; j < n; ++j) {
-        s << "usemtl " << "abcd"[j % 4] << "\n";
+        s << "usemtl "
+          << "abcd"[j % 4] << "\n";
         for (int i = 0; i < n; ++i) {
             const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 2, d = a + n + 1;
             if ((i + j) % 3 == 0)

@@ -12,11 +12,21 @@ namespace lucerna::test {
 namespace {
 
 // Our warnings that mark a deliberate difference: the input is not compared.
-constexpr const char* kDifferentOnPurpose[] = {
-    "is not a valid (finite) number", "numbers, got", "number, got", "face dropped", "is out of range",
-    "points before the first", "malformed vertex reference", "decoded from UTF-16", "statement ignored", "clamped",
-    "newmtl without a name", "is not a smoothing group", "'t' is not supported", "'vw' is not supported",
-    "is defined again"};
+constexpr const char* kDifferentOnPurpose[] = {"is not a valid (finite) number",
+                                               "numbers, got",
+                                               "number, got",
+                                               "face dropped",
+                                               "is out of range",
+                                               "points before the first",
+                                               "malformed vertex reference",
+                                               "decoded from UTF-16",
+                                               "statement ignored",
+                                               "clamped",
+                                               "newmtl without a name",
+                                               "is not a smoothing group",
+                                               "'t' is not supported",
+                                               "'vw' is not supported",
+                                               "is defined again"};
 
 struct Corner {
     glm::vec3 position{0.0f};
@@ -54,8 +64,7 @@ std::string skip_reason(const std::string& obj, const MeshData& ours) {
     if (obj.find('\0') != std::string::npos) return "NUL bytes";
     if (obj.find("\\\n") != std::string::npos || obj.find("\\\r") != std::string::npos) return "line continuation";
     const auto usemtl = obj.find("usemtl"), mtllib = obj.find("mtllib");
-    if (usemtl != std::string::npos && (mtllib == std::string::npos || mtllib > usemtl))
-        return "usemtl before mtllib";
+    if (usemtl != std::string::npos && (mtllib == std::string::npos || mtllib > usemtl)) return "usemtl before mtllib";
     // mtllib names with spaces or escapes, and several names on one line beyond what tinyobjloader splits alike.
     for (std::size_t at = obj.find("mtllib"); at != std::string::npos; at = obj.find("mtllib", at + 6)) {
         const auto end = obj.find_first_of("\r\n", at);
@@ -87,8 +96,8 @@ void compare_materials(const std::vector<tinyobj::material_t>& theirs, const Mes
         }
         auto check = [&](const char* what, float t, float t_default, float o, float o_default) {
             if ((t != t_default || o != o_default) && !near(t, o))
-                out.push_back("material '" + m.name + "' " + what + ": tinyobjloader " + std::to_string(t) +
-                              ", ours " + std::to_string(o));
+                out.push_back("material '" + m.name + "' " + what + ": tinyobjloader " + std::to_string(t) + ", ours " +
+                              std::to_string(o));
         };
         for (int c = 0; c < 3; ++c) {
             check("Ka", it->ambient[c], defaults.ambient[c], m.ambient[c], our_defaults.ambient[c]);
@@ -103,8 +112,8 @@ void compare_materials(const std::vector<tinyobj::material_t>& theirs, const Mes
         std::string theirs_kd = it->diffuse_texname;
         std::replace(theirs_kd.begin(), theirs_kd.end(), '\\', '/');
         // tinyobjloader 2.0rc10 leaves the name empty after options it does not know (-colorspace).
-        if (ours_kd.find(' ') == std::string::npos && theirs_kd.find(' ') == std::string::npos &&
-            !theirs_kd.empty() && ours_kd != theirs_kd)
+        if (ours_kd.find(' ') == std::string::npos && theirs_kd.find(' ') == std::string::npos && !theirs_kd.empty() &&
+            ours_kd != theirs_kd)
             out.push_back("material '" + m.name + "' map_Kd: tinyobjloader '" + theirs_kd + "', ours '" + ours_kd +
                           "'");
     }

@@ -157,5 +157,31 @@ TEST(MeshData, BoundsAndSetInfos) {
     EXPECT_EQ(mesh.sets[2].upper_limit(), 11602u);
 }
 
+TEST(MeshMath, TangentsDoNotDependOnTheThreadCount) {
+    MeshData mesh;
+    const int n = 330;  // 217,800 triangles: large enough to be split in two halves
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            Vertex v;
+            v.position = {float(i), float(j), std::sin(float(i) * 0.1f) * std::cos(float(j) * 0.2f)};
+            v.uv = {float(i) / n, float(j * j) / float(n * n)};
+            mesh.vertices.push_back(v);
+        }
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const std::uint32_t a = std::uint32_t(j * (n + 1) + i), b = a + 1, c = a + std::uint32_t(n) + 2,
+                                d = a + std::uint32_t(n) + 1;
+            mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
+        }
+    compute_normals(mesh);
+    MeshData two = mesh;
+    compute_tangents(mesh, 1);
+    compute_tangents(two, 2);
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        ASSERT_EQ(mesh.vertices[i].tangent, two.vertices[i].tangent) << i;
+        EXPECT_NEAR(glm::dot(glm::vec3(mesh.vertices[i].tangent), mesh.vertices[i].normal), 0.0f, 1e-5f);
+    }
+}
+
 }  // namespace
 }  // namespace lucerna

@@ -175,6 +175,7 @@ TEST(ObjForgiving, ParallelParseEqualsSerial) {
         ASSERT_EQ(a.vertices[i].position, b.vertices[i].position) << i;
         ASSERT_EQ(a.vertices[i].uv, b.vertices[i].uv) << i;
         ASSERT_EQ(a.vertices[i].normal, b.vertices[i].normal) << i;
+        ASSERT_EQ(a.vertices[i].tangent, b.vertices[i].tangent) << i;
     }
     ASSERT_EQ(a.diagnostics.size(), b.diagnostics.size());
     for (std::size_t i = 0; i < a.diagnostics.size(); ++i)
