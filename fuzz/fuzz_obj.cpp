@@ -1,5 +1,7 @@
 // libFuzzer target: any bytes as an OBJ file. lucerna::Error is the expected way to reject input; anything else
-// (a crash, a sanitizer report, another exception escaping) is a bug.
+// (a crash, a sanitizer report, another exception escaping) is a bug. Each input is also parsed in up to 4 chunks by
+// as many threads, which must give exactly the single-threaded result (mesh and messages), and strictly, which must
+// fail exactly when the forgiving load has a warning.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -8,12 +10,12 @@
 #include "core/error.hpp"
 #include "core/paths.hpp"
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    // mtllib statements resolve against the fixtures, so seeds like cube.obj also exercise their MTL files.
-    static const std::filesystem::path base = lucerna::assets_dir() / "obj_fixtures";
-    const std::string text(reinterpret_cast<const char*>(data), size);
+namespace {
+
+// Everything a load gives, as text, for comparing two loads.
+std::string outcome(const std::string& text, const std::filesystem::path& base, const lucerna::ObjLoadOptions& o) {
     try {
-        const lucerna::MeshData mesh = lucerna::load_obj_from_string(text, "fuzz.obj", base);
+        const lucerna::MeshData mesh = lucerna::load_obj_from_string(text, "fuzz.obj", base, o);
         // Whatever loads must be consistent.
         for (std::uint32_t i : mesh.indices)
             if (i >= mesh.vertices.size()) __builtin_trap();
@@ -24,7 +26,34 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             next += set.index_count;
         }
         if (next != mesh.indices.size()) __builtin_trap();
-    } catch (const lucerna::Error&) {
+        std::string s = std::to_string(mesh.vertices.size()) + " " + std::to_string(mesh.indices.size()) + "\n";
+        for (const auto& v : mesh.vertices)
+            s += std::to_string(v.position.x) + std::to_string(v.position.y) + std::to_string(v.position.z) +
+                 std::to_string(v.uv.x) + std::to_string(v.uv.y) + std::to_string(v.normal.z) + " ";
+        for (std::uint32_t i : mesh.indices) s += std::to_string(i) + ",";
+        for (const auto& d : mesh.diagnostics.items()) s += d.text() + "\n";
+        if (o.strict && mesh.diagnostics.first_warning()) __builtin_trap();  // strict must have refused it
+        return s;
+    } catch (const lucerna::Error& e) {
+        return std::string("error: ") + e.what();
     }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    // mtllib statements resolve against the fixtures, so seeds like cube.obj also exercise their MTL files.
+    static const std::filesystem::path base = lucerna::assets_dir() / "obj_fixtures";
+    const std::string text(reinterpret_cast<const char*>(data), size);
+    lucerna::ObjLoadOptions serial;
+    serial.threads = 1;
+    lucerna::ObjLoadOptions chunked;
+    chunked.threads = 4;
+    chunked.min_chunk_bytes = 1;
+    const std::string one = outcome(text, base, serial);
+    if (outcome(text, base, chunked) != one) __builtin_trap();
+    lucerna::ObjLoadOptions strict = serial;
+    strict.strict = true;
+    outcome(text, base, strict);
     return 0;
 }

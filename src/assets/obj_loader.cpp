@@ -25,9 +25,6 @@ namespace lucerna {
 
 namespace {
 
-// Below this a second thread costs more than it saves.
-constexpr std::size_t kMinChunkBytes = std::size_t(1) << 20;
-
 void throw_if_strict(const Diagnostics& diag, const ObjLoadOptions& options) {
     if (!options.strict) return;
     if (const Diagnostic* w = diag.first_warning()) throw Error(w->file, w->line, w->message);
@@ -52,9 +49,10 @@ int thread_count(int requested) {
     return requested > 0 ? requested : int(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-std::vector<obj::Chunk> parse_parallel(const char* text, std::size_t size, int threads, bool mapped) {
-    std::size_t parts = std::size_t(thread_count(threads));
-    parts = std::max<std::size_t>(1, std::min(parts, size / kMinChunkBytes));
+std::vector<obj::Chunk> parse_parallel(const char* text, std::size_t size, const ObjLoadOptions& options, bool mapped) {
+    // Below min_chunk_bytes per thread a thread costs more than it saves.
+    std::size_t parts = std::size_t(thread_count(options.threads));
+    parts = std::max<std::size_t>(1, std::min(parts, size / std::max<std::size_t>(1, options.min_chunk_bytes)));
     const std::vector<std::size_t> bounds = obj::chunk_bounds(text, size, parts);
     std::vector<obj::Chunk> chunks(bounds.size() - 1);
     std::vector<std::exception_ptr> errors(chunks.size());
@@ -210,8 +208,8 @@ MeshData load_text(const char* data, std::size_t size, const std::string& name, 
     const std::string_view text = as_utf8(std::string_view(data, size), decoded, name, mesh.diagnostics);
     const bool still_mapped = mapped && text.data() >= data && text.data() < data + size;
 
-    obj::Geometry g = obj::merge_chunks(parse_parallel(text.data(), text.size(), options.threads, still_mapped), name,
-                                        mesh.diagnostics);
+    obj::Geometry g =
+        obj::merge_chunks(parse_parallel(text.data(), text.size(), options, still_mapped), name, mesh.diagnostics);
     std::string().swap(decoded);
     throw_if_strict(mesh.diagnostics, options);
     if (g.faces == 0) throw_no_faces(g, name, mesh.diagnostics);

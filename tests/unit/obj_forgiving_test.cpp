@@ -185,5 +185,28 @@ TEST(ObjForgiving, ParallelParseEqualsSerial) {
     EXPECT_TRUE(a.diagnostics.contains("usemtl m2"));
 }
 
+// Tiny chunks put a boundary everywhere: after continuations, inside CRLF, before relative indices.
+TEST(ObjForgiving, TinyChunksEqualSerial) {
+    const std::string text =
+        "mtllib m.mtl\r\nv 0 0 0\r\nv 1 0 \\\r\n0\nv 0 1 0\rvt 0 0\nusemtl a\ns 1\nf -3/1 -2/1 -1/1\n"
+        "v 1 1 0\nbad 1\nf 1 2 \\\n4\ns off\nusemtl b\nf -1 -2 -3\nf 1 2 3 4\nv 2 x 0\nf -1 1 2";
+    ObjLoadOptions one, many;
+    one.threads = 1;
+    many.threads = 8;
+    many.min_chunk_bytes = 1;
+    const MeshData a = load(text, {}, one), b = load(text, {}, many);
+    EXPECT_EQ(a.indices, b.indices);
+    EXPECT_EQ(a.sets, b.sets);
+    ASSERT_EQ(a.vertices.size(), b.vertices.size());
+    for (std::size_t i = 0; i < a.vertices.size(); ++i) {
+        EXPECT_EQ(a.vertices[i].position, b.vertices[i].position);
+        EXPECT_EQ(a.vertices[i].normal, b.vertices[i].normal);
+    }
+    ASSERT_EQ(a.diagnostics.size(), b.diagnostics.size());
+    for (std::size_t i = 0; i < a.diagnostics.size(); ++i)
+        EXPECT_EQ(a.diagnostics.items()[i].text(), b.diagnostics.items()[i].text());
+    EXPECT_EQ(a.triangle_count(), 6u);
+}
+
 }  // namespace
 }  // namespace lucerna
