@@ -28,6 +28,8 @@ endif()
 
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
+# tinyobjloader: the oracle of the differential test and fuzz target and load_bench's baseline; lucerna_lib does not
+# link it.
 find_package(tinyobjloader REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -86,6 +86,11 @@ std::string_view as_utf8(std::string_view bytes, std::string& storage, const std
     const text::Encoding e = text::detect_encoding(bytes);
     switch (e) {
         case text::Encoding::Utf8:
+            // NUL bytes in text are UTF-16 without a byte-order mark (or not text at all): say so, read on.
+            if (std::memchr(bytes.data(), '\0', std::min<std::size_t>(bytes.size(), 4096)))
+                diag.warn(name, 0,
+                          "the file contains NUL bytes: UTF-16 without a byte-order mark or binary data is not "
+                          "supported (read as UTF-8)");
             return bytes;
         case text::Encoding::Utf8Bom:
             return bytes.substr(3);

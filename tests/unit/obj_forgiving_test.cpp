@@ -56,6 +56,10 @@ TEST(ObjForgiving, Utf16WithBomIsDecoded) {
         EXPECT_EQ(first_warning(mesh), "");  // an info note, not a warning
     }
     EXPECT_EQ(load("\xEF\xBB\xBF" + kTri + "f 1 2 3\n").triangle_count(), 1u);
+    // UTF-16 without a BOM is not guessed at: a warning, and (here) nothing to draw.
+    std::string no_bom = utf16(kTri + "f 1 2 3\n", false).substr(2);
+    EXPECT_THROW(load(no_bom), Error);
+    EXPECT_NE(strict_error(no_bom).find("NUL bytes"), std::string::npos);
 }
 
 TEST(ObjForgiving, LineEndingsLongLinesContinuations) {

@@ -379,7 +379,8 @@ TEST(ObjLoaderErrors, GarbageBytesNeverCrash) {
     EXPECT_THROW(load(garbage), Error);
     // Changed by issue 10: the bad number reads as 0 with a warning, and the (degenerate) face loads.
     const std::string binary("v 0 0 0\0\0\x01\xff\nf 1 1 1\n", 20);
-    warned(binary, 1, "is not a valid (finite) number");
+    const MeshData mesh = warned(binary, 0, "NUL bytes");
+    EXPECT_TRUE(mesh.diagnostics.contains("test.obj:1: warning: v: '0\\x00\\x00\\x01\\xff' is not a valid"));
 }
 
 // Changed by issue 10: a face with a bad vertex index is dropped with a warning (the file fails only when no face
