@@ -12,21 +12,23 @@ namespace lucerna::test {
 namespace {
 
 // Our warnings that mark a deliberate difference: the input is not compared.
-constexpr const char* kDifferentOnPurpose[] = {"is not a valid (finite) number",
-                                               "numbers, got",
-                                               "number, got",
-                                               "face dropped",
-                                               "is out of range",
-                                               "points before the first",
-                                               "malformed vertex reference",
-                                               "decoded from UTF-16",
-                                               "statement ignored",
-                                               "clamped",
-                                               "newmtl without a name",
-                                               "is not a smoothing group",
-                                               "'t' is not supported",
-                                               "'vw' is not supported",
-                                               "is defined again"};
+constexpr const char* kDifferentOnPurpose[] = {
+    "is not a valid (finite) number",
+    "numbers, got",
+    "number, got",
+    "face dropped",
+    "is out of range",
+    "points before the first",
+    "malformed vertex reference",
+    "decoded from UTF-16",
+    "statement ignored",
+    "clamped",
+    "newmtl without a name",
+    "is not a smoothing group",
+    "'t' is not supported",
+    "'vw' is not supported",
+    "is defined again",
+    "unknown statement 'usemtl"};  // "usemtlX name": tinyobjloader matches the keyword as a prefix
 
 struct Corner {
     glm::vec3 position{0.0f};
