@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <new>
 #include <thread>
 
 namespace lucerna {
@@ -70,13 +73,34 @@ void compute_normals(MeshData& mesh, const std::vector<std::uint8_t>& which) {
 
 namespace {
 
-// Lengyel: dP/du and dP/dv of triangles [first, last), accumulated per vertex.
-void accumulate_tangents(const MeshData& mesh, std::size_t first, std::size_t last, glm::vec3* tan_u,
-                         glm::vec3* tan_v) {
+// dP/du and dP/dv summed per vertex, side by side (one cache line per vertex touched, not two).
+struct TangentSums {
+    glm::vec3 u, v;
+};
+
+// Zeroed memory from calloc: fresh pages from the kernel are zero already, so large arrays are not cleared twice.
+struct FreeDeleter {
+    void operator()(TangentSums* p) const { std::free(p); }
+};
+using SumArray = std::unique_ptr<TangentSums[], FreeDeleter>;
+
+SumArray zeroed_sums(std::size_t n) {
+    auto* p = static_cast<TangentSums*>(std::calloc(std::max<std::size_t>(n, 1), sizeof(TangentSums)));
+    if (!p) throw std::bad_alloc();
+    return SumArray(p);
+}
+
+// Lengyel: dP/du and dP/dv of every triangle, accumulated for the vertices in [first, last) only. Each vertex sums its
+// triangles in index order whatever the range, so splitting the vertices between threads changes nothing in the
+// result; a triangle whose corners fall in two ranges is computed by both threads.
+void accumulate_tangents(const MeshData& mesh, std::size_t first, std::size_t last, TangentSums* sums) {
     const std::size_t n = mesh.vertices.size();
-    for (std::size_t t = first * 3; t < last * 3; t += 3) {
+    for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const std::uint32_t idx[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
         if (idx[0] >= n || idx[1] >= n || idx[2] >= n) continue;
+        const bool mine = (idx[0] >= first && idx[0] < last) || (idx[1] >= first && idx[1] < last) ||
+                          (idx[2] >= first && idx[2] < last);
+        if (!mine) continue;
         const Vertex& a = mesh.vertices[idx[0]];
         const Vertex& b = mesh.vertices[idx[1]];
         const Vertex& c = mesh.vertices[idx[2]];
@@ -90,24 +114,24 @@ void accumulate_tangents(const MeshData& mesh, std::size_t first, std::size_t la
         const glm::vec3 tdir = (e2 * d1.x - e1 * d2.x) * r;
         if (!std::isfinite(sdir.x + sdir.y + sdir.z + tdir.x + tdir.y + tdir.z)) continue;
         for (std::uint32_t i : idx) {
-            tan_u[i] += sdir;
-            tan_v[i] += tdir;
+            if (i < first || i >= last) continue;
+            sums[i].u += sdir;
+            sums[i].v += tdir;
         }
     }
 }
 
-void finish_tangents(MeshData& mesh, std::size_t first, std::size_t last, const glm::vec3* tan_u,
-                     const glm::vec3* tan_v) {
+void finish_tangents(MeshData& mesh, std::size_t first, std::size_t last, const TangentSums* sums) {
     for (std::size_t i = first; i < last; ++i) {
         Vertex& v = mesh.vertices[i];
         const glm::vec3 nrm = usable(v.normal) ? glm::normalize(v.normal) : glm::vec3(0, 0, 1);
         // Gram-Schmidt: the part of dP/du perpendicular to the normal.
-        glm::vec3 t = tan_u[i] - nrm * glm::dot(nrm, tan_u[i]);
+        glm::vec3 t = sums[i].u - nrm * glm::dot(nrm, sums[i].u);
         float w = 1.0f;
         if (usable(t)) {
             t = glm::normalize(t);
             // Mirrored UVs make dP/dv point against cross(N, T): record that as handedness -1.
-            w = glm::dot(glm::cross(nrm, t), tan_v[i]) < 0.0f ? -1.0f : 1.0f;
+            w = glm::dot(glm::cross(nrm, t), sums[i].v) < 0.0f ? -1.0f : 1.0f;
         } else {
             t = any_perpendicular(nrm);
         }
@@ -119,38 +143,17 @@ void finish_tangents(MeshData& mesh, std::size_t first, std::size_t last, const 
 
 void compute_tangents(MeshData& mesh, int threads) {
     const std::size_t n = mesh.vertices.size();
-    const std::size_t triangles = mesh.indices.size() / 3;
-    // Large meshes are split in two halves whatever `threads` is, so the sums (and the result) do not depend on it;
-    // threads only decide whether the halves run at the same time.
-    const std::size_t parts = triangles >= 200000 ? 2 : 1;
-    const bool parallel = threads > 1 && parts > 1;
-    std::vector<std::vector<glm::vec3>> tan_u(parts, std::vector<glm::vec3>(n, glm::vec3(0.0f)));
-    std::vector<std::vector<glm::vec3>> tan_v(parts, std::vector<glm::vec3>(n, glm::vec3(0.0f)));
+    // Threads pay off for large meshes only; each takes a range of vertices (accumulation and Gram-Schmidt).
+    const auto parts = std::size_t(std::clamp<long>(threads, 1, std::max<long>(1, long(mesh.indices.size() / 600000))));
+    const SumArray sums = zeroed_sums(n);
+    auto work = [&](std::size_t p) {
+        const std::size_t first = n * p / parts, last = n * (p + 1) / parts;
+        accumulate_tangents(mesh, first, last, sums.get());
+        finish_tangents(mesh, first, last, sums.get());
+    };
     std::vector<std::thread> pool;
-    for (std::size_t p = 1; p < parts; ++p) {
-        if (parallel)
-            pool.emplace_back(accumulate_tangents, std::cref(mesh), triangles * p / parts, triangles * (p + 1) / parts,
-                              tan_u[p].data(), tan_v[p].data());
-        else
-            accumulate_tangents(mesh, triangles * p / parts, triangles * (p + 1) / parts, tan_u[p].data(),
-                                tan_v[p].data());
-    }
-    accumulate_tangents(mesh, 0, triangles / parts, tan_u[0].data(), tan_v[0].data());
-    for (auto& t : pool) t.join();
-    pool.clear();
-    for (std::size_t p = 1; p < parts; ++p)
-        for (std::size_t i = 0; i < n; ++i) {
-            tan_u[0][i] += tan_u[p][i];
-            tan_v[0][i] += tan_v[p][i];
-        }
-    for (std::size_t p = 1; p < parts; ++p) {
-        if (parallel)
-            pool.emplace_back(finish_tangents, std::ref(mesh), n * p / parts, n * (p + 1) / parts, tan_u[0].data(),
-                              tan_v[0].data());
-        else
-            finish_tangents(mesh, n * p / parts, n * (p + 1) / parts, tan_u[0].data(), tan_v[0].data());
-    }
-    finish_tangents(mesh, 0, n / parts, tan_u[0].data(), tan_v[0].data());
+    for (std::size_t p = 1; p < parts; ++p) pool.emplace_back(work, p);
+    work(0);
     for (auto& t : pool) t.join();
     mesh.has_tangents = true;
 }

@@ -61,8 +61,8 @@ struct MeshData {
 // Recomputes bounds from the vertices.
 void compute_bounds(MeshData& mesh);
 // Per-vertex tangents with handedness (Lengyel's method, accumulated per vertex and Gram-Schmidt orthogonalised).
-// Vertices whose UVs are degenerate get an arbitrary tangent perpendicular to the normal. `threads` > 1 splits the
-// work (same result: the per-thread sums are added in a fixed order, then each vertex is finished once).
+// Vertices whose UVs are degenerate get an arbitrary tangent perpendicular to the normal. `threads` > 1 shares the
+// vertices between threads (the result is the same for any thread count).
 void compute_tangents(MeshData& mesh, int threads = 1);
 // Area-weighted smooth normals for all vertices (used when a file has none).
 void compute_normals(MeshData& mesh);

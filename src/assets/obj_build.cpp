@@ -325,14 +325,20 @@ std::vector<int> resolve_usemtls(const Geometry& g, const MaterialLibrary& lib, 
 void build_mesh(Geometry& geometry, MaterialLibrary library, bool compute_tangents_too, int threads,
                 const std::string& name, MeshData& mesh) {
     const std::vector<int> slots = resolve_usemtls(geometry, library, name, mesh.diagnostics);
-    Builder builder(geometry, library.materials.size(), name, mesh);
-    builder.count(slots);
-    builder.allocate();
-    builder.fill();
-    builder.finish();
+    bool uses_default_material = false;
+    {
+        Builder builder(geometry, library.materials.size(), name, mesh);
+        builder.count(slots);
+        builder.allocate();
+        builder.fill();
+        builder.finish();
+        uses_default_material = builder.uses_default_material();
+    }
+    // The parsed arrays and the builder's tables are done with: freed before the tangents need their memory.
+    geometry = Geometry{};
 
     mesh.materials = std::move(library.materials);
-    if (builder.uses_default_material()) {
+    if (uses_default_material) {
         Material fallback;
         bool taken = false;
         for (const auto& m : mesh.materials) taken |= m.name == fallback.name;

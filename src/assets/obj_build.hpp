@@ -18,7 +18,8 @@ struct MaterialLibrary {
 };
 
 // Fills everything in `mesh` but `source`; appends to mesh.diagnostics. Throws lucerna::Error when no triangle is
-// left or the mesh does not fit 32-bit indices. `threads` (>= 1) may share the tangent computation.
+// left or the mesh does not fit 32-bit indices. `threads` (>= 1) may share the tangent computation. `geometry` is
+// emptied once the mesh is built (its memory is freed before the tangents are computed).
 void build_mesh(Geometry& geometry, MaterialLibrary library, bool compute_tangents, int threads,
                 const std::string& name, MeshData& mesh);
 

@@ -22,17 +22,18 @@ constexpr std::size_t kReleaseEvery = std::size_t(8) << 20;
 
 enum class Num { Ok, End, Bad };
 
-// The first '\n' in [p, end), or end. Inline and 16 bytes a step: lines are a few dozen bytes, where a call to memchr
-// per line costs more than the search.
-inline const char* find_newline(const char* p, const char* end) {
+// The first '\n' or '\r' in [p, end), or end. Inline and 16 bytes a step: lines are a few dozen bytes, where a call
+// to memchr per line costs more than the search.
+inline const char* find_line_end(const char* p, const char* end) {
 #ifdef __SSE2__
-    const __m128i nl = _mm_set1_epi8('\n');
+    const __m128i nl = _mm_set1_epi8('\n'), cr = _mm_set1_epi8('\r');
     for (; end - p >= 16; p += 16) {
-        const int m = _mm_movemask_epi8(_mm_cmpeq_epi8(_mm_loadu_si128(reinterpret_cast<const __m128i*>(p)), nl));
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+        const int m = _mm_movemask_epi8(_mm_or_si128(_mm_cmpeq_epi8(v, nl), _mm_cmpeq_epi8(v, cr)));
         if (m) return p + __builtin_ctz(unsigned(m));
     }
 #endif
-    while (p < end && *p != '\n') ++p;
+    while (p < end && *p != '\n' && *p != '\r') ++p;
     return p;
 }
 
@@ -70,20 +71,13 @@ public:
     }
 
 private:
-    // The end of the line starting at p ('\n', "\r\n" or a lone '\r'); `next` is where the next line starts. The next
-    // '\n' and '\r' are found once each and remembered, so a file without '\r' is searched for it once.
+    // The end of the line starting at p ('\n', "\r\n" or a lone '\r'); `next` is where the next line starts.
     const char* line_end(const char* p, const char* end, const char*& next) {
-        if (nl_ < p) nl_ = find_newline(p, end);
-        if (cr_ < p) {
-            cr_ = static_cast<const char*>(std::memchr(p, '\r', std::size_t(end - p)));
-            if (!cr_) cr_ = end;
-        }
-        if (cr_ < nl_) {
-            next = cr_ + 1 == nl_ ? nl_ + 1 : cr_ + 1;  // "\r\n" is one line ending, a lone '\r' is one too
-            return cr_;
-        }
-        next = nl_ < end ? nl_ + 1 : end;
-        return nl_;
+        const char* e = find_line_end(p, end);
+        next = e == end ? end : e + 1;
+        if (e < end && *e == '\r' && next < end && *next == '\n')
+            ++next;  // "\r\n" is one line ending, a lone '\r' is one too
+        return e;
     }
 
     // Joins a line ending in `\` with the lines that follow (the backslash and line ending become a space).
@@ -364,8 +358,6 @@ private:
     }
 
     Chunk& c_;
-    const char* nl_ = nullptr;  // the next '\n' (end when none); null before the first search
-    const char* cr_ = nullptr;  // the next '\r'
     std::string joined_;
     std::int32_t material_ = kInheritMaterial;
     std::uint32_t group_ = kInherit;
