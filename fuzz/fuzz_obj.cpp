@@ -1,7 +1,7 @@
 // libFuzzer target: any bytes as an OBJ file. lucerna::Error is the expected way to reject input; anything else
-// (a crash, a sanitizer report, another exception escaping) is a bug. Each input is also parsed in up to 4 chunks by
-// as many threads, which must give exactly the single-threaded result (mesh and messages), and strictly, which must
-// fail exactly when the forgiving load has a warning.
+// (a crash, a sanitizer report, another exception escaping) is a bug. Each input is also parsed in up to 5 chunks
+// (in turn: threads cost too much per input under ASan; one input in 16 uses 2 threads), which must give exactly the
+// one-chunk result (mesh and messages), and strictly, which must fail exactly when the forgiving load has a warning.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -48,7 +48,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     lucerna::ObjLoadOptions serial;
     serial.threads = 1;
     lucerna::ObjLoadOptions chunked;
-    chunked.threads = 4;
+    chunked.threads = size > 0 && data[0] % 16 == 0 ? 2 : 1;
+    chunked.chunks = 5;
     chunked.min_chunk_bytes = 1;
     const std::string one = outcome(text, base, serial);
     if (outcome(text, base, chunked) != one) __builtin_trap();

@@ -50,23 +50,27 @@ int thread_count(int requested) {
 }
 
 std::vector<obj::Chunk> parse_parallel(const char* text, std::size_t size, const ObjLoadOptions& options, bool mapped) {
-    // Below min_chunk_bytes per thread a thread costs more than it saves.
-    std::size_t parts = std::size_t(thread_count(options.threads));
+    // Below min_chunk_bytes per chunk a thread costs more than it saves.
+    const auto threads = std::size_t(thread_count(options.threads));
+    std::size_t parts = options.chunks > 0 ? std::size_t(options.chunks) : threads;
     parts = std::max<std::size_t>(1, std::min(parts, size / std::max<std::size_t>(1, options.min_chunk_bytes)));
     const std::vector<std::size_t> bounds = obj::chunk_bounds(text, size, parts);
     std::vector<obj::Chunk> chunks(bounds.size() - 1);
     std::vector<std::exception_ptr> errors(chunks.size());
-    auto work = [&](std::size_t i) {
-        try {
-            PageRelease release{text + bounds[i]};
-            obj::parse_chunk(text + bounds[i], bounds[i + 1] - bounds[i], chunks[i], mapped ? release_pages : nullptr,
-                             &release);
-        } catch (...) {
-            errors[i] = std::current_exception();
+    const std::size_t workers = std::min(threads, chunks.size());
+    auto work = [&](std::size_t worker) {
+        for (std::size_t i = worker; i < chunks.size(); i += workers) {
+            try {
+                PageRelease release{text + bounds[i]};
+                obj::parse_chunk(text + bounds[i], bounds[i + 1] - bounds[i], chunks[i],
+                                 mapped ? release_pages : nullptr, &release);
+            } catch (...) {
+                errors[i] = std::current_exception();
+            }
         }
     };
     std::vector<std::thread> pool;
-    for (std::size_t i = 1; i < chunks.size(); ++i) pool.emplace_back(work, i);
+    for (std::size_t w = 1; w < workers; ++w) pool.emplace_back(work, w);
     work(0);
     for (auto& t : pool) t.join();
     for (auto& e : errors)

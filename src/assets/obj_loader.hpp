@@ -10,9 +10,10 @@ namespace lucerna {
 struct ObjLoadOptions {
     bool compute_tangents = true;  // fill Vertex::tangent (needed for --tangents vertex)
     bool strict = false;           // every warning (not info) becomes a lucerna::Error with the same message
-    MtlColors mtl_colors = MtlColors::Linear;            // how Ka/Kd/Ks are read
-    int threads = 0;                                     // parser threads; 0 = one per core (small files use one)
-    std::size_t min_chunk_bytes = std::size_t(1) << 20;  // smallest text per parser thread (tests use tiny ones)
+    MtlColors mtl_colors = MtlColors::Linear;  // how Ka/Kd/Ks are read
+    int threads = 0;                           // parser threads; 0 = one per core (small files use one)
+    int chunks = 0;  // the text is cut into this many chunks (0: one per thread); extra chunks are parsed in turn
+    std::size_t min_chunk_bytes = std::size_t(1) << 20;  // smallest chunk (tests and the fuzzer use tiny ones)
 };
 
 // Loads an OBJ and its MTL files into one MeshData with triangles grouped by material (one set per material, in order

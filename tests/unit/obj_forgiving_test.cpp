@@ -196,7 +196,8 @@ TEST(ObjForgiving, TinyChunksEqualSerial) {
         "v 1 1 0\nbad 1\nf 1 2 \\\n4\ns off\nusemtl b\nf -1 -2 -3\nf 1 2 3 4\nv 2 x 0\nf -1 1 2";
     ObjLoadOptions one, many;
     one.threads = 1;
-    many.threads = 8;
+    many.threads = 3;
+    many.chunks = 11;
     many.min_chunk_bytes = 1;
     const MeshData a = load(text, {}, one), b = load(text, {}, many);
     EXPECT_EQ(a.indices, b.indices);
