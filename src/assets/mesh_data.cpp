@@ -93,14 +93,17 @@ SumArray zeroed_sums(std::size_t n) {
 // Lengyel: dP/du and dP/dv of every triangle, accumulated for the vertices in [first, last) only. Each vertex sums its
 // triangles in index order whatever the range, so splitting the vertices between threads changes nothing in the
 // result; a triangle whose corners fall in two ranges is computed by both threads.
+template <bool kAllVertices>
 void accumulate_tangents(const MeshData& mesh, std::size_t first, std::size_t last, TangentSums* sums) {
     const std::size_t n = mesh.vertices.size();
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const std::uint32_t idx[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
         if (idx[0] >= n || idx[1] >= n || idx[2] >= n) continue;
-        const bool mine = (idx[0] >= first && idx[0] < last) || (idx[1] >= first && idx[1] < last) ||
-                          (idx[2] >= first && idx[2] < last);
-        if (!mine) continue;
+        if constexpr (!kAllVertices) {
+            const bool mine = (idx[0] >= first && idx[0] < last) || (idx[1] >= first && idx[1] < last) ||
+                              (idx[2] >= first && idx[2] < last);
+            if (!mine) continue;
+        }
         const Vertex& a = mesh.vertices[idx[0]];
         const Vertex& b = mesh.vertices[idx[1]];
         const Vertex& c = mesh.vertices[idx[2]];
@@ -114,7 +117,7 @@ void accumulate_tangents(const MeshData& mesh, std::size_t first, std::size_t la
         const glm::vec3 tdir = (e2 * d1.x - e1 * d2.x) * r;
         if (!std::isfinite(sdir.x + sdir.y + sdir.z + tdir.x + tdir.y + tdir.z)) continue;
         for (std::uint32_t i : idx) {
-            if (i < first || i >= last) continue;
+            if (!kAllVertices && (i < first || i >= last)) continue;
             sums[i].u += sdir;
             sums[i].v += tdir;
         }
@@ -124,7 +127,11 @@ void accumulate_tangents(const MeshData& mesh, std::size_t first, std::size_t la
 void finish_tangents(MeshData& mesh, std::size_t first, std::size_t last, const TangentSums* sums) {
     for (std::size_t i = first; i < last; ++i) {
         Vertex& v = mesh.vertices[i];
-        const glm::vec3 nrm = usable(v.normal) ? glm::normalize(v.normal) : glm::vec3(0, 0, 1);
+        // Loaded and computed normals are unit length already: normalise only those that are not.
+        const float len2 = glm::dot(v.normal, v.normal);
+        const glm::vec3 nrm = std::fabs(len2 - 1.0f) < 1e-6f ? v.normal
+                              : usable(v.normal)             ? glm::normalize(v.normal)
+                                                             : glm::vec3(0, 0, 1);
         // Gram-Schmidt: the part of dP/du perpendicular to the normal.
         glm::vec3 t = sums[i].u - nrm * glm::dot(nrm, sums[i].u);
         float w = 1.0f;
@@ -148,7 +155,10 @@ void compute_tangents(MeshData& mesh, int threads) {
     const SumArray sums = zeroed_sums(n);
     auto work = [&](std::size_t p) {
         const std::size_t first = n * p / parts, last = n * (p + 1) / parts;
-        accumulate_tangents(mesh, first, last, sums.get());
+        if (parts == 1)
+            accumulate_tangents<true>(mesh, first, last, sums.get());
+        else
+            accumulate_tangents<false>(mesh, first, last, sums.get());
         finish_tangents(mesh, first, last, sums.get());
     };
     std::vector<std::thread> pool;

@@ -265,7 +265,7 @@ private:
             note(line, std::string(keyword) + " needs " + std::to_string(required) +
                            (required == 1 ? " number" : " numbers") + ", got " + std::to_string(n) +
                            "; missing values read as 0");
-        dst.insert(dst.end(), v, v + stored);
+        for (int k = 0; k < stored; ++k) dst.push_back(v[k]);
     }
 
     // v, v/vt, v//vn or v/vt/vn at s (1-based or negative: relative to the elements defined so far); s is left after
