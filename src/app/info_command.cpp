@@ -173,7 +173,11 @@ nlohmann::json to_json(const Report& r) {
     }
     j["warnings"] = nlohmann::json::array();
     for (const auto& d : mesh.diagnostics.items())
-        j["warnings"].push_back({{"file", d.file}, {"line", d.line}, {"message", d.message}, {"text", d.text()}});
+        j["warnings"].push_back({{"file", d.file},
+                                 {"line", d.line},
+                                 {"message", d.message},
+                                 {"severity", d.severity == Severity::Info ? "info" : "warning"},
+                                 {"text", d.text()}});
     return j;
 }
 

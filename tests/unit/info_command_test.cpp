@@ -105,6 +105,8 @@ TEST(InfoCommand, SaysWhichMtlColourSpaceWasUsedAndHonoursStrict) {
     ASSERT_EQ(run_info((dir / "m.obj").string(), true, out, err, srgb), 0) << err.str();
     const auto j = nlohmann::json::parse(out.str());
     EXPECT_EQ(j["mtl_colors"], "srgb");
+    ASSERT_GE(j["warnings"].size(), 1u);
+    EXPECT_EQ(j["warnings"][0]["severity"], "warning");
     EXPECT_NEAR(j["materials"][0]["diffuse"][0].get<float>(), 0.214f, 1e-3f);
     std::ostringstream table, err2;
     ASSERT_EQ(run_info((dir / "m.obj").string(), false, table, err2), 0);
