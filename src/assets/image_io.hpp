@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "assets/material.hpp"
 #include "core/diagnostics.hpp"
@@ -15,8 +16,8 @@ namespace lucerna {
 // Returns nullopt and adds a warning naming the file if it is missing or corrupt.
 std::optional<Image> load_image(const std::string& path, Diagnostics& diagnostics);
 
-// Same, from encoded bytes (glTF data URIs and .glb buffer views). `name` stands for the file in warnings; a name
-// ending in .tga turns on the truncated-TGA check.
+// Same, from encoded bytes (glTF data URIs and .glb buffer views, the fuzzer). `name` stands for the file in warnings;
+// a name ending in .tga turns on the truncated-TGA check.
 std::optional<Image> load_image_from_memory(const std::uint8_t* data, std::size_t size, const std::string& name,
                                             Diagnostics& diagnostics);
 

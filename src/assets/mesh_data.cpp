@@ -1,8 +1,14 @@
 // Derived per-vertex data: bounds, smooth normals and tangent frames.
 #include "assets/mesh_data.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <functional>
 #include <limits>
+#include <memory>
+#include <new>
+#include <thread>
 
 namespace lucerna {
 
@@ -65,13 +71,39 @@ void compute_normals(MeshData& mesh, const std::vector<std::uint8_t>& which) {
     }
 }
 
-void compute_tangents(MeshData& mesh) {
+namespace {
+
+// dP/du and dP/dv summed per vertex, side by side (one cache line per vertex touched, not two).
+struct TangentSums {
+    glm::vec3 u, v;
+};
+
+// Zeroed memory from calloc: fresh pages from the kernel are zero already, so large arrays are not cleared twice.
+struct FreeDeleter {
+    void operator()(TangentSums* p) const { std::free(p); }
+};
+using SumArray = std::unique_ptr<TangentSums[], FreeDeleter>;
+
+SumArray zeroed_sums(std::size_t n) {
+    auto* p = static_cast<TangentSums*>(std::calloc(std::max<std::size_t>(n, 1), sizeof(TangentSums)));
+    if (!p) throw std::bad_alloc();
+    return SumArray(p);
+}
+
+// Lengyel: dP/du and dP/dv of every triangle, accumulated for the vertices in [first, last) only. Each vertex sums its
+// triangles in index order whatever the range, so splitting the vertices between threads changes nothing in the
+// result; a triangle whose corners fall in two ranges is computed by both threads.
+template <bool kAllVertices>
+void accumulate_tangents(const MeshData& mesh, std::size_t first, std::size_t last, TangentSums* sums) {
     const std::size_t n = mesh.vertices.size();
-    std::vector<glm::vec3> tan_u(n, glm::vec3(0.0f));  // accumulated dP/du
-    std::vector<glm::vec3> tan_v(n, glm::vec3(0.0f));  // accumulated dP/dv
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const std::uint32_t idx[3] = {mesh.indices[t], mesh.indices[t + 1], mesh.indices[t + 2]};
         if (idx[0] >= n || idx[1] >= n || idx[2] >= n) continue;
+        if constexpr (!kAllVertices) {
+            const bool mine = (idx[0] >= first && idx[0] < last) || (idx[1] >= first && idx[1] < last) ||
+                              (idx[2] >= first && idx[2] < last);
+            if (!mine) continue;
+        }
         const Vertex& a = mesh.vertices[idx[0]];
         const Vertex& b = mesh.vertices[idx[1]];
         const Vertex& c = mesh.vertices[idx[2]];
@@ -79,31 +111,60 @@ void compute_tangents(MeshData& mesh) {
         const glm::vec2 d1 = b.uv - a.uv, d2 = c.uv - a.uv;
         const float det = d1.x * d2.y - d2.x * d1.y;
         if (!std::isfinite(det) || std::fabs(det) < 1e-20f) continue;  // degenerate UVs: no information
-        // Lengyel: solve [e1 e2] = [dP/du dP/dv] * [d1 d2] for the two partial derivatives.
+        // Solve [e1 e2] = [dP/du dP/dv] * [d1 d2] for the two partial derivatives.
         const float r = 1.0f / det;
         const glm::vec3 sdir = (e1 * d2.y - e2 * d1.y) * r;
         const glm::vec3 tdir = (e2 * d1.x - e1 * d2.x) * r;
         if (!std::isfinite(sdir.x + sdir.y + sdir.z + tdir.x + tdir.y + tdir.z)) continue;
         for (std::uint32_t i : idx) {
-            tan_u[i] += sdir;
-            tan_v[i] += tdir;
+            if (!kAllVertices && (i < first || i >= last)) continue;
+            sums[i].u += sdir;
+            sums[i].v += tdir;
         }
     }
-    for (std::size_t i = 0; i < n; ++i) {
+}
+
+void finish_tangents(MeshData& mesh, std::size_t first, std::size_t last, const TangentSums* sums) {
+    for (std::size_t i = first; i < last; ++i) {
         Vertex& v = mesh.vertices[i];
-        const glm::vec3 nrm = usable(v.normal) ? glm::normalize(v.normal) : glm::vec3(0, 0, 1);
+        // Loaded and computed normals are unit length already: normalise only those that are not.
+        const float len2 = glm::dot(v.normal, v.normal);
+        const glm::vec3 nrm = std::fabs(len2 - 1.0f) < 1e-6f ? v.normal
+                              : usable(v.normal)             ? glm::normalize(v.normal)
+                                                             : glm::vec3(0, 0, 1);
         // Gram-Schmidt: the part of dP/du perpendicular to the normal.
-        glm::vec3 t = tan_u[i] - nrm * glm::dot(nrm, tan_u[i]);
+        glm::vec3 t = sums[i].u - nrm * glm::dot(nrm, sums[i].u);
         float w = 1.0f;
         if (usable(t)) {
             t = glm::normalize(t);
             // Mirrored UVs make dP/dv point against cross(N, T): record that as handedness -1.
-            w = glm::dot(glm::cross(nrm, t), tan_v[i]) < 0.0f ? -1.0f : 1.0f;
+            w = glm::dot(glm::cross(nrm, t), sums[i].v) < 0.0f ? -1.0f : 1.0f;
         } else {
             t = any_perpendicular(nrm);
         }
         v.tangent = glm::vec4(t, w);
     }
+}
+
+}  // namespace
+
+void compute_tangents(MeshData& mesh, int threads) {
+    const std::size_t n = mesh.vertices.size();
+    // Threads pay off for large meshes only; each takes a range of vertices (accumulation and Gram-Schmidt).
+    const auto parts = std::size_t(std::clamp<long>(threads, 1, std::max<long>(1, long(mesh.indices.size() / 600000))));
+    const SumArray sums = zeroed_sums(n);
+    auto work = [&](std::size_t p) {
+        const std::size_t first = n * p / parts, last = n * (p + 1) / parts;
+        if (parts == 1)
+            accumulate_tangents<true>(mesh, first, last, sums.get());
+        else
+            accumulate_tangents<false>(mesh, first, last, sums.get());
+        finish_tangents(mesh, first, last, sums.get());
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t p = 1; p < parts; ++p) pool.emplace_back(work, p);
+    work(0);
+    for (auto& t : pool) t.join();
     mesh.has_tangents = true;
 }
 

@@ -15,7 +15,7 @@ std::shared_ptr<const MeshData> AssetCache::model(const std::string& name, MeshD
 std::shared_ptr<const MeshData> AssetCache::model(const std::filesystem::path& path) {
     const std::string key = std::filesystem::absolute(path).lexically_normal().string();
     if (auto it = models_.find(key); it != models_.end()) return it->second;
-    return model(key, load_obj(path));
+    return model(key, load_obj(path, obj_options));
 }
 
 std::shared_ptr<const MeshData> AssetCache::find(const std::string& name) const {

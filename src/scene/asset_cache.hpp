@@ -8,6 +8,7 @@
 
 #include "assets/image_library.hpp"
 #include "assets/mesh_data.hpp"
+#include "assets/obj_loader.hpp"
 #include "scene/scene.hpp"
 
 namespace lucerna {
@@ -24,6 +25,7 @@ public:
     Mesh make_mesh(std::shared_ptr<const MeshData> mesh, Scene& scene);
 
     ImageLibrary images;
+    ObjLoadOptions obj_options;  // how model() loads OBJ files (--strict, --mtl-colors, tangent method)
 
 private:
     std::map<std::string, std::shared_ptr<const MeshData>> models_;

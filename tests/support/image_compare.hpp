@@ -18,8 +18,8 @@ ImageDiff compare_images(const Image& a, const Image& b, int tolerance);
 // What an image holds beyond its most common colour (the background, usually): two blank images compare equal,
 // so every image comparison also checks that there is a picture.
 struct ImageContent {
-    double covered = 0.0;          // fraction of pixels that differ from the most common colour
-    std::size_t distinct = 0;      // distinct RGB values (capped at 4096)
+    double covered = 0.0;      // fraction of pixels that differ from the most common colour
+    std::size_t distinct = 0;  // distinct RGB values (capped at 4096)
     bool blank() const { return covered < 0.01 || distinct < 3; }
 };
 ImageContent image_content(const Image& image);
