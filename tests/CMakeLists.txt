@@ -11,9 +11,9 @@ file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/
 add_library(lucerna_test_support STATIC ${support_sources})
 target_include_directories(lucerna_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(lucerna_test_support PUBLIC lucerna_lib GTest::gtest PkgConfig::STB PRIVATE lucerna_warnings)
-target_compile_definitions(lucerna_test_support PRIVATE LUCERNA_EXE="$<TARGET_FILE:lucerna>")
+target_compile_definitions(lucerna_test_support PRIVATE LUCERNA_EXE="$<TARGET_FILE:lucerna>" LUCERNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(group unit gl assets gl_assets app)
+foreach(group unit gl assets gl_assets app app_assets)
   file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${group}/*.cpp)
   if(NOT sources)
     continue()
@@ -25,7 +25,7 @@ foreach(group unit gl assets gl_assets app)
     tinyobjloader::tinyobjloader)
   target_compile_definitions(lucerna_${group}_tests PRIVATE
     LUCERNA_EXE="$<TARGET_FILE:lucerna>" LUCERNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  if(group STREQUAL "app")
+  if(group MATCHES "^app")
     add_dependencies(lucerna_${group}_tests lucerna)  # these tests run the executable
   endif()
   gtest_discover_tests(lucerna_${group}_tests

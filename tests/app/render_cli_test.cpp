@@ -2,6 +2,10 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
+#include <map>
+
+#include "assets/image_io.hpp"
+#include "support/image_compare.hpp"
 #include "support/test_support.hpp"
 
 namespace lucerna::test {
@@ -27,17 +31,41 @@ TEST(RenderCli, DemoSceneRendersToPng) {
     EXPECT_NE(r.output.find("160x90"), std::string::npos) << r.output;
 }
 
+// Every mode and view renders a picture (not blank), each view of a mode shows something different from the others,
+// and the same view agrees between forward and deferred.
 TEST(RenderCli, EveryModeAndViewRuns) {
     const auto dir = temp_dir("cli_modes");
+    const std::vector<std::string> views = {"final", "albedo", "normal", "specular", "depth", "position", "lightcount"};
+    std::map<std::string, Image> images;
     for (const char* mode : {"forward", "deferred", "scene"})
-        for (const char* view : {"final", "albedo", "normal", "specular", "depth", "position", "lightcount"}) {
+        for (const std::string& view : views) {
             const auto out = dir / (std::string(mode) + "_" + view + ".png");
             const CommandResult r =
-                run_command(lucerna_exe() + " render -q --size 32x32 --lights 8 --debug-gl --mode " + mode +
+                run_command(lucerna_exe() + " render -q --size 64x36 --lights 8 --debug-gl --mode " + mode +
                             " --view " + view + " -o '" + out.string() + "'");
-            EXPECT_EQ(r.exit_code, 0) << mode << " " << view << ": " << r.output;
-            EXPECT_EQ(png_info(out).width, 32);
+            ASSERT_EQ(r.exit_code, 0) << mode << " " << view << ": " << r.output;
+            Diagnostics diagnostics;
+            const auto image = load_image(out.string(), diagnostics);
+            ASSERT_TRUE(image) << out;
+            EXPECT_EQ(image->width, 64);
+            const ImageContent content = image_content(*image);
+            EXPECT_FALSE(content.blank()) << mode << " " << view << ": " << content.covered * 100 << "% covered, "
+                                          << content.distinct << " colours";
+            images[std::string(mode) + " " + view] = *image;
         }
+    for (const char* mode : {"forward", "deferred", "scene"})
+        for (std::size_t a = 0; a < views.size(); ++a)
+            for (std::size_t b = a + 1; b < views.size(); ++b)
+                EXPECT_GT(compare_images(images[std::string(mode) + " " + views[a]],
+                                         images[std::string(mode) + " " + views[b]], 8)
+                              .fraction_over,
+                          0.05)
+                    << mode << ": " << views[a] << " and " << views[b] << " look the same";
+    // Not the position view: it shows fract(world position), and the demo's floor and wall lie exactly on integer
+    // planes, where deferred's reconstructed position (off by ~1e-6) wraps to the other end of the colour ramp.
+    for (const std::string& view : views)
+        if (view != "position")
+            EXPECT_IMAGES_CLOSE("cli_" + view, images["forward " + view], images["deferred " + view], 2, 0.01);
 }
 
 TEST(RenderCli, ObjFileWithOptionsRenders) {

@@ -1,5 +1,6 @@
-// Precision of the G-buffer encodings, measured on a CPU copy of shaders/common/gbuffer.glsl's formulas (the GL
-// parity tests check the shader itself end to end). The numbers are the ones stated in docs/gbuffer.md.
+// Precision of the octahedral normal encoding, measured on a CPU copy of shaders/common/gbuffer.glsl's formulas over
+// 200,000 directions (the numbers stated in docs/gbuffer.md). What the G-buffer really holds is read back from the
+// GPU in tests/gl/gbuffer_readback_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -63,16 +64,6 @@ TEST(GBufferEncoding, AxisNormalsRoundTripExactly) {
     for (glm::dvec3 n : {glm::dvec3(0, 0, 1), glm::dvec3(0, 0, -1), glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0)}) {
         const glm::dvec3 d = decode_normal(quantize(encode_normal(n), 16));
         EXPECT_NEAR(glm::dot(n, d), 1.0, 1e-9);
-    }
-}
-
-TEST(GBufferEncoding, ShininessIn16BitsIsWithinThreeHundredths) {
-    for (double s : {1.0, 8.0, 32.0, 96.078431, 500.0, 2048.0}) {
-        const double q = std::floor(std::clamp(s / 2048.0, 0.0, 1.0) * 65535.0 + 0.5);
-        const double hi = std::floor(q / 256.0), lo = q - hi * 256.0;
-        const double decoded =
-            (std::round(hi / 255.0 * 255.0) * 256.0 + std::round(lo / 255.0 * 255.0)) / 65535.0 * 2048.0;
-        EXPECT_NEAR(decoded, s, 2048.0 / 65535.0 / 2 + 1e-9);
     }
 }
 
