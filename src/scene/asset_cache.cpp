@@ -13,9 +13,17 @@ std::shared_ptr<const MeshData> AssetCache::model(const std::string& name, MeshD
 }
 
 std::shared_ptr<const MeshData> AssetCache::model(const std::filesystem::path& path) {
-    const std::string key = std::filesystem::absolute(path).lexically_normal().string();
+    return model(path, obj_options);
+}
+
+std::shared_ptr<const MeshData> AssetCache::model(const std::filesystem::path& path, const ObjLoadOptions& options) {
+    // The colour space changes the materials, so it is part of the key; the other options only change messages.
+    std::string key = std::filesystem::absolute(path).lexically_normal().string();
+    if (options.mtl_colors == MtlColors::Srgb) key += " (sRGB MTL colours)";
+    if (options.tangent_method == VertexTangents::MikkTSpace) key += " (MikkTSpace)";
     if (auto it = models_.find(key); it != models_.end()) return it->second;
-    return model(key, load_obj(path, obj_options));
+    MeshData mesh = load_obj(path, options);
+    return model(key, std::move(mesh));
 }
 
 std::shared_ptr<const MeshData> AssetCache::find(const std::string& name) const {

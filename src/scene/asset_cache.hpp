@@ -15,8 +15,11 @@ namespace lucerna {
 
 class AssetCache {
 public:
-    // Loads an OBJ (once). Throws lucerna::Error for unusable files; warnings stay in MeshData::diagnostics.
+    // Loads an OBJ (once per file and MTL colour space) with obj_options. Throws lucerna::Error for unusable files;
+    // warnings stay in MeshData::diagnostics.
     std::shared_ptr<const MeshData> model(const std::filesystem::path& path);
+    // Same with other options (a scene file's per-object "mtl_colors").
+    std::shared_ptr<const MeshData> model(const std::filesystem::path& path, const ObjLoadOptions& options);
     // Registers a mesh built in code under a name ("builtin:cube"), replacing an earlier one of that name.
     std::shared_ptr<const MeshData> model(const std::string& name, MeshData mesh);
     // The mesh registered or loaded under `name`, or null.

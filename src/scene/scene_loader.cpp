@@ -113,12 +113,22 @@ SceneObject read_object(const Reader& r, const json& j, const std::string& where
     if (!j.is_object()) r.fail(where, "expected an object");
     r.check_keys(j, where,
                  {"name", "obj", "mesh", "translation", "position", "rotation", "scale", "render_mode", "material",
-                  "materials"});
+                  "materials", "mtl_colors"});
     SceneObject object;
     std::shared_ptr<const MeshData> model;
     if (j.contains("obj")) {
         const std::string path = r.path(j["obj"], where + ".obj");
-        model = assets.model(path);
+        ObjLoadOptions options = assets.obj_options;
+        if (j.contains("mtl_colors")) {
+            const std::string colors = r.string(j["mtl_colors"], where + ".mtl_colors");
+            if (colors == "linear")
+                options.mtl_colors = MtlColors::Linear;
+            else if (colors == "srgb")
+                options.mtl_colors = MtlColors::Srgb;
+            else
+                r.fail(where + ".mtl_colors", "expected \"linear\" or \"srgb\"");
+        }
+        model = assets.model(path, options);
         diagnostics.append(model->diagnostics);
         object.name = std::filesystem::path(path).stem().string();
     } else if (j.contains("mesh")) {

@@ -1,8 +1,8 @@
 // Golden images of scenes our own code makes (the demo): forward, deferred, a debug view, many lights, both tangent
 // methods. The Nanosuit cases are in tests/app_assets (labels app and assets).
-#include <gtest/gtest.h>
-
 #include "support/golden.hpp"
+
+#include <gtest/gtest.h>
 
 namespace lucerna::test {
 namespace {

@@ -1,8 +1,9 @@
 // Golden images of the shared Nanosuit (forward, deferred with lights, a debug view); skipped without the shared
 // assets.
+#include "support/golden.hpp"
+
 #include <gtest/gtest.h>
 
-#include "support/golden.hpp"
 #include "support/test_support.hpp"
 
 namespace lucerna::test {

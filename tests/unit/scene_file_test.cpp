@@ -87,6 +87,19 @@ TEST_F(SceneFile, MissingTextureFallsBackToThePlaceholderWithAWarning) {
     EXPECT_TRUE(scene.diagnostics.contains("no_such_texture.png"));
 }
 
+TEST_F(SceneFile, MtlColoursPerObject) {
+    const auto dir = temp_dir("scene_mtl_colors");
+    write_file(dir / "grey.obj", "mtllib grey.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl grey\nf 1 2 3\n");
+    write_file(dir / "grey.mtl", "newmtl grey\nKd 0.5 0.5 0.5\n");
+    write_file(dir / "s.json", R"({"objects": [{"obj": "grey.obj"}, {"obj": "grey.obj", "mtl_colors": "srgb"}]})");
+    const Scene scene = load_scene(dir / "s.json", assets);
+    ASSERT_EQ(scene.objects.size(), 2u);
+    EXPECT_FLOAT_EQ(scene.material(scene.objects[0], 0).desc.diffuse.r, 0.5f);
+    EXPECT_NEAR(scene.material(scene.objects[1], 0).desc.diffuse.r, 0.214f, 0.001f);  // sRGB 0.5 in linear light
+    write_file(dir / "bad.json", R"({"objects": [{"obj": "grey.obj", "mtl_colors": "cmyk"}]})");
+    EXPECT_THROW(load_scene(dir / "bad.json", assets), Error);
+}
+
 TEST_F(SceneFile, ErrorsNameTheFileAndThePlace) {
     EXPECT_THROW(load("no_objects", R"({"objects": []})"), Error);
     auto message = [this](const std::string& name, const std::string& json) -> std::string {

@@ -40,6 +40,18 @@ void scene_section(UiContext& ui, UiRequests& requests) {
         requests.open_path.clear();
     }
     ImGui::TextColored(kDimColor, "or drop a file onto the window");
+    // How OBJ files' MTL colours are read: reloading the scene is what changes them.
+    int colors = int(ui.mtl_colors);
+    ImGui::TextUnformatted("MTL colours");
+    ImGui::SameLine();
+    bool changed = ImGui::RadioButton("linear", &colors, int(MtlColors::Linear));
+    ImGui::SameLine();
+    changed |= ImGui::RadioButton("sRGB (three.js)", &colors, int(MtlColors::Srgb));
+    if (changed && colors != int(ui.mtl_colors)) {
+        requests.open = true;
+        requests.open_path = ui.scene_source;
+        requests.mtl_colors = MtlColors(colors);
+    }
     if (!ui.status.error.empty()) {
         ImGui::PushTextWrapPos(0.0f);
         ImGui::TextColored(kErrorColor, "%s", ui.status.error.c_str());

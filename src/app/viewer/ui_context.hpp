@@ -3,6 +3,7 @@
 // place; anything that must wait for the frame to end (loading a file, saving a screenshot) comes back as a request.
 #include <imgui.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "app/viewer/shader_watcher.hpp"
 #include "app/viewer/thumbnails.hpp"
 #include "app/viewer/viewer_state.hpp"
+#include "assets/mtl_parser.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 
@@ -38,7 +40,8 @@ struct UiContext {
     Thumbnails& thumbnails;
     StatusLine& status;
     PanelMemory& memory;
-    bool relayout;  // first frame or the window changed size: panels go back to their places along the edges
+    bool relayout;         // first frame or the window changed size: panels go back to their places along the edges
+    MtlColors mtl_colors;  // how the open scene's MTL colours were read
 };
 
 // The condition for SetNextWindowPos/Size: forced on relayout, else only the first time (the user may move them).
@@ -48,7 +51,8 @@ inline ImGuiCond layout_condition(const UiContext& ui) {
 
 struct UiRequests {
     bool open = false;
-    std::string open_path;  // "" = the built-in demo
+    std::string open_path;                // "" = the built-in demo
+    std::optional<MtlColors> mtl_colors;  // reopen with MTL colours read this way
     bool screenshot = false;
     bool screenshot_with_ui = false;
 };

@@ -197,8 +197,9 @@ void ViewerApp::frame(bool last) {
             imgui_.begin_frame();
             const bool relayout = width != laid_out_for_.x || height != laid_out_for_.y;
             laid_out_for_ = {width, height};
-            UiContext ui{state_,          scene_,      scene_source_, camera_,       renderer_, history_,
-                         shader_watcher_, thumbnails_, status_,       panel_memory_, relayout};
+            UiContext ui{state_,    scene_,        scene_source_,   camera_,
+                         renderer_, history_,      shader_watcher_, thumbnails_,
+                         status_,   panel_memory_, relayout,        assets_.obj_options.mtl_colors};
             requests = draw_main_panel(ui);
             draw_stats_panel(ui);
             draw_material_panel(ui);
@@ -214,6 +215,7 @@ void ViewerApp::frame(bool last) {
     }
     history_.add(frame_ms, cpu.ms());
     window_.swap();
+    if (requests.mtl_colors) assets_.obj_options.mtl_colors = *requests.mtl_colors;
     if (requests.open) open_scene(requests.open_path);
 }
 
