@@ -4,13 +4,16 @@
 
 namespace lucerna {
 
-void ForwardPass::execute(FrameContext& frame) {
-    const auto& items = frame.lists.forward_opaque;
+void draw_forward(FrameContext& frame, const std::vector<DrawItem>& items, const gl::PipelineState& state) {
     if (items.empty()) return;
     frame.target.bind();
-    gl::apply(kState);
+    gl::apply(state);
     const gl::Program& program = frame.use_program({"mesh.vert", "forward.frag", {}});
     draw_items(program, items, frame);
+}
+
+void ForwardPass::execute(FrameContext& frame) {
+    draw_forward(frame, frame.lists.forward_opaque, kState);
 }
 
 }  // namespace lucerna

@@ -1,16 +1,11 @@
 #include "render/passes/transparent_pass.hpp"
 
-#include "render/draw_items.hpp"
+#include "render/passes/forward_pass.hpp"
 
 namespace lucerna {
 
 void TransparentPass::execute(FrameContext& frame) {
-    const auto& items = frame.lists.transparent;
-    if (items.empty()) return;
-    frame.target.bind();
-    gl::apply(kState);
-    const gl::Program& program = frame.use_program({"mesh.vert", "forward.frag", {}});
-    draw_items(program, items, frame);
+    draw_forward(frame, frame.lists.transparent, kState);
 }
 
 }  // namespace lucerna
