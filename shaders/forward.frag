@@ -1,10 +1,14 @@
 // Forward shading: every light in one pass (lights from a storage buffer, any number). With FORWARD_MULTIPASS the
 // classic multi-pass variant: pass 0 shades ambient and directional lights, each later pass one point light,
-// added with blending.
+// added with blending. With LIGHT_GRID (tiled and clustered modes) the point-light loop runs over the lights of the
+// pixel's light-grid cell (common/light_grid.glsl, built by light_cull.comp) instead of every light.
 #include "common/frame.glsl"
 #include "common/material.glsl"
 #include "common/lighting.glsl"
 #include "common/debug_views.glsl"
+#ifdef LIGHT_GRID
+#include "common/light_grid_shading.glsl"
+#endif
 
 in VertexData {
     vec3 world_position;
@@ -27,6 +31,8 @@ void main() {
 #ifdef FORWARD_MULTIPASS
         vec3 c = u_light_index < 0 ? shade_ambient_directional(s, V)
                                    : shade_point_light(s, u_point_lights[u_light_index], V);
+#elif defined(LIGHT_GRID)
+        vec3 c = shade_ambient_directional(s, V) + light_grid_shade(s, V, gl_FragCoord.xy);
 #else
         vec3 c = shade_ambient_directional(s, V);
         for (uint i = 0u; i < u_counts.x; ++i) c += shade_point_light(s, u_point_lights[i], V);
@@ -34,8 +40,16 @@ void main() {
         o_color = vec4(c, s.opacity);
     } else {
         uint count = 0u;
+#ifdef LIGHT_GRID
+        if (view == VIEW_LIGHT_COUNT) count = light_grid_reaching(s, gl_FragCoord.xy);
+        if (view >= VIEW_GRID_LIGHTS) {
+            o_color = vec4(light_grid_view_color(view, s, gl_FragCoord.xy), 1.0);
+            return;
+        }
+#else
         if (view == VIEW_LIGHT_COUNT)
             for (uint i = 0u; i < u_counts.x; ++i) count += point_light_reaches(s, u_point_lights[i]) ? 1u : 0u;
+#endif
         o_color = vec4(debug_view_color(view, s, gl_FragCoord.z, count), 1.0);
     }
 }

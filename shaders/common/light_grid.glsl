@@ -2,14 +2,15 @@
 // the sphere test, computed with the same arithmetic so GPU lists equal the CPU reference's
 // (src/render/light_culling_reference.hpp). Culling passes define LIGHT_GRID_ACCESS as nothing to write the lists;
 // shading passes read them.
+#include "common/bindings.h"
+
 #ifndef LIGHT_GRID_ACCESS
 #define LIGHT_GRID_ACCESS readonly
 #endif
 
-const uint LIGHT_GRID_ALL_LIGHTS = 0xFFFFFFFFu;  // light_grid::kAllLights: the cell loops over every light
-const float LIGHT_GRID_BOUNDS_SLACK = 1e-4;      // light_grid::kBoundsSlack
+const float LIGHT_GRID_BOUNDS_SLACK = 1e-4;  // light_grid::kBoundsSlack
 
-layout(std140, binding = 1) uniform LightGrid {  // LightGridUniforms
+layout(std140, binding = BINDING_LIGHT_GRID) uniform LightGrid {  // LightGridUniforms
     mat4 u_grid_inv_proj;
     uvec4 u_grid_dims;     // tiles_x, tiles_y, slices, tile_size
     vec4 u_grid_depth;     // near, far, slice scale, slice bias
@@ -22,9 +23,9 @@ struct LightGridCell {
     uint count;
 };
 
-layout(std430, binding = 2) LIGHT_GRID_ACCESS buffer LightGridCells { LightGridCell u_grid_cells[]; };
-layout(std430, binding = 3) LIGHT_GRID_ACCESS buffer LightGridIndices { uint u_light_indices[]; };
-layout(std430, binding = 4) LIGHT_GRID_ACCESS buffer LightGridCounters {
+layout(std430, binding = BINDING_LIGHT_GRID_CELLS) LIGHT_GRID_ACCESS buffer LightGridCells { LightGridCell u_grid_cells[]; };
+layout(std430, binding = BINDING_LIGHT_GRID_INDICES) LIGHT_GRID_ACCESS buffer LightGridIndices { uint u_light_indices[]; };
+layout(std430, binding = BINDING_LIGHT_GRID_COUNTERS) LIGHT_GRID_ACCESS buffer LightGridCounters {
     uint u_grid_requested;  // the allocation counter (runs past the capacity: the measured need)
     uint u_grid_overflowed_cells;
     uint u_grid_max_cell_count;

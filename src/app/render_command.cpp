@@ -23,6 +23,8 @@ int run_render(const RenderCommandOptions& options) {
         settings.toggles.tangents = parse_tangents(options.tangents);
     }
     settings.mode = parse_mode(options.mode);
+    settings.culling = parse_culling(options.mode);
+    settings.depth_prepass = options.depth_prepass;
     settings.view = parse_view(options.view);
 
     const auto start = std::chrono::steady_clock::now();
@@ -47,6 +49,11 @@ int run_render(const RenderCommandOptions& options) {
         std::printf("%s: %dx%d, %zu objects, %zu point lights, %d draws, %zu triangles, %.2f s (%s)\n",
                     options.output.c_str(), width, height, scene.objects.size(), scene.point_light_count(),
                     stats.draw_calls, stats.triangles, seconds, context.description().c_str());
+        if (settings.culling != LightCulling::None)
+            std::printf(
+                "light lists: %zu entries of %zu, longest %zu, %zu cells overflowed (all lights), grown %d times\n",
+                stats.light_list_entries, stats.light_list_capacity, stats.light_list_max,
+                stats.light_list_overflowed_cells, stats.light_list_grown);
     }
     if (debug && gl::debug_error_count() > 0) {
         std::fprintf(stderr, "lucerna: %d GL errors (last: %s)\n", gl::debug_error_count(),
@@ -57,7 +64,8 @@ int run_render(const RenderCommandOptions& options) {
 }
 
 void add_scene_options(CLI::App* command, SceneOptions& scene) {
-    command->add_option("scene", scene.scene, "an .obj file or a scene .json (default: the built-in demo scene)");
+    command->add_option("scene", scene.scene,
+                        "an .obj file, a scene .json, or a built-in scene: demo (default) or hall");
     command->add_option("--lights", scene.lights, "add N point lights placed from the seed inside the scene bounds")
         ->check(CLI::Range(0, 1 << 20));
     command->add_option("--seed", scene.seed, "seed for --lights");
@@ -74,10 +82,16 @@ Command add_render_command(CLI::App& app) {
     cmd->add_flag("--no-specular-maps", options->no_specular_maps, "ignore specular maps");
     cmd->add_option("--tangents", options->tangents,
                     "derivative (frame from screen-space derivatives) or vertex (precomputed); default per material");
-    cmd->add_option("--mode", options->mode, "forward, deferred, or scene (each mesh's render_mode)")
+    cmd->add_option("--mode", options->mode,
+                    "forward, deferred, tiled-forward, clustered-forward, tiled-deferred, clustered-deferred, or "
+                    "scene (each mesh's render_mode; scene-tiled, scene-clustered with culled lights)")
         ->capture_default_str();
-    cmd->add_option("--view", options->view, "final, albedo, normal, specular, depth, position or lightcount")
+    cmd->add_option("--view", options->view,
+                    "final, albedo, normal, specular, depth, position, lightcount, or (tiled/clustered modes) "
+                    "gridlights (lights per tile/cluster) or gridslices (cluster depth slices)")
         ->capture_default_str();
+    cmd->add_flag("--depth-prepass", options->depth_prepass,
+                  "forward meshes: depth pre-pass, then shade each pixel once (tiled modes always have one)");
     cmd->add_flag("--debug-gl", options->debug_gl, "GL debug context; fail on any GL error");
     cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
     return {cmd, [options] {

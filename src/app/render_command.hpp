@@ -15,6 +15,7 @@ struct RenderCommandOptions {
     std::string mode = "scene";
     std::string view = "final";
     bool debug_gl = false;
+    bool depth_prepass = false;
     bool quiet = false;
 };
 

@@ -4,14 +4,18 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/paths.hpp"
 #include "scene/demo_scene.hpp"
+#include "scene/hall_setup.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace lucerna {
 
 Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets) {
     register_builtin_textures(assets.images);
-    Scene scene = options.scene.empty() ? make_demo_scene(assets) : load_scene(options.scene, assets);
+    Scene scene = options.scene.empty() || options.scene == "demo" ? make_demo_scene(assets)
+                  : options.scene == "hall"                        ? make_hall(assets, assets_dir())
+                                                                   : load_scene(options.scene, assets);
     add_random_point_lights(scene, options.lights, options.seed);
     return scene;
 }
@@ -36,21 +40,51 @@ TangentMode parse_tangents(const std::string& text) {
     throw Error("--tangents '" + text + "': expected derivative or vertex");
 }
 
+namespace {
+struct ModeName {
+    const char* name;
+    ModeOverride mode;
+    LightCulling culling;
+};
+constexpr ModeName kModes[] = {
+    {"scene", ModeOverride::Scene, LightCulling::None},
+    {"forward", ModeOverride::AllForward, LightCulling::None},
+    {"deferred", ModeOverride::AllDeferred, LightCulling::None},
+    {"tiled-forward", ModeOverride::AllForward, LightCulling::Tiled},
+    {"clustered-forward", ModeOverride::AllForward, LightCulling::Clustered},
+    {"tiled-deferred", ModeOverride::AllDeferred, LightCulling::Tiled},
+    {"clustered-deferred", ModeOverride::AllDeferred, LightCulling::Clustered},
+    {"scene-tiled", ModeOverride::Scene, LightCulling::Tiled},
+    {"scene-clustered", ModeOverride::Scene, LightCulling::Clustered},
+};
+const ModeName& find_mode_name(const std::string& text) {
+    for (const ModeName& m : kModes)
+        if (text == m.name) return m;
+    throw Error("--mode '" + text +
+                "': expected forward, deferred, tiled-forward, clustered-forward, tiled-deferred, clustered-deferred, "
+                "scene, scene-tiled or scene-clustered");
+}
+}  // namespace
+
 ModeOverride parse_mode(const std::string& text) {
-    if (text == "scene") return ModeOverride::Scene;
-    if (text == "forward") return ModeOverride::AllForward;
-    if (text == "deferred") return ModeOverride::AllDeferred;
-    throw Error("--mode '" + text + "': expected forward, deferred or scene");
+    return find_mode_name(text).mode;
+}
+
+LightCulling parse_culling(const std::string& text) {
+    return find_mode_name(text).culling;
 }
 
 ViewMode parse_view(const std::string& text) {
     static const std::pair<const char*, ViewMode> names[] = {
-        {"final", ViewMode::Final},          {"albedo", ViewMode::Albedo}, {"normal", ViewMode::Normal},
-        {"specular", ViewMode::Specular},    {"depth", ViewMode::Depth},   {"position", ViewMode::Position},
-        {"lightcount", ViewMode::LightCount}};
+        {"final", ViewMode::Final},           {"albedo", ViewMode::Albedo},
+        {"normal", ViewMode::Normal},         {"specular", ViewMode::Specular},
+        {"depth", ViewMode::Depth},           {"position", ViewMode::Position},
+        {"lightcount", ViewMode::LightCount}, {"gridlights", ViewMode::GridLights},
+        {"gridslices", ViewMode::GridSlices}};
     for (auto [name, mode] : names)
         if (text == name) return mode;
-    throw Error("--view '" + text + "': expected final, albedo, normal, specular, depth, position or lightcount");
+    throw Error("--view '" + text +
+                "': expected final, albedo, normal, specular, depth, position, lightcount, gridlights or gridslices");
 }
 
 }  // namespace lucerna

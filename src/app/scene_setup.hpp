@@ -10,7 +10,7 @@
 namespace lucerna {
 
 struct SceneOptions {
-    std::string scene;  // .obj or .json; empty = built-in demo
+    std::string scene;  // .obj or .json, or a built-in scene: "demo" (also empty) or "hall"
     int lights = 0;     // extra seeded point lights
     unsigned seed = 1;
     std::string camera = "";  // "" = the scene's camera (or auto), "auto", or "x,y,z:x,y,z"
@@ -24,6 +24,9 @@ std::pair<int, int> parse_size(const std::string& text);
 // Option values shared by render, bench and view.
 TangentMode parse_tangents(const std::string& text);
 ModeOverride parse_mode(const std::string& text);
+// The light culling a mode name selects: "tiled-forward" -> Tiled, "clustered-deferred" -> Clustered, "forward" ->
+// None; "scene-tiled"/"scene-clustered" keep each mesh's own mode with culled lights.
+LightCulling parse_culling(const std::string& text);
 ViewMode parse_view(const std::string& text);
 
 }  // namespace lucerna

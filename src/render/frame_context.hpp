@@ -19,6 +19,8 @@ struct FrameContext {
     GBuffer& gbuffer;
     FrameStats& stats;
     int point_lights = 0;
+    glm::mat4 view{1.0f}, proj{1.0f};  // the camera's (light culling)
+    float near_plane = 0.05f, far_plane = 100.0f;
 
     // Looks a program up (building it on first use), makes it current and counts the change.
     const gl::Program& use_program(const ProgramKey& key) {

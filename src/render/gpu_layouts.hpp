@@ -54,6 +54,8 @@ enum class ViewMode : std::uint32_t {
     Depth = VIEW_DEPTH,
     Position = VIEW_POSITION,
     LightCount = VIEW_LIGHT_COUNT,
+    GridLights = VIEW_GRID_LIGHTS,  // tiled/clustered modes
+    GridSlices = VIEW_GRID_SLICES,
 };
 
 }  // namespace lucerna

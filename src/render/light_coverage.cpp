@@ -46,7 +46,7 @@ SurfaceImage surface_from_depth(const std::vector<float>& depth, int width, int 
     return surface;
 }
 
-LightGrid::LightGrid(std::vector<LightSphere> lights) : lights_(std::move(lights)) {
+LightBuckets::LightBuckets(std::vector<LightSphere> lights) : lights_(std::move(lights)) {
     if (lights_.empty()) {
         start_.assign(2, 0);
         return;
@@ -71,13 +71,13 @@ LightGrid::LightGrid(std::vector<LightSphere> lights) : lights_(std::move(lights
         sorted_[std::size_t(counts[std::size_t(cell_index(cell_of(lights_[i].position)))]++)] = int(i);
 }
 
-glm::ivec3 LightGrid::cell_of(const glm::vec3& p) const {
+glm::ivec3 LightBuckets::cell_of(const glm::vec3& p) const {
     const glm::ivec3 c(glm::floor((p - lo_) / cell_));
     return glm::clamp(c, glm::ivec3(0), dims_ - 1);
 }
 
 template <typename Visit>
-void LightGrid::visit(const glm::vec3& p, Visit&& visit) const {
+void LightBuckets::visit(const glm::vec3& p, Visit&& visit) const {
     if (lights_.empty()) return;
     const glm::ivec3 a = cell_of(p - glm::vec3(max_radius_)), b = cell_of(p + glm::vec3(max_radius_));
     for (int z = a.z; z <= b.z; ++z)
@@ -93,13 +93,13 @@ void LightGrid::visit(const glm::vec3& p, Visit&& visit) const {
             }
 }
 
-int LightGrid::count_at(const glm::vec3& p) const {
+int LightBuckets::count_at(const glm::vec3& p) const {
     int n = 0;
     visit(p, [&](int) { ++n; });
     return n;
 }
 
-void LightGrid::lights_at(const glm::vec3& p, std::vector<int>& out) const {
+void LightBuckets::lights_at(const glm::vec3& p, std::vector<int>& out) const {
     visit(p, [&](int light) { out.push_back(light); });
 }
 
@@ -135,7 +135,7 @@ CoverageStats count_lights(const std::vector<glm::vec3>& positions, const std::v
     CoverageStats stats;
     stats.pixels = positions.size();
     if (positions.empty() || lights.empty()) return stats;
-    const LightGrid grid(lights);
+    const LightBuckets grid(lights);
     const auto [total, most] =
         sum_and_max(positions.size(), [&](std::size_t i) { return grid.count_at(positions[i]); });
     stats.average = double(total) / double(positions.size());
@@ -150,7 +150,7 @@ LightsPerPixel lights_per_pixel(const SurfaceImage& surface, const std::vector<L
     out.counts.assign(surface.positions.size(), 0);
     out.stats.pixels = surface.covered_count();
     if (out.stats.pixels == 0 || lights.empty()) return out;
-    const LightGrid grid(lights);
+    const LightBuckets grid(lights);
     const auto [total, most] = sum_and_max(surface.positions.size(), [&](std::size_t i) {
         return out.counts[i] = surface.covered[i] ? grid.count_at(surface.positions[i]) : 0;
     });
@@ -159,7 +159,7 @@ LightsPerPixel lights_per_pixel(const SurfaceImage& surface, const std::vector<L
     return out;
 }
 
-std::vector<int> lights_reaching_rect(const SurfaceImage& surface, const LightGrid& grid, PixelRect rect) {
+std::vector<int> lights_reaching_rect(const SurfaceImage& surface, const LightBuckets& grid, PixelRect rect) {
     const int x0 = std::max(rect.x, 0), y0 = std::max(rect.y, 0);
     const int x1 = std::min(rect.x + rect.width, surface.width), y1 = std::min(rect.y + rect.height, surface.height);
     std::vector<int> found;

@@ -37,9 +37,9 @@ SurfaceImage surface_from_depth(const std::vector<float>& depth, int width, int 
 
 // Lights bucketed in a uniform grid of cells at least as wide as the largest radius, so a query tests only the
 // cells around it. Huge radii degenerate it towards brute force, which stays exact.
-class LightGrid {
+class LightBuckets {
 public:
-    explicit LightGrid(std::vector<LightSphere> lights);
+    explicit LightBuckets(std::vector<LightSphere> lights);
 
     int count_at(const glm::vec3& p) const;
     // Appends the indices (into the lights given) of every light reaching p, unordered.
@@ -85,6 +85,6 @@ struct PixelRect {
 
 // Every light that reaches at least one covered pixel of the rectangle, as ascending indices into grid.lights():
 // what a tile's or cluster's light list must contain at least (a conservative culler may add more).
-std::vector<int> lights_reaching_rect(const SurfaceImage& surface, const LightGrid& grid, PixelRect rect);
+std::vector<int> lights_reaching_rect(const SurfaceImage& surface, const LightBuckets& grid, PixelRect rect);
 
 }  // namespace lucerna

@@ -4,20 +4,11 @@
 #include <iterator>
 
 #include "core/error.hpp"
+#include "render/light_coverage.hpp"
 
 namespace lucerna {
 
 namespace {
-
-// TODO(merge): use render/light_coverage reconstruct (the bench's visible_positions moves there).
-// World position of pixel (x, y) from its window depth: pixel centre as gl_FragCoord, depth [0, 1] -> NDC [-1, 1],
-// the same arithmetic as reconstruct_position in shaders/common/gbuffer.glsl.
-glm::vec3 reconstruct_world(int x, int y, float depth, int width, int height, const glm::mat4& inv_view_proj) {
-    const glm::vec4 ndc((float(x) + 0.5f) / float(width) * 2.0f - 1.0f, (float(y) + 0.5f) / float(height) * 2.0f - 1.0f,
-                        depth * 2.0f - 1.0f, 1.0f);
-    const glm::vec4 world = inv_view_proj * ndc;
-    return glm::vec3(world) / world.w;
-}
 
 std::vector<glm::vec3> view_centres(const glm::mat4& view, std::span<const CullLight> lights) {
     std::vector<glm::vec3> centres;
@@ -163,7 +154,8 @@ ExactCoverage exact_light_coverage(const LightGrid& grid, const DepthImage& dept
         for (int x = 0; x < depth.width; ++x) {
             const float d = depth.at(x, y);
             if (!(d < 1.0f)) continue;
-            const glm::vec3 p = reconstruct_world(x, y, d, depth.width, depth.height, inv_view_proj);
+            const glm::vec3 p = reconstruct_position(glm::vec2(float(x) + 0.5f, float(y) + 0.5f), d,
+                                                     {depth.width, depth.height}, inv_view_proj);
             const float view_distance = -(view * glm::vec4(p, 1.0f)).z;
             const glm::ivec2 t = grid.tile_of_pixel(x, y);
             const std::size_t tile = grid.tile_index(t.x, t.y);

@@ -14,21 +14,20 @@
 #include <glm/glm.hpp>
 #include <vector>
 
+#include "common/bindings.h"
+
 namespace lucerna {
 
-// Constants that the shared C++/GLSL bindings header will hold (kept together here until it exists).
+// Constants; the ones GLSL needs too come from the shared bindings header (shaders/common/bindings.h).
 namespace light_grid {
-constexpr int kDefaultTileSize = 16;  // pixels; a compute work group of 16x16 covers one tile
-constexpr int kDefaultSlices = 24;    // Doom 2016 uses 24; 16..32 is the usual range
-// Binding points, after gpu_layouts.hpp's kFrameUniformBinding (uniform 0) and kPointLightBinding (storage 1).
-constexpr unsigned kGridUniformBinding = 1;  // uniform block, std140 LightGridUniforms
-constexpr unsigned kCellBinding = 2;         // std430 LightGridCell[cell_count]
-constexpr unsigned kIndexBinding = 3;        // std430 uint[index_capacity]
-constexpr unsigned kCounterBinding = 4;      // std430 LightGridCounters
-constexpr unsigned kTileDepthBinding = 5;    // std430 vec2[tile_count]: view-distance min/max, min > max if empty
-// A cell whose list did not fit the index buffer gets this offset: its pixels loop over every light (correct,
-// slower), and the pass counts it. No light is ever dropped.
-constexpr std::uint32_t kAllLights = 0xFFFFFFFFu;
+constexpr int kDefaultTileSize = LIGHT_GRID_TILE_SIZE;
+constexpr int kDefaultSlices = LIGHT_GRID_SLICES;
+constexpr unsigned kGridUniformBinding = BINDING_LIGHT_GRID;       // uniform block, std140 LightGridUniforms
+constexpr unsigned kCellBinding = BINDING_LIGHT_GRID_CELLS;        // std430 LightGridCell[cell_count]
+constexpr unsigned kIndexBinding = BINDING_LIGHT_GRID_INDICES;     // std430 uint[index_capacity]
+constexpr unsigned kCounterBinding = BINDING_LIGHT_GRID_COUNTERS;  // std430 LightGridCounters
+constexpr unsigned kTileDepthBinding = BINDING_TILE_DEPTH;  // std430 vec2[tile_count]: min/max, min > max if empty
+constexpr std::uint32_t kAllLights = LIGHT_GRID_ALL_LIGHTS;
 // First allocation: this many list entries per cell on average (grown from the measured need afterwards).
 constexpr std::uint32_t kInitialEntriesPerCell = 32;
 // Never allocate more list entries than this (256 MiB of indices); beyond it cells fall back to kAllLights.

@@ -1,6 +1,7 @@
 #pragma once
 // How to render a frame (command line, viewer, benchmark) and what the frame cost in draws and state changes.
 #include <cstddef>
+#include <cstdint>
 #include <glm/glm.hpp>
 
 #include "render/gpu_layouts.hpp"
@@ -20,6 +21,10 @@ struct MaterialToggles {
 
 enum class ModeOverride { Scene, AllForward, AllDeferred };
 
+// Point-light culling (docs/light-culling.md): every light per pixel, the lights of the pixel's screen tile (depth
+// range from a depth pre-pass or the G-buffer), or those of its cluster (tile x depth slice, no pre-pass needed).
+enum class LightCulling { None, Tiled, Clustered };
+
 struct RenderSettings {
     MaterialToggles toggles;
     ModeOverride mode = ModeOverride::Scene;
@@ -28,6 +33,13 @@ struct RenderSettings {
     // Forward meshes with one additive pass per point light (the classic forward renderer) instead of all lights in
     // one shader. For benchmarks: it gives the same image, slower.
     bool forward_multipass = false;
+    LightCulling culling = LightCulling::None;
+    // Forward meshes write depth first, then shade with depth test LEQUAL: each pixel is shaded once (tiled culling
+    // always has it, for the tile depth ranges).
+    bool depth_prepass = false;
+    // Tests: at most this many light-list entries (0: no limit but light_grid::kMaxIndexCapacity), so that the
+    // overflow fallback is exercised.
+    std::uint32_t light_list_limit = 0;
 };
 
 struct FrameStats {
@@ -35,6 +47,13 @@ struct FrameStats {
     int material_changes = 0;
     int program_changes = 0;
     std::size_t triangles = 0;
+    // Light culling: list entries written and their capacity, cells whose list did not fit (they loop over every
+    // light: correct, slower), the longest list, and how often this frame grew the lists and culled again.
+    std::size_t light_list_entries = 0;
+    std::size_t light_list_capacity = 0;
+    std::size_t light_list_overflowed_cells = 0;
+    std::size_t light_list_max = 0;
+    int light_list_grown = 0;
     void reset() { *this = FrameStats{}; }
 };
 

@@ -12,11 +12,13 @@ void Renderer::resize(int width, int height) {
     gbuffer_.resize(width, height, target_.framebuffer().depth());
 }
 
-std::array<RenderPass*, 5> Renderer::frame_passes(const RenderSettings& settings) {
+std::array<RenderPass*, 7> Renderer::frame_passes(const RenderSettings& settings) {
     RenderPass* forward = settings.forward_multipass ? static_cast<RenderPass*>(&multipass_forward_pass_)
                                                      : static_cast<RenderPass*>(&forward_pass_);
     // Deferred meshes first: they fill the depth buffer that forward and transparent meshes then test against.
-    return {&gbuffer_pass_, &light_volume_pass_, &compose_pass_, forward, &transparent_pass_};
+    // The depth pre-pass and light culling (when asked for) follow: tiled culling reads the whole opaque depth.
+    return {&gbuffer_pass_, &depth_prepass_, &light_cull_pass_, &light_volume_pass_,
+            &compose_pass_, forward,         &transparent_pass_};
 }
 
 FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const {
@@ -75,7 +77,11 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
                        .target = target_,
                        .gbuffer = gbuffer_,
                        .stats = stats_,
-                       .point_lights = int(light_scratch_.size())};
+                       .point_lights = int(light_scratch_.size()),
+                       .view = camera.view(),
+                       .proj = camera.projection(float(target_.width()) / float(std::max(target_.height(), 1))),
+                       .near_plane = camera.near_plane,
+                       .far_plane = camera.far_plane};
     for (RenderPass* pass : frame_passes(settings)) {
         if (!pass->runs(frame)) continue;
         timer_.begin(pass->name());

@@ -12,8 +12,10 @@
 #include "render/gbuffer.hpp"
 #include "render/gpu_timer.hpp"
 #include "render/passes/compose_pass.hpp"
+#include "render/passes/depth_prepass.hpp"
 #include "render/passes/forward_pass.hpp"
 #include "render/passes/gbuffer_pass.hpp"
+#include "render/passes/light_cull_pass.hpp"
 #include "render/passes/light_volume_pass.hpp"
 #include "render/passes/multipass_forward_pass.hpp"
 #include "render/passes/transparent_pass.hpp"
@@ -33,10 +35,14 @@ public:
     void resize(int width, int height);
     void render(const Scene& scene, const Camera& camera, const RenderSettings& settings);
     Image read_color() const { return target_.read_color(); }
+    // Fragments rasterised by every mesh with no depth test (render/depth_complexity.cpp); divided by the covered
+    // pixels it is the scene's depth complexity. Leaves the target's colour and depth alone.
+    std::uint64_t count_fragments(const Scene& scene, const Camera& camera);
 
     const RenderTarget& target() const { return target_; }
     const GBuffer& gbuffer() const { return gbuffer_; }
     const FrameStats& stats() const { return stats_; }
+    const LightCullPass& light_cull_pass() const { return light_cull_pass_; }
     GpuTimer& timer() { return timer_; }
     ShaderLibrary& shaders() { return shaders_; }
     SceneResources& resources() { return resources_; }
@@ -45,7 +51,7 @@ public:
 
 private:
     // The passes of a frame, in order.
-    std::array<RenderPass*, 5> frame_passes(const RenderSettings& settings);
+    std::array<RenderPass*, 7> frame_passes(const RenderSettings& settings);
     FrameUniforms frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const;
     void upload_lights(const Scene& scene);
     void clear(const RenderSettings& settings);
@@ -61,6 +67,8 @@ private:
     DrawLists lists_;  // reused every frame
 
     GBufferPass gbuffer_pass_;
+    DepthPrepass depth_prepass_;
+    LightCullPass light_cull_pass_;
     LightVolumePass light_volume_pass_;
     ComposePass compose_pass_;
     ForwardPass forward_pass_;

@@ -2,8 +2,9 @@
 // light_grid.glsl test and packs its list with the overflow policy of src/render/light_grid.hpp. The real culling
 // passes (work groups per tile, shared memory) come with the culled render modes; this checks the GLSL mirror.
 layout(local_size_x = 64) in;
+#include "common/bindings.h"
 struct PointLight { vec4 position_radius; vec4 color; };
-layout(std430, binding = 1) readonly buffer PointLights { PointLight u_point_lights[]; };
+layout(std430, binding = BINDING_POINT_LIGHTS) readonly buffer PointLights { PointLight u_point_lights[]; };
 #include "common/light_grid.glsl"
 uniform mat4 u_view;
 uniform uint u_light_count;

@@ -45,7 +45,7 @@ protected:
         gl::Buffer indices(std::size_t(capacity) * 4, nullptr, GL_DYNAMIC_STORAGE_BIT, "indices");
         gl::Buffer counters(sizeof zero, &zero, GL_DYNAMIC_STORAGE_BIT, "counters");
         glBindBufferBase(GL_UNIFORM_BUFFER, light_grid::kGridUniformBinding, ubo.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, light_buffer.id());
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BINDING_POINT_LIGHTS, light_buffer.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kCellBinding, cells.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kIndexBinding, indices.id());
         glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kCounterBinding, counters.id());

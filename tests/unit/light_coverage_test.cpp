@@ -96,7 +96,7 @@ TEST(LightCoverage, SurfaceFromDepthKeepsCoverageAndRebuildsThePlane) {
 
 TEST(LightCoverage, GridEqualsBruteForceForEveryRadius) {
     const std::vector<LightSphere> lights = random_lights(7, 300);
-    const LightGrid grid(lights);
+    const LightBuckets grid(lights);
     std::mt19937 rng(11);
     std::uniform_real_distribution<float> pos(-6.0f, 6.0f);  // also outside the lights' bounds
     for (int i = 0; i < 2000; ++i) {
@@ -111,11 +111,11 @@ TEST(LightCoverage, GridEqualsBruteForceForEveryRadius) {
 }
 
 TEST(LightCoverage, DistanceEqualToTheRadiusDoesNotReach) {
-    const LightGrid grid({{{0, 0, 0}, 2.0f}, {{10, 0, 0}, 1.0f}});
+    const LightBuckets grid({{{0, 0, 0}, 2.0f}, {{10, 0, 0}, 1.0f}});
     EXPECT_EQ(grid.count_at({2.0f, 0, 0}), 0);  // as the shaders' cut-off: distance < radius
     EXPECT_EQ(grid.count_at({1.999f, 0, 0}), 1);
     EXPECT_EQ(grid.count_at({9.5f, 0, 0}), 1);
-    EXPECT_EQ(LightGrid({}).count_at({0, 0, 0}), 0);
+    EXPECT_EQ(LightBuckets({}).count_at({0, 0, 0}), 0);
 }
 
 TEST(LightCoverage, LightsPerPixelCountsEveryCoveredPixelExactly) {
@@ -164,7 +164,7 @@ TEST(LightCoverage, RectangleGetsTheUnionOfItsPixelsLights) {
     const glm::mat4 vp = view_proj();
     const SurfaceImage surface = surface_from_depth(plane_depth(vp), kWidth, kHeight, glm::inverse(vp));
     const std::vector<LightSphere> lights = random_lights(5, 200);
-    const LightGrid grid(lights);
+    const LightBuckets grid(lights);
     const int tile = 16;
     std::set<int> all;
     for (int ty = 0; ty < kHeight; ty += tile)

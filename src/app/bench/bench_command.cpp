@@ -88,7 +88,8 @@ int run_bench(CLI::App& cmd, bench::BenchOptions options) {
 Command add_bench_command(CLI::App& app) {
     auto options = std::make_shared<bench::BenchOptions>();
     auto* cmd = app.add_subcommand("bench", "time forward, multi-pass forward and deferred shading side by side");
-    cmd->add_option("scene", options->scene, "an .obj file or a scene .json (default: the built-in demo scene)");
+    cmd->add_option("scene", options->scene,
+                    "an .obj file, a scene .json, or a built-in scene: demo (default) or hall");
     cmd->add_option("--lights", options->lights,
                     "point light counts, comma-separated (they replace the scene's; 0: the floor, no point lights)")
         ->delimiter(',')

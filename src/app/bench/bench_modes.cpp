@@ -36,6 +36,47 @@ const std::vector<ModeSpec>& all_modes() {
          {2, 0.001, "8-bit G-buffer, float32 light sum: <= 2/255 on all but 0.1% of pixels"},
          0,
          0x2ca02c},
+        // Culled modes (docs/light-culling.md): the same shading over each pixel's tile or cluster list.
+        {"tiled-forward",
+         "Forward+: depth pre-pass, per-tile light lists (compute), forward shading over the tile's lights",
+         [](RenderSettings& s) {
+             s.mode = ModeOverride::AllForward;
+             s.forward_multipass = false;
+             s.culling = LightCulling::Tiled;
+         },
+         {2, 0.001, "the same lights in another order (float sums): <= 2/255 on all but 0.1% of pixels"},
+         0,
+         0x9467bd},
+        {"clustered-forward",
+         "per-cluster light lists (compute, no pre-pass), forward shading over the cluster's lights",
+         [](RenderSettings& s) {
+             s.mode = ModeOverride::AllForward;
+             s.forward_multipass = false;
+             s.culling = LightCulling::Clustered;
+         },
+         {2, 0.001, "the same lights in another order (float sums): <= 2/255 on all but 0.1% of pixels"},
+         0,
+         0x8c564b},
+        {"tiled-deferred",
+         "G-buffer, per-tile light lists from its depth, one full-screen pass over the tile's lights",
+         [](RenderSettings& s) {
+             s.mode = ModeOverride::AllDeferred;
+             s.forward_multipass = false;
+             s.culling = LightCulling::Tiled;
+         },
+         {2, 0.001, "8-bit G-buffer as deferred: <= 2/255 on all but 0.1% of pixels"},
+         0,
+         0xe377c2},
+        {"clustered-deferred",
+         "G-buffer, per-cluster light lists, one full-screen pass over the cluster's lights",
+         [](RenderSettings& s) {
+             s.mode = ModeOverride::AllDeferred;
+             s.forward_multipass = false;
+             s.culling = LightCulling::Clustered;
+         },
+         {2, 0.001, "8-bit G-buffer as deferred: <= 2/255 on all but 0.1% of pixels"},
+         0,
+         0x17becf},
     };
     return modes;
 }

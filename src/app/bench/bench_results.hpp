@@ -46,6 +46,7 @@ struct SceneInfo {
     std::size_t objects = 0;
     std::size_t triangles = 0;
     float bounds_radius = 0;
+    double depth_complexity = 0;  // fragments of every mesh (no depth test) per covered pixel
 };
 
 struct BenchReport {

@@ -107,6 +107,8 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     const glm::mat4 inv_view_proj = glm::inverse(camera.projection(aspect) * camera.view());
     const std::vector<glm::vec3> positions =
         surface_from_depth(read_depth(renderer), config.width, config.height, inv_view_proj).covered_positions();
+    if (!positions.empty())
+        report.scene.depth_complexity = double(renderer.count_fragments(scene, camera)) / double(positions.size());
 
     long steps = 0;
     for (int n : config.lights)

@@ -55,6 +55,7 @@ std::string to_json(const BenchReport& report) {
                       {"scene_path", report.scene.path},
                       {"objects", report.scene.objects},
                       {"triangles", report.scene.triangles},
+                      {"depth_complexity", report.scene.depth_complexity},
                       {"bounds_radius", report.scene.bounds_radius},
                       {"width", c.width},
                       {"height", c.height},

@@ -47,6 +47,7 @@ BenchReport report_from_json(const std::string& path) {
         report.scene.path = config.scene;
         report.scene.objects = c.value("objects", std::size_t(0));
         report.scene.triangles = c.value("triangles", std::size_t(0));
+        report.scene.depth_complexity = c.value("depth_complexity", 0.0);
         report.scene.bounds_radius = c.value("bounds_radius", 0.0f);
         config.width = c.at("width").get<int>();
         config.height = c.at("height").get<int>();

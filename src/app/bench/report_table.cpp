@@ -115,6 +115,9 @@ std::string format_header(const BenchReport& report) {
     if (!report.light_sets.empty())
         out += format("Covered pixels: %.1f%% (lights per pixel are averaged over them)\n",
                       100.0 * report.light_sets.front().covered_fraction);
+    if (report.scene.depth_complexity > 0)
+        out += format("Depth complexity: %.2f fragments per covered pixel (every mesh, no depth test)\n",
+                      report.scene.depth_complexity);
     out += "Command: " + report.command_line + "\n";
     return out;
 }

@@ -81,7 +81,13 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
     static const char* modes[] = {"per mesh (scene)", "all forward", "all deferred"};
     int mode = int(s.mode);
     if (ImGui::Combo("mode", &mode, modes, IM_ARRAYSIZE(modes))) s.mode = ModeOverride(mode);
-    static const char* views[] = {"final", "albedo", "normal", "specular", "depth", "position", "light count"};
+    static const char* cullings[] = {"every light", "tiled", "clustered"};  // LightCulling
+    int culling = int(s.culling);
+    if (ImGui::Combo("light culling", &culling, cullings, IM_ARRAYSIZE(cullings))) s.culling = LightCulling(culling);
+    ImGui::Checkbox("depth pre-pass", &s.depth_prepass);
+    static const char* views[] = {"final",         "albedo",   "normal",      "specular",
+                                  "depth",         "position", "light count", "lights per tile/cluster",
+                                  "cluster slices"};
     int view = int(s.view);
     if (ImGui::Combo("view", &view, views, IM_ARRAYSIZE(views))) s.view = ViewMode(view);
     ImGui::Checkbox("diffuse maps", &s.toggles.diffuse_maps);

@@ -27,6 +27,7 @@ int run_view(ViewCommandOptions& options) {
     std::tie(options.viewer.width, options.viewer.height) = parse_size(options.size);
     viewer::ViewerState state;
     state.settings.mode = parse_mode(options.mode);
+    state.settings.culling = parse_culling(options.mode);
     state.settings.view = parse_view(options.view);
     state.show_ui = options.viewer.frames == 0 || options.show_ui;  // scripted runs draw the bare scene by default
     for (const auto& set : options.sets) viewer::apply_setting(state, set);

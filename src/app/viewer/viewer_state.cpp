@@ -39,9 +39,10 @@ void apply_setting(ViewerState& state, const std::string& key_value) {
         toggles.specular_maps = parse_on_off(key, value);
     else if (key == "diffuse_maps")
         toggles.diffuse_maps = parse_on_off(key, value);
-    else if (key == "mode")
+    else if (key == "mode") {
         state.settings.mode = parse_mode(value);
-    else if (key == "view")
+        state.settings.culling = parse_culling(value);
+    } else if (key == "view")
         state.settings.view = parse_view(value);
     else if (key == "tangents") {
         toggles.override_tangents = value != "material";

@@ -17,7 +17,10 @@ public:
                                               .cull = gl::Cull::Front};
 
     const char* name() const override { return "lights"; }
-    bool runs(const FrameContext& frame) const override { return !frame.lists.deferred_opaque.empty(); }
+    // Tiled and clustered deferred light the G-buffer in the compose pass from the light lists instead.
+    bool runs(const FrameContext& frame) const override {
+        return !frame.lists.deferred_opaque.empty() && frame.settings.culling == LightCulling::None;
+    }
     void execute(FrameContext& frame) override;
 
 private:

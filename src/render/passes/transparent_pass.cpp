@@ -1,6 +1,7 @@
 #include "render/passes/transparent_pass.hpp"
 
 #include "render/draw_items.hpp"
+#include "render/passes/light_grid_defines.hpp"
 
 namespace lucerna {
 
@@ -9,7 +10,8 @@ void TransparentPass::execute(FrameContext& frame) {
     if (items.empty()) return;
     frame.target.bind();
     gl::apply(kState);
-    const gl::Program& program = frame.use_program({"mesh.vert", "forward.frag", {}});
+    const gl::Program& program =
+        frame.use_program({"mesh.vert", "forward.frag", light_grid_defines(frame.settings, false)});
     draw_items(program, items, frame);
 }
 

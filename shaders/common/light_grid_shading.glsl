@@ -1,0 +1,41 @@
+// Shading with the light grid: the point lights of the pixel's cell (its tile, and its depth slice in a cluster
+// grid; a tile grid has one slice) instead of every light. Included by forward.frag and deferred_compose.frag when
+// LIGHT_GRID is defined, after common/lighting.glsl and common/debug_views.glsl.
+#include "common/light_grid.glsl"
+
+uint light_grid_pixel_cell(Surface s, vec2 frag_coord) {
+    float view_distance = -(u_view * vec4(s.position, 1.0)).z;
+    return light_grid_cell(frag_coord, view_distance);
+}
+
+vec3 light_grid_shade(Surface s, vec3 V, vec2 frag_coord) {
+    uint cell = light_grid_pixel_cell(s, frag_coord);
+    uint n = light_grid_count(cell);
+    vec3 c = vec3(0.0);
+    for (uint i = 0u; i < n; ++i) c += shade_point_light(s, u_point_lights[light_grid_light(cell, i)], V);
+    return c;
+}
+
+// The `lightcount` view keeps its meaning: lights of the cell that actually reach the pixel.
+uint light_grid_reaching(Surface s, vec2 frag_coord) {
+    uint cell = light_grid_pixel_cell(s, frag_coord);
+    uint n = light_grid_count(cell), count = 0u;
+    for (uint i = 0u; i < n; ++i) count += point_light_reaches(s, u_point_lights[light_grid_light(cell, i)]) ? 1u : 0u;
+    return count;
+}
+
+// Heat map of list lengths (light_count_color: black 0, blue, green, red at 32+) with a legend bar along the bottom
+// 12 pixels (0..32 lights from left to right, a tick every 8), or the cluster slice in alternating hues.
+vec3 light_grid_view_color(uint view, Surface s, vec2 frag_coord) {
+    if (view == VIEW_GRID_SLICES) {
+        uint slice = light_grid_slice(-(u_view * vec4(s.position, 1.0)).z);
+        vec3 hues[4] = vec3[4](vec3(0.9, 0.3, 0.2), vec3(0.2, 0.7, 0.3), vec3(0.2, 0.4, 0.9), vec3(0.9, 0.8, 0.2));
+        return srgb_to_linear(hues[slice % 4u] * (0.5 + 0.5 * float(slice) / float(max(u_grid_dims.z, 1u))));
+    }
+    if (frag_coord.y < 12.0) {
+        float t = frag_coord.x * u_grid_viewport.z;
+        if (abs(fract(t * 4.0 + 0.5) - 0.5) * u_grid_viewport.x * 0.25 < 1.0) return vec3(1.0);
+        return srgb_to_linear(light_count_color(uint(t * 32.0 + 0.5)));
+    }
+    return srgb_to_linear(light_count_color(light_grid_count(light_grid_pixel_cell(s, frag_coord))));
+}

@@ -1,0 +1,207 @@
+// Tiled and clustered modes (docs/light-culling.md) against single-pass forward, and the lists the light-cull pass
+// builds against the CPU reference and the exact per-pixel coverage. Tolerance as deferred_parity_test: <= 2/255 on
+// >= 99.9% of pixels. Every compared image is checked not to be blank (two black images are equal too).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "render/light_culling_reference.hpp"
+#include "scene/demo_scene.hpp"
+#include "scene/hall_setup.hpp"
+#include "support/gl_fixture.hpp"
+#include "support/image_compare.hpp"
+
+namespace lucerna::test {
+namespace {
+
+constexpr int kTolerance = 2;
+constexpr double kFraction = 0.001;
+constexpr int kW = 160, kH = 90;
+
+struct CulledMode {
+    const char* name;
+    ModeOverride mode;
+    LightCulling culling;
+};
+constexpr CulledMode kModes[] = {{"tiled-forward", ModeOverride::AllForward, LightCulling::Tiled},
+                                 {"clustered-forward", ModeOverride::AllForward, LightCulling::Clustered},
+                                 {"tiled-deferred", ModeOverride::AllDeferred, LightCulling::Tiled},
+                                 {"clustered-deferred", ModeOverride::AllDeferred, LightCulling::Clustered}};
+
+// Non-background pixels and distinct colours: a picture, not a blank.
+void expect_not_blank(const std::string& name, const Image& image, double min_covered = 0.2) {
+    std::size_t covered = 0;
+    std::set<std::uint32_t> values;
+    const std::size_t n = std::size_t(image.width) * std::size_t(image.height);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint8_t* p = &image.pixels[i * 4];
+        covered += (p[0] | p[1] | p[2]) != 0;
+        if (values.size() < 64) values.insert(std::uint32_t(p[0]) << 16 | std::uint32_t(p[1]) << 8 | p[2]);
+    }
+    EXPECT_GE(double(covered) / double(n), min_covered) << name << ": mostly background";
+    EXPECT_GT(values.size(), 16u) << name << ": too few distinct values";
+}
+
+Scene with_point_lights(Scene scene, int count, unsigned seed) {
+    std::erase_if(scene.lights, [](const Light& l) { return l.type == Light::Type::Point; });
+    add_random_point_lights(scene, count, seed);
+    return scene;
+}
+
+class CulledModes : public GlTest {
+protected:
+    static Image render_as(const Scene& scene, const CulledMode& m, RenderSettings settings = {}) {
+        settings.mode = m.mode;
+        settings.culling = m.culling;
+        return render(scene, scene.camera, settings, kW, kH);
+    }
+    static Image forward(const Scene& scene, RenderSettings settings = {}) {
+        settings.mode = ModeOverride::AllForward;
+        return render(scene, scene.camera, settings, kW, kH);
+    }
+    static void expect_all_modes_match(const std::string& label, const Scene& scene, RenderSettings settings = {},
+                                       double min_covered = 0.2) {
+        const Image reference = forward(scene, settings);
+        expect_not_blank(label + "_forward", reference, min_covered);
+        for (const CulledMode& m : kModes) {
+            const Image image = render_as(scene, m, settings);
+            expect_not_blank(label + "_" + m.name, image, min_covered);
+            EXPECT_IMAGES_CLOSE(label + "_" + m.name, reference, image, kTolerance, kFraction);
+            EXPECT_EQ(renderer().stats().light_list_overflowed_cells, 0u) << label << " " << m.name;
+        }
+    }
+};
+
+TEST_F(CulledModes, DemoAt1_64_1024Lights) {
+    const Scene demo = make_demo_scene(assets());
+    for (int lights : {1, 64, 1024})
+        expect_all_modes_match("demo" + std::to_string(lights), with_point_lights(demo, lights, 3));
+}
+
+TEST_F(CulledModes, HallAt1_64_1024Lights) {
+    const Scene hall = make_hall(assets(), {});
+    for (int lights : {1, 64, 1024})
+        expect_all_modes_match("hall" + std::to_string(lights), with_point_lights(hall, lights, 5));
+}
+
+TEST_F(CulledModes, BothTangentMethods) {
+    const Scene demo = with_point_lights(make_demo_scene(assets()), 64, 9);
+    for (TangentMode t : {TangentMode::Derivative, TangentMode::Vertex}) {
+        RenderSettings settings;
+        settings.toggles.override_tangents = true;
+        settings.toggles.tangents = t;
+        expect_all_modes_match(t == TangentMode::Vertex ? "vertex" : "derivative", demo, settings);
+    }
+}
+
+TEST_F(CulledModes, SharedDebugViewsAgree) {
+    const Scene demo = with_point_lights(make_demo_scene(assets()), 64, 11);
+    for (ViewMode view : {ViewMode::Albedo, ViewMode::Normal, ViewMode::Depth, ViewMode::LightCount}) {
+        RenderSettings settings;
+        settings.view = view;
+        expect_all_modes_match("view" + std::to_string(int(view)), demo, settings);
+    }
+}
+
+// Too small an index buffer: the cells that do not fit loop over every light, and the picture is still right.
+TEST_F(CulledModes, OverflowFallsBackToAllLightsWithTheSamePicture) {
+    const Scene demo = with_point_lights(make_demo_scene(assets()), 256, 13);
+    RenderSettings settings;
+    settings.light_list_limit = 2000;
+    const Image reference = forward(demo);
+    for (const CulledMode& m : kModes) {
+        const Image image = render_as(demo, m, settings);
+        EXPECT_GT(renderer().stats().light_list_overflowed_cells, 0u) << m.name;
+        EXPECT_LE(renderer().stats().light_list_capacity, 2000u) << m.name;
+        expect_not_blank(std::string("overflow_") + m.name, image);
+        EXPECT_IMAGES_CLOSE(std::string("overflow_") + m.name, reference, image, kTolerance, kFraction);
+    }
+}
+
+// Without a limit, a frame whose lists do not fit grows them and culls again: nothing overflows in the end.
+TEST_F(CulledModes, ListsGrowToTheNeed) {
+    const Scene hall = with_point_lights(make_hall(assets(), {}), 1024, 17);
+    for (const CulledMode& m : kModes) {
+        render_as(hall, m);
+        const FrameStats& s = renderer().stats();
+        EXPECT_EQ(s.light_list_overflowed_cells, 0u) << m.name;
+        EXPECT_LE(s.light_list_entries, s.light_list_capacity) << m.name;
+        EXPECT_GT(s.light_list_max, 0u) << m.name;
+    }
+}
+
+// Some meshes forward, some deferred, with culled lights: equals all-forward.
+TEST_F(CulledModes, MixedPerMeshModes) {
+    Scene demo = with_point_lights(make_demo_scene(assets()), 64, 19);
+    for (std::size_t i = 0; i < demo.objects.size(); ++i)
+        demo.objects[i].mesh.render_mode = (i % 2) ? RenderMode::Forward : RenderMode::Deferred;
+    const Image reference = forward(demo);
+    for (LightCulling c : {LightCulling::Tiled, LightCulling::Clustered}) {
+        const Image image = render_as(demo, {"scene", ModeOverride::Scene, c});
+        expect_not_blank("mixed", image);
+        EXPECT_IMAGES_CLOSE(c == LightCulling::Tiled ? "mixed_tiled" : "mixed_clustered", reference, image, kTolerance,
+                            kFraction);
+    }
+}
+
+// A transparent material over culled lighting (transparent surfaces stay forward: cluster lists, or every light in
+// tiled modes, whose tile depth ranges hold only opaque surfaces).
+TEST_F(CulledModes, TransparencyOverCulledLighting) {
+    Scene demo = with_point_lights(make_demo_scene(assets()), 64, 23);
+    demo.material(demo.objects[1], 0).desc.opacity = 0.5f;
+    expect_all_modes_match("transparent", demo);
+}
+
+// Resizing between frames re-sizes the grid: each size matches forward.
+TEST_F(CulledModes, Resizing) {
+    const Scene demo = with_point_lights(make_demo_scene(assets()), 64, 29);
+    for (auto [w, h] : {std::pair{160, 90}, std::pair{203, 117}, std::pair{96, 160}}) {
+        RenderSettings f;
+        f.mode = ModeOverride::AllForward;
+        const Image reference = render(demo, demo.camera, f, w, h);
+        for (const CulledMode& m : kModes) {
+            RenderSettings s;
+            s.mode = m.mode;
+            s.culling = m.culling;
+            const Image image = render(demo, demo.camera, s, w, h);
+            EXPECT_IMAGES_CLOSE(std::string("resize_") + m.name + std::to_string(w), reference, image, kTolerance,
+                                kFraction);
+        }
+    }
+}
+
+// The clustered pass's lists are the CPU reference's, cell by cell (as sets), and cover the exact coverage.
+TEST_F(CulledModes, ClusterListsEqualTheCpuReference) {
+    const Scene hall = with_point_lights(make_hall(assets(), {}), 1024, 31);
+    RenderSettings s;
+    s.mode = ModeOverride::AllForward;
+    s.culling = LightCulling::Clustered;
+    render(hall, hall.camera, s, kW, kH);
+    const LightCullPass& pass = renderer().light_cull_pass();
+    const glm::mat4 proj = hall.camera.projection(float(kW) / float(kH));
+    const LightGrid grid(
+        {.width = kW, .height = kH, .near_plane = hall.camera.near_plane, .far_plane = hall.camera.far_plane}, proj);
+    std::vector<CullLight> lights;
+    for (const Light& l : hall.lights)
+        if (l.type == Light::Type::Point) lights.push_back({l.position, l.radius});
+    const CellLightSets cpu = cull_clusters(grid, hall.camera.view(), lights);
+    LightLists gpu;
+    gpu.cells.resize(grid.cell_count());
+    gpu.indices.resize(pass.index_capacity());
+    glGetNamedBufferSubData(pass.cells().id(), 0, GLsizeiptr(gpu.cells.size() * sizeof(LightGridCell)),
+                            gpu.cells.data());
+    glGetNamedBufferSubData(pass.indices().id(), 0, GLsizeiptr(gpu.indices.size() * 4), gpu.indices.data());
+    const CellLightSets unpacked = gpu.unpack(lights.size());
+    std::size_t differing = 0;
+    for (std::size_t c = 0; c < cpu.size(); ++c) {
+        std::vector<std::uint32_t> l = unpacked[c];
+        std::sort(l.begin(), l.end());
+        differing += l != cpu[c];
+    }
+    EXPECT_EQ(differing, 0u);
+    EXPECT_EQ(pass.counters().overflowed_cells, 0u);
+}
+
+}  // namespace
+}  // namespace lucerna::test
