@@ -1,19 +1,33 @@
-// Light culling (docs/light-culling.md): one 16x16 work group per screen tile. The group first lists the lights
+// Light culling (docs/light-culling.md): one work group per screen tile. The group first lists the lights
 // that touch its tile's frustum in shared memory, then writes the cell lists with the overflow policy of
 // src/render/light_grid.hpp (a cell that does not fit the index buffer loops over every light; counted).
 //   LIGHT_GRID_TILED: the tile's depth range comes from the depth buffer (depth pre-pass or G-buffer); one cell per
 //   tile, none for a tile without covered pixels.
 //   otherwise (clustered): the tile's frustum near..far, then each depth slice's cluster tests the tile's lights.
 // Both use the shared test of common/light_grid.glsl, so the lists equal the CPU reference's.
+#define LIGHT_GRID_ACCESS  // this pass writes the lists
 #include "common/frame.glsl"
 #include "common/light_grid.glsl"
 
-layout(local_size_x = LIGHT_GRID_TILE_SIZE, local_size_y = LIGHT_GRID_TILE_SIZE) in;
+#ifdef LIGHT_GRID_TILED
+layout(local_size_x = LIGHT_GRID_TILE_SIZE, local_size_y = LIGHT_GRID_TILE_SIZE) in;  // one invocation per pixel
 const uint GROUP_SIZE = uint(LIGHT_GRID_TILE_SIZE * LIGHT_GRID_TILE_SIZE);
-const uint SHARED_LIGHTS = 2048u;  // tile pre-list; a tile touched by more lights tests every light per cell
+#else
+// One invocation per depth slice (and 32 to share the tile's pre-cull): fewer idle invocations than 16x16, which
+// matters on CPU drivers.
+#if LIGHT_GRID_SLICES > 32
+#error "light_cull.comp: one invocation per slice needs LIGHT_GRID_SLICES <= 32"
+#endif
+layout(local_size_x = 32) in;
+const uint GROUP_SIZE = 32u;
+#endif
+const uint SHARED_LIGHTS = 1024u;  // tile pre-list; a tile touched by more lights tests every light per cell
 
 shared uint s_count;
 shared uint s_lights[SHARED_LIGHTS];
+#ifndef LIGHT_GRID_TILED
+shared vec4 s_spheres[SHARED_LIGHTS];  // view-space centre and radius of s_lights[k]
+#endif
 #ifdef LIGHT_GRID_TILED
 layout(binding = UNIT_GBUFFER_DEPTH) uniform sampler2D u_depth;
 shared uint s_min_bits, s_max_bits;  // positive floats: their bits order like the values
@@ -82,7 +96,12 @@ void main() {
     for (uint i = local; i < u_counts.x; i += GROUP_SIZE) {
         if (sphere_overlaps_cell(view_centre(i), u_point_lights[i].position_radius.w, tile_bounds)) {
             uint k = atomicAdd(s_count, 1u);
-            if (k < SHARED_LIGHTS) s_lights[k] = i;
+            if (k < SHARED_LIGHTS) {
+                s_lights[k] = i;
+#ifndef LIGHT_GRID_TILED
+                s_spheres[k] = vec4(view_centre(i), u_point_lights[i].position_radius.w);
+#endif
+            }
         }
     }
     barrier();
@@ -104,16 +123,15 @@ void main() {
         uint n = 0u;
         uint candidates = fits ? tile_count : u_counts.x;
         for (uint j = 0u; j < candidates; ++j) {
-            uint i = fits ? s_lights[j] : j;
-            if (sphere_overlaps_cell(view_centre(i), u_point_lights[i].position_radius.w, b)) ++n;
+            vec4 l = fits ? s_spheres[j] : vec4(view_centre(j), u_point_lights[j].position_radius.w);
+            if (sphere_overlaps_cell(l.xyz, l.w, b)) ++n;
         }
         uint offset = reserve(cell, n);
         if (offset != LIGHT_GRID_ALL_LIGHTS) {
             uint k = 0u;
             for (uint j = 0u; j < candidates && k < n; ++j) {
-                uint i = fits ? s_lights[j] : j;
-                if (sphere_overlaps_cell(view_centre(i), u_point_lights[i].position_radius.w, b))
-                    u_light_indices[offset + k++] = i;
+                vec4 l = fits ? s_spheres[j] : vec4(view_centre(j), u_point_lights[j].position_radius.w);
+                if (sphere_overlaps_cell(l.xyz, l.w, b)) u_light_indices[offset + k++] = fits ? s_lights[j] : j;
             }
         }
     }

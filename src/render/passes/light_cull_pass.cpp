@@ -33,8 +33,7 @@ void LightCullPass::dispatch(FrameContext& frame, const LightGrid& grid) {
     counters_.update(0, sizeof zero, &zero);
     const bool tiled = frame.settings.culling == LightCulling::Tiled;
     frame.use_program(ProgramKey::compute_program(
-        "light_cull.comp", tiled ? std::vector<std::string>{"LIGHT_GRID_ACCESS", "LIGHT_GRID_TILED"}
-                                 : std::vector<std::string>{"LIGHT_GRID_ACCESS"}));
+        "light_cull.comp", tiled ? std::vector<std::string>{"LIGHT_GRID_TILED"} : std::vector<std::string>{}));
     if (tiled) glBindTextureUnit(UNIT_GBUFFER_DEPTH, frame.target.framebuffer().depth().id());
     glDispatchCompute(GLuint(grid.tiles_x()), GLuint(grid.tiles_y()), 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
