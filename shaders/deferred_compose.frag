@@ -12,6 +12,8 @@
 
 layout(binding = UNIT_LIGHT_ACCUMULATION) uniform sampler2D u_light_accumulation;
 
+layout(early_fragment_tests) in;  // uncovered pixels fail the depth test before shading (ComposePass::kState)
+
 layout(location = 0) out vec4 o_color;
 
 void main() {

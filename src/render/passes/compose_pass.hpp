@@ -9,7 +9,11 @@ namespace lucerna {
 
 class ComposePass : public RenderPass {
 public:
-    static constexpr gl::PipelineState kState{.depth_test = false, .depth_write = false};
+    // The triangle lies on the far plane (fullscreen.vert): GREATER passes only where deferred geometry wrote depth,
+    // so uncovered pixels are never shaded (a `discard` there saved nothing on llvmpipe). Depth clamp keeps the
+    // triangle from being clipped at the far plane. The depth buffer is sampled too, read-only as in the light pass.
+    static constexpr gl::PipelineState kState{
+        .depth_test = true, .depth_write = false, .depth_func = GL_GREATER, .depth_clamp = true};
 
     const char* name() const override { return "compose"; }
     bool runs(const FrameContext& frame) const override { return !frame.lists.deferred_opaque.empty(); }
