@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <set>
 
 #include "render/light_culling_reference.hpp"
@@ -201,6 +203,77 @@ TEST_F(CulledModes, ClusterListsEqualTheCpuReference) {
     }
     EXPECT_EQ(differing, 0u);
     EXPECT_EQ(pass.counters().overflowed_cells, 0u);
+}
+
+// Lights around the camera: containing the eye, behind it, straddling the near plane, huge and tiny radii.
+void add_lights_around_camera(Scene& scene) {
+    const Camera& c = scene.camera;
+    const glm::vec3 forward = glm::normalize(c.target - c.eye);
+    const float radii[] = {0.005f, 0.05f, 0.3f, 2.0f, 40.0f};
+    for (int i = 0; i < 60; ++i) {
+        const float a = float(i) * 2.399f;
+        const glm::vec3 offset(std::cos(a) * 0.3f, std::sin(a * 0.7f) * 0.3f, std::sin(a) * 0.3f);
+        const float along = float(i % 6) - 2.0f;  // behind the eye to in front of it
+        Light l;
+        l.position = c.eye + forward * (along * 0.5f + c.near_plane) + offset * float(i % 4);
+        l.radius = radii[i % 5];
+        l.color = glm::vec3(0.3f);
+        scene.lights.push_back(l);
+    }
+}
+
+// The lists of the real pass cover every light that reaches a covered pixel of the cell (exact coverage from the
+// depth read back); clustered lists also equal the CPU reference. The surplus is reported.
+TEST_F(CulledModes, ListsAreConservativeAgainstExactCoverage) {
+    Scene hall = with_point_lights(make_hall(assets(), {}), 512, 37);
+    add_lights_around_camera(hall);
+    std::vector<CullLight> lights;
+    for (const Light& l : hall.lights)
+        if (l.type == Light::Type::Point) lights.push_back({l.position, l.radius});
+    const glm::mat4 view = hall.camera.view(), proj = hall.camera.projection(float(kW) / float(kH));
+    const Image reference = forward(hall);
+    for (LightCulling culling : {LightCulling::Tiled, LightCulling::Clustered}) {
+        const bool tiled = culling == LightCulling::Tiled;
+        SCOPED_TRACE(tiled ? "tiled" : "clustered");
+        const Image image = render_as(hall, {"", ModeOverride::AllForward, culling});
+        EXPECT_IMAGES_CLOSE(tiled ? "around_camera_tiled" : "around_camera_clustered", reference, image, kTolerance,
+                            kFraction);
+        DepthImage depth{kW, kH, std::vector<float>(std::size_t(kW) * kH)};
+        glGetTextureImage(renderer().target().framebuffer().depth().id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT,
+                          GLsizei(depth.depth.size() * 4), depth.depth.data());
+        const LightGrid grid({.width = kW,
+                              .height = kH,
+                              .slices = tiled ? 1 : light_grid::kDefaultSlices,
+                              .near_plane = hall.camera.near_plane,
+                              .far_plane = hall.camera.far_plane},
+                             proj);
+        const LightCullPass& pass = renderer().light_cull_pass();
+        LightLists gpu;
+        gpu.cells.resize(grid.cell_count());
+        gpu.indices.resize(pass.index_capacity());
+        glGetNamedBufferSubData(pass.cells().id(), 0, GLsizeiptr(gpu.cells.size() * sizeof(LightGridCell)),
+                                gpu.cells.data());
+        glGetNamedBufferSubData(pass.indices().id(), 0, GLsizeiptr(gpu.indices.size() * 4), gpu.indices.data());
+        CellLightSets lists = gpu.unpack(lights.size());
+        for (auto& l : lists) std::sort(l.begin(), l.end());
+        const ExactCoverage exact = exact_light_coverage(grid, depth, view, proj, lights);
+        const ListComparison cmp = tiled ? compare_light_lists(lists, exact.tiles, &exact.tile_pixels)
+                                         : compare_light_lists(lists, exact.clusters, &exact.cluster_pixels);
+        EXPECT_EQ(cmp.missing, 0u) << "a light that reaches a pixel is missing from its cell's list";
+        EXPECT_GT(cmp.exact, 0u);
+        // Bounded surplus: the loops visit at most 4x the lights that reach the cells (pixel-weighted).
+        EXPECT_LE(cmp.pixel_listed, 4 * cmp.pixel_exact + cmp.pixels);
+        std::printf("[ %s ] lists %zu pairs, exact %zu, extra %zu; per pixel: %.2f listed vs %.2f reaching\n",
+                    tiled ? "tiled" : "clustered", cmp.listed, cmp.exact, cmp.extra,
+                    double(cmp.pixel_listed) / double(std::max<std::uint64_t>(cmp.pixels, 1)),
+                    double(cmp.pixel_exact) / double(std::max<std::uint64_t>(cmp.pixels, 1)));
+        if (!tiled) {
+            const CellLightSets cpu = cull_clusters(grid, view, lights);
+            std::size_t differing = 0;
+            for (std::size_t c = 0; c < cpu.size(); ++c) differing += lists[c] != cpu[c];
+            EXPECT_EQ(differing, 0u);
+        }
+    }
 }
 
 }  // namespace
