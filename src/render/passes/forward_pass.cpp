@@ -1,19 +1,18 @@
 #include "render/passes/forward_pass.hpp"
 
 #include "render/draw_items.hpp"
+#include "render/passes/depth_prepass.hpp"
+#include "render/passes/light_grid_defines.hpp"
 
 namespace lucerna {
 
-void draw_forward(FrameContext& frame, const std::vector<DrawItem>& items, const gl::PipelineState& state) {
+void ForwardPass::execute(FrameContext& frame) {
+    const auto& items = frame.lists.forward_opaque;
     if (items.empty()) return;
     frame.target.bind();
-    gl::apply(state);
-    const gl::Program& program = frame.use_program({"mesh.vert", "forward.frag", {}});
+    gl::apply(DepthPrepass::wanted(frame.settings) ? kAfterPrepassState : kState);
+    const gl::Program& program = frame.use_program({"mesh.vert", "forward.frag", light_grid_defines(frame.settings)});
     draw_items(program, items, frame);
-}
-
-void ForwardPass::execute(FrameContext& frame) {
-    draw_forward(frame, frame.lists.forward_opaque, kState);
 }
 
 }  // namespace lucerna
