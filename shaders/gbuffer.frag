@@ -16,8 +16,13 @@ layout(location = 2) out vec2 o_normal;
 
 void main() {
     Surface s = material_surface(v_in.world_position, v_in.normal, v_in.uv, v_in.tangent, gl_FrontFacing);
-    vec2 shininess = encode_shininess(s.shininess);
-    o_albedo = vec4(s.albedo, shininess.x);
-    o_specular = vec4(s.specular, shininess.y);
+    if (s.model == MODEL_METALLIC_ROUGHNESS) {
+        o_albedo = vec4(s.albedo, 1.0);
+        o_specular = vec4(s.metallic, s.roughness, s.occlusion, 1.0);
+    } else {
+        vec2 shininess = encode_shininess(s.shininess);
+        o_albedo = vec4(s.albedo, shininess.x);
+        o_specular = vec4(s.specular, shininess.y);
+    }
     o_normal = encode_normal(s.normal);
 }

@@ -32,5 +32,9 @@ vec3 debug_view_color(uint view, Surface s, float depth, uint light_count) {
     else if (view == VIEW_DEPTH) c = vec3(linear_depth01(depth));
     else if (view == VIEW_POSITION) c = fract(s.position);
     else if (view == VIEW_LIGHT_COUNT) c = light_count_color(light_count);
+    else if (view == VIEW_BASE_COLOR) return s.albedo;
+    else if (view == VIEW_ROUGHNESS) c = vec3(s.roughness);  // raw value, as the normal view shows it
+    else if (view == VIEW_METALLIC) c = vec3(s.metallic);
+    else if (view == VIEW_OCCLUSION) c = vec3(s.occlusion);
     return srgb_to_linear(c);
 }

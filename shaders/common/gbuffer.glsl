@@ -1,6 +1,8 @@
 // G-buffer layout (16 bytes per pixel, docs/gbuffer.md):
 //   0  SRGB8_ALPHA8   albedo.rgb (sRGB)    | a: shininess, high byte of 16 bits
 //   1  SRGB8_ALPHA8   specular.rgb (sRGB)  | a: shininess, low byte
+//      glTF metallic-roughness surfaces: 0 holds the base colour, 1 metallic, roughness, occlusion, and the
+//      shininess code 65535 (both alpha bytes 255, which Blinn-Phong never writes) marks the model
 //   2  RG16           octahedral normal (world space, 16 bits per component)
 //   depth DEPTH32F    position is reconstructed from it
 #include "common/frame.glsl"
@@ -26,7 +28,8 @@ vec3 decode_normal(vec2 e) {
 
 // Shininess in 16 bits split over two 8-bit alpha channels (0.03 steps up to 2048).
 vec2 encode_shininess(float s) {
-    float q = floor(clamp(s / GBUFFER_MAX_SHININESS, 0.0, 1.0) * 65535.0 + 0.5);
+    // 65535 is the metallic-roughness marker: Blinn-Phong stops one step short of it.
+    float q = min(floor(clamp(s / GBUFFER_MAX_SHININESS, 0.0, 1.0) * 65535.0 + 0.5), 65534.0);
     float hi = floor(q / 256.0);
     return vec2(hi, q - hi * 256.0) / 255.0;
 }
@@ -60,5 +63,17 @@ Surface gbuffer_surface(ivec2 pixel, vec2 frag_coord, float depth) {
     surface.position = reconstruct_position(frag_coord, depth);
     surface.emission = vec3(0.0);
     surface.opacity = 1.0;
+    surface.model = a.a == 1.0 && s.a == 1.0 ? MODEL_METALLIC_ROUGHNESS : MODEL_BLINN_PHONG;
+    if (surface.model == MODEL_METALLIC_ROUGHNESS) {
+        surface.metallic = s.r;
+        surface.roughness = s.g;
+        surface.occlusion = s.b;
+        surface.specular = vec3(0.04);
+        surface.shininess = 1.0;
+    } else {
+        surface.metallic = 0.0;
+        surface.roughness = 0.0;
+        surface.occlusion = 1.0;
+    }
     return surface;
 }

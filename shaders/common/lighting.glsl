@@ -1,5 +1,6 @@
-// Blinn-Phong, in linear colour. The one implementation both forward and deferred paths include.
-// Mirrored on the CPU by tests/support/blinn_phong.hpp for probe-pixel tests.
+// Blinn-Phong and the glTF metallic-roughness BRDF, in linear colour, chosen per surface (Surface::model). The one
+// implementation both forward and deferred paths include. Mirrored on the CPU by tests/support/blinn_phong.hpp and
+// tests/support/gltf_brdf.hpp for probe-pixel tests.
 #include "common/frame.glsl"
 #include "common/surface.glsl"
 
@@ -8,6 +9,36 @@ vec3 blinn_phong(Surface s, vec3 L, vec3 radiance, vec3 V) {
     vec3 H = normalize(L + V);
     float spec = ndl > 0.0 ? pow(max(dot(s.normal, H), 0.0), s.shininess) : 0.0;
     return (s.albedo * ndl + s.specular * spec) * radiance;
+}
+
+const float PI = 3.14159265358979;
+
+// glTF 2.0 specification, appendix B: Cook-Torrance with the GGX distribution, the height-correlated Smith-GGX
+// visibility term, Schlick's Fresnel with F0 = mix(0.04, base, metallic), and Lambert diffuse (1 - F)(1 - metal)
+// base / pi. Roughness is perceptual (alpha = roughness^2).
+vec3 gltf_brdf(Surface s, vec3 L, vec3 radiance, vec3 V) {
+    vec3 N = s.normal;
+    float ndl = dot(N, L);
+    if (ndl <= 0.0) return vec3(0.0);
+    float ndv = max(abs(dot(N, V)), 1e-4);
+    vec3 H = normalize(L + V);
+    float ndh = max(dot(N, H), 0.0);
+    float vdh = max(dot(V, H), 0.0);
+    float alpha = s.roughness * s.roughness;
+    float a2 = max(alpha * alpha, 1e-8);
+    vec3 f0 = mix(vec3(0.04), s.albedo, s.metallic);
+    vec3 F = f0 + (1.0 - f0) * pow(1.0 - vdh, 5.0);
+    float d = ndh * ndh * (a2 - 1.0) + 1.0;
+    float D = a2 / (PI * d * d);
+    float vis_denom = ndl * sqrt(ndv * ndv * (1.0 - a2) + a2) + ndv * sqrt(ndl * ndl * (1.0 - a2) + a2);
+    float Vis = vis_denom > 0.0 ? 0.5 / vis_denom : 0.0;
+    vec3 diffuse = (1.0 - F) * (1.0 - s.metallic) * s.albedo / PI;
+    return (diffuse + F * D * Vis) * radiance * ndl;
+}
+
+vec3 surface_brdf(Surface s, vec3 L, vec3 radiance, vec3 V) {
+    if (s.model == MODEL_METALLIC_ROUGHNESS) return gltf_brdf(s, L, radiance, V);
+    return blinn_phong(s, L, radiance, V);
 }
 
 // Smooth window that reaches exactly zero at the radius, so a light affects only pixels inside its sphere.
@@ -22,15 +53,22 @@ vec3 shade_point_light(Surface s, PointLight light, vec3 V) {
     float d = length(to_light);
     float att = point_attenuation(d, light.position_radius.w);
     if (att <= 0.0) return vec3(0.0);
-    return blinn_phong(s, to_light / max(d, 1e-6), light.color.rgb * att, V);
+    return surface_brdf(s, to_light / max(d, 1e-6), light.color.rgb * att, V);
 }
 
 bool point_light_reaches(Surface s, PointLight light) {
     return distance(light.position_radius.xyz, s.position) < light.position_radius.w;
 }
 
-// Ambient, emission and every directional light.
+// Ambient, emission and every directional light. glTF surfaces: ambient x base colour x occlusion (a constant
+// term; image-based lighting may follow).
 vec3 shade_ambient_directional(Surface s, vec3 V) {
+    if (s.model == MODEL_METALLIC_ROUGHNESS) {
+        vec3 c = u_ambient.rgb * s.albedo * s.occlusion + s.emission;
+        for (uint i = 0u; i < u_counts.y; ++i)
+            c += gltf_brdf(s, normalize(u_dir_direction[i].xyz), u_dir_color[i].rgb, V);
+        return c;
+    }
     vec3 c = u_ambient.rgb * s.albedo + s.emission;
     for (uint i = 0u; i < u_counts.y; ++i) c += blinn_phong(s, normalize(u_dir_direction[i].xyz), u_dir_color[i].rgb, V);
     return c;

@@ -12,6 +12,8 @@ struct MaterialGpu {  // mirrors lucerna::MaterialGpu (src/render/gpu_layouts.hp
     vec4 emission_normal_factor;  // rgb Ke, a normal factor
     vec4 uv_scale_offset;         // xy scale (tiling), zw offset
     uvec4 flags;                  // x MAT_* flags
+    vec4 pbr;                     // glTF: x metallic, y roughness, z occlusion strength, w alpha cutoff (MASK)
+    vec4 uv_rows[2 * UV_SLOTS];   // glTF: per texture slot (UV_SLOT_*) the two rows of its 2x3 UV transform
 };
 
 layout(std140, binding = BINDING_MATERIALS) uniform Materials {
@@ -23,6 +25,9 @@ layout(binding = UNIT_DIFFUSE) uniform sampler2D u_diffuse_map;
 layout(binding = UNIT_NORMAL) uniform sampler2D u_normal_map;
 layout(binding = UNIT_SPECULAR) uniform sampler2D u_specular_map;
 layout(binding = UNIT_ALPHA) uniform sampler2D u_alpha_map;
+layout(binding = UNIT_METALLIC_ROUGHNESS) uniform sampler2D u_metallic_roughness_map;
+layout(binding = UNIT_OCCLUSION) uniform sampler2D u_occlusion_map;
+layout(binding = UNIT_EMISSIVE) uniform sampler2D u_emissive_map;
 
 // Tiling and offset apply to every lookup, the normal map's included.
 vec2 material_uv(MaterialGpu m, vec2 uv) { return uv * m.uv_scale_offset.xy + m.uv_scale_offset.zw; }
@@ -42,6 +47,12 @@ mat3 cotangent_frame(vec3 N, vec3 p, vec2 uv) {
     return mat3(T * invmax, B * invmax, N);
 }
 
+// glTF: each texture slot has its own UV transform (KHR_texture_transform), rows of a 2x3 matrix.
+vec2 slot_uv(MaterialGpu m, int slot, vec2 uv) {
+    vec3 h = vec3(uv, 1.0);
+    return vec2(dot(m.uv_rows[2 * slot].xyz, h), dot(m.uv_rows[2 * slot + 1].xyz, h));
+}
+
 vec3 perturb_normal(MaterialGpu m, vec3 N, vec3 P, vec2 uv, vec4 tangent) {
     vec3 t = texture(u_normal_map, uv).xyz * 2.0 - 1.0;
     if ((m.flags.x & MAT_FLIP_GREEN) != 0u) t.y = -t.y;
@@ -57,9 +68,49 @@ vec3 perturb_normal(MaterialGpu m, vec3 N, vec3 P, vec2 uv, vec4 tangent) {
     return normalize(tbn * t);
 }
 
+// glTF metallic-roughness: base colour x texture, metal (B) and roughness (G), occlusion (R) with its strength,
+// emissive x texture (strength already in the factor), MASK discards below the cutoff. Back faces of double-sided
+// materials get the flipped normal, as the spec asks (single-sided ones are culled by the draw loop).
+Surface metallic_roughness_surface(MaterialGpu m, vec3 P, vec3 N_interp, vec2 uv_in, vec4 tangent,
+                                   bool front_facing) {
+    uint flags = m.flags.x;
+    Surface s;
+    vec3 N = normalize(N_interp);
+    if (!front_facing) N = -N;
+    s.normal = N;
+    if ((flags & MAT_NORMAL_MAP) != 0u && m.emission_normal_factor.a != 0.0)
+        s.normal = perturb_normal(m, N, P, slot_uv(m, UV_SLOT_NORMAL, uv_in), tangent);
+    s.position = P;
+    vec4 base = m.diffuse_opacity;
+    if ((flags & MAT_DIFFUSE_MAP) != 0u) base *= texture(u_diffuse_map, slot_uv(m, UV_SLOT_BASE, uv_in));
+    if ((flags & MAT_ALPHA_MASK) != 0u && base.a < m.pbr.w) discard;
+    s.albedo = base.rgb;
+    s.opacity = (flags & MAT_ALPHA_BLEND) != 0u ? base.a : 1.0;
+    s.metallic = m.pbr.x;
+    s.roughness = m.pbr.y;
+    if ((flags & MAT_METALLIC_ROUGHNESS_MAP) != 0u) {
+        vec4 mr = texture(u_metallic_roughness_map, slot_uv(m, UV_SLOT_METALLIC_ROUGHNESS, uv_in));
+        s.metallic *= mr.b;
+        s.roughness *= mr.g;
+    }
+    s.metallic = clamp(s.metallic, 0.0, 1.0);
+    s.roughness = clamp(s.roughness, 0.0, 1.0);
+    s.occlusion = 1.0;
+    if ((flags & MAT_OCCLUSION_MAP) != 0u)
+        s.occlusion = 1.0 + m.pbr.z * (texture(u_occlusion_map, slot_uv(m, UV_SLOT_OCCLUSION, uv_in)).r - 1.0);
+    s.emission = m.emission_normal_factor.rgb;
+    if ((flags & MAT_EMISSIVE_MAP) != 0u) s.emission *= texture(u_emissive_map, slot_uv(m, UV_SLOT_EMISSIVE, uv_in)).rgb;
+    s.specular = vec3(0.04);
+    s.shininess = 1.0;
+    s.model = MODEL_METALLIC_ROUGHNESS;
+    return s;
+}
+
 Surface material_surface(vec3 P, vec3 N_interp, vec2 uv_in, vec4 tangent, bool front_facing) {
     MaterialGpu m = u_materials[u_material];
     uint flags = m.flags.x;
+    if ((flags & MAT_METALLIC_ROUGHNESS) != 0u)
+        return metallic_roughness_surface(m, P, N_interp, uv_in, tangent, front_facing);
     Surface s;
     vec2 uv = material_uv(m, uv_in);
     vec3 N = normalize(N_interp);
@@ -81,5 +132,9 @@ Surface material_surface(vec3 P, vec3 N_interp, vec2 uv_in, vec4 tangent, bool f
     if ((flags & MAT_SPECULAR_MAP) != 0u) s.specular *= texture(u_specular_map, uv).rgb;
     s.emission = m.emission_normal_factor.rgb;
     s.shininess = max(m.specular_shininess.a, 1.0);
+    s.metallic = 0.0;
+    s.roughness = 0.0;
+    s.occlusion = 1.0;
+    s.model = MODEL_BLINN_PHONG;
     return s;
 }

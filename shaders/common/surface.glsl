@@ -8,4 +8,9 @@ struct Surface {
     vec3 emission;
     float shininess;
     float opacity;
+    // glTF metallic-roughness (model == MODEL_METALLIC_ROUGHNESS): albedo is the base colour, specular unused.
+    float metallic;
+    float roughness;  // perceptual
+    float occlusion;  // 1 = unoccluded; multiplies the ambient term
+    uint model;       // MODEL_*
 };

@@ -35,6 +35,7 @@ int run_render(const RenderCommandOptions& options) {
     AssetCache assets;
     Scene scene = load_scene_or_demo(options.scene, assets);
     const Camera camera = choose_camera(scene, options.scene.camera);
+    apply_display(options.display, scene, settings);
 
     Renderer renderer(shader_dir());
     renderer.resize(width, height);
@@ -68,6 +69,7 @@ Command add_render_command(CLI::App& app) {
     auto options = std::make_shared<RenderCommandOptions>();
     auto* cmd = app.add_subcommand("render", "render one frame headless to a PNG");
     add_scene_options(cmd, options->scene);
+    add_display_options(cmd, options->display);
     cmd->add_option("-o,--output", options->output, "output PNG")->capture_default_str();
     cmd->add_option("--size", options->size, "WIDTHxHEIGHT")->capture_default_str();
     cmd->add_flag("--no-normal-maps", options->no_normal_maps, "ignore normal maps");
@@ -76,8 +78,7 @@ Command add_render_command(CLI::App& app) {
                     "derivative (frame from screen-space derivatives) or vertex (precomputed); default per material");
     cmd->add_option("--mode", options->mode, "forward, deferred, or scene (each mesh's render_mode)")
         ->capture_default_str();
-    cmd->add_option("--view", options->view, "final, albedo, normal, specular, depth, position or lightcount")
-        ->capture_default_str();
+    cmd->add_option("--view", options->view, kViewNames)->capture_default_str();
     cmd->add_flag("--debug-gl", options->debug_gl, "GL debug context; fail on any GL error");
     cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
     return {cmd, [options] {

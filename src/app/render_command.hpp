@@ -7,6 +7,7 @@ namespace lucerna {
 
 struct RenderCommandOptions {
     SceneOptions scene;
+    DisplayOptions display;
     std::string output = "lucerna.png";
     std::string size = "1280x720";
     bool no_normal_maps = false;

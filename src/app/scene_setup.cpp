@@ -1,5 +1,6 @@
 #include "app/scene_setup.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -14,6 +15,35 @@ Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets) {
     Scene scene = options.scene.empty() ? make_demo_scene(assets) : load_scene(options.scene, assets);
     add_random_point_lights(scene, options.lights, options.seed);
     return scene;
+}
+
+void add_display_options(CLI::App* command, DisplayOptions& display) {
+    command->add_option("--exposure", display.exposure, "exposure in EV (colours x 2^EV); default: the scene's, 0");
+    command->add_option("--tonemap", display.tonemap,
+                        "none, aces or khronos-neutral; default: the scene's (glTF files khronos-neutral, else none)");
+}
+
+Tonemap parse_tonemap(const std::string& text) {
+    if (text == "none") return Tonemap::None;
+    if (text == "aces") return Tonemap::Aces;
+    if (text == "khronos-neutral") return Tonemap::KhronosNeutral;
+    throw Error("--tonemap '" + text + "': expected none, aces or khronos-neutral");
+}
+
+void apply_display(const DisplayOptions& display, const Scene& scene, RenderSettings& settings) {
+    settings.tonemap = parse_tonemap(!display.tonemap.empty() ? display.tonemap
+                                     : !scene.tonemap.empty() ? scene.tonemap
+                                                              : std::string("none"));
+    settings.exposure = scene.exposure;
+    if (!display.exposure.empty()) {
+        try {
+            std::size_t used = 0;
+            settings.exposure = std::stof(display.exposure, &used);
+            if (used != display.exposure.size() || !std::isfinite(settings.exposure)) throw std::invalid_argument("");
+        } catch (const std::exception&) {
+            throw Error("--exposure '" + display.exposure + "': expected a number of EV, e.g. -1 or 0.5");
+        }
+    }
 }
 
 Camera choose_camera(const Scene& scene, const std::string& camera_option) {
@@ -45,12 +75,13 @@ ModeOverride parse_mode(const std::string& text) {
 
 ViewMode parse_view(const std::string& text) {
     static const std::pair<const char*, ViewMode> names[] = {
-        {"final", ViewMode::Final},          {"albedo", ViewMode::Albedo}, {"normal", ViewMode::Normal},
-        {"specular", ViewMode::Specular},    {"depth", ViewMode::Depth},   {"position", ViewMode::Position},
-        {"lightcount", ViewMode::LightCount}};
+        {"final", ViewMode::Final},           {"albedo", ViewMode::Albedo},       {"normal", ViewMode::Normal},
+        {"specular", ViewMode::Specular},     {"depth", ViewMode::Depth},         {"position", ViewMode::Position},
+        {"lightcount", ViewMode::LightCount}, {"basecolor", ViewMode::BaseColor}, {"roughness", ViewMode::Roughness},
+        {"metallic", ViewMode::Metallic},     {"occlusion", ViewMode::Occlusion}};
     for (auto [name, mode] : names)
         if (text == name) return mode;
-    throw Error("--view '" + text + "': expected final, albedo, normal, specular, depth, position or lightcount");
+    throw Error("--view '" + text + "': expected " + std::string(kViewNames));
 }
 
 }  // namespace lucerna

@@ -1,5 +1,6 @@
 #pragma once
 // What every command does before drawing: load the scene (or the built-in demo), add seeded lights, pick a camera.
+#include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
 
@@ -9,6 +10,12 @@
 
 namespace lucerna {
 
+// --exposure / --tonemap as given ("" / NaN: the scene's own, see apply_display).
+struct DisplayOptions {
+    std::string tonemap;
+    std::string exposure;
+};
+
 struct SceneOptions {
     std::string scene;  // .obj or .json; empty = built-in demo
     int lights = 0;     // extra seeded point lights
@@ -17,6 +24,12 @@ struct SceneOptions {
 };
 
 Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets);
+// Registers --exposure and --tonemap on `command`.
+void add_display_options(CLI::App* command, DisplayOptions& display);
+// Exposure and tone map: the options where given, else the scene's (scene files' keys; glTF files default to
+// khronos-neutral, everything else to none and 0 EV). Throws lucerna::Error on bad values.
+void apply_display(const DisplayOptions& display, const Scene& scene, RenderSettings& settings);
+Tonemap parse_tonemap(const std::string& text);
 Camera choose_camera(const Scene& scene, const std::string& camera_option);
 
 // "1280x720" -> {1280, 720}; throws lucerna::Error on anything else.
@@ -25,5 +38,7 @@ std::pair<int, int> parse_size(const std::string& text);
 TangentMode parse_tangents(const std::string& text);
 ModeOverride parse_mode(const std::string& text);
 ViewMode parse_view(const std::string& text);
+inline constexpr const char* kViewNames =
+    "final, albedo, normal, specular, depth, position, lightcount, basecolor, roughness, metallic or occlusion";
 
 }  // namespace lucerna

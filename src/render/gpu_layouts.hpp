@@ -40,11 +40,14 @@ struct MaterialGpu {  // std140 (vec4s only: the same bytes as std430), uniform 
     glm::vec4 specular_shininess;      // a: max(Ns, 1)
     glm::vec4 emission_normal_factor;  // a: normal factor
     glm::vec4 uv_scale_offset;
-    glm::uvec4 flags;  // x: MAT_* flags
+    glm::uvec4 flags;                 // x: MAT_* flags
+    glm::vec4 pbr;                    // glTF: metallic, roughness, occlusion strength, alpha cutoff
+    glm::vec4 uv_rows[2 * UV_SLOTS];  // glTF: per texture slot, the rows of its 2x3 UV transform
     bool operator==(const MaterialGpu&) const = default;
 };
 static_assert(offsetof(MaterialGpu, uv_scale_offset) == 48);
-static_assert(sizeof(MaterialGpu) == 80);
+static_assert(offsetof(MaterialGpu, pbr) == 80);
+static_assert(sizeof(MaterialGpu) == 256);
 
 enum class ViewMode : std::uint32_t {
     Final = VIEW_FINAL,
@@ -54,6 +57,10 @@ enum class ViewMode : std::uint32_t {
     Depth = VIEW_DEPTH,
     Position = VIEW_POSITION,
     LightCount = VIEW_LIGHT_COUNT,
+    BaseColor = VIEW_BASE_COLOR,
+    Roughness = VIEW_ROUGHNESS,
+    Metallic = VIEW_METALLIC,
+    Occlusion = VIEW_OCCLUSION,
 };
 
 }  // namespace lucerna

@@ -20,6 +20,8 @@ struct MaterialToggles {
 
 enum class ModeOverride { Scene, AllForward, AllDeferred };
 
+enum class Tonemap : int { None = TONEMAP_NONE, Aces = TONEMAP_ACES, KhronosNeutral = TONEMAP_KHRONOS_NEUTRAL };
+
 struct RenderSettings {
     MaterialToggles toggles;
     ModeOverride mode = ModeOverride::Scene;
@@ -28,6 +30,11 @@ struct RenderSettings {
     // Forward meshes with one additive pass per point light (the classic forward renderer) instead of all lights in
     // one shader. For benchmarks: it gives the same image, slower.
     bool forward_multipass = false;
+    // Exposure (EV: colours x 2^EV) and tone mapping, the last pass. With both at their defaults the passes draw
+    // straight into the sRGB target (no HDR target); debug views ignore them.
+    float exposure = 0.0f;
+    Tonemap tonemap = Tonemap::None;
+    bool hdr() const { return view == ViewMode::Final && (tonemap != Tonemap::None || exposure != 0.0f); }
 };
 
 struct FrameStats {

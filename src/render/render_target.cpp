@@ -10,9 +10,30 @@ void RenderTarget::resize(int width, int height) {
     framebuffer_.add_color(width, height, GL_SRGB8_ALPHA8, "final color");
     framebuffer_.set_depth(width, height, GL_DEPTH_COMPONENT32F, "final depth");
     framebuffer_.finish();
+    if (hdr_.id()) make_hdr();
+}
+
+void RenderTarget::make_hdr() {
+    hdr_ = gl::Framebuffer::create("hdr target");
+    hdr_.add_color(width_, height_, GL_RGBA16F, "hdr color");
+    hdr_.attach_depth(framebuffer_.depth());
+    hdr_.finish();
+}
+
+void RenderTarget::set_hdr(bool on) {
+    if (on == hdr()) return;
+    if (on)
+        make_hdr();
+    else
+        hdr_ = gl::Framebuffer{};
 }
 
 void RenderTarget::bind() const {
+    draw_framebuffer().bind();
+    glViewport(0, 0, width_, height_);
+}
+
+void RenderTarget::bind_output() const {
     framebuffer_.bind();
     glViewport(0, 0, width_, height_);
 }

@@ -12,11 +12,11 @@ void Renderer::resize(int width, int height) {
     gbuffer_.resize(width, height, target_.framebuffer().depth());
 }
 
-std::array<RenderPass*, 5> Renderer::frame_passes(const RenderSettings& settings) {
+std::array<RenderPass*, 6> Renderer::frame_passes(const RenderSettings& settings) {
     RenderPass* forward = settings.forward_multipass ? static_cast<RenderPass*>(&multipass_forward_pass_)
                                                      : static_cast<RenderPass*>(&forward_pass_);
     // Deferred meshes first: they fill the depth buffer that forward and transparent meshes then test against.
-    return {&gbuffer_pass_, &light_volume_pass_, &compose_pass_, forward, &transparent_pass_};
+    return {&gbuffer_pass_, &light_volume_pass_, &compose_pass_, forward, &transparent_pass_, &tonemap_pass_};
 }
 
 FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const {
@@ -53,9 +53,9 @@ void Renderer::clear(const RenderSettings& settings) {
     target_.bind();
     gl::apply(gl::PipelineState{});  // clears honour the depth and colour write masks
     const glm::vec4 color(settings.clear_color, 1.0f);
-    glClearNamedFramebufferfv(target_.framebuffer().id(), GL_COLOR, 0, &color.x);
+    glClearNamedFramebufferfv(target_.draw_framebuffer().id(), GL_COLOR, 0, &color.x);
     const float one = 1.0f;
-    glClearNamedFramebufferfv(target_.framebuffer().id(), GL_DEPTH, 0, &one);
+    glClearNamedFramebufferfv(target_.draw_framebuffer().id(), GL_DEPTH, 0, &one);
 }
 
 void Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
@@ -66,6 +66,7 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     frame_.upload(frame_uniforms(scene, camera, settings), light_scratch_);
     frame_.bind();
     build_draw_lists(scene, resources_, camera.eye, settings.mode, lists_);
+    target_.set_hdr(settings.hdr());
     clear(settings);
 
     FrameContext frame{.shaders = shaders_,

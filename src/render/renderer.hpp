@@ -16,6 +16,7 @@
 #include "render/passes/gbuffer_pass.hpp"
 #include "render/passes/light_volume_pass.hpp"
 #include "render/passes/multipass_forward_pass.hpp"
+#include "render/passes/tonemap_pass.hpp"
 #include "render/passes/transparent_pass.hpp"
 #include "render/render_settings.hpp"
 #include "render/render_target.hpp"
@@ -45,7 +46,7 @@ public:
 
 private:
     // The passes of a frame, in order.
-    std::array<RenderPass*, 5> frame_passes(const RenderSettings& settings);
+    std::array<RenderPass*, 6> frame_passes(const RenderSettings& settings);
     FrameUniforms frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const;
     void upload_lights(const Scene& scene);
     void clear(const RenderSettings& settings);
@@ -66,6 +67,7 @@ private:
     ForwardPass forward_pass_;
     MultipassForwardPass multipass_forward_pass_;
     TransparentPass transparent_pass_;
+    TonemapPass tonemap_pass_;
 };
 
 }  // namespace lucerna

@@ -5,6 +5,58 @@
 
 namespace lucerna {
 
+namespace {
+
+// The rows of a texture map's UV transform (identity when the slot is empty).
+void pack_uv(MaterialGpu& g, int slot, const std::optional<TextureMap>& map) {
+    const glm::mat3 m = map ? map->uv_matrix() : glm::mat3(1.0f);
+    g.uv_rows[2 * slot] = glm::vec4(m[0][0], m[1][0], m[2][0], 0.0f);
+    g.uv_rows[2 * slot + 1] = glm::vec4(m[0][1], m[1][1], m[2][1], 0.0f);
+}
+
+MaterialGpu pack_metallic_roughness(const SceneMaterial& m, const MaterialToggles& toggles, std::uint32_t flags) {
+    const Material& d = m.desc;
+    flags |= MAT_METALLIC_ROUGHNESS;
+    if (m.maps.metallic_roughness) flags |= MAT_METALLIC_ROUGHNESS_MAP;
+    if (m.maps.occlusion) flags |= MAT_OCCLUSION_MAP;
+    if (m.maps.emissive) flags |= MAT_EMISSIVE_MAP;
+    if (d.alpha_mode == AlphaMode::Mask) flags |= MAT_ALPHA_MASK;
+    if (d.alpha_mode == AlphaMode::Blend) flags |= MAT_ALPHA_BLEND;
+    (void)toggles;
+    MaterialGpu g{.diffuse_opacity = d.base_color,
+                  .specular_shininess = glm::vec4(glm::vec3(0.04f), 1.0f),
+                  .emission_normal_factor = glm::vec4(d.emission * d.emissive_strength, d.normal_factor),
+                  .uv_scale_offset = glm::vec4(1.0f, 1.0f, 0.0f, 0.0f),
+                  .flags = glm::uvec4(flags, 0u, 0u, 0u),
+                  .pbr = glm::vec4(d.metallic, d.roughness, d.occlusion_strength, d.alpha_cutoff),
+                  .uv_rows = {}};
+    pack_uv(g, UV_SLOT_BASE, d.diffuse_map);
+    pack_uv(g, UV_SLOT_NORMAL, d.normal_map);
+    pack_uv(g, UV_SLOT_METALLIC_ROUGHNESS, d.metallic_roughness_map);
+    pack_uv(g, UV_SLOT_OCCLUSION, d.occlusion_map);
+    pack_uv(g, UV_SLOT_EMISSIVE, d.emissive_map);
+    return g;
+}
+
+gl::SamplerDesc gl_sampler(const SamplerDesc& s, float anisotropy) {
+    auto wrap = [](WrapMode w) {
+        return w == WrapMode::ClampToEdge      ? GLenum(GL_CLAMP_TO_EDGE)
+               : w == WrapMode::MirroredRepeat ? GLenum(GL_MIRRORED_REPEAT)
+                                               : GLenum(GL_REPEAT);
+    };
+    const bool linear = s.min_filter == TextureFilter::Linear;
+    GLenum min = linear ? GL_LINEAR : GL_NEAREST;
+    if (s.mipmap_filter == MipmapFilter::Nearest) min = linear ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
+    if (s.mipmap_filter == MipmapFilter::Linear) min = linear ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
+    return {.min_filter = min,
+            .mag_filter = s.mag_filter == TextureFilter::Linear ? GLenum(GL_LINEAR) : GLenum(GL_NEAREST),
+            .wrap_s = wrap(s.wrap_s),
+            .wrap_t = wrap(s.wrap_t),
+            .anisotropy = s.mipmaps() ? anisotropy : 1.0f};
+}
+
+}  // namespace
+
 MaterialGpu pack_material(const SceneMaterial& m, const MaterialToggles& toggles) {
     std::uint32_t flags = 0;
     if (m.maps.diffuse && m.use_diffuse_map && toggles.diffuse_maps) flags |= MAT_DIFFUSE_MAP;
@@ -15,11 +67,14 @@ MaterialGpu pack_material(const SceneMaterial& m, const MaterialToggles& toggles
     const TangentMode tangents = toggles.override_tangents ? toggles.tangents : m.tangents;
     if (tangents == TangentMode::Vertex) flags |= MAT_VERTEX_TANGENTS;
     const Material& d = m.desc;
+    if (d.shading == ShadingModel::MetallicRoughness) return pack_metallic_roughness(m, toggles, flags);
     return MaterialGpu{.diffuse_opacity = glm::vec4(d.diffuse, d.opacity),
                        .specular_shininess = glm::vec4(d.specular, std::max(d.shininess, 1.0f)),
                        .emission_normal_factor = glm::vec4(d.emission, d.normal_factor),
                        .uv_scale_offset = glm::vec4(d.uv_scale, d.uv_offset),
-                       .flags = glm::uvec4(flags, 0u, 0u, 0u)};
+                       .flags = glm::uvec4(flags, 0u, 0u, 0u),
+                       .pbr = glm::vec4(0.0f),
+                       .uv_rows = {}};
 }
 
 void SceneResources::sync(const Scene& scene, const MaterialToggles& toggles) {
@@ -44,20 +99,40 @@ void SceneResources::sync_materials(const Scene& scene, const MaterialToggles& t
     textures_.begin_frame();
     packed_.clear();
     units_.clear();
+    sampler_units_.clear();
+    single_sided_.clear();
     auto unit = [this](const std::shared_ptr<const ImageAsset>& image, ColorSpace space) {
         return image ? textures_.get(image, space).id() : 0u;
+    };
+    // glTF maps are sampled with their file's sampler; OBJ maps with the texture's own parameters (sampler 0).
+    auto sampler = [this](const std::optional<TextureMap>& map, bool gltf) -> unsigned {
+        if (!gltf || !map) return 0u;
+        auto key = std::make_pair(map->sampler, textures_.anisotropy);
+        for (auto& [k, s] : samplers_)
+            if (k == key) return s.id();
+        samplers_.emplace_back(key, gl::Sampler(gl_sampler(map->sampler, textures_.anisotropy)));
+        return samplers_.back().second.id();
     };
     for (const SceneMaterial& m : scene.materials) {
         packed_.push_back(pack_material(m, toggles));
         units_.push_back({unit(m.maps.diffuse, ColorSpace::Srgb), unit(m.maps.normal, ColorSpace::Linear),
-                          unit(m.maps.specular, ColorSpace::Linear), unit(m.maps.alpha, ColorSpace::Linear)});
+                          unit(m.maps.specular, ColorSpace::Linear), unit(m.maps.alpha, ColorSpace::Linear),
+                          unit(m.maps.metallic_roughness, ColorSpace::Linear),
+                          unit(m.maps.occlusion, ColorSpace::Linear), unit(m.maps.emissive, ColorSpace::Srgb)});
+        const bool gltf = m.desc.shading == ShadingModel::MetallicRoughness;
+        single_sided_.push_back(gltf && !m.desc.double_sided);
+        const Material& d = m.desc;
+        sampler_units_.push_back({sampler(d.diffuse_map, gltf), sampler(d.normal_map, gltf), 0u, 0u,
+                                  sampler(d.metallic_roughness_map, gltf), sampler(d.occlusion_map, gltf),
+                                  sampler(d.emissive_map, gltf)});
     }
     textures_.end_frame();
-    bound_page_ = ~std::size_t(0);  // bind again at the first draw of the frame
+    bound_page_ = ~std::size_t(0);                         // bind again at the first draw of the frame
     if (packed_ == uploaded_ && material_buffer_) return;  // nothing edited: no upload
     if (packed_.size() > material_capacity_ || !material_buffer_) {
         // Whole pages, so every page bound as a uniform block is fully backed by the buffer.
-        const std::size_t pages = std::max<std::size_t>(1, (packed_.size() + MATERIALS_PER_PAGE - 1) / MATERIALS_PER_PAGE);
+        const std::size_t pages =
+            std::max<std::size_t>(1, (packed_.size() + MATERIALS_PER_PAGE - 1) / MATERIALS_PER_PAGE);
         material_capacity_ = pages * MATERIALS_PER_PAGE;
         material_buffer_ =
             gl::Buffer(material_capacity_ * sizeof(MaterialGpu), nullptr, GL_DYNAMIC_STORAGE_BIT, "materials");
@@ -81,8 +156,15 @@ void SceneResources::bind_material(const gl::Program& program, MaterialHandle ha
     }
     program.set("u_material", unsigned(handle % MATERIALS_PER_PAGE));
     const auto& units = units_[handle];
-    static_assert(UNIT_NORMAL == UNIT_DIFFUSE + 1 && UNIT_SPECULAR == UNIT_DIFFUSE + 2 && UNIT_ALPHA == UNIT_DIFFUSE + 3);
-    for (unsigned i = 0; i < 4; ++i) glBindTextureUnit(UNIT_DIFFUSE + i, units[i]);
+    const auto& samplers = sampler_units_[handle];
+    static_assert(UNIT_NORMAL == UNIT_DIFFUSE + 1 && UNIT_SPECULAR == UNIT_DIFFUSE + 2 &&
+                  UNIT_ALPHA == UNIT_DIFFUSE + 3);
+    static_assert(UNIT_OCCLUSION == UNIT_METALLIC_ROUGHNESS + 1 && UNIT_EMISSIVE == UNIT_METALLIC_ROUGHNESS + 2);
+    for (unsigned i = 0; i < 7; ++i) {
+        const unsigned u = i < 4 ? UNIT_DIFFUSE + i : UNIT_METALLIC_ROUGHNESS + (i - 4);
+        glBindTextureUnit(u, units[i]);
+        glBindSampler(u, samplers[i]);
+    }
 }
 
 }  // namespace lucerna

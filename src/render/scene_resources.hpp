@@ -1,7 +1,8 @@
 #pragma once
 // The GPU side of a scene, owned by the renderer: one Geometry per mesh, textures for the materials' images, and
-// every material packed into one buffer (bound as uniform blocks of MATERIALS_PER_PAGE materials). sync() runs once per frame: it uploads what is new or changed
-// (viewer edits, re-registered images) and frees what the scene no longer uses.
+// every material packed into one buffer (bound as uniform blocks of MATERIALS_PER_PAGE materials). sync() runs once per
+// frame: it uploads what is new or changed (viewer edits, re-registered images) and frees what the scene no longer
+// uses.
 #include <array>
 #include <map>
 #include <memory>
@@ -9,6 +10,7 @@
 
 #include "gl/buffer.hpp"
 #include "gl/program.hpp"
+#include "gl/sampler.hpp"
 #include "render/geometry.hpp"
 #include "render/gpu_layouts.hpp"
 #include "render/gpu_textures.hpp"
@@ -29,6 +31,8 @@ public:
     // Makes material `handle` current for `program`: its page of the material buffer (when it differs from the
     // page bound last), its index in the page, and its maps on their units (empty where it has no such map).
     void bind_material(const gl::Program& program, MaterialHandle handle) const;
+    // glTF materials without doubleSided: their back faces are culled (OBJ materials stay two-sided).
+    bool single_sided(MaterialHandle handle) const { return single_sided_[handle] != 0; }
     // The texture made for an image, or null (UI thumbnails).
     const gl::Texture* texture(const ImageAsset& image, ColorSpace space) const { return textures_.find(image, space); }
     std::size_t geometry_count() const { return geometries_.size(); }
@@ -49,9 +53,14 @@ private:
     std::uint64_t frame_ = 0;
     std::vector<MaterialGpu> packed_;    // this frame's materials
     std::vector<MaterialGpu> uploaded_;  // what the buffer holds
-    std::vector<std::array<unsigned, 4>> units_;  // texture per unit (diffuse, normal, specular, alpha) per material
+    // Texture and sampler per unit (diffuse, normal, specular, alpha, metallic-roughness, occlusion, emissive) per
+    // material; sampler 0 = the texture's own parameters.
+    std::vector<std::array<unsigned, 7>> units_;
+    std::vector<std::array<unsigned, 7>> sampler_units_;
+    std::vector<char> single_sided_;
+    std::vector<std::pair<std::pair<SamplerDesc, float>, gl::Sampler>> samplers_;  // few distinct ones per scene
     gl::Buffer material_buffer_;
-    std::size_t material_capacity_ = 0;     // a whole number of pages
+    std::size_t material_capacity_ = 0;  // a whole number of pages
     mutable std::size_t bound_page_ = ~std::size_t(0);
 };
 

@@ -1,6 +1,9 @@
 #include "scene/asset_cache.hpp"
 
+#include "assets/gltf_loader.hpp"
+#include "assets/image_io.hpp"
 #include "assets/obj_loader.hpp"
+#include "scene/gltf_import.hpp"
 
 namespace lucerna {
 
@@ -16,6 +19,28 @@ std::shared_ptr<const MeshData> AssetCache::model(const std::filesystem::path& p
     const std::string key = std::filesystem::absolute(path).lexically_normal().string();
     if (auto it = models_.find(key); it != models_.end()) return it->second;
     return model(key, load_obj(path));
+}
+
+std::shared_ptr<const GltfAsset> AssetCache::gltf(const std::filesystem::path& path) {
+    const std::string key = std::filesystem::absolute(path).lexically_normal().string();
+    if (auto it = gltfs_.find(key); it != gltfs_.end()) return it->second;
+    auto asset = std::make_shared<GltfAsset>();
+    asset->key = key;
+    asset->model = load_gltf(path);
+    for (GltfMesh& mesh : asset->model.meshes) {
+        MeshData data = std::move(mesh.data);
+        mesh.data = MeshData{};
+        if (data.source.empty()) data.source = key + "#" + mesh.name;
+        if (data.sets.empty()) data.close_set(0);
+        asset->meshes.push_back(std::make_shared<const MeshData>(std::move(data)));
+    }
+    // Images that failed to decode were reported by the loader; the placeholder stands in for them.
+    for (std::size_t i = 0; i < asset->model.images.size(); ++i) {
+        GltfImage& image = asset->model.images[i];
+        images.add(gltf_image_name(key, int(i)), image.image ? std::move(*image.image) : placeholder_image());
+        image.image.reset();
+    }
+    return gltfs_.emplace(key, std::move(asset)).first->second;
 }
 
 const Material& set_material(const MeshData& mesh, std::size_t set) {

@@ -6,11 +6,20 @@
 #include <memory>
 #include <string>
 
+#include "assets/gltf_model.hpp"
 #include "assets/image_library.hpp"
 #include "assets/mesh_data.hpp"
 #include "scene/scene.hpp"
 
 namespace lucerna {
+
+// A glTF file as the cache keeps it: the model (its meshes' MeshData moved into `meshes`, so instances share one
+// geometry) with its images registered in the cache's ImageLibrary under gltf_image_name(key, i).
+struct GltfAsset {
+    std::string key;  // absolute path
+    GltfModel model;
+    std::vector<std::shared_ptr<const MeshData>> meshes;  // one per model.meshes
+};
 
 class AssetCache {
 public:
@@ -21,10 +30,14 @@ public:
     // A Mesh component for `mesh`: one new scene material per material set, its maps resolved through `images`.
     Mesh make_mesh(std::shared_ptr<const MeshData> mesh, Scene& scene);
 
+    // Loads a glTF file (once). Throws lucerna::Error for unusable files; warnings stay in model.diagnostics.
+    std::shared_ptr<const GltfAsset> gltf(const std::filesystem::path& path);
+
     ImageLibrary images;
 
 private:
     std::map<std::string, std::shared_ptr<const MeshData>> models_;
+    std::map<std::string, std::shared_ptr<const GltfAsset>> gltfs_;
 };
 
 // The material that set `set` of `mesh` starts from (the default material when the index is out of range).

@@ -24,6 +24,9 @@ struct Scene {
     Camera camera;
     bool has_camera = false;  // false: frame the bounds
     glm::vec3 ambient{0.03f};
+    // Display defaults ("" = none; glTF files: "khronos-neutral"); command-line options override them.
+    std::string tonemap;
+    float exposure = 0.0f;
     Diagnostics diagnostics;
 
     // World-space bounds of all objects (transformed corners of each geometry's box).

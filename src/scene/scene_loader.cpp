@@ -4,7 +4,9 @@
 #include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
+#include "assets/gltf_loader.hpp"
 #include "core/error.hpp"
+#include "scene/gltf_import.hpp"
 #include "scene/procedural_meshes.hpp"
 
 namespace lucerna {
@@ -123,7 +125,7 @@ SceneObject read_object(const Reader& r, const json& j, const std::string& where
         model = builtin_mesh(r, assets, r.string(j["mesh"], where + ".mesh"), where + ".mesh");
         object.name = j["mesh"].get<std::string>();
     } else {
-        r.fail(where, "needs \"obj\": \"file.obj\" or \"mesh\": \"cube|plane|sphere\"");
+        r.fail(where, "needs \"obj\": \"file.obj\", \"gltf\": \"file.glb\" or \"mesh\": \"cube|plane|sphere\"");
     }
     if (j.contains("name")) object.name = r.string(j["name"], where + ".name");
     for (const char* key : {"translation", "position"})
@@ -173,6 +175,31 @@ SceneObject read_object(const Reader& r, const json& j, const std::string& where
     return object;
 }
 
+// {"gltf": "file.glb", translation/rotation/scale, render_mode}: every mesh instance of the file, placed by the
+// object's transform on top of the file's node hierarchy. The file's lights and camera are not used.
+void read_gltf_object(const Reader& r, const json& j, const std::string& where, AssetCache& assets, Scene& scene) {
+    r.check_keys(j, where, {"gltf", "translation", "position", "rotation", "scale", "render_mode"});
+    Transform placement;
+    for (const char* key : {"translation", "position"})
+        if (j.contains(key)) placement.translation = r.vec3(j[key], where + "." + key);
+    if (j.contains("rotation"))
+        placement.rotation = glm::quat(glm::radians(r.vec3(j["rotation"], where + ".rotation")));
+    if (j.contains("scale")) placement.scale = r.vec3(j["scale"], where + ".scale");
+    GltfImportOptions options;
+    options.placement = placement.matrix();
+    options.camera = false;
+    options.lights = false;
+    if (j.contains("render_mode")) {
+        const std::string mode = r.string(j["render_mode"], where + ".render_mode");
+        if (mode == "deferred")
+            options.render_mode = RenderMode::Deferred;
+        else if (mode != "forward")
+            r.fail(where + ".render_mode", "expected \"forward\" or \"deferred\"");
+    }
+    const std::string path = r.path(j["gltf"], where + ".gltf");
+    if (import_gltf(path, assets, scene, options) == 0) r.fail(where + ".gltf", "'" + path + "' has no meshes to draw");
+}
+
 Light read_light(const Reader& r, const json& j, const std::string& where) {
     if (!j.is_object()) r.fail(where, "expected an object");
     r.check_keys(j, where, {"type", "position", "direction", "color", "intensity", "radius"});
@@ -211,17 +238,28 @@ Scene load_json_scene(const std::filesystem::path& path, AssetCache& assets) {
     }
     Reader r{path.string(), path.parent_path()};
     if (!root.is_object()) r.fail("(root)", "expected an object");
-    r.check_keys(root, "(root)", {"objects", "lights", "camera", "ambient", "name"});
+    r.check_keys(root, "(root)", {"objects", "lights", "camera", "ambient", "name", "tonemap", "exposure"});
     Scene scene;
     scene.name = path.filename().string();
     if (root.contains("objects")) {
         if (!root["objects"].is_array()) r.fail("objects", "expected an array");
-        for (std::size_t i = 0; i < root["objects"].size(); ++i)
-            scene.objects.push_back(
-                read_object(r, root["objects"][i], "objects[" + std::to_string(i) + "]", assets, scene));
+        for (std::size_t i = 0; i < root["objects"].size(); ++i) {
+            const json& object = root["objects"][i];
+            const std::string where = "objects[" + std::to_string(i) + "]";
+            if (object.is_object() && object.contains("gltf"))
+                read_gltf_object(r, object, where, assets, scene);
+            else
+                scene.objects.push_back(read_object(r, object, where, assets, scene));
+        }
     }
     if (scene.objects.empty()) r.fail("objects", "the scene has no objects");
     if (root.contains("ambient")) scene.ambient = r.vec3(root["ambient"], "ambient");
+    if (root.contains("exposure")) scene.exposure = r.number(root["exposure"], "exposure");
+    if (root.contains("tonemap")) {
+        scene.tonemap = r.string(root["tonemap"], "tonemap");
+        if (scene.tonemap != "none" && scene.tonemap != "aces" && scene.tonemap != "khronos-neutral")
+            r.fail("tonemap", "expected \"none\", \"aces\" or \"khronos-neutral\"");
+    }
     if (root.contains("lights")) {
         if (!root["lights"].is_array()) r.fail("lights", "expected an array");
         for (std::size_t i = 0; i < root["lights"].size(); ++i)
@@ -275,7 +313,8 @@ Scene load_scene(const std::filesystem::path& path, AssetCache& assets) {
     std::string ext = path.extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
     if (ext == ".json") return load_json_scene(path, assets);
-    if (ext != ".obj") throw Error(path.string(), 0, "unknown scene type (expected .obj or .json)");
+    if (is_gltf_path(path)) return load_gltf_scene(path, assets);
+    if (ext != ".obj") throw Error(path.string(), 0, "unknown scene type (expected .obj, .gltf, .glb or .json)");
     Scene scene;
     scene.name = path.filename().string();
     auto model = assets.model(path);

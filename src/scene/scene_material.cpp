@@ -8,7 +8,16 @@ SceneMaterial make_scene_material(const Material& material, ImageLibrary& images
     if (material.diffuse_map) m.maps.diffuse = images.get(material.diffuse_map->path, diagnostics);
     if (material.specular_map) m.maps.specular = images.get(material.specular_map->path, diagnostics);
     if (material.alpha_map) m.maps.alpha = images.get(material.alpha_map->path, diagnostics);
-    if (material.normal_map) {
+    // Metallic-roughness slots of materials built in code or scene files (glTF files resolve theirs by image index,
+    // scene/gltf_import.cpp). OBJ materials never fill them.
+    if (material.metallic_roughness_map)
+        m.maps.metallic_roughness = images.get(material.metallic_roughness_map->path, diagnostics);
+    if (material.occlusion_map) m.maps.occlusion = images.get(material.occlusion_map->path, diagnostics);
+    if (material.emissive_map) m.maps.emissive = images.get(material.emissive_map->path, diagnostics);
+    if (material.normal_map && material.shading == ShadingModel::MetallicRoughness) {
+        m.maps.normal = images.get(material.normal_map->path, diagnostics);  // glTF normal textures are normal maps
+        m.desc.bump_kind = BumpKind::NormalMap;
+    } else if (material.normal_map) {
         auto image = images.get(material.normal_map->path, diagnostics);
         m.desc.bump_kind = image->loaded ? image->bump_kind : BumpKind::Unknown;
         if (image->loaded && image->bump_kind == BumpKind::HeightMap) {

@@ -16,6 +16,10 @@ struct MaterialMaps {
     std::shared_ptr<const ImageAsset> normal;  // null when absent or when the bump slot holds a height map
     std::shared_ptr<const ImageAsset> specular;
     std::shared_ptr<const ImageAsset> alpha;
+    // glTF metallic-roughness materials.
+    std::shared_ptr<const ImageAsset> metallic_roughness;  // B metal, G roughness (linear)
+    std::shared_ptr<const ImageAsset> occlusion;           // R (linear)
+    std::shared_ptr<const ImageAsset> emissive;            // sRGB
 };
 
 struct SceneMaterial {
@@ -26,7 +30,9 @@ struct SceneMaterial {
     bool use_normal_map = true;
     bool use_specular_map = true;
 
-    bool transparent() const { return desc.opacity < 1.0f || maps.alpha != nullptr; }
+    bool transparent() const {
+        return desc.opacity < 1.0f || maps.alpha != nullptr || desc.alpha_mode == AlphaMode::Blend;
+    }
     // The G-buffer has no room for emission: emissive materials are drawn forward.
     bool emissive() const { return glm::any(glm::greaterThan(desc.emission, glm::vec3(0.0f))); }
 };

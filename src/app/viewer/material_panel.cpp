@@ -56,13 +56,36 @@ void material_controls(UiContext& ui, SceneMaterial& m) {
     int t = int(m.tangents);
     ImGui::SetNextItemWidth(120.0f);
     if (ImGui::Combo("tangents", &t, "derivative\0vertex\0")) m.tangents = TangentMode(t);
-    ImGui::SliderFloat("shininess", &d.shininess, 1.0f, 1024.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
+    if (d.shading == ShadingModel::MetallicRoughness) {
+        // glTF metallic-roughness parameters (the shaders read them from the material record every frame).
+        ImGui::ColorEdit4("base colour", &d.base_color.x, ImGuiColorEditFlags_Float);
+        ImGui::SliderFloat("metallic", &d.metallic, 0.0f, 1.0f, "%.2f");
+        ImGui::SliderFloat("roughness", &d.roughness, 0.0f, 1.0f, "%.2f");
+        ImGui::SliderFloat("occlusion strength", &d.occlusion_strength, 0.0f, 1.0f, "%.2f");
+        ImGui::ColorEdit3("emissive", &d.emission.x, ImGuiColorEditFlags_Float);
+        ImGui::SliderFloat("emissive strength", &d.emissive_strength, 0.0f, 100.0f, "%.2f",
+                           ImGuiSliderFlags_Logarithmic);
+        int alpha = int(d.alpha_mode);
+        ImGui::SetNextItemWidth(120.0f);
+        if (ImGui::Combo("alpha mode", &alpha, "opaque\0mask\0blend\0")) d.alpha_mode = AlphaMode(alpha);
+        if (d.alpha_mode == AlphaMode::Mask) ImGui::SliderFloat("alpha cutoff", &d.alpha_cutoff, 0.0f, 1.0f, "%.2f");
+        ImGui::TextColored(kDimColor, "%s", d.double_sided ? "double-sided" : "single-sided (back faces culled)");
+    } else {
+        ImGui::SliderFloat("shininess", &d.shininess, 1.0f, 1024.0f, "%.0f", ImGuiSliderFlags_Logarithmic);
+    }
     ImGui::PopItemWidth();
     thumbnail(ui, "diffuse", m.maps.diffuse, ColorSpace::Srgb);
     ImGui::SameLine();
     thumbnail(ui, "normal", m.maps.normal, ColorSpace::Linear);
     ImGui::SameLine();
     thumbnail(ui, "specular", m.maps.specular, ColorSpace::Linear);
+    if (d.shading == ShadingModel::MetallicRoughness) {
+        thumbnail(ui, "metal-rough", m.maps.metallic_roughness, ColorSpace::Linear);
+        ImGui::SameLine();
+        thumbnail(ui, "occlusion", m.maps.occlusion, ColorSpace::Linear);
+        ImGui::SameLine();
+        thumbnail(ui, "emissive", m.maps.emissive, ColorSpace::Srgb);
+    }
 }
 
 }  // namespace

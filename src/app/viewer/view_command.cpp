@@ -44,8 +44,7 @@ Command add_view_command(CLI::App& app) {
     cmd->add_option("--size", options->size, "window size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--mode", options->mode, "forward, deferred, or scene (each mesh's render_mode)")
         ->capture_default_str();
-    cmd->add_option("--view", options->view, "final, albedo, normal, specular, depth, position or lightcount")
-        ->capture_default_str();
+    cmd->add_option("--view", options->view, kViewNames)->capture_default_str();
     cmd->add_option("--set", options->sets,
                     "key=value, repeatable: normal_maps|specular_maps|diffuse_maps=on|off, mode=..., view=..., "
                     "tangents=derivative|vertex|material, normal_factor=F, vsync=on|off, ui=on|off, "

@@ -1,0 +1,22 @@
+#pragma once
+// The last pass when exposure or a tone map is on: the linear HDR target the other passes drew into, scaled by
+// 2^exposure and tone mapped, into the sRGB output target (one full-screen triangle). Off by default and for debug
+// views, so the default path draws straight into the sRGB target as before.
+#include "gl/pipeline_state.hpp"
+#include "gl/vertex_array.hpp"
+#include "render/passes/render_pass.hpp"
+
+namespace lucerna {
+
+class TonemapPass : public RenderPass {
+public:
+    static constexpr gl::PipelineState kState{.depth_test = false, .depth_write = false};
+    const char* name() const override { return "tonemap"; }
+    bool runs(const FrameContext& frame) const override { return frame.target.hdr(); }
+    void execute(FrameContext& frame) override;
+
+private:
+    gl::VertexArray empty_vao_;
+};
+
+}  // namespace lucerna

@@ -1,0 +1,152 @@
+#include "scene/gltf_import.hpp"
+
+#include <glm/gtx/matrix_decompose.hpp>
+#include <map>
+
+#include "assets/image_io.hpp"
+#include "core/error.hpp"
+#include "scene/scene_loader.hpp"
+
+namespace lucerna {
+
+namespace {
+
+// A node's world matrix as our TRS transform (glTF nodes are TRS or matrices; matrices with shear lose it).
+Transform to_transform(const glm::mat4& m) {
+    Transform t;
+    glm::vec3 skew;
+    glm::vec4 perspective;
+    if (!glm::decompose(m, t.scale, t.rotation, t.translation, skew, perspective)) return Transform{};
+    t.rotation = glm::normalize(t.rotation);
+    return t;
+}
+
+Camera to_camera(const GltfCamera& c, const glm::mat4& world, const Bounds& bounds) {
+    Camera camera;
+    camera.eye = glm::vec3(world * glm::vec4(0, 0, 0, 1));
+    const glm::vec3 forward = glm::normalize(glm::vec3(world * glm::vec4(0, 0, -1, 0)));
+    camera.up = glm::normalize(glm::vec3(world * glm::vec4(0, 1, 0, 0)));
+    // A target at the depth of the bounds' centre, so orbiting starts around the model.
+    const float depth = std::max(glm::dot(bounds.center() - camera.eye, forward), 1e-3f);
+    camera.target = camera.eye + forward * depth;
+    if (c.type == GltfCamera::Type::Perspective) camera.fov_y_degrees = glm::degrees(c.yfov);
+    camera.near_plane = std::max(c.znear, 1e-4f);
+    const float reach = glm::length(camera.eye - bounds.center()) + bounds.radius();
+    camera.far_plane = c.zfar > camera.near_plane ? c.zfar : std::max(reach * 2.0f, camera.near_plane * 10.0f);
+    return camera;
+}
+
+Light to_light(const GltfLight& l, const glm::mat4& world) {
+    Light light;
+    light.color = l.color;
+    light.intensity = l.intensity;
+    if (l.type == GltfLight::Type::Directional) {
+        light.type = Light::Type::Directional;
+        light.direction = glm::normalize(glm::vec3(world * glm::vec4(0, 0, 1, 0)));  // glTF lights shine along -Z
+    } else {
+        light.type = Light::Type::Point;
+        light.position = glm::vec3(world * glm::vec4(0, 0, 0, 1));
+        light.radius = l.radius > 0.0f ? l.radius : 10.0f;
+    }
+    return light;
+}
+
+}  // namespace
+
+std::string gltf_image_name(const std::string& key, int index) {
+    return key + "#image" + std::to_string(index);
+}
+
+SceneMaterial make_gltf_material(const Material& material, const std::string& key, ImageLibrary& images,
+                                 Diagnostics& diagnostics) {
+    SceneMaterial m;
+    m.desc = material;
+    m.tangents = TangentMode::Vertex;  // glTF meshes carry tangents (supplied or MikkTSpace) where normal-mapped
+    auto resolve = [&](const std::optional<TextureMap>& map, const char* slot) -> std::shared_ptr<const ImageAsset> {
+        if (!map) return nullptr;
+        const std::string name = gltf_image_name(key, map->image);
+        if (map->image < 0 || !images.contains(name)) {
+            diagnostics.warn(key, 0,
+                             "material '" + material.name + "': " + slot + " names image " +
+                                 std::to_string(map->image) + ", which the file does not have; using the placeholder");
+            const std::string missing = key + "#missing";
+            if (!images.contains(missing)) images.add(missing, placeholder_image());
+            return images.get(missing, diagnostics);
+        }
+        return images.get(name, diagnostics);
+    };
+    m.maps.diffuse = resolve(material.diffuse_map, "baseColorTexture");
+    m.maps.normal = resolve(material.normal_map, "normalTexture");
+    m.maps.metallic_roughness = resolve(material.metallic_roughness_map, "metallicRoughnessTexture");
+    m.maps.occlusion = resolve(material.occlusion_map, "occlusionTexture");
+    m.maps.emissive = resolve(material.emissive_map, "emissiveTexture");
+    if (m.maps.normal) m.desc.bump_kind = BumpKind::NormalMap;
+    return m;
+}
+
+std::size_t import_gltf(const std::filesystem::path& path, AssetCache& assets, Scene& scene,
+                        const GltfImportOptions& options) {
+    std::shared_ptr<const GltfAsset> asset = assets.gltf(path);
+    const GltfModel& model = asset->model;
+    scene.diagnostics.append(model.diagnostics);
+    const GltfFlattened flat = flatten_nodes(model, scene.diagnostics);
+
+    // One scene material per glTF material, shared by every instance of the file in this import.
+    std::map<int, MaterialHandle> handles;
+    auto handle = [&](int index) {
+        if (auto it = handles.find(index); it != handles.end()) return it->second;
+        const Material& material = index >= 0 && std::size_t(index) < model.materials.size()
+                                       ? model.materials[std::size_t(index)]
+                                       : Material{};
+        const MaterialHandle h =
+            scene.add_material(make_gltf_material(material, asset->key, assets.images, scene.diagnostics));
+        handles.emplace(index, h);
+        return h;
+    };
+
+    const std::string stem = path.stem().string();
+    std::size_t added = 0;
+    for (const GltfInstance& instance : flat.meshes) {
+        const GltfMesh& mesh = model.meshes[std::size_t(instance.index)];
+        const auto& data = asset->meshes[std::size_t(instance.index)];
+        SceneObject object;
+        const std::string& node = model.nodes[std::size_t(instance.node)].name;
+        object.name = !node.empty() ? node : !mesh.name.empty() ? mesh.name : stem;
+        object.transform = to_transform(options.placement * instance.world);
+        object.mesh.data = data;
+        object.mesh.render_mode = options.render_mode;
+        for (const MaterialSet& set : data->sets) {
+            const int gltf_material =
+                set.material < mesh.material_indices.size() ? mesh.material_indices[set.material] : -1;
+            object.mesh.materials.push_back(handle(gltf_material));
+        }
+        scene.objects.push_back(std::move(object));
+        ++added;
+    }
+    if (options.camera && !flat.cameras.empty()) {
+        const GltfInstance& c = flat.cameras.front();
+        scene.camera = to_camera(model.cameras[std::size_t(c.index)], options.placement * c.world, scene.bounds());
+        scene.has_camera = true;
+    }
+    if (options.lights)
+        for (const GltfInstance& l : flat.lights)
+            scene.lights.push_back(to_light(model.lights[std::size_t(l.index)], options.placement * l.world));
+    return added;
+}
+
+Scene load_gltf_scene(const std::filesystem::path& path, AssetCache& assets) {
+    Scene scene;
+    scene.name = path.filename().string();
+    import_gltf(path, assets, scene);
+    scene.tonemap = "khronos-neutral";  // glTF materials are authored for a tone-mapped display
+    if (scene.objects.empty()) throw Error(path.string(), 0, "the glTF scene has no meshes to draw");
+    if (scene.lights.empty()) {
+        // The glTF BRDF's diffuse term is base / pi: scaling the rig by pi lights a white glTF surface as brightly
+        // as the same rig lights a white Blinn-Phong one.
+        add_default_lights(scene);
+        for (Light& light : scene.lights) light.intensity *= 3.14159265f;
+    }
+    return scene;
+}
+
+}  // namespace lucerna

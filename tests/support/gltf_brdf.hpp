@@ -1,0 +1,44 @@
+#pragma once
+// The CPU twin of the glTF BRDF in shaders/common/lighting.glsl (glTF 2.0 specification, appendix B), for
+// probe-pixel tests. Written from the specification's formulas, in double precision.
+#include <algorithm>
+#include <cmath>
+#include <glm/glm.hpp>
+
+namespace lucerna::test {
+
+struct CpuPbrSurface {
+    glm::dvec3 position, normal, base_color;
+    double metallic = 1.0, roughness = 1.0, occlusion = 1.0;
+    glm::dvec3 emission{0.0};
+};
+
+inline glm::dvec3 cpu_gltf_brdf(const CpuPbrSurface& s, glm::dvec3 L, glm::dvec3 radiance, glm::dvec3 eye) {
+    constexpr double pi = 3.14159265358979323846;
+    const glm::dvec3 N = s.normal, V = glm::normalize(eye - s.position);
+    const double ndl = glm::dot(N, L);
+    if (ndl <= 0.0) return glm::dvec3(0.0);
+    const double ndv = std::max(std::abs(glm::dot(N, V)), 1e-4);
+    const glm::dvec3 H = glm::normalize(L + V);
+    const double ndh = std::max(glm::dot(N, H), 0.0), vdh = std::max(glm::dot(V, H), 0.0);
+    const double alpha = s.roughness * s.roughness, a2 = std::max(alpha * alpha, 1e-8);
+    const glm::dvec3 f0 = glm::mix(glm::dvec3(0.04), s.base_color, s.metallic);
+    const glm::dvec3 F = f0 + (1.0 - f0) * std::pow(1.0 - vdh, 5.0);
+    const double d = ndh * ndh * (a2 - 1.0) + 1.0;
+    const double D = a2 / (pi * d * d);
+    const double vis =
+        0.5 / (ndl * std::sqrt(ndv * ndv * (1.0 - a2) + a2) + ndv * std::sqrt(ndl * ndl * (1.0 - a2) + a2));
+    const glm::dvec3 diffuse = (1.0 - F) * (1.0 - s.metallic) * s.base_color / pi;
+    return (diffuse + F * D * vis) * radiance * ndl;
+}
+
+inline glm::dvec3 cpu_gltf_point_light(const CpuPbrSurface& s, glm::dvec3 light_pos, double radius, glm::dvec3 color,
+                                       glm::dvec3 eye) {
+    const glm::dvec3 to_light = light_pos - s.position;
+    const double d = glm::length(to_light);
+    const double x = d / radius;
+    const double w = std::clamp(1.0 - x * x, 0.0, 1.0);
+    return cpu_gltf_brdf(s, to_light / d, color * (w * w), eye);
+}
+
+}  // namespace lucerna::test

@@ -1,0 +1,92 @@
+// glTF files into the Scene (src/scene/gltf_import): objects per mesh instance with world transforms, materials with
+// their images registered in the ImageLibrary, cameras and lights, scene files placing a glTF model. No GL.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/error.hpp"
+#include "scene/gltf_import.hpp"
+#include "scene/scene_loader.hpp"
+#include "support/gltf_writer.hpp"
+#include "support/test_support.hpp"
+
+namespace lucerna::test {
+namespace {
+
+bool near(const glm::mat4& a, const glm::mat4& b) {
+    for (int c = 0; c < 4; ++c)
+        for (int r = 0; r < 4; ++r)
+            if (std::abs(a[c][r] - b[c][r]) > 1e-5f) return false;
+    return true;
+}
+
+TEST(GltfScene, QuadBecomesOneObjectWithTwoMetallicRoughnessMaterials) {
+    const auto dir = temp_dir("gltf_scene_quad");
+    write_file(dir / "quad.gltf", two_primitive_quad().gltf_embedded());
+    AssetCache assets;
+    const Scene scene = load_scene(dir / "quad.gltf", assets);
+    ASSERT_EQ(scene.objects.size(), 1u);
+    const SceneObject& object = scene.objects[0];
+    ASSERT_EQ(object.mesh.materials.size(), 2u);
+    const SceneMaterial& m0 = scene.material(object, 0);
+    const SceneMaterial& m1 = scene.material(object, 1);
+    EXPECT_EQ(m0.desc.shading, ShadingModel::MetallicRoughness);
+    ASSERT_TRUE(m0.maps.diffuse);
+    EXPECT_TRUE(m0.maps.diffuse->loaded);
+    EXPECT_NE(m0.maps.diffuse->name.find("quad.gltf#image"), std::string::npos) << m0.maps.diffuse->name;
+    EXPECT_TRUE(m0.maps.normal);
+    EXPECT_EQ(m0.tangents, TangentMode::Vertex);
+    EXPECT_TRUE(m1.maps.occlusion);
+    EXPECT_TRUE(m1.maps.metallic_roughness);
+    EXPECT_EQ(m1.desc.alpha_mode, AlphaMode::Mask);
+    EXPECT_TRUE(m1.desc.double_sided);
+    EXPECT_EQ(scene.tonemap, "khronos-neutral");
+    EXPECT_FALSE(scene.lights.empty());  // the default rig
+    // Loading again reads the file once: the same geometry.
+    const Scene again = load_scene(dir / "quad.gltf", assets);
+    EXPECT_EQ(again.objects[0].mesh.data, object.mesh.data);
+}
+
+TEST(GltfScene, NodeHierarchyGivesWorldTransforms) {
+    const auto dir = temp_dir("gltf_scene_nodes");
+    write_file(dir / "nodes.gltf", node_hierarchy().gltf_embedded());
+    AssetCache assets;
+    const Scene scene = load_scene(dir / "nodes.gltf", assets);
+    ASSERT_GE(scene.objects.size(), 1u);
+    // parent: T(1,0,0) R(90 deg about Z) S(2); child: T(0,1,0).
+    const glm::mat4 parent = glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0)) *
+                             glm::rotate(glm::mat4(1.0f), glm::radians(90.0f), glm::vec3(0, 0, 1)) *
+                             glm::scale(glm::mat4(1.0f), glm::vec3(2.0f));
+    const glm::mat4 expected = parent * glm::translate(glm::mat4(1.0f), glm::vec3(0, 1, 0));
+    bool found = false;
+    for (const SceneObject& o : scene.objects) found = found || near(o.transform.matrix(), expected);
+    EXPECT_TRUE(found) << "no object at the child's world transform";
+}
+
+TEST(GltfScene, SceneFilePlacesTheModel) {
+    const auto dir = temp_dir("gltf_scene_json");
+    { std::ofstream(dir / "quad.glb", std::ios::binary) << two_primitive_quad(true).glb(); }
+    write_file(dir / "scene.json", R"({"objects": [{"gltf": "quad.glb", "translation": [0, 2, 0]},
+                                                  {"gltf": "quad.glb", "scale": 3}], "tonemap": "aces", "exposure": -1})");
+    AssetCache assets;
+    const Scene scene = load_scene(dir / "scene.json", assets);
+    ASSERT_EQ(scene.objects.size(), 2u);
+    EXPECT_EQ(scene.objects[0].mesh.data, scene.objects[1].mesh.data);
+    EXPECT_NEAR(scene.objects[0].transform.translation.y, 2.0f, 1e-6f);
+    EXPECT_NEAR(scene.objects[1].transform.scale.x, 3.0f, 1e-6f);
+    EXPECT_EQ(scene.tonemap, "aces");
+    EXPECT_EQ(scene.exposure, -1.0f);
+    write_file(dir / "bad.json", R"({"objects": [{"gltf": "quad.glb", "material": {}}]})");
+    try {
+        load_scene(dir / "bad.json", assets);
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("objects[0].material"), std::string::npos) << e.what();
+    }
+    write_file(dir / "bad_tonemap.json", R"({"objects": [{"mesh": "cube"}], "tonemap": "filmic"})");
+    EXPECT_THROW(load_scene(dir / "bad_tonemap.json", assets), Error);
+}
+
+}  // namespace
+}  // namespace lucerna::test
