@@ -15,8 +15,8 @@
 namespace lucerna {
 
 struct ImageAsset {
-    std::string name;     // path or builtin name
-    Image image;          // RGBA8, bottom row first
+    std::string name;    // path or builtin name
+    Image image;         // RGBA8, bottom row first
     bool loaded = false;  // false: `image` is the placeholder standing in for a missing or corrupt file
     BumpKind bump_kind = BumpKind::Unknown;  // what the pixels look like if used as a bump map
     std::uint64_t version = 0;               // bumped when the image is replaced in place (add() again)

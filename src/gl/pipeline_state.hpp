@@ -24,8 +24,8 @@ struct PipelineState {
     bool depth_clamp = false;  // keep geometry beyond the far plane (light volumes seen from inside)
     Blend blend = Blend::None;
     Cull cull = Cull::None;
-    ColorMask color_mask{};  // draw buffer 0
-    bool srgb_write = true;  // encode linear colour into sRGB targets
+    ColorMask color_mask{};       // draw buffer 0
+    bool srgb_write = true;       // encode linear colour into sRGB targets
 };
 
 // Sets every field of `state` (a few cheap calls; done once per pass, not per draw).

@@ -5,16 +5,15 @@ namespace lucerna {
 namespace {
 gl::Texture make_texture(const ImageAsset& image, ColorSpace space, float anisotropy) {
     const std::string name = image.loaded ? image.name : "placeholder for " + image.name;
-    gl::Texture t(
-        gl::TextureDesc{.width = image.image.width,
-                        .height = image.image.height,
-                        .internal_format = space == ColorSpace::Srgb ? GLenum(GL_SRGB8_ALPHA8) : GLenum(GL_RGBA8),
-                        .levels = 0,
-                        .min_filter = GL_LINEAR_MIPMAP_LINEAR,
-                        .mag_filter = GL_LINEAR,
-                        .wrap = GL_REPEAT,
-                        .anisotropy = anisotropy,
-                        .debug_name = name.c_str()});
+    gl::Texture t(gl::TextureDesc{.width = image.image.width,
+                                  .height = image.image.height,
+                                  .internal_format = space == ColorSpace::Srgb ? GLenum(GL_SRGB8_ALPHA8) : GLenum(GL_RGBA8),
+                                  .levels = 0,
+                                  .min_filter = GL_LINEAR_MIPMAP_LINEAR,
+                                  .mag_filter = GL_LINEAR,
+                                  .wrap = GL_REPEAT,
+                                  .anisotropy = anisotropy,
+                                  .debug_name = name.c_str()});
     t.upload(image.image);
     return t;
 }

@@ -48,7 +48,7 @@ TEST_F(SceneFile, OverridesBySetIndexTouchOnlyThatSet) {
     EXPECT_EQ(scene.material(scene.objects[0], 0).desc.diffuse, glm::vec3(1, 0, 0));
     EXPECT_NE(scene.material(scene.objects[1], 0).desc.diffuse, glm::vec3(1, 0, 0));
     EXPECT_NE(scene.objects[0].mesh.materials[0], scene.objects[1].mesh.materials[0]);  // overrides stay per object
-    EXPECT_EQ(scene.objects[0].mesh.data, scene.objects[1].mesh.data);                  // one mesh, read once
+    EXPECT_EQ(scene.objects[0].mesh.data, scene.objects[1].mesh.data);                // one mesh, read once
     EXPECT_EQ(scene.objects[0].transform.translation, glm::vec3(1, 2, 3));
     EXPECT_EQ(scene.objects[0].transform.scale, glm::vec3(2));
 }

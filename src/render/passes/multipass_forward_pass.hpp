@@ -10,8 +10,10 @@ class MultipassForwardPass : public RenderPass {
 public:
     static constexpr gl::PipelineState kBaseState = ForwardPass::kState;
     // Later passes add light where the first pass left the visible surface: same depth, no depth writes.
-    static constexpr gl::PipelineState kLightState{
-        .depth_write = false, .depth_func = GL_EQUAL, .blend = gl::Blend::Additive, .color_mask = gl::ColorMask::rgb()};
+    static constexpr gl::PipelineState kLightState{.depth_write = false,
+                                                   .depth_func = GL_EQUAL,
+                                                   .blend = gl::Blend::Additive,
+                                                   .color_mask = gl::ColorMask::rgb()};
 
     const char* name() const override { return "forward"; }
     void execute(FrameContext& frame) override;
