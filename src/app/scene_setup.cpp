@@ -62,8 +62,8 @@ std::pair<int, int> parse_size(const std::string& text) {
 
 TangentMode parse_tangents(const std::string& text) {
     if (text == "derivative") return TangentMode::Derivative;
-    if (text == "vertex") return TangentMode::Vertex;
-    throw Error("--tangents '" + text + "': expected derivative or vertex");
+    if (text == "vertex" || text == "mikktspace") return TangentMode::Vertex;
+    throw Error("--tangents '" + text + "': expected derivative, vertex or mikktspace");
 }
 
 ModeOverride parse_mode(const std::string& text) {

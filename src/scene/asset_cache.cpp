@@ -16,9 +16,10 @@ std::shared_ptr<const MeshData> AssetCache::model(const std::string& name, MeshD
 }
 
 std::shared_ptr<const MeshData> AssetCache::model(const std::filesystem::path& path) {
-    const std::string key = std::filesystem::absolute(path).lexically_normal().string();
+    std::string key = std::filesystem::absolute(path).lexically_normal().string();
+    if (obj_options.tangent_method == VertexTangents::MikkTSpace) key += "#mikktspace";
     if (auto it = models_.find(key); it != models_.end()) return it->second;
-    return model(key, load_obj(path));
+    return model(key, load_obj(path, obj_options));
 }
 
 std::shared_ptr<const GltfAsset> AssetCache::gltf(const std::filesystem::path& path) {

@@ -9,6 +9,7 @@
 #include "assets/gltf_model.hpp"
 #include "assets/image_library.hpp"
 #include "assets/mesh_data.hpp"
+#include "assets/obj_loader.hpp"
 #include "scene/scene.hpp"
 
 namespace lucerna {
@@ -34,6 +35,8 @@ public:
     std::shared_ptr<const GltfAsset> gltf(const std::filesystem::path& path);
 
     ImageLibrary images;
+    // How OBJ files loaded from now on get their vertex tangents (`--tangents mikktspace` picks MikkTSpace).
+    ObjLoadOptions obj_options;
 
 private:
     std::map<std::string, std::shared_ptr<const MeshData>> models_;

@@ -13,6 +13,7 @@ BenchConfig make_config(const BenchOptions& options) {
     config.scene = options.scene;
     config.scene_label = options.scene.empty() ? "demo" : std::filesystem::path(options.scene).filename().string();
     config.camera = options.camera;
+    config.display = options.display;
     config.seed = options.seed;
     std::tie(config.width, config.height) = parse_size(options.size);
 

@@ -5,12 +5,14 @@
 #include <vector>
 
 #include "app/bench/bench_modes.hpp"
+#include "app/scene_setup.hpp"
 
 namespace lucerna::bench {
 
 struct BenchOptions {
-    std::string scene;   // .obj / .json; empty = the built-in demo scene
-    std::string camera;  // as `lucerna render --camera`
+    std::string scene;       // .obj / .json; empty = the built-in demo scene
+    std::string camera;      // as `lucerna render --camera`
+    DisplayOptions display;  // --exposure / --tonemap (else the scene's)
     unsigned seed = 1;
     std::vector<int> lights{0, 1, 16, 64, 256, 1024, 4096};  // 0: the floor (no point lights)
     std::vector<std::string> modes{"forward", "forward-multipass", "deferred"};
@@ -46,6 +48,7 @@ struct BenchConfig {
     std::string scene;  // as given ("" = demo)
     std::string scene_label;
     std::string camera;
+    DisplayOptions display;
     unsigned seed = 1;
     std::vector<int> lights;  // ascending, unique
     std::vector<ModeRun> modes;

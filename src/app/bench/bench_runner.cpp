@@ -19,8 +19,13 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// Exposure and tone map of the run (the options, else the scene's), the same for every mode.
+RenderSettings g_display;
+
 RenderSettings settings_for(const ModeSpec& mode) {
     RenderSettings settings;
+    settings.exposure = g_display.exposure;
+    settings.tonemap = g_display.tonemap;
     mode.configure(settings);
     return settings;
 }
@@ -87,6 +92,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     std::erase_if(scene.lights, [](const Light& l) { return l.type == Light::Type::Point; });
     const std::vector<Light> base_lights = scene.lights;
     const Camera camera = choose_camera(scene, config.camera);
+    apply_display(config.display, scene, g_display);
     const Bounds bounds = scene.bounds();
 
     report.scene.label = config.scene_label;

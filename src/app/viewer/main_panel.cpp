@@ -81,7 +81,8 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
     static const char* modes[] = {"per mesh (scene)", "all forward", "all deferred"};
     int mode = int(s.mode);
     if (ImGui::Combo("mode", &mode, modes, IM_ARRAYSIZE(modes))) s.mode = ModeOverride(mode);
-    static const char* views[] = {"final", "albedo", "normal", "specular", "depth", "position", "light count"};
+    static const char* views[] = {"final",       "albedo",      "normal",    "specular", "depth",    "position",
+                                  "light count", "base colour", "roughness", "metallic", "occlusion"};
     int view = int(s.view);
     if (ImGui::Combo("view", &view, views, IM_ARRAYSIZE(views))) s.view = ViewMode(view);
     ImGui::Checkbox("diffuse maps", &s.toggles.diffuse_maps);
@@ -95,6 +96,10 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
         s.toggles.override_tangents = t != 0;
         if (t != 0) s.toggles.tangents = TangentMode(t - 1);
     }
+    static const char* tonemaps[] = {"none", "aces", "khronos neutral"};
+    int tonemap = int(s.tonemap);
+    if (ImGui::Combo("tone map", &tonemap, tonemaps, IM_ARRAYSIZE(tonemaps))) s.tonemap = Tonemap(tonemap);
+    ImGui::SliderFloat("exposure (EV)", &s.exposure, -6.0f, 6.0f, "%.1f");
     ImGui::ColorEdit3("background", &s.clear_color.x, ImGuiColorEditFlags_Float);
     ImGui::Checkbox("vsync", &ui.state.vsync);
     ImGui::SameLine();

@@ -21,6 +21,7 @@ struct ViewCommandOptions {
     std::string view = "final";
     std::vector<std::string> sets;
     bool show_ui = false;
+    DisplayOptions display;
 };
 
 int run_view(ViewCommandOptions& options) {
@@ -28,6 +29,8 @@ int run_view(ViewCommandOptions& options) {
     viewer::ViewerState state;
     state.settings.mode = parse_mode(options.mode);
     state.settings.view = parse_view(options.view);
+    state.display = options.display;
+    parse_tonemap(options.display.tonemap.empty() ? "none" : options.display.tonemap);  // fail before a window opens
     state.show_ui = options.viewer.frames == 0 || options.show_ui;  // scripted runs draw the bare scene by default
     for (const auto& set : options.sets) viewer::apply_setting(state, set);
     viewer::ViewerApp app(options.viewer, state);
@@ -41,6 +44,7 @@ Command add_view_command(CLI::App& app) {
     auto& v = options->viewer;
     auto* cmd = app.add_subcommand("view", "open a window on a scene (GLFW + Dear ImGui); see docs/viewer.md");
     add_scene_options(cmd, v.scene);
+    add_display_options(cmd, options->display);
     cmd->add_option("--size", options->size, "window size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--mode", options->mode, "forward, deferred, or scene (each mesh's render_mode)")
         ->capture_default_str();

@@ -48,6 +48,7 @@ ViewerApp::ViewerApp(const ViewerOptions& options, const ViewerState& state)
 
 void ViewerApp::install_scene(Scene scene, const std::string& source, const std::string& camera_option) {
     const Camera home = choose_camera(scene, camera_option);  // may throw: nothing has changed yet
+    apply_display(state_.display, scene, state_.settings);    // glTF scenes: khronos-neutral unless told
     if (state_.normal_factor)
         for (auto& material : scene.materials) material.desc.normal_factor = *state_.normal_factor;
     thumbnails_.clear();

@@ -60,10 +60,17 @@ void apply_setting(ViewerState& state, const std::string& key_value) {
         state.lights.radius_scale = parse_float(key, value, 0.0f, 100.0f);
     else if (key == "light_intensity")
         state.lights.intensity_scale = parse_float(key, value, 0.0f, 100.0f);
-    else
+    else if (key == "tonemap") {
+        parse_tonemap(value);  // throws on a bad name
+        state.display.tonemap = value;
+        state.settings.tonemap = parse_tonemap(value);
+    } else if (key == "exposure") {
+        state.settings.exposure = parse_float(key, value, -20.0f, 20.0f);
+        state.display.exposure = value;
+    } else
         throw Error("--set '" + key_value +
                     "': unknown key (normal_maps, specular_maps, diffuse_maps, mode, view, tangents, normal_factor, "
-                    "vsync, ui, animate, markers, light_radius, light_intensity)");
+                    "vsync, ui, animate, markers, light_radius, light_intensity, tonemap, exposure)");
 }
 
 }  // namespace lucerna::viewer

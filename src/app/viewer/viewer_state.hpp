@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "app/scene_setup.hpp"
 #include "render/render_settings.hpp"
 
 namespace lucerna::viewer {
@@ -24,6 +25,7 @@ struct ViewerState {
     bool show_ui = true;
     LightSettings lights;
     std::optional<float> normal_factor;  // --set normal_factor=F: applied to every material of each loaded scene
+    DisplayOptions display;              // --exposure / --tonemap; each loaded scene's own defaults where not given
 };
 
 // Applies one "key=value" (the --set option). Throws lucerna::Error naming the key or value when it is not one of:
