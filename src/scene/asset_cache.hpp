@@ -28,6 +28,11 @@ public:
     std::shared_ptr<const MeshData> model(const std::filesystem::path& path);
     // Registers a mesh built in code under a name ("builtin:cube"), replacing an earlier one of that name.
     std::shared_ptr<const MeshData> model(const std::string& name, MeshData mesh);
+    // The mesh registered or loaded under `name`, or null.
+    std::shared_ptr<const MeshData> find(const std::string& name) const {
+        auto it = models_.find(name);
+        return it == models_.end() ? nullptr : it->second;
+    }
     // A Mesh component for `mesh`: one new scene material per material set, its maps resolved through `images`.
     Mesh make_mesh(std::shared_ptr<const MeshData> mesh, Scene& scene);
 

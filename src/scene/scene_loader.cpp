@@ -102,6 +102,7 @@ void apply_material_override(const Reader& r, const json& j, const std::string& 
 
 std::shared_ptr<const MeshData> builtin_mesh(const Reader& r, AssetCache& assets, const std::string& name,
                                              const std::string& where) {
+    if (auto mesh = assets.find("builtin:" + name)) return mesh;  // one geometry per built-in mesh per session
     if (name == "cube") return assets.model("builtin:cube", make_cube(1.0f));
     if (name == "plane") return assets.model("builtin:plane", make_plane(1.0f, 1.0f));
     if (name == "sphere") return assets.model("builtin:sphere", make_sphere(0.5f, 48, 24));

@@ -25,6 +25,8 @@ protected:
         Scene other = single_mesh_scene("green_plane", make_plane(2.0f, 2.0f, green));
         other.objects[0].mesh.render_mode = green_mode;
         other.objects[0].transform.translation = glm::vec3(0.5f, 0, green_z);
+        // Handles index the scene's own materials: move the green one over.
+        for (MaterialHandle& h : other.objects[0].mesh.materials) h = scene.add_material(other.materials[h]);
         scene.objects.push_back(std::move(other.objects[0]));
         scene.ambient = glm::vec3(1.0f);  // unlit: colour = albedo
         return scene;
