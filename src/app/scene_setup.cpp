@@ -1,5 +1,6 @@
 #include "app/scene_setup.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -21,6 +22,35 @@ Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets) {
     return scene;
 }
 
+void add_display_options(CLI::App* command, DisplayOptions& display) {
+    command->add_option("--exposure", display.exposure, "exposure in EV (colours x 2^EV); default: the scene's, 0");
+    command->add_option("--tonemap", display.tonemap,
+                        "none, aces or khronos-neutral; default: the scene's (glTF files khronos-neutral, else none)");
+}
+
+Tonemap parse_tonemap(const std::string& text) {
+    if (text == "none") return Tonemap::None;
+    if (text == "aces") return Tonemap::Aces;
+    if (text == "khronos-neutral") return Tonemap::KhronosNeutral;
+    throw Error("--tonemap '" + text + "': expected none, aces or khronos-neutral");
+}
+
+void apply_display(const DisplayOptions& display, const Scene& scene, RenderSettings& settings) {
+    settings.tonemap = parse_tonemap(!display.tonemap.empty() ? display.tonemap
+                                     : !scene.tonemap.empty() ? scene.tonemap
+                                                              : std::string("none"));
+    settings.exposure = scene.exposure;
+    if (!display.exposure.empty()) {
+        try {
+            std::size_t used = 0;
+            settings.exposure = std::stof(display.exposure, &used);
+            if (used != display.exposure.size() || !std::isfinite(settings.exposure)) throw std::invalid_argument("");
+        } catch (const std::exception&) {
+            throw Error("--exposure '" + display.exposure + "': expected a number of EV, e.g. -1 or 0.5");
+        }
+    }
+}
+
 Camera choose_camera(const Scene& scene, const std::string& camera_option) {
     if (camera_option.empty()) return scene.has_camera ? scene.camera : frame_bounds(scene.bounds());
     return parse_camera(camera_option, scene.bounds());
@@ -37,8 +67,8 @@ std::pair<int, int> parse_size(const std::string& text) {
 
 TangentMode parse_tangents(const std::string& text) {
     if (text == "derivative") return TangentMode::Derivative;
-    if (text == "vertex") return TangentMode::Vertex;
-    throw Error("--tangents '" + text + "': expected derivative or vertex");
+    if (text == "vertex" || text == "mikktspace") return TangentMode::Vertex;
+    throw Error("--tangents '" + text + "': expected derivative, vertex or mikktspace");
 }
 
 namespace {
@@ -81,11 +111,12 @@ ViewMode parse_view(const std::string& text) {
         {"normal", ViewMode::Normal},         {"specular", ViewMode::Specular},
         {"depth", ViewMode::Depth},           {"position", ViewMode::Position},
         {"lightcount", ViewMode::LightCount}, {"gridlights", ViewMode::GridLights},
-        {"gridslices", ViewMode::GridSlices}};
+        {"gridslices", ViewMode::GridSlices}, {"basecolor", ViewMode::BaseColor},
+        {"roughness", ViewMode::Roughness},   {"metallic", ViewMode::Metallic},
+        {"occlusion", ViewMode::Occlusion}};
     for (auto [name, mode] : names)
         if (text == name) return mode;
-    throw Error("--view '" + text +
-                "': expected final, albedo, normal, specular, depth, position, lightcount, gridlights or gridslices");
+    throw Error("--view '" + text + "': expected " + std::string(kViewNames));
 }
 
 MtlColors parse_mtl_colors(const std::string& text) {

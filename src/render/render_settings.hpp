@@ -24,6 +24,7 @@ enum class ModeOverride { Scene, AllForward, AllDeferred };
 // Point-light culling (docs/light-culling.md): every light per pixel, the lights of the pixel's screen tile (depth
 // range from a depth pre-pass or the G-buffer), or those of its cluster (tile x depth slice, no pre-pass needed).
 enum class LightCulling { None, Tiled, Clustered };
+enum class Tonemap : int { None = TONEMAP_NONE, Aces = TONEMAP_ACES, KhronosNeutral = TONEMAP_KHRONOS_NEUTRAL };
 
 struct RenderSettings {
     MaterialToggles toggles;
@@ -40,6 +41,11 @@ struct RenderSettings {
     // Tests: at most this many light-list entries (0: no limit but light_grid::kMaxIndexCapacity), so that the
     // overflow fallback is exercised.
     std::uint32_t light_list_limit = 0;
+    // Exposure (EV: colours x 2^EV) and tone mapping, the last pass. With both at their defaults the passes draw
+    // straight into the sRGB target (no HDR target); debug views ignore them.
+    float exposure = 0.0f;
+    Tonemap tonemap = Tonemap::None;
+    bool hdr() const { return view == ViewMode::Final && (tonemap != Tonemap::None || exposure != 0.0f); }
 };
 
 struct FrameStats {

@@ -97,9 +97,10 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
     int culling = int(s.culling);
     if (ImGui::Combo("light culling", &culling, cullings, IM_ARRAYSIZE(cullings))) s.culling = LightCulling(culling);
     ImGui::Checkbox("depth pre-pass", &s.depth_prepass);
-    static const char* views[] = {"final",         "albedo",   "normal",      "specular",
-                                  "depth",         "position", "light count", "lights per tile/cluster",
-                                  "cluster slices"};
+    static const char* views[] = {"final",          "albedo",      "normal",      "specular",
+                                  "depth",          "position",    "light count", "lights per tile/cluster",
+                                  "cluster slices", "base colour", "roughness",   "metallic",
+                                  "occlusion"};  // ViewMode order
     int view = int(s.view);
     if (ImGui::Combo("view", &view, views, IM_ARRAYSIZE(views))) s.view = ViewMode(view);
     ImGui::Checkbox("diffuse maps", &s.toggles.diffuse_maps);
@@ -113,6 +114,10 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
         s.toggles.override_tangents = t != 0;
         if (t != 0) s.toggles.tangents = TangentMode(t - 1);
     }
+    static const char* tonemaps[] = {"none", "aces", "khronos neutral"};
+    int tonemap = int(s.tonemap);
+    if (ImGui::Combo("tone map", &tonemap, tonemaps, IM_ARRAYSIZE(tonemaps))) s.tonemap = Tonemap(tonemap);
+    ImGui::SliderFloat("exposure (EV)", &s.exposure, -6.0f, 6.0f, "%.1f");
     ImGui::ColorEdit3("background", &s.clear_color.x, ImGuiColorEditFlags_Float);
     ImGui::Checkbox("vsync", &ui.state.vsync);
     ImGui::SameLine();

@@ -21,6 +21,7 @@ struct ViewCommandOptions {
     std::string view = "final";
     std::vector<std::string> sets;
     bool show_ui = false;
+    DisplayOptions display;
 };
 
 int run_view(ViewCommandOptions& options) {
@@ -29,6 +30,8 @@ int run_view(ViewCommandOptions& options) {
     state.settings.mode = parse_mode(options.mode);
     state.settings.culling = parse_culling(options.mode);
     state.settings.view = parse_view(options.view);
+    state.display = options.display;
+    parse_tonemap(options.display.tonemap.empty() ? "none" : options.display.tonemap);  // fail before a window opens
     state.show_ui = options.viewer.frames == 0 || options.show_ui;  // scripted runs draw the bare scene by default
     for (const auto& set : options.sets) viewer::apply_setting(state, set);
     viewer::ViewerApp app(options.viewer, state);
@@ -42,11 +45,11 @@ Command add_view_command(CLI::App& app) {
     auto& v = options->viewer;
     auto* cmd = app.add_subcommand("view", "open a window on a scene (GLFW + Dear ImGui); see docs/viewer.md");
     add_scene_options(cmd, v.scene);
+    add_display_options(cmd, options->display);
     cmd->add_option("--size", options->size, "window size WIDTHxHEIGHT")->capture_default_str();
     cmd->add_option("--mode", options->mode, "forward, deferred, or scene (each mesh's render_mode)")
         ->capture_default_str();
-    cmd->add_option("--view", options->view, "final, albedo, normal, specular, depth, position or lightcount")
-        ->capture_default_str();
+    cmd->add_option("--view", options->view, kViewNames)->capture_default_str();
     cmd->add_option("--set", options->sets,
                     "key=value, repeatable: normal_maps|specular_maps|diffuse_maps=on|off, mode=..., view=..., "
                     "tangents=derivative|vertex|material, normal_factor=F, vsync=on|off, ui=on|off, "
