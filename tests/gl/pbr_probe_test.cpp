@@ -213,7 +213,9 @@ TEST_F(PbrProbe, NoPixelBrighterThanTheEnergyAllowed) {
                     lit += p[0] > 10 ? 1 : 0;
                 }
             EXPECT_LE(brightest, to_srgb_byte(peak) + 2) << name;
-            if (metallic == 0.0f && roughness == 1.0f) EXPECT_LE(brightest, to_srgb_byte(E) + 1) << name;
+            if (metallic == 0.0f && roughness == 1.0f) {
+                EXPECT_LE(brightest, to_srgb_byte(E) + 1) << name;
+            }
             EXPECT_GT(lit, kSize * kSize / 8) << name << ": the sphere is not drawn";
         }
 }
