@@ -11,11 +11,7 @@ namespace lucerna {
 std::uint64_t Renderer::count_fragments(const Scene& scene, const Camera& camera) {
     RenderSettings settings;
     settings.mode = ModeOverride::AllForward;
-    resources_.sync(scene, settings.toggles);
-    upload_lights(scene);
-    frame_.upload(frame_uniforms(scene, camera, settings), light_scratch_);
-    frame_.bind();
-    build_draw_lists(scene, resources_, camera.eye, settings.mode, lists_);
+    prepare_frame(scene, camera, settings);
     target_.bind();
     gl::apply({.depth_test = false, .depth_write = false, .color_mask = {false, false, false, false}});
     FrameStats stats;

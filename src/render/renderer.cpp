@@ -61,14 +61,18 @@ void Renderer::clear(const RenderSettings& settings) {
     glClearNamedFramebufferfv(target_.draw_framebuffer().id(), GL_DEPTH, 0, &one);
 }
 
-void Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
-    stats_.reset();
-    timer_.begin_frame();
+void Renderer::prepare_frame(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
     resources_.sync(scene, settings.toggles);
     upload_lights(scene);
     frame_.upload(frame_uniforms(scene, camera, settings), light_scratch_);
     frame_.bind();
     build_draw_lists(scene, resources_, camera.eye, settings.mode, lists_);
+}
+
+void Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+    stats_.reset();
+    timer_.begin_frame();
+    prepare_frame(scene, camera, settings);
     target_.set_hdr(settings.hdr());
     clear(settings);
 

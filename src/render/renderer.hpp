@@ -55,6 +55,9 @@ private:
     std::array<RenderPass*, 8> frame_passes(const RenderSettings& settings);
     FrameUniforms frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const;
     void upload_lights(const Scene& scene);
+    // What every frame does before its passes: sync the scene's GPU resources, upload the frame's uniforms and
+    // lights, build the draw lists.
+    void prepare_frame(const Scene& scene, const Camera& camera, const RenderSettings& settings);
     void clear(const RenderSettings& settings);
 
     ShaderLibrary shaders_;
