@@ -63,7 +63,7 @@ Surface gbuffer_surface(ivec2 pixel, vec2 frag_coord, float depth) {
     surface.position = reconstruct_position(frag_coord, depth);
     surface.emission = vec3(0.0);
     surface.opacity = 1.0;
-    surface.model = a.a == 1.0 && s.a == 1.0 ? MODEL_METALLIC_ROUGHNESS : MODEL_BLINN_PHONG;
+    surface.model = surface_model(a.a == 1.0 && s.a == 1.0);
     if (surface.model == MODEL_METALLIC_ROUGHNESS) {
         surface.metallic = s.r;
         surface.roughness = s.g;

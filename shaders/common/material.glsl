@@ -109,7 +109,7 @@ Surface metallic_roughness_surface(MaterialGpu m, vec3 P, vec3 N_interp, vec2 uv
 Surface material_surface(vec3 P, vec3 N_interp, vec2 uv_in, vec4 tangent, bool front_facing) {
     MaterialGpu m = u_materials[u_material];
     uint flags = m.flags.x;
-    if ((flags & MAT_METALLIC_ROUGHNESS) != 0u)
+    if (surface_model((flags & MAT_METALLIC_ROUGHNESS) != 0u) == MODEL_METALLIC_ROUGHNESS)
         return metallic_roughness_surface(m, P, N_interp, uv_in, tangent, front_facing);
     Surface s;
     vec2 uv = material_uv(m, uv_in);

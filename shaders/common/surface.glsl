@@ -1,5 +1,7 @@
 // What lighting needs to know about a surface point; filled from a material (common/material.glsl) in the forward
 // and G-buffer passes, or read back from the G-buffer (common/gbuffer.glsl) in the deferred passes.
+#include "common/bindings.h"
+
 struct Surface {
     vec3 position;  // world space
     vec3 normal;    // world space, unit, perturbed by the normal map
@@ -14,3 +16,17 @@ struct Surface {
     float occlusion;  // 1 = unoccluded; multiplies the ambient term
     uint model;       // MODEL_*
 };
+
+// The model a surface is shaded with. When every material of the frame uses one model, the renderer builds the
+// programs with ONLY_BLINN_PHONG or ONLY_METALLIC_ROUGHNESS and the model is a constant, so no light loop carries
+// the other BRDF: llvmpipe runs both sides of a branch on a per-pixel value, which made Blinn-Phong frames 1.2x
+// slower when the glTF BRDF arrived. Mixed scenes choose per surface.
+uint surface_model(bool metallic_roughness) {
+#if defined(ONLY_BLINN_PHONG)
+    return MODEL_BLINN_PHONG;
+#elif defined(ONLY_METALLIC_ROUGHNESS)
+    return MODEL_METALLIC_ROUGHNESS;
+#else
+    return metallic_roughness ? MODEL_METALLIC_ROUGHNESS : MODEL_BLINN_PHONG;
+#endif
+}

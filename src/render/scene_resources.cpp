@@ -85,6 +85,11 @@ void SceneResources::sync(const Scene& scene, const MaterialToggles& toggles) {
     sync_materials(scene, toggles);
 }
 
+const char* SceneResources::shading_model_define() const {
+    if (any_blinn_phong_ && any_metallic_roughness_) return nullptr;
+    return any_metallic_roughness_ ? "ONLY_METALLIC_ROUGHNESS" : "ONLY_BLINN_PHONG";
+}
+
 void SceneResources::sync_geometry(const std::shared_ptr<const MeshData>& mesh) {
     GeometryEntry& entry = geometries_[mesh.get()];
     const bool same_mesh = !entry.mesh.owner_before(mesh) && !mesh.owner_before(entry.mesh);
@@ -101,6 +106,7 @@ void SceneResources::sync_materials(const Scene& scene, const MaterialToggles& t
     units_.clear();
     sampler_units_.clear();
     single_sided_.clear();
+    any_blinn_phong_ = any_metallic_roughness_ = false;
     auto unit = [this](const std::shared_ptr<const ImageAsset>& image, ColorSpace space) {
         return image ? textures_.get(image, space).id() : 0u;
     };
@@ -121,6 +127,7 @@ void SceneResources::sync_materials(const Scene& scene, const MaterialToggles& t
                           unit(m.maps.occlusion, ColorSpace::Linear), unit(m.maps.emissive, ColorSpace::Srgb)});
         const bool gltf = m.desc.shading == ShadingModel::MetallicRoughness;
         single_sided_.push_back(gltf && !m.desc.double_sided);
+        (gltf ? any_metallic_roughness_ : any_blinn_phong_) = true;
         const Material& d = m.desc;
         sampler_units_.push_back({sampler(d.diffuse_map, gltf), sampler(d.normal_map, gltf), 0u, 0u,
                                   sampler(d.metallic_roughness_map, gltf), sampler(d.occlusion_map, gltf),

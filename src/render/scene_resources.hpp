@@ -38,6 +38,9 @@ public:
     std::size_t geometry_count() const { return geometries_.size(); }
     std::size_t texture_count() const { return textures_.size(); }
     float& anisotropy() { return textures_.anisotropy; }
+    // "ONLY_BLINN_PHONG" or "ONLY_METALLIC_ROUGHNESS" when every material of the scene uses that shading model,
+    // null when they mix: the define that lets the shaders treat the model as a constant (common/surface.glsl).
+    const char* shading_model_define() const;
 
 private:
     struct GeometryEntry {
@@ -58,6 +61,7 @@ private:
     std::vector<std::array<unsigned, 7>> units_;
     std::vector<std::array<unsigned, 7>> sampler_units_;
     std::vector<char> single_sided_;
+    bool any_blinn_phong_ = false, any_metallic_roughness_ = false;
     std::vector<std::pair<std::pair<SamplerDesc, float>, gl::Sampler>> samplers_;  // few distinct ones per scene
     gl::Buffer material_buffer_;
     std::size_t material_capacity_ = 0;  // a whole number of pages
