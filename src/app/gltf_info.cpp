@@ -319,23 +319,15 @@ void print_table(const json& j, std::ostream& out) {
 
 }  // namespace
 
-int run_gltf_info(const std::string& path, bool as_json, std::ostream& out, std::ostream& err) {
-    try {
-        const GltfModel model = load_gltf(path);
-        Diagnostics flatten_warnings;
-        const GltfFlattened flat = flatten_nodes(model, flatten_warnings);
-        const json j = to_json(model, flat, flatten_warnings);
-        if (as_json)
-            out << j.dump(2, ' ', false, json::error_handler_t::replace) << "\n";
-        else
-            print_table(j, out);
-        return 0;
-    } catch (const Error& e) {
-        err << "error: " << e.what() << "\n";
-    } catch (const std::exception& e) {
-        err << "error: " << path << ": " << e.what() << "\n";
-    }
-    return 1;
+void print_gltf_info(const std::string& path, bool as_json, std::ostream& out) {
+    const GltfModel model = load_gltf(path);
+    Diagnostics flatten_warnings;
+    const GltfFlattened flat = flatten_nodes(model, flatten_warnings);
+    const json j = to_json(model, flat, flatten_warnings);
+    if (as_json)
+        out << j.dump(2, ' ', false, json::error_handler_t::replace) << "\n";
+    else
+        print_table(j, out);
 }
 
 }  // namespace lucerna

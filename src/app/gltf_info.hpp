@@ -6,7 +6,8 @@
 
 namespace lucerna {
 
-// Returns the process exit code: 0, or 1 after printing the error (file: /json/path: message) to `err`.
-int run_gltf_info(const std::string& path, bool json, std::ostream& out, std::ostream& err);
+// Prints the report to `out`; throws lucerna::Error (file: /json/path: message) when the file cannot be read.
+// run_info (info_command.hpp) turns that into the exit code.
+void print_gltf_info(const std::string& path, bool json, std::ostream& out);
 
 }  // namespace lucerna

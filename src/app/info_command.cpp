@@ -235,8 +235,11 @@ void print_table(const Report& r, std::ostream& out) {
 }  // namespace
 
 int run_info(const std::string& path, bool json, std::ostream& out, std::ostream& err, const ObjLoadOptions& options) {
-    if (is_gltf_path(path)) return run_gltf_info(path, json, out, err);
     try {
+        if (is_gltf_path(path)) {
+            print_gltf_info(path, json, out);
+            return 0;
+        }
         const Report report = gather(path, options);
         if (json) {
             // Names come from user files: replace invalid UTF-8 rather than throwing.

@@ -1,6 +1,6 @@
 #pragma once
 // `lucerna info FILE.obj [--json]`: what the loader made of a model (materials with their maps and options, material
-// sets, totals, bounds, warnings), as a table or as JSON. .gltf/.glb files go to run_gltf_info (gltf_info.hpp).
+// sets, totals, bounds, warnings), as a table or as JSON. .gltf/.glb files go to print_gltf_info (gltf_info.hpp).
 #include <ostream>
 #include <string>
 
