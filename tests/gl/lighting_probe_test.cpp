@@ -9,6 +9,7 @@
 #include "support/blinn_phong.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/image_compare.hpp"
+#include "support/lit_plane.hpp"
 
 namespace lucerna::test {
 namespace {
@@ -27,27 +28,10 @@ glm::dvec3 plane_point(int px, int py) {
 struct LitPlane {
     Material material;
     glm::dvec3 normal{0, 0, 1};  // the shading normal the CPU should use
-    glm::vec3 light_pos{0.5f, -0.3f, 1.5f};
-    float light_radius = 5.0f;
-    glm::vec3 light_color{1.0f, 0.85f, 0.7f};
-    glm::vec3 sun_dir = glm::normalize(glm::vec3(0.4f, 0.6f, 1.0f));
-    glm::vec3 sun_color{0.3f, 0.35f, 0.5f};
-    glm::vec3 ambient{0.04f, 0.05f, 0.06f};
+    PlaneLights lights{
+        .point_color = {1.0f, 0.85f, 0.7f}, .sun_color = {0.3f, 0.35f, 0.5f}, .ambient = {0.04f, 0.05f, 0.06f}};
 
-    Scene scene(const std::string& name) const {
-        Scene s = single_mesh_scene(name, make_plane(6.0f, 6.0f, material));
-        s.ambient = ambient;
-        Light p;
-        p.position = light_pos;
-        p.radius = light_radius;
-        p.color = light_color;
-        Light d;
-        d.type = Light::Type::Directional;
-        d.direction = sun_dir;
-        d.color = sun_color;
-        s.lights = {p, d};
-        return s;
-    }
+    Scene scene(const std::string& name) const { return lit_plane_scene(name, material, 6.0f, lights); }
     glm::dvec3 expected(int px, int py) const {
         CpuSurface s;
         s.position = plane_point(px, py);
@@ -56,9 +40,10 @@ struct LitPlane {
         s.specular = glm::dvec3(material.specular);
         s.shininess = material.shininess;
         const glm::dvec3 eye(0, 0, kDistance);
-        glm::dvec3 c = glm::dvec3(ambient) * s.albedo;
-        c += cpu_blinn_phong(s, glm::dvec3(sun_dir), glm::dvec3(sun_color), eye);
-        c += cpu_point_light(s, glm::dvec3(light_pos), light_radius, glm::dvec3(light_color), eye);
+        glm::dvec3 c = glm::dvec3(lights.ambient) * s.albedo;
+        c += cpu_blinn_phong(s, glm::dvec3(lights.sun_direction), glm::dvec3(lights.sun_color), eye);
+        c += cpu_point_light(s, glm::dvec3(lights.point_position), lights.point_radius, glm::dvec3(lights.point_color),
+                             eye);
         return c;
     }
 };
@@ -86,10 +71,7 @@ void expect_probes_match(const Image& image, const LitPlane& plane, int toleranc
 class LightingProbe : public GlTest {
 protected:
     static TextureMap texture(const std::string& name, Image image) {
-        assets().images.add(name, std::move(image));
-        TextureMap t;
-        t.name = t.path = name;
-        return t;
+        return test_texture(assets(), name, std::move(image));
     }
 };
 
@@ -107,7 +89,7 @@ TEST_F(LightingProbe, PointLightReachesNothingBeyondItsRadius) {
     LitPlane plane;
     plane.material.diffuse = glm::vec3(0.8f);
     plane.material.specular = glm::vec3(0.3f);
-    plane.light_radius = 1.6f;  // the plane corner is ~1.9 from the light: some pixels out of reach
+    plane.lights.point_radius = 1.6f;  // the plane corner is ~1.9 from the light: some pixels out of reach
     const Image image =
         render(plane.scene("probe_radius"), camera_looking_at_origin(kDistance, kFov), {}, kSize, kSize);
     expect_probes_match(image, plane, 2, "radius");

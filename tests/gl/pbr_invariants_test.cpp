@@ -5,6 +5,7 @@
 #include "scene/procedural_textures.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/image_compare.hpp"
+#include "support/lit_plane.hpp"
 
 namespace lucerna::test {
 namespace {
@@ -12,27 +13,18 @@ namespace {
 class PbrInvariants : public GlTest {
 protected:
     Image render_plane(const Material& material, const RenderSettings& settings = {}) {
-        Scene scene = single_mesh_scene(::testing::UnitTest::GetInstance()->current_test_info()->name(),
-                                        make_plane(4.0f, 4.0f, material));
-        scene.ambient = glm::vec3(0.05f);
-        Light point;
-        point.position = glm::vec3(0.4f, 0.3f, 1.2f);
-        point.radius = 4.0f;
-        point.color = glm::vec3(1.0f, 0.9f, 0.8f);
-        point.intensity = 3.0f;
-        Light sun;
-        sun.type = Light::Type::Directional;
-        sun.direction = glm::normalize(glm::vec3(-0.3f, 0.5f, 1.0f));
-        sun.intensity = 1.5f;
-        scene.lights = {point, sun};
+        const Scene scene =
+            lit_plane_scene(::testing::UnitTest::GetInstance()->current_test_info()->name(), material, 4.0f,
+                            {.point_position = {0.4f, 0.3f, 1.2f},
+                             .point_radius = 4.0f,
+                             .point_color = {1.0f, 0.9f, 0.8f},
+                             .point_intensity = 3.0f,
+                             .sun_direction = glm::normalize(glm::vec3(-0.3f, 0.5f, 1.0f)),
+                             .sun_intensity = 1.5f});
         return render(scene, camera_looking_at_origin(5.0f, 30.0f), settings, 96, 96);
     }
     static TextureMap texture(const std::string& name, Image image) {
-        assets().images.add(name, std::move(image));
-        TextureMap t;
-        t.name = t.path = name;
-        t.gltf_uv = true;
-        return t;
+        return test_texture(assets(), name, std::move(image), true);
     }
     static Material base_material() {
         Material m;

@@ -8,6 +8,7 @@
 #include "support/gl_fixture.hpp"
 #include "support/gltf_brdf.hpp"
 #include "support/image_compare.hpp"
+#include "support/lit_plane.hpp"
 
 namespace lucerna::test {
 namespace {
@@ -47,35 +48,19 @@ Material pbr_material(glm::vec3 base, float metallic, float roughness) {
 struct PbrPlane {
     Material material;
     CpuPbrSurface surface;  // what the CPU shades (maps already applied)
-    glm::vec3 light_pos{0.5f, -0.3f, 1.5f};
-    float light_radius = 5.0f;
-    glm::vec3 light_color{2.0f, 1.7f, 1.4f};
-    glm::vec3 sun_dir = glm::normalize(glm::vec3(0.4f, 0.6f, 1.0f));
-    glm::vec3 sun_color{0.9f, 1.0f, 1.5f};
-    glm::vec3 ambient{0.04f, 0.05f, 0.06f};
+    PlaneLights lights{
+        .point_color = {2.0f, 1.7f, 1.4f}, .sun_color = {0.9f, 1.0f, 1.5f}, .ambient = {0.04f, 0.05f, 0.06f}};
 
-    Scene scene(const std::string& name) const {
-        Scene s = single_mesh_scene(name, make_plane(6.0f, 6.0f, material));
-        s.ambient = ambient;
-        Light p;
-        p.position = light_pos;
-        p.radius = light_radius;
-        p.color = light_color;
-        Light d;
-        d.type = Light::Type::Directional;
-        d.direction = sun_dir;
-        d.color = sun_color;
-        s.lights = {p, d};
-        return s;
-    }
+    Scene scene(const std::string& name) const { return lit_plane_scene(name, material, 6.0f, lights); }
     glm::dvec3 expected(int px, int py) const {
         CpuPbrSurface s = surface;
         s.position = plane_point(px, py);
         s.normal = glm::dvec3(0, 0, 1);
         const glm::dvec3 eye(0, 0, kDistance);
-        glm::dvec3 c = glm::dvec3(ambient) * s.base_color * s.occlusion + s.emission;
-        c += cpu_gltf_brdf(s, glm::dvec3(sun_dir), glm::dvec3(sun_color), eye);
-        c += cpu_gltf_point_light(s, glm::dvec3(light_pos), light_radius, glm::dvec3(light_color), eye);
+        glm::dvec3 c = glm::dvec3(lights.ambient) * s.base_color * s.occlusion + s.emission;
+        c += cpu_gltf_brdf(s, glm::dvec3(lights.sun_direction), glm::dvec3(lights.sun_color), eye);
+        c += cpu_gltf_point_light(s, glm::dvec3(lights.point_position), lights.point_radius,
+                                  glm::dvec3(lights.point_color), eye);
         return c;
     }
 };
@@ -104,10 +89,7 @@ void expect_probes_match(const Image& image, const PbrPlane& plane, int toleranc
 class PbrProbe : public GlTest {
 protected:
     static TextureMap texture(const std::string& name, Image image) {
-        assets().images.add(name, std::move(image));
-        TextureMap t;
-        t.name = t.path = name;
-        return t;
+        return test_texture(assets(), name, std::move(image));
     }
     void check(const PbrPlane& plane, const std::string& what) {
         for (ModeOverride mode : {ModeOverride::AllForward, ModeOverride::AllDeferred}) {
@@ -156,7 +138,7 @@ TEST_F(PbrProbe, MapsMultiplyTheFactors) {
     plane.surface.roughness = 140.0 / 255.0;
     plane.surface.metallic = 77.0 / 255.0;
     plane.surface.occlusion = 1.0 + 0.5 * (64.0 / 255.0 - 1.0);
-    plane.ambient = glm::vec3(0.5f);  // make occlusion visible
+    plane.lights.ambient = glm::vec3(0.5f);  // make occlusion visible
     check(plane, "maps");
 }
 

@@ -1,0 +1,33 @@
+#include "support/lit_plane.hpp"
+
+#include "scene/procedural_meshes.hpp"
+#include "support/gl_fixture.hpp"
+
+namespace lucerna::test {
+
+Scene lit_plane_scene(const std::string& name, const Material& material, float size, const PlaneLights& lights) {
+    Scene scene = single_mesh_scene(name, make_plane(size, size, material));
+    scene.ambient = lights.ambient;
+    Light point;
+    point.position = lights.point_position;
+    point.radius = lights.point_radius;
+    point.color = lights.point_color;
+    point.intensity = lights.point_intensity;
+    Light sun;
+    sun.type = Light::Type::Directional;
+    sun.direction = lights.sun_direction;
+    sun.color = lights.sun_color;
+    sun.intensity = lights.sun_intensity;
+    scene.lights = {point, sun};
+    return scene;
+}
+
+TextureMap test_texture(AssetCache& assets, const std::string& name, Image image, bool gltf_uv) {
+    assets.images.add(name, std::move(image));
+    TextureMap t;
+    t.name = t.path = name;
+    t.gltf_uv = gltf_uv;
+    return t;
+}
+
+}  // namespace lucerna::test

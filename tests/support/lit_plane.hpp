@@ -1,0 +1,31 @@
+#pragma once
+// The GL tests' lit plane: a square plane at the origin facing +z (towards camera_looking_at_origin), one point
+// light, one directional light and ambient; and test textures registered in the asset cache by name.
+#include <string>
+
+#include <glm/glm.hpp>
+
+#include "core/image.hpp"
+#include "assets/material.hpp"
+#include "scene/asset_cache.hpp"
+#include "scene/scene.hpp"
+
+namespace lucerna::test {
+
+struct PlaneLights {
+    glm::vec3 point_position{0.5f, -0.3f, 1.5f};
+    float point_radius = 5.0f;
+    glm::vec3 point_color{1.0f};
+    float point_intensity = 1.0f;
+    glm::vec3 sun_direction = glm::normalize(glm::vec3(0.4f, 0.6f, 1.0f));  // towards the light
+    glm::vec3 sun_color{1.0f};
+    float sun_intensity = 1.0f;
+    glm::vec3 ambient{0.05f};
+};
+
+Scene lit_plane_scene(const std::string& name, const Material& material, float size, const PlaneLights& lights);
+
+// Adds `image` to `assets` under `name` and returns a map of it (gltf_uv: glTF's texture-coordinate convention).
+TextureMap test_texture(AssetCache& assets, const std::string& name, Image image, bool gltf_uv = false);
+
+}  // namespace lucerna::test
