@@ -30,7 +30,10 @@ vec3 debug_view_color(uint view, Surface s, float depth, uint light_count) {
     if (view == VIEW_NORMAL) c = s.normal * 0.5 + 0.5;
     else if (view == VIEW_SPECULAR) return s.specular;
     else if (view == VIEW_DEPTH) c = vec3(linear_depth01(depth));
-    else if (view == VIEW_POSITION) c = fract(s.position);
+    // A triangle wave of the world position (white on integer planes, black half-way), not fract(): it has no
+    // jump, so deferred's reconstructed position (off by ~1e-6) shows the same colour as forward's on the integer
+    // planes that scenes are built on.
+    else if (view == VIEW_POSITION) c = abs(fract(s.position) * 2.0 - 1.0);
     else if (view == VIEW_LIGHT_COUNT) c = light_count_color(light_count);
     else if (view == VIEW_BASE_COLOR) return s.albedo;
     else if (view == VIEW_ROUGHNESS) c = vec3(s.roughness);  // raw value, as the normal view shows it

@@ -61,11 +61,8 @@ TEST(RenderCli, EveryModeAndViewRuns) {
                               .fraction_over,
                           0.05)
                     << mode << ": " << views[a] << " and " << views[b] << " look the same";
-    // Not the position view: it shows fract(world position), and the demo's floor and wall lie exactly on integer
-    // planes, where deferred's reconstructed position (off by ~1e-6) wraps to the other end of the colour ramp.
     for (const std::string& view : views)
-        if (view != "position")
-            EXPECT_IMAGES_CLOSE("cli_" + view, images["forward " + view], images["deferred " + view], 2, 0.01);
+        EXPECT_IMAGES_CLOSE("cli_" + view, images["forward " + view], images["deferred " + view], 2, 0.01);
 }
 
 TEST(RenderCli, ObjFileWithOptionsRenders) {

@@ -48,8 +48,8 @@ TEST_F(DeferredParity, DemoSceneWithManyLightsAndBothTangentModes) {
 
 TEST_F(DeferredParity, EveryDebugViewAgrees) {
     Scene scene = make_demo_scene(assets());
-    for (ViewMode view :
-         {ViewMode::Albedo, ViewMode::Normal, ViewMode::Specular, ViewMode::Depth, ViewMode::LightCount}) {
+    for (ViewMode view : {ViewMode::Albedo, ViewMode::Normal, ViewMode::Specular, ViewMode::Depth, ViewMode::Position,
+                          ViewMode::LightCount}) {
         RenderSettings settings;
         settings.view = view;
         const Image f = render_mode(scene, scene.camera, ModeOverride::AllForward, settings);

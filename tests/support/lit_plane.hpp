@@ -1,12 +1,11 @@
 #pragma once
 // The GL tests' lit plane: a square plane at the origin facing +z (towards camera_looking_at_origin), one point
 // light, one directional light and ambient; and test textures registered in the asset cache by name.
+#include <glm/glm.hpp>
 #include <string>
 
-#include <glm/glm.hpp>
-
-#include "core/image.hpp"
 #include "assets/material.hpp"
+#include "core/image.hpp"
 #include "scene/asset_cache.hpp"
 #include "scene/scene.hpp"
 
