@@ -5,32 +5,44 @@
 //   tile, none for a tile without covered pixels.
 //   otherwise (clustered): the tile's frustum near..far, then each depth slice's cluster tests the tile's lights.
 // Both use the shared test of common/light_grid.glsl, so the lists equal the CPU reference's.
+// Cost on CPU drivers (llvmpipe) is what shaped this: small groups (barriers switch every 8-lane batch), lights in
+// view space once per frame (u_grid_spheres, uploaded by the pass), one global atomic per tile rather than per cell,
+// and none at all for an empty cell.
 #define LIGHT_GRID_ACCESS  // this pass writes the lists
 #include "common/frame.glsl"
 #include "common/light_grid.glsl"
 
+layout(std430, binding = BINDING_LIGHT_GRID_SPHERES) readonly buffer LightGridSpheres {
+    vec4 u_grid_spheres[];  // view-space centre and radius of u_point_lights[i]
+};
+
 #ifdef LIGHT_GRID_TILED
-layout(local_size_x = LIGHT_GRID_TILE_SIZE, local_size_y = LIGHT_GRID_TILE_SIZE) in;  // one invocation per pixel
-const uint GROUP_SIZE = uint(LIGHT_GRID_TILE_SIZE * LIGHT_GRID_TILE_SIZE);
+// 8x8 invocations, each reading 2x2 pixels of the 16x16 tile.
+#if LIGHT_GRID_TILE_SIZE != 16
+#error "light_cull.comp: the tiled group reads 2x2 pixels per invocation of an 8x8 group"
+#endif
+layout(local_size_x = 64) in;
+const uint GROUP_SIZE = 64u;
 #else
-// One invocation per depth slice (and 32 to share the tile's pre-cull): fewer idle invocations than 16x16, which
-// matters on CPU drivers.
+// One invocation per depth slice (and 32 to share the tile's pre-cull).
 #if LIGHT_GRID_SLICES > 32
 #error "light_cull.comp: one invocation per slice needs LIGHT_GRID_SLICES <= 32"
 #endif
 layout(local_size_x = 32) in;
 const uint GROUP_SIZE = 32u;
 #endif
-const uint SHARED_LIGHTS = 1024u;  // tile pre-list; a tile touched by more lights tests every light per cell
+const uint SHARED_LIGHTS = 1024u;  // tile pre-list; a tile touched by more lights falls back (counted)
 
 shared uint s_count;
 shared uint s_lights[SHARED_LIGHTS];
+shared uint s_total, s_offset, s_max;  // the tile's entries over all its cells, its base offset, its longest list
 #ifndef LIGHT_GRID_TILED
-shared vec4 s_spheres[SHARED_LIGHTS];  // view-space centre and radius of s_lights[k]
+shared CellBounds s_bounds[LIGHT_GRID_SLICES];
+shared uint s_slice_count[LIGHT_GRID_SLICES], s_slice_offset[LIGHT_GRID_SLICES];
 #endif
 #ifdef LIGHT_GRID_TILED
 layout(binding = UNIT_GBUFFER_DEPTH) uniform sampler2D u_depth;
-shared uint s_min_bits, s_max_bits;  // positive floats: their bits order like the values
+shared uint s_min_bits, s_max_bits;  // raw depth in [0, 1): positive floats, whose bits order like the values
 #endif
 
 float view_distance(float depth) {
@@ -38,70 +50,67 @@ float view_distance(float depth) {
     return -q.z / q.w;
 }
 
-// Reserves `count` entries for `cell`; returns the offset or LIGHT_GRID_ALL_LIGHTS when they do not fit.
-uint reserve(uint cell, uint count) {
-    uint offset = atomicAdd(u_grid_requested, count);
-    atomicMax(u_grid_max_cell_count, count);
-    if (offset + count > u_grid_counts.x) {
-        u_grid_cells[cell] = LightGridCell(LIGHT_GRID_ALL_LIGHTS, u_counts.x);
-        atomicAdd(u_grid_overflowed_cells, 1u);
+// Reserves the tile's `total` entries with one global atomic (none when it has none): the tile's base offset, or
+// LIGHT_GRID_ALL_LIGHTS when they do not fit (then every cell of the tile falls back to all lights).
+uint reserve_tile(uint total, uint longest, uint cells_with_lights, bool fits) {
+    if (total == 0u && fits) return 0u;
+    uint offset = atomicAdd(u_grid_requested, total);
+    atomicMax(u_grid_max_cell_count, longest);
+    if (!fits || offset + total > u_grid_counts.x) {
+        atomicAdd(u_grid_overflowed_cells, cells_with_lights);
         return LIGHT_GRID_ALL_LIGHTS;
     }
-    u_grid_cells[cell] = LightGridCell(offset, count);
     return offset;
 }
-
-// A cell whose candidates did not fit shared memory loops over every light (counted like an overflow).
-uint fall_back(uint cell, uint count) {
-    atomicAdd(u_grid_requested, count);
-    atomicMax(u_grid_max_cell_count, count);
-    u_grid_cells[cell] = LightGridCell(LIGHT_GRID_ALL_LIGHTS, u_counts.x);
-    atomicAdd(u_grid_overflowed_cells, 1u);
-    return LIGHT_GRID_ALL_LIGHTS;
-}
-
-vec3 view_centre(uint light) { return (u_view * vec4(u_point_lights[light].position_radius.xyz, 1.0)).xyz; }
 
 void main() {
     uvec2 tile = gl_WorkGroupID.xy;
     uint local = gl_LocalInvocationIndex;
     if (local == 0u) {
         s_count = 0u;
+        s_total = 0u;
+        s_max = 0u;
 #ifdef LIGHT_GRID_TILED
-        s_min_bits = 0x7F7FFFFFu;  // FLT_MAX
+        s_min_bits = floatBitsToUint(1.0);
         s_max_bits = 0u;
 #endif
     }
     barrier();
 #ifdef LIGHT_GRID_TILED
-    uvec2 px = gl_GlobalInvocationID.xy;
-    if (all(lessThan(px, uvec2(u_grid_viewport.xy)))) {
-        float d = texelFetch(u_depth, ivec2(px), 0).r;
-        if (d < 1.0) {
-            uint z = floatBitsToUint(max(view_distance(d), u_grid_depth.x));
-            atomicMin(s_min_bits, z);
-            atomicMax(s_max_bits, z);
+    // Min/max of the raw depth (monotonic in view distance), converted once: two shared atomics per invocation.
+    uvec2 base = tile * uint(LIGHT_GRID_TILE_SIZE) + 2u * uvec2(local % 8u, local / 8u);
+    float lo = 1.0, hi = -1.0;
+    for (uint k = 0u; k < 4u; ++k) {
+        uvec2 px = base + uvec2(k & 1u, k >> 1u);
+        if (all(lessThan(px, uvec2(u_grid_viewport.xy)))) {
+            float d = texelFetch(u_depth, ivec2(px), 0).r;
+            if (d < 1.0) {
+                lo = min(lo, d);
+                hi = max(hi, d);
+            }
         }
+    }
+    if (hi >= 0.0) {
+        atomicMin(s_min_bits, floatBitsToUint(lo));
+        atomicMax(s_max_bits, floatBitsToUint(hi));
     }
     barrier();
     uint cell = light_grid_cell_index(tile, 0u);
-    if (s_max_bits == 0u) {  // no covered pixel: no light needed
+    if (s_min_bits == floatBitsToUint(1.0)) {  // no covered pixel: no light needed
         if (local == 0u) u_grid_cells[cell] = LightGridCell(0u, 0u);
         return;
     }
-    CellBounds tile_bounds = light_grid_tile_bounds(tile, uintBitsToFloat(s_min_bits), uintBitsToFloat(s_max_bits));
+    float z0 = max(view_distance(uintBitsToFloat(s_min_bits)), u_grid_depth.x);
+    float z1 = max(view_distance(uintBitsToFloat(s_max_bits)), u_grid_depth.x);
+    CellBounds tile_bounds = light_grid_tile_bounds(tile, z0, z1);
 #else
     CellBounds tile_bounds = light_grid_tile_bounds(tile, u_grid_depth.x, u_grid_depth.y);
 #endif
     for (uint i = local; i < u_counts.x; i += GROUP_SIZE) {
-        if (sphere_overlaps_cell(view_centre(i), u_point_lights[i].position_radius.w, tile_bounds)) {
+        vec4 l = u_grid_spheres[i];
+        if (sphere_overlaps_cell(l.xyz, l.w, tile_bounds)) {
             uint k = atomicAdd(s_count, 1u);
-            if (k < SHARED_LIGHTS) {
-                s_lights[k] = i;
-#ifndef LIGHT_GRID_TILED
-                s_spheres[k] = vec4(view_centre(i), u_point_lights[i].position_radius.w);
-#endif
-            }
+            if (k < SHARED_LIGHTS) s_lights[k] = i;
         }
     }
     barrier();
@@ -109,31 +118,67 @@ void main() {
     bool fits = tile_count <= SHARED_LIGHTS;
 #ifdef LIGHT_GRID_TILED
     // The tile bounds are the cell: its list is the pre-list.
-    if (local == 0u) s_min_bits = fits ? reserve(cell, tile_count) : fall_back(cell, tile_count);
+    if (local == 0u) {
+        s_offset = reserve_tile(tile_count, tile_count, 1u, fits);
+        u_grid_cells[cell] = s_offset == LIGHT_GRID_ALL_LIGHTS ? LightGridCell(LIGHT_GRID_ALL_LIGHTS, u_counts.x)
+                                                                : LightGridCell(s_offset, tile_count);
+    }
     barrier();
-    uint offset = s_min_bits;
+    uint offset = s_offset;
     if (offset == LIGHT_GRID_ALL_LIGHTS) return;
     for (uint i = local; i < tile_count; i += GROUP_SIZE) u_light_indices[offset + i] = s_lights[i];
 #else
-    // One invocation per depth slice tests the tile's lights against its cluster.
+    // Each light is tested against the clusters of the slices its depth range spans (one slice of margin either
+    // side, so the log slice formula never skips a cluster the test would pass), counted per slice, then written
+    // after one reservation for the whole tile. The slices' bounds are built once, by one invocation each.
+    uint slices = u_grid_dims.z;
+    if (local < slices) {
+        s_bounds[local] = light_grid_cluster_bounds(tile, local);
+        s_slice_count[local] = 0u;
+    }
+    barrier();
+    uint candidates = fits ? tile_count : u_counts.x;
+    for (uint j = local; j < candidates; j += GROUP_SIZE) {
+        uint light = fits ? s_lights[j] : j;
+        vec4 l = u_grid_spheres[light];
+        uint s0 = light_grid_slice(-l.z - l.w), s1 = min(light_grid_slice(-l.z + l.w) + 1u, slices - 1u);
+        for (uint k = s0 > 0u ? s0 - 1u : 0u; k <= s1; ++k)
+            if (sphere_overlaps_cell(l.xyz, l.w, s_bounds[k])) atomicAdd(s_slice_count[k], 1u);
+    }
+    barrier();
     uint slice = local;
-    if (slice < u_grid_dims.z) {
-        CellBounds b = light_grid_cluster_bounds(tile, slice);
+    uint n = slice < slices ? s_slice_count[slice] : 0u;
+    uint start = 0u;
+    if (n > 0u) {
+        start = atomicAdd(s_total, n);
+        atomicMax(s_max, n);
+    }
+    barrier();
+    if (local == 0u) s_offset = reserve_tile(s_total, s_max, 0u, true);
+    barrier();
+    if (slice < slices) {
         uint cell = light_grid_cell_index(tile, slice);
-        uint n = 0u;
-        uint candidates = fits ? tile_count : u_counts.x;
-        for (uint j = 0u; j < candidates; ++j) {
-            vec4 l = fits ? s_spheres[j] : vec4(view_centre(j), u_point_lights[j].position_radius.w);
-            if (sphere_overlaps_cell(l.xyz, l.w, b)) ++n;
+        uint offset = s_offset == LIGHT_GRID_ALL_LIGHTS ? LIGHT_GRID_ALL_LIGHTS : s_offset + start;
+        if (n == 0u) {
+            u_grid_cells[cell] = LightGridCell(0u, 0u);
+        } else if (offset == LIGHT_GRID_ALL_LIGHTS) {
+            u_grid_cells[cell] = LightGridCell(LIGHT_GRID_ALL_LIGHTS, u_counts.x);
+            atomicAdd(u_grid_overflowed_cells, 1u);
+        } else {
+            u_grid_cells[cell] = LightGridCell(offset, n);
         }
-        uint offset = reserve(cell, n);
-        if (offset != LIGHT_GRID_ALL_LIGHTS) {
-            uint k = 0u;
-            for (uint j = 0u; j < candidates && k < n; ++j) {
-                vec4 l = fits ? s_spheres[j] : vec4(view_centre(j), u_point_lights[j].position_radius.w);
-                if (sphere_overlaps_cell(l.xyz, l.w, b)) u_light_indices[offset + k++] = fits ? s_lights[j] : j;
-            }
-        }
+        s_slice_offset[slice] = offset;
+        s_slice_count[slice] = 0u;  // now the write cursor
+    }
+    barrier();
+    if (s_offset == LIGHT_GRID_ALL_LIGHTS) return;
+    for (uint j = local; j < candidates; j += GROUP_SIZE) {
+        uint light = fits ? s_lights[j] : j;
+        vec4 l = u_grid_spheres[light];
+        uint s0 = light_grid_slice(-l.z - l.w), s1 = min(light_grid_slice(-l.z + l.w) + 1u, slices - 1u);
+        for (uint k = s0 > 0u ? s0 - 1u : 0u; k <= s1; ++k)
+            if (sphere_overlaps_cell(l.xyz, l.w, s_bounds[k]))
+                u_light_indices[s_slice_offset[k] + atomicAdd(s_slice_count[k], 1u)] = light;
     }
 #endif
 }

@@ -8,19 +8,32 @@ uint light_grid_pixel_cell(Surface s, vec2 frag_coord) {
     return light_grid_cell(frag_coord, view_distance);
 }
 
+// The pixel's list, read once. A frame without point lights runs no culling pass (the lists are stale): empty.
+LightGridCell light_grid_pixel_list(Surface s, vec2 frag_coord) {
+    if (u_counts.x == 0u) return LightGridCell(0u, 0u);
+    return u_grid_cells[light_grid_pixel_cell(s, frag_coord)];
+}
+
 vec3 light_grid_shade(Surface s, vec3 V, vec2 frag_coord) {
-    uint cell = light_grid_pixel_cell(s, frag_coord);
-    uint n = light_grid_count(cell);
+    LightGridCell cell = light_grid_pixel_list(s, frag_coord);
     vec3 c = vec3(0.0);
-    for (uint i = 0u; i < n; ++i) c += shade_point_light(s, u_point_lights[light_grid_light(cell, i)], V);
+    if (cell.offset == LIGHT_GRID_ALL_LIGHTS) {  // the cell's list did not fit: every light (counted by the pass)
+        for (uint i = 0u; i < cell.count; ++i) c += shade_point_light(s, u_point_lights[i], V);
+    } else {
+        for (uint i = 0u; i < cell.count; ++i)
+            c += shade_point_light(s, u_point_lights[u_light_indices[cell.offset + i]], V);
+    }
     return c;
 }
 
 // The `lightcount` view keeps its meaning: lights of the cell that actually reach the pixel.
 uint light_grid_reaching(Surface s, vec2 frag_coord) {
-    uint cell = light_grid_pixel_cell(s, frag_coord);
-    uint n = light_grid_count(cell), count = 0u;
-    for (uint i = 0u; i < n; ++i) count += point_light_reaches(s, u_point_lights[light_grid_light(cell, i)]) ? 1u : 0u;
+    LightGridCell cell = light_grid_pixel_list(s, frag_coord);
+    uint count = 0u;
+    for (uint i = 0u; i < cell.count; ++i) {
+        uint light = cell.offset == LIGHT_GRID_ALL_LIGHTS ? i : u_light_indices[cell.offset + i];
+        count += point_light_reaches(s, u_point_lights[light]) ? 1u : 0u;
+    }
     return count;
 }
 
@@ -37,5 +50,5 @@ vec3 light_grid_view_color(uint view, Surface s, vec2 frag_coord) {
         if (abs(fract(t * 4.0 + 0.5) - 0.5) * u_grid_viewport.x * 0.25 < 1.0) return vec3(1.0);
         return srgb_to_linear(light_count_color(uint(t * 32.0 + 0.5)));
     }
-    return srgb_to_linear(light_count_color(light_grid_count(light_grid_pixel_cell(s, frag_coord))));
+    return srgb_to_linear(light_count_color(light_grid_pixel_list(s, frag_coord).count));
 }

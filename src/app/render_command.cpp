@@ -37,6 +37,7 @@ int run_render(const RenderCommandOptions& options) {
     AssetCache assets;
     if (options.tangents == "mikktspace") assets.obj_options.tangent_method = VertexTangents::MikkTSpace;
     Scene scene = load_scene_or_demo(options.scene, assets);
+    settings.culling = culling_for(options.mode, scene);
     const Camera camera = choose_camera(scene, options.scene.camera);
     apply_display(options.display, scene, settings);
 

@@ -105,6 +105,11 @@ LightCulling parse_culling(const std::string& text) {
     return find_mode_name(text).culling;
 }
 
+LightCulling culling_for(const std::string& mode_option, const Scene& scene) {
+    if (mode_option != "scene" || scene.light_culling.empty()) return parse_culling(mode_option);
+    return parse_culling("scene-" + scene.light_culling);
+}
+
 ViewMode parse_view(const std::string& text) {
     static const std::pair<const char*, ViewMode> names[] = {
         {"final", ViewMode::Final},           {"albedo", ViewMode::Albedo},

@@ -42,6 +42,8 @@ ModeOverride parse_mode(const std::string& text);
 // The light culling a mode name selects: "tiled-forward" -> Tiled, "clustered-deferred" -> Clustered, "forward" ->
 // None; "scene-tiled"/"scene-clustered" keep each mesh's own mode with culled lights.
 LightCulling parse_culling(const std::string& text);
+// `--mode scene` (each mesh's own render_mode) takes the scene file's "light_culling"; other modes keep theirs.
+LightCulling culling_for(const std::string& mode_option, const Scene& scene);
 ViewMode parse_view(const std::string& text);
 MtlColors parse_mtl_colors(const std::string& text);  // "linear" | "srgb"
 inline constexpr const char* kViewNames =

@@ -1,8 +1,11 @@
 #pragma once
 // Everything a pass may use while the frame runs: programs, the scene's GPU resources, the frame's draw lists and
 // settings, the targets, and the counters it adds to. Passes take only this.
+#include <span>
+
 #include "render/draw_list.hpp"
 #include "render/gbuffer.hpp"
+#include "render/gpu_layouts.hpp"
 #include "render/render_settings.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_resources.hpp"
@@ -19,7 +22,8 @@ struct FrameContext {
     GBuffer& gbuffer;
     FrameStats& stats;
     int point_lights = 0;
-    glm::mat4 view{1.0f}, proj{1.0f};  // the camera's (light culling)
+    std::span<const PointLightGpu> lights;  // the frame's point lights, as uploaded (light culling)
+    glm::mat4 view{1.0f}, proj{1.0f};       // the camera's (light culling)
     float near_plane = 0.05f, far_plane = 100.0f;
 
     // Looks a program up (building it on first use), makes it current and counts the change.

@@ -54,12 +54,15 @@ struct FrameStats {
     int program_changes = 0;
     std::size_t triangles = 0;
     // Light culling: list entries written and their capacity, cells whose list did not fit (they loop over every
-    // light: correct, slower), the longest list, and how often this frame grew the lists and culled again.
+    // light: correct, slower), the longest list, and whether this frame's lists were grown from an earlier frame's
+    // overflow (grown lists take effect a frame later; meanwhile overflowed cells loop over every light, so the picture
+    // is right either way).
     std::size_t light_list_entries = 0;
     std::size_t light_list_capacity = 0;
     std::size_t light_list_overflowed_cells = 0;
     std::size_t light_list_max = 0;
     int light_list_grown = 0;
+    bool light_culled = false;  // the frame ran the light-cull pass (the light_list_* figures are read when asked)
     void reset() { *this = FrameStats{}; }
 };
 

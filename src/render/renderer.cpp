@@ -69,8 +69,17 @@ void Renderer::prepare_frame(const Scene& scene, const Camera& camera, const Ren
     build_draw_lists(scene, resources_, camera.eye, settings.mode, lists_);
 }
 
+const FrameStats& Renderer::stats() const {
+    if (stats_.light_culled && !light_stats_read_) {
+        light_cull_pass_.fill_stats(stats_);
+        light_stats_read_ = true;
+    }
+    return stats_;
+}
+
 void Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
     stats_.reset();
+    light_stats_read_ = false;
     timer_.begin_frame();
     prepare_frame(scene, camera, settings);
     target_.set_hdr(settings.hdr());
@@ -84,6 +93,7 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
                        .gbuffer = gbuffer_,
                        .stats = stats_,
                        .point_lights = int(light_scratch_.size()),
+                       .lights = light_scratch_,
                        .view = camera.view(),
                        .proj = camera.projection(float(target_.width()) / float(std::max(target_.height(), 1))),
                        .near_plane = camera.near_plane,

@@ -42,7 +42,9 @@ public:
 
     const RenderTarget& target() const { return target_; }
     const GBuffer& gbuffer() const { return gbuffer_; }
-    const FrameStats& stats() const { return stats_; }
+    // The last frame's counters. The light-list figures are read from the culling pass on the first call after a
+    // culled frame (that waits for the frame: call it after reading the image or finishing, not mid-frame).
+    const FrameStats& stats() const;
     const LightCullPass& light_cull_pass() const { return light_cull_pass_; }
     GpuTimer& timer() { return timer_; }
     ShaderLibrary& shaders() { return shaders_; }
@@ -66,7 +68,8 @@ private:
     RenderTarget target_;
     GBuffer gbuffer_;
     GpuTimer timer_;
-    FrameStats stats_;
+    mutable FrameStats stats_;
+    mutable bool light_stats_read_ = false;
     std::vector<PointLightGpu> light_scratch_;
     DrawLists lists_;  // reused every frame
 

@@ -27,6 +27,8 @@ struct Scene {
     // Display defaults ("" = none; glTF files: "khronos-neutral"); command-line options override them.
     std::string tonemap;
     float exposure = 0.0f;
+    // Light culling for the scene's own per-mesh modes (`--mode scene`): "" (none), "tiled" or "clustered".
+    std::string light_culling;
     Diagnostics diagnostics;
 
     // World-space bounds of all objects (transformed corners of each geometry's box).

@@ -250,7 +250,8 @@ Scene load_json_scene(const std::filesystem::path& path, AssetCache& assets) {
     }
     Reader r{path.string(), path.parent_path()};
     if (!root.is_object()) r.fail("(root)", "expected an object");
-    r.check_keys(root, "(root)", {"objects", "lights", "camera", "ambient", "name", "tonemap", "exposure"});
+    r.check_keys(root, "(root)",
+                 {"objects", "lights", "camera", "ambient", "name", "tonemap", "exposure", "light_culling"});
     Scene scene;
     scene.name = path.filename().string();
     if (root.contains("objects")) {
@@ -271,6 +272,12 @@ Scene load_json_scene(const std::filesystem::path& path, AssetCache& assets) {
         scene.tonemap = r.string(root["tonemap"], "tonemap");
         if (scene.tonemap != "none" && scene.tonemap != "aces" && scene.tonemap != "khronos-neutral")
             r.fail("tonemap", "expected \"none\", \"aces\" or \"khronos-neutral\"");
+    }
+    if (root.contains("light_culling")) {
+        const std::string culling = r.string(root["light_culling"], "light_culling");
+        if (culling != "none" && culling != "tiled" && culling != "clustered")
+            r.fail("light_culling", "expected \"none\", \"tiled\" or \"clustered\"");
+        scene.light_culling = culling == "none" ? "" : culling;
     }
     if (root.contains("lights")) {
         if (!root["lights"].is_array()) r.fail("lights", "expected an array");

@@ -121,15 +121,50 @@ TEST_F(CulledModes, OverflowFallsBackToAllLightsWithTheSamePicture) {
     }
 }
 
-// Without a limit, a frame whose lists do not fit grows them and culls again: nothing overflows in the end.
+// Without a limit, a frame whose lists do not fit still gives the right picture (its overflowed cells loop over
+// every light) and the next frame has grown the lists from that frame's counters: nothing overflows any more.
 TEST_F(CulledModes, ListsGrowToTheNeed) {
     const Scene hall = with_point_lights(make_hall(assets(), {}), 1024, 17);
+    const Image reference = forward(hall);
     for (const CulledMode& m : kModes) {
-        render_as(hall, m);
+        RenderSettings small;
+        small.light_list_limit = 64;  // a first frame that overflows, then no limit: the lists must grow
+        render_as(hall, m, small);
+        EXPECT_GT(renderer().stats().light_list_overflowed_cells, 0u) << m.name;
+        const Image first = render_as(hall, m);  // grown from the limited frame's counters
+        EXPECT_IMAGES_CLOSE(std::string("grow_first_") + m.name, reference, first, kTolerance, kFraction);
+        int grown = renderer().stats().light_list_grown;
+        const Image second = render_as(hall, m);
+        grown += renderer().stats().light_list_grown;
         const FrameStats& s = renderer().stats();
         EXPECT_EQ(s.light_list_overflowed_cells, 0u) << m.name;
         EXPECT_LE(s.light_list_entries, s.light_list_capacity) << m.name;
         EXPECT_GT(s.light_list_max, 0u) << m.name;
+        EXPECT_GE(grown, 1) << m.name;  // the limited frame overflowed: the next one grew
+        EXPECT_IMAGES_CLOSE(std::string("grow_second_") + m.name, reference, second, kTolerance, kFraction);
+    }
+}
+
+// A frame that overflows (too few entries for its lists, forced below the need by sizing for fewer lights) grows
+// the lists for the next frame from its counters, without waiting for them.
+TEST_F(CulledModes, OverflowGrowsTheListsForTheNextFrame) {
+    const Scene demo = with_point_lights(make_demo_scene(assets()), 256, 41);
+    const Image reference = forward(demo);
+    for (const CulledMode& m : kModes) {
+        RenderSettings tight;
+        tight.light_list_limit = 300;
+        render_as(demo, m, tight);
+        ASSERT_GT(renderer().stats().light_list_overflowed_cells, 0u) << m.name;
+        // The limit rises above the need: the next frame's capacity grows to the measured need (not the initial
+        // cells x lights sizing), and the frame after it fits.
+        RenderSettings roomy;
+        roomy.light_list_limit = 1u << 24;
+        const Image grown_frame = render_as(demo, m, roomy);
+        EXPECT_EQ(renderer().stats().light_list_grown, 1) << m.name;
+        EXPECT_IMAGES_CLOSE(std::string("regrown_") + m.name, reference, grown_frame, kTolerance, kFraction);
+        render_as(demo, m, roomy);
+        EXPECT_EQ(renderer().stats().light_list_overflowed_cells, 0u) << m.name;
+        EXPECT_EQ(renderer().stats().light_list_grown, 0) << m.name;
     }
 }
 

@@ -62,6 +62,24 @@ TEST_F(SceneFile, RenderModePerObjectIsRead) {
     EXPECT_FALSE(scene.lights.empty());  // default rig when the file has no lights
 }
 
+// The scene-wide light culling for its own per-mesh modes (render/view `--mode scene`).
+TEST_F(SceneFile, LightCullingIsRead) {
+    EXPECT_EQ(load("cull_none", R"({"objects": [{"mesh": "cube"}]})").light_culling, "");
+    EXPECT_EQ(load("cull_off", R"({"light_culling": "none", "objects": [{"mesh": "cube"}]})").light_culling, "");
+    EXPECT_EQ(load("cull_tiled", R"({"light_culling": "tiled", "objects": [{"mesh": "cube"}]})").light_culling,
+              "tiled");
+    EXPECT_EQ(load("cull_clustered", R"({"light_culling": "clustered", "objects": [{"mesh": "cube"}]})").light_culling,
+              "clustered");
+    try {
+        load("cull_bad", R"({"light_culling": "tiles", "objects": [{"mesh": "cube"}]})");
+        ADD_FAILURE() << "no error for light_culling \"tiles\"";
+    } catch (const Error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("cull_bad.json"), std::string::npos) << m;
+        EXPECT_NE(m.find("light_culling"), std::string::npos) << m;
+    }
+}
+
 TEST_F(SceneFile, LightsAndCameraAreRead) {
     const Scene scene = load("lights", R"({"objects": [{"mesh": "plane"}], "ambient": 0.1,
         "camera": {"eye": [0, 1, 4], "target": [0, 0, 0], "fov": 60},

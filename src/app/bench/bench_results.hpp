@@ -27,6 +27,18 @@ struct PassTimes {
     Summary ms;
 };
 
+// The light lists of a culled mode over its frames at one light count (render/passes/light_cull_pass.hpp): the
+// cells that overflowed loop over every light that frame (the picture stays right) and the lists grow for the next.
+struct LightListResult {
+    bool culled = false;               // the mode ran the light-cull pass
+    std::size_t max_list = 0;          // the longest cell list seen
+    std::size_t entries = 0;           // list entries of the last frame
+    std::size_t capacity = 0;          // index capacity of the last frame
+    std::size_t overflowed_cells = 0;  // the most cells that fell back to every light in one frame
+    int overflowed_frames = 0;         // frames (checked and timed) with any such cell
+    int grown = 0;                     // frames that started by growing the lists
+};
+
 struct ModeResult {
     const ModeSpec* mode = nullptr;
     int lights = 0;
@@ -36,6 +48,7 @@ struct ModeResult {
     Summary gpu_ms;                 // sum of the passes' GL_TIME_ELAPSED
     std::vector<PassTimes> passes;  // in the order the renderer issues them
     ImageCheck image;
+    LightListResult light_lists;
     std::optional<double> speedup;  // reference median / this median, only where the image matches
     double speedup_unchecked = 0;   // the same ratio regardless of the image (JSON only)
 };

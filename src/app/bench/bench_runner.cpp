@@ -48,6 +48,18 @@ Frame timed_frame(Renderer& renderer, const Scene& scene, const Camera& camera, 
     return frame;
 }
 
+// After the frame has finished (reading the culling counters then waits for nothing).
+void note_light_lists(LightListResult& l, const FrameStats& s) {
+    if (!s.light_culled) return;
+    l.culled = true;
+    l.max_list = std::max(l.max_list, s.light_list_max);
+    l.entries = s.light_list_entries;
+    l.capacity = s.light_list_capacity;
+    l.overflowed_cells = std::max(l.overflowed_cells, s.light_list_overflowed_cells);
+    l.overflowed_frames += s.light_list_overflowed_cells > 0;
+    l.grown += s.light_list_grown;
+}
+
 void record(ModeResult& result, const Frame& frame) {
     result.frame_samples_ms.push_back(frame.wall_ms);
     for (const auto& [name, ms] : frame.passes) {
@@ -172,6 +184,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
             if (m.spec != &reference) {
                 renderer.render(scene, camera, settings_for(*m.spec));
                 image = renderer.read_color();
+                note_light_lists(result.light_lists, renderer.stats());
             }
             result.image = check_image(image, reference_image, m.spec->tolerance);
             result.image.reference = m.spec == &reference;
@@ -196,6 +209,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 if (result.skipped) continue;
                 const Frame frame = timed_frame(renderer, scene, camera, settings_for(*result.mode));
                 if (round >= config.warmup) record(result, frame);
+                note_light_lists(result.light_lists, renderer.stats());
                 progress.step(std::to_string(n) + " lights, " + result.mode->name +
                               (round < config.warmup ? " (warm-up)" : ""));
             }

@@ -28,7 +28,10 @@ std::string to_csv(const BenchReport& report) {
         "scene,width,height,mode,lights,light_radius,lights_per_pixel,frames,skipped,frame_median_ms,"
         "frame_min_ms,frame_max_ms,frame_over_floor_ms,gpu_median_ms,gpu_min_ms,gpu_max_ms";
     for (const std::string& p : passes) out += ",gpu_" + p + "_median_ms,gpu_" + p + "_min_ms,gpu_" + p + "_max_ms";
-    out += ",speedup_vs_forward,image_hash,image_max_diff,image_mean_signed_diff,image_fraction_over_2,image_matches\n";
+    out +=
+        ",speedup_vs_forward,image_hash,image_max_diff,image_mean_signed_diff,image_fraction_over_2,image_matches,"
+        "light_list_longest,light_list_entries,light_list_capacity,light_list_overflowed_cells_max,"
+        "light_list_overflowed_frames,light_list_grown_frames\n";
     for (const ModeResult& r : report.results) {
         const LightSet& set = report.light_set(r.lights);
         std::string row = field(report.scene.label) + "," + std::to_string(report.config.width) + "," +
@@ -55,6 +58,13 @@ std::string to_csv(const BenchReport& report) {
                (r.skipped         ? ""
                 : r.image.matches ? "1"
                                   : "0");
+        const LightListResult& l = r.light_lists;
+        if (l.culled)
+            row += "," + std::to_string(l.max_list) + "," + std::to_string(l.entries) + "," +
+                   std::to_string(l.capacity) + "," + std::to_string(l.overflowed_cells) + "," +
+                   std::to_string(l.overflowed_frames) + "," + std::to_string(l.grown);
+        else
+            row += ",,,,,,";
         out += row + "\n";
     }
     return out;

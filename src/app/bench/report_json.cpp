@@ -102,6 +102,15 @@ std::string to_json(const BenchReport& report) {
                             {"fraction_over_2", r.image.fraction_over_2},
                             {"fraction_over_tolerance", r.image.fraction_over_tol},
                             {"matches", r.image.matches}};
+            if (r.light_lists.culled) {
+                const LightListResult& l = r.light_lists;
+                row["light_lists"] = {{"longest", l.max_list},
+                                      {"entries", l.entries},
+                                      {"capacity", l.capacity},
+                                      {"overflowed_cells_max", l.overflowed_cells},
+                                      {"overflowed_frames", l.overflowed_frames},
+                                      {"grown_frames", l.grown}};
+            }
         }
         results.push_back(std::move(row));
     }

@@ -98,6 +98,16 @@ BenchReport report_from_json(const std::string& path) {
                 result.image.fraction_over_2 = image.at("fraction_over_2").get<double>();
                 result.image.fraction_over_tol = image.value("fraction_over_tolerance", 0.0);
                 result.image.matches = image.at("matches").get<bool>();
+                if (r.contains("light_lists")) {
+                    const auto& l = r.at("light_lists");
+                    result.light_lists = {.culled = true,
+                                          .max_list = l.value("longest", std::size_t(0)),
+                                          .entries = l.value("entries", std::size_t(0)),
+                                          .capacity = l.value("capacity", std::size_t(0)),
+                                          .overflowed_cells = l.value("overflowed_cells_max", std::size_t(0)),
+                                          .overflowed_frames = l.value("overflowed_frames", 0),
+                                          .grown = l.value("grown_frames", 0)};
+                }
             }
             report.results.push_back(std::move(result));
         }

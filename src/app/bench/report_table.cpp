@@ -166,11 +166,34 @@ std::string format_pass_table(const BenchReport& report) {
     return table.str();
 }
 
+// Culled modes only: how long the lists got and whether any cell overflowed (fell back to every light).
+std::string format_light_list_table(const BenchReport& report) {
+    Table table({"lights", "mode", "longest list", "entries / capacity", "overflowed cells (max/frame)",
+                 "frames overflowed", "frames grown"},
+                {false, true, false, false, false, false, false});
+    bool any = false;
+    for (const ModeResult& r : report.results) {
+        if (r.skipped || !r.light_lists.culled) continue;
+        any = true;
+        const LightListResult& l = r.light_lists;
+        table.add({std::to_string(r.lights), r.mode->name, std::to_string(l.max_list),
+                   std::to_string(l.entries) + " / " + std::to_string(l.capacity), std::to_string(l.overflowed_cells),
+                   std::to_string(l.overflowed_frames), std::to_string(l.grown)});
+    }
+    return any ? table.str() : std::string();
+}
+
 std::string format_report(const BenchReport& report) {
     std::string out = format_header(report) + "\n" + format_table(report) +
                       "\nGPU time per pass (GL_TIME_ELAPSED), ms "
                       "median [min-max]\n" +
                       format_pass_table(report) + "\n";
+    const std::string lists = format_light_list_table(report);
+    if (!lists.empty())
+        out +=
+            "Light lists (checked and timed frames; an overflowed cell loops over every light that frame, the "
+            "lists grow for the next)\n" +
+            lists + "\n";
     out += "Speed-up: forward's median frame time / the mode's, shown only where the image matches forward.\n";
     if (!report.light_sets.empty() && report.light_sets.front().lights == 0)
         out +=

@@ -8,7 +8,7 @@ void ComposePass::execute(FrameContext& frame) {
     if (!empty_vao_) empty_vao_ = gl::VertexArray::create("full-screen triangle");
     frame.target.bind();
     gl::apply(kState);
-    const std::vector<std::string> defines = light_grid_defines(frame.settings);
+    const std::vector<std::string> defines = light_grid_defines(frame);
     if (defines.empty()) {
         glBindTextureUnit(UNIT_LIGHT_ACCUMULATION, frame.gbuffer.light_accumulation().id());
     } else {  // tiled/clustered deferred: the light-volume pass did not run; the G-buffer is bound here

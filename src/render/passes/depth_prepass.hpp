@@ -10,15 +10,14 @@ class DepthPrepass : public RenderPass {
 public:
     static constexpr gl::PipelineState kState{.color_mask = {false, false, false, false}};
 
-    // Whether the frame's forward meshes get a depth pre-pass.
-    static bool wanted(const RenderSettings& settings) {
-        return settings.depth_prepass || settings.culling == LightCulling::Tiled;
+    // Whether the frame's forward meshes get a depth pre-pass (tiled culling needs none without point lights).
+    static bool wanted(const FrameContext& frame) {
+        return frame.settings.depth_prepass ||
+               (frame.settings.culling == LightCulling::Tiled && frame.point_lights > 0);
     }
 
     const char* name() const override { return "depth-prepass"; }
-    bool runs(const FrameContext& frame) const override {
-        return wanted(frame.settings) && !frame.lists.forward_opaque.empty();
-    }
+    bool runs(const FrameContext& frame) const override { return wanted(frame) && !frame.lists.forward_opaque.empty(); }
     void execute(FrameContext& frame) override;
 };
 

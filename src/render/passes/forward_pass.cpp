@@ -10,8 +10,8 @@ void ForwardPass::execute(FrameContext& frame) {
     const auto& items = frame.lists.forward_opaque;
     if (items.empty()) return;
     frame.target.bind();
-    gl::apply(DepthPrepass::wanted(frame.settings) ? kAfterPrepassState : kState);
-    const gl::Program& program = frame.use_program({"mesh.vert", "forward.frag", light_grid_defines(frame.settings)});
+    gl::apply(DepthPrepass::wanted(frame) ? kAfterPrepassState : kState);
+    const gl::Program& program = frame.use_program({"mesh.vert", "forward.frag", light_grid_defines(frame)});
     draw_items(program, items, frame);
 }
 

@@ -14,70 +14,123 @@ LightGridConfig light_grid_config(const FrameContext& frame) {
             .far_plane = frame.far_plane};
 }
 
+bool culls_lights(const FrameContext& frame) {
+    return frame.settings.culling != LightCulling::None && frame.point_lights > 0;
+}
+
+LightCullPass::~LightCullPass() {
+    for (Grid& g : grids_)
+        if (g.fence) glDeleteSync(GLsync(g.fence));
+}
+
 bool LightCullPass::runs(const FrameContext& frame) const {
     const DrawLists& l = frame.lists;
-    return frame.settings.culling != LightCulling::None &&
-           !(l.forward_opaque.empty() && l.deferred_opaque.empty() && l.transparent.empty());
+    return culls_lights(frame) && !(l.forward_opaque.empty() && l.deferred_opaque.empty() && l.transparent.empty());
 }
 
 LightGridCounters LightCullPass::counters() const {
     LightGridCounters c{};
-    if (counters_) glGetNamedBufferSubData(counters_.id(), 0, sizeof c, &c);
+    if (last().counters) glGetNamedBufferSubData(last().counters.id(), 0, sizeof c, &c);
     return c;
 }
 
-void LightCullPass::dispatch(FrameContext& frame, const LightGrid& grid) {
-    const LightGridUniforms u = grid.uniforms(capacity_);
+void LightCullPass::fill_stats(FrameStats& stats) const {
+    const LightGridCounters c = counters();
+    stats.light_list_entries = std::min<std::size_t>(c.requested, last().capacity);
+    stats.light_list_capacity = last().capacity;
+    stats.light_list_overflowed_cells = c.overflowed_cells;
+    stats.light_list_max = c.max_cell_count;
+    stats.light_list_grown = last().grown;
+}
+
+// Sizes the buffers for this frame: from cells x lights when the grid or the light count changed, else from what an
+// earlier frame measured (its counters, read without waiting: a copy that is not ready yet is read next frame).
+void LightCullPass::prepare(Grid& g, const LightGrid& layout, std::size_t lights, std::uint32_t limit) {
+    if (!g.counters) {
+        g.counters = gl::Buffer(sizeof(LightGridCounters), nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid counters");
+        const GLbitfield map = GL_MAP_READ_BIT | GL_MAP_PERSISTENT_BIT | GL_MAP_COHERENT_BIT;
+        g.readback = gl::Buffer(sizeof(LightGridCounters), nullptr, map, "light grid counters (read back)");
+        g.mapped = static_cast<const LightGridCounters*>(
+            glMapNamedBufferRange(g.readback.id(), 0, sizeof(LightGridCounters), map));
+    }
+    g.grown = 0;
+    if (layout.cell_count() != g.cell_count) {
+        g.cell_count = layout.cell_count();
+        g.cells = gl::Buffer(g.cell_count * sizeof(LightGridCell), nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid cells");
+        g.capacity = 0;
+    }
+    std::uint32_t wanted = g.capacity;
+    if (g.capacity == 0 || lights != g.light_count || (limit && g.capacity > limit)) {
+        wanted = initial_index_capacity(g.cell_count, lights);
+    } else if (g.fence) {
+        const GLenum r = glClientWaitSync(GLsync(g.fence), 0, 0);
+        if (r == GL_ALREADY_SIGNALED || r == GL_CONDITION_SATISFIED) {
+            const LightGridCounters c = *g.mapped;
+            if (c.overflowed_cells > 0) wanted = grown_index_capacity(c.requested, g.capacity, g.cell_count, lights);
+            glDeleteSync(GLsync(g.fence));
+            g.fence = nullptr;
+        }
+    }
+    if (limit) wanted = std::min(wanted, limit);
+    if (wanted != g.capacity || !g.indices) {
+        if (g.capacity != 0 && lights == g.light_count) ++g.grown;
+        g.capacity = wanted;
+        g.indices = gl::Buffer(std::size_t(g.capacity) * 4, nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid indices");
+        if (g.fence) glDeleteSync(GLsync(g.fence));  // counters of the old size: not a measure of this one
+        g.fence = nullptr;
+    }
+    g.light_count = lights;
+}
+
+void LightCullPass::dispatch(FrameContext& frame, const LightGrid& layout, Grid& g) {
+    const LightGridUniforms u = layout.uniforms(g.capacity);
     uniforms_.update(0, sizeof u, &u);
     const LightGridCounters zero{};
-    counters_.update(0, sizeof zero, &zero);
+    if (g.fence) {  // an earlier copy not read yet: this frame's counters replace it
+        glDeleteSync(GLsync(g.fence));
+        g.fence = nullptr;
+    }
+    g.counters.update(0, sizeof zero, &zero);
     const bool tiled = frame.settings.culling == LightCulling::Tiled;
     frame.use_program(ProgramKey::compute_program(
         "light_cull.comp", tiled ? std::vector<std::string>{"LIGHT_GRID_TILED"} : std::vector<std::string>{}));
     if (tiled) glBindTextureUnit(UNIT_GBUFFER_DEPTH, frame.target.framebuffer().depth().id());
-    glDispatchCompute(GLuint(grid.tiles_x()), GLuint(grid.tiles_y()), 1);
+    glDispatchCompute(GLuint(layout.tiles_x()), GLuint(layout.tiles_y()), 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     if (tiled) glBindTextureUnit(UNIT_GBUFFER_DEPTH, 0);  // later passes write depth: no feedback loop
+    // The counters, for the next frame's sizing: copied and fenced, never waited for here.
+    glCopyNamedBufferSubData(g.counters.id(), g.readback.id(), 0, 0, sizeof(LightGridCounters));
+    g.fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
 }
 
 void LightCullPass::execute(FrameContext& frame) {
-    const LightGrid grid(light_grid_config(frame), frame.proj);
-    const std::size_t lights = std::size_t(std::max(frame.point_lights, 0));
-    if (!uniforms_) {
+    const LightGrid layout(light_grid_config(frame), frame.proj);
+    const std::size_t lights = frame.lights.size();
+    if (!uniforms_)
         uniforms_ = gl::Buffer(sizeof(LightGridUniforms), nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid uniforms");
-        counters_ = gl::Buffer(sizeof(LightGridCounters), nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid counters");
+    // The lights in view space, once per frame (as the CPU reference transforms them).
+    sphere_scratch_.clear();
+    for (const PointLightGpu& l : frame.lights)
+        sphere_scratch_.emplace_back(glm::vec3(frame.view * glm::vec4(glm::vec3(l.position_radius), 1.0f)),
+                                     l.position_radius.w);
+    if (lights > sphere_capacity_) {
+        sphere_capacity_ = std::max<std::size_t>(lights, 2 * sphere_capacity_);
+        spheres_ = gl::Buffer(sphere_capacity_ * sizeof(glm::vec4), nullptr, GL_DYNAMIC_STORAGE_BIT, "light spheres");
     }
-    if (grid.cell_count() != cell_count_) {
-        cell_count_ = grid.cell_count();
-        cells_ = gl::Buffer(cell_count_ * sizeof(LightGridCell), nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid cells");
-        capacity_ = 0;
-    }
-    // Sized from cells x lights on the first frame (and when the light count changes), from the need afterwards.
-    const std::uint32_t limit = frame.settings.light_list_limit;
-    if (capacity_ == 0 || lights != light_count_ || (limit && capacity_ > limit)) {
-        light_count_ = lights;
-        capacity_ = initial_index_capacity(cell_count_, lights);
-        if (limit) capacity_ = std::min(capacity_, limit);
-        indices_ = gl::Buffer(std::size_t(capacity_) * 4, nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid indices");
-    }
+    spheres_.update(0, lights * sizeof(glm::vec4), sphere_scratch_.data());
+
+    last_ = frame.settings.culling == LightCulling::Tiled ? 0 : 1;
+    Grid& g = grids_[last_];
+    prepare(g, layout, lights, frame.settings.light_list_limit);
     glBindBufferBase(GL_UNIFORM_BUFFER, light_grid::kGridUniformBinding, uniforms_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kCellBinding, cells_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kCounterBinding, counters_.id());
-    for (int attempt = 0;; ++attempt) {
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kIndexBinding, indices_.id());
-        dispatch(frame, grid);
-        const LightGridCounters c = counters();
-        frame.stats.light_list_entries = std::min<std::size_t>(c.requested, capacity_);
-        frame.stats.light_list_capacity = capacity_;
-        frame.stats.light_list_overflowed_cells = c.overflowed_cells;
-        frame.stats.light_list_max = c.max_cell_count;
-        std::uint32_t grown = grown_index_capacity(c.requested, capacity_, cell_count_, lights);
-        if (limit) grown = std::min(grown, limit);
-        if (c.overflowed_cells == 0 || grown == capacity_ || attempt > 0) break;
-        capacity_ = grown;
-        indices_ = gl::Buffer(std::size_t(capacity_) * 4, nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid indices");
-        ++frame.stats.light_list_grown;
-    }
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kCellBinding, g.cells.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kCounterBinding, g.counters.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kIndexBinding, g.indices.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kSphereBinding, spheres_.id());
+    dispatch(frame, layout, g);
+    frame.stats.light_list_capacity = g.capacity;
+    frame.stats.light_list_grown = g.grown;
+    frame.stats.light_culled = true;
 }
 
 }  // namespace lucerna

@@ -4,6 +4,7 @@
 // front of the volume's far side, which stays correct with the camera inside the volume.
 #include "gl/pipeline_state.hpp"
 #include "render/light_volume.hpp"
+#include "render/passes/light_grid_defines.hpp"
 #include "render/passes/render_pass.hpp"
 
 namespace lucerna {
@@ -17,9 +18,10 @@ public:
                                               .cull = gl::Cull::Front};
 
     const char* name() const override { return "lights"; }
-    // Tiled and clustered deferred light the G-buffer in the compose pass from the light lists instead.
+    // Tiled and clustered deferred light the G-buffer in the compose pass from the light lists instead (without
+    // point lights they compose like plain deferred, from this pass's cleared target).
     bool runs(const FrameContext& frame) const override {
-        return !frame.lists.deferred_opaque.empty() && frame.settings.culling == LightCulling::None;
+        return !frame.lists.deferred_opaque.empty() && !uses_light_grid(frame);
     }
     void execute(FrameContext& frame) override;
 

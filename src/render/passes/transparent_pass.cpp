@@ -10,8 +10,7 @@ void TransparentPass::execute(FrameContext& frame) {
     if (items.empty()) return;
     frame.target.bind();
     gl::apply(kState);
-    const gl::Program& program =
-        frame.use_program({"mesh.vert", "forward.frag", light_grid_defines(frame.settings, false)});
+    const gl::Program& program = frame.use_program({"mesh.vert", "forward.frag", light_grid_defines(frame, false)});
     draw_items(program, items, frame);
 }
 
