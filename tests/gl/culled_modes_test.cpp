@@ -67,6 +67,10 @@ protected:
         const Image reference = forward(scene, settings);
         expect_not_blank(label + "_forward", reference, min_covered);
         for (const CulledMode& m : kModes) {
+            // The first frame at a light count may overflow its guessed list size (those cells loop over every
+            // light: the same picture); the second has grown to the need.
+            const Image first = render_as(scene, m, settings);
+            EXPECT_IMAGES_CLOSE(label + "_first_" + m.name, reference, first, kTolerance, kFraction);
             const Image image = render_as(scene, m, settings);
             expect_not_blank(label + "_" + m.name, image, min_covered);
             EXPECT_IMAGES_CLOSE(label + "_" + m.name, reference, image, kTolerance, kFraction);
@@ -215,6 +219,7 @@ TEST_F(CulledModes, ClusterListsEqualTheCpuReference) {
     s.mode = ModeOverride::AllForward;
     s.culling = LightCulling::Clustered;
     render(hall, hall.camera, s, kW, kH);
+    render(hall, hall.camera, s, kW, kH);  // the first frame may overflow its guessed size; this one has grown
     const LightCullPass& pass = renderer().light_cull_pass();
     const glm::mat4 proj = hall.camera.projection(float(kW) / float(kH));
     const LightGrid grid(
@@ -270,6 +275,7 @@ TEST_F(CulledModes, ListsAreConservativeAgainstExactCoverage) {
     for (LightCulling culling : {LightCulling::Tiled, LightCulling::Clustered}) {
         const bool tiled = culling == LightCulling::Tiled;
         SCOPED_TRACE(tiled ? "tiled" : "clustered");
+        render_as(hall, {"", ModeOverride::AllForward, culling});  // may overflow its guessed size: grows
         const Image image = render_as(hall, {"", ModeOverride::AllForward, culling});
         EXPECT_IMAGES_CLOSE(tiled ? "around_camera_tiled" : "around_camera_clustered", reference, image, kTolerance,
                             kFraction);

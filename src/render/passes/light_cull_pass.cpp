@@ -43,8 +43,8 @@ void LightCullPass::fill_stats(FrameStats& stats) const {
     stats.light_list_grown = last().grown;
 }
 
-// Sizes the buffers for this frame: from cells x lights when the grid or the light count changed, else from what an
-// earlier frame measured (its counters, read without waiting: a copy that is not ready yet is read next frame).
+// Sizes the buffers for this frame: from cells x lights for a new grid (and at least that for a new light count),
+// else from what the last frame measured (its counters, read without waiting: a copy not ready yet is skipped).
 void LightCullPass::prepare(Grid& g, const LightGrid& layout, std::size_t lights, std::uint32_t limit) {
     if (!g.counters) {
         g.counters = gl::Buffer(sizeof(LightGridCounters), nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid counters");
@@ -60,8 +60,10 @@ void LightCullPass::prepare(Grid& g, const LightGrid& layout, std::size_t lights
         g.capacity = 0;
     }
     std::uint32_t wanted = g.capacity;
-    if (g.capacity == 0 || lights != g.light_count || (limit && g.capacity > limit)) {
+    if (g.capacity == 0) {
         wanted = initial_index_capacity(g.cell_count, lights);
+    } else if (lights != g.light_count) {  // never below the first-frame guess for this many lights
+        wanted = std::max(g.capacity, initial_index_capacity(g.cell_count, lights));
     } else if (g.fence) {
         const GLenum r = glClientWaitSync(GLsync(g.fence), 0, 0);
         if (r == GL_ALREADY_SIGNALED || r == GL_CONDITION_SATISFIED) {
@@ -73,7 +75,7 @@ void LightCullPass::prepare(Grid& g, const LightGrid& layout, std::size_t lights
     }
     if (limit) wanted = std::min(wanted, limit);
     if (wanted != g.capacity || !g.indices) {
-        if (g.capacity != 0 && lights == g.light_count) ++g.grown;
+        if (g.capacity != 0 && wanted > g.capacity) ++g.grown;
         g.capacity = wanted;
         g.indices = gl::Buffer(std::size_t(g.capacity) * 4, nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid indices");
         if (g.fence) glDeleteSync(GLsync(g.fence));  // counters of the old size: not a measure of this one
