@@ -15,6 +15,10 @@
 layout(std430, binding = BINDING_LIGHT_GRID_SPHERES) readonly buffer LightGridSpheres {
     vec4 u_grid_spheres[];  // view-space centre and radius of u_point_lights[i]
 };
+// Coarse bins of 8x8 tiles (src/render/light_bins.hpp, built on the CPU): bins + 1 offsets, then the light indices
+// of each bin. A tile tests only its bin's lights: a superset of those that can touch it.
+layout(std430, binding = BINDING_LIGHT_GRID_BINS) readonly buffer LightGridBins { uint u_grid_bins[]; };
+const uint BIN_TILES = uint(LIGHT_GRID_BIN_TILES);
 
 #ifdef LIGHT_GRID_TILED
 // 8x8 invocations, each reading 2x2 pixels of the 16x16 tile.
@@ -106,7 +110,12 @@ void main() {
 #else
     CellBounds tile_bounds = light_grid_tile_bounds(tile, u_grid_depth.x, u_grid_depth.y);
 #endif
-    for (uint i = local; i < u_counts.x; i += GROUP_SIZE) {
+    uint bins_x = (u_grid_dims.x + BIN_TILES - 1u) / BIN_TILES, bins_y = (u_grid_dims.y + BIN_TILES - 1u) / BIN_TILES;
+    uint bin = (tile.y / BIN_TILES) * bins_x + tile.x / BIN_TILES;
+    uint bin_lights = bins_x * bins_y + 1u;  // where the index part starts
+    uint bin_end = u_grid_bins[bin + 1u];
+    for (uint b = u_grid_bins[bin] + local; b < bin_end; b += GROUP_SIZE) {
+        uint i = u_grid_bins[bin_lights + b];
         vec4 l = u_grid_spheres[i];
         if (sphere_overlaps_cell(l.xyz, l.w, tile_bounds)) {
             uint k = atomicAdd(s_count, 1u);

@@ -14,6 +14,7 @@
 #define BINDING_LIGHT_GRID_INDICES 5  // buffer LightGridIndices (std430 uint[index capacity])
 #define BINDING_LIGHT_GRID_COUNTERS 6 // buffer LightGridCounters (std430)
 #define BINDING_TILE_DEPTH 7          // buffer TileDepth (std430 vec2[tile count]: view-distance min/max)
+#define BINDING_LIGHT_GRID_BINS 9     // buffer LightGridBins (std430 uint[]: coarse screen bins, render/light_bins.hpp)
 #define BINDING_LIGHT_GRID_SPHERES 8  // buffer LightGridSpheres (std430 vec4[point lights]: view-space centre, radius)
 
 // Texture units.
@@ -73,6 +74,7 @@
 
 // Limits.
 #define LIGHT_GRID_TILE_SIZE 16  // pixels; a culling work group of 16x16 covers one tile
+#define LIGHT_GRID_BIN_TILES 8   // coarse culling bins: 8x8 tiles (render/light_bins.hpp)
 #define LIGHT_GRID_SLICES 24     // exponential depth slices of a cluster grid (Doom 2016 uses 24)
 // A cell whose list did not fit the index buffer gets this offset: its pixels loop over every light (correct,
 // slower), and the pass counts it. No light is ever dropped.

@@ -253,6 +253,32 @@ TEST(BenchCli, LightsPerPixelChoosesTheRadius) {
     EXPECT_LT(sets[1].at("radius").get<double>(), sets[0].at("radius").get<double>());
 }
 
+// Culled modes report their light lists per row (table, JSON, CSV); a 0-light row runs no culling.
+TEST(BenchCli, CulledModesReportTheirLightLists) {
+    const auto dir = temp_dir("bench_light_lists");
+    const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress --size 160x90 --lights 0,64 " +
+                                        "--modes forward,tiled-forward,clustered-deferred --json '" +
+                                        (dir / "out.json").string() + "' --csv '" + (dir / "out.csv").string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("Light lists"), std::string::npos) << r.output;
+    const json j = json::parse(read_text(dir / "out.json"));
+    int culled_rows = 0;
+    for (const json& row : j.at("results")) {
+        const bool culled = row.at("mode") != "forward" && row.at("lights").get<int>() > 0;
+        EXPECT_EQ(row.contains("light_lists"), culled) << row.dump();
+        if (!culled) continue;
+        ++culled_rows;
+        const json& l = row.at("light_lists");
+        EXPECT_GT(l.at("longest").get<int>(), 0) << l.dump();
+        EXPECT_LE(l.at("entries").get<long>(), l.at("capacity").get<long>()) << l.dump();
+        EXPECT_GE(l.at("overflowed_cells_max").get<long>(), 0);
+    }
+    EXPECT_EQ(culled_rows, 2);
+    const std::vector<std::string> lines = split(read_text(dir / "out.csv"), '\n');
+    ASSERT_FALSE(lines.empty());
+    EXPECT_NE(lines[0].find("light_list_overflowed_cells_max"), std::string::npos) << lines[0];
+}
+
 // --replot reads a run's JSON back: the same table, and the JSON it writes again equals the original.
 TEST(BenchCli, ReplotReproducesTheRun) {
     const auto dir = temp_dir("bench_replot");

@@ -10,6 +10,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <optional>
 
+#include "render/light_bins.hpp"
+
 namespace lucerna {
 namespace {
 
@@ -233,6 +235,52 @@ TEST(LightCullingReference, ListsAreConservativeForEveryScenarioAndCamera) {
                 EXPECT_GT(overflowed.counters.overflowed_cells, 0u);
             }
             EXPECT_EQ(compare_light_lists(overflowed.unpack(lights.size()), exact.clusters).missing, 0u);
+        }
+    }
+}
+
+// The coarse bins the culling pass reads (render/light_bins.hpp) hold every light that the reference puts in any
+// tile of the bin (near..far tiles and every cluster are within a tile's frustum), for every scenario: lights
+// around and behind the camera, across the near plane, huge and tiny. They also cull: far fewer pairs than
+// every light in every bin.
+TEST(LightBins, EveryTileLightIsInItsBin) {
+    const RayScene scene = hall();
+    const View views[] = {make_view("hall", {0.0f, 1.7f, 5.5f}, {0.0f, 1.2f, -6.0f}, 60.0f),
+                          make_view("wall_closeup", {1.0f, 1.0f, -11.6f}, {1.0f, 1.0f, -20.0f}, 90.0f)};
+    std::uint64_t seed = 101;
+    for (const View& v : views) {
+        const DepthImage depth = render_depth(scene, v);
+        const LightGridConfig tiles_config{.width = v.config.width,
+                                           .height = v.config.height,
+                                           .tile_size = 16,
+                                           .slices = 1,
+                                           .near_plane = v.config.near_plane,
+                                           .far_plane = v.config.far_plane};
+        const LightGrid grid(tiles_config, v.proj);
+        for (const Scenario& sc : scenarios()) {
+            SCOPED_TRACE(std::string(v.name) + " " + sc.name);
+            Rng rng(seed++);
+            const std::vector<CullLight> lights = sc.make(v, depth, rng);
+            std::vector<glm::vec4> spheres;
+            for (const CullLight& l : lights)
+                spheres.emplace_back(glm::vec3(v.view * glm::vec4(l.position, 1.0f)), l.radius);
+            LightBins bins;
+            bin_lights(spheres, v.proj, v.config.near_plane, grid.tiles_x(), grid.tiles_y(), 16, v.config.width,
+                       v.config.height, bins);
+            const CellLightSets tiles = cull_tiles(grid, v.view, lights);
+            std::size_t missing = 0;
+            for (int ty = 0; ty < grid.tiles_y(); ++ty)
+                for (int tx = 0; tx < grid.tiles_x(); ++tx) {
+                    const int bin = (ty / LightBins::kBinTiles) * bins.bins_x + tx / LightBins::kBinTiles;
+                    std::vector<std::uint32_t> in_bin;
+                    for (std::uint32_t i = bins.begin(bin); i < bins.end(bin); ++i) in_bin.push_back(bins.light(i));
+                    std::sort(in_bin.begin(), in_bin.end());
+                    for (std::uint32_t l : tiles[grid.tile_index(tx, ty)])
+                        missing += !std::binary_search(in_bin.begin(), in_bin.end(), l);
+                }
+            EXPECT_EQ(missing, 0u);
+            const std::size_t pairs = bins.end(bins.bins_x * bins.bins_y - 1);
+            EXPECT_LE(pairs, lights.size() * std::size_t(bins.bins_x * bins.bins_y));
         }
     }
 }

@@ -120,6 +120,15 @@ void LightCullPass::execute(FrameContext& frame) {
         spheres_ = gl::Buffer(sphere_capacity_ * sizeof(glm::vec4), nullptr, GL_DYNAMIC_STORAGE_BIT, "light spheres");
     }
     spheres_.update(0, lights * sizeof(glm::vec4), sphere_scratch_.data());
+    // Coarse bins, so that a tile tests the lights near it rather than every light.
+    bin_lights(sphere_scratch_, frame.proj, frame.near_plane, layout.tiles_x(), layout.tiles_y(),
+               light_grid::kDefaultTileSize, frame.target.width(), frame.target.height(), bin_scratch_);
+    const std::size_t bin_bytes = bin_scratch_.packed.size() * sizeof(std::uint32_t);
+    if (bin_bytes > bin_capacity_) {
+        bin_capacity_ = std::max(bin_bytes, 2 * bin_capacity_);
+        bins_ = gl::Buffer(bin_capacity_, nullptr, GL_DYNAMIC_STORAGE_BIT, "light bins");
+    }
+    bins_.update(0, bin_bytes, bin_scratch_.packed.data());
 
     last_ = frame.settings.culling == LightCulling::Tiled ? 0 : 1;
     Grid& g = grids_[last_];
@@ -129,6 +138,7 @@ void LightCullPass::execute(FrameContext& frame) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kCounterBinding, g.counters.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kIndexBinding, g.indices.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kSphereBinding, spheres_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kBinBinding, bins_.id());
     dispatch(frame, layout, g);
     frame.stats.light_list_capacity = g.capacity;
     frame.stats.light_list_grown = g.grown;

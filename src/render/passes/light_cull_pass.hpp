@@ -13,6 +13,7 @@
 
 #include "gl/buffer.hpp"
 #include "gl/pipeline_state.hpp"
+#include "render/light_bins.hpp"
 #include "render/light_grid.hpp"
 #include "render/passes/render_pass.hpp"
 
@@ -55,8 +56,9 @@ private:
     void dispatch(FrameContext& frame, const LightGrid& layout, Grid& grid);
     const Grid& last() const { return grids_[last_]; }
 
-    gl::Buffer uniforms_, spheres_;
-    std::size_t sphere_capacity_ = 0;
+    gl::Buffer uniforms_, spheres_, bins_;
+    std::size_t sphere_capacity_ = 0, bin_capacity_ = 0;
+    LightBins bin_scratch_;
     std::vector<glm::vec4> sphere_scratch_;
     std::array<Grid, 2> grids_;  // tiled, clustered
     int last_ = 0;

@@ -1,0 +1,76 @@
+#include "render/light_bins.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lucerna {
+
+namespace {
+
+struct TileRect {
+    int x0, y0, x1, y1;  // inclusive; empty when x0 > x1
+};
+
+TileRect tile_rect(const glm::vec4& s, const glm::mat4& proj, float near_plane, int tiles_x, int tiles_y,
+                   int tile_size, int width, int height) {
+    const TileRect all{0, 0, tiles_x - 1, tiles_y - 1};
+    const glm::vec3 c(s);
+    const float r = s.w;
+    if (!(-c.z - r > near_plane)) return all;  // reaches the near plane or behind it (also NaN): everywhere
+    glm::vec2 lo(1e30f), hi(-1e30f);
+    for (int k = 0; k < 8; ++k) {
+        const glm::vec3 p = c + glm::vec3(k & 1 ? r : -r, k & 2 ? r : -r, k & 4 ? r : -r);
+        const glm::vec4 q = proj * glm::vec4(p, 1.0f);
+        const glm::vec2 ndc = glm::vec2(q) / q.w;
+        lo = glm::min(lo, ndc);
+        hi = glm::max(hi, ndc);
+    }
+    // NDC to pixels to tiles, one tile of margin for rounding.
+    const auto tile_x = [&](float ndc) { return int(std::floor((ndc * 0.5f + 0.5f) * float(width) / float(tile_size))); };
+    const auto tile_y = [&](float ndc) {
+        return int(std::floor((ndc * 0.5f + 0.5f) * float(height) / float(tile_size)));
+    };
+    TileRect t{tile_x(lo.x) - 1, tile_y(lo.y) - 1, tile_x(hi.x) + 1, tile_y(hi.y) + 1};
+    t.x0 = std::max(t.x0, 0);
+    t.y0 = std::max(t.y0, 0);
+    t.x1 = std::min(t.x1, tiles_x - 1);
+    t.y1 = std::min(t.y1, tiles_y - 1);
+    return t;
+}
+
+}  // namespace
+
+void bin_lights(std::span<const glm::vec4> spheres, const glm::mat4& proj, float near_plane, int tiles_x,
+                int tiles_y, int tile_size, int width, int height, LightBins& out) {
+    const int n = LightBins::kBinTiles;
+    out.bins_x = (tiles_x + n - 1) / n;
+    out.bins_y = (tiles_y + n - 1) / n;
+    const std::size_t bins = std::size_t(out.bins_x) * std::size_t(out.bins_y);
+    std::vector<TileRect> rects;
+    rects.reserve(spheres.size());
+    std::vector<std::uint32_t> counts(bins + 1, 0);
+    for (const glm::vec4& s : spheres) {
+        TileRect t = tile_rect(s, proj, near_plane, tiles_x, tiles_y, tile_size, width, height);
+        if (t.x0 <= t.x1 && t.y0 <= t.y1) t = {t.x0 / n, t.y0 / n, t.x1 / n, t.y1 / n};
+        rects.push_back(t);
+        for (int by = t.y0; by <= t.y1; ++by)
+            for (int bx = t.x0; bx <= t.x1; ++bx) ++counts[std::size_t(by * out.bins_x + bx)];
+    }
+    out.packed.assign(bins + 1, 0);
+    std::uint32_t total = 0;
+    for (std::size_t b = 0; b < bins; ++b) {
+        out.packed[b] = total;
+        total += counts[b];
+    }
+    out.packed[bins] = total;
+    out.packed.resize(bins + 1 + total);
+    std::vector<std::uint32_t> cursor(out.packed.begin(), out.packed.begin() + std::ptrdiff_t(bins));
+    for (std::size_t i = 0; i < rects.size(); ++i) {
+        const TileRect& t = rects[i];
+        for (int by = t.y0; by <= t.y1; ++by)
+            for (int bx = t.x0; bx <= t.x1; ++bx)
+                out.packed[bins + 1 + cursor[std::size_t(by * out.bins_x + bx)]++] = std::uint32_t(i);
+    }
+}
+
+}  // namespace lucerna
