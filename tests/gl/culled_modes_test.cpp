@@ -85,6 +85,26 @@ TEST_F(CulledModes, DemoAt1_64_1024Lights) {
         expect_all_modes_match("demo" + std::to_string(lights), with_point_lights(demo, lights, 3));
 }
 
+// No point lights: no culling pass runs (the floor of every culled mode is plain forward's or deferred's), the
+// picture is forward's, and the grid views still draw (empty lists: the heat map's black and its legend).
+TEST_F(CulledModes, ZeroLightsSkipCulling) {
+    const Scene demo = with_point_lights(make_demo_scene(assets()), 0, 1);
+    const Image reference = forward(demo);
+    expect_not_blank("zero_forward", reference);
+    for (const CulledMode& m : kModes) {
+        const Image image = render_as(demo, m);
+        EXPECT_FALSE(renderer().stats().light_culled) << m.name;
+        EXPECT_IMAGES_CLOSE(std::string("zero_") + m.name, reference, image, kTolerance, kFraction);
+        RenderSettings grid_view;
+        grid_view.view = ViewMode::GridLights;
+        const Image legend = render_as(demo, m, grid_view);
+        const Image unculled = forward(demo, grid_view);  // no grid: the view is black on geometry
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < legend.pixels.size(); ++i) differ += legend.pixels[i] != unculled.pixels[i];
+        EXPECT_GT(differ, 0u) << m.name << ": the legend bar is drawn";
+    }
+}
+
 TEST_F(CulledModes, HallAt1_64_1024Lights) {
     const Scene hall = make_hall(assets(), {});
     for (int lights : {1, 64, 1024})
