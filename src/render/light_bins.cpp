@@ -11,8 +11,8 @@ struct TileRect {
     int x0, y0, x1, y1;  // inclusive; empty when x0 > x1
 };
 
-TileRect tile_rect(const glm::vec4& s, const glm::mat4& proj, float near_plane, int tiles_x, int tiles_y,
-                   int tile_size, int width, int height) {
+TileRect tile_rect(const glm::vec4& s, const glm::mat4& proj, float near_plane, int tiles_x, int tiles_y, int tile_size,
+                   int width, int height) {
     const TileRect all{0, 0, tiles_x - 1, tiles_y - 1};
     const glm::vec3 c(s);
     const float r = s.w;
@@ -26,7 +26,9 @@ TileRect tile_rect(const glm::vec4& s, const glm::mat4& proj, float near_plane, 
         hi = glm::max(hi, ndc);
     }
     // NDC to pixels to tiles, one tile of margin for rounding.
-    const auto tile_x = [&](float ndc) { return int(std::floor((ndc * 0.5f + 0.5f) * float(width) / float(tile_size))); };
+    const auto tile_x = [&](float ndc) {
+        return int(std::floor((ndc * 0.5f + 0.5f) * float(width) / float(tile_size)));
+    };
     const auto tile_y = [&](float ndc) {
         return int(std::floor((ndc * 0.5f + 0.5f) * float(height) / float(tile_size)));
     };
@@ -40,8 +42,8 @@ TileRect tile_rect(const glm::vec4& s, const glm::mat4& proj, float near_plane, 
 
 }  // namespace
 
-void bin_lights(std::span<const glm::vec4> spheres, const glm::mat4& proj, float near_plane, int tiles_x,
-                int tiles_y, int tile_size, int width, int height, LightBins& out) {
+void bin_lights(std::span<const glm::vec4> spheres, const glm::mat4& proj, float near_plane, int tiles_x, int tiles_y,
+                int tile_size, int width, int height, LightBins& out) {
     const int n = LightBins::kBinTiles;
     out.bins_x = (tiles_x + n - 1) / n;
     out.bins_y = (tiles_y + n - 1) / n;

@@ -5,10 +5,9 @@
 // projected corners of the sphere's box (a box in front of the eye projects inside their hull), widened by one
 // tile; a sphere reaching the near plane (or behind it) goes into every bin. Pure CPU code: glm only, no GL.
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <span>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "common/bindings.h"
 
@@ -26,7 +25,7 @@ struct LightBins {
 };
 
 // `spheres`: view-space centre (xyz) and radius (w); `proj`: a perspective projection; `near_plane` its near plane.
-void bin_lights(std::span<const glm::vec4> spheres, const glm::mat4& proj, float near_plane, int tiles_x,
-                int tiles_y, int tile_size, int width, int height, LightBins& out);
+void bin_lights(std::span<const glm::vec4> spheres, const glm::mat4& proj, float near_plane, int tiles_x, int tiles_y,
+                int tile_size, int width, int height, LightBins& out);
 
 }  // namespace lucerna
