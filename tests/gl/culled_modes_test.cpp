@@ -67,6 +67,10 @@ protected:
         const Image reference = forward(scene, settings);
         expect_not_blank(label + "_forward", reference, min_covered);
         for (const CulledMode& m : kModes) {
+            // The first frame at a light count may overflow its guessed list size (those cells loop over every
+            // light: the same picture); the second has grown to the need.
+            const Image first = render_as(scene, m, settings);
+            EXPECT_IMAGES_CLOSE(label + "_first_" + m.name, reference, first, kTolerance, kFraction);
             const Image image = render_as(scene, m, settings);
             expect_not_blank(label + "_" + m.name, image, min_covered);
             EXPECT_IMAGES_CLOSE(label + "_" + m.name, reference, image, kTolerance, kFraction);
@@ -79,6 +83,26 @@ TEST_F(CulledModes, DemoAt1_64_1024Lights) {
     const Scene demo = make_demo_scene(assets());
     for (int lights : {1, 64, 1024})
         expect_all_modes_match("demo" + std::to_string(lights), with_point_lights(demo, lights, 3));
+}
+
+// No point lights: no culling pass runs (the floor of every culled mode is plain forward's or deferred's), the
+// picture is forward's, and the grid views still draw (empty lists: the heat map's black and its legend).
+TEST_F(CulledModes, ZeroLightsSkipCulling) {
+    const Scene demo = with_point_lights(make_demo_scene(assets()), 0, 1);
+    const Image reference = forward(demo);
+    expect_not_blank("zero_forward", reference);
+    for (const CulledMode& m : kModes) {
+        const Image image = render_as(demo, m);
+        EXPECT_FALSE(renderer().stats().light_culled) << m.name;
+        EXPECT_IMAGES_CLOSE(std::string("zero_") + m.name, reference, image, kTolerance, kFraction);
+        RenderSettings grid_view;
+        grid_view.view = ViewMode::GridLights;
+        const Image legend = render_as(demo, m, grid_view);
+        const Image unculled = forward(demo, grid_view);  // no grid: the view is black on geometry
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < legend.pixels.size(); ++i) differ += legend.pixels[i] != unculled.pixels[i];
+        EXPECT_GT(differ, 0u) << m.name << ": the legend bar is drawn";
+    }
 }
 
 TEST_F(CulledModes, HallAt1_64_1024Lights) {
@@ -121,15 +145,50 @@ TEST_F(CulledModes, OverflowFallsBackToAllLightsWithTheSamePicture) {
     }
 }
 
-// Without a limit, a frame whose lists do not fit grows them and culls again: nothing overflows in the end.
+// Without a limit, a frame whose lists do not fit still gives the right picture (its overflowed cells loop over
+// every light) and the next frame has grown the lists from that frame's counters: nothing overflows any more.
 TEST_F(CulledModes, ListsGrowToTheNeed) {
     const Scene hall = with_point_lights(make_hall(assets(), {}), 1024, 17);
+    const Image reference = forward(hall);
     for (const CulledMode& m : kModes) {
-        render_as(hall, m);
+        RenderSettings small;
+        small.light_list_limit = 64;  // a first frame that overflows, then no limit: the lists must grow
+        render_as(hall, m, small);
+        EXPECT_GT(renderer().stats().light_list_overflowed_cells, 0u) << m.name;
+        const Image first = render_as(hall, m);  // grown from the limited frame's counters
+        EXPECT_IMAGES_CLOSE(std::string("grow_first_") + m.name, reference, first, kTolerance, kFraction);
+        int grown = renderer().stats().light_list_grown;
+        const Image second = render_as(hall, m);
+        grown += renderer().stats().light_list_grown;
         const FrameStats& s = renderer().stats();
         EXPECT_EQ(s.light_list_overflowed_cells, 0u) << m.name;
         EXPECT_LE(s.light_list_entries, s.light_list_capacity) << m.name;
         EXPECT_GT(s.light_list_max, 0u) << m.name;
+        EXPECT_GE(grown, 1) << m.name;  // the limited frame overflowed: the next one grew
+        EXPECT_IMAGES_CLOSE(std::string("grow_second_") + m.name, reference, second, kTolerance, kFraction);
+    }
+}
+
+// A frame that overflows (too few entries for its lists, forced below the need by sizing for fewer lights) grows
+// the lists for the next frame from its counters, without waiting for them.
+TEST_F(CulledModes, OverflowGrowsTheListsForTheNextFrame) {
+    const Scene demo = with_point_lights(make_demo_scene(assets()), 256, 41);
+    const Image reference = forward(demo);
+    for (const CulledMode& m : kModes) {
+        RenderSettings tight;
+        tight.light_list_limit = 300;
+        render_as(demo, m, tight);
+        ASSERT_GT(renderer().stats().light_list_overflowed_cells, 0u) << m.name;
+        // The limit rises above the need: the next frame's capacity grows to the measured need (not the initial
+        // cells x lights sizing), and the frame after it fits.
+        RenderSettings roomy;
+        roomy.light_list_limit = 1u << 24;
+        const Image grown_frame = render_as(demo, m, roomy);
+        EXPECT_EQ(renderer().stats().light_list_grown, 1) << m.name;
+        EXPECT_IMAGES_CLOSE(std::string("regrown_") + m.name, reference, grown_frame, kTolerance, kFraction);
+        render_as(demo, m, roomy);
+        EXPECT_EQ(renderer().stats().light_list_overflowed_cells, 0u) << m.name;
+        EXPECT_EQ(renderer().stats().light_list_grown, 0) << m.name;
     }
 }
 
@@ -180,6 +239,7 @@ TEST_F(CulledModes, ClusterListsEqualTheCpuReference) {
     s.mode = ModeOverride::AllForward;
     s.culling = LightCulling::Clustered;
     render(hall, hall.camera, s, kW, kH);
+    render(hall, hall.camera, s, kW, kH);  // the first frame may overflow its guessed size; this one has grown
     const LightCullPass& pass = renderer().light_cull_pass();
     const glm::mat4 proj = hall.camera.projection(float(kW) / float(kH));
     const LightGrid grid(
@@ -235,6 +295,7 @@ TEST_F(CulledModes, ListsAreConservativeAgainstExactCoverage) {
     for (LightCulling culling : {LightCulling::Tiled, LightCulling::Clustered}) {
         const bool tiled = culling == LightCulling::Tiled;
         SCOPED_TRACE(tiled ? "tiled" : "clustered");
+        render_as(hall, {"", ModeOverride::AllForward, culling});  // may overflow its guessed size: grows
         const Image image = render_as(hall, {"", ModeOverride::AllForward, culling});
         EXPECT_IMAGES_CLOSE(tiled ? "around_camera_tiled" : "around_camera_clustered", reference, image, kTolerance,
                             kFraction);
