@@ -19,8 +19,11 @@ TEST(HallSetup, MeshesMaterialsLightsAndCameraCarryOver) {
     for (const auto& [name, mesh] : hall.meshes) sets += mesh.sets.size();
     EXPECT_EQ(scene.materials.size(), sets);
     EXPECT_GE(scene.materials.size(), 10u);
-    for (const SceneMaterial& m : scene.materials)
-        if (m.desc.diffuse_map) EXPECT_NE(m.maps.diffuse, nullptr) << m.desc.name;
+    for (const SceneMaterial& m : scene.materials) {
+        if (m.desc.diffuse_map) {
+            EXPECT_NE(m.maps.diffuse, nullptr) << m.desc.name;
+        }
+    }
     EXPECT_EQ(scene.point_light_count(), hall.lights.size());
     EXPECT_TRUE(scene.has_camera);
     EXPECT_EQ(scene.camera.eye, hall.eye);
