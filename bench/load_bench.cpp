@@ -6,6 +6,8 @@
 //
 //   load_bench [--runs N] [--grid-quads N] [--grid PATH] [--nanosuit PATH]
 //   load_bench --child CASE FILE      (internal: run one case, print its milliseconds)
+//   load_bench --child hash FILE      (FNV-1a of the loaded vertices, indices and sets: checks that a change to the
+//                                      loader keeps its result byte for byte, for 1 and 2 threads)
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <tiny_obj_loader.h>
@@ -14,6 +16,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -58,8 +61,31 @@ Counts run_lucerna(const std::string& file, bool tangents, int threads) {
     return {mesh.triangle_count(), mesh.vertices.size()};
 }
 
+std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 1099511628211ull;
+    return h;
+}
+
+int print_hashes(const std::string& file) {
+    for (int threads : {1, 2}) {
+        lucerna::ObjLoadOptions options;
+        options.threads = threads;
+        const lucerna::MeshData mesh = lucerna::load_obj(file, options);
+        std::uint64_t h = 14695981039346656037ull;
+        h = fnv1a(mesh.vertices.data(), mesh.vertices.size() * sizeof(lucerna::Vertex), h);
+        h = fnv1a(mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t), h);
+        h = fnv1a(mesh.sets.data(), mesh.sets.size() * sizeof(lucerna::MaterialSet), h);
+        std::printf("%d thread(s): %016llx (%zu vertices, %zu triangles, %zu messages)\n", threads,
+                    static_cast<unsigned long long>(h), mesh.vertices.size(), mesh.triangle_count(),
+                    mesh.diagnostics.items().size());
+    }
+    return 0;
+}
+
 int child(const std::string& which, const std::string& file) {
     try {
+        if (which == "hash") return print_hashes(file);
         const auto start = Clock::now();
         Counts c;
         if (which == "tinyobj")
