@@ -27,10 +27,10 @@ std::string outcome(const std::string& text, const std::filesystem::path& base, 
         }
         if (next != mesh.indices.size()) __builtin_trap();
         std::string s = std::to_string(mesh.vertices.size()) + " " + std::to_string(mesh.indices.size()) + "\n";
-        for (const auto& v : mesh.vertices)
-            s += std::to_string(v.position.x) + std::to_string(v.position.y) + std::to_string(v.position.z) +
-                 std::to_string(v.uv.x) + std::to_string(v.uv.y) + std::to_string(v.normal.z) + " ";
-        for (std::uint32_t i : mesh.indices) s += std::to_string(i) + ",";
+        // The arrays byte for byte (cheaper than printing them, and exact).
+        s.append(reinterpret_cast<const char*>(mesh.vertices.data()), mesh.vertices.size() * sizeof(lucerna::Vertex));
+        s.append(reinterpret_cast<const char*>(mesh.indices.data()), mesh.indices.size() * sizeof(std::uint32_t));
+        s.append(reinterpret_cast<const char*>(mesh.sets.data()), mesh.sets.size() * sizeof(lucerna::MaterialSet));
         for (const auto& d : mesh.diagnostics.items()) s += d.text() + "\n";
         if (o.strict && mesh.diagnostics.first_warning()) __builtin_trap();  // strict must have refused it
         return s;

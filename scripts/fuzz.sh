@@ -2,7 +2,8 @@
 # Builds the libFuzzer targets (fuzz preset, clang) and runs each for SECONDS (default 20), seeded with a copy of the
 # shared OBJ fixtures (OBJ, differential and MTL targets), of the small shared textures (image target) and of
 # fuzz/corpus/gltf (files our test glTF writer makes; regenerate with LUCERNA_GLTF_SEED_DIR, see
-# tests/unit/gltf_seeds_test.cpp) for fuzz_gltf; the shared folder is read-only. Exits non-zero if a target crashes,
+# tests/unit/gltf_seeds_test.cpp) for fuzz_gltf and of fuzz/corpus/scene (scene .json files, resolved against the
+# shared OBJ fixtures) for fuzz_scene; the shared folder is read-only. Exits non-zero if a target crashes,
 # trips a sanitizer or (fuzz_obj_differential) finds a mismatch with tinyobjloader outside the listed differences;
 # the input is kept in build/fuzz/artifacts/.
 # `scripts/fuzz.sh 600` is the long run (see docs/testing.md for the executions it reaches).
@@ -14,7 +15,9 @@ cd "$root"
 assets="${LUCERNA_ASSETS:-$root/../shared/assets}"
 
 cmake --preset fuzz >/dev/null
-targets=(fuzz_obj fuzz_obj_differential fuzz_mtl fuzz_image fuzz_gltf)
+targets=(fuzz_obj fuzz_obj_differential fuzz_mtl fuzz_image fuzz_gltf fuzz_scene)
+# LUCERNA_FUZZ_TARGETS="fuzz_obj fuzz_mtl" runs some of them (the long run, a target or two at a time).
+if [ -n "${LUCERNA_FUZZ_TARGETS:-}" ]; then read -r -a targets <<<"$LUCERNA_FUZZ_TARGETS"; fi
 cmake --build --preset fuzz --target "${targets[@]}"
 
 work="$(mktemp -d)"
@@ -30,11 +33,15 @@ for target in "${targets[@]}"; do
     case "$target" in
         fuzz_mtl) seeds=("$assets"/obj_fixtures/*.mtl) ;;
         fuzz_gltf) seeds=("$root"/fuzz/corpus/gltf/*) ;;
+        fuzz_scene) seeds=("$root"/fuzz/corpus/scene/*.json); max_len=16384 ;;
         fuzz_image)
-            seeds=()
+            # Small pictures decode in microseconds: fuzz/corpus/image (16 x 16 and smaller PNG, raw and RLE TGA,
+            # JPG, written with stb_image_write) and the shared textures under 16 KiB. stb_image itself is Debian's
+            # uninstrumented library, so big seeds add decoding time, not coverage.
+            seeds=("$root"/fuzz/corpus/image/*)
             while IFS= read -r f; do seeds+=("$f"); done < <(find "$assets/textures" "$assets/nanosuit_tga" \
-                -maxdepth 1 -size -256k \( -name '*.tga' -o -name '*.png' -o -name '*.jpg' \) 2>/dev/null)
-            max_len=262144 ;;
+                -maxdepth 1 -size -16k \( -name '*.tga' -o -name '*.png' -o -name '*.jpg' \) 2>/dev/null)
+            max_len=16384 ;;
         *) seeds=("$assets"/obj_fixtures/*.obj) ;;
     esac
     cp "${seeds[@]}" "$corpus"/ 2>/dev/null || echo "fuzz.sh: no seeds for $target ($assets); starting empty" >&2

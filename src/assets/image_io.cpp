@@ -18,9 +18,6 @@ namespace lucerna {
 
 namespace {
 
-// Refuse pictures whose decoded size would be absurd (a corrupt header can claim 2^24 x 2^24).
-constexpr long long kMaxPixels = 1ll << 28;
-
 std::string stb_reason() {
     const char* r = stbi_failure_reason();
     return r ? r : "unknown reason";
@@ -95,7 +92,7 @@ std::optional<Image> load_image(const std::string& path, Diagnostics& diagnostic
 }
 
 std::optional<Image> load_image_from_memory(const std::uint8_t* data, std::size_t size, const std::string& name,
-                                            Diagnostics& diagnostics) {
+                                            Diagnostics& diagnostics, long long max_pixels) {
     const std::string& path = name;
     if (size == 0 || data == nullptr) {
         diagnostics.warn(path, 0, "texture data is empty");
@@ -111,7 +108,7 @@ std::optional<Image> load_image_from_memory(const std::uint8_t* data, std::size_
         diagnostics.warn(path, 0, "cannot read texture: " + stb_reason());
         return std::nullopt;
     }
-    if (w <= 0 || h <= 0 || (long long)w * h > kMaxPixels) {
+    if (w <= 0 || h <= 0 || (long long)w * h > std::min(max_pixels, kMaxImagePixels)) {
         diagnostics.warn(path, 0, "texture size " + std::to_string(w) + "x" + std::to_string(h) + " is not supported");
         return std::nullopt;
     }

@@ -70,10 +70,14 @@ public:
         static const char* consequence[] = {"; face dropped", "; the corner gets no texture coordinates",
                                             "; its normal is computed"};
         const std::size_t counts[3] = {positions_, texcoords_, normals_};
+        // Only the first corner of each kind is reported (with the count): its message is built once.
         auto out_of_range = [&](int kind, std::int32_t value, int line) {
-            bad_[kind].add(line, std::string("f: ") + kinds[kind] + " index " + std::to_string(long(value) + 1) +
-                                     " is out of range (the file defines " + std::to_string(counts[kind]) + " " +
-                                     statements[kind] + " statements)" + consequence[kind]);
+            Repeated& r = bad_[kind];
+            if (r.count++ > 0) return;
+            r.line = line;
+            r.message = std::string("f: ") + kinds[kind] + " index " + std::to_string(long(value) + 1) +
+                        " is out of range (the file defines " + std::to_string(counts[kind]) + " " + statements[kind] +
+                        " statements)" + consequence[kind];
         };
         for (Chunk& c : g_.chunks) {
             // Checking each corner is needed only when some index of the chunk is out of range.

@@ -1,8 +1,13 @@
 #include "scene/scene_loader.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <glm/gtc/quaternion.hpp>
+#include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "assets/gltf_loader.hpp"
 #include "core/error.hpp"
@@ -25,15 +30,19 @@ struct Reader {
     }
     float number(const json& j, const std::string& where) const {
         if (!j.is_number()) fail(where, "expected a number");
-        return j.get<float>();
+        // Converting a double beyond float's range is undefined: refused like any other bad value.
+        const double d = j.get<double>();
+        if (!(std::fabs(d) <= double(std::numeric_limits<float>::max())))
+            fail(where, "number out of range (" + j.dump() + ")");
+        return float(d);
     }
     glm::vec3 vec3(const json& j, const std::string& where) const {
-        if (j.is_number()) return glm::vec3(j.get<float>());
+        if (j.is_number()) return glm::vec3(number(j, where));
         if (!j.is_array() || j.size() != 3) fail(where, "expected [x, y, z]");
         return {number(j[0], where + "[0]"), number(j[1], where + "[1]"), number(j[2], where + "[2]")};
     }
     glm::vec2 vec2(const json& j, const std::string& where) const {
-        if (j.is_number()) return glm::vec2(j.get<float>());
+        if (j.is_number()) return glm::vec2(number(j, where));
         if (!j.is_array() || j.size() != 2) fail(where, "expected [u, v]");
         return {number(j[0], where + "[0]"), number(j[1], where + "[1]")};
     }
@@ -234,19 +243,18 @@ Light read_light(const Reader& r, const json& j, const std::string& where) {
     return light;
 }
 
-Scene load_json_scene(const std::filesystem::path& path, AssetCache& assets) {
-    std::ifstream in(path);
-    if (!in) throw Error(path.string(), 0, "cannot open scene file");
+Scene parse_json_scene(const std::string& text, const std::filesystem::path& path, AssetCache& assets) {
     json root;
     try {
-        root = json::parse(in);
+        root = json::parse(text);
     } catch (const json::parse_error& e) {
         // nlohmann reports a byte offset; turn it into a line number.
-        std::ifstream again(path);
-        std::string text((std::istreambuf_iterator<char>(again)), {});
         const auto upto = std::min<std::size_t>(e.byte, text.size());
         const int line = 1 + int(std::count(text.begin(), text.begin() + std::ptrdiff_t(upto), '\n'));
         throw Error(path.string(), line, std::string("invalid JSON: ") + e.what());
+    } catch (const json::exception& e) {
+        // The parser's other refusals (a number literal beyond double's range: out_of_range.406) carry no offset.
+        throw Error(path.string(), 0, std::string("invalid JSON: ") + e.what());
     }
     Reader r{path.string(), path.parent_path()};
     if (!root.is_object()) r.fail("(root)", "expected an object");
@@ -297,7 +305,18 @@ Scene load_json_scene(const std::filesystem::path& path, AssetCache& assets) {
     return scene;
 }
 
+Scene load_json_scene(const std::filesystem::path& path, AssetCache& assets) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path.string(), 0, "cannot open scene file");
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    return parse_json_scene(text, path, assets);
+}
+
 }  // namespace
+
+Scene load_scene_json(const std::string& json_text, const std::filesystem::path& path, AssetCache& assets) {
+    return parse_json_scene(json_text, path, assets);
+}
 
 void add_default_lights(Scene& scene) {
     const Bounds b = scene.bounds();

@@ -11,6 +11,9 @@ namespace lucerna {
 // Throws lucerna::Error naming the file (and JSON path) for anything it cannot use.
 Scene load_scene(const std::filesystem::path& path, AssetCache& assets);
 
+// A scene .json given as text (the fuzzer): `path` names it in messages and is where relative paths start from.
+Scene load_scene_json(const std::string& json_text, const std::filesystem::path& path, AssetCache& assets);
+
 // A key light, a fill light and ambient sized to `bounds`, for OBJ files that bring no lights.
 void add_default_lights(Scene& scene);
 

@@ -121,6 +121,16 @@ TEST_F(SceneFile, ErrorsNameTheFileAndThePlace) {
     EXPECT_NE(m.find("objects[0].colour"), std::string::npos) << m;
     m = message("bad_json", "{\n\"objects\": [\n}\n");
     EXPECT_NE(m.find("bad_json.json:3"), std::string::npos) << m;
+    // Found by fuzz_scene: a literal beyond double's range is the JSON library's out_of_range, not a parse_error.
+    m = message("huge_literal", R"({"objects": [{"mesh": "cube", "scale": 666e999}]})");
+    EXPECT_NE(m.find("huge_literal.json"), std::string::npos) << m;
+    EXPECT_NE(m.find("invalid JSON"), std::string::npos) << m;
+    // A double beyond float's range (converting it would be undefined behaviour).
+    m = message("beyond_float", R"({"objects": [{"mesh": "cube", "scale": [1, 1e39, 1]}]})");
+    EXPECT_NE(m.find("objects[0].scale[1]"), std::string::npos) << m;
+    EXPECT_NE(m.find("out of range"), std::string::npos) << m;
+    m = message("beyond_float_scalar", R"({"ambient": -1e300, "objects": [{"mesh": "cube"}]})");
+    EXPECT_NE(m.find("ambient: number out of range"), std::string::npos) << m;
 }
 
 }  // namespace
