@@ -52,7 +52,7 @@ for target in "${targets[@]}"; do
         echo "fuzz.sh: $target FAILED; inputs in $artifacts" >&2
         status=1
     else
-        grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$work/$target.log" || true
+        grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|stat::peak_rss_mb" "$work/$target.log" || true
     fi
 done
 exit "$status"
