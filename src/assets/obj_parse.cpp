@@ -39,7 +39,7 @@ inline const char* find_line_end(const char* p, const char* end) {
 
 // How many decimal digits (up to 8) start at p, and their value: 8 bytes at p must be readable. One 64-bit load
 // instead of a multiply-add chain per digit (the bytes after the first non-digit are ignored).
-inline int leading_digits8(const char* p, std::uint64_t& value) {
+[[gnu::always_inline]] inline int leading_digits8(const char* p, std::uint64_t& value) {
     std::uint64_t raw;
     std::memcpy(&raw, p, 8);
     // A digit byte is 0x30..0x39: high nibble 3, and still 3 after adding 6. Carries and borrows only run from a
@@ -187,6 +187,7 @@ private:
         if (keyword.size() == 1) {
             switch (keyword[0]) {
                 case 'v':
+                    if (plain_vector<3>(s, e, c_.positions)) return;
                     return vector(s, e, line, c_.positions, 3, 3, "v");
                 case 'f':
                     return face(s, e, line);
@@ -203,8 +204,10 @@ private:
                     break;
             }
         } else if (keyword == "vt") {
+            if (plain_vector<2>(s, e, c_.texcoords)) return;
             return vector(s, e, line, c_.texcoords, 1, 2, "vt");
         } else if (keyword == "vn") {
+            if (plain_vector<3>(s, e, c_.normals)) return;
             return vector(s, e, line, c_.normals, 3, 3, "vn");
         } else if (keyword == "usemtl") {
             s = skip_blanks(s, e);
@@ -222,7 +225,7 @@ private:
     // Clinger's fast path: [-]digits[.digits] with a mantissa up to 2^24 and at most 10 decimals is exact in float
     // arithmetic, so one division gives the correctly rounded value (what from_chars gives). False: not that shape.
     // Reads up to `limit` (the end of the buffer, past the line's end) 8 digits at a time where there is room.
-    static bool simple_number(const char*& s, const char* e, const char* limit, float& out) {
+    [[gnu::always_inline]] static bool simple_number(const char*& s, const char* e, const char* limit, float& out) {
         static constexpr std::uint64_t kIntPow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
         const char* p = s;
         const bool negative = *p == '-';
@@ -294,6 +297,21 @@ private:
         s = token_end(s, e);
         token = std::string_view(b, std::size_t(s - b));
         return Num::Bad;
+    }
+
+    // The common line, "v x y z", "vt u v" or "vn x y z": exactly kCount plain numbers (see simple_number) and
+    // nothing else, read without the general path's bookkeeping. False (nothing stored): vector() reads the line.
+    template <int kCount>
+    bool plain_vector(const char* s, const char* e, std::vector<float>& dst) const {
+        float v[kCount];
+        for (int k = 0; k < kCount; ++k) {
+            if (s == e || !is_blank(*s)) return false;
+            s = skip_blanks(s, e);
+            if (s == e || !simple_number(s, e, limit_, v[k])) return false;
+        }
+        if (skip_blanks(s, e) != e) return false;
+        for (float x : v) dst.push_back(x);
+        return true;
     }
 
     // v x y z [w | r g b], vt u [v [w]], vn x y z: `required` values must be there, the first `stored` are kept.
