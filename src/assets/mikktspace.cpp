@@ -316,8 +316,10 @@ private:
             }
             out[c] = glm::vec4(any_perpendicular(normal(w)), 1.0f);
         }
+        // Also NaN (found by fuzz_gltf: zero normals with positions whose squares underflow).
         for (glm::vec4& t : out)
-            if (glm::length(glm::vec3(t)) < 0.5f) t = glm::vec4(any_perpendicular(glm::vec3(0, 0, 1)), t.w);
+            if (!(glm::length(glm::vec3(t)) >= 0.5f))
+                t = glm::vec4(any_perpendicular(glm::vec3(0, 0, 1)), t.w < 0.0f ? -1.0f : 1.0f);
         return out;
     }
 

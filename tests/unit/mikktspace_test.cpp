@@ -140,6 +140,23 @@ TEST(MikkTSpace, DegenerateInputStaysFinite) {
     }
 }
 
+// Found by fuzz_gltf (a mutated .glb): zero normals with coordinates from 1e-18 to 1e+33, whose squares underflow or
+// overflow, gave NaN tangents.
+TEST(MikkTSpace, ZeroNormalsAndExtremeCoordinatesStayFinite) {
+    MeshData m;
+    const glm::vec3 zero(0.0f);
+    m.vertices = {vtx({0x1.58ba6p-59f, 0x1.dcd2dap-59f, 0x1.60b674p-35f}, {0x1.586c64p-59f, -0x1.eadec6p+93f}, zero),
+                  vtx({0x1.60586p-35f, 0x1.60586p-35f, 0x1.58ba6p-59f}, {0x1.7444e8p-25f, -0x1.e84458p+115f}, zero),
+                  vtx({0x1.e0f2e8p+75f, 0x1.447444p+45f, 0x1.66868ap-59f}, {0x1.44caep-11f, -0x1.88ac44p+7f}, zero),
+                  vtx({0x1.caccccp+101f, 0x1.cad2acp+111f, 0x1.687444p-39f}, {0x1.040732p-91f, 1.0f}, zero)};
+    m.indices = {0, 1, 2, 3, 3, 3};
+    compute_mikktspace_tangents(m);
+    for (const Vertex& v : m.vertices) {
+        EXPECT_TRUE(std::isfinite(v.tangent.x) && std::isfinite(v.tangent.y) && std::isfinite(v.tangent.z));
+        EXPECT_TRUE(v.tangent.w == 1.0f || v.tangent.w == -1.0f);
+    }
+}
+
 TEST(MikkTSpace, ObjLoaderOffersItAsTheVertexTangentMethod) {
     const std::string obj =
         "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 1 0\nvt 0 0\nvt 0 1\nvt 1 1\nvn 0 0 1\n"
