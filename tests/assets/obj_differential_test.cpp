@@ -85,6 +85,20 @@ TEST(ObjDifferential, Nanosuit) {
     expect_agreement("nanosuit.obj", read(path), path.parent_path(), true);
 }
 
+// Found by fuzz_obj_differential: the first mtllib names no file, so a usemtl before the mtllib that defines its
+// material is resolved by us and not by tinyobjloader; the oracle must list it as a deliberate difference.
+TEST(ObjDifferential, UsemtlBeforeTheDefiningMtllibIsNotCompared) {
+    LUCERNA_REQUIRE_ASSETS();
+    const auto dir = test::assets_or_empty() / "obj_fixtures";
+    const std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
+    const std::string text = "mtllib missing.mtl\n" + quad + "usemtl red\nmtllib cube.mtl\n" + quad + "f 5 6 7 8\n";
+    const MeshData ours = load_obj_from_string(text, "fuzz.obj", dir);
+    const test::OracleComparison c = test::compare_with_tinyobj(text, dir, ours);
+    EXPECT_FALSE(c.compared);
+    EXPECT_NE(c.skipped.find("usemtl before mtllib"), std::string::npos) << c.skipped;
+    for (const auto& m : c.mismatches) ADD_FAILURE() << m;
+}
+
 // A wavy grid with uvs and normals, four materials in stripes, quads and triangles, relative indices in part.
 TEST(ObjDifferential, GeneratedGrid) {
     const auto dir = test::temp_dir("obj_differential_grid");

@@ -65,8 +65,11 @@ std::string skip_reason(const std::string& obj, const MeshData& ours) {
             if (d.message.find(k) != std::string::npos) return "our warning: " + d.message;
     if (obj.find('\0') != std::string::npos) return "NUL bytes";
     if (obj.find("\\\n") != std::string::npos || obj.find("\\\r") != std::string::npos) return "line continuation";
-    const auto usemtl = obj.find("usemtl"), mtllib = obj.find("mtllib");
-    if (usemtl != std::string::npos && (mtllib == std::string::npos || mtllib > usemtl)) return "usemtl before mtllib";
+    // Any usemtl before the last mtllib may name a material that only a later mtllib defines (found by
+    // fuzz_obj_differential: a first mtllib naming no file, usemtl, then the mtllib that defines the material).
+    const auto usemtl = obj.find("usemtl"), last_mtllib = obj.rfind("mtllib");
+    if (usemtl != std::string::npos && (last_mtllib == std::string::npos || last_mtllib > usemtl))
+        return "usemtl before mtllib";
     // mtllib names with spaces or escapes, and several names on one line beyond what tinyobjloader splits alike.
     for (std::size_t at = obj.find("mtllib"); at != std::string::npos; at = obj.find("mtllib", at + 6)) {
         const auto end = obj.find_first_of("\r\n", at);

@@ -12,7 +12,7 @@
 //   - faces with bad indices: we drop the face (bad v) or the uv / normal (bad vt / vn) with a warning,
 //     tinyobjloader keeps indices that point outside the arrays;
 //   - `\` line continuations, UTF-16 and NUL bytes: we join / decode / read them, tinyobjloader does not;
-//   - usemtl before mtllib: we resolve it, tinyobjloader uses no material;
+//   - usemtl before (the last) mtllib: we resolve it, tinyobjloader uses no material;
 //   - a keyword glued to more text ("usemtlfoo name"): unknown to us, usemtl to tinyobjloader (a prefix match);
 //   - mtllib names with escaped or plain spaces, newmtl without a name: we find / name them;
 //   - MTL values we warn about (malformed, clamped d): we keep the previous value, tinyobjloader reads 0 or a prefix;
