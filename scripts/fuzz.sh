@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz preset, clang) and runs each for SECONDS (default 20), seeded with a copy of the
-# shared OBJ fixtures (OBJ, differential and MTL targets), of the small shared textures (image target) and of
-# fuzz/corpus/gltf (files our test glTF writer makes; regenerate with LUCERNA_GLTF_SEED_DIR, see
+# shared OBJ fixtures (OBJ, differential and MTL targets), of fuzz/corpus/image plus the shared textures under 16 KiB
+# (image target), of fuzz/corpus/gltf (files our test glTF writer makes; regenerate with LUCERNA_GLTF_SEED_DIR, see
 # tests/unit/gltf_seeds_test.cpp) for fuzz_gltf and of fuzz/corpus/scene (scene .json files, resolved against the
 # shared OBJ fixtures) for fuzz_scene; the shared folder is read-only. Exits non-zero if a target crashes,
 # trips a sanitizer or (fuzz_obj_differential) finds a mismatch with tinyobjloader outside the listed differences;
 # the input is kept in build/fuzz/artifacts/.
-# `scripts/fuzz.sh 600` is the long run (see docs/testing.md for the executions it reaches).
+# `scripts/fuzz.sh 600` is the long run (docs/performance.md "Fuzzing figures" has the executions it reaches).
+# Run one fuzz.sh at a time per build folder: two at once race in the build step.
 #   usage: scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 seconds="${1:-20}"
@@ -16,7 +17,7 @@ assets="${LUCERNA_ASSETS:-$root/../shared/assets}"
 
 cmake --preset fuzz >/dev/null
 targets=(fuzz_obj fuzz_obj_differential fuzz_mtl fuzz_image fuzz_gltf fuzz_scene)
-# LUCERNA_FUZZ_TARGETS="fuzz_obj fuzz_mtl" runs some of them (the long run, a target or two at a time).
+# LUCERNA_FUZZ_TARGETS="fuzz_obj fuzz_mtl" runs only those.
 if [ -n "${LUCERNA_FUZZ_TARGETS:-}" ]; then read -r -a targets <<<"$LUCERNA_FUZZ_TARGETS"; fi
 cmake --build --preset fuzz --target "${targets[@]}"
 

@@ -37,30 +37,6 @@ inline const char* find_line_end(const char* p, const char* end) {
     return p;
 }
 
-// How many decimal digits (up to 8) start at p, and their value: 8 bytes at p must be readable. One 64-bit load
-// instead of a multiply-add chain per digit (the bytes after the first non-digit are ignored).
-[[gnu::always_inline]] inline int leading_digits8(const char* p, std::uint64_t& value) {
-    std::uint64_t raw;
-    std::memcpy(&raw, p, 8);
-    // A digit byte is 0x30..0x39: high nibble 3, and still 3 after adding 6. Carries and borrows only run from a
-    // non-digit byte towards later bytes, which are ignored.
-    constexpr std::uint64_t kHigh = 0xF0F0F0F0F0F0F0F0u, kThrees = 0x3030303030303030u;
-    const std::uint64_t not_digit = ((raw & kHigh) ^ kThrees) | (((raw + 0x0606060606060606u) & kHigh) ^ kThrees);
-    const int n = not_digit ? __builtin_ctzll(not_digit) / 8 : 8;
-    if (n == 0) {
-        value = 0;
-        return 0;
-    }
-    // The n digits moved to the top bytes (the bytes below become leading zeros), then combined pairwise.
-    std::uint64_t d = (raw - kThrees) << (8 * (8 - n));
-    d = d * 10 + (d >> 8);
-    d = (((d & 0x000000FF000000FFu) * (100 + (1000000ull << 32))) +
-         (((d >> 16) & 0x000000FF000000FFu) * (1 + (10000ull << 32)))) >>
-        32;
-    value = d & 0xFFFFFFFFu;
-    return n;
-}
-
 class Parser {
 public:
     explicit Parser(Chunk& out) : c_(out) {}
@@ -69,7 +45,6 @@ public:
         const char* p = text;
         const char* end = text + size;
         reserve(text, size);
-        limit_ = end;
         const char* released = text;
         while (p < end) {
             const char* next = nullptr;
@@ -77,16 +52,12 @@ public:
             const int line = ++c_.lines;
             if (e > p && e[-1] == '\\') {
                 p = continued(p, e, next, end);
-                limit_ = joined_.data() + joined_.size();
                 statement(joined_.data(), joined_.data() + joined_.size(), line);
-                limit_ = end;
             } else if (e == end) {
                 // The last line has no ending: copied, so that every line parsed is followed by a byte that ends
                 // a number ('\n', '\r' or the string's '\0'), which the digit loops rely on instead of bounds checks.
                 joined_.assign(p, std::size_t(e - p));
-                limit_ = joined_.data() + joined_.size();
                 statement(joined_.data(), joined_.data() + joined_.size(), line);
-                limit_ = end;
                 p = next;
             } else {
                 statement(p, e, line);
@@ -187,7 +158,6 @@ private:
         if (keyword.size() == 1) {
             switch (keyword[0]) {
                 case 'v':
-                    if (plain_vector<3>(s, e, c_.positions)) return;
                     return vector(s, e, line, c_.positions, 3, 3, "v");
                 case 'f':
                     return face(s, e, line);
@@ -204,10 +174,8 @@ private:
                     break;
             }
         } else if (keyword == "vt") {
-            if (plain_vector<2>(s, e, c_.texcoords)) return;
             return vector(s, e, line, c_.texcoords, 1, 2, "vt");
         } else if (keyword == "vn") {
-            if (plain_vector<3>(s, e, c_.normals)) return;
             return vector(s, e, line, c_.normals, 3, 3, "vn");
         } else if (keyword == "usemtl") {
             s = skip_blanks(s, e);
@@ -224,31 +192,13 @@ private:
 
     // Clinger's fast path: [-]digits[.digits] with a mantissa up to 2^24 and at most 10 decimals is exact in float
     // arithmetic, so one division gives the correctly rounded value (what from_chars gives). False: not that shape.
-    // Reads up to `limit` (the end of the buffer, past the line's end) 8 digits at a time where there is room.
-    [[gnu::always_inline]] static bool simple_number(const char*& s, const char* e, const char* limit, float& out) {
-        static constexpr std::uint64_t kIntPow10[] = {1, 10, 100, 1000, 10000, 100000, 1000000, 10000000};
+    static bool simple_number(const char*& s, const char* e, float& out) {
+        static constexpr float kPow10[] = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
         const char* p = s;
         const bool negative = *p == '-';
         p += negative;
         std::uint64_t m = 0;
         int digits = 0, decimals = 0;
-        if (limit - p >= 17) {
-            std::uint64_t whole = 0, fraction = 0;
-            const int n1 = leading_digits8(p, whole);
-            const char* q = p + n1;
-            int n2 = 0;
-            if (n1 < 8 && *q == '.') {
-                n2 = leading_digits8(q + 1, fraction);
-                q += 1 + n2;
-            }
-            if (n1 < 8 && n2 < 8) {  // else: more digits than one load, the loop below reads them
-                p = q;
-                m = whole * kIntPow10[n2] + fraction;
-                digits = n1 + n2;
-                decimals = n2;
-                return finish_simple(s, p, e, m, digits, decimals, negative, out);
-            }
-        }
         // *e ends the digits (see run()), so the loops need no bounds check; 19 digits cannot overflow m.
         const char* first = p;
         for (; unsigned(*p - '0') < 10u; ++p) m = m * 10 + unsigned(*p - '0');
@@ -259,12 +209,6 @@ private:
             decimals = int(p - dot);
             digits += decimals;
         }
-        return finish_simple(s, p, e, m, digits, decimals, negative, out);
-    }
-
-    static bool finish_simple(const char*& s, const char* p, const char* e, std::uint64_t m, int digits, int decimals,
-                              bool negative, float& out) {
-        static constexpr float kPow10[] = {1e0f, 1e1f, 1e2f, 1e3f, 1e4f, 1e5f, 1e6f, 1e7f, 1e8f, 1e9f, 1e10f};
         if (digits == 0 || digits > 19 || (p < e && !is_blank(*p)) || m > (std::uint64_t(1) << 24) || decimals > 10)
             return false;
         const float v = float(m) / kPow10[decimals];
@@ -274,10 +218,10 @@ private:
     }
 
     // One number of a v/vt/vn line; `token` is set to the text read.
-    static Num number(const char*& s, const char* e, const char* limit, float& out, std::string_view& token) {
+    static Num number(const char*& s, const char* e, float& out, std::string_view& token) {
         s = skip_blanks(s, e);
         if (s == e || *s == '#') return Num::End;
-        if (simple_number(s, e, limit, out)) return Num::Ok;
+        if (simple_number(s, e, out)) return Num::Ok;
         const char* b = s;
         const char* q = *s == '+' ? s + 1 : s;  // from_chars takes no '+'
         // A digit or '.' first: from_chars would also read "nan", "inf" and "-inf".
@@ -299,21 +243,6 @@ private:
         return Num::Bad;
     }
 
-    // The common line, "v x y z", "vt u v" or "vn x y z": exactly kCount plain numbers (see simple_number) and
-    // nothing else, read without the general path's bookkeeping. False (nothing stored): vector() reads the line.
-    template <int kCount>
-    bool plain_vector(const char* s, const char* e, std::vector<float>& dst) const {
-        float v[kCount];
-        for (int k = 0; k < kCount; ++k) {
-            if (s == e || !is_blank(*s)) return false;
-            s = skip_blanks(s, e);
-            if (s == e || !simple_number(s, e, limit_, v[k])) return false;
-        }
-        if (skip_blanks(s, e) != e) return false;
-        for (float x : v) dst.push_back(x);
-        return true;
-    }
-
     // v x y z [w | r g b], vt u [v [w]], vn x y z: `required` values must be there, the first `stored` are kept.
     void vector(const char* s, const char* e, int line, std::vector<float>& dst, int required, int stored,
                 const char* keyword) {
@@ -322,7 +251,7 @@ private:
         for (;;) {
             float x = 0.0f;
             std::string_view token;
-            const Num r = number(s, e, limit_, x, token);
+            const Num r = number(s, e, x, token);
             if (r == Num::End) break;
             if (r == Num::Bad) {
                 note(line, std::string(keyword) + ": '" + text::printable(token) +
@@ -350,13 +279,7 @@ private:
                 if (*s == '-' || *s == '+') ++s;
                 const char* d = s;
                 std::uint64_t value = 0;
-                int n = 8;  // 8: more digits may follow (or no room for a load), read on one by one
-                if (limit_ - s >= 8) {
-                    n = leading_digits8(s, value);
-                    s += n;
-                }
-                if (n == 8)
-                    for (; unsigned(*s - '0') < 10u; ++s) value = value * 10 + unsigned(*s - '0');  // *e ends digits
+                for (; unsigned(*s - '0') < 10u; ++s) value = value * 10 + unsigned(*s - '0');  // *e ends digits
                 if (s == d || s - d > 10 || value > std::uint64_t(INT32_MAX)) return bad_corner(b, e, line);
                 if (value == 0) {
                     static const char* kinds[] = {"vertex", "texture coordinate", "normal"};
@@ -436,7 +359,6 @@ private:
 
     Chunk& c_;
     std::string joined_;
-    const char* limit_ = nullptr;  // end of the buffer being parsed: reads before it are safe past a line's end
     std::int32_t material_ = kInheritMaterial;
     std::uint32_t group_ = kInherit;
 };
