@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (fuzz preset, clang) and runs each for SECONDS (default 20), seeded with a copy of the
-# shared OBJ fixtures (OBJ, differential and MTL targets), of the small shared textures (image target) and of
-# fuzz/corpus/gltf (files our test glTF writer makes; regenerate with LUCERNA_GLTF_SEED_DIR, see
-# tests/unit/gltf_seeds_test.cpp) for fuzz_gltf; the shared folder is read-only. Exits non-zero if a target crashes,
+# shared OBJ fixtures (OBJ, differential and MTL targets), of fuzz/corpus/image plus the shared textures under 16 KiB
+# (image target), of fuzz/corpus/gltf (files our test glTF writer makes; regenerate with LUCERNA_GLTF_SEED_DIR, see
+# tests/unit/gltf_seeds_test.cpp) for fuzz_gltf and of fuzz/corpus/scene (scene .json files, resolved against the
+# shared OBJ fixtures) for fuzz_scene; the shared folder is read-only. Exits non-zero if a target crashes,
 # trips a sanitizer or (fuzz_obj_differential) finds a mismatch with tinyobjloader outside the listed differences;
 # the input is kept in build/fuzz/artifacts/.
-# `scripts/fuzz.sh 600` is the long run (see docs/testing.md for the executions it reaches).
+# `scripts/fuzz.sh 600` is the long run (docs/performance.md "Fuzzing figures" has the executions it reaches).
+# Run one fuzz.sh at a time per build folder: two at once race in the build step.
 #   usage: scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 seconds="${1:-20}"
@@ -14,7 +16,9 @@ cd "$root"
 assets="${LUCERNA_ASSETS:-$root/../shared/assets}"
 
 cmake --preset fuzz >/dev/null
-targets=(fuzz_obj fuzz_obj_differential fuzz_mtl fuzz_image fuzz_gltf)
+targets=(fuzz_obj fuzz_obj_differential fuzz_mtl fuzz_image fuzz_gltf fuzz_scene)
+# LUCERNA_FUZZ_TARGETS="fuzz_obj fuzz_mtl" runs only those.
+if [ -n "${LUCERNA_FUZZ_TARGETS:-}" ]; then read -r -a targets <<<"$LUCERNA_FUZZ_TARGETS"; fi
 cmake --build --preset fuzz --target "${targets[@]}"
 
 work="$(mktemp -d)"
@@ -30,11 +34,15 @@ for target in "${targets[@]}"; do
     case "$target" in
         fuzz_mtl) seeds=("$assets"/obj_fixtures/*.mtl) ;;
         fuzz_gltf) seeds=("$root"/fuzz/corpus/gltf/*) ;;
+        fuzz_scene) seeds=("$root"/fuzz/corpus/scene/*.json); max_len=16384 ;;
         fuzz_image)
-            seeds=()
+            # Small pictures decode in microseconds: fuzz/corpus/image (16 x 16 and smaller PNG, raw and RLE TGA,
+            # JPG, written with stb_image_write) and the shared textures under 16 KiB. stb_image itself is Debian's
+            # uninstrumented library, so big seeds add decoding time, not coverage.
+            seeds=("$root"/fuzz/corpus/image/*)
             while IFS= read -r f; do seeds+=("$f"); done < <(find "$assets/textures" "$assets/nanosuit_tga" \
-                -maxdepth 1 -size -256k \( -name '*.tga' -o -name '*.png' -o -name '*.jpg' \) 2>/dev/null)
-            max_len=262144 ;;
+                -maxdepth 1 -size -16k \( -name '*.tga' -o -name '*.png' -o -name '*.jpg' \) 2>/dev/null)
+            max_len=16384 ;;
         *) seeds=("$assets"/obj_fixtures/*.obj) ;;
     esac
     cp "${seeds[@]}" "$corpus"/ 2>/dev/null || echo "fuzz.sh: no seeds for $target ($assets); starting empty" >&2
@@ -45,7 +53,7 @@ for target in "${targets[@]}"; do
         echo "fuzz.sh: $target FAILED; inputs in $artifacts" >&2
         status=1
     else
-        grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$work/$target.log" || true
+        grep -E "stat::number_of_executed_units|stat::average_exec_per_sec|stat::peak_rss_mb" "$work/$target.log" || true
     fi
 done
 exit "$status"
