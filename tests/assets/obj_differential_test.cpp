@@ -99,6 +99,21 @@ TEST(ObjDifferential, UsemtlBeforeTheDefiningMtllibIsNotCompared) {
     for (const auto& m : c.mismatches) ADD_FAILURE() << m;
 }
 
+// Found by fuzz_obj_differential (1.27M executions): -0e500000 is exactly -0, which we read without a warning;
+// tinyobjloader multiplies by pow(10, 500000) and reads nan. Not compared, and our value is the exact one.
+TEST(ObjDifferential, HugeExponentOnAnExactValueIsNotCompared) {
+    const std::string text = "v -0.5 -0e500000 0.5\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    const MeshData ours = load_obj_from_string(text, "fuzz.obj", test::temp_dir("obj_differential_exponent"));
+    ASSERT_EQ(ours.vertices.size(), 3u);
+    EXPECT_EQ(ours.vertices[0].position.y, 0.0f);
+    EXPECT_TRUE(std::signbit(ours.vertices[0].position.y));
+    const test::OracleComparison c =
+        test::compare_with_tinyobj(text, test::temp_dir("obj_differential_exponent"), ours);
+    EXPECT_FALSE(c.compared);
+    EXPECT_NE(c.skipped.find("exponent beyond double's range"), std::string::npos) << c.skipped;
+    for (const auto& m : c.mismatches) ADD_FAILURE() << m;
+}
+
 // A wavy grid with uvs and normals, four materials in stripes, quads and triangles, relative indices in part.
 TEST(ObjDifferential, GeneratedGrid) {
     const auto dir = test::temp_dir("obj_differential_grid");

@@ -3,6 +3,7 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -58,12 +59,28 @@ std::string text(const glm::vec3& v) {
     return s.str();
 }
 
+// A decimal exponent beyond double's range (e400, e-500000) on a number that is still exact: 0e500000 is 0, which we
+// read without a warning, while tinyobjloader multiplies by pow(10, exponent) and gets nan (0 * inf) or inf.
+bool has_huge_exponent(const std::string& obj) {
+    for (std::size_t i = 1; i + 1 < obj.size(); ++i) {
+        if ((obj[i] != 'e' && obj[i] != 'E') || !std::isdigit(static_cast<unsigned char>(obj[i - 1]))) continue;
+        std::size_t j = i + 1;
+        if (obj[j] == '+' || obj[j] == '-') ++j;
+        long exponent = 0;
+        for (; j < obj.size() && std::isdigit(static_cast<unsigned char>(obj[j])) && exponent < 100000; ++j)
+            exponent = exponent * 10 + (obj[j] - '0');
+        if (exponent > 300) return true;
+    }
+    return false;
+}
+
 // Why the input is not compared ("" when it is).
 std::string skip_reason(const std::string& obj, const MeshData& ours) {
     for (const Diagnostic& d : ours.diagnostics.items())
         for (const char* k : kDifferentOnPurpose)
             if (d.message.find(k) != std::string::npos) return "our warning: " + d.message;
     if (obj.find('\0') != std::string::npos) return "NUL bytes";
+    if (has_huge_exponent(obj)) return "exponent beyond double's range";
     if (obj.find("\\\n") != std::string::npos || obj.find("\\\r") != std::string::npos) return "line continuation";
     // Any usemtl before the last mtllib may name a material that only a later mtllib defines (found by
     // fuzz_obj_differential: a first mtllib naming no file, usemtl, then the mtllib that defines the material).

@@ -9,6 +9,7 @@
 //
 // Deliberate differences (the input is not compared, `skipped` says why), where we are more forgiving or stricter:
 //   - malformed or out-of-range numbers: we read 0 with a warning, tinyobjloader reads a prefix, nan or inf;
+//   - exponents beyond double's range on exact values (0e500000): we read the value (0), tinyobjloader nan;
 //   - faces with bad indices: we drop the face (bad v) or the uv / normal (bad vt / vn) with a warning,
 //     tinyobjloader keeps indices that point outside the arrays;
 //   - `\` line continuations, UTF-16 and NUL bytes: we join / decode / read them, tinyobjloader does not;
