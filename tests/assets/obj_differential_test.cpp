@@ -114,6 +114,25 @@ TEST(ObjDifferential, HugeExponentOnAnExactValueIsNotCompared) {
     for (const auto& m : c.mismatches) ADD_FAILURE() << m;
 }
 
+// Found by fuzz_obj_differential: "usemtl2 white" is an unknown statement to us (the red faces stay red) and usemtl
+// to tinyobjloader; our warnings name only the first few unknown keywords, so the oracle looks for it in the text.
+TEST(ObjDifferential, GluedKeywordBehindOtherUnknownStatementsIsNotCompared) {
+    const auto dir = test::temp_dir("obj_differential_glued");
+    test::write_file(dir / "m.mtl", "newmtl red\nKd 1 0 0\n");
+    std::string text = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\n";
+    for (int i = 0; i < 20; ++i) text += "foo" + std::to_string(i) + "\n";
+    text += "usemtl2 white\nf 1 2 3\n";
+    const MeshData ours = load_obj_from_string(text, "fuzz.obj", dir);
+    for (const Diagnostic& d : ours.diagnostics.items())  // the case the fuzzer found: no warning names it
+        EXPECT_EQ(d.message.find("usemtl2"), std::string::npos) << d.message;
+    ASSERT_EQ(ours.sets.size(), 1u);
+    EXPECT_EQ(ours.materials[ours.sets[0].material].name, "red");
+    const test::OracleComparison c = test::compare_with_tinyobj(text, dir, ours);
+    EXPECT_FALSE(c.compared);
+    EXPECT_NE(c.skipped.find("keyword glued"), std::string::npos) << c.skipped;
+    for (const auto& m : c.mismatches) ADD_FAILURE() << m;
+}
+
 // A wavy grid with uvs and normals, four materials in stripes, quads and triangles, relative indices in part.
 TEST(ObjDifferential, GeneratedGrid) {
     const auto dir = test::temp_dir("obj_differential_grid");

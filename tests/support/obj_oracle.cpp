@@ -74,6 +74,21 @@ bool has_huge_exponent(const std::string& obj) {
     return false;
 }
 
+// "usemtlX name" or "mtllibX": unknown statements to us, usemtl / mtllib to tinyobjloader, which matches the keyword
+// as a prefix. Looked for in the text: our warnings name only the first few unknown keywords (found by
+// fuzz_obj_differential, "usemtl2 white" behind the summary line of unknown statements).
+bool has_glued_keyword(const std::string& obj) {
+    for (const char* keyword : {"usemtl", "mtllib"})
+        for (std::size_t at = obj.find(keyword); at != std::string::npos; at = obj.find(keyword, at + 1)) {
+            std::size_t start = at;
+            while (start > 0 && (obj[start - 1] == ' ' || obj[start - 1] == '\t')) --start;
+            const bool line_start = start == 0 || obj[start - 1] == '\n' || obj[start - 1] == '\r';
+            const char next = at + 6 < obj.size() ? obj[at + 6] : '\n';
+            if (line_start && !std::isspace(static_cast<unsigned char>(next))) return true;
+        }
+    return false;
+}
+
 // Why the input is not compared ("" when it is).
 std::string skip_reason(const std::string& obj, const MeshData& ours) {
     for (const Diagnostic& d : ours.diagnostics.items())
@@ -81,6 +96,7 @@ std::string skip_reason(const std::string& obj, const MeshData& ours) {
             if (d.message.find(k) != std::string::npos) return "our warning: " + d.message;
     if (obj.find('\0') != std::string::npos) return "NUL bytes";
     if (has_huge_exponent(obj)) return "exponent beyond double's range";
+    if (has_glued_keyword(obj)) return "keyword glued to more text (usemtlX, mtllibX)";
     if (obj.find("\\\n") != std::string::npos || obj.find("\\\r") != std::string::npos) return "line continuation";
     // Any usemtl before the last mtllib may name a material that only a later mtllib defines (found by
     // fuzz_obj_differential: a first mtllib naming no file, usemtl, then the mtllib that defines the material).
