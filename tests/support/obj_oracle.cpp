@@ -108,6 +108,10 @@ std::string skip_reason(const std::string& obj, const MeshData& ours) {
         const auto end = obj.find_first_of("\r\n", at);
         const std::string line = obj.substr(at, end == std::string::npos ? std::string::npos : end - at);
         if (line.find('\\') != std::string::npos) return "mtllib with backslashes";
+        // "mtllib /a.mtl": we open the absolute path, tinyobjloader appends it to the OBJ's folder (found by
+        // fuzz_obj_differential).
+        const auto name = line.find_first_not_of(" \t", 6);
+        if (name != std::string::npos && line[name] == '/') return "absolute mtllib path";
     }
     return "";
 }

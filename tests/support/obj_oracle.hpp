@@ -9,13 +9,14 @@
 //
 // Deliberate differences (the input is not compared, `skipped` says why), where we are more forgiving or stricter:
 //   - malformed or out-of-range numbers: we read 0 with a warning, tinyobjloader reads a prefix, nan or inf;
-//   - exponents beyond double's range on exact values (0e500000): we read the value (0), tinyobjloader nan;
 //   - faces with bad indices: we drop the face (bad v) or the uv / normal (bad vt / vn) with a warning,
 //     tinyobjloader keeps indices that point outside the arrays;
 //   - `\` line continuations, UTF-16 and NUL bytes: we join / decode / read them, tinyobjloader does not;
 //   - usemtl before (the last) mtllib: we resolve it, tinyobjloader uses no material;
-//   - a keyword glued to more text ("usemtlfoo name"): unknown to us, usemtl to tinyobjloader (a prefix match);
+//   - a keyword glued to more text ("usemtlfoo name"): unknown to us, usemtl to tinyobjloader (a prefix match; looked for in the text, as our warnings may not name it);
 //   - mtllib names with escaped or plain spaces, newmtl without a name: we find / name them;
+//   - absolute mtllib paths: we open them as given, tinyobjloader appends them to the OBJ's folder;
+//   - exponents beyond double's range on exact values (0e500000): we read the value, tinyobjloader nan;
 //   - MTL values we warn about (malformed, clamped d): we keep the previous value, tinyobjloader reads 0 or a prefix;
 //   - triangulation of polygons (n > 4) and concave quads: ours is checked against the face, not against
 //     tinyobjloader's ear clipping, which loses triangles on collinear corners (fixture issue-319-002).
