@@ -13,7 +13,8 @@
 //     tinyobjloader keeps indices that point outside the arrays;
 //   - `\` line continuations, UTF-16 and NUL bytes: we join / decode / read them, tinyobjloader does not;
 //   - usemtl before (the last) mtllib: we resolve it, tinyobjloader uses no material;
-//   - a keyword glued to more text ("usemtlfoo name"): unknown to us, usemtl to tinyobjloader (a prefix match; looked for in the text, as our warnings may not name it);
+//   - a keyword glued to more text ("usemtlfoo name"): unknown to us, usemtl to tinyobjloader (a prefix match; looked
+//   for in the text, as our warnings may not name it);
 //   - mtllib names with escaped or plain spaces, newmtl without a name: we find / name them;
 //   - absolute mtllib paths: we open them as given, tinyobjloader appends them to the OBJ's folder;
 //   - exponents beyond double's range on exact values (0e500000): we read the value, tinyobjloader nan;
