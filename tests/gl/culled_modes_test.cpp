@@ -31,18 +31,15 @@ constexpr CulledMode kModes[] = {{"tiled-forward", ModeOverride::AllForward, Lig
                                  {"tiled-deferred", ModeOverride::AllDeferred, LightCulling::Tiled},
                                  {"clustered-deferred", ModeOverride::AllDeferred, LightCulling::Clustered}};
 
-// Non-background pixels and distinct colours: a picture, not a blank.
-void expect_not_blank(const std::string& name, const Image& image, double min_covered = 0.2) {
-    std::size_t covered = 0;
-    std::set<std::uint32_t> values;
-    const std::size_t n = std::size_t(image.width) * std::size_t(image.height);
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint8_t* p = &image.pixels[i * 4];
-        covered += (p[0] | p[1] | p[2]) != 0;
-        if (values.size() < 64) values.insert(std::uint32_t(p[0]) << 16 | std::uint32_t(p[1]) << 8 | p[2]);
-    }
-    EXPECT_GE(double(covered) / double(n), min_covered) << name << ": mostly background";
-    EXPECT_GT(values.size(), 16u) << name << ": too few distinct values";
+// The cell and index lists the last culling pass wrote, read back from the GPU.
+LightLists read_lists(const LightCullPass& pass, std::size_t cell_count) {
+    LightLists gpu;
+    gpu.cells.resize(cell_count);
+    gpu.indices.resize(pass.index_capacity());
+    glGetNamedBufferSubData(pass.cells().id(), 0, GLsizeiptr(gpu.cells.size() * sizeof(LightGridCell)),
+                            gpu.cells.data());
+    glGetNamedBufferSubData(pass.indices().id(), 0, GLsizeiptr(gpu.indices.size() * 4), gpu.indices.data());
+    return gpu;
 }
 
 Scene with_point_lights(Scene scene, int count, unsigned seed) {
@@ -248,13 +245,7 @@ TEST_F(CulledModes, ClusterListsEqualTheCpuReference) {
     for (const Light& l : hall.lights)
         if (l.type == Light::Type::Point) lights.push_back({l.position, l.radius});
     const CellLightSets cpu = cull_clusters(grid, hall.camera.view(), lights);
-    LightLists gpu;
-    gpu.cells.resize(grid.cell_count());
-    gpu.indices.resize(pass.index_capacity());
-    glGetNamedBufferSubData(pass.cells().id(), 0, GLsizeiptr(gpu.cells.size() * sizeof(LightGridCell)),
-                            gpu.cells.data());
-    glGetNamedBufferSubData(pass.indices().id(), 0, GLsizeiptr(gpu.indices.size() * 4), gpu.indices.data());
-    const CellLightSets unpacked = gpu.unpack(lights.size());
+    const CellLightSets unpacked = read_lists(pass, grid.cell_count()).unpack(lights.size());
     std::size_t differing = 0;
     for (std::size_t c = 0; c < cpu.size(); ++c) {
         std::vector<std::uint32_t> l = unpacked[c];
@@ -309,13 +300,7 @@ TEST_F(CulledModes, ListsAreConservativeAgainstExactCoverage) {
                               .far_plane = hall.camera.far_plane},
                              proj);
         const LightCullPass& pass = renderer().light_cull_pass();
-        LightLists gpu;
-        gpu.cells.resize(grid.cell_count());
-        gpu.indices.resize(pass.index_capacity());
-        glGetNamedBufferSubData(pass.cells().id(), 0, GLsizeiptr(gpu.cells.size() * sizeof(LightGridCell)),
-                                gpu.cells.data());
-        glGetNamedBufferSubData(pass.indices().id(), 0, GLsizeiptr(gpu.indices.size() * 4), gpu.indices.data());
-        CellLightSets lists = gpu.unpack(lights.size());
+        CellLightSets lists = read_lists(pass, grid.cell_count()).unpack(lights.size());
         for (auto& l : lists) std::sort(l.begin(), l.end());
         const ExactCoverage exact = exact_light_coverage(grid, depth, view, proj, lights);
         const ListComparison cmp = tiled ? compare_light_lists(lists, exact.tiles, &exact.tile_pixels)

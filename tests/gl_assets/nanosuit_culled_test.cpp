@@ -19,20 +19,6 @@ protected:
     }
 };
 
-// Not blank: the suit covers part of the frame with many distinct values.
-void expect_not_blank(const std::string& name, const Image& image) {
-    std::size_t covered = 0;
-    std::set<std::uint32_t> values;
-    const std::size_t n = std::size_t(image.width) * std::size_t(image.height);
-    for (std::size_t i = 0; i < n; ++i) {
-        const std::uint8_t* p = &image.pixels[i * 4];
-        covered += (p[0] | p[1] | p[2]) != 0;
-        if (values.size() < 64) values.insert(std::uint32_t(p[0]) << 16 | std::uint32_t(p[1]) << 8 | p[2]);
-    }
-    EXPECT_GE(double(covered) / double(n), 0.05) << name;
-    EXPECT_GT(values.size(), 16u) << name;
-}
-
 TEST_F(NanosuitCulled, EveryCulledModeEqualsForward) {
     LUCERNA_REQUIRE_ASSETS();
     const Scene base = load_scene(assets_or_empty() / "nanosuit" / "nanosuit.obj", assets());
@@ -48,7 +34,7 @@ TEST_F(NanosuitCulled, EveryCulledModeEqualsForward) {
             const Image reference = draw(scene, settings);
             const std::string label =
                 "nanosuit" + std::to_string(lights) + (tangents == TangentMode::Vertex ? "_vertex" : "_derivative");
-            expect_not_blank(label, reference);
+            expect_not_blank(label, reference, 0.05);
             for (auto [mode, culling, name] :
                  {std::tuple{ModeOverride::AllForward, LightCulling::Tiled, "tiled-forward"},
                   std::tuple{ModeOverride::AllForward, LightCulling::Clustered, "clustered-forward"},
@@ -58,7 +44,7 @@ TEST_F(NanosuitCulled, EveryCulledModeEqualsForward) {
                 s.mode = mode;
                 s.culling = culling;
                 const Image image = draw(scene, s);
-                expect_not_blank(label + "_" + name, image);
+                expect_not_blank(label + "_" + name, image, 0.05);  // the suit covers 5%+
                 EXPECT_IMAGES_CLOSE(label + "_" + name, reference, image, 2, 0.001);
             }
         }

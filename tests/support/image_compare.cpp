@@ -1,13 +1,29 @@
 #include "support/image_compare.hpp"
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
+#include <set>
 
 namespace lucerna::test {
+
+void expect_not_blank(const std::string& name, const Image& image, double min_covered) {
+    std::size_t covered = 0;
+    std::set<std::uint32_t> values;
+    const std::size_t n = std::size_t(image.width) * std::size_t(image.height);
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::uint8_t* p = &image.pixels[i * 4];
+        covered += (p[0] | p[1] | p[2]) != 0;
+        if (values.size() < 64) values.insert(std::uint32_t(p[0]) << 16 | std::uint32_t(p[1]) << 8 | p[2]);
+    }
+    EXPECT_GE(double(covered) / double(n), min_covered) << name << ": mostly background";
+    EXPECT_GT(values.size(), 16u) << name << ": too few distinct values";
+}
 
 ImageContent image_content(const Image& image) {
     std::map<std::uint32_t, std::size_t> counts;

@@ -24,6 +24,10 @@ struct ImageContent {
 };
 ImageContent image_content(const Image& image);
 
+// Expects a picture: at least `min_covered` of the pixels not black and more than 16 distinct colours (for renders on
+// the black clear colour, stricter than image_content's check inside EXPECT_IMAGES_CLOSE).
+void expect_not_blank(const std::string& name, const Image& image, double min_covered = 0.2);
+
 // Writes a.png, b.png and diff.png (difference x 16) under the output folder, prefixed by `name`; returns the folder.
 std::string save_for_inspection(const std::string& name, const Image& a, const Image& b);
 
