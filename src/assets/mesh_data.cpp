@@ -10,6 +10,8 @@
 #include <new>
 #include <thread>
 
+#include "assets/big_arrays.hpp"
+
 namespace lucerna {
 
 namespace {
@@ -53,7 +55,7 @@ void compute_normals(MeshData& mesh) {
 
 void compute_normals(MeshData& mesh, const std::vector<std::uint8_t>& which) {
     const std::size_t n = mesh.vertices.size();
-    std::vector<glm::vec3> sum(n, glm::vec3(0.0f));
+    const ZeroedArray<glm::vec3> sum(n);
     for (std::size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
         const std::uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
         if (i0 >= n || i1 >= n || i2 >= n) continue;
@@ -78,17 +80,9 @@ struct TangentSums {
     glm::vec3 u, v;
 };
 
-// Zeroed memory from calloc: fresh pages from the kernel are zero already, so large arrays are not cleared twice.
-struct FreeDeleter {
-    void operator()(TangentSums* p) const { std::free(p); }
-};
-using SumArray = std::unique_ptr<TangentSums[], FreeDeleter>;
-
-SumArray zeroed_sums(std::size_t n) {
-    auto* p = static_cast<TangentSums*>(std::calloc(std::max<std::size_t>(n, 1), sizeof(TangentSums)));
-    if (!p) throw std::bad_alloc();
-    return SumArray(p);
-}
+// Zero-filled, faulted in before the threads start (see big_arrays.hpp: faulting it page by page from two threads
+// made the tangents 2-3 times slower).
+using SumArray = ZeroedArray<TangentSums>;
 
 // Lengyel: dP/du and dP/dv of every triangle, accumulated for the vertices in [first, last) only. Each vertex sums its
 // triangles in index order whatever the range, so splitting the vertices between threads changes nothing in the
@@ -152,7 +146,7 @@ void compute_tangents(MeshData& mesh, int threads) {
     const std::size_t n = mesh.vertices.size();
     // Threads pay off for large meshes only; each takes a range of vertices (accumulation and Gram-Schmidt).
     const auto parts = std::size_t(std::clamp<long>(threads, 1, std::max<long>(1, long(mesh.indices.size() / 600000))));
-    const SumArray sums = zeroed_sums(n);
+    const SumArray sums(n);
     auto work = [&](std::size_t p) {
         const std::size_t first = n * p / parts, last = n * (p + 1) / parts;
         if (parts == 1)

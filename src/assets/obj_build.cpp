@@ -60,8 +60,10 @@ public:
           mesh_(mesh),
           positions_(g.positions.size() / 3),
           texcoords_(g.texcoords.size() / 2),
-          normals_(g.normals.size() / 3),
-          head_(positions_, kNone) {}
+          normals_(g.normals.size() / 3) {
+        reserve_huge(head_, positions_);
+        head_.assign(positions_, kNone);
+    }
 
     // Pass 1: checks every index, gives each face its material slot, counts triangles per set (first-use order).
     void count(const std::vector<int>& slot_of_usemtl) {
@@ -131,8 +133,7 @@ public:
         if (triangles_ == 0) throw Error(name_, 0, "no faces left to draw (every face has an invalid vertex index)");
         if (triangles_ > std::numeric_limits<std::uint32_t>::max() / 3)
             throw Error(name_, 0, "too many triangles for 32-bit indices");
-        mesh_.indices.reserve(triangles_ * 3);
-        advise_huge_pages(mesh_.indices);
+        reserve_huge(mesh_.indices, triangles_ * 3);
         mesh_.indices.resize(triangles_ * 3);
         cursor_.resize(set_count_.size());
         std::size_t first = 0;
@@ -144,13 +145,10 @@ public:
             first += set_count_[s];
         }
         const std::size_t expected = positions_ + positions_ / 8;
-        mesh_.vertices.reserve(expected);
-        keys_.reserve(expected);
-        next_.reserve(expected);
-        normal_state_.reserve(expected);
-        advise_huge_pages(mesh_.vertices);
-        advise_huge_pages(keys_);
-        advise_huge_pages(next_);
+        reserve_huge(mesh_.vertices, expected);
+        reserve_huge(keys_, expected);
+        reserve_huge(next_, expected);
+        reserve_huge(normal_state_, expected);
     }
 
     // Pass 2: vertices (deduplicated, in order of first use) and indices, each triangle into its material's range.

@@ -4,6 +4,8 @@
 #include <iterator>
 #include <string_view>
 
+#include "assets/big_arrays.hpp"
+
 namespace lucerna::obj {
 
 namespace {
@@ -37,12 +39,16 @@ struct Repeated {
     }
 };
 
+// Appends src to dst, which is to hold `total` elements in the end: the first chunk's array is taken over, and grown
+// once (on huge pages) if it has no room for the rest.
 template <typename T>
-void append(std::vector<T>& dst, std::vector<T>& src) {
-    if (dst.empty())
+void append(std::vector<T>& dst, std::vector<T>& src, std::size_t total) {
+    if (dst.empty()) {
         dst.swap(src);
-    else
+        reserve_huge(dst, total);
+    } else {
         dst.insert(dst.end(), src.begin(), src.end());
+    }
     std::vector<T>().swap(src);
 }
 
@@ -61,6 +67,12 @@ Geometry merge_chunks(std::vector<Chunk> chunks, const std::string& name, Diagno
     static const char* consequence[] = {"; face dropped", "; the corner gets no texture coordinates",
                                         "; its normal is computed"};
 
+    std::size_t totals[3] = {0, 0, 0};  // numbers of each kind in all chunks
+    for (const Chunk& c : chunks) {
+        totals[0] += c.positions.size();
+        totals[1] += c.texcoords.size();
+        totals[2] += c.normals.size();
+    }
     for (Chunk& c : chunks) {
         for (const Note& n : c.notes) {
             if (n.severity == Severity::Info)
@@ -131,9 +143,9 @@ Geometry merge_chunks(std::vector<Chunk> chunks, const std::string& name, Diagno
         base[0] += c.positions.size() / 3;
         base[1] += c.texcoords.size() / 2;
         base[2] += c.normals.size() / 3;
-        append(g.positions, c.positions);
-        append(g.texcoords, c.texcoords);
-        append(g.normals, c.normals);
+        append(g.positions, c.positions, totals[0]);
+        append(g.texcoords, c.texcoords, totals[1]);
+        append(g.normals, c.normals, totals[2]);
         line_offset += c.lines;
         g.chunks.push_back(std::move(c));
     }

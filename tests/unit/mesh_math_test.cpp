@@ -159,12 +159,14 @@ TEST(MeshData, BoundsAndSetInfos) {
 
 TEST(MeshMath, TangentsDoNotDependOnTheThreadCount) {
     MeshData mesh;
-    const int n = 330;  // 217,800 triangles: large enough to be split in two halves
+    const int n = 550;  // 605,000 triangles: enough for three threads (600,000 indices each)
     for (int j = 0; j <= n; ++j)
         for (int i = 0; i <= n; ++i) {
             Vertex v;
-            v.position = {float(i), float(j), std::sin(float(i) * 0.1f) * std::cos(float(j) * 0.2f)};
-            v.uv = {float(i) / n, float(j * j) / float(n * n)};
+            // Irregular values: sums of them depend on the order of the terms.
+            v.position = {float(i) + 0.3f * std::sin(float(i * j)), float(j) + 0.2f * std::cos(float(i + 3 * j)),
+                          std::sin(float(i) * 0.1f) * std::cos(float(j) * 0.2f)};
+            v.uv = {(float(i) + 0.1f * std::cos(float(i * i + j))) / n, float(j * j) / float(n * n)};
             mesh.vertices.push_back(v);
         }
     for (int j = 0; j < n; ++j)
@@ -174,12 +176,26 @@ TEST(MeshMath, TangentsDoNotDependOnTheThreadCount) {
             mesh.indices.insert(mesh.indices.end(), {a, b, c, a, c, d});
         }
     compute_normals(mesh);
-    MeshData two = mesh;
-    compute_tangents(mesh, 1);
-    compute_tangents(two, 2);
-    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
-        ASSERT_EQ(mesh.vertices[i].tangent, two.vertices[i].tangent) << i;
-        EXPECT_NEAR(glm::dot(glm::vec3(mesh.vertices[i].tangent), mesh.vertices[i].normal), 0.0f, 1e-5f);
+    // The same triangles, the even ones first and then the odd ones backwards: nearly every vertex is then shared by
+    // the triangle ranges that the threads take, and what the later ranges add to it must still come in index order.
+    MeshData interleaved = mesh;
+    const std::size_t triangles = mesh.indices.size() / 3, half = (triangles + 1) / 2;
+    for (std::size_t t = 0; t < triangles; ++t) {
+        const std::size_t from = t < half ? 2 * t : 2 * (triangles - 1 - t) + 1;
+        for (int k = 0; k < 3; ++k)
+            interleaved.indices[3 * t + std::size_t(k)] = mesh.indices[3 * from + std::size_t(k)];
+    }
+    for (MeshData* input : {&mesh, &interleaved}) {
+        MeshData one = *input;
+        compute_tangents(one, 1);
+        for (int threads : {2, 3}) {
+            MeshData more = *input;
+            compute_tangents(more, threads);
+            for (std::size_t i = 0; i < one.vertices.size(); ++i) {
+                ASSERT_EQ(one.vertices[i].tangent, more.vertices[i].tangent) << i << ", " << threads << " threads";
+                EXPECT_NEAR(glm::dot(glm::vec3(one.vertices[i].tangent), one.vertices[i].normal), 0.0f, 1e-5f);
+            }
+        }
     }
 }
 
