@@ -68,18 +68,20 @@ std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h) {
 }
 
 int print_hashes(const std::string& file) {
-    for (int threads : {1, 2}) {
-        lucerna::ObjLoadOptions options;
-        options.threads = threads;
-        const lucerna::MeshData mesh = lucerna::load_obj(file, options);
-        std::uint64_t h = 14695981039346656037ull;
-        h = fnv1a(mesh.vertices.data(), mesh.vertices.size() * sizeof(lucerna::Vertex), h);
-        h = fnv1a(mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t), h);
-        h = fnv1a(mesh.sets.data(), mesh.sets.size() * sizeof(lucerna::MaterialSet), h);
-        std::printf("%d thread(s): %016llx (%zu vertices, %zu triangles, %zu messages)\n", threads,
-                    static_cast<unsigned long long>(h), mesh.vertices.size(), mesh.triangle_count(),
-                    mesh.diagnostics.items().size());
-    }
+    for (const bool tangents : {true, false})
+        for (int threads : {1, 2}) {
+            lucerna::ObjLoadOptions options;
+            options.threads = threads;
+            options.compute_tangents = tangents;
+            const lucerna::MeshData mesh = lucerna::load_obj(file, options);
+            std::uint64_t h = 14695981039346656037ull;
+            h = fnv1a(mesh.vertices.data(), mesh.vertices.size() * sizeof(lucerna::Vertex), h);
+            h = fnv1a(mesh.indices.data(), mesh.indices.size() * sizeof(std::uint32_t), h);
+            h = fnv1a(mesh.sets.data(), mesh.sets.size() * sizeof(lucerna::MaterialSet), h);
+            std::printf("%d thread(s)%s: %016llx (%zu vertices, %zu triangles, %zu messages)\n", threads,
+                        tangents ? "" : ", no tangents", static_cast<unsigned long long>(h), mesh.vertices.size(),
+                        mesh.triangle_count(), mesh.diagnostics.items().size());
+        }
     return 0;
 }
 

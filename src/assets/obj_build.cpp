@@ -1,5 +1,6 @@
 #include "assets/obj_build.hpp"
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -16,17 +17,23 @@ namespace {
 constexpr std::uint32_t kNone = std::numeric_limits<std::uint32_t>::max();
 constexpr std::int32_t kDropped = INT32_MIN;  // Face::material of a face with a bad vertex index
 
-// What makes two face corners the same vertex. Corners whose normal is computed also need the same smoothing group
-// (smooth normals) or the same face normal (flat normals), or faces that must not share a normal would share one.
+constexpr std::uint32_t kFlat = 0xffffffffu;  // CornerKey::group of a corner with a flat (face) normal
+
+// What makes two face corners the same vertex, besides the position index. Corners whose normal is computed also
+// need the same smoothing group (smooth normals) or the same face normal (flat normals, which the vertex holds), or
+// faces that must not share a normal would share one. While the mesh is built the key lives in the vertex's tangent,
+// which is computed afterwards: no table of its own to allocate and fill.
 struct CornerKey {
     std::int32_t uv = kNoIndex;
     std::int32_t normal = kNoIndex;
-    std::uint32_t group = 0;
-    glm::vec3 flat{0.0f};
-    bool operator==(const CornerKey& o) const {
-        return uv == o.uv && normal == o.normal && group == o.group && flat == o.flat;
-    }
+    std::uint32_t group = 0;     // smoothing group (no vn), kFlat (no vn, flat face), 0 (vn given)
+    std::uint32_t next = kNone;  // previous vertex with the same position index
 };
+static_assert(sizeof(CornerKey) == sizeof(glm::vec4));
+
+CornerKey key_of(const Vertex& v) {
+    return std::bit_cast<CornerKey>(v.tangent);
+}
 
 enum : std::uint8_t { kNormalDone = 0, kNormalSmooth = 1 };
 
@@ -146,8 +153,6 @@ public:
         }
         const std::size_t expected = positions_ + positions_ / 8;
         reserve_huge(mesh_.vertices, expected);
-        reserve_huge(keys_, expected);
-        reserve_huge(next_, expected);
         reserve_huge(normal_state_, expected);
     }
 
@@ -236,20 +241,21 @@ private:
         CornerKey key;
         key.uv = c.vt;
         key.normal = c.vn;
-        if (c.vn == kNoIndex) {
-            if (flat)
-                key.flat = face_normal;
-            else
-                key.group = group;
-        }
+        if (c.vn == kNoIndex) key.group = flat ? kFlat : group;
         ++corners_;
         if (c.vt != kNoIndex) ++corners_with_uv_;
         if (c.vn != kNoIndex) ++corners_with_normal_;
 
         // Candidates share the position index: walk that position's chain.
         std::uint32_t& head = head_[std::size_t(c.v)];
-        for (std::uint32_t v = head; v != kNone; v = next_[v])
-            if (keys_[v] == key) return v;
+        for (std::uint32_t v = head; v != kNone;) {
+            const Vertex& candidate = mesh_.vertices[v];
+            const CornerKey k = key_of(candidate);
+            if (k.uv == key.uv && k.normal == key.normal && k.group == key.group &&
+                (key.group != kFlat || candidate.normal == face_normal))
+                return v;
+            v = k.next;
+        }
 
         if (mesh_.vertices.size() >= kNone) throw Error(name_, 0, "too many vertices for 32-bit indices");
         const auto index = std::uint32_t(mesh_.vertices.size());
@@ -274,10 +280,10 @@ private:
         } else {
             state = kNormalSmooth;
         }
+        key.next = head;
+        vert.tangent = std::bit_cast<glm::vec4>(key);
         mesh_.vertices.push_back(vert);
         normal_state_.push_back(state);
-        keys_.push_back(key);
-        next_.push_back(head);
         head = index;
         return index;
     }
@@ -296,8 +302,6 @@ private:
     Repeated bad_[3], large_fans_, fallbacks_;
 
     std::vector<std::uint32_t> head_;  // per position index: latest vertex using it
-    std::vector<std::uint32_t> next_;  // per vertex: previous vertex with the same position index
-    std::vector<CornerKey> keys_;
     std::vector<std::uint8_t> normal_state_;
     std::size_t corners_ = 0, corners_with_uv_ = 0, corners_with_normal_ = 0, zero_normals_ = 0;
 };
@@ -347,7 +351,12 @@ void build_mesh(Geometry& geometry, MaterialLibrary library, bool compute_tangen
         if (taken) fallback.name = "(default)";
         mesh.materials.push_back(std::move(fallback));
     }
-    if (compute_tangents_too) compute_tangents(mesh, threads);
+    if (compute_tangents_too) {
+        compute_tangents(mesh, threads);
+    } else {
+        const glm::vec4 none = Vertex{}.tangent;  // the de-duplication keys are done with
+        for (Vertex& v : mesh.vertices) v.tangent = none;
+    }
     compute_bounds(mesh);
 }
 
