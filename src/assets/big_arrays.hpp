@@ -1,8 +1,13 @@
 #pragma once
 // Large arrays filled once while loading (parsed numbers, face corners, vertices, tangent sums). Page faults are dear
-// (thousands of microseconds per megabyte of 4 KiB pages in a VM, and worse when two threads fault pages of one
-// process at once), so these arrays ask for transparent huge pages: a few dozen 2 MiB faults instead of tens of
-// thousands of small ones. Only advice: without THP nothing changes but the speed.
+// (about 3 microseconds per 4 KiB page in a VM, and more when two threads fault pages of one process at once), so
+// these arrays live on transparent huge pages: a few dozen 2 MiB faults instead of thousands of small ones.
+//   - HugeVector: a std::vector whose storage is 2 MiB-aligned and advised for huge pages, every page of it (for the
+//     loader's own arrays);
+//   - reserve_huge: for a plain std::vector (the MeshData the loader returns): huge pages inside its capacity, the
+//     partial 2 MiB at either end stay small pages;
+//   - ZeroedArray: zero-filled, huge pages, faulted in up front by one call.
+// Only advice: without THP nothing changes but the speed.
 #include <sys/mman.h>
 
 #include <algorithm>
@@ -17,48 +22,104 @@ namespace lucerna {
 
 namespace detail {
 
-constexpr std::uintptr_t kHugePage = std::uintptr_t(2) << 20;
+constexpr std::size_t kHugePage = std::size_t(2) << 20;
 
 inline void advise_huge_range(const void* data, std::size_t bytes) {
     const auto begin = reinterpret_cast<std::uintptr_t>(data);
-    const std::uintptr_t a = (begin + kHugePage - 1) & ~(kHugePage - 1), b = (begin + bytes) & ~(kHugePage - 1);
+    const std::uintptr_t a = (begin + kHugePage - 1) & ~std::uintptr_t(kHugePage - 1),
+                         b = (begin + bytes) & ~std::uintptr_t(kHugePage - 1);
     if (b > a) madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);
+}
+
+inline std::size_t huge_length(std::size_t bytes) {
+    return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+}
+
+// A fresh, zero-filled mapping of huge_length(bytes) bytes starting on a 2 MiB boundary, advised for huge pages.
+inline void* map_huge(std::size_t bytes) {
+    const std::size_t length = huge_length(bytes);
+    void* raw = mmap(nullptr, length + kHugePage, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (raw == MAP_FAILED) throw std::bad_alloc();
+    const auto r = reinterpret_cast<std::uintptr_t>(raw);
+    const std::uintptr_t a = (r + kHugePage - 1) & ~std::uintptr_t(kHugePage - 1);
+    if (a > r) munmap(raw, a - r);
+    if (r + kHugePage > a) munmap(reinterpret_cast<void*>(a + length), r + kHugePage - a);
+    madvise(reinterpret_cast<void*>(a), length, MADV_HUGEPAGE);
+    return reinterpret_cast<void*>(a);
+}
+
+inline void unmap_huge(void* p, std::size_t bytes) {
+    munmap(p, huge_length(bytes));
 }
 
 }  // namespace detail
 
-// Advises the whole 2 MiB pages inside the vector's capacity (call after reserve, before filling).
+// Huge-page storage for allocations of 1 MiB and more (smaller ones come from operator new).
 template <typename T>
-void advise_huge_pages(std::vector<T>& v) {
-    detail::advise_huge_range(v.data(), v.capacity() * sizeof(T));
-}
+struct HugePageAllocator {
+    using value_type = T;
+    static constexpr std::size_t kMinBytes = std::size_t(1) << 20;
 
-// reserve() with huge pages advised for the new capacity.
+    HugePageAllocator() = default;
+    template <typename U>
+    HugePageAllocator(const HugePageAllocator<U>&) {}
+
+    T* allocate(std::size_t n) {
+        const std::size_t bytes = n * sizeof(T);
+        if (bytes < kMinBytes) return static_cast<T*>(::operator new(bytes));
+        return static_cast<T*>(detail::map_huge(bytes));
+    }
+    void deallocate(T* p, std::size_t n) {
+        const std::size_t bytes = n * sizeof(T);
+        if (bytes < kMinBytes)
+            ::operator delete(p);
+        else
+            detail::unmap_huge(p, bytes);
+    }
+    template <typename U>
+    bool operator==(const HugePageAllocator<U>&) const {
+        return true;
+    }
+};
+
 template <typename T>
-void reserve_huge(std::vector<T>& v, std::size_t n) {
+using HugeVector = std::vector<T, HugePageAllocator<T>>;
+
+// reserve() with huge pages advised for the new capacity, and the first `populate` elements' pages faulted in by one
+// call (the small pages at the ends would otherwise fault one by one).
+template <typename T>
+void reserve_huge(std::vector<T>& v, std::size_t n, std::size_t populate = 0) {
     if (n <= v.capacity()) return;
     v.reserve(n);
-    advise_huge_pages(v);
+    detail::advise_huge_range(v.data(), v.capacity() * sizeof(T));
+#ifdef MADV_POPULATE_WRITE
+    const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+    const std::uintptr_t page = 4096, a = begin & ~(page - 1), b = begin + std::min(populate, v.capacity()) * sizeof(T);
+    if (b > a) madvise(reinterpret_cast<void*>(a), b - a, MADV_POPULATE_WRITE);
+#endif
 }
 
-// n zero-filled objects of a trivial type on fresh pages, faulted in up front by one call (huge pages where they fit),
-// so that the threads that fill the array do not take its page faults one by one.
+template <typename T>
+void reserve_huge(HugeVector<T>& v, std::size_t n) {
+    v.reserve(n);
+}
+
+// n zero-filled objects of a trivial type on fresh huge pages, faulted in up front by one call, so that the threads
+// that fill the array do not take its page faults one by one.
 template <typename T>
 class ZeroedArray {
     static_assert(std::is_trivial_v<T>, "the pages come zero-filled from the kernel; no constructor runs");
 
 public:
     explicit ZeroedArray(std::size_t n) : bytes_(std::max<std::size_t>(n, 1) * sizeof(T)) {
-        void* p = mmap(nullptr, bytes_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
-        if (p == MAP_FAILED) throw std::bad_alloc();
-        detail::advise_huge_range(p, bytes_);
+        void* p = detail::map_huge(bytes_);
 #ifdef MADV_POPULATE_WRITE
-        madvise(p, bytes_, MADV_POPULATE_WRITE);  // fails on kernels before 5.14: the pages then fault on first use
+        madvise(p, detail::huge_length(bytes_), MADV_POPULATE_WRITE);  // fails before Linux 5.14: faults on first use
 #endif
         data_ = static_cast<T*>(p);
     }
     ~ZeroedArray() {
-        if (data_) munmap(data_, bytes_);
+        if (data_) detail::unmap_huge(data_, bytes_);
     }
     ZeroedArray(ZeroedArray&& o) noexcept : data_(std::exchange(o.data_, nullptr)), bytes_(o.bytes_) {}
     ZeroedArray& operator=(ZeroedArray&&) = delete;

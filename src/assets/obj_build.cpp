@@ -140,7 +140,7 @@ public:
         if (triangles_ == 0) throw Error(name_, 0, "no faces left to draw (every face has an invalid vertex index)");
         if (triangles_ > std::numeric_limits<std::uint32_t>::max() / 3)
             throw Error(name_, 0, "too many triangles for 32-bit indices");
-        reserve_huge(mesh_.indices, triangles_ * 3);
+        reserve_huge(mesh_.indices, triangles_ * 3, triangles_ * 3);
         mesh_.indices.resize(triangles_ * 3);
         cursor_.resize(set_count_.size());
         std::size_t first = 0;
@@ -152,7 +152,7 @@ public:
             first += set_count_[s];
         }
         const std::size_t expected = positions_ + positions_ / 8;
-        reserve_huge(mesh_.vertices, expected);
+        reserve_huge(mesh_.vertices, expected, positions_);  // usually no fewer vertices than positions
         reserve_huge(normal_state_, expected);
     }
 
@@ -301,7 +301,7 @@ private:
     std::size_t triangles_ = 0, dropped_ = 0, max_corners_ = 3;
     Repeated bad_[3], large_fans_, fallbacks_;
 
-    std::vector<std::uint32_t> head_;  // per position index: latest vertex using it
+    HugeVector<std::uint32_t> head_;  // per position index: latest vertex using it
     std::vector<std::uint8_t> normal_state_;
     std::size_t corners_ = 0, corners_with_uv_ = 0, corners_with_normal_ = 0, zero_normals_ = 0;
 };

@@ -40,16 +40,16 @@ struct Repeated {
 };
 
 // Appends src to dst, which is to hold `total` elements in the end: the first chunk's array is taken over, and grown
-// once (on huge pages) if it has no room for the rest.
+// once if it has no room for the rest.
 template <typename T>
-void append(std::vector<T>& dst, std::vector<T>& src, std::size_t total) {
+void append(HugeVector<T>& dst, HugeVector<T>& src, std::size_t total) {
     if (dst.empty()) {
         dst.swap(src);
         reserve_huge(dst, total);
     } else {
         dst.insert(dst.end(), src.begin(), src.end());
     }
-    std::vector<T>().swap(src);
+    HugeVector<T>().swap(src);
 }
 
 }  // namespace

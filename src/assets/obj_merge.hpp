@@ -10,7 +10,7 @@
 namespace lucerna::obj {
 
 struct Geometry {
-    std::vector<float> positions, texcoords, normals;
+    HugeVector<float> positions, texcoords, normals;
     // Corners hold 0-based indices (possibly out of range: checked when building), faces hold global lines and
     // Face::material = index into `usemtls` (-1: none), Face::group = the smoothing group.
     std::vector<Chunk> chunks;

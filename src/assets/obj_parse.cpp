@@ -9,7 +9,6 @@
 #include <emmintrin.h>
 #endif
 
-#include "assets/big_arrays.hpp"
 #include "assets/text_scan.hpp"
 
 namespace lucerna::obj {
@@ -129,11 +128,6 @@ private:
         c_.normals.reserve(std::size_t(double(vn) * scale) * 3);
         c_.faces.reserve(std::size_t(double(f) * scale));
         c_.corners.reserve(std::size_t(double(corners) * scale));
-        advise_huge_pages(c_.positions);
-        advise_huge_pages(c_.texcoords);
-        advise_huge_pages(c_.normals);
-        advise_huge_pages(c_.faces);
-        advise_huge_pages(c_.corners);
     }
 
     static const char* skip_blanks(const char* s, const char* e) {
@@ -244,7 +238,7 @@ private:
     }
 
     // v x y z [w | r g b], vt u [v [w]], vn x y z: `required` values must be there, the first `stored` are kept.
-    void vector(const char* s, const char* e, int line, std::vector<float>& dst, int required, int stored,
+    void vector(const char* s, const char* e, int line, HugeVector<float>& dst, int required, int stored,
                 const char* keyword) {
         float v[3] = {0.0f, 0.0f, 0.0f};
         int n = 0;

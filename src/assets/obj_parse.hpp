@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "assets/big_arrays.hpp"
 #include "core/diagnostics.hpp"
 
 namespace lucerna::obj {
@@ -63,11 +64,11 @@ struct Statement {
 };
 
 struct Chunk {
-    std::vector<float> positions;  // x y z
-    std::vector<float> texcoords;  // u v
-    std::vector<float> normals;    // x y z
-    std::vector<Corner> corners;
-    std::vector<Face> faces;
+    HugeVector<float> positions;  // x y z
+    HugeVector<float> texcoords;  // u v
+    HugeVector<float> normals;    // x y z
+    HugeVector<Corner> corners;
+    HugeVector<Face> faces;
     std::vector<Relative> relative;
     std::vector<Statement> usemtls;        // every usemtl statement of the chunk (name = first token)
     std::vector<Statement> mtllibs;        // arguments as written
