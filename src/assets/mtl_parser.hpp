@@ -40,5 +40,10 @@ TextureMap parse_texture_statement(const std::string& args, const std::string& f
 
 // Resolves a file name written in an OBJ/MTL file (backslashes allowed) against the folder of that file.
 std::string resolve_asset_path(const std::string& name, const std::filesystem::path& base_dir);
+// resolve_asset_path, but a path that does not exist while a file of the same name is in base_dir (paths written on
+// the machine a file was exported on, such as C:/Users/me/models/wood.png or /home/me/scene.mtl) gives that file,
+// with a warning at file:line (the statement naming it) that says which file is used instead.
+std::string find_asset(const std::string& name, const std::filesystem::path& base_dir, const std::string& file,
+                       int line, Diagnostics& diagnostics);
 
 }  // namespace lucerna

@@ -189,7 +189,7 @@ obj::MaterialLibrary load_materials(const obj::Geometry& g, const std::string& o
             load(whole, s.line);
             continue;
         }
-        for (const std::string& n : mtllib_names(s.text)) load(resolve_asset_path(n, base_dir), s.line);
+        for (const std::string& n : mtllib_names(s.text)) load(find_asset(n, base_dir, obj_name, s.line, diag), s.line);
     }
     return lib;
 }

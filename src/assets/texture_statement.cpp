@@ -143,7 +143,8 @@ TextureMap parse(const std::string& args, const std::string& file, int line, con
             }
         }
         std::replace(map.name.begin(), map.name.end(), '\\', '/');
-        map.path = resolve_asset_path(map.name, base_dir);
+        map.path = diagnostics ? find_asset(map.name, base_dir, file, line, *diagnostics)
+                               : resolve_asset_path(map.name, base_dir);
     }
     return map;
 }
@@ -156,6 +157,21 @@ std::string resolve_asset_path(const std::string& name, const std::filesystem::p
     const std::filesystem::path p(clean);
     if (p.is_absolute() || base_dir.empty()) return p.lexically_normal().string();
     return (base_dir / p).lexically_normal().string();
+}
+
+std::string find_asset(const std::string& name, const std::filesystem::path& base_dir, const std::string& file,
+                       int line, Diagnostics& diagnostics) {
+    const std::string path = resolve_asset_path(name, base_dir);
+    std::error_code ec;
+    if (name.empty() || std::filesystem::exists(path, ec)) return path;
+    const std::filesystem::path file_name = std::filesystem::path(path).filename();
+    if (file_name.empty()) return path;
+    const std::string here = resolve_asset_path(file_name.string(), base_dir);
+    if (here == path || !std::filesystem::is_regular_file(here, ec)) return path;
+    diagnostics.warn(file, line,
+                     "'" + name + "' not found; using '" + here + "' (the same name next to " +
+                         std::filesystem::path(file).filename().string() + ")");
+    return here;
 }
 
 TextureMap parse_texture_statement(const std::string& args, const std::string& file, int line,

@@ -86,6 +86,29 @@ TEST(ObjForgiving, MtllibEscapesSeveralFilesAndAfterGeometry) {
     EXPECT_TRUE(mesh.diagnostics.empty()) << mesh.diagnostics.items()[0].text();
 }
 
+// Files from other machines name their MTL files and textures by absolute paths that do not exist here: the file of
+// the same name next to the OBJ (or MTL) is used, with a warning naming both.
+TEST(ObjForgiving, MissingAbsolutePathsFallBackToTheFileNextToIt) {
+    const auto dir = temp_dir("obj_forgiving_moved");
+    write_file(dir / "wood.png", "not read here");
+    write_file(dir / "m.mtl", "newmtl A\nKd 1 0 0\nmap_Kd C:\\Users\\me\\models\\wood.png\nmap_Ks gone.png\n");
+    const std::string obj = "mtllib /home/me/exports/m.mtl\n" + kTri + "usemtl A\nf 1 2 3\n";
+    const MeshData mesh = load(obj, dir);
+    ASSERT_EQ(mesh.sets.size(), 1u);
+    const Material& a = mesh.materials[mesh.sets[0].material];
+    EXPECT_EQ(a.name, "A");
+    EXPECT_EQ(a.diffuse, glm::vec3(1, 0, 0));
+    ASSERT_TRUE(a.diffuse_map);
+    EXPECT_EQ(a.diffuse_map->path, (dir / "wood.png").string());
+    ASSERT_TRUE(a.specular_map);
+    EXPECT_EQ(a.specular_map->path, (dir / "gone.png").string());  // no file of that name: left for the placeholder
+    EXPECT_EQ(first_warning(mesh), "t.obj:1: '/home/me/exports/m.mtl' not found; using '" + (dir / "m.mtl").string() +
+                                       "' (the same name next to t.obj)");
+    EXPECT_TRUE(mesh.diagnostics.contains("'C:/Users/me/models/wood.png' not found; using '" +
+                                          (dir / "wood.png").string() + "' (the same name next to m.mtl)"));
+    EXPECT_EQ(strict_error(obj, dir), first_warning(mesh));
+}
+
 TEST(ObjForgiving, UnnamedMaterialGetsAGeneratedName) {
     const auto dir = temp_dir("obj_forgiving_unnamed");
     write_file(dir / "m.mtl", "newmtl\nKd 0 0 1\n");
