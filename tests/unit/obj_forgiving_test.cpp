@@ -182,6 +182,19 @@ std::string stateful_file() {
                  std::to_string(v - 2) + "//1 " + std::to_string(v / 2 + 1) + "\n";
         }
         if (i % 9000 == 1) s += "bogus line \\\n continued\n";
+        if (i % 20000 == 11) {
+            // A zero-length normal (replaced by +Z) and a concave 300-gon (too many corners to ear-clip: a fan), in
+            // both halves of the faces that two threads fill.
+            s += "vn 0 0 0\nf " + std::to_string(v) + "//-1 " + std::to_string(v - 1) + "//-1 " +
+                 std::to_string(v - 2) + "//-1\nf";
+            for (int k = 0; k < 300; ++k) s += " " + std::to_string(v + 1 + k);  // defined next: allowed
+            s += "\n";
+            for (int k = 0; k < 300; ++k) {
+                const double r = k % 2 ? 0.5 : 1.0, a = k * 2 * 3.14159265 / 300;
+                s += "v " + std::to_string(r * std::cos(a)) + " " + std::to_string(r * std::sin(a)) + " 0\n";
+            }
+            v += 300;
+        }
     }
     return s;
 }
@@ -210,6 +223,8 @@ TEST(ObjForgiving, ParallelParseEqualsSerial) {
     EXPECT_TRUE(a.diagnostics.contains("'nan'"));
     EXPECT_EQ(a.sets.size(), 3u);
     EXPECT_TRUE(a.diagnostics.contains("usemtl m2"));
+    EXPECT_TRUE(a.diagnostics.contains("zero-length vn normals replaced by +Z"));
+    EXPECT_TRUE(a.diagnostics.contains("5 concave faces with more than 256 vertices triangulated as a fan"));
 }
 
 // Tiny chunks put a boundary everywhere: after continuations, inside CRLF, before relative indices.
