@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdlib>
 #include <new>
 #include <type_traits>
 #include <utility>
@@ -23,6 +24,20 @@ namespace lucerna {
 namespace detail {
 
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
+
+// Under AddressSanitizer the arrays come from the ordinary allocator, which it checks: a mapping of our own would hide
+// out-of-bounds accesses from it (and from the fuzzers).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kOwnMappings = false;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kOwnMappings = false;
+#else
+constexpr bool kOwnMappings = true;
+#endif
+#else
+constexpr bool kOwnMappings = true;
+#endif
 
 inline void advise_huge_range(const void* data, std::size_t bytes) {
     const auto begin = reinterpret_cast<std::uintptr_t>(data);
@@ -66,12 +81,12 @@ struct HugePageAllocator {
 
     T* allocate(std::size_t n) {
         const std::size_t bytes = n * sizeof(T);
-        if (bytes < kMinBytes) return static_cast<T*>(::operator new(bytes));
+        if (bytes < kMinBytes || !detail::kOwnMappings) return static_cast<T*>(::operator new(bytes));
         return static_cast<T*>(detail::map_huge(bytes));
     }
     void deallocate(T* p, std::size_t n) {
         const std::size_t bytes = n * sizeof(T);
-        if (bytes < kMinBytes)
+        if (bytes < kMinBytes || !detail::kOwnMappings)
             ::operator delete(p);
         else
             detail::unmap_huge(p, bytes);
@@ -112,6 +127,11 @@ class ZeroedArray {
 
 public:
     explicit ZeroedArray(std::size_t n) : bytes_(std::max<std::size_t>(n, 1) * sizeof(T)) {
+        if (!detail::kOwnMappings) {
+            data_ = static_cast<T*>(std::calloc(1, bytes_));
+            if (!data_) throw std::bad_alloc();
+            return;
+        }
         void* p = detail::map_huge(bytes_);
 #ifdef MADV_POPULATE_WRITE
         madvise(p, detail::huge_length(bytes_), MADV_POPULATE_WRITE);  // fails before Linux 5.14: faults on first use
@@ -119,7 +139,11 @@ public:
         data_ = static_cast<T*>(p);
     }
     ~ZeroedArray() {
-        if (data_) detail::unmap_huge(data_, bytes_);
+        if (!data_) return;
+        if (detail::kOwnMappings)
+            detail::unmap_huge(data_, bytes_);
+        else
+            std::free(data_);
     }
     ZeroedArray(ZeroedArray&& o) noexcept : data_(std::exchange(o.data_, nullptr)), bytes_(o.bytes_) {}
     ZeroedArray& operator=(ZeroedArray&&) = delete;
