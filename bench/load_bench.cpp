@@ -213,13 +213,15 @@ int main(int argc, char** argv) {
         write_grid(grid, quads);
     }
 
-    std::printf("CPU: %s\nruns per case: %d, cases interleaved (median and min time; peak RSS = max over runs)\n\n",
-                cpu_model().c_str(), runs);
-    std::printf("%-10s %-20s %10s %10s %10s %10s %12s\n", "file", "case", "triangles", "vertices", "median ms",
-                "min ms", "peak RSS MB");
+    std::printf(
+        "CPU: %s\nruns per case: %d, cases interleaved (median and min time; peak RSS = max over runs; speed-up =\n"
+        "median over the rounds of LoadObj's time / the case's time in the same round)\n\n",
+        cpu_model().c_str(), runs);
+    std::printf("%-10s %-20s %10s %10s %10s %10s %12s %9s\n", "file", "case", "triangles", "vertices", "median ms",
+                "min ms", "peak RSS MB", "speed-up");
     const Run idle = spawn(self, "noop", grid);
-    std::printf("%-10s %-20s %10s %10s %10s %10s %12.1f\n", "-", "noop (process)", "-", "-", "-", "-",
-                idle.max_rss_kb / 1024.0);
+    std::printf("%-10s %-20s %10s %10s %10s %10s %12.1f %9s\n", "-", "noop (process)", "-", "-", "-", "-",
+                idle.max_rss_kb / 1024.0, "-");
 
     struct Input {
         const char* label;
@@ -234,7 +236,7 @@ int main(int argc, char** argv) {
             continue;
         }
         spawn(self, "lucerna-2-threads", input.path);  // warm-up: file in the page cache, binaries paged in
-        std::vector<std::vector<double>> times(std::size(cases));
+        std::vector<std::vector<double>> times(std::size(cases)), speedups(std::size(cases));
         std::vector<Run> last(std::size(cases));
         std::vector<long> rss(std::size(cases), 0);
         for (int r = 0; r < runs; ++r)
@@ -243,6 +245,8 @@ int main(int argc, char** argv) {
                 if (!last[c].ok) continue;
                 times[c].push_back(last[c].ms);
                 rss[c] = std::max(rss[c], last[c].max_rss_kb);
+                // Against LoadObj of the same round: the machine's speed drifts less within a round than across.
+                if (last[0].ok && last[c].ms > 0) speedups[c].push_back(last[0].ms / last[c].ms);
             }
         for (std::size_t c = 0; c < std::size(cases); ++c) {
             if (times[c].size() != std::size_t(runs)) {
@@ -251,8 +255,11 @@ int main(int argc, char** argv) {
                 continue;
             }
             std::sort(times[c].begin(), times[c].end());
-            std::printf("%-10s %-20s %10zu %10zu %10.1f %10.1f %12.1f\n", input.label, cases[c], last[c].triangles,
-                        last[c].vertices, times[c][times[c].size() / 2], times[c].front(), rss[c] / 1024.0);
+            std::sort(speedups[c].begin(), speedups[c].end());
+            const double speedup = speedups[c].empty() ? 0.0 : speedups[c][speedups[c].size() / 2];
+            std::printf("%-10s %-20s %10zu %10zu %10.1f %10.1f %12.1f %8.2fx\n", input.label, cases[c],
+                        last[c].triangles, last[c].vertices, times[c][times[c].size() / 2], times[c].front(),
+                        rss[c] / 1024.0, speedup);
         }
     }
     std::printf(
