@@ -46,6 +46,13 @@ inline void advise_huge_range(const void* data, std::size_t bytes) {
     if (b > a) madvise(reinterpret_cast<void*>(a), b - a, MADV_HUGEPAGE);
 }
 
+// Below this size the ordinary allocator: a mapping of its own (rounded up to 2 MiB) would cost more than it saves.
+constexpr std::size_t kMinMappedBytes = std::size_t(1) << 20;
+
+inline bool own_mapping(std::size_t bytes) {
+    return kOwnMappings && bytes >= kMinMappedBytes;
+}
+
 inline std::size_t huge_length(std::size_t bytes) {
     return (bytes + kHugePage - 1) / kHugePage * kHugePage;
 }
@@ -69,24 +76,22 @@ inline void unmap_huge(void* p, std::size_t bytes) {
 
 }  // namespace detail
 
-// Huge-page storage for allocations of 1 MiB and more (smaller ones come from operator new).
+// Huge-page storage for allocations of kMinMappedBytes and more (smaller ones come from operator new).
 template <typename T>
 struct HugePageAllocator {
     using value_type = T;
-    static constexpr std::size_t kMinBytes = std::size_t(1) << 20;
-
     HugePageAllocator() = default;
     template <typename U>
     HugePageAllocator(const HugePageAllocator<U>&) {}
 
     T* allocate(std::size_t n) {
         const std::size_t bytes = n * sizeof(T);
-        if (bytes < kMinBytes || !detail::kOwnMappings) return static_cast<T*>(::operator new(bytes));
+        if (!detail::own_mapping(bytes)) return static_cast<T*>(::operator new(bytes));
         return static_cast<T*>(detail::map_huge(bytes));
     }
     void deallocate(T* p, std::size_t n) {
         const std::size_t bytes = n * sizeof(T);
-        if (bytes < kMinBytes || !detail::kOwnMappings)
+        if (!detail::own_mapping(bytes))
             ::operator delete(p);
         else
             detail::unmap_huge(p, bytes);
@@ -127,7 +132,7 @@ class ZeroedArray {
 
 public:
     explicit ZeroedArray(std::size_t n) : bytes_(std::max<std::size_t>(n, 1) * sizeof(T)) {
-        if (!detail::kOwnMappings) {
+        if (!detail::own_mapping(bytes_)) {
             data_ = static_cast<T*>(std::calloc(1, bytes_));
             if (!data_) throw std::bad_alloc();
             return;
@@ -140,7 +145,7 @@ public:
     }
     ~ZeroedArray() {
         if (!data_) return;
-        if (detail::kOwnMappings)
+        if (detail::own_mapping(bytes_))
             detail::unmap_huge(data_, bytes_);
         else
             std::free(data_);
