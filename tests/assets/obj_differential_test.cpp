@@ -133,6 +133,22 @@ TEST(ObjDifferential, GluedKeywordBehindOtherUnknownStatementsIsNotCompared) {
     for (const auto& m : c.mismatches) ADD_FAILURE() << m;
 }
 
+// Found by fuzz_obj_differential (498k executions): "newmtl  aaa" with two blanks is material "aaa" to us, so
+// "usemtl  aaa" binds it; tinyobjloader names it " aaa" and leaves the face without a material. Not compared.
+TEST(ObjDifferential, NewmtlWithExtraBlanksIsNotCompared) {
+    const auto dir = test::temp_dir("obj_differential_newmtl_blanks");
+    test::write_file(dir / "m.mtl", "newmtl  aaa\nKd 1 0 0\n");
+    const std::string text = "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl  aaa\nf 1 2 3\n";
+    const MeshData ours = load_obj_from_string(text, "fuzz.obj", dir);
+    ASSERT_EQ(ours.sets.size(), 1u);
+    EXPECT_EQ(ours.materials[ours.sets[0].material].name, "aaa");
+    EXPECT_EQ(ours.materials[ours.sets[0].material].diffuse, glm::vec3(1, 0, 0));
+    const test::OracleComparison c = test::compare_with_tinyobj(text, dir, ours);
+    EXPECT_FALSE(c.compared);
+    EXPECT_NE(c.skipped.find("newmtl with more than one blank"), std::string::npos) << c.skipped;
+    for (const auto& m : c.mismatches) ADD_FAILURE() << m;
+}
+
 // A wavy grid with uvs and normals, four materials in stripes, quads and triangles, relative indices in part.
 TEST(ObjDifferential, GeneratedGrid) {
     const auto dir = test::temp_dir("obj_differential_grid");

@@ -179,6 +179,14 @@ OracleComparison compare_with_tinyobj(const std::string& obj_text, const std::fi
         r.skipped = "tinyobjloader refused it: " + err.substr(0, 200);
         return r;
     }
+    // "newmtl  aaa" (more than one blank before the name): tinyobjloader 2.0rc10 keeps the extra blanks in the name, so
+    // "usemtl aaa" finds nothing there; we read the name as "aaa" (found by fuzz_obj_differential after 498k
+    // executions, with the issue-356 fixture's MTL).
+    for (const tinyobj::material_t& m : materials)
+        if (!m.name.empty() && (m.name[0] == ' ' || m.name[0] == '\t')) {
+            r.skipped = "newmtl with more than one blank before the name";
+            return r;
+        }
     r.compared = true;
 
     // The oracle's faces in file order (shapes are consecutive runs of the file).
