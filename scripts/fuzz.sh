@@ -6,7 +6,9 @@
 # shared OBJ fixtures) for fuzz_scene; the shared folder is read-only. Exits non-zero if a target crashes,
 # trips a sanitizer or (fuzz_obj_differential) finds a mismatch with tinyobjloader outside the listed differences;
 # the input is kept in build/fuzz/artifacts/.
-# `scripts/fuzz.sh 600` is the long run (docs/performance.md "Fuzzing figures" has the executions it reaches).
+# `scripts/fuzz.sh 600` is the long run (docs/performance.md "Fuzzing figures" has the executions it reaches); the two
+# OBJ targets need longer for 1M executions: `LUCERNA_FUZZ_TARGETS=fuzz_obj scripts/fuzz.sh 3000` and
+# `LUCERNA_FUZZ_TARGETS=fuzz_obj_differential scripts/fuzz.sh 1200`.
 # Run one fuzz.sh at a time per build folder: two at once race in the build step.
 #   usage: scripts/fuzz.sh [SECONDS]
 set -euo pipefail
