@@ -5,7 +5,7 @@
 //   - HugeVector: a std::vector whose storage is 2 MiB-aligned and advised for huge pages, every page of it (for the
 //     loader's own arrays);
 //   - reserve_huge: for a plain std::vector (the MeshData the loader returns): huge pages inside its capacity, the
-//     partial 2 MiB at either end stay small pages;
+//     partial 2 MiB at either end small pages, which it can fault in by one call;
 //   - ZeroedArray: zero-filled, huge pages, faulted in up front by one call.
 // Only advice: without THP nothing changes but the speed.
 #include <sys/mman.h>
@@ -16,7 +16,6 @@
 #include <cstdlib>
 #include <new>
 #include <type_traits>
-#include <utility>
 #include <vector>
 
 namespace lucerna {
@@ -150,8 +149,6 @@ public:
         else
             std::free(data_);
     }
-    ZeroedArray(ZeroedArray&& o) noexcept : data_(std::exchange(o.data_, nullptr)), bytes_(o.bytes_) {}
-    ZeroedArray& operator=(ZeroedArray&&) = delete;
     ZeroedArray(const ZeroedArray&) = delete;
     ZeroedArray& operator=(const ZeroedArray&) = delete;
 
