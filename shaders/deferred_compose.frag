@@ -26,7 +26,7 @@ void main() {
     vec4 points = vec4(0.0);
     if (view == VIEW_FINAL) points.rgb = light_grid_shade(s, view_vector(s.position), gl_FragCoord.xy);
     if (view == VIEW_LIGHT_COUNT) points.a = float(light_grid_reaching(s, gl_FragCoord.xy));
-    if (view >= VIEW_GRID_LIGHTS) {
+    if (is_light_grid_view(view)) {
         o_color = vec4(light_grid_view_color(view, s, gl_FragCoord.xy), 1.0);
         return;
     }

@@ -42,7 +42,7 @@ void main() {
         uint count = 0u;
 #ifdef LIGHT_GRID
         if (view == VIEW_LIGHT_COUNT) count = light_grid_reaching(s, gl_FragCoord.xy);
-        if (view >= VIEW_GRID_LIGHTS) {
+        if (is_light_grid_view(view)) {
             o_color = vec4(light_grid_view_color(view, s, gl_FragCoord.xy), 1.0);
             return;
         }

@@ -24,10 +24,11 @@ endfunction()
 
 lucerna_layer(core SEES core)
 target_compile_definitions(lucerna_core PUBLIC
-  LUCERNA_DEFAULT_SHADER_DIR="${LUCERNA_SHADER_DIR}"
-  LUCERNA_DEFAULT_ASSETS_DIR="${LUCERNA_ASSETS_DIR}"
   LUCERNA_VERSION="${PROJECT_VERSION}"
   GLM_FORCE_CXX17 GLM_ENABLE_EXPERIMENTAL)
+# The checkout's paths reach only core/paths.cpp: every other object compiles the same in any checkout (ccache).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/core/paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "LUCERNA_DEFAULT_SHADER_DIR=\"${LUCERNA_SHADER_DIR}\";LUCERNA_DEFAULT_ASSETS_DIR=\"${LUCERNA_ASSETS_DIR}\"")
 target_link_libraries(lucerna_core PUBLIC glm::glm PRIVATE PkgConfig::STB)
 
 lucerna_layer(assets SEES core assets)

@@ -37,6 +37,11 @@ uint light_grid_reaching(Surface s, vec2 frag_coord) {
     return count;
 }
 
+// The views only the light grid can show (later view ids are ordinary surface views).
+bool is_light_grid_view(uint view) {
+    return view == VIEW_GRID_LIGHTS || view == VIEW_GRID_SLICES;
+}
+
 // Heat map of list lengths (light_count_color: black 0, blue, green, red at 32+) with a legend bar along the bottom
 // 12 pixels (0..32 lights from left to right, a tick every 8), or the cluster slice in alternating hues.
 vec3 light_grid_view_color(uint view, Surface s, vec2 frag_coord) {

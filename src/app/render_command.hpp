@@ -18,6 +18,7 @@ struct RenderCommandOptions {
     bool debug_gl = false;
     bool depth_prepass = false;
     bool quiet = false;
+    bool print_plan = false;
 };
 
 // `lucerna render`: renders one frame headless (EGL) and writes a PNG. Returns the exit code.

@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/paths.hpp"
+#include "render/render_modes.hpp"
 #include "scene/demo_scene.hpp"
 #include "scene/hall_setup.hpp"
 #include "scene/scene_loader.hpp"
@@ -71,43 +72,16 @@ TangentMode parse_tangents(const std::string& text) {
     throw Error("--tangents '" + text + "': expected derivative, vertex or mikktspace");
 }
 
-namespace {
-struct ModeName {
-    const char* name;
-    ModeOverride mode;
-    LightCulling culling;
-};
-constexpr ModeName kModes[] = {
-    {"scene", ModeOverride::Scene, LightCulling::None},
-    {"forward", ModeOverride::AllForward, LightCulling::None},
-    {"deferred", ModeOverride::AllDeferred, LightCulling::None},
-    {"tiled-forward", ModeOverride::AllForward, LightCulling::Tiled},
-    {"clustered-forward", ModeOverride::AllForward, LightCulling::Clustered},
-    {"tiled-deferred", ModeOverride::AllDeferred, LightCulling::Tiled},
-    {"clustered-deferred", ModeOverride::AllDeferred, LightCulling::Clustered},
-    {"scene-tiled", ModeOverride::Scene, LightCulling::Tiled},
-    {"scene-clustered", ModeOverride::Scene, LightCulling::Clustered},
-};
-const ModeName& find_mode_name(const std::string& text) {
-    for (const ModeName& m : kModes)
-        if (text == m.name) return m;
-    throw Error("--mode '" + text +
-                "': expected forward, deferred, tiled-forward, clustered-forward, tiled-deferred, clustered-deferred, "
-                "scene, scene-tiled or scene-clustered");
-}
-}  // namespace
-
-ModeOverride parse_mode(const std::string& text) {
-    return find_mode_name(text).mode;
+const RenderModeInfo& mode_for(const std::string& mode_option, const Scene& scene) {
+    const RenderModeInfo& mode = render_mode(mode_option);
+    if (mode.name != "scene" || scene.light_culling.empty()) return mode;
+    return scene_mode(scene.light_culling);
 }
 
-LightCulling parse_culling(const std::string& text) {
-    return find_mode_name(text).culling;
-}
-
-LightCulling culling_for(const std::string& mode_option, const Scene& scene) {
-    if (mode_option != "scene" || scene.light_culling.empty()) return parse_culling(mode_option);
-    return parse_culling("scene-" + scene.light_culling);
+std::string mode_help() {
+    std::string help = "render mode (default: scene):";
+    for (const RenderModeInfo& mode : render_modes()) help += "\n  " + mode.name + ": " + mode.description;
+    return help;
 }
 
 ViewMode parse_view(const std::string& text) {

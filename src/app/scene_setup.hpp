@@ -5,6 +5,7 @@
 #include <string>
 
 #include "assets/obj_loader.hpp"
+#include "render/render_modes.hpp"
 #include "render/render_settings.hpp"
 #include "scene/asset_cache.hpp"
 #include "scene/scene.hpp"
@@ -38,12 +39,11 @@ Camera choose_camera(const Scene& scene, const std::string& camera_option);
 std::pair<int, int> parse_size(const std::string& text);
 // Option values shared by render, bench and view.
 TangentMode parse_tangents(const std::string& text);
-ModeOverride parse_mode(const std::string& text);
-// The light culling a mode name selects: "tiled-forward" -> Tiled, "clustered-deferred" -> Clustered, "forward" ->
-// None; "scene-tiled"/"scene-clustered" keep each mesh's own mode with culled lights.
-LightCulling parse_culling(const std::string& text);
-// `--mode scene` (each mesh's own render_mode) takes the scene file's "light_culling"; other modes keep theirs.
-LightCulling culling_for(const std::string& mode_option, const Scene& scene);
+// The mode a --mode value names (render/render_modes.hpp; throws lucerna::Error listing every mode); `scene` takes
+// the scene file's "light_culling" (scene-tiled, scene-clustered).
+const RenderModeInfo& mode_for(const std::string& mode_option, const Scene& scene);
+// --mode's help: every mode of the table with its one line.
+std::string mode_help();
 ViewMode parse_view(const std::string& text);
 MtlColors parse_mtl_colors(const std::string& text);  // "linear" | "srgb"
 inline constexpr const char* kViewNames =

@@ -19,10 +19,15 @@ void apply(const PipelineState& s) {
     enable(GL_BLEND, s.blend != Blend::None);
     if (s.blend == Blend::Alpha) glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
     if (s.blend == Blend::Additive) glBlendFunc(GL_ONE, GL_ONE);
-    enable(GL_CULL_FACE, s.cull != Cull::None);
-    if (s.cull != Cull::None) glCullFace(s.cull == Cull::Front ? GL_FRONT : GL_BACK);
+    apply_faces(s.cull, s.front_face);
     glColorMaski(0, s.color_mask.r, s.color_mask.g, s.color_mask.b, s.color_mask.a);
     enable(GL_FRAMEBUFFER_SRGB, s.srgb_write);
+}
+
+void apply_faces(Cull cull, Winding front_face) {
+    enable(GL_CULL_FACE, cull != Cull::None);
+    if (cull != Cull::None) glCullFace(cull == Cull::Front ? GL_FRONT : GL_BACK);
+    glFrontFace(front_face == Winding::Clockwise ? GL_CW : GL_CCW);
 }
 
 }  // namespace lucerna::gl

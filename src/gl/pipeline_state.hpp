@@ -11,6 +11,7 @@ enum class Blend {
     Additive,  // src + dst (light accumulation, multi-pass lights)
 };
 enum class Cull { None, Back, Front };
+enum class Winding { CounterClockwise, Clockwise };  // which winding is the front face
 
 struct ColorMask {
     bool r = true, g = true, b = true, a = true;
@@ -24,11 +25,15 @@ struct PipelineState {
     bool depth_clamp = false;  // keep geometry beyond the far plane (light volumes seen from inside)
     Blend blend = Blend::None;
     Cull cull = Cull::None;
+    Winding front_face = Winding::CounterClockwise;
     ColorMask color_mask{};  // draw buffer 0
     bool srgb_write = true;  // encode linear colour into sRGB targets
 };
 
 // Sets every field of `state` (a few cheap calls; done once per pass, not per draw).
 void apply(const PipelineState& state);
+// Sets only face culling and winding: the part of the state that changes per draw (single-sided materials cull back
+// faces, mirroring model matrices turn the winding around; render/draw_items.cpp).
+void apply_faces(Cull cull, Winding front_face);
 
 }  // namespace lucerna::gl

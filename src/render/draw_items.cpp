@@ -2,24 +2,21 @@
 
 namespace lucerna {
 
-void draw_items(const gl::Program& program, const std::vector<DrawItem>& items, FrameContext& frame) {
-    // Back-face culling is a per-draw state here, inside the pass's own (which culls nothing): single-sided glTF
-    // materials cull back faces, and a mirroring model matrix (negative determinant) turns the winding around.
-    bool culling = false;
-    bool mirrored = false;
+void draw_items(const gl::Program& program, const std::vector<DrawItem>& items, const gl::PipelineState& state,
+                FrameContext& frame) {
+    gl::Cull cull = state.cull;
+    gl::Winding winding = state.front_face;
     bool first = true;
     MaterialHandle current_material = 0;
     const Geometry* current_geometry = nullptr;
     const glm::mat4* current_model = nullptr;
     for (const DrawItem& item : items) {
+        gl::Cull item_cull = cull;
+        gl::Winding item_winding = winding;
         if (first || item.material != current_material) {
             frame.resources.bind_material(program, item.material);
             current_material = item.material;
-            if (frame.resources.single_sided(item.material) != culling) {
-                culling = !culling;
-                culling ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE);
-                glCullFace(GL_BACK);
-            }
+            item_cull = frame.resources.single_sided(item.material) ? gl::Cull::Back : state.cull;
             ++frame.stats.material_changes;
         }
         first = false;
@@ -27,10 +24,14 @@ void draw_items(const gl::Program& program, const std::vector<DrawItem>& items, 
             program.set("u_model", item.model);
             program.set("u_normal_matrix", item.normal_matrix);
             current_model = &item.model;
-            if ((glm::determinant(glm::mat3(item.model)) < 0.0f) != mirrored) {
-                mirrored = !mirrored;
-                glFrontFace(mirrored ? GL_CW : GL_CCW);
-            }
+            const bool mirrored = glm::determinant(glm::mat3(item.model)) < 0.0f;
+            item_winding = (mirrored != (state.front_face == gl::Winding::Clockwise)) ? gl::Winding::Clockwise
+                                                                                      : gl::Winding::CounterClockwise;
+        }
+        if (item_cull != cull || item_winding != winding) {
+            cull = item_cull;
+            winding = item_winding;
+            gl::apply_faces(cull, winding);
         }
         if (item.geometry != current_geometry) {
             item.geometry->bind();
@@ -40,8 +41,7 @@ void draw_items(const gl::Program& program, const std::vector<DrawItem>& items, 
         ++frame.stats.draw_calls;
         frame.stats.triangles += item.geometry->set(item.set).triangle_count();
     }
-    if (culling) glDisable(GL_CULL_FACE);
-    if (mirrored) glFrontFace(GL_CCW);
+    if (cull != state.cull || winding != state.front_face) gl::apply_faces(state.cull, state.front_face);
 }
 
 }  // namespace lucerna

@@ -26,11 +26,9 @@ struct FrameContext {
     glm::mat4 view{1.0f}, proj{1.0f};       // the camera's (light culling)
     float near_plane = 0.05f, far_plane = 100.0f;
 
-    // Looks a program up (building it on first use), makes it current and counts the change. Drawing programs are
-    // built for the frame's shading models (SceneResources::shading_model_define).
-    const gl::Program& use_program(ProgramKey key) {
-        if (key.compute.empty())
-            if (const char* define = resources.shading_model_define()) key.defines.emplace_back(define);
+    // Looks a program up (building it on first use), makes it current and counts the change. The key is complete
+    // (the plan added the frame's shading-model define, FrameFacts::program).
+    const gl::Program& use_program(const ProgramKey& key) {
         const gl::Program& program = shaders.get(key);
         program.use();
         ++stats.program_changes;

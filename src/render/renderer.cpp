@@ -12,16 +12,6 @@ void Renderer::resize(int width, int height) {
     gbuffer_.resize(width, height, target_.framebuffer().depth());
 }
 
-std::array<RenderPass*, 8> Renderer::frame_passes(const RenderSettings& settings) {
-    RenderPass* forward = settings.forward_multipass ? static_cast<RenderPass*>(&multipass_forward_pass_)
-                                                     : static_cast<RenderPass*>(&forward_pass_);
-    // Deferred meshes first: they fill the depth buffer that forward and transparent meshes then test against.
-    // The depth pre-pass and light culling (when asked for) follow: tiled culling reads the whole opaque depth.
-    // Tone mapping (when asked for) is last.
-    return {&gbuffer_pass_, &depth_prepass_, &light_cull_pass_,  &light_volume_pass_,
-            &compose_pass_, forward,         &transparent_pass_, &tonemap_pass_};
-}
-
 FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const {
     FrameUniforms f{};
     const float aspect = float(target_.width()) / float(std::max(target_.height(), 1));
@@ -71,39 +61,135 @@ void Renderer::prepare_frame(const Scene& scene, const Camera& camera, const Ren
 
 const FrameStats& Renderer::stats() const {
     if (stats_.light_culled && !light_stats_read_) {
-        light_cull_pass_.fill_stats(stats_);
+        passes_.light_cull.fill_stats(stats_);
         light_stats_read_ = true;
     }
     return stats_;
+}
+
+FrameFacts Renderer::frame_facts(const RenderSettings& settings) const {
+    return {.settings = settings,
+            .forward_opaque = !lists_.forward_opaque.empty(),
+            .deferred_opaque = !lists_.deferred_opaque.empty(),
+            .transparent = !lists_.transparent.empty(),
+            .point_lights = int(light_scratch_.size()),
+            .shading_model = resources_.shading_model_define(),
+            .width = target_.width(),
+            .height = target_.height()};
+}
+
+FrameContext Renderer::frame_context(const Camera& camera, const RenderSettings& settings, FrameStats& stats) {
+    return {.shaders = shaders_,
+            .resources = resources_,
+            .lists = lists_,
+            .settings = settings,
+            .target = target_,
+            .gbuffer = gbuffer_,
+            .stats = stats,
+            .point_lights = int(light_scratch_.size()),
+            .lights = light_scratch_,
+            .view = camera.view(),
+            .proj = camera.projection(float(target_.width()) / float(std::max(target_.height(), 1))),
+            .near_plane = camera.near_plane,
+            .far_plane = camera.far_plane};
+}
+
+void Renderer::bind_target(PassTarget target, bool clear) {
+    const gl::Framebuffer* fb = nullptr;
+    switch (target) {
+        case PassTarget::None:
+            return;
+        case PassTarget::Color:
+            fb = &target_.draw_framebuffer();
+            break;
+        case PassTarget::GBuffer:
+            gbuffer_.resize(target_.width(), target_.height(), target_.framebuffer().depth());
+            fb = &gbuffer_.geometry();
+            break;
+        case PassTarget::LightAccumulation:
+            fb = &gbuffer_.lights();
+            break;
+        case PassTarget::Output:
+            fb = &target_.framebuffer();
+            break;
+    }
+    fb->bind();
+    glViewport(0, 0, target_.width(), target_.height());
+    if (!clear) return;
+    const float zero[4] = {0, 0, 0, 0};
+    for (int i = 0; i < fb->color_count(); ++i) glClearNamedFramebufferfv(fb->id(), GL_COLOR, i, zero);
+}
+
+// Binds (or unbinds) what a step samples or reads. Textures are unbound after the step so that a later pass that
+// writes them (depth above all) has no feedback loop; the light grid's buffers are bound by whoever reads them.
+void Renderer::bind_resource(FrameResource resource, bool bind) {
+    auto unit = [bind](GLuint index, const gl::Texture& texture) { glBindTextureUnit(index, bind ? texture.id() : 0); };
+    switch (resource) {
+        case FrameResource::Color:
+            unit(UNIT_HDR_COLOR, target_.hdr_color());
+            break;
+        case FrameResource::Depth:
+            unit(UNIT_GBUFFER_DEPTH, target_.framebuffer().depth());
+            break;
+        case FrameResource::GBufferAlbedo:
+            unit(UNIT_GBUFFER_ALBEDO, gbuffer_.geometry().color(0));
+            break;
+        case FrameResource::GBufferSpecular:
+            unit(UNIT_GBUFFER_SPECULAR, gbuffer_.geometry().color(1));
+            break;
+        case FrameResource::GBufferNormal:
+            unit(UNIT_GBUFFER_NORMAL, gbuffer_.geometry().color(2));
+            break;
+        case FrameResource::LightAccumulation:
+            unit(UNIT_LIGHT_ACCUMULATION, gbuffer_.light_accumulation());
+            break;
+        case FrameResource::LightGrid:
+            if (bind) passes_.light_cull.bind_lists();
+            break;
+        case FrameResource::Output:
+            break;  // read back after the frame, never sampled
+    }
+}
+
+void Renderer::execute(const FramePlan& plan, FrameContext& frame, bool timed) {
+    for (const PlannedPass& step : plan.steps) {
+        if (timed) timer_.begin(step.name());
+        bind_target(step.target, step.clear_target);
+        for (FrameResource r : step.samples) bind_resource(r, true);
+        if (step.reads_resource(FrameResource::LightGrid)) bind_resource(FrameResource::LightGrid, true);
+        gl::apply(step.state);
+        const gl::Program& program = frame.use_program(step.program);
+        step.pass->execute(frame, step, program);
+        for (FrameResource r : step.samples) bind_resource(r, false);
+        if (timed) timer_.end();
+    }
+}
+
+FramePlan Renderer::plan(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+    prepare_frame(scene, camera, settings);
+    target_.set_hdr(settings.hdr());
+    return plan_frame(frame_facts(settings), passes_);
 }
 
 void Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
     stats_.reset();
     light_stats_read_ = false;
     timer_.begin_frame();
-    prepare_frame(scene, camera, settings);
-    target_.set_hdr(settings.hdr());
+    plan_ = plan(scene, camera, settings);
     clear(settings);
+    FrameContext frame = frame_context(camera, settings, stats_);
+    execute(plan_, frame, true);
+}
 
-    FrameContext frame{.shaders = shaders_,
-                       .resources = resources_,
-                       .lists = lists_,
-                       .settings = settings,
-                       .target = target_,
-                       .gbuffer = gbuffer_,
-                       .stats = stats_,
-                       .point_lights = int(light_scratch_.size()),
-                       .lights = light_scratch_,
-                       .view = camera.view(),
-                       .proj = camera.projection(float(target_.width()) / float(std::max(target_.height(), 1))),
-                       .near_plane = camera.near_plane,
-                       .far_plane = camera.far_plane};
-    for (RenderPass* pass : frame_passes(settings)) {
-        if (!pass->runs(frame)) continue;
-        timer_.begin(pass->name());
-        pass->execute(frame);
-        timer_.end();
-    }
+std::uint64_t Renderer::count_fragments(const Scene& scene, const Camera& camera) {
+    RenderSettings settings;
+    settings.mode = ModeOverride::AllForward;
+    prepare_frame(scene, camera, settings);
+    FramePlan plan{.facts = frame_facts(settings), .steps = {passes_.depth_complexity.plan(frame_facts(settings))}};
+    FrameStats stats;
+    FrameContext frame = frame_context(camera, settings, stats);
+    execute(plan, frame, false);
+    return passes_.depth_complexity.fragments();
 }
 
 }  // namespace lucerna

@@ -1,25 +1,17 @@
 #pragma once
 // Renders a Scene from a Camera into an offscreen target. The renderer owns everything on the GPU: the scene's
 // geometry, textures and materials (SceneResources, synced every frame), the targets, and the passes. A frame is
-// the list of passes frame_passes() returns, run in order on one depth buffer: deferred meshes through the G-buffer
-// (when there are any), forward meshes, then transparent materials forward on top.
-#include <array>
+// a plan (render/frame_plan.hpp: plan_frame decides which passes run, with which variant and resources) that the
+// renderer executes step by step on one depth buffer, binding what each step declares.
 #include <filesystem>
 
 #include "core/image.hpp"
 #include "render/draw_list.hpp"
+#include "render/frame_passes.hpp"
+#include "render/frame_plan.hpp"
 #include "render/frame_resources.hpp"
 #include "render/gbuffer.hpp"
 #include "render/gpu_timer.hpp"
-#include "render/passes/compose_pass.hpp"
-#include "render/passes/depth_prepass.hpp"
-#include "render/passes/forward_pass.hpp"
-#include "render/passes/gbuffer_pass.hpp"
-#include "render/passes/light_cull_pass.hpp"
-#include "render/passes/light_volume_pass.hpp"
-#include "render/passes/multipass_forward_pass.hpp"
-#include "render/passes/tonemap_pass.hpp"
-#include "render/passes/transparent_pass.hpp"
 #include "render/render_settings.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_resources.hpp"
@@ -35,9 +27,13 @@ public:
 
     void resize(int width, int height);
     void render(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+    // The plan render() would run for this frame, without running it (syncs the scene's GPU resources).
+    FramePlan plan(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+    // The plan of the last rendered frame.
+    const FramePlan& last_plan() const { return plan_; }
     Image read_color() const { return target_.read_color(); }
-    // Fragments rasterised by every mesh with no depth test (render/depth_complexity.cpp); divided by the covered
-    // pixels it is the scene's depth complexity. Leaves the target's colour and depth alone.
+    // Fragments rasterised by every mesh with no depth test (render/passes/depth_complexity_pass.hpp); divided by the
+    // covered pixels it is the scene's depth complexity. Leaves the target's colour and depth alone.
     std::uint64_t count_fragments(const Scene& scene, const Camera& camera);
 
     const RenderTarget& target() const { return target_; }
@@ -45,7 +41,7 @@ public:
     // The last frame's counters. The light-list figures are read from the culling pass on the first call after a
     // culled frame (that waits for the frame: call it after reading the image or finishing, not mid-frame).
     const FrameStats& stats() const;
-    const LightCullPass& light_cull_pass() const { return light_cull_pass_; }
+    const LightCullPass& light_cull_pass() const { return passes_.light_cull; }
     GpuTimer& timer() { return timer_; }
     ShaderLibrary& shaders() { return shaders_; }
     SceneResources& resources() { return resources_; }
@@ -53,8 +49,14 @@ public:
     int height() const { return target_.height(); }
 
 private:
-    // The passes of a frame, in order.
-    std::array<RenderPass*, 8> frame_passes(const RenderSettings& settings);
+    // The facts plan_frame decides from (after prepare_frame).
+    FrameFacts frame_facts(const RenderSettings& settings) const;
+    FrameContext frame_context(const Camera& camera, const RenderSettings& settings, FrameStats& stats);
+    // Runs the plan's steps in order: binds each step's target and the resources it samples and reads, applies its
+    // state and program, executes it (timed under its name when `timed`), unbinds its textures.
+    void execute(const FramePlan& plan, FrameContext& frame, bool timed);
+    void bind_target(PassTarget target, bool clear);
+    void bind_resource(FrameResource resource, bool bind);
     FrameUniforms frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const;
     void upload_lights(const Scene& scene);
     // What every frame does before its passes: sync the scene's GPU resources, upload the frame's uniforms and
@@ -72,16 +74,8 @@ private:
     mutable bool light_stats_read_ = false;
     std::vector<PointLightGpu> light_scratch_;
     DrawLists lists_;  // reused every frame
-
-    GBufferPass gbuffer_pass_;
-    DepthPrepass depth_prepass_;
-    LightCullPass light_cull_pass_;
-    LightVolumePass light_volume_pass_;
-    ComposePass compose_pass_;
-    ForwardPass forward_pass_;
-    MultipassForwardPass multipass_forward_pass_;
-    TransparentPass transparent_pass_;
-    TonemapPass tonemap_pass_;
+    FramePasses passes_;
+    FramePlan plan_;
 };
 
 }  // namespace lucerna

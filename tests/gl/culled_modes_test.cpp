@@ -9,6 +9,7 @@
 #include <set>
 
 #include "render/light_culling_reference.hpp"
+#include "render/render_modes.hpp"
 #include "scene/demo_scene.hpp"
 #include "scene/hall_setup.hpp"
 #include "support/gl_fixture.hpp"
@@ -21,15 +22,17 @@ constexpr int kTolerance = 2;
 constexpr double kFraction = 0.001;
 constexpr int kW = 160, kH = 90;
 
-struct CulledMode {
-    const char* name;
-    ModeOverride mode;
-    LightCulling culling;
-};
-constexpr CulledMode kModes[] = {{"tiled-forward", ModeOverride::AllForward, LightCulling::Tiled},
-                                 {"clustered-forward", ModeOverride::AllForward, LightCulling::Clustered},
-                                 {"tiled-deferred", ModeOverride::AllDeferred, LightCulling::Tiled},
-                                 {"clustered-deferred", ModeOverride::AllDeferred, LightCulling::Clustered}};
+// The culled modes of the render-mode table (render/render_modes.hpp), each drawing every mesh one way.
+std::vector<const RenderModeInfo*> culled_modes() {
+    std::vector<const RenderModeInfo*> modes;
+    for (const RenderModeInfo& m : render_modes())
+        if (m.uniform() && m.culling != LightCulling::None) modes.push_back(&m);
+    return modes;
+}
+
+const RenderModeInfo& culled_forward(LightCulling culling) {
+    return render_mode(culling == LightCulling::Tiled ? "tiled-forward" : "clustered-forward");
+}
 
 // The cell and index lists the last culling pass wrote, read back from the GPU.
 LightLists read_lists(const LightCullPass& pass, std::size_t cell_count) {
@@ -50,9 +53,8 @@ Scene with_point_lights(Scene scene, int count, unsigned seed) {
 
 class CulledModes : public GlTest {
 protected:
-    static Image render_as(const Scene& scene, const CulledMode& m, RenderSettings settings = {}) {
-        settings.mode = m.mode;
-        settings.culling = m.culling;
+    static Image render_as(const Scene& scene, const RenderModeInfo& m, RenderSettings settings = {}) {
+        apply_mode(m, settings);
         return render(scene, scene.camera, settings, kW, kH);
     }
     static Image forward(const Scene& scene, RenderSettings settings = {}) {
@@ -63,7 +65,8 @@ protected:
                                        double min_covered = 0.2) {
         const Image reference = forward(scene, settings);
         expect_not_blank(label + "_forward", reference, min_covered);
-        for (const CulledMode& m : kModes) {
+        for (const RenderModeInfo* mode : culled_modes()) {
+            const RenderModeInfo& m = *mode;
             // The first frame at a light count may overflow its guessed list size (those cells loop over every
             // light: the same picture); the second has grown to the need.
             const Image first = render_as(scene, m, settings);
@@ -88,10 +91,11 @@ TEST_F(CulledModes, ZeroLightsSkipCulling) {
     const Scene demo = with_point_lights(make_demo_scene(assets()), 0, 1);
     const Image reference = forward(demo);
     expect_not_blank("zero_forward", reference);
-    for (const CulledMode& m : kModes) {
+    for (const RenderModeInfo* mode : culled_modes()) {
+        const RenderModeInfo& m = *mode;
         const Image image = render_as(demo, m);
         EXPECT_FALSE(renderer().stats().light_culled) << m.name;
-        EXPECT_IMAGES_CLOSE(std::string("zero_") + m.name, reference, image, kTolerance, kFraction);
+        EXPECT_IMAGES_CLOSE("zero_" + m.name, reference, image, kTolerance, kFraction);
         RenderSettings grid_view;
         grid_view.view = ViewMode::GridLights;
         const Image legend = render_as(demo, m, grid_view);
@@ -133,12 +137,13 @@ TEST_F(CulledModes, OverflowFallsBackToAllLightsWithTheSamePicture) {
     RenderSettings settings;
     settings.light_list_limit = 2000;
     const Image reference = forward(demo);
-    for (const CulledMode& m : kModes) {
+    for (const RenderModeInfo* mode : culled_modes()) {
+        const RenderModeInfo& m = *mode;
         const Image image = render_as(demo, m, settings);
         EXPECT_GT(renderer().stats().light_list_overflowed_cells, 0u) << m.name;
         EXPECT_LE(renderer().stats().light_list_capacity, 2000u) << m.name;
-        expect_not_blank(std::string("overflow_") + m.name, image);
-        EXPECT_IMAGES_CLOSE(std::string("overflow_") + m.name, reference, image, kTolerance, kFraction);
+        expect_not_blank("overflow_" + m.name, image);
+        EXPECT_IMAGES_CLOSE("overflow_" + m.name, reference, image, kTolerance, kFraction);
     }
 }
 
@@ -147,13 +152,14 @@ TEST_F(CulledModes, OverflowFallsBackToAllLightsWithTheSamePicture) {
 TEST_F(CulledModes, ListsGrowToTheNeed) {
     const Scene hall = with_point_lights(make_hall(assets(), {}), 1024, 17);
     const Image reference = forward(hall);
-    for (const CulledMode& m : kModes) {
+    for (const RenderModeInfo* mode : culled_modes()) {
+        const RenderModeInfo& m = *mode;
         RenderSettings small;
         small.light_list_limit = 64;  // a first frame that overflows, then no limit: the lists must grow
         render_as(hall, m, small);
         EXPECT_GT(renderer().stats().light_list_overflowed_cells, 0u) << m.name;
         const Image first = render_as(hall, m);  // grown from the limited frame's counters
-        EXPECT_IMAGES_CLOSE(std::string("grow_first_") + m.name, reference, first, kTolerance, kFraction);
+        EXPECT_IMAGES_CLOSE("grow_first_" + m.name, reference, first, kTolerance, kFraction);
         int grown = renderer().stats().light_list_grown;
         const Image second = render_as(hall, m);
         grown += renderer().stats().light_list_grown;
@@ -162,7 +168,7 @@ TEST_F(CulledModes, ListsGrowToTheNeed) {
         EXPECT_LE(s.light_list_entries, s.light_list_capacity) << m.name;
         EXPECT_GT(s.light_list_max, 0u) << m.name;
         EXPECT_GE(grown, 1) << m.name;  // the limited frame overflowed: the next one grew
-        EXPECT_IMAGES_CLOSE(std::string("grow_second_") + m.name, reference, second, kTolerance, kFraction);
+        EXPECT_IMAGES_CLOSE("grow_second_" + m.name, reference, second, kTolerance, kFraction);
     }
 }
 
@@ -171,7 +177,8 @@ TEST_F(CulledModes, ListsGrowToTheNeed) {
 TEST_F(CulledModes, OverflowGrowsTheListsForTheNextFrame) {
     const Scene demo = with_point_lights(make_demo_scene(assets()), 256, 41);
     const Image reference = forward(demo);
-    for (const CulledMode& m : kModes) {
+    for (const RenderModeInfo* mode : culled_modes()) {
+        const RenderModeInfo& m = *mode;
         RenderSettings tight;
         tight.light_list_limit = 300;
         render_as(demo, m, tight);
@@ -182,7 +189,7 @@ TEST_F(CulledModes, OverflowGrowsTheListsForTheNextFrame) {
         roomy.light_list_limit = 1u << 24;
         const Image grown_frame = render_as(demo, m, roomy);
         EXPECT_EQ(renderer().stats().light_list_grown, 1) << m.name;
-        EXPECT_IMAGES_CLOSE(std::string("regrown_") + m.name, reference, grown_frame, kTolerance, kFraction);
+        EXPECT_IMAGES_CLOSE("regrown_" + m.name, reference, grown_frame, kTolerance, kFraction);
         render_as(demo, m, roomy);
         EXPECT_EQ(renderer().stats().light_list_overflowed_cells, 0u) << m.name;
         EXPECT_EQ(renderer().stats().light_list_grown, 0) << m.name;
@@ -196,7 +203,7 @@ TEST_F(CulledModes, MixedPerMeshModes) {
         demo.objects[i].mesh.render_mode = (i % 2) ? RenderMode::Forward : RenderMode::Deferred;
     const Image reference = forward(demo);
     for (LightCulling c : {LightCulling::Tiled, LightCulling::Clustered}) {
-        const Image image = render_as(demo, {"scene", ModeOverride::Scene, c});
+        const Image image = render_as(demo, scene_mode(c == LightCulling::Tiled ? "tiled" : "clustered"));
         expect_not_blank("mixed", image);
         EXPECT_IMAGES_CLOSE(c == LightCulling::Tiled ? "mixed_tiled" : "mixed_clustered", reference, image, kTolerance,
                             kFraction);
@@ -218,13 +225,12 @@ TEST_F(CulledModes, Resizing) {
         RenderSettings f;
         f.mode = ModeOverride::AllForward;
         const Image reference = render(demo, demo.camera, f, w, h);
-        for (const CulledMode& m : kModes) {
+        for (const RenderModeInfo* mode : culled_modes()) {
+            const RenderModeInfo& m = *mode;
             RenderSettings s;
-            s.mode = m.mode;
-            s.culling = m.culling;
+            apply_mode(m, s);
             const Image image = render(demo, demo.camera, s, w, h);
-            EXPECT_IMAGES_CLOSE(std::string("resize_") + m.name + std::to_string(w), reference, image, kTolerance,
-                                kFraction);
+            EXPECT_IMAGES_CLOSE("resize_" + m.name + std::to_string(w), reference, image, kTolerance, kFraction);
         }
     }
 }
@@ -286,8 +292,8 @@ TEST_F(CulledModes, ListsAreConservativeAgainstExactCoverage) {
     for (LightCulling culling : {LightCulling::Tiled, LightCulling::Clustered}) {
         const bool tiled = culling == LightCulling::Tiled;
         SCOPED_TRACE(tiled ? "tiled" : "clustered");
-        render_as(hall, {"", ModeOverride::AllForward, culling});  // may overflow its guessed size: grows
-        const Image image = render_as(hall, {"", ModeOverride::AllForward, culling});
+        render_as(hall, culled_forward(culling));  // may overflow its guessed size: grows
+        const Image image = render_as(hall, culled_forward(culling));
         EXPECT_IMAGES_CLOSE(tiled ? "around_camera_tiled" : "around_camera_clustered", reference, image, kTolerance,
                             kFraction);
         DepthImage depth{kW, kH, std::vector<float>(std::size_t(kW) * kH)};

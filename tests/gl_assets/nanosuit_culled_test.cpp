@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "render/render_modes.hpp"
 #include "scene/scene_loader.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/image_compare.hpp"
@@ -35,14 +36,11 @@ TEST_F(NanosuitCulled, EveryCulledModeEqualsForward) {
             const std::string label =
                 "nanosuit" + std::to_string(lights) + (tangents == TangentMode::Vertex ? "_vertex" : "_derivative");
             expect_not_blank(label, reference, 0.05);
-            for (auto [mode, culling, name] :
-                 {std::tuple{ModeOverride::AllForward, LightCulling::Tiled, "tiled-forward"},
-                  std::tuple{ModeOverride::AllForward, LightCulling::Clustered, "clustered-forward"},
-                  std::tuple{ModeOverride::AllDeferred, LightCulling::Tiled, "tiled-deferred"},
-                  std::tuple{ModeOverride::AllDeferred, LightCulling::Clustered, "clustered-deferred"}}) {
+            for (const RenderModeInfo& mode : render_modes()) {
+                if (!mode.uniform() || mode.culling == LightCulling::None) continue;  // the culled modes
+                const std::string& name = mode.name;
                 RenderSettings s = settings;
-                s.mode = mode;
-                s.culling = culling;
+                apply_mode(mode, s);
                 const Image image = draw(scene, s);
                 expect_not_blank(label + "_" + name, image, 0.05);  // the suit covers 5%+
                 EXPECT_IMAGES_CLOSE(label + "_" + name, reference, image, 2, 0.001);

@@ -27,7 +27,7 @@ RenderSettings settings_for(const ModeSpec& mode) {
     RenderSettings settings;
     settings.exposure = g_display.exposure;
     settings.tonemap = g_display.tonemap;
-    mode.configure(settings);
+    apply_mode(mode, settings);
     return settings;
 }
 

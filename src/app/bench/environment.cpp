@@ -8,6 +8,7 @@
 #include <fstream>
 #include <thread>
 
+#include "core/paths.hpp"
 #include "gl/headless_context.hpp"
 
 namespace lucerna::bench {
@@ -48,13 +49,9 @@ std::string cpu_model() {
     return "unknown";
 }
 
-// The repository root: the parent of the shader folder recorded at build time.
+// The repository root: the parent of the shader folder recorded at build time (or given in $LUCERNA_SHADER_DIR).
 std::string source_dir() {
-#ifdef LUCERNA_DEFAULT_SHADER_DIR
-    return std::filesystem::path(LUCERNA_DEFAULT_SHADER_DIR).parent_path().string();
-#else
-    return ".";
-#endif
+    return shader_dir().parent_path().string();
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "app/viewer/ui_context.hpp"
+#include "render/render_modes.hpp"
 
 namespace lucerna::viewer {
 
@@ -90,12 +91,15 @@ void camera_section(UiContext& ui) {
 
 void rendering_section(UiContext& ui, UiRequests& requests) {
     RenderSettings& s = ui.state.settings;
-    static const char* modes[] = {"per mesh (scene)", "all forward", "all deferred"};
-    int mode = int(s.mode);
-    if (ImGui::Combo("mode", &mode, modes, IM_ARRAYSIZE(modes))) s.mode = ModeOverride(mode);
-    static const char* cullings[] = {"every light", "tiled", "clustered"};  // LightCulling
-    int culling = int(s.culling);
-    if (ImGui::Combo("light culling", &culling, cullings, IM_ARRAYSIZE(cullings))) s.culling = LightCulling(culling);
+    // The render-mode table (render/render_modes.hpp): one entry per mode, its help as the tooltip.
+    const RenderModeInfo* current = mode_of(s);
+    if (ImGui::BeginCombo("mode", current ? current->name.c_str() : "(custom)")) {
+        for (const RenderModeInfo& mode : render_modes()) {
+            if (ImGui::Selectable(mode.name.c_str(), &mode == current)) apply_mode(mode, s);
+            if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", mode.description.c_str());
+        }
+        ImGui::EndCombo();
+    }
     ImGui::Checkbox("depth pre-pass", &s.depth_prepass);
     static const char* views[] = {"final",          "albedo",      "normal",      "specular",
                                   "depth",          "position",    "light count", "lights per tile/cluster",

@@ -27,8 +27,7 @@ struct ViewCommandOptions {
 int run_view(ViewCommandOptions& options) {
     std::tie(options.viewer.width, options.viewer.height) = parse_size(options.size);
     viewer::ViewerState state;
-    state.settings.mode = parse_mode(options.mode);
-    state.settings.culling = parse_culling(options.mode);
+    apply_mode(render_mode(options.mode), state.settings);
     state.settings.view = parse_view(options.view);
     state.display = options.display;
     parse_tonemap(options.display.tonemap.empty() ? "none" : options.display.tonemap);  // fail before a window opens
@@ -47,8 +46,7 @@ Command add_view_command(CLI::App& app) {
     add_scene_options(cmd, v.scene);
     add_display_options(cmd, options->display);
     cmd->add_option("--size", options->size, "window size WIDTHxHEIGHT")->capture_default_str();
-    cmd->add_option("--mode", options->mode, "forward, deferred, or scene (each mesh's render_mode)")
-        ->capture_default_str();
+    cmd->add_option("--mode", options->mode, mode_help())->capture_default_str();
     cmd->add_option("--view", options->view, kViewNames)->capture_default_str();
     cmd->add_option("--set", options->sets,
                     "key=value, repeatable: normal_maps|specular_maps|diffuse_maps=on|off, mode=..., view=..., "

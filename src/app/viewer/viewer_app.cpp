@@ -52,7 +52,7 @@ void ViewerApp::install_scene(Scene scene, const std::string& source, const std:
     apply_display(state_.display, scene, state_.settings);    // glTF scenes: khronos-neutral unless told
     // The file's light culling for its per-mesh modes (the "light culling" combo can change it afterwards).
     if (state_.settings.mode == ModeOverride::Scene && !scene.light_culling.empty())
-        state_.settings.culling = parse_culling("scene-" + scene.light_culling);
+        state_.settings.culling = scene_mode(scene.light_culling).culling;
     if (state_.normal_factor)
         for (auto& material : scene.materials) material.desc.normal_factor = *state_.normal_factor;
     thumbnails_.clear();

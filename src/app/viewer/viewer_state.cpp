@@ -40,8 +40,7 @@ void apply_setting(ViewerState& state, const std::string& key_value) {
     else if (key == "diffuse_maps")
         toggles.diffuse_maps = parse_on_off(key, value);
     else if (key == "mode") {
-        state.settings.mode = parse_mode(value);
-        state.settings.culling = parse_culling(value);
+        apply_mode(render_mode(value, "mode"), state.settings);
     } else if (key == "view")
         state.settings.view = parse_view(value);
     else if (key == "tangents") {

@@ -1,9 +1,10 @@
 #pragma once
-// Deferred, step 3: ambient and directional light from the G-buffer plus the accumulated point lights, written to
-// the final target with one full-screen triangle. Pixels without deferred geometry are left alone.
+// Deferred, step 3: ambient and directional light from the G-buffer plus the point lights (accumulated by the light
+// volumes, or looped over from the light grid in the culled modes), written to the frame's colour target with one
+// full-screen triangle. Pixels without deferred geometry are left alone.
 #include "gl/pipeline_state.hpp"
 #include "gl/vertex_array.hpp"
-#include "render/passes/render_pass.hpp"
+#include "render/passes/forward_pass.hpp"
 
 namespace lucerna {
 
@@ -16,8 +17,23 @@ public:
         .depth_test = true, .depth_write = false, .depth_func = GL_GREATER, .depth_clamp = true};
 
     const char* name() const override { return "compose"; }
-    bool runs(const FrameContext& frame) const override { return !frame.lists.deferred_opaque.empty(); }
-    void execute(FrameContext& frame) override;
+    PlannedPass plan(const FrameFacts& f) {
+        PlannedPass step{.pass = this,
+                         .program = f.program("fullscreen.vert", "deferred_compose.frag", ForwardPass::grid_defines(f)),
+                         .state = kState,
+                         .target = PassTarget::Color,
+                         .draws = PassDraws::FullScreen,
+                         .samples = {FrameResource::GBufferAlbedo, FrameResource::GBufferSpecular,
+                                     FrameResource::GBufferNormal, FrameResource::Depth},
+                         .reads = {FrameResource::Depth},
+                         .writes = {FrameResource::Color}};
+        if (f.light_grid)
+            step.reads.push_back(FrameResource::LightGrid);
+        else
+            step.samples.push_back(FrameResource::LightAccumulation);
+        return step;
+    }
+    void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 
 private:
     gl::VertexArray empty_vao_;  // the triangle's vertices are made in the shader; core profile still wants a VAO

@@ -4,11 +4,8 @@
 
 namespace lucerna {
 
-void DepthPrepass::execute(FrameContext& frame) {
-    frame.target.bind();
-    gl::apply(kState);
-    const gl::Program& program = frame.use_program({"mesh.vert", "depth_only.frag", {}});
-    draw_items(program, frame.lists.forward_opaque, frame);
+void DepthPrepass::execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) {
+    draw_items(program, frame.lists.forward_opaque, step.state, frame);
 }
 
 }  // namespace lucerna

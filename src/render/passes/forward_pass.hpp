@@ -1,5 +1,6 @@
 #pragma once
-// Forward shading of the opaque forward meshes: every light in one shader (lights from a storage buffer).
+// Forward shading of the opaque forward meshes: every light in one shader (lights from a storage buffer), or the
+// lights of the pixel's light-grid cell in the culled modes.
 #include "gl/pipeline_state.hpp"
 #include "render/passes/render_pass.hpp"
 
@@ -15,7 +16,26 @@ public:
         .depth_write = false, .depth_func = GL_LEQUAL, .color_mask = gl::ColorMask::rgb()};
 
     const char* name() const override { return "forward"; }
-    void execute(FrameContext& frame) override;
+    PlannedPass plan(const FrameFacts& f) {
+        PlannedPass step{.pass = this,
+                         .program = f.program("mesh.vert", "forward.frag", grid_defines(f)),
+                         .state = f.depth_prepass ? kAfterPrepassState : kState,
+                         .target = PassTarget::Color,
+                         .draws = PassDraws::ForwardOpaque,
+                         .writes = {FrameResource::Color}};
+        if (f.depth_prepass)
+            step.reads.push_back(FrameResource::Depth);
+        else
+            step.writes.push_back(FrameResource::Depth);
+        if (f.light_grid) step.reads.push_back(FrameResource::LightGrid);
+        return step;
+    }
+    void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
+
+    // LIGHT_GRID: loop over the pixel's cell (shaders/common/light_grid_shading.glsl) instead of every light.
+    static std::vector<std::string> grid_defines(const FrameFacts& f) {
+        return f.light_grid ? std::vector<std::string>{"LIGHT_GRID"} : std::vector<std::string>{};
+    }
 };
 
 }  // namespace lucerna

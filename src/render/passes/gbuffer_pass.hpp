@@ -11,8 +11,17 @@ public:
     static constexpr gl::PipelineState kState{};
 
     const char* name() const override { return "gbuffer"; }
-    bool runs(const FrameContext& frame) const override { return !frame.lists.deferred_opaque.empty(); }
-    void execute(FrameContext& frame) override;
+    PlannedPass plan(const FrameFacts& f) {
+        return {.pass = this,
+                .program = f.program("mesh.vert", "gbuffer.frag"),
+                .state = kState,
+                .target = PassTarget::GBuffer,
+                .clear_target = true,
+                .draws = PassDraws::DeferredOpaque,
+                .writes = {FrameResource::GBufferAlbedo, FrameResource::GBufferSpecular, FrameResource::GBufferNormal,
+                           FrameResource::Depth}};
+    }
+    void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 };
 
 }  // namespace lucerna

@@ -14,18 +14,16 @@ LightGridConfig light_grid_config(const FrameContext& frame) {
             .far_plane = frame.far_plane};
 }
 
-bool culls_lights(const FrameContext& frame) {
-    return frame.settings.culling != LightCulling::None && frame.point_lights > 0;
-}
-
 LightCullPass::~LightCullPass() {
     for (Grid& g : grids_)
         if (g.fence) glDeleteSync(GLsync(g.fence));
 }
 
-bool LightCullPass::runs(const FrameContext& frame) const {
-    const DrawLists& l = frame.lists;
-    return culls_lights(frame) && !(l.forward_opaque.empty() && l.deferred_opaque.empty() && l.transparent.empty());
+void LightCullPass::bind_lists() const {
+    const Grid& g = last();
+    glBindBufferBase(GL_UNIFORM_BUFFER, light_grid::kGridUniformBinding, uniforms_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kCellBinding, g.cells.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kIndexBinding, g.indices.id());
 }
 
 LightGridCounters LightCullPass::counters() const {
@@ -84,7 +82,7 @@ void LightCullPass::prepare(Grid& g, const LightGrid& layout, std::size_t lights
     g.light_count = lights;
 }
 
-void LightCullPass::dispatch(FrameContext& frame, const LightGrid& layout, Grid& g) {
+void LightCullPass::dispatch(const LightGrid& layout, Grid& g) {
     const LightGridUniforms u = layout.uniforms(g.capacity);
     uniforms_.update(0, sizeof u, &u);
     const LightGridCounters zero{};
@@ -93,19 +91,14 @@ void LightCullPass::dispatch(FrameContext& frame, const LightGrid& layout, Grid&
         g.fence = nullptr;
     }
     g.counters.update(0, sizeof zero, &zero);
-    const bool tiled = frame.settings.culling == LightCulling::Tiled;
-    frame.use_program(ProgramKey::compute_program(
-        "light_cull.comp", tiled ? std::vector<std::string>{"LIGHT_GRID_TILED"} : std::vector<std::string>{}));
-    if (tiled) glBindTextureUnit(UNIT_GBUFFER_DEPTH, frame.target.framebuffer().depth().id());
     glDispatchCompute(GLuint(layout.tiles_x()), GLuint(layout.tiles_y()), 1);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
-    if (tiled) glBindTextureUnit(UNIT_GBUFFER_DEPTH, 0);  // later passes write depth: no feedback loop
     // The counters, for the next frame's sizing: copied and fenced, never waited for here.
     glCopyNamedBufferSubData(g.counters.id(), g.readback.id(), 0, 0, sizeof(LightGridCounters));
     g.fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
 }
 
-void LightCullPass::execute(FrameContext& frame) {
+void LightCullPass::execute(FrameContext& frame, const PlannedPass&, const gl::Program&) {
     const LightGrid layout(light_grid_config(frame), frame.proj);
     const std::size_t lights = frame.lights.size();
     if (!uniforms_)
@@ -115,8 +108,8 @@ void LightCullPass::execute(FrameContext& frame) {
     for (const PointLightGpu& l : frame.lights)
         sphere_scratch_.emplace_back(glm::vec3(frame.view * glm::vec4(glm::vec3(l.position_radius), 1.0f)),
                                      l.position_radius.w);
-    if (lights > sphere_capacity_) {
-        sphere_capacity_ = std::max<std::size_t>(lights, 2 * sphere_capacity_);
+    if (lights > sphere_capacity_ || !spheres_) {  // at least one sphere: a light-grid view culls zero lights too
+        sphere_capacity_ = std::max<std::size_t>({lights, 2 * sphere_capacity_, 1});
         spheres_ = gl::Buffer(sphere_capacity_ * sizeof(glm::vec4), nullptr, GL_DYNAMIC_STORAGE_BIT, "light spheres");
     }
     spheres_.update(0, lights * sizeof(glm::vec4), sphere_scratch_.data());
@@ -124,8 +117,8 @@ void LightCullPass::execute(FrameContext& frame) {
     bin_lights(sphere_scratch_, frame.proj, frame.near_plane, layout.tiles_x(), layout.tiles_y(),
                light_grid::kDefaultTileSize, frame.target.width(), frame.target.height(), bin_scratch_);
     const std::size_t bin_bytes = bin_scratch_.packed.size() * sizeof(std::uint32_t);
-    if (bin_bytes > bin_capacity_) {
-        bin_capacity_ = std::max(bin_bytes, 2 * bin_capacity_);
+    if (bin_bytes > bin_capacity_ || !bins_) {
+        bin_capacity_ = std::max({bin_bytes, 2 * bin_capacity_, sizeof(std::uint32_t)});
         bins_ = gl::Buffer(bin_capacity_, nullptr, GL_DYNAMIC_STORAGE_BIT, "light bins");
     }
     bins_.update(0, bin_bytes, bin_scratch_.packed.data());
@@ -139,7 +132,7 @@ void LightCullPass::execute(FrameContext& frame) {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kIndexBinding, g.indices.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kSphereBinding, spheres_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kBinBinding, bins_.id());
-    dispatch(frame, layout, g);
+    dispatch(layout, g);
     frame.stats.light_list_capacity = g.capacity;
     frame.stats.light_list_grown = g.grown;
     frame.stats.light_culled = true;

@@ -1,9 +1,9 @@
 #pragma once
 // Light culling (docs/light-culling.md): a compute pass (shaders/light_cull.comp) that builds, per screen tile
 // (tiled: depth range from the depth buffer) or per cluster (tile x exponential depth slice), the list of point
-// lights that may reach it, as offset + count per cell into one index list. The lists stay bound at their binding
-// points (BINDING_LIGHT_GRID*) for the shading passes that follow. A frame without point lights skips it (the
-// shading passes then use their every-light variant, which loops over none).
+// lights that may reach it, as offset + count per cell into one index list (FrameResource::LightGrid: the Renderer
+// binds it, with bind_lists(), for the shading passes that read it). A frame without point lights plans no culling
+// (the shading passes then use their every-light variant, which loops over none).
 //
 // Overflow: the index buffer is sized from the cell and light counts; when a frame needs more entries than it holds,
 // the cells that did not fit loop over every light in that same frame (correct, slower) and are counted. The pass
@@ -27,8 +27,22 @@ public:
     ~LightCullPass() override;
 
     const char* name() const override { return "light-cull"; }
-    bool runs(const FrameContext& frame) const override;
-    void execute(FrameContext& frame) override;
+    PlannedPass plan(const FrameFacts& f) {
+        const bool tiled = f.settings.culling == LightCulling::Tiled;
+        PlannedPass step{
+            .pass = this,
+            .program = ProgramKey::compute_program(
+                "light_cull.comp", tiled ? std::vector<std::string>{"LIGHT_GRID_TILED"} : std::vector<std::string>{}),
+            .draws = PassDraws::Compute,
+            .writes = {FrameResource::LightGrid},
+            .note = tiled ? "one work group per 16x16 tile, depth range from the depth buffer"
+                          : "one work group per 16x16 tile, 24 exponential depth slices"};
+        if (tiled) step.samples.push_back(FrameResource::Depth);
+        return step;
+    }
+    void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
+    // Binds the last culled frame's lists (uniforms, cells, indices) for a pass that shades from them.
+    void bind_lists() const;
 
     // The grid the last frame was culled on (tests compare its lists with the CPU reference).
     std::uint32_t index_capacity() const { return last().capacity; }
@@ -53,7 +67,7 @@ private:
         int grown = 0;          // growths at the start of the last culled frame
     };
     void prepare(Grid& grid, const LightGrid& layout, std::size_t lights, std::uint32_t limit);
-    void dispatch(FrameContext& frame, const LightGrid& layout, Grid& grid);
+    void dispatch(const LightGrid& layout, Grid& grid);
     const Grid& last() const { return grids_[last_]; }
 
     gl::Buffer uniforms_, spheres_, bins_;
@@ -66,8 +80,5 @@ private:
 
 // The grid a frame culls on: the target's size, the camera's projection, one slice for tiled culling.
 LightGridConfig light_grid_config(const FrameContext& frame);
-
-// Whether the frame culls its lights: a culled mode with at least one point light.
-bool culls_lights(const FrameContext& frame);
 
 }  // namespace lucerna

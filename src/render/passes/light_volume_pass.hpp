@@ -4,7 +4,6 @@
 // front of the volume's far side, which stays correct with the camera inside the volume.
 #include "gl/pipeline_state.hpp"
 #include "render/light_volume.hpp"
-#include "render/passes/light_grid_defines.hpp"
 #include "render/passes/render_pass.hpp"
 
 namespace lucerna {
@@ -18,12 +17,20 @@ public:
                                               .cull = gl::Cull::Front};
 
     const char* name() const override { return "lights"; }
-    // Tiled and clustered deferred light the G-buffer in the compose pass from the light lists instead (without
-    // point lights they compose like plain deferred, from this pass's cleared target).
-    bool runs(const FrameContext& frame) const override {
-        return !frame.lists.deferred_opaque.empty() && !uses_light_grid(frame);
+    // Without point lights the target is only cleared (compose adds nothing from it).
+    PlannedPass plan(const FrameFacts& f) {
+        return {.pass = this,
+                .program = f.program("deferred_lights.vert", "deferred_lights.frag"),
+                .state = kState,
+                .target = PassTarget::LightAccumulation,
+                .clear_target = true,
+                .draws = f.point_lights > 0 ? PassDraws::LightVolumes : PassDraws::None,
+                .samples = {FrameResource::GBufferAlbedo, FrameResource::GBufferSpecular, FrameResource::GBufferNormal,
+                            FrameResource::Depth},
+                .reads = {FrameResource::Depth},
+                .writes = {FrameResource::LightAccumulation}};
     }
-    void execute(FrameContext& frame) override;
+    void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 
 private:
     LightVolumeMesh volume_;

@@ -14,7 +14,19 @@ public:
         .depth_write = false, .depth_func = GL_EQUAL, .blend = gl::Blend::Additive, .color_mask = gl::ColorMask::rgb()};
 
     const char* name() const override { return "forward"; }
-    void execute(FrameContext& frame) override;
+    PlannedPass plan(const FrameFacts& f) {
+        const bool lights = f.settings.view == ViewMode::Final && f.point_lights > 0;
+        return {.pass = this,
+                .program = f.program("mesh.vert", "forward.frag", {"FORWARD_MULTIPASS"}),
+                .state = kBaseState,
+                .target = PassTarget::Color,
+                .draws = PassDraws::ForwardOpaque,
+                .writes = {FrameResource::Color, FrameResource::Depth},
+                .note = lights ? "then the same meshes once per point light (" + std::to_string(f.point_lights) +
+                                     " passes): depth EQUAL read-only, additive"
+                               : ""};
+    }
+    void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 };
 
 }  // namespace lucerna

@@ -1,8 +1,11 @@
 #pragma once
-// One step of a frame. A pass declares its pipeline state (gl::PipelineState) and applies it itself, reads and
-// writes only through the FrameContext, and leaves nothing for the next pass to undo. The frame is the list of
-// passes the Renderer runs (Renderer::frame_passes), each timed under its name.
+// One step of a frame. A pass says what it needs in its plan() (a PlannedPass: program variant, pipeline state,
+// target, resources sampled, read and written; render/frame_plan.hpp); the Renderer binds exactly that, applies the
+// state, makes the program current and calls execute(), which only issues the pass's own work (draws, dispatches,
+// per-light uniforms). Whether a pass runs at all is decided in plan_frame, not here.
+#include "gl/program.hpp"
 #include "render/frame_context.hpp"
+#include "render/frame_plan.hpp"
 
 namespace lucerna {
 
@@ -11,9 +14,7 @@ public:
     virtual ~RenderPass() = default;
     // The name its GPU time is reported under ("gbuffer", "forward", ...).
     virtual const char* name() const = 0;
-    // Whether the pass has anything to do this frame (a skipped pass is not timed).
-    virtual bool runs(const FrameContext&) const { return true; }
-    virtual void execute(FrameContext& frame) = 0;
+    virtual void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) = 0;
 };
 
 }  // namespace lucerna

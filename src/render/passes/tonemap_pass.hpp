@@ -12,8 +12,16 @@ class TonemapPass : public RenderPass {
 public:
     static constexpr gl::PipelineState kState{.depth_test = false, .depth_write = false};
     const char* name() const override { return "tonemap"; }
-    bool runs(const FrameContext& frame) const override { return frame.target.hdr(); }
-    void execute(FrameContext& frame) override;
+    PlannedPass plan(const FrameFacts&) {
+        return {.pass = this,
+                .program = {.vertex = "fullscreen.vert", .fragment = "tonemap.frag"},
+                .state = kState,
+                .target = PassTarget::Output,
+                .draws = PassDraws::FullScreen,
+                .samples = {FrameResource::Color},
+                .writes = {FrameResource::Output}};
+    }
+    void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 
 private:
     gl::VertexArray empty_vao_;

@@ -2,7 +2,7 @@
 // Transparent materials, forward with blending, back to front, after everything opaque (forward or deferred) and
 // testing against its depth without writing it.
 #include "gl/pipeline_state.hpp"
-#include "render/passes/render_pass.hpp"
+#include "render/passes/forward_pass.hpp"
 
 namespace lucerna {
 
@@ -13,7 +13,23 @@ public:
         .depth_write = false, .blend = gl::Blend::Alpha, .color_mask = gl::ColorMask::rgb()};
 
     const char* name() const override { return "transparent"; }
-    void execute(FrameContext& frame) override;
+    PlannedPass plan(const FrameFacts& f) {
+        // Transparent surfaces may lie in front of the tile depth ranges of tiled culling (taken from opaque depth):
+        // in tiled modes they loop over every light; clusters cover every depth.
+        const bool grid = f.light_grid && f.settings.culling != LightCulling::Tiled;
+        PlannedPass step{
+            .pass = this,
+            .program = f.program("mesh.vert", "forward.frag",
+                                 grid ? std::vector<std::string>{"LIGHT_GRID"} : std::vector<std::string>{}),
+            .state = kState,
+            .target = PassTarget::Color,
+            .draws = PassDraws::Transparent,
+            .reads = {FrameResource::Depth},
+            .writes = {FrameResource::Color}};
+        if (grid) step.reads.push_back(FrameResource::LightGrid);
+        return step;
+    }
+    void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 };
 
 }  // namespace lucerna

@@ -1,0 +1,29 @@
+#pragma once
+// Every pass object a frame can use, owned by the Renderer; plan_frame (render/frame_plan.cpp) picks from them.
+#include "render/passes/compose_pass.hpp"
+#include "render/passes/depth_complexity_pass.hpp"
+#include "render/passes/depth_prepass.hpp"
+#include "render/passes/forward_pass.hpp"
+#include "render/passes/gbuffer_pass.hpp"
+#include "render/passes/light_cull_pass.hpp"
+#include "render/passes/light_volume_pass.hpp"
+#include "render/passes/multipass_forward_pass.hpp"
+#include "render/passes/tonemap_pass.hpp"
+#include "render/passes/transparent_pass.hpp"
+
+namespace lucerna {
+
+struct FramePasses {
+    GBufferPass gbuffer;
+    DepthPrepass depth_prepass;
+    LightCullPass light_cull;
+    LightVolumePass light_volumes;
+    ComposePass compose;
+    ForwardPass forward;
+    MultipassForwardPass forward_multipass;
+    TransparentPass transparent;
+    TonemapPass tonemap;
+    DepthComplexityPass depth_complexity;  // not part of a frame: Renderer::count_fragments plans it alone
+};
+
+}  // namespace lucerna

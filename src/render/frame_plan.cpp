@@ -1,0 +1,208 @@
+#include "render/frame_plan.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "render/frame_passes.hpp"
+
+namespace lucerna {
+
+const char* resource_name(FrameResource resource) {
+    switch (resource) {
+        case FrameResource::Color:
+            return "color";
+        case FrameResource::Depth:
+            return "depth";
+        case FrameResource::GBufferAlbedo:
+            return "gbuffer.albedo";
+        case FrameResource::GBufferSpecular:
+            return "gbuffer.specular";
+        case FrameResource::GBufferNormal:
+            return "gbuffer.normal";
+        case FrameResource::LightAccumulation:
+            return "light-accumulation";
+        case FrameResource::LightGrid:
+            return "light-grid";
+        case FrameResource::Output:
+            return "output";
+    }
+    return "?";
+}
+
+const char* PlannedPass::name() const {
+    return pass->name();
+}
+
+bool PlannedPass::samples_resource(FrameResource r) const {
+    return std::find(samples.begin(), samples.end(), r) != samples.end();
+}
+
+bool PlannedPass::reads_resource(FrameResource r) const {
+    return std::find(reads.begin(), reads.end(), r) != reads.end();
+}
+
+ProgramKey FrameFacts::program(std::string vertex, std::string fragment, std::vector<std::string> defines) const {
+    if (shading_model) defines.emplace_back(shading_model);
+    return {.vertex = std::move(vertex), .fragment = std::move(fragment), .defines = std::move(defines)};
+}
+
+namespace {
+bool grid_view(ViewMode view) {
+    return view == ViewMode::GridLights || view == ViewMode::GridSlices;
+}
+}  // namespace
+
+FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
+    const RenderSettings& s = f.settings;
+    const bool culled = s.culling != LightCulling::None;
+    f.hdr = s.hdr();
+    // Without point lights a culled mode shades like its plain form, except that the light-grid views still show
+    // the (empty) lists, culled in this frame like any other.
+    f.light_grid = culled && (f.point_lights > 0 || grid_view(s.view));
+    f.cull_lights = f.light_grid && (f.forward_opaque || f.deferred_opaque || f.transparent);
+
+    // Tiled culling takes its tile depth ranges from the opaque depth, so forward meshes get a pre-pass; without
+    // point lights there is nothing to cull and none is needed.
+    f.depth_prepass = f.forward_opaque && (s.depth_prepass || (s.culling == LightCulling::Tiled && f.light_grid));
+    FramePlan plan{.facts = f, .steps = {}};
+    auto add = [&](PlannedPass step) { plan.steps.push_back(std::move(step)); };
+    // Deferred meshes first: they fill the depth buffer that forward and transparent meshes then test against.
+    if (f.deferred_opaque) add(passes.gbuffer.plan(f));
+    // The pre-pass and light culling follow: tiled culling reads the whole opaque depth.
+    if (f.depth_prepass) add(passes.depth_prepass.plan(f));
+    if (f.cull_lights) add(passes.light_cull.plan(f));
+    // Plain deferred adds point lights with light volumes; culled deferred loops over the lists in compose.
+    if (f.deferred_opaque && !f.light_grid) add(passes.light_volumes.plan(f));
+    if (f.deferred_opaque) add(passes.compose.plan(f));
+    if (f.forward_opaque) add(s.forward_multipass ? passes.forward_multipass.plan(f) : passes.forward.plan(f));
+    if (f.transparent) add(passes.transparent.plan(f));
+    if (f.hdr) add(passes.tonemap.plan(f));
+    return plan;
+}
+
+namespace {
+const char* target_name(PassTarget target, bool hdr) {
+    switch (target) {
+        case PassTarget::None:
+            return "none";
+        case PassTarget::Color:
+            return hdr ? "color (RGBA16F, HDR)" : "color (sRGB8)";
+        case PassTarget::GBuffer:
+            return "g-buffer";
+        case PassTarget::LightAccumulation:
+            return "light accumulation (RGBA32F)";
+        case PassTarget::Output:
+            return "output (sRGB8)";
+    }
+    return "?";
+}
+
+const char* draws_name(PassDraws draws) {
+    switch (draws) {
+        case PassDraws::None:
+            return "nothing";
+        case PassDraws::ForwardOpaque:
+            return "forward opaque meshes";
+        case PassDraws::DeferredOpaque:
+            return "deferred opaque meshes";
+        case PassDraws::Transparent:
+            return "transparent meshes, back to front";
+        case PassDraws::AllMeshes:
+            return "every mesh";
+        case PassDraws::LightVolumes:
+            return "one light volume per point light (instanced)";
+        case PassDraws::FullScreen:
+            return "one full-screen triangle";
+        case PassDraws::Compute:
+            return "compute work";
+    }
+    return "?";
+}
+
+const char* depth_func_name(GLenum func) {
+    switch (func) {
+        case GL_LESS:
+            return "LESS";
+        case GL_LEQUAL:
+            return "LEQUAL";
+        case GL_EQUAL:
+            return "EQUAL";
+        case GL_GREATER:
+            return "GREATER";
+        case GL_GEQUAL:
+            return "GEQUAL";
+        case GL_ALWAYS:
+            return "ALWAYS";
+    }
+    return "?";
+}
+
+std::string describe_state(const gl::PipelineState& s) {
+    std::ostringstream out;
+    if (s.depth_test)
+        out << "depth " << depth_func_name(s.depth_func) << (s.depth_write ? " write" : " read-only");
+    else
+        out << "no depth test" << (s.depth_write ? ", depth write" : "");
+    if (s.depth_clamp) out << ", depth clamp";
+    if (s.blend == gl::Blend::Alpha) out << ", alpha blend";
+    if (s.blend == gl::Blend::Additive) out << ", additive";
+    if (s.cull == gl::Cull::Back) out << ", cull back";
+    if (s.cull == gl::Cull::Front) out << ", cull front";
+    const gl::ColorMask m = s.color_mask;
+    if (!m.r && !m.g && !m.b && !m.a)
+        out << ", no colour";
+    else if (!m.a)
+        out << ", colour rgb";
+    return out.str();
+}
+
+std::string describe_program(const ProgramKey& key) {
+    std::string text = key.compute.empty() ? key.vertex + " + " + key.fragment : key.compute;
+    if (!key.defines.empty()) {
+        text += " [";
+        for (std::size_t i = 0; i < key.defines.size(); ++i) text += (i ? " " : "") + key.defines[i];
+        text += "]";
+    }
+    return text;
+}
+
+std::string list(const std::vector<FrameResource>& resources) {
+    std::string text;
+    for (FrameResource r : resources) text += (text.empty() ? "" : ", ") + std::string(resource_name(r));
+    return text;
+}
+}  // namespace
+
+std::string describe_plan(const FramePlan& plan) {
+    const FrameFacts& f = plan.facts;
+    std::ostringstream out;
+    out << "frame plan: " << f.width << "x" << f.height << ", " << f.point_lights << " point light"
+        << (f.point_lights == 1 ? "" : "s") << ", meshes:" << (f.forward_opaque ? " forward" : "")
+        << (f.deferred_opaque ? " deferred" : "") << (f.transparent ? " transparent" : "")
+        << (f.forward_opaque || f.deferred_opaque || f.transparent ? "" : " none") << "\n";
+    out << "  0. clear: color (" << (f.hdr ? "RGBA16F, HDR" : "sRGB8") << ") to the background, depth to 1\n";
+    int index = 1;
+    for (const PlannedPass& step : plan.steps) {
+        out << "  " << index++ << ". " << step.name() << ": " << describe_program(step.program) << "\n";
+        if (step.draws == PassDraws::Compute)
+            out << "     dispatches compute work (no target, no raster state)\n";
+        else
+            out << "     draws " << draws_name(step.draws) << " into " << target_name(step.target, f.hdr)
+                << (step.clear_target ? " (cleared)" : "") << "; " << describe_state(step.state) << "\n";
+        if (!step.samples.empty()) out << "     samples " << list(step.samples) << "\n";
+        if (!step.reads.empty()) out << "     reads " << list(step.reads) << "\n";
+        if (!step.writes.empty()) out << "     writes " << list(step.writes) << "\n";
+        if (!step.note.empty()) out << "     " << step.note << "\n";
+    }
+    if (plan.steps.empty()) out << "  (nothing else: no meshes to draw)\n";
+    return out.str();
+}
+
+std::vector<std::string> plan_summary(const FramePlan& plan) {
+    std::vector<std::string> lines;
+    for (const PlannedPass& step : plan.steps)
+        lines.push_back(std::string(step.name()) + " (" + describe_program(step.program) + ")");
+    return lines;
+}
+
+}  // namespace lucerna

@@ -1,0 +1,85 @@
+#pragma once
+// The frame as a plan: plan_frame() turns what is known before any GL work (the settings, which draw lists are
+// empty, the point-light count, the scene's shading models) into the ordered list of passes that will run, each
+// with its resolved shader variant, pipeline state, target, and the frame resources it samples, reads and writes.
+// Every decision about what a mode runs is made in plan_frame (render/frame_plan.cpp) and nowhere else; the
+// Renderer binds what each step declares, runs it, and unbinds. `lucerna render --print-plan` prints it.
+//
+// Adding a pass: a class in render/passes/ whose plan() fills in a PlannedPass, and one line in plan_frame.
+#include <string>
+#include <vector>
+
+#include "gl/pipeline_state.hpp"
+#include "render/render_settings.hpp"
+#include "render/shader_library.hpp"
+
+namespace lucerna {
+
+class RenderPass;
+
+// What passes hand each other within a frame. Textures are sampled on the unit bindings.h gives them; the light
+// grid is a set of storage buffers at its binding points.
+enum class FrameResource {
+    Color,              // where passes draw: the HDR target when tone mapping, else the sRGB output
+    Depth,              // the one depth buffer every pass tests against
+    GBufferAlbedo,      // sampled on UNIT_GBUFFER_ALBEDO
+    GBufferSpecular,    // UNIT_GBUFFER_SPECULAR
+    GBufferNormal,      // UNIT_GBUFFER_NORMAL
+    LightAccumulation,  // deferred point lights, summed (UNIT_LIGHT_ACCUMULATION)
+    LightGrid,          // per-tile/cluster light lists (BINDING_LIGHT_GRID*)
+    Output,             // the sRGB image read back or shown (== Color without tone mapping)
+};
+const char* resource_name(FrameResource resource);
+
+// The framebuffer a step draws into (compute steps draw into none).
+enum class PassTarget { None, Color, GBuffer, LightAccumulation, Output };
+// The meshes a step draws (from the frame's DrawLists), or what else it issues.
+enum class PassDraws { None, ForwardOpaque, DeferredOpaque, Transparent, AllMeshes, LightVolumes, FullScreen, Compute };
+
+struct PlannedPass {
+    RenderPass* pass = nullptr;
+    ProgramKey program;  // complete: the shading-model define is in it
+    gl::PipelineState state;
+    PassTarget target = PassTarget::None;
+    bool clear_target = false;  // the target's colour attachments are cleared to 0 first
+    PassDraws draws = PassDraws::None;
+    std::vector<FrameResource> samples;  // bound as textures for the step and unbound after it
+    std::vector<FrameResource> reads;    // read otherwise: the depth test, the light grid's buffers
+    std::vector<FrameResource> writes;
+    std::string note;  // what the step does beyond the above, one line ("" if nothing)
+    const char* name() const;
+    bool samples_resource(FrameResource r) const;
+    bool reads_resource(FrameResource r) const;
+};
+
+// The facts a frame is planned from and the decisions derived from them once (plan_frame fills the decisions).
+struct FrameFacts {
+    RenderSettings settings;
+    bool forward_opaque = false, deferred_opaque = false, transparent = false;  // non-empty draw lists
+    int point_lights = 0;
+    const char* shading_model = nullptr;  // SceneResources::shading_model_define()
+    int width = 0, height = 0;
+
+    // Decisions.
+    bool hdr = false;            // passes draw into the HDR target; a tone-map step ends the frame
+    bool depth_prepass = false;  // forward opaque meshes write depth first (asked for, or tiled culling)
+    bool cull_lights = false;    // the light-cull compute step runs (a culled mode with point lights)
+    bool light_grid = false;     // shading reads the light grid (culled with lights, or a light-grid view)
+    // The drawing program for these files and defines, with the frame's shading-model define added.
+    ProgramKey program(std::string vertex, std::string fragment, std::vector<std::string> defines = {}) const;
+};
+
+struct FramePlan {
+    FrameFacts facts;
+    std::vector<PlannedPass> steps;
+};
+
+// The passes a frame runs, in order, and what each declares. The passes are the Renderer's (FramePasses below).
+struct FramePasses;
+FramePlan plan_frame(FrameFacts facts, FramePasses& passes);
+// The plan in words, one step per paragraph, for --print-plan and the viewer.
+std::string describe_plan(const FramePlan& plan);
+// One line per step: "gbuffer (mesh.vert + gbuffer.frag)".
+std::vector<std::string> plan_summary(const FramePlan& plan);
+
+}  // namespace lucerna
