@@ -5,6 +5,7 @@
 #include <map>
 
 #include "assets/image_io.hpp"
+#include "render/render_modes.hpp"
 #include "support/image_compare.hpp"
 #include "support/test_support.hpp"
 
@@ -100,6 +101,39 @@ TEST(RenderCli, BadOptionValuesAreErrors) {
         const CommandResult r = run_command(lucerna_exe() + " render -o /tmp/x.png " + args);
         EXPECT_NE(r.exit_code, 0) << args;
         EXPECT_FALSE(r.output.empty()) << args;
+    }
+}
+
+// --print-plan names every mode of the table and its passes, renders nothing, and the culled modes show their
+// light-cull step (the demo has point lights).
+TEST(RenderCli, PrintPlanForEveryMode) {
+    const auto out = temp_dir("cli_plan") / "never.png";
+    for (const RenderModeInfo& mode : render_modes()) {
+        const CommandResult r = run_command(lucerna_exe() + " render --print-plan --size 64x36 --mode " + mode.name +
+                                            " -o '" + out.string() + "'");
+        ASSERT_EQ(r.exit_code, 0) << mode.name << ": " << r.output;
+        EXPECT_NE(r.output.find("mode " + mode.name + "\n"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("frame plan: 64x36"), std::string::npos) << r.output;
+        EXPECT_NE(r.output.find("1. "), std::string::npos) << r.output;
+        EXPECT_EQ(r.output.find("light-cull") != std::string::npos, mode.culling != LightCulling::None)
+            << mode.name << ": " << r.output;
+        EXPECT_EQ(r.output.find("gbuffer") != std::string::npos, mode.meshes == ModeOverride::AllDeferred)
+            << mode.name << ": " << r.output;  // the demo's own meshes are forward
+    }
+    EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// The light-grid views where there is no grid to show are refused (they used to give a black or flat picture).
+TEST(RenderCli, GridViewsNeedTheirModes) {
+    for (const char* args : {"--mode forward --view gridlights", "--mode deferred --view gridslices",
+                             "--mode tiled-forward --view gridslices", "--mode scene --view gridlights"}) {
+        const CommandResult r = run_command(lucerna_exe() + " render -q --size 32x18 -o /tmp/lucerna_grid.png " + args);
+        EXPECT_NE(r.exit_code, 0) << args << ": " << r.output;
+        EXPECT_NE(r.output.find("needs a"), std::string::npos) << args << ": " << r.output;
+    }
+    for (const char* args : {"--mode tiled-forward --view gridlights", "--mode clustered-deferred --view gridslices"}) {
+        const CommandResult r = run_command(lucerna_exe() + " render -q --size 32x18 -o /tmp/lucerna_grid.png " + args);
+        EXPECT_EQ(r.exit_code, 0) << args << ": " << r.output;
     }
 }
 

@@ -12,8 +12,10 @@
 #include "render/render_modes.hpp"
 #include "scene/demo_scene.hpp"
 #include "scene/hall_setup.hpp"
+#include "scene/procedural_textures.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/image_compare.hpp"
+#include "support/lit_plane.hpp"
 
 namespace lucerna::test {
 namespace {
@@ -119,6 +121,33 @@ TEST_F(CulledModes, BothTangentMethods) {
         settings.toggles.override_tangents = true;
         settings.toggles.tangents = t;
         expect_all_modes_match(t == TangentMode::Vertex ? "vertex" : "derivative", demo, settings);
+    }
+}
+
+// The glTF surface views (ids after the light-grid views) show the surface in every mode, not the heat map: the
+// demo with its materials made metallic-roughness, each with its own values and an occlusion checker.
+TEST_F(CulledModes, SurfaceViewsAgreeWithForward) {
+    Scene demo = with_point_lights(make_demo_scene(assets()), 16, 5);
+    const TextureMap occlusion =
+        test_texture(assets(), "test:culled_occlusion", make_checker(16, 4, {60, 0, 0, 255}, {230, 0, 0, 255}));
+    const TextureMap metal_rough =
+        test_texture(assets(), "test:culled_metal_rough", make_checker(32, 8, {0, 40, 250, 255}, {0, 230, 30, 255}));
+    float value = 0.3f;
+    for (SceneMaterial& m : demo.materials) {
+        Material desc = m.desc;
+        desc.shading = ShadingModel::MetallicRoughness;
+        desc.metallic = value;
+        desc.roughness = 1.3f - value;
+        desc.occlusion_map = occlusion;
+        desc.metallic_roughness_map = metal_rough;
+        value += 0.15f;
+        Diagnostics diagnostics;
+        m = make_scene_material(desc, assets().images, diagnostics);
+    }
+    for (ViewMode view : {ViewMode::BaseColor, ViewMode::Roughness, ViewMode::Metallic, ViewMode::Occlusion}) {
+        RenderSettings settings;
+        settings.view = view;
+        expect_all_modes_match("surface_view" + std::to_string(int(view)), demo, settings);
     }
 }
 
