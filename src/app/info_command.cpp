@@ -249,9 +249,9 @@ int run_info(const std::string& path, bool json, std::ostream& out, std::ostream
         }
         return 0;
     } catch (const Error& e) {
-        err << "error: " << e.what() << "\n";
+        err << "lucerna: error: " << e.what() << "\n";
     } catch (const std::exception& e) {
-        err << "error: " << path << ": " << e.what() << "\n";
+        err << "lucerna: error: " << path << ": " << e.what() << "\n";
     }
     return 1;
 }

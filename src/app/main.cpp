@@ -1,12 +1,15 @@
-// lucerna: render, inspect, benchmark and view OBJ scenes with forward and deferred shading.
+// lucerna: render, inspect, benchmark and view OBJ and glTF scenes with forward and deferred shading.
+// Exit codes: 0 success, 1 a run error (a file, the GPU), 2 a usage error (the command line); every error is
+// printed as "lucerna: error: ..." on stderr.
 #include <cstdio>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/command.hpp"
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
-    CLI::App app{"Lucerna: forward and deferred rendering of multi-material OBJ scenes"};
+    CLI::App app{"Lucerna: forward and deferred rendering of multi-material OBJ and glTF scenes"};
     app.set_version_flag("--version", std::string(LUCERNA_VERSION));
     app.require_subcommand(1);
 
@@ -21,17 +24,22 @@ int main(int argc, char** argv) {
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
-        return app.exit(e);
+        if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+        std::fprintf(stderr, "lucerna: error: %s (see --help)\n", e.what());
+        return lucerna::kExitUsageError;
     }
     try {
         for (auto& command : commands)
             if (*command.cli) return command.run();
+    } catch (const lucerna::UsageError& e) {
+        std::fprintf(stderr, "lucerna: error: %s\n", e.what());
+        return lucerna::kExitUsageError;
     } catch (const lucerna::Error& e) {
         std::fprintf(stderr, "lucerna: error: %s\n", e.what());
-        return 1;
+        return lucerna::kExitRunError;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "lucerna: internal error: %s\n", e.what());
-        return 2;
+        std::fprintf(stderr, "lucerna: error: internal error: %s\n", e.what());
+        return lucerna::kExitRunError;
     }
     return 0;
 }

@@ -1,8 +1,10 @@
 #include "app/render_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
+#include "app/cli_checks.hpp"
 #include "app/command.hpp"
 #include "core/diagnostics.hpp"
 #include "core/image.hpp"
@@ -13,19 +15,59 @@
 
 namespace lucerna {
 
-int run_render(const RenderCommandOptions& options) {
-    const auto [width, height] = parse_size(options.size);
-    RenderSettings settings;
-    settings.toggles.normal_maps = !options.no_normal_maps;
-    settings.toggles.specular_maps = !options.no_specular_maps;
-    if (!options.tangents.empty()) {
-        settings.toggles.override_tangents = true;
-        settings.toggles.tangents = parse_tangents(options.tangents);
+namespace {
+
+// --depth-prepass only changes forward meshes: say so when there are none.
+void warn_ignored_depth_prepass(const RenderCommandOptions& options, const RenderSettings& settings,
+                                const Scene& scene) {
+    if (!options.depth_prepass) return;
+    const bool any_forward = settings.mode == ModeOverride::AllForward ||
+                             (settings.mode == ModeOverride::Scene &&
+                              std::any_of(scene.objects.begin(), scene.objects.end(), [](const SceneObject& o) {
+                                  return o.mesh.render_mode == RenderMode::Forward;
+                              }));
+    if (!any_forward)
+        std::fprintf(stderr,
+                     "lucerna: warning: --depth-prepass has no effect with --mode %s (it applies to forward meshes; "
+                     "deferred ones have their G-buffer pass)\n",
+                     options.mode.c_str());
+}
+
+// Long renders (large sizes on a CPU rasterizer take minutes) say what stage they are in.
+struct Progress {
+    bool on = false;
+    std::string size;
+    void stage(const char* what) const {
+        if (on) std::fprintf(stderr, "lucerna: %s (%s)\n", what, size.c_str());
     }
-    settings.mode = parse_mode(options.mode);
-    settings.culling = parse_culling(options.mode);
-    settings.depth_prepass = options.depth_prepass;
-    settings.view = parse_view(options.view);
+};
+
+}  // namespace
+
+int run_render(const RenderCommandOptions& options) {
+    // The command line first, all of it, before anything slow: bad values are usage errors.
+    RenderSettings settings;
+    const auto [width, height] = as_usage_error([&] {
+        const auto size = parse_size(options.size);
+        check_render_memory("--size", size.first, size.second);
+        settings.toggles.normal_maps = !options.no_normal_maps;
+        settings.toggles.specular_maps = !options.no_specular_maps;
+        if (!options.tangents.empty()) {
+            settings.toggles.override_tangents = true;
+            settings.toggles.tangents = parse_tangents(options.tangents);
+        }
+        settings.mode = parse_mode(options.mode);
+        settings.culling = parse_culling(options.mode);
+        settings.depth_prepass = options.depth_prepass;
+        settings.view = parse_view(options.view);
+        return size;
+    });
+    const ImageFileType file_type = image_file_type("-o", options.output);
+    check_file_writable("-o", options.output);  // before the render, which can take long
+    const std::uint64_t memory = render_memory_estimate(width, height);
+    const Progress progress{
+        .on = !options.quiet && memory > kProgressRenderBytes,
+        .size = std::to_string(width) + "x" + std::to_string(height) + ", about " + format_bytes(memory)};
 
     const auto start = std::chrono::steady_clock::now();
 #ifdef NDEBUG
@@ -34,18 +76,26 @@ int run_render(const RenderCommandOptions& options) {
     const bool debug = true;  // debug builds always report GL errors
 #endif
     gl::HeadlessContext context({.debug = debug, .echo_debug = debug});
+    check_render_size_against_driver("--size", width, height);
+    progress.stage("loading the scene");
     AssetCache assets;
     if (options.tangents == "mikktspace") assets.obj_options.tangent_method = VertexTangents::MikkTSpace;
     Scene scene = load_scene_or_demo(options.scene, assets);
     settings.culling = culling_for(options.mode, scene);
-    const Camera camera = choose_camera(scene, options.scene.camera);
+    warn_ignored_depth_prepass(options, settings, scene);
+    const Camera camera = choose_camera(scene, options.scene.camera, float(width) / float(height));
     apply_display(options.display, scene, settings);
 
+    progress.stage("rendering");
     Renderer renderer(shader_dir());
     renderer.resize(width, height);
     renderer.render(scene, camera, settings);
     Image image = renderer.read_color();
-    write_png(options.output, image);
+    progress.stage(("writing " + options.output).c_str());
+    if (file_type == ImageFileType::Jpeg)
+        write_jpg(options.output, image);
+    else
+        write_png(options.output, image);
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!options.quiet) {
         const auto& stats = renderer.stats();
@@ -59,7 +109,7 @@ int run_render(const RenderCommandOptions& options) {
                 stats.light_list_overflowed_cells, stats.light_list_grown);
     }
     if (debug && gl::debug_error_count() > 0) {
-        std::fprintf(stderr, "lucerna: %d GL errors (last: %s)\n", gl::debug_error_count(),
+        std::fprintf(stderr, "lucerna: error: %d GL errors (last: %s)\n", gl::debug_error_count(),
                      gl::last_debug_error().c_str());
         return 1;
     }
@@ -68,11 +118,12 @@ int run_render(const RenderCommandOptions& options) {
 
 void add_scene_options(CLI::App* command, SceneOptions& scene) {
     command->add_option("scene", scene.scene,
-                        "an .obj file, a scene .json, or a built-in scene: demo (default) or hall");
+                        "an .obj, .gltf or .glb file, a scene .json, or a built-in scene: demo (default) or hall");
     command->add_option("--lights", scene.lights, "add N point lights placed from the seed inside the scene bounds")
         ->check(CLI::Range(0, 1 << 20));
     command->add_option("--seed", scene.seed, "seed for --lights");
-    command->add_option("--camera", scene.camera, "auto (frame the bounds) or EYE:TARGET as x,y,z:x,y,z");
+    command->add_option("--camera", scene.camera, "auto (frame the bounds) or EYE:TARGET as x,y,z:x,y,z")
+        ->check(checked_by("--camera", [](const std::string& v) { parse_camera(v, Bounds{}); }));
     add_obj_options(command, scene.obj);
 }
 
@@ -87,24 +138,38 @@ void add_obj_options(CLI::App* command, ObjLoadOptions& obj) {
 
 Command add_render_command(CLI::App& app) {
     auto options = std::make_shared<RenderCommandOptions>();
-    auto* cmd = app.add_subcommand("render", "render one frame headless to a PNG");
+    auto* cmd = app.add_subcommand("render", "render one frame headless to a PNG or JPEG");
     add_scene_options(cmd, options->scene);
     add_display_options(cmd, options->display);
-    cmd->add_option("-o,--output", options->output, "output PNG")->capture_default_str();
-    cmd->add_option("--size", options->size, "WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("-o,--output", options->output, "output image: .png, or .jpg/.jpeg (JPEG, quality 95)")
+        ->capture_default_str()
+        ->check(checked_by("-o", [](const std::string& v) { image_file_type("-o", v); }));
+    cmd->add_option("--size", options->size,
+                    "WIDTHxHEIGHT, within the driver's limits and about " + format_bytes(kMaxRenderBytes) + " (" +
+                        std::to_string(kRenderBytesPerPixel) + " B per pixel)")
+        ->capture_default_str()
+        ->check(checked_by("--size", [](const std::string& v) {
+            const auto [w, h] = parse_size(v);
+            check_render_memory("--size", w, h);
+        }));
     cmd->add_flag("--no-normal-maps", options->no_normal_maps, "ignore normal maps");
     cmd->add_flag("--no-specular-maps", options->no_specular_maps, "ignore specular maps");
     cmd->add_option("--tangents", options->tangents,
                     "derivative (frame from screen-space derivatives), vertex (per-vertex tangents: the file's, else "
                     "Lengyel's for OBJ and MikkTSpace for glTF) or mikktspace (vertex tangents, OBJ ones generated by "
-                    "MikkTSpace); default per material");
+                    "MikkTSpace); default per material")
+        ->check(checked_by("--tangents", [](const std::string& v) { parse_tangents(v); }));
     cmd->add_option("--mode", options->mode,
                     "forward, deferred, tiled-forward, clustered-forward, tiled-deferred, clustered-deferred, or "
                     "scene (each mesh's render_mode; scene-tiled, scene-clustered with culled lights)")
-        ->capture_default_str();
-    cmd->add_option("--view", options->view, kViewNames)->capture_default_str();
+        ->capture_default_str()
+        ->check(checked_by("--mode", [](const std::string& v) { parse_mode(v); }));
+    cmd->add_option("--view", options->view, kViewNames)
+        ->capture_default_str()
+        ->check(checked_by("--view", [](const std::string& v) { parse_view(v); }));
     cmd->add_flag("--depth-prepass", options->depth_prepass,
-                  "forward meshes: depth pre-pass, then shade each pixel once (tiled modes always have one)");
+                  "forward meshes: depth pre-pass, then shade each pixel once (tiled modes always have one; no "
+                  "effect on deferred meshes, with a warning)");
     cmd->add_flag("--debug-gl", options->debug_gl, "GL debug context; fail on any GL error");
     cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
     return {cmd, [options] {

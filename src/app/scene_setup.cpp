@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "app/cli_checks.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "scene/demo_scene.hpp"
@@ -23,9 +24,23 @@ Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets) {
 }
 
 void add_display_options(CLI::App* command, DisplayOptions& display) {
-    command->add_option("--exposure", display.exposure, "exposure in EV (colours x 2^EV); default: the scene's, 0");
-    command->add_option("--tonemap", display.tonemap,
-                        "none, aces or khronos-neutral; default: the scene's (glTF files khronos-neutral, else none)");
+    command->add_option("--exposure", display.exposure, "exposure in EV (colours x 2^EV); default: the scene's, 0")
+        ->check(checked_by("--exposure", [](const std::string& v) { parse_exposure(v); }));
+    command
+        ->add_option("--tonemap", display.tonemap,
+                     "none, aces or khronos-neutral; default: the scene's (glTF files khronos-neutral, else none)")
+        ->check(checked_by("--tonemap", [](const std::string& v) { parse_tonemap(v); }));
+}
+
+float parse_exposure(const std::string& text) {
+    try {
+        std::size_t used = 0;
+        const float ev = std::stof(text, &used);
+        if (used != text.size() || !std::isfinite(ev)) throw std::invalid_argument("");
+        return ev;
+    } catch (const std::exception&) {
+        throw Error("--exposure '" + text + "': expected a number of EV, e.g. -1 or 0.5");
+    }
 }
 
 Tonemap parse_tonemap(const std::string& text) {
@@ -40,20 +55,12 @@ void apply_display(const DisplayOptions& display, const Scene& scene, RenderSett
                                      : !scene.tonemap.empty() ? scene.tonemap
                                                               : std::string("none"));
     settings.exposure = scene.exposure;
-    if (!display.exposure.empty()) {
-        try {
-            std::size_t used = 0;
-            settings.exposure = std::stof(display.exposure, &used);
-            if (used != display.exposure.size() || !std::isfinite(settings.exposure)) throw std::invalid_argument("");
-        } catch (const std::exception&) {
-            throw Error("--exposure '" + display.exposure + "': expected a number of EV, e.g. -1 or 0.5");
-        }
-    }
+    if (!display.exposure.empty()) settings.exposure = parse_exposure(display.exposure);
 }
 
-Camera choose_camera(const Scene& scene, const std::string& camera_option) {
-    if (camera_option.empty()) return scene.has_camera ? scene.camera : frame_bounds(scene.bounds());
-    return parse_camera(camera_option, scene.bounds());
+Camera choose_camera(const Scene& scene, const std::string& camera_option, float aspect) {
+    if (camera_option.empty()) return scene.has_camera ? scene.camera : frame_bounds(scene.bounds(), 45.0f, aspect);
+    return parse_camera(camera_option, scene.bounds(), aspect);
 }
 
 std::pair<int, int> parse_size(const std::string& text) {

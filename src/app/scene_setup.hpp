@@ -32,7 +32,9 @@ void add_display_options(CLI::App* command, DisplayOptions& display);
 // khronos-neutral, everything else to none and 0 EV). Throws lucerna::Error on bad values.
 void apply_display(const DisplayOptions& display, const Scene& scene, RenderSettings& settings);
 Tonemap parse_tonemap(const std::string& text);
-Camera choose_camera(const Scene& scene, const std::string& camera_option);
+float parse_exposure(const std::string& text);  // "-1.5" -> -1.5 EV; throws lucerna::Error on anything else
+// The camera option's ("" = the scene's own, else auto-framed), framed for an image of `aspect` (width / height).
+Camera choose_camera(const Scene& scene, const std::string& camera_option, float aspect);
 
 // "1280x720" -> {1280, 720}; throws lucerna::Error on anything else.
 std::pair<int, int> parse_size(const std::string& text);

@@ -23,5 +23,7 @@ struct Image {
 
 // Writes a PNG (throws lucerna::Error naming the path on failure).
 void write_png(const std::string& path, const Image& image);
+// Writes a baseline JPEG of quality 1..100 (alpha is dropped; throws lucerna::Error naming the path on failure).
+void write_jpg(const std::string& path, const Image& image, int quality = 95);
 
 }  // namespace lucerna

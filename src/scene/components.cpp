@@ -1,5 +1,6 @@
 #include "scene/components.hpp"
 
+#include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
 
 namespace lucerna {
@@ -8,8 +9,19 @@ glm::mat4 Transform::matrix() const {
     return glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(rotation) * glm::scale(glm::mat4(1.0f), scale);
 }
 
+glm::vec3 Camera::view_up() const {
+    const glm::vec3 forward = target - eye;
+    const float forward_length = glm::length(forward), up_length = glm::length(up);
+    if (!(forward_length > 0.0f)) return up;  // no direction at all: nothing to pick (scene files refuse it)
+    const glm::vec3 f = forward / forward_length;
+    if (up_length > 0.0f && glm::length(glm::cross(f, up / up_length)) > 1e-3f) return up;
+    // Parallel: glm::lookAt would normalize a zero cross product into NaNs (a black picture).
+    if (std::abs(f.y) > 0.5f) return glm::vec3(0.0f, 0.0f, f.y > 0.0f ? 1.0f : -1.0f);
+    return glm::vec3(0.0f, 1.0f, 0.0f);
+}
+
 glm::mat4 Camera::view() const {
-    return glm::lookAt(eye, target, up);
+    return glm::lookAt(eye, target, view_up());
 }
 
 glm::mat4 Camera::projection(float aspect) const {

@@ -50,6 +50,9 @@ struct Camera {
 
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;
+    // `up`, or, when it is parallel to the view direction (a camera looking straight down or up) or zero, a
+    // perpendicular one: the top of the picture towards -Z looking down, +Z looking up (as if pitched from -Z).
+    glm::vec3 view_up() const;
 };
 
 }  // namespace lucerna

@@ -50,13 +50,33 @@ std::size_t Scene::point_light_count() const {
         std::count_if(lights.begin(), lights.end(), [](const Light& l) { return l.type == Light::Type::Point; }));
 }
 
-Camera frame_bounds(const Bounds& bounds, float fov_y_degrees) {
+Camera frame_bounds(const Bounds& bounds, float fov_y_degrees, float aspect) {
     Camera camera;
     camera.fov_y_degrees = fov_y_degrees;
     const float radius = std::max(bounds.radius(), 1e-3f);
-    const float distance = radius / std::sin(glm::radians(fov_y_degrees) * 0.5f);
+    const float half_fov_y = glm::radians(fov_y_degrees) * 0.5f;
+    // The bounding sphere inside the vertical field of view.
+    float distance = radius / std::sin(half_fov_y);
     const glm::vec3 direction = glm::normalize(glm::vec3(0.35f, 0.3f, 1.0f));
     camera.target = bounds.center();
+    if (aspect > 0.0f) {
+        // The horizontal field of view: every corner of the box inside 95% of it (a corner at `across` from the view
+        // axis and `towards` the camera needs (distance - towards) * 0.95 tan(half_fov_x) >= |across|), or the
+        // sphere inside all of it, whichever is nearer. At any aspect >= 1 the sphere already fits the (wider)
+        // horizontal field at the vertical distance, so landscape framing is exactly what it was.
+        const float half_fov_x = std::atan(std::tan(half_fov_y) * aspect);
+        const float tan_half_x = std::tan(half_fov_x) * 0.95f;
+        const glm::vec3 right = glm::normalize(glm::cross(-direction, glm::vec3(0.0f, 1.0f, 0.0f)));
+        float box_distance = 0.0f;
+        for (int i = 0; i < 8; ++i) {
+            const glm::vec3 corner((i & 1) ? bounds.max.x : bounds.min.x, (i & 2) ? bounds.max.y : bounds.min.y,
+                                   (i & 4) ? bounds.max.z : bounds.min.z);
+            const glm::vec3 offset = corner - camera.target;
+            box_distance =
+                std::max(box_distance, glm::dot(offset, direction) + std::abs(glm::dot(offset, right)) / tan_half_x);
+        }
+        distance = std::max(distance, std::min(box_distance, radius / std::sin(half_fov_x)));
+    }
     camera.eye = camera.target + direction * distance;
     camera.near_plane = std::max(distance - radius * 1.5f, distance * 0.01f);
     camera.far_plane = distance + radius * 2.0f;
@@ -74,8 +94,8 @@ glm::vec3 parse_vec3(const std::string& text, const std::string& whole) {
 }
 }  // namespace
 
-Camera parse_camera(const std::string& text, const Bounds& bounds) {
-    if (text.empty() || text == "auto") return frame_bounds(bounds);
+Camera parse_camera(const std::string& text, const Bounds& bounds, float aspect) {
+    if (text.empty() || text == "auto") return frame_bounds(bounds, 45.0f, aspect);
     auto colon = text.find(':');
     if (colon == std::string::npos) throw Error("--camera '" + text + "': expected auto or EYE:TARGET as x,y,z:x,y,z");
     Camera camera;

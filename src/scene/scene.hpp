@@ -47,11 +47,15 @@ struct Scene {
     }
 };
 
-// A camera that frames `bounds` from the front, slightly above and to the right.
-Camera frame_bounds(const Bounds& bounds, float fov_y_degrees = 45.0f);
+// A camera that frames `bounds` from the front, slightly above and to the right: the bounding sphere fits the
+// vertical field of view and, for an image of `aspect` (width / height; 0: unknown), every corner of the box fits
+// the horizontal one too (the camera moves back only where the horizontal field is the narrower constraint, so
+// landscape pictures keep the vertical framing).
+Camera frame_bounds(const Bounds& bounds, float fov_y_degrees = 45.0f, float aspect = 0.0f);
 
-// Parses "x,y,z:x,y,z" (eye:target). Throws lucerna::Error on a malformed value.
-Camera parse_camera(const std::string& text, const Bounds& bounds);
+// Parses "auto" (frame_bounds for `aspect`) or "x,y,z:x,y,z" (eye:target). Throws lucerna::Error on a malformed
+// value or an eye equal to the target.
+Camera parse_camera(const std::string& text, const Bounds& bounds, float aspect = 0.0f);
 
 // Adds `count` point lights placed from `seed` inside the (slightly enlarged) bounds, with random hues and radii
 // derived from the bounds' size, so any scene gets a deterministic, reproducible light set.

@@ -303,6 +303,14 @@ Scene parse_json_scene(const std::string& text, const std::filesystem::path& pat
         if (c.contains("target")) scene.camera.target = r.vec3(c["target"], "camera.target");
         if (c.contains("up")) scene.camera.up = r.vec3(c["up"], "camera.up");
         if (c.contains("fov")) scene.camera.fov_y_degrees = r.number(c["fov"], "camera.fov");
+        // Cameras that cannot give a picture: no direction, no up, or a field of view a projection cannot have.
+        if (glm::length(scene.camera.eye - scene.camera.target) < 1e-6f)
+            r.fail(c.contains("target") ? "camera.target" : "camera.eye",
+                   c.contains("target") ? "equals camera.eye (the camera has no view direction)"
+                                        : "equals the framed target, the bounds' centre (no view direction)");
+        if (glm::length(scene.camera.up) < 1e-6f) r.fail("camera.up", "must not be zero");
+        if (!(scene.camera.fov_y_degrees >= 1.0f && scene.camera.fov_y_degrees <= 179.0f))
+            r.fail("camera.fov", "expected a vertical field of view in degrees from 1 to 179");
         const Bounds b = scene.bounds();
         const float reach = glm::length(scene.camera.eye - b.center()) + b.radius();
         scene.camera.near_plane = std::max(reach * 1e-3f, 1e-3f);

@@ -151,5 +151,32 @@ TEST_F(SceneFile, ErrorsNameTheFileAndThePlace) {
     EXPECT_NE(m.find("ambient: number out of range"), std::string::npos) << m;
 }
 
+// Cameras that cannot give a picture are refused with the JSON path (they used to render black or garbage).
+TEST_F(SceneFile, ImpossibleCamerasAreErrorsNamingThePlace) {
+    auto message = [this](const std::string& name, const std::string& camera) -> std::string {
+        try {
+            load(name, R"({"objects": [{"mesh": "cube"}], "camera": )" + camera + "}");
+        } catch (const Error& e) {
+            return e.what();
+        }
+        return "no error";
+    };
+    std::string m = message("eye_is_target", R"({"eye": [1, 2, 3], "target": [1, 2, 3]})");
+    EXPECT_NE(m.find("eye_is_target.json: camera.target: equals camera.eye"), std::string::npos) << m;
+    m = message("eye_at_centre", R"({"eye": [0, 0, 0]})");  // the cube's centre, the framed target
+    EXPECT_NE(m.find("camera.eye"), std::string::npos) << m;
+    m = message("fov_zero", R"({"eye": [0, 0, 5], "fov": 0})");
+    EXPECT_NE(m.find("fov_zero.json: camera.fov: expected"), std::string::npos) << m;
+    m = message("fov_200", R"({"eye": [0, 0, 5], "fov": 200})");
+    EXPECT_NE(m.find("camera.fov"), std::string::npos) << m;
+    m = message("fov_negative", R"({"fov": -45})");
+    EXPECT_NE(m.find("camera.fov"), std::string::npos) << m;
+    m = message("up_zero", R"({"eye": [0, 0, 5], "up": [0, 0, 0]})");
+    EXPECT_NE(m.find("camera.up"), std::string::npos) << m;
+    // Straight down with the default up is fine (the view picks another up vector), as are 1 and 179 degrees.
+    EXPECT_EQ(message("down", R"({"eye": [0, 12, 0], "target": [0, 0, 0], "fov": 1})"), "no error");
+    EXPECT_EQ(message("wide", R"({"eye": [0, 0, 5], "fov": 179})"), "no error");
+}
+
 }  // namespace
 }  // namespace lucerna::test

@@ -12,6 +12,7 @@
 #include "app/bench/plot_script.hpp"
 #include "app/bench/report_files.hpp"
 #include "app/bench/report_table.hpp"
+#include "app/cli_checks.hpp"
 #include "app/command.hpp"
 #include "core/diagnostics.hpp"
 
@@ -77,7 +78,7 @@ int run_bench(CLI::App& cmd, bench::BenchOptions options) {
         if (!cmd.count("--frames")) options.frames = bench::QuickDefaults::frames;
         if (!cmd.count("--warmup")) options.warmup = bench::QuickDefaults::warmup;
     }
-    const bench::BenchConfig config = bench::make_config(options);
+    const bench::BenchConfig config = as_usage_error([&] { return bench::make_config(options); });
     bench::check_outputs_writable(options);  // before the run, so a long run never loses its results at the end
     write_outputs(bench::run_benchmark(config, command_line()), options);
     return 0;
@@ -89,7 +90,7 @@ Command add_bench_command(CLI::App& app) {
     auto options = std::make_shared<bench::BenchOptions>();
     auto* cmd = app.add_subcommand("bench", "time forward, multi-pass forward and deferred shading side by side");
     cmd->add_option("scene", options->scene,
-                    "an .obj file, a scene .json, or a built-in scene: demo (default) or hall");
+                    "an .obj, .gltf or .glb file, a scene .json, or a built-in scene: demo (default) or hall");
     cmd->add_option("--lights", options->lights,
                     "point light counts, comma-separated (they replace the scene's; 0: the floor, no point lights)")
         ->delimiter(',')
@@ -97,7 +98,12 @@ Command add_bench_command(CLI::App& app) {
     cmd->add_option("--modes", options->modes, "modes, comma-separated: " + bench::mode_names())
         ->delimiter(',')
         ->capture_default_str();
-    cmd->add_option("--size", options->size, "WIDTHxHEIGHT")->capture_default_str();
+    cmd->add_option("--size", options->size, "WIDTHxHEIGHT")
+        ->capture_default_str()
+        ->check(checked_by("--size", [](const std::string& v) {
+            const auto [w, h] = parse_size(v);
+            check_render_memory("--size", w, h);
+        }));
     cmd->add_option("--frames", options->frames, "timed frames per mode and light count")->capture_default_str();
     cmd->add_option("--warmup", options->warmup, "untimed frames first, per mode and light count")
         ->capture_default_str();
@@ -106,7 +112,8 @@ Command add_bench_command(CLI::App& app) {
     cmd->add_option("--min-frames", options->min_frames, "frames measured per mode at least, with --max-seconds")
         ->capture_default_str();
     cmd->add_option("--seed", options->seed, "seed for the light positions and colours")->capture_default_str();
-    cmd->add_option("--camera", options->camera, "auto (frame the bounds) or EYE:TARGET as x,y,z:x,y,z");
+    cmd->add_option("--camera", options->camera, "auto (frame the bounds) or EYE:TARGET as x,y,z:x,y,z")
+        ->check(checked_by("--camera", [](const std::string& v) { parse_camera(v, Bounds{}); }));
     add_display_options(cmd, options->display);
     cmd->add_option("--light-radius", options->light_radius,
                     "every light's radius as a multiple of the scene's bounding-sphere radius")

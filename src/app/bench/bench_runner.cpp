@@ -105,7 +105,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     // The benchmark's lights replace the scene's point lights, so "N lights" is exactly N; directional lights stay.
     std::erase_if(scene.lights, [](const Light& l) { return l.type == Light::Type::Point; });
     const std::vector<Light> base_lights = scene.lights;
-    const Camera camera = choose_camera(scene, config.camera);
+    const Camera camera = choose_camera(scene, config.camera, float(config.width) / float(config.height));
     apply_display(config.display, scene, g_display);
     const Bounds bounds = scene.bounds();
 

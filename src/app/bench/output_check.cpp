@@ -1,11 +1,9 @@
 #include "app/bench/output_check.hpp"
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 
 #include "app/bench/plot_script.hpp"
+#include "app/cli_checks.hpp"
 #include "core/error.hpp"
 
 namespace lucerna::bench {
@@ -15,23 +13,9 @@ namespace {
 namespace fs = std::filesystem;
 
 // Opens the file for appending (which neither truncates nor changes an existing one); a file created only for
-// this test is removed again.
+// this test is removed again (app/cli_checks.cpp, shared with `render -o`).
 void check_file(const std::string& option, const std::string& path) {
-    if (path.empty()) return;
-    std::error_code ec;
-    if (fs::is_directory(path, ec)) throw Error(path, 0, option + ": is a folder, expected a file name");
-    const bool existed = fs::exists(path, ec);
-    {
-        std::ofstream out(path, std::ios::binary | std::ios::app);
-        if (!out) {
-            const fs::path parent = fs::path(path).parent_path();
-            const std::string why = !parent.empty() && !fs::is_directory(parent, ec)
-                                        ? "the folder " + parent.string() + " does not exist"
-                                        : std::string(std::strerror(errno));
-            throw Error(path, 0, option + ": cannot write (" + why + ")");
-        }
-    }
-    if (!existed) fs::remove(path, ec);
+    check_file_writable(option, path);
 }
 
 void check_folder(const std::string& option, const std::string& path) {

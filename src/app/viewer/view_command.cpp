@@ -4,6 +4,7 @@
 #include <tuple>
 #include <vector>
 
+#include "app/cli_checks.hpp"
 #include "app/command.hpp"
 #include "app/scene_setup.hpp"
 #include "app/viewer/viewer_app.hpp"
@@ -25,15 +26,17 @@ struct ViewCommandOptions {
 };
 
 int run_view(ViewCommandOptions& options) {
-    std::tie(options.viewer.width, options.viewer.height) = parse_size(options.size);
     viewer::ViewerState state;
-    state.settings.mode = parse_mode(options.mode);
-    state.settings.culling = parse_culling(options.mode);
-    state.settings.view = parse_view(options.view);
-    state.display = options.display;
-    parse_tonemap(options.display.tonemap.empty() ? "none" : options.display.tonemap);  // fail before a window opens
-    state.show_ui = options.viewer.frames == 0 || options.show_ui;  // scripted runs draw the bare scene by default
-    for (const auto& set : options.sets) viewer::apply_setting(state, set);
+    as_usage_error([&] {  // fail before a window opens
+        std::tie(options.viewer.width, options.viewer.height) = parse_size(options.size);
+        state.settings.mode = parse_mode(options.mode);
+        state.settings.culling = parse_culling(options.mode);
+        state.settings.view = parse_view(options.view);
+        state.display = options.display;
+        parse_tonemap(options.display.tonemap.empty() ? "none" : options.display.tonemap);
+        state.show_ui = options.viewer.frames == 0 || options.show_ui;  // scripted runs draw the bare scene
+        for (const auto& set : options.sets) viewer::apply_setting(state, set);
+    });
     viewer::ViewerApp app(options.viewer, state);
     return app.run();
 }
@@ -46,10 +49,17 @@ Command add_view_command(CLI::App& app) {
     auto* cmd = app.add_subcommand("view", "open a window on a scene (GLFW + Dear ImGui); see docs/viewer.md");
     add_scene_options(cmd, v.scene);
     add_display_options(cmd, options->display);
-    cmd->add_option("--size", options->size, "window size WIDTHxHEIGHT")->capture_default_str();
-    cmd->add_option("--mode", options->mode, "forward, deferred, or scene (each mesh's render_mode)")
-        ->capture_default_str();
-    cmd->add_option("--view", options->view, kViewNames)->capture_default_str();
+    cmd->add_option("--size", options->size, "window size WIDTHxHEIGHT")
+        ->capture_default_str()
+        ->check(checked_by("--size", [](const std::string& text) { parse_size(text); }));
+    cmd->add_option("--mode", options->mode,
+                    "forward, deferred, tiled-forward, clustered-forward, tiled-deferred, clustered-deferred, or "
+                    "scene (each mesh's render_mode; scene-tiled, scene-clustered with culled lights)")
+        ->capture_default_str()
+        ->check(checked_by("--mode", [](const std::string& text) { parse_mode(text); }));
+    cmd->add_option("--view", options->view, kViewNames)
+        ->capture_default_str()
+        ->check(checked_by("--view", [](const std::string& text) { parse_view(text); }));
     cmd->add_option("--set", options->sets,
                     "key=value, repeatable: normal_maps|specular_maps|diffuse_maps=on|off, mode=..., view=..., "
                     "tangents=derivative|vertex|material, normal_factor=F, vsync=on|off, ui=on|off, "

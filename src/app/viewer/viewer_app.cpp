@@ -48,8 +48,11 @@ ViewerApp::ViewerApp(const ViewerOptions& options, const ViewerState& state)
 }
 
 void ViewerApp::install_scene(Scene scene, const std::string& source, const std::string& camera_option) {
-    const Camera home = choose_camera(scene, camera_option);  // may throw: nothing has changed yet
-    apply_display(state_.display, scene, state_.settings);    // glTF scenes: khronos-neutral unless told
+    const auto [width, height] = window_.framebuffer_size();
+    const Camera home =
+        choose_camera(scene, camera_option,
+                      height > 0 ? float(width) / float(height) : 0.0f);  // may throw: nothing has changed yet
+    apply_display(state_.display, scene, state_.settings);                // glTF scenes: khronos-neutral unless told
     // The file's light culling for its per-mesh modes (the "light culling" combo can change it afterwards).
     if (state_.settings.mode == ModeOverride::Scene && !scene.light_culling.empty())
         state_.settings.culling = parse_culling("scene-" + scene.light_culling);

@@ -1,0 +1,100 @@
+#include "app/cli_checks.hpp"
+
+#include <epoxy/gl.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+namespace lucerna {
+
+namespace fs = std::filesystem;
+
+CLI::Validator checked_by(const std::string& option, std::function<void(const std::string&)> parse) {
+    return CLI::Validator(
+        [option, parse = std::move(parse)](std::string& value) -> std::string {
+            try {
+                parse(value);
+                return {};
+            } catch (const Error& e) {
+                std::string message = e.what();
+                if (message.rfind(option + " ", 0) == 0) message.erase(0, option.size() + 1);
+                return message;
+            }
+        },
+        "");
+}
+
+void check_file_writable(const std::string& option, const std::string& path) {
+    if (path.empty()) return;
+    std::error_code ec;
+    if (fs::is_directory(path, ec)) throw Error(path, 0, option + ": is a folder, expected a file name");
+    const bool existed = fs::exists(path, ec);
+    {
+        std::ofstream out(path, std::ios::binary | std::ios::app);
+        if (!out) {
+            const fs::path parent = fs::path(path).parent_path();
+            const std::string why = !parent.empty() && !fs::is_directory(parent, ec)
+                                        ? "the folder " + parent.string() + " does not exist"
+                                        : std::string(std::strerror(errno));
+            throw Error(path, 0, option + ": cannot write (" + why + ")");
+        }
+    }
+    if (!existed) fs::remove(path, ec);
+}
+
+ImageFileType image_file_type(const std::string& option, const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (ext == ".png") return ImageFileType::Png;
+    if (ext == ".jpg" || ext == ".jpeg") return ImageFileType::Jpeg;
+    throw UsageError(option + " '" + path + "': expected a .png, .jpg or .jpeg file name");
+}
+
+std::uint64_t render_memory_estimate(int width, int height) {
+    return std::uint64_t(std::max(width, 0)) * std::uint64_t(std::max(height, 0)) * kRenderBytesPerPixel;
+}
+
+std::string format_bytes(std::uint64_t bytes) {
+    char text[32];
+    if (bytes >= 1000000000ull)
+        std::snprintf(text, sizeof text, "%.1f GB", double(bytes) / 1e9);
+    else
+        std::snprintf(text, sizeof text, "%.0f MB", std::ceil(double(bytes) / 1e6));
+    return text;
+}
+
+void check_render_memory(const std::string& option, int width, int height) {
+    const std::uint64_t bytes = render_memory_estimate(width, height);
+    if (bytes <= kMaxRenderBytes) return;
+    const int side = int(std::sqrt(double(kMaxRenderBytes / kRenderBytesPerPixel)));
+    throw UsageError(option + " " + std::to_string(width) + "x" + std::to_string(height) + ": about " +
+                     format_bytes(bytes) + " for one frame (" + std::to_string(kRenderBytesPerPixel) +
+                     " B per pixel: targets, G-buffer, read-back), more than the limit of " +
+                     format_bytes(kMaxRenderBytes) + " (e.g. at most " + std::to_string(side) + "x" +
+                     std::to_string(side) + ", or 7680x4320)");
+}
+
+void check_render_size_against_driver(const std::string& option, int width, int height) {
+    GLint texture = 0, renderbuffer = 0, fb_width = 0, fb_height = 0, viewport[2] = {0, 0};
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
+    glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &fb_width);
+    glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, &fb_height);
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
+    const auto limit = [](GLint a, GLint b) { return a > 0 && b > 0 ? std::min(a, b) : std::max(a, b); };
+    const GLint max_width = limit(limit(texture, renderbuffer), limit(fb_width, viewport[0]));
+    const GLint max_height = limit(limit(texture, renderbuffer), limit(fb_height, viewport[1]));
+    if ((max_width > 0 && width > max_width) || (max_height > 0 && height > max_height))
+        throw UsageError(option + " " + std::to_string(width) + "x" + std::to_string(height) +
+                         ": beyond this driver's limits of " + std::to_string(max_width) + "x" +
+                         std::to_string(max_height) + " (GL_MAX_TEXTURE_SIZE " + std::to_string(texture) +
+                         ", GL_MAX_RENDERBUFFER_SIZE " + std::to_string(renderbuffer) + ")");
+}
+
+}  // namespace lucerna
