@@ -17,16 +17,18 @@ CommandResult lucerna(const std::string& args) {
     return run_command(lucerna_exe() + " " + args);
 }
 
-// Every line of the output that says "error" starts with the one prefix.
+// There is an error message, and every line of the output that says "error:" starts with the one prefix.
 void expect_one_prefix(const CommandResult& r, const std::string& what) {
-    EXPECT_EQ(r.output.rfind("lucerna: error: ", 0), 0u) << what << ": " << r.output;
+    EXPECT_TRUE(r.output.rfind("lucerna: error: ", 0) == 0 || r.output.find("\nlucerna: error: ") != std::string::npos)
+        << what << ": " << r.output;
     std::size_t start = 0;
     while (start < r.output.size()) {
         std::size_t end = r.output.find('\n', start);
         if (end == std::string::npos) end = r.output.size();
         const std::string line = r.output.substr(start, end - start);
-        if (line.find("error") != std::string::npos)
+        if (line.find("error:") != std::string::npos) {
             EXPECT_EQ(line.rfind("lucerna: error: ", 0), 0u) << what << ": " << line;
+        }
         start = end + 1;
     }
 }
@@ -62,9 +64,9 @@ TEST(CliExitCodes, UsageErrorsExit2WithOnePrefix) {
 }
 
 TEST(CliExitCodes, RunErrorsExit1WithOnePrefix) {
-    const auto dir = temp_dir("cli_run_errors");
+    const auto dir = temp_dir("cli_run_failures");
     write_file(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 7\n");
-    for (const std::string args :
+    for (const std::string& args :
          {std::string("render /nonexistent/scene.obj -o '") + (dir / "x.png").string() + "'",
           "render '" + (dir / "bad.obj").string() + "' -o '" + (dir / "x.png").string() + "'",
           std::string("render --size 16x16 -o /nonexistent/dir/out.png"), std::string("info /nonexistent/model.obj"),

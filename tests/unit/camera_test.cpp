@@ -78,7 +78,8 @@ TEST(Camera, AutoFramingFitsBothFieldsOfViewAtAnyAspect) {
             const glm::vec2 extent = extent_on_screen(camera, b, aspect);
             EXPECT_LE(extent.x, 1.0f) << "aspect " << aspect << ": cut off at the sides";
             EXPECT_LE(extent.y, 1.0f) << "aspect " << aspect << ": cut off at the top or bottom";
-            EXPECT_GT(std::max(extent.x, extent.y), 0.3f) << "aspect " << aspect << ": too small";
+            // (The bounding sphere fills the height: a long low wall at 4:1 fills only a quarter of it.)
+            EXPECT_GT(std::max(extent.x, extent.y), 0.2f) << "aspect " << aspect << ": too small";
             if (aspect >= 1.0f) {
                 // Landscape pictures keep today's framing (the vertical field binds): golden images are unchanged.
                 const Camera vertical = frame_bounds(b);

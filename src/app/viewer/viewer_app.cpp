@@ -75,7 +75,7 @@ void ViewerApp::open_scene(const std::string& path) {
         status_.info = "opened " + (path.empty() ? std::string("the demo scene") : path);
     } catch (const std::exception& e) {
         status_.error = "could not open " + path + ": " + e.what() + " (kept the previous scene)";
-        std::fprintf(stderr, "lucerna: %s\n", status_.error.c_str());
+        std::fprintf(stderr, "lucerna: error: %s\n", status_.error.c_str());
     }
 }
 
@@ -248,7 +248,7 @@ int ViewerApp::run() {
     }
     gl::finish();
     if (options_.frames > 0 && drawn < options_.frames) {
-        std::fprintf(stderr, "lucerna: the window closed after %d of %d frames\n", drawn, options_.frames);
+        std::fprintf(stderr, "lucerna: error: the window closed after %d of %d frames\n", drawn, options_.frames);
         failed_ = true;
     }
     if (options_.frames > 0 && !options_.quiet) {
@@ -258,7 +258,7 @@ int ViewerApp::run() {
                     gl::renderer_string().c_str());
     }
     if (options_.debug_gl && gl::debug_error_count() > 0) {
-        std::fprintf(stderr, "lucerna: %d GL errors (last: %s)\n", gl::debug_error_count(),
+        std::fprintf(stderr, "lucerna: error: %d GL errors (last: %s)\n", gl::debug_error_count(),
                      gl::last_debug_error().c_str());
         return 1;
     }
