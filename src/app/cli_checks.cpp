@@ -1,7 +1,5 @@
 #include "app/cli_checks.hpp"
 
-#include <epoxy/gl.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
@@ -80,21 +78,14 @@ void check_render_memory(const std::string& option, int width, int height) {
                      std::to_string(side) + ", or 7680x4320)");
 }
 
-void check_render_size_against_driver(const std::string& option, int width, int height) {
-    GLint texture = 0, renderbuffer = 0, fb_width = 0, fb_height = 0, viewport[2] = {0, 0};
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &texture);
-    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &renderbuffer);
-    glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &fb_width);
-    glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, &fb_height);
-    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, viewport);
-    const auto limit = [](GLint a, GLint b) { return a > 0 && b > 0 ? std::min(a, b) : std::max(a, b); };
-    const GLint max_width = limit(limit(texture, renderbuffer), limit(fb_width, viewport[0]));
-    const GLint max_height = limit(limit(texture, renderbuffer), limit(fb_height, viewport[1]));
-    if ((max_width > 0 && width > max_width) || (max_height > 0 && height > max_height))
+void check_render_size_against_driver(const std::string& option, int width, int height,
+                                      const gl::TargetLimits& limits) {
+    if ((limits.max_width > 0 && width > limits.max_width) || (limits.max_height > 0 && height > limits.max_height))
         throw UsageError(option + " " + std::to_string(width) + "x" + std::to_string(height) +
-                         ": beyond this driver's limits of " + std::to_string(max_width) + "x" +
-                         std::to_string(max_height) + " (GL_MAX_TEXTURE_SIZE " + std::to_string(texture) +
-                         ", GL_MAX_RENDERBUFFER_SIZE " + std::to_string(renderbuffer) + ")");
+                         ": beyond this driver's limits of " + std::to_string(limits.max_width) + "x" +
+                         std::to_string(limits.max_height) + " (GL_MAX_TEXTURE_SIZE " +
+                         std::to_string(limits.texture_size) + ", GL_MAX_RENDERBUFFER_SIZE " +
+                         std::to_string(limits.renderbuffer_size) + ")");
 }
 
 }  // namespace lucerna

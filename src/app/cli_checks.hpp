@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "core/error.hpp"
+#include "gl/limits.hpp"
 
 namespace lucerna {
 
@@ -55,8 +56,8 @@ std::uint64_t render_memory_estimate(int width, int height);
 std::string format_bytes(std::uint64_t bytes);  // "1.6 GB", "310 MB"
 // Throws UsageError when the estimate is above kMaxRenderBytes (the message gives the estimate and the limit).
 void check_render_memory(const std::string& option, int width, int height);
-// With a current GL context: throws UsageError when a side is beyond the driver's texture, renderbuffer, viewport
-// or framebuffer limits.
-void check_render_size_against_driver(const std::string& option, int width, int height);
+// Throws UsageError when a side is beyond the driver's texture, renderbuffer, viewport or framebuffer limits
+// (gl::target_limits() of the current context).
+void check_render_size_against_driver(const std::string& option, int width, int height, const gl::TargetLimits& limits);
 
 }  // namespace lucerna

@@ -76,7 +76,7 @@ int run_render(const RenderCommandOptions& options) {
     const bool debug = true;  // debug builds always report GL errors
 #endif
     gl::HeadlessContext context({.debug = debug, .echo_debug = debug});
-    check_render_size_against_driver("--size", width, height);
+    check_render_size_against_driver("--size", width, height, gl::target_limits());
     progress.stage("loading the scene");
     AssetCache assets;
     if (options.tangents == "mikktspace") assets.obj_options.tangent_method = VertexTangents::MikkTSpace;
