@@ -12,6 +12,7 @@ while read -r name args; do
   case "$name" in ''|'#'*) continue ;; esac
   if [ $# -gt 0 ] && [[ " $* " != *" $name "* ]]; then continue; fi
   a=${args//nanosuit/$assets/nanosuit/nanosuit.obj}
+  a=${a//assets:/$assets/}
   # shellcheck disable=SC2086
   "$exe" render -q -o "tests/golden/$name.png" $a
   echo "update_golden: tests/golden/$name.png"

@@ -12,7 +12,7 @@
 namespace lucerna::test {
 
 bool GoldenCase::needs_assets() const {
-    return !arguments.empty() && arguments[0] == "nanosuit";
+    return !arguments.empty() && (arguments[0] == "nanosuit" || arguments[0].starts_with("assets:"));
 }
 
 std::filesystem::path golden_dir() {
@@ -38,7 +38,10 @@ void check_golden(const GoldenCase& c) {
     const auto out = temp_dir("golden_" + c.name) / (c.name + ".png");
     std::string command = lucerna_exe() + " render -q -o '" + out.string() + "'";
     for (const std::string& a : c.arguments)
-        command += " '" + (a == "nanosuit" ? (assets_or_empty() / "nanosuit/nanosuit.obj").string() : a) + "'";
+        command += " '" + (a == "nanosuit"              ? (assets_or_empty() / "nanosuit/nanosuit.obj").string()
+                           : a.starts_with("assets:") ? (assets_or_empty() / a.substr(7)).string()
+                                                      : a) +
+                   "'";
     const CommandResult r = run_command(command);
     ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.output;
     Diagnostics diagnostics;

@@ -9,7 +9,8 @@ namespace lucerna::test {
 
 struct GoldenCase {
     std::string name;
-    std::vector<std::string> arguments;  // "nanosuit" stands for the shared Nanosuit OBJ
+    // "nanosuit" stands for the shared Nanosuit OBJ, "assets:PATH" for PATH in the shared assets folder.
+    std::vector<std::string> arguments;
     bool needs_assets() const;
 };
 

@@ -1,5 +1,5 @@
 // The Stats overlay: FPS, CPU frame time, GPU time per pass (timer queries, a few frames old so they never
-// stall), draw calls, triangles, and a graph of recent frame times.
+// stall), draw calls, triangles, the frame plan's passes, and a graph of recent frame times.
 #include <imgui.h>
 
 #include <algorithm>
@@ -24,6 +24,13 @@ void draw_stats_panel(UiContext& ui) {
     ImGui::Text("%d draw calls, %zu triangles", s.draw_calls, s.triangles);
     ImGui::Text("%d material, %d program changes", s.material_changes, s.program_changes);
     ImGui::Text("%dx%d", ui.renderer.width(), ui.renderer.height());
+    // The passes this frame ran (render/frame_plan.hpp), as `lucerna render --print-plan` prints them in full.
+    const FramePlan& plan = ui.renderer.last_plan();
+    if (ImGui::CollapsingHeader("frame plan")) {
+        const std::vector<std::string> steps = plan_summary(plan);
+        for (std::size_t i = 0; i < steps.size(); ++i) ImGui::Text("%zu. %s", i + 1, steps[i].c_str());
+        if (steps.empty()) ImGui::TextUnformatted("(nothing to draw)");
+    }
     const float* data = h.frame_ms_data();
     const float top = std::max(1.0f, *std::max_element(data, data + FrameHistory::kSize)) * 1.1f;
     char overlay[32];
