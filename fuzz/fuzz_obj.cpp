@@ -2,6 +2,7 @@
 // (a crash, a sanitizer report, another exception escaping) is a bug. Each input is also parsed in up to 5 chunks
 // (in turn: threads cost too much per input under ASan; one input in 16 uses 2 threads), which must give exactly the
 // one-chunk result (mesh and messages), and strictly, which must fail exactly when the forgiving load has a warning.
+// One input in 16 is repeated past 256 KiB (see below).
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -44,7 +45,15 @@ std::string outcome(const std::string& text, const std::filesystem::path& base, 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     // mtllib statements resolve against the fixtures, so seeds like cube.obj also exercise their MTL files.
     static const std::filesystem::path base = lucerna::assets_dir() / "obj_fixtures";
-    const std::string text(reinterpret_cast<const char*>(data), size);
+    std::string text(reinterpret_cast<const char*>(data), size);
+    // Inputs stay under -max_len (64 KiB), but texts of 256 KiB and more take another path (the parser samples them to
+    // reserve its arrays): one input in 16, chosen by its last byte, is repeated past that size. Its first byte stays
+    // the text's first byte (a text starting with '\n' made the sampler read the byte before it).
+    if (size > 0 && data[size - 1] % 16 == 3) {
+        constexpr std::size_t kSampled = std::size_t(256) << 10;
+        text.reserve((kSampled / size + 1) * size);
+        while (text.size() < kSampled) text.append(reinterpret_cast<const char*>(data), size);
+    }
     lucerna::ObjLoadOptions serial;
     serial.threads = 1;
     lucerna::ObjLoadOptions chunked;

@@ -108,7 +108,8 @@ private:
             while (p < end && *p != '\n') ++p;  // to the next line start
             const char* from = p;
             for (; p < end; ++p) {
-                if (p[-1] != '\n') continue;
+                // The first sample may start at a '\n' that is the text's first byte: nothing before it to read.
+                if (p == text || p[-1] != '\n') continue;
                 if (p[0] == 'v') {
                     v += p[1] == ' ';
                     vt += p[1] == 't';
