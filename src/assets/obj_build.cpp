@@ -167,7 +167,9 @@ public:
                 const std::size_t n = f.corner_end - begin;
                 begin = f.corner_end;
                 if (f.material == kDropped) continue;
-                const bool flat = g_.smoothing_statements && f.group == 0;
+                // OBJ's rule (Blender's and three.js's too): a face outside every smoothing group (no `s` before
+                // it, or `s off` / `s 0`) is flat; faces of one group are smoothed across their shared positions.
+                const bool flat = f.group == 0;
                 bool any_without_normal = false;
                 for (std::size_t k = 0; k < n; ++k) any_without_normal |= corners[k].vn == kNoIndex;
                 glm::vec3 face_normal(0.0f);
@@ -220,7 +222,7 @@ public:
                                        (fallbacks_.count > 1 ? " (first one here)" : ""));
         bool smooth = false;
         for (std::uint8_t s : normal_state_) smooth |= s == kNormalSmooth;
-        if (smooth) compute_normals(mesh_, normal_state_);
+        if (smooth) smooth_normals();
     }
 
     bool uses_default_material() const { return !slot_set_.empty() && slot_set_[0] != kNone; }
@@ -229,6 +231,49 @@ private:
     glm::vec3 position(std::int32_t v) const {
         const float* p = &g_.positions[3 * std::size_t(v)];
         return {p[0], p[1], p[2]};
+    }
+
+    // Area-weighted normals for the vertices left smooth, shared by every vertex of one position and one smoothing
+    // group whatever its uv (a uv seam is no crease): each vertex sums its triangles' normals in index order, then
+    // the sums of one position's vertices of one group are joined along that position's chain (head_, key.next), in
+    // chain order. Vertices of one position in different groups keep their own sums: the groups meet at a crease.
+    void smooth_normals() {
+        const std::size_t n = mesh_.vertices.size();
+        const ZeroedArray<glm::vec3> sum(n);
+        for (std::size_t t = 0; t + 2 < mesh_.indices.size(); t += 3) {
+            const std::uint32_t i0 = mesh_.indices[t], i1 = mesh_.indices[t + 1], i2 = mesh_.indices[t + 2];
+            if ((normal_state_[i0] | normal_state_[i1] | normal_state_[i2]) != kNormalSmooth) continue;
+            const glm::vec3& p0 = mesh_.vertices[i0].position;
+            // The cross product's length is twice the area: summing it weights each face by its area.
+            const glm::vec3 face = glm::cross(mesh_.vertices[i1].position - p0, mesh_.vertices[i2].position - p0);
+            if (!std::isfinite(face.x + face.y + face.z)) continue;
+            sum[i0] += face;
+            sum[i1] += face;
+            sum[i2] += face;
+        }
+        const auto next = [&](std::uint32_t v) { return key_of(mesh_.vertices[v]).next; };
+        for (std::size_t p = 0; p < positions_; ++p) {
+            for (std::uint32_t v = head_[p]; v != kNone; v = next(v)) {
+                if (normal_state_[v] != kNormalSmooth) continue;
+                const std::uint32_t group = key_of(mesh_.vertices[v]).group;
+                glm::vec3 total = sum[v];
+                bool shared = false;
+                for (std::uint32_t w = next(v); w != kNone; w = next(w))
+                    if (normal_state_[w] == kNormalSmooth && key_of(mesh_.vertices[w]).group == group) {
+                        total += sum[w];
+                        shared = true;
+                    }
+                const glm::vec3 normal = usable(total) ? glm::normalize(total) : glm::vec3(0.0f, 0.0f, 1.0f);
+                mesh_.vertices[v].normal = normal;
+                normal_state_[v] = kNormalDone;
+                if (!shared) continue;
+                for (std::uint32_t w = next(v); w != kNone; w = next(w))
+                    if (normal_state_[w] == kNormalSmooth && key_of(mesh_.vertices[w]).group == group) {
+                        mesh_.vertices[w].normal = normal;
+                        normal_state_[w] = kNormalDone;
+                    }
+            }
+        }
     }
 
     static glm::vec3 newell(const glm::vec3* p, std::size_t n) {

@@ -2,7 +2,8 @@
 // Turns merged OBJ geometry into one indexed vertex array: faces checked against the element counts (bad vertex
 // index: face dropped; bad vt / vn index: no uv / computed normal), triangulated, their corners de-duplicated on
 // (v, vt, vn) and the smoothing state, triangles grouped by material in order of first use, normals computed where
-// the file has none, then tangents and bounds.
+// the file has none (flat outside smoothing groups, smooth within a group across shared positions), then tangents and
+// bounds.
 #include <map>
 #include <string>
 #include <vector>

@@ -38,7 +38,7 @@ TEST(InfoCommand, JsonDescribesMaterialsSetsAndWarnings) {
     ASSERT_EQ(run_info(obj.string(), true, out, err), 0) << err.str();
     const auto j = nlohmann::json::parse(out.str());
     EXPECT_EQ(j["triangles"], 3);
-    EXPECT_EQ(j["vertices"], 4);
+    EXPECT_EQ(j["vertices"], 7);  // no `s`: flat, so the quad (+z) and the reversed triangle (-z) share no vertex
     EXPECT_EQ(j["has_uvs"], true);
     EXPECT_EQ(j["has_normals"], false);
     EXPECT_EQ(j["bounds"]["max"], nlohmann::json::array({1.0, 1.0, 0.0}));

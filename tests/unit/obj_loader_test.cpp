@@ -60,7 +60,7 @@ MeshData warned(const std::string& text, int line, const std::string& message) {
 }
 
 TEST(ObjLoader, SmoothCubeSharesItsEightPositions) {
-    const MeshData mesh = load(std::string(kCubePositions) + kCubeFaces);
+    const MeshData mesh = load(std::string(kCubePositions) + "s 1\n" + kCubeFaces);
     EXPECT_EQ(mesh.triangle_count(), 12u);
     EXPECT_EQ(mesh.vertices.size(), 8u);
     EXPECT_FALSE(mesh.has_normals);
@@ -88,6 +88,70 @@ TEST(ObjLoader, FlatCubeWithSmoothingOffHasFourVerticesPerSide) {
         const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
         const glm::vec3 face = glm::normalize(glm::cross(b.position - a.position, c.position - a.position));
         for (const Vertex* v : {&a, &b, &c}) EXPECT_NEAR(glm::dot(v->normal, face), 1.0f, 1e-6f);
+    }
+}
+
+// Every corner's normal equals its triangle's face normal.
+void expect_flat(const MeshData& mesh) {
+    for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
+        const Vertex& a = mesh.vertices[mesh.indices[t]];
+        const Vertex& b = mesh.vertices[mesh.indices[t + 1]];
+        const Vertex& c = mesh.vertices[mesh.indices[t + 2]];
+        const glm::vec3 face = glm::normalize(glm::cross(b.position - a.position, c.position - a.position));
+        for (const Vertex* v : {&a, &b, &c}) EXPECT_NEAR(glm::dot(v->normal, face), 1.0f, 1e-6f);
+    }
+}
+
+// OBJ's smoothing groups decide computed normals, as Blender and three.js show them: no `s` at all (assimp's
+// OBJ/box.obj) or `s off` is flat, one group is smooth across shared positions, two groups meet at a crease.
+TEST(ObjLoader, CubeNormalsFollowSmoothingGroups) {
+    const std::string cube = std::string(kCubePositions);
+    for (const std::string& flat_text :
+         {cube + kCubeFaces, cube + "s off\n" + kCubeFaces, cube + "s 0\n" + kCubeFaces}) {
+        const MeshData flat = load(flat_text);
+        EXPECT_EQ(flat.vertices.size(), 24u) << flat_text;
+        expect_flat(flat);
+    }
+
+    const MeshData one = load(cube + "s 1\n" + kCubeFaces);
+    EXPECT_EQ(one.vertices.size(), 8u);
+    for (const Vertex& v : one.vertices)
+        EXPECT_GT(glm::dot(v.normal, glm::normalize(v.position - glm::vec3(0.5f))), 0.9f);
+
+    // The z = 0 and z = 1 sides (the first two faces) in group 2, the four others in group 1: each position has
+    // one vertex per group; the group 2 ones point along z only, the group 1 ones lie in the xy plane, halfway.
+    const char* sides = "f 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+    const MeshData two = load(cube + "s 2\nf 1 4 3 2\nf 5 6 7 8\ns 1\n" + sides);
+    EXPECT_EQ(two.vertices.size(), 16u);
+    for (const Vertex& v : two.vertices) {
+        const glm::vec3 outward = v.position - glm::vec3(0.5f);
+        if (std::fabs(v.normal.z) > 0.5f) {
+            EXPECT_NEAR(v.normal.z, outward.z > 0 ? 1.0f : -1.0f, 1e-6f);
+            EXPECT_EQ(v.normal.x, 0.0f);
+            EXPECT_EQ(v.normal.y, 0.0f);
+        } else {
+            EXPECT_EQ(v.normal.z, 0.0f);
+            EXPECT_GT(glm::dot(v.normal, glm::normalize(glm::vec3(outward.x, outward.y, 0.0f))), 0.9f);
+        }
+    }
+}
+
+// In one group a uv seam is no crease: the corners of one position share one normal whatever their uvs.
+TEST(ObjLoader, SmoothingGroupIsSmoothAcrossUvSeams) {
+    const std::string faces =
+        "f 1/1 4/2 3/3 2/4\nf 5/1 6/2 7/3 8/4\nf 1/1 2/2 6/3 5/4\n"
+        "f 2/1 3/2 7/3 6/4\nf 3/1 4/2 8/3 7/4\nf 4/1 1/2 5/3 8/4\n";
+    const std::string uvs = "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n";
+    const MeshData seams = load(std::string(kCubePositions) + uvs + "s 1\n" + faces);
+    const MeshData shared = load(std::string(kCubePositions) + "s 1\n" + kCubeFaces);
+    ASSERT_EQ(shared.vertices.size(), 8u);
+    EXPECT_GT(seams.vertices.size(), 8u);  // split by the uvs
+    for (const Vertex& v : seams.vertices) {
+        const Vertex* same = nullptr;
+        for (const Vertex& w : shared.vertices)
+            if (w.position == v.position) same = &w;
+        ASSERT_TRUE(same);
+        EXPECT_NEAR(glm::dot(v.normal, same->normal), 1.0f, 1e-6f) << v.position.x << v.position.y << v.position.z;
     }
 }
 
