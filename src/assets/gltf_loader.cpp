@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "assets/gltf_internal.hpp"
+#include "assets/gltf_schema.hpp"
 #include "assets/image_io.hpp"
 #include "assets/tinygltf_config.hpp"
 #include "core/error.hpp"
@@ -149,6 +150,9 @@ GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& nam
                                 const std::filesystem::path& base_dir, const GltfLoadOptions& options) {
     if (bytes.size() > std::size_t(std::numeric_limits<unsigned int>::max()))
         throw Error(name, 0, "file too large: glTF files are limited to 4 GiB");
+    // Required extensions and schema types first: tinygltf would fail later with a less telling message (a Draco
+    // file's accessors have no bufferView) or read a value of the wrong type as absent.
+    const std::vector<std::string> schema = gltf::check_schema(gltf::json_text(bytes), name, kSupported);
     tinygltf::TinyGLTF loader;
     loader.SetImageLoader(&keep_image_bytes, nullptr);
     tinygltf::Model model;
@@ -165,11 +169,20 @@ GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& nam
     } catch (const std::exception& e) {
         throw Error(name, 0, std::string("cannot parse glTF: ") + e.what());
     }
-    if (!ok)
-        throw Error(name, 0, "cannot parse glTF: " + (err.empty() ? std::string("unknown error") : trim_lines(err)));
+    if (!ok) {
+        // tinygltf refuses some values of the wrong type itself (a `samplers` element that is no object): what the
+        // schema check found follows its message.
+        std::string found;
+        for (std::size_t i = 0; i < schema.size() && i < 4; ++i) found += (i ? "; " : "") + schema[i];
+        if (schema.size() > 4) found += "; " + std::to_string(schema.size() - 4) + " more";
+        throw Error(name, 0,
+                    "cannot parse glTF: " + (err.empty() ? std::string("unknown error") : trim_lines(err)) +
+                        (found.empty() ? "" : " (schema: " + found + ")"));
+    }
 
     GltfModel out;
     out.source = name;
+    for (const std::string& problem : schema) out.diagnostics.warn(name, 0, problem);
     std::istringstream warnings(warn);
     for (std::string line; std::getline(warnings, line);)
         if (!line.empty()) out.diagnostics.warn(name, 0, "tinygltf: " + line);
@@ -181,6 +194,13 @@ GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& nam
     gltf::read_materials(context);
     gltf::read_meshes(context);
     gltf::read_nodes_cameras_lights(context);
+    if (!schema.empty()) {
+        // A schema violation that leaves nothing to draw (the only mesh's `primitives` not an array) is an error,
+        // not a black picture.
+        std::size_t triangles = 0;
+        for (const GltfMesh& mesh : out.meshes) triangles += mesh.data.triangle_count();
+        if (triangles == 0) throw Error(name, 0, schema.front() + " (nothing left to draw)");
+    }
     return out;
 }
 

@@ -274,6 +274,21 @@ TEST(GltfLoader, ExtensionsRequiredAndUsed) {
                  "/extensionsRequired/1: required extension KHR_draco_mesh_compression is not supported");
 }
 
+// Draco files have accessors without a bufferView (the data is in the extension): the required extension is what to
+// report, not tinygltf's "accessor[0] invalid bufferView" (assimp's draco/2CylinderEngine.gltf).
+TEST(GltfLoader, RequiredExtensionIsReportedBeforeWhatItExplains) {
+    GltfWriter w = test::two_primitive_quad();
+    nlohmann::json& primitive = w.doc()["meshes"][0]["primitives"][0];
+    const int indices = primitive["indices"].get<int>();
+    w.doc()["accessors"][std::size_t(indices)].erase("bufferView");
+    primitive["extensions"]["KHR_draco_mesh_compression"] = {{"bufferView", 0}, {"attributes", {{"POSITION", 0}}}};
+    w.doc()["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+    w.doc()["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+    expect_error(w.gltf_embedded(),
+                 "/extensionsRequired/0: required extension KHR_draco_mesh_compression is not supported");
+    expect_error(w.glb(), "/extensionsRequired/0: required extension KHR_draco_mesh_compression is not supported");
+}
+
 TEST(GltfLoader, LightsAndCameras) {
     GltfWriter w = test::node_hierarchy();
     w.doc()["extensionsUsed"] = {"KHR_lights_punctual"};
@@ -416,6 +431,50 @@ TEST(GltfLoaderBadInput, BadReferencesWarn) {
     EXPECT_TRUE(m.diagnostics.contains("/meshes/0/primitives/1/material: material 5 does not exist"))
         << dump_warnings(m);
     EXPECT_FALSE(m.materials[0].normal_map);
+}
+
+// Values of the wrong JSON type (assimp's glTF2/wrongTypes files) are warnings with their JSON path, not silently
+// absent; a violation that leaves nothing to draw is an error.
+TEST(GltfLoaderBadInput, WrongTypesWarnWithTheirJsonPath) {
+    {  // badArray: `primitives` an object
+        GltfWriter w = test::two_primitive_quad();
+        nlohmann::json& mesh = w.doc()["meshes"][0];
+        mesh["primitives"] = {{"not an array", mesh["primitives"][0]}};
+        expect_error(w.gltf_embedded(),
+                     "/meshes/0/primitives: expected an array, got an object; ignored (nothing left to draw)");
+    }
+    {  // badObject: `pbrMetallicRoughness` an array
+        GltfWriter w = test::two_primitive_quad();
+        w.doc()["materials"][0]["pbrMetallicRoughness"] = {"not an object"};
+        const GltfModel m = load(w.gltf_embedded());
+        EXPECT_TRUE(m.diagnostics.contains("/materials/0/pbrMetallicRoughness: expected an object, got an array"))
+            << dump_warnings(m);
+    }
+    {  // badUint: a texture index of -1, in a .glb too
+        GltfWriter w = test::two_primitive_quad();
+        w.doc()["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["index"] = -1;
+        for (const std::string& bytes : {w.gltf_embedded(), w.glb()}) {
+            const GltfModel m = load(bytes);
+            EXPECT_TRUE(m.diagnostics.contains(
+                "/materials/0/pbrMetallicRoughness/baseColorTexture/index: expected an unsigned integer, got -1"))
+                << dump_warnings(m);
+            EXPECT_FALSE(m.materials[0].diffuse_map);
+        }
+    }
+    {  // the same in other places: an element of the wrong type, a string for a number, a float for an index
+        GltfWriter w = test::two_primitive_quad();
+        w.doc()["meshes"][0]["primitives"][1]["material"] = 1.5;
+        w.doc()["materials"][1]["alphaCutoff"] = "half";
+        w.doc()["nodes"][0]["children"] = {"x"};
+        const GltfModel m = load(w.gltf_embedded());
+        for (const char* message : {"/meshes/0/primitives/1/material: expected an unsigned integer, got 1.5",
+                                    "/materials/1/alphaCutoff: expected a number, got a string",
+                                    "/nodes/0/children/0: expected an unsigned integer, got a string"})
+            EXPECT_TRUE(m.diagnostics.contains(message)) << message << "\n" << dump_warnings(m);
+        // What tinygltf refuses outright is its error, followed by the schema problems.
+        w.doc()["samplers"].push_back(7);
+        expect_error(w.gltf_embedded(), "/samplers/1: expected an object, got 7");
+    }
 }
 
 TEST(GltfLoaderBadInput, MissingFile) {
