@@ -131,6 +131,24 @@ json to_json(const GltfModel& m, const GltfFlattened& flat, const Diagnostics& e
                    {"triangles", triangles},    {"materials", m.materials.size()},
                    {"images", m.images.size()}, {"cameras", m.cameras.size()},
                    {"lights", m.lights.size()}, {"mesh_instances", flat.meshes.size()}};
+    // World-space bounds of every mesh instance (each mesh's box through its instance's matrix).
+    Bounds world;
+    bool any = false;
+    for (const GltfInstance& in : flat.meshes) {
+        if (in.index < 0 || std::size_t(in.index) >= m.meshes.size()) continue;
+        const MeshData& d = m.meshes[std::size_t(in.index)].data;
+        if (d.vertices.empty()) continue;
+        for (int corner = 0; corner < 8; ++corner) {
+            const glm::vec3 local((corner & 1) ? d.bounds.max.x : d.bounds.min.x,
+                                  (corner & 2) ? d.bounds.max.y : d.bounds.min.y,
+                                  (corner & 4) ? d.bounds.max.z : d.bounds.min.z);
+            const glm::vec3 p = glm::vec3(in.world * glm::vec4(local, 1.0f));
+            world.min = any ? glm::min(world.min, p) : p;
+            world.max = any ? glm::max(world.max, p) : p;
+            any = true;
+        }
+    }
+    if (any) j["bounds"] = {{"min", vec(world.min)}, {"max", vec(world.max)}, {"size", vec(world.max - world.min)}};
     j["roots"] = m.roots;
     j["nodes"] = json::array();
     for (std::size_t i = 0; i < m.nodes.size(); ++i) {
@@ -241,6 +259,9 @@ void print_table(const json& j, std::ostream& out) {
     out << j["file"].get<std::string>() << "\n  nodes " << t["nodes"] << ", meshes " << t["meshes"] << ", primitives "
         << t["primitives"] << ", vertices " << t["vertices"] << ", triangles " << t["triangles"] << ", mesh instances "
         << t["mesh_instances"] << "\n";
+    if (j.contains("bounds"))
+        out << "  bounds (world, all instances) min " << vtext(j["bounds"]["min"]) << "  max "
+            << vtext(j["bounds"]["max"]) << "  size " << vtext(j["bounds"]["size"]) << "\n";
     if (!j["extensions_used"].empty()) {
         out << "  extensions used:";
         for (const auto& e : j["extensions_used"]) out << " " << e.get<std::string>();
@@ -263,7 +284,8 @@ void print_table(const json& j, std::ostream& out) {
     out << "\nMeshes (" << j["meshes"].size() << ")\n";
     for (const auto& m : j["meshes"]) {
         out << "  [" << m["index"] << "] " << m["name"].get<std::string>() << ": vertices " << m["vertices"]
-            << ", triangles " << m["triangles"] << "\n    prim  mode            set  first      count      upper      "
+            << ", triangles " << m["triangles"] << ", bounds min " << vtext(m["bounds"]["min"]) << "  max "
+            << vtext(m["bounds"]["max"]) << "\n    prim  mode            set  first      count      upper      "
             << "tangents    material\n";
         for (const auto& p : m["primitives"]) {
             char buf[160];
@@ -287,10 +309,12 @@ void print_table(const json& j, std::ostream& out) {
         out << (m["double_sided"].get<bool>() ? "  double-sided" : "") << "\n";
         for (const auto& [slot, tex] : m["textures"].items()) {
             const json& s = tex["sampler"];
-            out << "      " << slot << ": image " << tex["image"] << " " << tex["name"].get<std::string>() << "  uv"
+            // An unnamed image is called "image N" already: its index is not printed twice.
+            const std::string index = "image " + tex["image"].dump(), name = tex["name"].get<std::string>();
+            out << "      " << slot << ": " << index << (name.empty() || name == index ? "" : " " + name) << "  uv"
                 << tex["texcoord"] << " offset " << vtext(tex["offset"]) << " scale " << vtext(tex["scale"])
-                << " rotation " << num(tex["rotation"]) << "  wrap " << s["wrap_s"].get<std::string>() << "/"
-                << s["wrap_t"].get<std::string>() << " filter " << s["min_filter"].get<std::string>() << "/"
+                << " rotation " << num(tex["rotation"]) << "  wrap s " << s["wrap_s"].get<std::string>() << " t "
+                << s["wrap_t"].get<std::string>() << "  filter min " << s["min_filter"].get<std::string>() << " mag "
                 << s["mag_filter"].get<std::string>() << " mip " << s["mipmap_filter"].get<std::string>()
                 << (tex["loaded"].get<bool>() ? "" : "  NOT LOADED") << "\n";
         }

@@ -60,6 +60,18 @@ struct Reader {
         std::filesystem::path fp(p);
         return (fp.is_absolute() ? fp : dir / fp).lexically_normal().string();
     }
+    // A file the scene loads (obj, gltf): a missing one is an error naming the key, the value as written and the
+    // path it resolved to (relative values resolve against the scene file's folder, not the working directory).
+    std::string existing_file(const json& j, const std::string& where) const {
+        const std::string p = path(j, where);
+        std::error_code ec;
+        if (p.rfind("builtin:", 0) != 0 && !std::filesystem::exists(p, ec)) {
+            const std::filesystem::path resolved = std::filesystem::absolute(p, ec);
+            fail(where, "'" + j.get<std::string>() + "': file not found (looked for " +
+                            (ec ? p : resolved.lexically_normal().string()) + ")");
+        }
+        return p;
+    }
     void check_keys(const json& j, const std::string& where, std::initializer_list<const char*> allowed) const {
         for (const auto& [key, value] : j.items()) {
             bool ok = false;
@@ -128,7 +140,7 @@ SceneObject read_object(const Reader& r, const json& j, const std::string& where
     SceneObject object;
     std::shared_ptr<const MeshData> model;
     if (j.contains("obj")) {
-        const std::string path = r.path(j["obj"], where + ".obj");
+        const std::string path = r.existing_file(j["obj"], where + ".obj");
         ObjLoadOptions options = assets.obj_options;
         if (j.contains("mtl_colors")) {
             const std::string colors = r.string(j["mtl_colors"], where + ".mtl_colors");
@@ -217,7 +229,7 @@ void read_gltf_object(const Reader& r, const json& j, const std::string& where, 
         else if (mode != "forward")
             r.fail(where + ".render_mode", "expected \"forward\" or \"deferred\"");
     }
-    const std::string path = r.path(j["gltf"], where + ".gltf");
+    const std::string path = r.existing_file(j["gltf"], where + ".gltf");
     if (import_gltf(path, assets, scene, options) == 0) r.fail(where + ".gltf", "'" + path + "' has no meshes to draw");
 }
 

@@ -64,5 +64,24 @@ TEST(GltfInfo, TableAndErrors) {
         << err2.str();
 }
 
+// The table shows bounds (per mesh and of all instances), an unnamed image once ("image 0", not "image 0 image 0")
+// and which filter is which.
+TEST(GltfInfo, TableShowsBoundsImagesOnceAndLabelledFilters) {
+    const auto path = write("quad.gltf", test::two_primitive_quad().gltf_embedded());
+    std::ostringstream out, err;
+    ASSERT_EQ(run_info(path.string(), false, out, err), 0) << err.str();
+    const std::string table = out.str();
+    for (const char* text : {"bounds (world, all instances) min 0 0 0  max 1 1 0  size 1 1 0\n",
+                             ", bounds min 0 0 0  max 1 1 0\n", "base_color: image 0  uv0",
+                             "wrap s clamp t mirror  filter min nearest mag nearest mip none", "normal: image 1  uv0"})
+        EXPECT_NE(table.find(text), std::string::npos) << text << "\n" << table;
+    EXPECT_EQ(table.find("image 0 image 0"), std::string::npos) << table;
+
+    std::ostringstream json_out, json_err;
+    ASSERT_EQ(run_info(path.string(), true, json_out, json_err), 0) << json_err.str();
+    const nlohmann::json j = nlohmann::json::parse(json_out.str());
+    EXPECT_EQ(j["bounds"]["max"], nlohmann::json({1.0, 1.0, 0.0})) << j["bounds"];
+}
+
 }  // namespace
 }  // namespace lucerna

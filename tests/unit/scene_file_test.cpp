@@ -1,6 +1,7 @@
 // Scene files parsed without a GL context: transforms, per-set material overrides (by name and by index), render
 // modes per object, built-in meshes and textures, lights and camera, and errors that name the file and the place.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "core/error.hpp"
 #include "scene/demo_scene.hpp"
@@ -135,6 +136,14 @@ TEST_F(SceneFile, ErrorsNameTheFileAndThePlace) {
     EXPECT_NE(m.find("materials.Nope"), std::string::npos) << m;
     m = message("missing_obj", R"({"objects": [{"obj": "missing.obj"}]})");
     EXPECT_NE(m.find("missing.obj"), std::string::npos) << m;
+    // A missing file names the key, the value as written and where it was looked for (the scene's folder).
+    EXPECT_NE(m.find("missing_obj.json: objects[0].obj: 'missing.obj': file not found (looked for /"),
+              std::string::npos)
+        << m;
+    EXPECT_NE(m.find("scene_missing_obj_" + std::to_string(::getpid()) + "/missing.obj)"), std::string::npos) << m;
+    m = message("missing_gltf", R"({"objects": [{"mesh": "cube"}, {"gltf": "sub/nope.glb"}]})");
+    EXPECT_NE(m.find("objects[1].gltf: 'sub/nope.glb': file not found (looked for "), std::string::npos) << m;
+    EXPECT_NE(m.find("/sub/nope.glb)"), std::string::npos) << m;
     m = message("unknown_key", R"({"objects": [{"mesh": "cube", "colour": 1}]})");
     EXPECT_NE(m.find("objects[0].colour"), std::string::npos) << m;
     m = message("bad_json", "{\n\"objects\": [\n}\n");
