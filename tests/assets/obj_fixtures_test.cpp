@@ -37,15 +37,18 @@ Expectation fails(int line, std::string message) {
 
 const std::map<std::string, Expectation>& expectations() {
     static const std::map<std::string, Expectation> table = {
+        // Files without vn and without any `s` are flat (OBJ's smoothing-group rule): their faces share no vertex
+        // unless coplanar with one normal (the cubes: 6 sides x 4 corners; issue-330: a quad and a triangle at an
+        // angle, 4 + 3; issue-295: 14 quads, 56).
         // `f a/b/c` refers to normals, but the file has no vn (issue 10: loads with computed normals; was an error).
         {"catmark_torus_creases0.obj",
          loads({64, 0, {{"default", 64}}, {":62: warning: f: normal index 1 is out of range"}})},
         {"colorspace-issue-184.obj", loads({1, 3, {{"default", 1}}, {"multiplied by a zero colour"}})},
         {"cornell_box.obj", loads({36, 72, {{"white", 30}, {"light", 2}, {"green", 2}, {"red", 2}}, {"triangulated"}})},
         {"cornell_box_multimaterial.obj", loads({36, 72, {{"white", 26}, {"light", 2}, {"green", 6}, {"red", 2}}, {}})},
-        {"cube-vertex-w-component.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
-        {"cube-vertexcol.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
-        {"cube.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
+        {"cube-vertex-w-component.obj", loads({12, 24, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
+        {"cube-vertexcol.obj", loads({12, 24, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
+        {"cube.obj", loads({12, 24, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
         {"invalid-face-definition.obj", fails(0, "every face has fewer than 3 vertices")},
         // No v at all: the faces are dropped for that (the bad relative vt is warned about too).
         {"invalid-relative-texture-index.obj", fails(2, "vertex index 1 is out of range")},
@@ -57,13 +60,13 @@ const std::map<std::string, Expectation>& expectations() {
         {"issue-162-smoothing-group.obj", loads({12, 24, {{"test1", 2}, {"test2", 10}}, {}})},
         {"issue-235-usemtl-then-o.obj", loads({2, 6, {{"None", 1}, {"None1", 1}}, {}})},
         {"issue-244-mtl-searchpaths.obj", loads({2, 6, {{"default", 2}}, {"issue-244.mtl", "usemtl None"}})},
-        {"issue-248-texres-texopt.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
-        {"issue-295-trianguation-failure.obj", loads({28, 44, {{"default", 28}}, {}})},
+        {"issue-248-texres-texopt.obj", loads({12, 24, {{"white", 8}, {"red", 2}, {"green", 2}}, {}})},
+        {"issue-295-trianguation-failure.obj", loads({28, 56, {{"default", 28}}, {}})},
         // tinyobjloader's ear clipping gave up on parts of these collinear-vertex polygons (6 of 14 triangles lost);
         // ours keeps all n - 2 triangles of every face (issue 10).
         {"issue-319-002.obj", loads({14, 20, {{"default", 14}}, {}})},
         {"issue-319-003.obj", loads({8, 10, {{"default", 8}}, {}})},
-        {"issue-330.obj", loads({3, 5, {{"default", 3}}, {}})},
+        {"issue-330.obj", loads({3, 7, {{"default", 3}}, {}})},
         {"issue-356-leading-spaces-newmtl.obj", fails(0, "no faces")},
         {"issue-92.obj", loads({1, 3, {{"default", 1}}, {"multiplied by a zero colour"}})},
         {"issue-95-2.obj", loads({1, 3, {{"default", 1}}, {"'Tf' is not supported"}})},
@@ -79,8 +82,8 @@ const std::map<std::string, Expectation>& expectations() {
         {"norm-texopt.obj", loads({1, 3, {{"default", 1}}, {}})},
         {"pbr-mat-ext.obj", loads({2, 4, {{"pbr", 2}}, {"'Pr' is not supported", "'aniso' is not supported"}})},
         {"points-prim.obj", fails(0, "only lines/points")},
-        {"refl.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {"'refl' is not supported"}})},
-        {"skin-weight.obj", loads({12, 8, {{"white", 8}, {"red", 2}, {"green", 2}}, {"'vw' is not supported"}})},
+        {"refl.obj", loads({12, 24, {{"white", 8}, {"red", 2}, {"green", 2}}, {"'refl' is not supported"}})},
+        {"skin-weight.obj", loads({12, 24, {{"white", 8}, {"red", 2}, {"green", 2}}, {"'vw' is not supported"}})},
         // Its vn lines are commented out but the faces still use them (issue 10: computed normals; was an error).
         {"smoothing-group-two-squares.obj",
          loads({3, 5, {{"default", 3}}, {":21: warning: f: normal index 1 is out of range"}})},
