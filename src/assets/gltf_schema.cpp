@@ -97,17 +97,27 @@ public:
         if (!a) return;
         for (std::size_t i = 0; i < a->size(); ++i) {
             const std::string at = path + "/" + key + "/" + std::to_string(i);
-            if ((*a)[i].is_object())
+            if ((*a)[i].is_object()) {
+                string((*a)[i], "name", at);
+                extensions((*a)[i], at);
                 each((*a)[i], at);
-            else
+            } else
                 bad(at, "an object", (*a)[i]);
         }
+    }
+
+    // `extensions` is an object of objects (one per extension).
+    void extensions(const json& o, const std::string& path) {
+        if (const json* e = object(o, "extensions", path))
+            for (const auto& [name, value] : e->items())
+                if (!value.is_object()) bad(path + "/extensions/" + name, "an object", value);
     }
 
     void texture_info(const json& o, const char* key, const std::string& path) {
         const json* t = object(o, key, path);
         if (!t) return;
         const std::string at = path + "/" + key;
+        extensions(*t, at);
         uint(*t, "index", at);
         uint(*t, "texCoord", at);
         number(*t, "scale", at);
@@ -117,6 +127,7 @@ public:
     void document(const json& doc) {
         const std::string root;
         object(doc, "asset", root);
+        extensions(doc, root);
         uint(doc, "scene", root);
         objects(doc, "accessors", root, [&](const json& a, const std::string& at) {
             uint(a, "bufferView", at);

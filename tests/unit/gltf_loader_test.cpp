@@ -466,10 +466,16 @@ TEST(GltfLoaderBadInput, WrongTypesWarnWithTheirJsonPath) {
         w.doc()["meshes"][0]["primitives"][1]["material"] = 1.5;
         w.doc()["materials"][1]["alphaCutoff"] = "half";
         w.doc()["nodes"][0]["children"] = {"x"};
+        w.doc()["nodes"][0]["name"] = 42;  // badString
+        w.doc()["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"]["extensions"]["KHR_texture_transform"] =
+            "Not an object";  // badExtension
         const GltfModel m = load(w.gltf_embedded());
         for (const char* message : {"/meshes/0/primitives/1/material: expected an unsigned integer, got 1.5",
                                     "/materials/1/alphaCutoff: expected a number, got a string",
-                                    "/nodes/0/children/0: expected an unsigned integer, got a string"})
+                                    "/nodes/0/children/0: expected an unsigned integer, got a string",
+                                    "/nodes/0/name: expected a string, got 42",
+                                    "/materials/0/pbrMetallicRoughness/baseColorTexture/extensions/"
+                                    "KHR_texture_transform: expected an object, got a string"})
             EXPECT_TRUE(m.diagnostics.contains(message)) << message << "\n" << dump_warnings(m);
         // What tinygltf refuses outright is its error, followed by the schema problems.
         w.doc()["samplers"].push_back(7);
