@@ -15,7 +15,7 @@ TEST(Golden, DemoScene) {
         check_golden(c);
         ++checked;
     }
-    EXPECT_GE(checked, 4) << "tests/golden/cases.txt lost its demo cases";
+    EXPECT_GE(checked, 7) << "tests/golden/cases.txt lost its demo cases";
 }
 
 }  // namespace

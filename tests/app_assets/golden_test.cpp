@@ -1,4 +1,5 @@
-// Golden images of the shared Nanosuit (forward, deferred with lights, a debug view); skipped without the shared
+// Golden images of the shared Nanosuit (forward, deferred with lights, a debug view) and of a Khronos glTF test
+// (tone mapped, forward and clustered deferred); skipped without the shared
 // assets.
 #include "support/golden.hpp"
 
@@ -18,7 +19,7 @@ TEST(Golden, Nanosuit) {
         check_golden(c);
         ++checked;
     }
-    EXPECT_GE(checked, 3) << "tests/golden/cases.txt lost its Nanosuit cases";
+    EXPECT_GE(checked, 5) << "tests/golden/cases.txt lost its Nanosuit and glTF cases";
 }
 
 }  // namespace
