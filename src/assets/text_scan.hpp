@@ -1,6 +1,7 @@
 #pragma once
-// Small text helpers shared by the OBJ scan and the MTL parser: a block-buffered line reader whose line endings and
-// numbering match tinyobjloader's (so the lines we report are the lines it parsed), and strict number parsing.
+// Small text helpers: a block-buffered line reader for the MTL parser, whose line endings and numbering match
+// tinyobjloader's (so the lines we report are the lines it parsed), and the trimming, printable-quoting and strict
+// number parsing that the OBJ parser (which scans the mapped file itself, obj_parse.cpp) and the MTL parser share.
 #include <cstddef>
 #include <istream>
 #include <string>

@@ -38,9 +38,10 @@ void check_golden(const GoldenCase& c) {
     const auto out = temp_dir("golden_" + c.name) / (c.name + ".png");
     std::string command = lucerna_exe() + " render -q -o '" + out.string() + "'";
     for (const std::string& a : c.arguments)
-        command += " '" + (a == "nanosuit"              ? (assets_or_empty() / "nanosuit/nanosuit.obj").string()
-                           : a.starts_with("assets:") ? (assets_or_empty() / a.substr(7)).string()
-                                                      : a) +
+        command += " '" +
+                   (a == "nanosuit"            ? (assets_or_empty() / "nanosuit/nanosuit.obj").string()
+                    : a.starts_with("assets:") ? (assets_or_empty() / a.substr(7)).string()
+                                               : a) +
                    "'";
     const CommandResult r = run_command(command);
     ASSERT_EQ(r.exit_code, 0) << command << "\n" << r.output;

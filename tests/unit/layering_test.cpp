@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <regex>
+#include <set>
 #include <string>
 
 namespace {
@@ -38,6 +39,25 @@ TEST(Layering, RawGlCallsOnlyInGlAndRender) {
         for_each_line(folder, [&](const auto& file, int n, const std::string& line) {
             EXPECT_FALSE(std::regex_search(line, call)) << file.string() << ":" << n << ": " << line;
         });
+}
+
+// A relative include ("../gl/...", "./x.hpp") would reach any folder whatever the layer's include roots: every include
+// of ours names its layer folder from the source root, and none climbs out of it.
+TEST(Layering, IncludesNameTheirLayerAndNeverEscapeIt) {
+    const std::regex relative(R"(#\s*include\s*"(\.\.?/|[^"]*/\.\./))");
+    const std::regex ours(R"(#\s*include\s*"([^"/]+)/)");
+    const std::set<std::string> roots{"core", "assets", "scene", "gl", "render", "app", "common"};
+    int includes = 0;
+    for (const char* folder : {"core", "assets", "scene", "gl", "render", "app"})
+        for_each_line(folder, [&](const auto& file, int n, const std::string& line) {
+            EXPECT_FALSE(std::regex_search(line, relative)) << file.string() << ":" << n << ": " << line;
+            std::smatch m;
+            if (std::regex_search(line, m, ours)) {
+                ++includes;
+                EXPECT_TRUE(roots.count(m[1].str())) << file.string() << ":" << n << ": " << line;
+            }
+        });
+    EXPECT_GT(includes, 100);  // the scan saw the project's includes
 }
 
 }  // namespace
