@@ -27,7 +27,13 @@ void main() {
     Surface s = material_surface(v_in.world_position, v_in.normal, v_in.uv, v_in.tangent, gl_FrontFacing);
     vec3 V = view_vector(s.position);
     uint view = u_counts.z;
-    if (view == VIEW_FINAL) {
+    if (view == VIEW_FINAL && (u_materials[u_material].flags.x & MAT_UNLIT) != 0u) {
+#ifdef FORWARD_MULTIPASS
+        o_color = vec4(u_light_index < 0 ? s.albedo : vec3(0.0), s.opacity);  // the light passes add nothing
+#else
+        o_color = vec4(s.albedo, s.opacity);
+#endif
+    } else if (view == VIEW_FINAL) {
 #ifdef FORWARD_MULTIPASS
         vec3 c = u_light_index < 0 ? shade_ambient_directional(s, V)
                                    : shade_point_light(s, u_point_lights[u_light_index], V);

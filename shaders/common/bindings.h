@@ -51,6 +51,7 @@
 #define MAT_EMISSIVE_MAP 512u
 #define MAT_ALPHA_MASK 1024u            // glTF MASK: discard below MaterialGpu::pbr.w
 #define MAT_ALPHA_BLEND 2048u           // glTF BLEND: opacity is base colour alpha (times its texture's)
+#define MAT_UNLIT 4096u                 // the base colour as it is, no lighting (always drawn forward)
 
 // Shading models (Surface::model; the G-buffer keeps one bit for it, docs/gbuffer.md).
 #define MODEL_BLINN_PHONG 0u

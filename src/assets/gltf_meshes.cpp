@@ -106,10 +106,9 @@ public:
         }
         info.material = material_index(p.material, where);
         if (!p.targets.empty()) c_.warn(where + "/targets", "morph targets are not supported; the base shape is used");
-        if (info.mode != TINYGLTF_MODE_TRIANGLES && info.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
-            info.mode != TINYGLTF_MODE_TRIANGLE_FAN) {
+        if (info.mode < TINYGLTF_MODE_POINTS || info.mode > TINYGLTF_MODE_TRIANGLE_FAN) {
             c_.warn(where + "/mode", std::string(mode_name(info.mode)) + " (mode " + std::to_string(info.mode) +
-                                         ") are not supported; primitive skipped");
+                                         ") is not a glTF primitive mode; primitive skipped");
             mesh_.primitives.push_back(std::move(info));
             return;
         }
@@ -146,6 +145,10 @@ public:
         } else {
             stream.resize(n);
             for (std::size_t i = 0; i < n; ++i) stream[i] = std::uint32_t(i);
+        }
+        if (info.mode <= TINYGLTF_MODE_LINE_STRIP) {
+            add_points_or_lines(info, where, stream, positions, normals, uvs, has_uv);
+            return;
         }
         const std::vector<std::uint32_t> tris = triangles(c_, where, info.mode, stream);
         if (tris.empty()) {
@@ -215,6 +218,53 @@ public:
     }
 
 private:
+    // Points and lines (modes 0-3) keep their vertices as they are; strips and loops become pairs. Without normals
+    // they are unlit, as the spec says (their material's base colour, no lighting); with normals, lit as surfaces.
+    void add_points_or_lines(GltfPrimitiveInfo& info, const std::string& where,
+                             const std::vector<std::uint32_t>& stream, const std::vector<float>& positions,
+                             const std::vector<float>& normals, const std::vector<float>& uvs, bool has_uv) {
+        std::vector<std::uint32_t> elements;
+        Primitive primitive = Primitive::Lines;
+        if (info.mode == TINYGLTF_MODE_POINTS) {
+            primitive = Primitive::Points;
+            elements = stream;
+        } else if (info.mode == TINYGLTF_MODE_LINE) {
+            elements.assign(stream.begin(), stream.begin() + std::ptrdiff_t(stream.size() / 2 * 2));
+            if (stream.size() % 2) c_.warn(where, "odd index count for lines; the last index is dropped");
+        } else {  // LINE_STRIP, LINE_LOOP: consecutive pairs, the loop closed back to its first vertex
+            for (std::size_t i = 0; i + 1 < stream.size(); ++i)
+                elements.insert(elements.end(), {stream[i], stream[i + 1]});
+            if (info.mode == TINYGLTF_MODE_LINE_LOOP && stream.size() > 2)
+                elements.insert(elements.end(), {stream.back(), stream.front()});
+        }
+        if (elements.empty()) {
+            c_.warn(where, std::string("no ") + mode_name(info.mode) + "; primitive skipped");
+            mesh_.primitives.push_back(std::move(info));
+            return;
+        }
+        MeshData& d = mesh_.data;
+        const std::size_t n = positions.size() / 3;
+        if (d.vertices.size() + n > std::size_t(UINT32_MAX))
+            throw Error(c_.file, 0, where + ": too many vertices in one mesh");
+        const std::size_t base = d.vertices.size();
+        for (std::size_t i = 0; i < n; ++i) {
+            Vertex v;
+            v.position = {positions[i * 3], positions[i * 3 + 1], positions[i * 3 + 2]};
+            if (info.normals_supplied) {
+                const glm::vec3 nrm(normals[i * 3], normals[i * 3 + 1], normals[i * 3 + 2]);
+                v.normal = glm::length(nrm) > 0.0f ? glm::normalize(nrm) : glm::vec3(0, 0, 1);
+            }
+            if (has_uv) v.uv = {uvs[i * 2], 1.0f - uvs[i * 2 + 1]};
+            d.vertices.push_back(v);
+        }
+        for (std::uint32_t e : elements) d.indices.push_back(std::uint32_t(base + e));
+        any_uvs_ |= has_uv;
+        all_normals_ &= info.normals_supplied;
+        d.close_set(local_material(info.material, !info.normals_supplied), primitive);
+        info.set = int(d.sets.size()) - 1;
+        mesh_.primitives.push_back(std::move(info));
+    }
+
     int material_index(int index, const std::string& where) {
         if (index >= 0 && std::size_t(index) < c_.model.materials.size()) return index;
         if (index >= 0)
@@ -231,11 +281,15 @@ private:
         return int(c_.model.materials.size());
     }
 
-    std::uint32_t local_material(int global) {
+    // The mesh's own copy of material `global` (an unlit one for points and lines without normals).
+    std::uint32_t local_material(int global, bool unlit = false) {
+        const Material& material = c_.out.materials[std::size_t(global)];
+        const bool want = unlit || material.unlit;
         for (std::size_t i = 0; i < mesh_.material_indices.size(); ++i)
-            if (mesh_.material_indices[i] == global) return std::uint32_t(i);
+            if (mesh_.material_indices[i] == global && mesh_.data.materials[i].unlit == want) return std::uint32_t(i);
         mesh_.material_indices.push_back(global);
-        mesh_.data.materials.push_back(c_.out.materials[std::size_t(global)]);
+        mesh_.data.materials.push_back(material);
+        mesh_.data.materials.back().unlit = want;
         return std::uint32_t(mesh_.material_indices.size() - 1);
     }
 

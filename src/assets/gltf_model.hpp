@@ -27,8 +27,8 @@ struct GltfImage {
 
 // How a primitive became a material set (for `info` and tests).
 struct GltfPrimitiveInfo {
-    int mode = 4;          // glTF mode: 4 triangles, 5 strip, 6 fan (0-3 points and lines are skipped)
-    int set = -1;          // index into GltfMesh::data.sets; -1 when skipped
+    int mode = 4;  // glTF mode: 0 points, 1 lines, 2 loop, 3 strip (sets of Primitive::Points/Lines), 4-6 triangles
+    int set = -1;  // index into GltfMesh::data.sets; -1 when skipped
     int material = -1;     // index into GltfModel::materials (the default material's index when absent)
     bool indexed = false;  // had an `indices` accessor
     bool normals_supplied = false;

@@ -92,6 +92,8 @@ struct Material {
     AlphaMode alpha_mode = AlphaMode::Opaque;
     float alpha_cutoff = 0.5f;  // MASK: alpha < cutoff is discarded
     bool double_sided = false;  // glTF doubleSided (OBJ materials: the renderer's culling choice, unchanged)
+    // Shown as its base colour, no lighting (glTF points and lines without normals, as the spec says).
+    bool unlit = false;
     std::optional<TextureMap> metallic_roughness_map;  // B = metallic, G = roughness (linear)
     std::optional<TextureMap> occlusion_map;           // R = occlusion (linear)
     std::optional<TextureMap> emissive_map;            // sRGB

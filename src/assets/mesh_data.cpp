@@ -27,10 +27,10 @@ glm::vec3 any_perpendicular(const glm::vec3& n) {
 
 }  // namespace
 
-void MeshData::close_set(std::uint32_t material) {
+void MeshData::close_set(std::uint32_t material, Primitive primitive) {
     const std::uint32_t first = sets.empty() ? 0 : sets.back().first_index + sets.back().index_count;
     const auto end = std::uint32_t(indices.size());
-    if (end > first) sets.push_back({first, end - first, material});
+    if (end > first) sets.push_back({first, end - first, material, primitive});
 }
 
 void compute_bounds(MeshData& mesh) {

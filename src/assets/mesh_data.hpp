@@ -29,14 +29,19 @@ struct Bounds {
     float radius() const { return glm::length(size()) * 0.5f; }
 };
 
+// What a set's indices describe: triangles (3 per), or glTF's points (1 per) and lines (2 per; strips and loops
+// are turned into pairs on load).
+enum class Primitive : std::uint8_t { Triangles, Lines, Points };
+
 // One index range of a geometry drawn with one material (one draw call).
 struct MaterialSet {
     std::uint32_t first_index = 0;  // into MeshData::indices
-    std::uint32_t index_count = 0;  // a multiple of 3
+    std::uint32_t index_count = 0;  // a multiple of 3 (of 2 for lines)
     std::uint32_t material = 0;     // into MeshData::materials
+    Primitive primitive = Primitive::Triangles;
 
     std::uint32_t first_triangle() const { return first_index / 3; }
-    std::uint32_t triangle_count() const { return index_count / 3; }
+    std::uint32_t triangle_count() const { return primitive == Primitive::Triangles ? index_count / 3 : 0; }
     std::uint32_t upper_limit() const { return (first_index + index_count) / 3; }  // the lecture's material_sets[i]
     bool operator==(const MaterialSet&) const = default;
 };
@@ -53,9 +58,15 @@ struct MeshData {
     Bounds bounds;
     Diagnostics diagnostics;
 
-    std::size_t triangle_count() const { return indices.size() / 3; }
+    // Triangles of the closed sets (points and lines are not counted), or indices / 3 before any set is closed.
+    std::size_t triangle_count() const {
+        if (sets.empty()) return indices.size() / 3;
+        std::size_t n = 0;
+        for (const MaterialSet& s : sets) n += s.triangle_count();
+        return n;
+    }
     // Appends a set for the indices added since the last set ended (nothing when none were added).
-    void close_set(std::uint32_t material);
+    void close_set(std::uint32_t material, Primitive primitive = Primitive::Triangles);
 };
 
 // Recomputes bounds from the vertices.

@@ -25,8 +25,8 @@ void build_draw_lists(const Scene& scene, const SceneResources& resources, const
             const SceneMaterial& material = scene.materials[item.material];
             if (material.transparent())
                 lists.transparent.push_back(item);
-            else if (material.emissive())  // the G-buffer has no room for emission
-                lists.forward_opaque.push_back(item);
+            else if (material.forward_only() || geometry->set(set).primitive != Primitive::Triangles)
+                lists.forward_opaque.push_back(item);  // emission, unlit surfaces, points and lines: forward only
             else
                 (deferred ? lists.deferred_opaque : lists.forward_opaque).push_back(item);
         }

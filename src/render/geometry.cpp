@@ -36,7 +36,10 @@ void Geometry::bind() const {
 
 void Geometry::draw_set(std::size_t set) const {
     const MaterialSet& s = sets_[set];
-    glDrawElements(GL_TRIANGLES, GLsizei(s.index_count), GL_UNSIGNED_INT,
+    const GLenum mode = s.primitive == Primitive::Points  ? GL_POINTS
+                        : s.primitive == Primitive::Lines ? GL_LINES
+                                                          : GL_TRIANGLES;
+    glDrawElements(mode, GLsizei(s.index_count), GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(std::size_t(s.first_index) * sizeof(GLuint)));
 }
 

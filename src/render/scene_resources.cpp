@@ -22,6 +22,7 @@ MaterialGpu pack_metallic_roughness(const SceneMaterial& m, const MaterialToggle
     if (m.maps.emissive) flags |= MAT_EMISSIVE_MAP;
     if (d.alpha_mode == AlphaMode::Mask) flags |= MAT_ALPHA_MASK;
     if (d.alpha_mode == AlphaMode::Blend) flags |= MAT_ALPHA_BLEND;
+    if (d.unlit) flags |= MAT_UNLIT;
     (void)toggles;
     MaterialGpu g{.diffuse_opacity = d.base_color,
                   .specular_shininess = glm::vec4(glm::vec3(0.04f), 1.0f),

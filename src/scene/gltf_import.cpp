@@ -92,15 +92,17 @@ std::size_t import_gltf(const std::filesystem::path& path, AssetCache& assets, S
     const GltfFlattened flat = flatten_nodes(model, scene.diagnostics);
 
     // One scene material per glTF material, shared by every instance of the file in this import.
-    std::map<int, MaterialHandle> handles;
-    auto handle = [&](int index) {
-        if (auto it = handles.find(index); it != handles.end()) return it->second;
-        const Material& material = index >= 0 && std::size_t(index) < model.materials.size()
-                                       ? model.materials[std::size_t(index)]
-                                       : Material{};
+    // Keyed by (index, unlit): points and lines without normals use an unlit copy of their material.
+    std::map<std::pair<int, bool>, MaterialHandle> handles;
+    auto handle = [&](int index, bool unlit) {
+        if (auto it = handles.find({index, unlit}); it != handles.end()) return it->second;
+        Material material = index >= 0 && std::size_t(index) < model.materials.size()
+                                ? model.materials[std::size_t(index)]
+                                : Material{};
+        material.unlit = material.unlit || unlit;
         const MaterialHandle h =
             scene.add_material(make_gltf_material(material, asset->key, assets.images, scene.diagnostics));
-        handles.emplace(index, h);
+        handles.emplace(std::pair{index, unlit}, h);
         return h;
     };
 
@@ -118,7 +120,8 @@ std::size_t import_gltf(const std::filesystem::path& path, AssetCache& assets, S
         for (const MaterialSet& set : data->sets) {
             const int gltf_material =
                 set.material < mesh.material_indices.size() ? mesh.material_indices[set.material] : -1;
-            object.mesh.materials.push_back(handle(gltf_material));
+            const bool unlit = set.material < data->materials.size() && data->materials[set.material].unlit;
+            object.mesh.materials.push_back(handle(gltf_material, unlit));
         }
         scene.objects.push_back(std::move(object));
         ++added;

@@ -35,6 +35,8 @@ struct SceneMaterial {
     }
     // The G-buffer has no room for emission: emissive materials are drawn forward.
     bool emissive() const { return glm::any(glm::greaterThan(desc.emission, glm::vec3(0.0f))); }
+    // Nor for a surface without lighting: unlit materials are drawn forward too.
+    bool forward_only() const { return emissive() || desc.unlit; }
 };
 
 // Resolves the material's maps through `images`. A bump map that turns out to be a height map is reported (file and

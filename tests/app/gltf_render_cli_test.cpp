@@ -118,6 +118,61 @@ TEST(GltfRenderCli, NodeHierarchyLandsWhereItsTransformsPutIt) {
     }
 }
 
+// glTF points and lines (modes 0-3) are drawn, unlit without normals (their base colour exactly, with no tone
+// map), forward in every mode: a red line strip across the middle row, a green line loop around a square and blue
+// points; every mode gives the same picture.
+TEST(GltfRenderCli, PointsAndLinesAreDrawnUnlitInEveryMode) {
+    const auto dir = temp_dir("cli_gltf_lines");
+    GltfWriter w;
+    for (const auto& colour : {std::vector<double>{1, 0, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}})
+        w.add("materials", {{"pbrMetallicRoughness", {{"baseColorFactor", colour}}}});
+    const int strip = w.add_floats({-1, 0, 0, 0, 0, 0, 1, 0, 0}, "VEC3", true);
+    const int square = w.add_floats({-0.5f, 0.5f, 0, 0.5f, 0.5f, 0, 0.5f, 0.9f, 0, -0.5f, 0.9f, 0}, "VEC3", true);
+    const int points = w.add_floats({-0.6f, -0.5f, 0, 0, -0.5f, 0, 0.6f, -0.5f, 0}, "VEC3", true);
+    w.add("meshes", {{"primitives",
+                      {{{"attributes", {{"POSITION", strip}}}, {"mode", 3}, {"material", 0}},
+                       {{"attributes", {{"POSITION", square}}}, {"mode", 2}, {"material", 1}},
+                       {{"attributes", {{"POSITION", points}}}, {"mode", 0}, {"material", 2}}}}});
+    w.add("nodes", {{"mesh", 0}});
+    w.add("scenes", {{"nodes", {0}}});
+    write_file(dir / "lines.gltf", w.gltf_embedded());
+    std::vector<std::vector<unsigned char>> images;
+    for (const char* mode : {"forward", "deferred", "tiled-deferred", "clustered-forward"}) {
+        SCOPED_TRACE(mode);
+        const auto out = dir / (std::string(mode) + ".png");
+        const CommandResult r =
+            run_command(lucerna_exe() + " render '" + (dir / "lines.gltf").string() + "' -o '" + out.string() +
+                        "' -q --size 64x64 --tonemap none --lights 4 --camera 0,0,3:0,0,0 --mode " + mode);
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_EQ(r.output.find("not supported"), std::string::npos) << r.output;
+        int w_ = 0, h = 0, c = 0;
+        unsigned char* data = stbi_load(out.string().c_str(), &w_, &h, &c, 3);
+        ASSERT_TRUE(data && w_ == 64 && h == 64);
+        images.emplace_back(data, data + 64 * 64 * 3);
+        stbi_image_free(data);
+    }
+    auto count = [&](const std::vector<unsigned char>& img, int r, int g, int b) {
+        int n = 0;
+        for (std::size_t i = 0; i < img.size(); i += 3) n += img[i] == r && img[i + 1] == g && img[i + 2] == b;
+        return n;
+    };
+    // Pure colours only where the primitives are: the strip spans the middle row, the loop a square's outline.
+    const auto& f = images[0];
+    EXPECT_GE(count(f, 255, 0, 0), 40) << "the red strip (about 2 / 2.49 of 64 pixels wide)";
+    EXPECT_GE(count(f, 0, 255, 0), 40) << "the green loop";
+    EXPECT_GE(count(f, 0, 0, 255), 3) << "three blue points";
+    int red_rows = 0;
+    for (int y = 0; y < 64; ++y) {
+        int n = 0;
+        for (int x = 0; x < 64; ++x)
+            n += f[std::size_t(y * 64 + x) * 3] == 255 && f[std::size_t(y * 64 + x) * 3 + 1] == 0;
+        red_rows += n > 0;
+    }
+    EXPECT_LE(red_rows, 2) << "the strip is one line, not a band";
+    for (std::size_t i = 1; i < images.size(); ++i)
+        EXPECT_EQ(images[i], images[0]) << "mode " << i << " differs from forward";
+}
+
 TEST(GltfRenderCli, SceneFilePlacesGltfModel) {
     const auto dir = temp_dir("cli_gltf_scene");
     write_bytes(dir / "quad.glb", two_primitive_quad(true).glb());

@@ -30,9 +30,7 @@ protected:
     static GLuint drawing(std::vector<std::string> defines = {}) {
         return renderer().shaders().get({"mesh.vert", "forward.frag", std::move(defines)}).id();
     }
-    static GLuint culling() {
-        return renderer().shaders().get(ProgramKey::compute_program("light_cull.comp")).id();
-    }
+    static GLuint culling() { return renderer().shaders().get(ProgramKey::compute_program("light_cull.comp")).id(); }
 };
 
 TEST_F(BlockLayout, FrameUniforms) {

@@ -192,6 +192,43 @@ TEST(GltfLoader, NodeCycleWarnsAndTerminates) {
     EXPECT_TRUE(d.contains("/nodes/0: reached twice")) << (d.empty() ? "" : d.items()[0].text());
 }
 
+// Points, lines, line loops and line strips (modes 0-3) load as sets of points and line pairs; without normals
+// their material is an unlit copy, with normals it is the material itself.
+TEST(GltfLoader, PointsAndLinesLoadAsPairsAndUnlitWithoutNormals) {
+    GltfWriter w;
+    const std::vector<float> four = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+    const std::vector<float> up = {0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1};
+    w.add("materials", {{"name", "red"}, {"pbrMetallicRoughness", {{"baseColorFactor", {1, 0, 0, 1}}}}});
+    auto prim = [&](int mode, bool normals) {
+        nlohmann::json attributes = {{"POSITION", w.add_floats(four, "VEC3", true)}};
+        if (normals) attributes["NORMAL"] = w.add_floats(up, "VEC3");
+        return nlohmann::json{{"attributes", attributes}, {"mode", mode}, {"material", 0}};
+    };
+    w.add("meshes", {{"primitives", {prim(0, false), prim(1, false), prim(2, false), prim(3, false), prim(1, true)}}});
+    const GltfModel m = load(w.gltf_embedded());
+    EXPECT_TRUE(m.diagnostics.empty()) << dump_warnings(m);
+    const MeshData& d = m.meshes[0].data;
+    ASSERT_EQ(d.sets.size(), 5u);
+    auto elements = [&](std::size_t s) {
+        const MaterialSet& set = d.sets[s];
+        std::vector<std::uint32_t> local;  // indices relative to the primitive's first vertex (4 vertices each)
+        for (std::uint32_t i = 0; i < set.index_count; ++i)
+            local.push_back(d.indices[set.first_index + i] - 4 * std::uint32_t(s));
+        return local;
+    };
+    EXPECT_EQ(d.sets[0].primitive, Primitive::Points);
+    EXPECT_EQ(elements(0), (std::vector<std::uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(d.sets[1].primitive, Primitive::Lines);
+    EXPECT_EQ(elements(1), (std::vector<std::uint32_t>{0, 1, 2, 3}));
+    EXPECT_EQ(d.sets[2].primitive, Primitive::Lines);  // LINE_LOOP: closed back to the first vertex
+    EXPECT_EQ(elements(2), (std::vector<std::uint32_t>{0, 1, 1, 2, 2, 3, 3, 0}));
+    EXPECT_EQ(d.sets[3].primitive, Primitive::Lines);  // LINE_STRIP
+    EXPECT_EQ(elements(3), (std::vector<std::uint32_t>{0, 1, 1, 2, 2, 3}));
+    for (int s = 0; s < 4; ++s) EXPECT_TRUE(d.materials[d.sets[std::size_t(s)].material].unlit) << s;
+    EXPECT_FALSE(d.materials[d.sets[4].material].unlit);  // lines with normals are lit
+    EXPECT_EQ(d.triangle_count(), 0u);
+}
+
 TEST(GltfLoader, StripsFansAndNonIndexedPrimitives) {
     GltfWriter w;
     const std::vector<float> strip = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};  // zig-zag quad
@@ -206,15 +243,17 @@ TEST(GltfLoader, StripsFansAndNonIndexedPrimitives) {
                        {{"attributes", {{"POSITION", w.add_floats(six, "VEC3", true)}}}, {"mode", 1}}}}});
     const GltfModel m = load(w.gltf_embedded());
     const MeshData& d = m.meshes[0].data;
-    ASSERT_EQ(d.sets.size(), 3u);  // the lines primitive is skipped
+    ASSERT_EQ(d.sets.size(), 4u);
     EXPECT_EQ(d.sets[0].index_count, 6u);
     EXPECT_EQ(d.sets[1].index_count, 9u);
     EXPECT_EQ(d.sets[2].index_count, 6u);
-    EXPECT_EQ(m.meshes[0].primitives[3].set, -1);
-    EXPECT_TRUE(m.diagnostics.contains("/meshes/0/primitives/3/mode: lines (mode 1) are not supported"))
-        << dump_warnings(m);
+    EXPECT_EQ(d.sets[3].index_count, 6u);  // six vertices as three lines
+    EXPECT_EQ(d.sets[3].primitive, Primitive::Lines);
+    EXPECT_EQ(d.sets[3].triangle_count(), 0u);
+    EXPECT_EQ(m.meshes[0].primitives[3].set, 3);
+    EXPECT_TRUE(m.diagnostics.empty()) << dump_warnings(m);
     // Every triangle of the strip and the fan faces +Z (winding kept counter-clockwise).
-    for (std::size_t t = 0; t < d.indices.size(); t += 3) {
+    for (std::size_t t = 0; t < d.sets[3].first_index; t += 3) {
         const glm::vec3 a = d.vertices[d.indices[t]].position, b = d.vertices[d.indices[t + 1]].position,
                         c = d.vertices[d.indices[t + 2]].position;
         EXPECT_GT(glm::cross(b - a, c - a).z, 0.0f) << "triangle " << t / 3;
