@@ -6,6 +6,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 cmake --preset release >/dev/null
-cmake --build --preset release -j "$(nproc)"
+# Only what `lucerna render` needs (the executable and its libraries); scripts/test.sh builds the tests, fuzzers and
+# benches.
+cmake --build --preset release -j "$(nproc)" --target lucerna
 if [ $# -eq 0 ]; then set -- -o lucerna.png; fi
 exec ./build/release/src/lucerna render "$@"
