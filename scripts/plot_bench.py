@@ -5,9 +5,10 @@
 
 Several runs are overlaid (llvmpipe vs a GPU, before vs after a change): colour and marker say the mode, the line
 style says the run, and the legend names run and mode. Whiskers span min-max; a hollow marker means that mode's
-image differs from forward's beyond its tolerance. A 0-light row (the floor: no point lights) has no place on a log
-x axis, so it is drawn as a dashed horizontal line in its mode's colour. The legend sits outside the axes so it
-never hides data. `--check` only tests that matplotlib can be imported (exit status 3 when it cannot).
+image differs from the run's reference (forward unless --reference) beyond its tolerance. A 0-light row (the floor:
+no point lights) has no place on a log x axis, so it is drawn as a dashed horizontal line in its mode's colour. The
+legend sits outside the axes so it never hides data. `--check` only tests that matplotlib can be imported (exit
+status 3 when it cannot).
 
 Uses Debian's python3-matplotlib (scripts/setup.sh installs it); run with /usr/bin/python3 where another python3
 comes first on PATH.

@@ -28,6 +28,10 @@ foreach(group unit gl assets gl_assets app app_assets)
   if(group MATCHES "^app")
     add_dependencies(lucerna_${group}_tests lucerna)  # these tests run the executable
   endif()
+  if(group STREQUAL "unit")
+    # The bench's time-left estimate is plain C++ compiled into the executable (not lucerna_lib): test it here.
+    target_sources(lucerna_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/app/bench/run_estimate.cpp)
+  endif()
   gtest_discover_tests(lucerna_${group}_tests
     TEST_PREFIX "${group}."
     PROPERTIES LABELS "${labels}"

@@ -34,7 +34,9 @@ void GpuTimer::end() {
 }
 
 std::vector<std::pair<std::string, double>> GpuTimer::resolve_now() {
-    collect(slots_[std::size_t(frame_ < 0 ? 0 : frame_)], true);
+    Slot& slot = slots_[std::size_t(frame_ < 0 ? 0 : frame_)];
+    if (slot.used == 0) return {};  // this frame timed nothing: results_ still holds an older frame's passes
+    collect(slot, true);
     return results_;
 }
 

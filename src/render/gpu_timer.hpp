@@ -19,7 +19,8 @@ public:
     void end();
     // Latest available milliseconds per pass (from some frames ago), in the order passes first appeared.
     const std::vector<std::pair<std::string, double>>& results() const { return results_; }
-    // Blocks until every query issued so far is done and returns the current frame's times (for benchmarks).
+    // Blocks until every query issued so far is done and returns the current frame's times (for benchmarks): only
+    // the passes this frame timed, none when it timed none.
     std::vector<std::pair<std::string, double>> resolve_now();
 
 private:

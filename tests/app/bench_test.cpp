@@ -301,6 +301,155 @@ TEST(BenchCli, ReplotReproducesTheRun) {
     EXPECT_NE(bad.output.find("not a lucerna bench JSON"), std::string::npos) << bad.output;
 }
 
+// GPU time per pass only for the passes a row's frames ran (the frame plan's steps): deferred-type rows of the demo
+// (no transparent or emissive material) run no forward or transparent pass and show "-" there, in the table; the
+// JSON lists exactly the passes that ran (the issue: "identical forward and transparent columns" in every
+// deferred-type row, from empty passes that were timed anyway).
+TEST(BenchCli, PassTimesOnlyForPassesThatRan) {
+    const auto dir = temp_dir("bench_passes");
+    const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress --size 96x54 --lights 0,16 " +
+                                        "--modes forward,deferred,tiled-deferred,clustered-forward --json '" +
+                                        (dir / "out.json").string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    const std::map<std::pair<std::string, int>, std::vector<std::string>> expected{
+        {{"forward", 0}, {"forward"}},
+        {{"forward", 16}, {"forward"}},
+        {{"deferred", 0}, {"gbuffer", "lights", "compose"}},
+        {{"deferred", 16}, {"gbuffer", "lights", "compose"}},
+        // Without point lights a culled mode runs as its plain form (no culling).
+        {{"tiled-deferred", 0}, {"gbuffer", "lights", "compose"}},
+        {{"tiled-deferred", 16}, {"gbuffer", "light-cull", "compose"}},
+        {{"clustered-forward", 0}, {"forward"}},
+        {{"clustered-forward", 16}, {"light-cull", "forward"}},
+    };
+    const json j = json::parse(read_text(dir / "out.json"));
+    ASSERT_EQ(j.at("results").size(), expected.size());
+    for (const json& row : j.at("results")) {
+        const auto key = std::make_pair(row.at("mode").get<std::string>(), row.at("lights").get<int>());
+        const json& gpu = row.at("gpu_ms");
+        EXPECT_EQ(gpu.at("pass_order").get<std::vector<std::string>>(), expected.at(key)) << row.dump();
+        EXPECT_EQ(gpu.at("passes").size(), expected.at(key).size()) << gpu.at("passes").dump();
+    }
+    // The table: the pass columns after "lights  mode", one row per mode and light count.
+    const std::size_t start = r.output.find("GPU time per pass");
+    ASSERT_NE(start, std::string::npos) << r.output;
+    std::vector<std::string> lines = split(r.output.substr(start), '\n');
+    ASSERT_GT(lines.size(), 3u + expected.size());
+    std::vector<std::string> header;
+    std::stringstream words(lines[1]);
+    for (std::string word; words >> word;) header.push_back(word);
+    for (std::size_t i = 3; i < 3 + expected.size(); ++i) {
+        // Cells are "-" or "median [min-max]": split on two or more spaces.
+        std::vector<std::string> cells;
+        std::string cell;
+        const std::string& line = lines[i];
+        for (std::size_t c = 0; c < line.size(); ++c) {
+            if (line[c] == ' ' && (c + 1 < line.size() && line[c + 1] == ' ')) {
+                if (!cell.empty()) cells.push_back(cell);
+                cell.clear();
+                while (c + 1 < line.size() && line[c + 1] == ' ') ++c;
+            } else {
+                cell += line[c];
+            }
+        }
+        if (!cell.empty()) cells.push_back(cell);
+        ASSERT_EQ(cells.size(), header.size()) << line;
+        const std::vector<std::string>& ran = expected.at({cells[1], std::stoi(cells[0])});
+        for (std::size_t c = 2; c < header.size(); ++c) {
+            const bool did = std::find(ran.begin(), ran.end(), header[c]) != ran.end();
+            EXPECT_EQ(cells[c] == "-", !did) << header[c] << " in: " << line;
+        }
+    }
+}
+
+// --reference MODE: images are checked against that mode's, and forward is not rendered at all when it is not
+// one of --modes (at 16,384 lights the forward reference frame was most of a run). The mode compared with itself
+// is the reference row; the others keep their own tolerance; the header, JSON and CSV name the reference.
+TEST(BenchCli, ReferenceModeReplacesForwardInTheImageCheck) {
+    const auto dir = temp_dir("bench_reference");
+    const CommandResult r =
+        run_command(lucerna_exe() + " bench --quick --no-progress --size 96x54 --lights 0,16 " +
+                    "--modes tiled-deferred,deferred --reference deferred --save-images '" + (dir / "img").string() +
+                    "' --json '" + (dir / "out.json").string() + "' --csv '" + (dir / "out.csv").string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("Reference: deferred"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("image vs deferred"), std::string::npos) << r.output;
+    const json j = json::parse(read_text(dir / "out.json"));
+    EXPECT_EQ(j.at("config").at("reference"), "deferred");
+    ASSERT_EQ(j.at("results").size(), 4u);
+    for (const json& row : j.at("results")) {
+        const bool reference = row.at("mode") == "deferred";
+        EXPECT_EQ(row.at("image").at("reference").get<bool>(), reference) << row.dump();
+        EXPECT_TRUE(row.at("image").at("matches").get<bool>()) << row.at("image").dump();
+        if (reference) {
+            EXPECT_EQ(row.at("image").at("max_diff"), 0);
+        }
+    }
+    // Only the modes asked for were rendered: no forward image at any light count.
+    for (const auto& entry : fs::directory_iterator(dir / "img"))
+        EXPECT_EQ(entry.path().filename().string().find("forward"), std::string::npos) << entry.path();
+    EXPECT_TRUE(fs::exists(dir / "img" / "demo_16_deferred.png"));
+    EXPECT_TRUE(fs::exists(dir / "img" / "demo_16_tiled-deferred.png"));
+    const std::vector<std::string> lines = split(read_text(dir / "out.csv"), '\n');
+    ASSERT_GE(lines.size(), 2u);
+    EXPECT_NE(lines[0].find("image_reference"), std::string::npos) << lines[0];
+    EXPECT_EQ(lines[1].substr(lines[1].rfind(',') + 1), "deferred") << lines[1];
+    // The saved run reads back with its reference.
+    const CommandResult replot = run_command(lucerna_exe() + " bench --replot '" + (dir / "out.json").string() + "'");
+    ASSERT_EQ(replot.exit_code, 0) << replot.output;
+    EXPECT_NE(replot.output.find("image vs deferred"), std::string::npos) << replot.output;
+
+    // Forward checked against another mode takes that mode's tolerance (its own is "identical").
+    const CommandResult with_forward =
+        run_command(lucerna_exe() + " bench --quick --no-progress --size 96x54 --lights 16 " +
+                    "--modes forward,deferred --reference deferred --json '" + (dir / "fwd.json").string() + "'");
+    ASSERT_EQ(with_forward.exit_code, 0) << with_forward.output;
+    for (const json& row : json::parse(read_text(dir / "fwd.json")).at("results"))
+        EXPECT_TRUE(row.at("image").at("matches").get<bool>()) << row.dump();
+
+    const CommandResult bad = run_command(lucerna_exe() + " bench --quick --no-progress --reference nosuch");
+    EXPECT_EQ(bad.exit_code, 2) << bad.output;
+    EXPECT_NE(bad.output.find("--reference: unknown mode 'nosuch'"), std::string::npos) << bad.output;
+    const CommandResult limited = run_command(lucerna_exe() +
+                                              " bench --quick --no-progress --lights 1,2048 --reference "
+                                              "forward-multipass");
+    EXPECT_EQ(limited.exit_code, 2) << limited.output;
+    EXPECT_NE(limited.output.find("runs only up to 1024 lights"), std::string::npos) << limited.output;
+}
+
+// The JSON and CSV are written (complete, atomically) after each light count: a run stopped during its second,
+// slow light count leaves valid files with the first, which --replot reads. (Before, nothing was written.)
+TEST(BenchCli, StoppedRunKeepsTheLightCountsThatFinished) {
+    const auto dir = temp_dir("bench_stopped");
+    const fs::path out = dir / "out.json", csv = dir / "out.csv";
+    // 65,536 lights at 320x180 in forward takes many seconds per frame on llvmpipe: the run is stopped there.
+    const std::string bench = lucerna_exe() +
+                              " bench --no-progress --size 320x180 --lights 1,65536 --modes forward,deferred "
+                              "--frames 20 --warmup 0 --json '" +
+                              out.string() + "' --csv '" + csv.string() + "'";
+    const CommandResult r =
+        run_command("(" + bench + " >/dev/null 2>&1 & pid=$!; i=0; while [ ! -s '" + out.string() +
+                    "' ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i+1)); done; " + "kill $pid; wait $pid; echo killed)");
+    ASSERT_NE(r.output.find("killed"), std::string::npos) << r.output;
+    ASSERT_TRUE(fs::exists(out)) << "no JSON after the first light count";
+    const json j = json::parse(read_text(out));
+    EXPECT_FALSE(j.at("complete").get<bool>());
+    EXPECT_EQ(j.at("config").at("lights"), json::array({1, 65536}));
+    ASSERT_EQ(j.at("light_sets").size(), 1u);
+    ASSERT_EQ(j.at("results").size(), 2u);
+    for (const json& row : j.at("results")) {
+        EXPECT_EQ(row.at("lights"), 1);
+        expect_summary(row.at("frame_ms"), 20, row.at("mode").get<std::string>());
+    }
+    const std::vector<std::string> lines = split(read_text(csv), '\n');
+    EXPECT_EQ(lines.size(), 1u + 2u + 1u) << "header, 2 rows, final newline";
+    for (const auto& entry : fs::directory_iterator(dir))
+        EXPECT_EQ(entry.path().filename().string().find(".tmp"), std::string::npos) << entry.path();
+    const CommandResult replot = run_command(lucerna_exe() + " bench --replot '" + out.string() + "'");
+    ASSERT_EQ(replot.exit_code, 0) << replot.output;
+    EXPECT_NE(replot.output.find("Incomplete"), std::string::npos) << replot.output;
+}
+
 TEST(BenchCli, BadOptionsFailWithAMessage) {
     struct Case {
         const char* args;

@@ -44,11 +44,17 @@ std::string command_line() {
     return out.empty() ? "lucerna bench" : out;
 }
 
+// --json and --csv, each complete (written after every light count and at the end; atomically, so a run stopped
+// at any moment leaves the files of the light counts that finished).
+void write_files(const bench::BenchReport& report, const bench::BenchOptions& options) {
+    if (!options.json.empty()) bench::write_text_file(options.json, bench::to_json(report));
+    if (!options.csv.empty()) bench::write_text_file(options.csv, bench::to_csv(report));
+}
+
 void write_outputs(const bench::BenchReport& report, const bench::BenchOptions& options) {
     std::fputs(bench::format_report(report).c_str(), stdout);
     std::fflush(stdout);
-    if (!options.json.empty()) bench::write_text_file(options.json, bench::to_json(report));
-    if (!options.csv.empty()) bench::write_text_file(options.csv, bench::to_csv(report));
+    write_files(report, options);
     if (options.plot.empty()) return;
     // The plot script reads the JSON: the one just written, else a temporary copy.
     std::string json = options.json;
@@ -80,7 +86,9 @@ int run_bench(CLI::App& cmd, bench::BenchOptions options) {
     }
     const bench::BenchConfig config = as_usage_error([&] { return bench::make_config(options); });
     bench::check_outputs_writable(options);  // before the run, so a long run never loses its results at the end
-    write_outputs(bench::run_benchmark(config, command_line()), options);
+    write_outputs(bench::run_benchmark(config, command_line(),
+                                       [&](const bench::BenchReport& so_far) { write_files(so_far, options); }),
+                  options);
     return 0;
 }
 
@@ -97,6 +105,10 @@ Command add_bench_command(CLI::App& app) {
         ->capture_default_str();
     cmd->add_option("--modes", options->modes, "modes, comma-separated: " + bench::mode_names())
         ->delimiter(',')
+        ->capture_default_str();
+    cmd->add_option("--reference", options->reference,
+                    "check every image against this mode's (one of " + bench::mode_names() +
+                        "); each mode keeps its own tolerance, forward takes the reference's")
         ->capture_default_str();
     cmd->add_option("--size", options->size, "WIDTHxHEIGHT")
         ->capture_default_str()

@@ -10,6 +10,10 @@ const ModeSpec& reference_mode() {
     return forward_mode();
 }
 
+const ImageTolerance& check_tolerance(const ModeSpec& mode, const ModeSpec& reference) {
+    return &mode == &forward_mode() && &reference != &mode ? reference.tolerance : mode.tolerance;
+}
+
 const ModeSpec* find_mode(std::string_view name) {
     const ModeSpec* mode = find_render_mode(name);
     return mode && mode->uniform() ? mode : nullptr;

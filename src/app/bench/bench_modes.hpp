@@ -13,9 +13,13 @@ namespace lucerna::bench {
 using ModeSpec = RenderModeInfo;
 using ImageTolerance = ModeTolerance;
 
-// Every bench mode, in the order they are run and listed. The first is the reference (single-pass forward).
+// Every bench mode, in the order they are run and listed. The first is the default reference (single-pass forward;
+// `--reference MODE` picks another).
 const std::vector<const ModeSpec*>& all_modes();
 const ModeSpec& reference_mode();
+// The tolerance `mode`'s image is checked with against `reference`'s: the mode's own (each bounds the mode's drift
+// from forward), except forward's against another reference, which has none of its own and takes the reference's.
+const ImageTolerance& check_tolerance(const ModeSpec& mode, const ModeSpec& reference);
 // nullptr when there is no such bench mode.
 const ModeSpec* find_mode(std::string_view name);
 // "forward, forward-multipass, deferred, ..."

@@ -50,6 +50,20 @@ BenchConfig make_config(const BenchOptions& options) {
     std::sort(config.modes.begin(), config.modes.end(),
               [](const ModeRun& a, const ModeRun& b) { return a.spec < b.spec; });
 
+    config.reference = find_mode(options.reference);
+    if (!config.reference)
+        throw Error("--reference: unknown mode '" + options.reference + "' (expected " + mode_names() + ")");
+    // The reference renders at every light count, so a light limit would leave the counts above it unchecked.
+    int reference_limit = config.reference->default_max_lights;
+    for (const ModeRun& m : config.modes)
+        if (m.spec == config.reference) reference_limit = m.max_lights;
+    if (config.reference->name == "forward-multipass" && options.max_lights_multipass >= 0)
+        reference_limit = options.max_lights_multipass;
+    if (reference_limit > 0 && config.lights.back() > reference_limit)
+        throw Error("--reference " + config.reference->name + ": it runs only up to " +
+                    std::to_string(reference_limit) + " lights (--max-lights-multipass), below " +
+                    std::to_string(config.lights.back()));
+
     if (!(options.light_radius > 0.0f) || options.light_radius > 100.0f)
         throw Error("--light-radius must be in (0, 100] (a multiple of the scene's bounding-sphere radius)");
     if (options.lights_per_pixel < 0) throw Error("--lights-per-pixel must not be negative");

@@ -17,6 +17,7 @@ struct BenchOptions {
     unsigned seed = 1;
     std::vector<int> lights{0, 1, 16, 64, 256, 1024, 4096};  // 0: the floor (no point lights)
     std::vector<std::string> modes{"forward", "forward-multipass", "deferred"};
+    std::string reference = "forward";  // the mode every image is checked against
     std::string size = "1280x720";
     int frames = 60;
     int warmup = 10;
@@ -54,6 +55,8 @@ struct BenchConfig {
     unsigned seed = 1;
     std::vector<int> lights;  // ascending, unique
     std::vector<ModeRun> modes;
+    // The mode every image is checked against (rendered once per light count, timed only when it is in `modes`).
+    const ModeSpec* reference = &reference_mode();
     int width = 0, height = 0;
     int frames = 0, warmup = 0;
     double max_seconds = 0;

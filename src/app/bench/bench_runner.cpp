@@ -44,7 +44,13 @@ Frame timed_frame(Renderer& renderer, const Scene& scene, const Camera& camera, 
     gl::finish();
     Frame frame;
     frame.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-    frame.passes = renderer.timer().resolve_now();
+    // Only the passes this frame's plan ran get a time: a pass that did not run is "-" in the table and absent from
+    // the JSON and CSV, never a number from another frame or pass.
+    for (auto& [name, ms] : renderer.timer().resolve_now()) {
+        const auto& steps = renderer.last_plan().steps;
+        if (std::any_of(steps.begin(), steps.end(), [&](const PlannedPass& step) { return name == step.name(); }))
+            frame.passes.emplace_back(std::move(name), ms);
+    }
     return frame;
 }
 
@@ -87,7 +93,8 @@ std::string image_name(const std::string& dir, const BenchConfig& config, const 
 
 }  // namespace
 
-BenchReport run_benchmark(const BenchConfig& config, const std::string& command_line) {
+BenchReport run_benchmark(const BenchConfig& config, const std::string& command_line,
+                          const std::function<void(const BenchReport&)>& on_light_count) {
     const auto run_start = Clock::now();
     BenchReport report;
     report.config = config;
@@ -119,7 +126,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     if (!config.save_images.empty()) std::filesystem::create_directories(config.save_images);
 
     // Depth does not depend on the lights: rebuild the visible surface once.
-    const ModeSpec& reference = reference_mode();
+    const ModeSpec& reference = *config.reference;
     renderer.render(scene, camera, settings_for(reference));
     gl::finish();
     report.scene.triangles = renderer.stats().triangles;
@@ -131,11 +138,21 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     if (!positions.empty())
         report.scene.depth_complexity = double(renderer.count_fragments(scene, camera)) / double(positions.size());
 
-    long steps = 0;
-    for (int n : config.lights)
-        for (const ModeRun& m : config.modes)
-            if (m.runs_at(n)) steps += 1 + config.warmup + config.frames;
-    Progress progress(steps, config.progress);
+    RunPlan plan{.counts = {},
+                 .rounds = config.warmup + config.frames,
+                 .min_rounds = config.warmup + config.min_frames,
+                 .max_seconds = config.max_seconds};
+    for (int n : config.lights) {
+        plan.counts.push_back({n, {}});
+        for (std::size_t i = 0; i < config.modes.size(); ++i)
+            if (config.modes[i].runs_at(n)) plan.counts.back().modes.push_back(i);
+    }
+    Progress progress(plan, config.progress);
+    const auto mode_index = [&](const ModeSpec* spec) {
+        std::size_t i = 0;
+        while (i < config.modes.size() && config.modes[i].spec != spec) ++i;
+        return i;
+    };
 
     for (int n : config.lights) {
         const auto count_start = Clock::now();
@@ -164,9 +181,11 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
         set.covered_fraction = double(positions.size()) / (double(config.width) * double(config.height));
         report.light_sets.push_back(set);
 
-        // Validation: one untimed frame per mode (it also compiles the mode's shaders), compared with forward.
+        // Validation: one untimed frame per mode (it also compiles the mode's shaders), compared with the
+        // reference mode's (single-pass forward unless --reference says otherwise).
         renderer.render(scene, camera, settings_for(reference));
         const Image reference_image = renderer.read_color();
+        const FrameStats reference_stats = renderer.stats();
         if (!config.save_images.empty())
             write_png(image_name(config.save_images, config, reference, n), reference_image);
         std::vector<ModeResult> results;
@@ -185,12 +204,14 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 renderer.render(scene, camera, settings_for(*m.spec));
                 image = renderer.read_color();
                 note_light_lists(result.light_lists, renderer.stats());
+            } else {
+                note_light_lists(result.light_lists, reference_stats);
             }
-            result.image = check_image(image, reference_image, m.spec->tolerance);
+            result.image = check_image(image, reference_image, check_tolerance(*m.spec, reference));
             result.image.reference = m.spec == &reference;
             if (!config.save_images.empty() && m.spec != &reference)
                 write_png(image_name(config.save_images, config, *m.spec, n), image);
-            progress.step(what + " (check)");
+            progress.checked(n, mode_index(m.spec), what + " (check)");
             results.push_back(std::move(result));
         }
 
@@ -202,7 +223,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
             const int measured = round - config.warmup;
             if (config.max_seconds > 0 && measured >= config.min_frames &&
                 std::chrono::duration<double>(Clock::now() - count_start).count() > config.max_seconds) {
-                progress.skip(long(config.warmup + config.frames - round) * modes_here);
+                progress.skip(n, long(config.warmup + config.frames - round) * modes_here);
                 break;
             }
             for (ModeResult& result : results) {
@@ -210,15 +231,17 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 const Frame frame = timed_frame(renderer, scene, camera, settings_for(*result.mode));
                 if (round >= config.warmup) record(result, frame);
                 note_light_lists(result.light_lists, renderer.stats());
-                progress.step(std::to_string(n) + " lights, " + result.mode->name +
-                              (round < config.warmup ? " (warm-up)" : ""));
+                progress.framed(
+                    n, mode_index(result.mode),
+                    std::to_string(n) + " lights, " + result.mode->name + (round < config.warmup ? " (warm-up)" : ""));
             }
         }
 
+        // Speed-ups are against single-pass forward whichever mode the images are checked against.
         const ModeResult* forward = nullptr;
         for (ModeResult& result : results) {
             summarize(result);
-            if (result.mode == &reference && !result.skipped) forward = &result;
+            if (result.mode == &forward_mode() && !result.skipped) forward = &result;
         }
         for (ModeResult& result : results) {
             if (result.skipped || !forward || result.frame_ms.median <= 0) continue;
@@ -226,9 +249,13 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
             if (result.image.matches) result.speedup = result.speedup_unchecked;
         }
         for (ModeResult& result : results) report.results.push_back(std::move(result));
+        report.seconds = std::chrono::duration<double>(Clock::now() - run_start).count();
+        report.complete = n == config.lights.back();
+        if (on_light_count) on_light_count(report);
     }
     progress.finish();
     report.seconds = std::chrono::duration<double>(Clock::now() - run_start).count();
+    report.complete = true;
     return report;
 }
 

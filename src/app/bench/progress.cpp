@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 namespace lucerna::bench {
 
@@ -21,12 +22,44 @@ std::string format_duration(double seconds) {
     return text;
 }
 
-Progress::Progress(long total_steps, bool enabled)
-    : total_(std::max(1L, total_steps)),
+namespace {
+long steps_of(const RunPlan& plan) {
+    long steps = 0;
+    for (const RunPlan::Count& count : plan.counts) steps += long(count.modes.size()) * (1 + plan.rounds);
+    return steps;
+}
+}  // namespace
+
+Progress::Progress(RunPlan plan, bool enabled)
+    : estimate_(plan),
+      total_(std::max(1L, steps_of(plan))),
       enabled_(enabled),
       tty_(::isatty(STDERR_FILENO) != 0),
       start_(std::chrono::steady_clock::now()),
-      last_draw_(start_) {}
+      last_draw_(start_),
+      last_step_(start_) {}
+
+double Progress::step_seconds() {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - last_step_).count();
+    last_step_ = now;
+    return seconds;
+}
+
+void Progress::checked(int lights, std::size_t mode, const std::string& what) {
+    estimate_.checked(lights, mode, step_seconds());
+    step(what);
+}
+
+void Progress::framed(int lights, std::size_t mode, const std::string& what) {
+    estimate_.framed(lights, mode, step_seconds());
+    step(what);
+}
+
+void Progress::skip(int lights, long steps) {
+    estimate_.cut(lights);
+    total_ = std::max(std::max(1L, done_), total_ - steps);
+}
 
 Progress::~Progress() {
     finish();
@@ -53,8 +86,8 @@ void Progress::draw(const std::string& what) {
     const int filled = int(fraction * kWidth + 0.5);
     std::string bar(std::size_t(filled), '#');
     bar.resize(kWidth, '-');
-    const std::string eta =
-        done_ > 0 && done_ < total_ ? ", " + format_duration(elapsed / fraction - elapsed) + " left" : "";
+    const std::optional<double> left = estimate_.seconds_left();
+    const std::string eta = left && done_ < total_ ? ", " + format_duration(*left) + " left" : "";
     std::fprintf(stderr, "%s[%s] %3d%% %ld/%ld, %s%s  %s%s", tty_ ? "\r" : "", bar.c_str(), int(fraction * 100.0),
                  done_, total_, format_duration(elapsed).c_str(), eta.c_str(), what.c_str(), tty_ ? "\033[K" : "\n");
     std::fflush(stderr);

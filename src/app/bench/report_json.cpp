@@ -1,4 +1,7 @@
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -36,6 +39,7 @@ std::string to_json(const BenchReport& report) {
     root["tool"] = "lucerna bench";
     root["format_version"] = 1;
     root["command"] = report.command_line;
+    root["complete"] = report.complete;  // false in the files written after each light count during the run
     root["environment"] = {{"gl_renderer", e.gl_renderer}, {"gl_version", e.gl_version},
                            {"gl_platform", e.gl_platform}, {"cpu", e.cpu},
                            {"cpu_threads", e.cpu_threads}, {"lp_num_threads", e.lp_num_threads},
@@ -66,6 +70,7 @@ std::string to_json(const BenchReport& report) {
                       {"light_radius_scale", c.lights_per_pixel > 0 ? json(nullptr) : json(c.light_radius)},
                       {"target_lights_per_pixel", c.lights_per_pixel > 0 ? json(c.lights_per_pixel) : json(nullptr)},
                       {"lights", c.lights},
+                      {"reference", c.reference->name},
                       {"modes", modes}};
     json sets = json::array();
     for (const LightSet& s : report.light_sets)
@@ -120,10 +125,18 @@ std::string to_json(const BenchReport& report) {
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
+    // A temporary file in the same folder, renamed over the old one: a reader (or a run stopped now) sees the old
+    // file or the new one, never half of one.
+    const std::string temporary = path + ".tmp" + std::to_string(::getpid());
+    std::ofstream out(temporary, std::ios::binary);
     out << text;
     out.close();
-    if (!out) throw Error(path, 0, "cannot write (is the folder there and writable?)");
+    std::error_code ec;
+    if (out) std::filesystem::rename(temporary, path, ec);
+    if (!out || ec) {
+        std::filesystem::remove(temporary, ec);
+        throw Error(path, 0, "cannot write (is the folder there and writable?)");
+    }
 }
 
 }  // namespace lucerna::bench

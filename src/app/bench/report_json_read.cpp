@@ -39,6 +39,7 @@ BenchReport report_from_json(const std::string& path) {
         report.environment.date_utc = e.value("date_utc", "");
         report.command_line = j.value("command", "");
         report.seconds = j.value("seconds", 0.0);
+        report.complete = j.value("complete", true);
 
         const auto& c = j.at("config");
         BenchConfig& config = report.config;
@@ -59,6 +60,8 @@ BenchReport report_from_json(const std::string& path) {
             config.light_radius = c.at("light_radius_scale").get<float>();
         if (c.contains("target_lights_per_pixel") && c.at("target_lights_per_pixel").is_number())
             config.lights_per_pixel = c.at("target_lights_per_pixel").get<double>();
+        config.reference = find_mode(c.value("reference", reference_mode().name));
+        if (!config.reference) throw Error(path, 0, "unknown reference mode '" + c.at("reference").dump() + "'");
         for (const auto& m : c.at("modes")) {
             const ModeSpec* spec = find_mode(m.at("name").get<std::string>());
             if (!spec) throw Error(path, 0, "unknown mode '" + m.at("name").get<std::string>() + "'");

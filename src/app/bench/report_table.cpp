@@ -118,13 +118,20 @@ std::string format_header(const BenchReport& report) {
     if (report.scene.depth_complexity > 0)
         out += format("Depth complexity: %.2f fragments per covered pixel (every mesh, no depth test)\n",
                       report.scene.depth_complexity);
+    const std::string& ref = c.reference->name;
+    if (c.reference == &reference_mode())
+        out += "Reference: " + ref + " (every image is checked against single-pass forward's)\n";
+    else
+        out += "Reference: " + ref + " (--reference: every image is checked against " + ref +
+               "'s, with the checked mode's own tolerance; forward's with " + ref + "'s)\n";
+    if (!report.complete) out += "Incomplete: the run was stopped after the light counts below.\n";
     out += "Command: " + report.command_line + "\n";
     return out;
 }
 
 std::string format_table(const BenchReport& report) {
     Table table({"lights", "per px", "mode", "n", "frame ms median [min-max]", "ms over 0 lights",
-                 "GPU ms median [min-max]", "speed-up", "image vs forward"},
+                 "GPU ms median [min-max]", "speed-up", "image vs " + report.config.reference->name},
                 {false, false, true, false, false, false, false, false, true});
     for (const ModeResult& r : report.results) {
         const LightSet& set = report.light_set(r.lights);
@@ -194,15 +201,17 @@ std::string format_report(const BenchReport& report) {
             "Light lists (checked and timed frames; an overflowed cell loops over every light that frame, the "
             "lists grow for the next)\n" +
             lists + "\n";
-    out += "Speed-up: forward's median frame time / the mode's, shown only where the image matches forward.\n";
+    out += "Speed-up: forward's median frame time / the mode's, shown only where the image matches " +
+           report.config.reference->name + "'s.\n";
     if (!report.light_sets.empty() && report.light_sets.front().lights == 0)
         out +=
             "Over 0 lights: the median frame time minus the same mode's floor (0 point lights: geometry, "
             "materials, ambient and directional light), i.e. what the point lights cost.\n";
     out += "Image tolerances (a pixel differs when a channel is off by more than the threshold):\n";
+    const ModeSpec& reference = *report.config.reference;
     for (const ModeRun& m : report.config.modes)
-        if (m.spec != &reference_mode())
-            out += format("  %-18s %s\n", m.spec->name.c_str(), m.spec->tolerance.why.c_str());
+        if (m.spec != &reference)
+            out += format("  %-18s %s\n", m.spec->name.c_str(), check_tolerance(*m.spec, reference).why.c_str());
     for (const ModeRun& m : report.config.modes)
         if (m.max_lights > 0 && report.config.lights.back() > m.max_lights)
             out +=
