@@ -15,7 +15,7 @@ double frame_seconds(std::size_t mode, int lights) {
     return 0.01 + (mode == 0 ? 1e-4 : 3e-4) * lights;
 }
 double check_seconds(std::size_t mode, int lights) {
-    return 2 * frame_seconds(mode, lights) + 0.05;  // the checked frame compiles shaders and compares images
+    return frame_seconds(mode, lights) + 0.05;  // a frame, then the image read back and compared
 }
 
 RunPlan plan(std::vector<int> counts, int rounds) {

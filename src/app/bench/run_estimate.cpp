@@ -61,6 +61,24 @@ std::optional<double> RunEstimate::estimate(const std::map<std::size_t, Samples>
     return sum / n;
 }
 
+std::optional<double> RunEstimate::check_estimate(std::size_t mode, int lights) const {
+    // A checked frame is a frame plus what comes with it (the light set, coverage, read-back, comparison; on the
+    // first frame of a new shader variant, its compilation): that excess is carried over from the last light count
+    // measured, the frame part follows the frames. Extrapolating the checks' own slope would scale a one-off
+    // shader compilation with the light count.
+    const auto it = checks_.find(mode);
+    if (it == checks_.end() || it->second.empty()) return estimate(checks_, mode, lights);
+    const Samples& s = it->second;
+    if (const auto at = s.find(lights); at != s.end()) return at->second.sum / double(at->second.n);
+    auto last = s.lower_bound(lights);
+    if (last != s.begin()) --last;
+    const std::optional<double> frame_then = estimate(frames_, mode, last->first);
+    const std::optional<double> frame_now = estimate(frames_, mode, lights);
+    const double check_then = last->second.sum / double(last->second.n);
+    if (!frame_then || !frame_now) return check_then;
+    return std::max(0.0, check_then - *frame_then) + *frame_now;
+}
+
 std::optional<double> RunEstimate::seconds_left() const {
     double left = 0;
     for (std::size_t i = 0; i < plan_.counts.size(); ++i) {
@@ -69,7 +87,7 @@ std::optional<double> RunEstimate::seconds_left() const {
         if (count.modes.empty()) continue;
         double checks = 0, round = 0;
         for (std::size_t k = 0; k < count.modes.size(); ++k) {
-            const std::optional<double> c = estimate(checks_, count.modes[k], count.lights);
+            const std::optional<double> c = check_estimate(count.modes[k], count.lights);
             const std::optional<double> f = estimate(frames_, count.modes[k], count.lights);
             if (!c || !f) return std::nullopt;
             checks += *c;

@@ -1,9 +1,10 @@
 #pragma once
 // How long a `lucerna bench` run has left, from what it measured: the seconds each step took (a mode's checked
-// frame, and each warm-up or timed frame) per mode and light count. Light counts still to come are extrapolated
-// linearly in the light count from the mode's last two measured counts, never below the last one: the counts
-// grow, and a frame's cost with them, so the old "elapsed / fraction done" ran short (81% done: 3 s said, 16 s
-// left). A --max-seconds limit caps each light count's rounds as the runner does.
+// frame, and each warm-up or timed frame) per mode and light count. Frames at light counts still to come are
+// extrapolated linearly in the light count from the mode's last two measured counts, never below the last one (the
+// counts grow, and a frame's cost with them, so the old "elapsed / fraction done" ran short: 81% done, 3 s said,
+// 16 s left); a checked frame costs such a frame plus the excess its check had at the last count measured. A
+// --max-seconds limit caps each light count's rounds as the runner does.
 #include <cstddef>
 #include <map>
 #include <optional>
@@ -41,6 +42,7 @@ private:
     };
     using Samples = std::map<int, Mean>;  // by light count
     std::optional<double> estimate(const std::map<std::size_t, Samples>& samples, std::size_t mode, int lights) const;
+    std::optional<double> check_estimate(std::size_t mode, int lights) const;
     std::size_t index(int lights) const;
     RunPlan plan_;
     std::map<std::size_t, Samples> checks_, frames_;
