@@ -122,8 +122,13 @@ std::string format_header(const BenchReport& report) {
     if (c.reference == &reference_mode())
         out += "Reference: " + ref + " (every image is checked against single-pass forward's)\n";
     else
-        out += "Reference: " + ref + " (--reference: every image is checked against " + ref +
-               "'s, with the checked mode's own tolerance; forward's with " + ref + "'s)\n";
+        out +=
+            "Reference: " + ref + " (--reference: every image is checked against " + ref +
+            "'s, with the checked mode's own tolerance" +
+            (std::any_of(c.modes.begin(), c.modes.end(), [](const ModeRun& m) { return m.spec == &reference_mode(); })
+                 ? "; forward's with " + ref + "'s"
+                 : std::string()) +
+            ")\n";
     if (!report.complete) out += "Incomplete: the run was stopped after the light counts below.\n";
     out += "Command: " + report.command_line + "\n";
     return out;
