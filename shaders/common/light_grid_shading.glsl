@@ -42,18 +42,13 @@ bool is_light_grid_view(uint view) {
     return view == VIEW_GRID_LIGHTS || view == VIEW_GRID_SLICES;
 }
 
-// Heat map of list lengths (light_count_color: black 0, blue, green, red at 32+) with a legend bar along the bottom
-// 12 pixels (0..32 lights from left to right, a tick every 8), or the cluster slice in alternating hues.
+// Heat map of list lengths (light_count_color: black 0, blue, green, red at 32+; its legend is a pass of its own,
+// grid_legend.frag, over the whole picture), or the cluster slice in alternating hues.
 vec3 light_grid_view_color(uint view, Surface s, vec2 frag_coord) {
     if (view == VIEW_GRID_SLICES) {
         uint slice = light_grid_slice(-(u_view * vec4(s.position, 1.0)).z);
         vec3 hues[4] = vec3[4](vec3(0.9, 0.3, 0.2), vec3(0.2, 0.7, 0.3), vec3(0.2, 0.4, 0.9), vec3(0.9, 0.8, 0.2));
         return srgb_to_linear(hues[slice % 4u] * (0.5 + 0.5 * float(slice) / float(max(u_grid_dims.z, 1u))));
-    }
-    if (frag_coord.y < 12.0) {
-        float t = frag_coord.x * u_grid_viewport.z;
-        if (abs(fract(t * 4.0 + 0.5) - 0.5) * u_grid_viewport.x * 0.25 < 1.0) return vec3(1.0);
-        return srgb_to_linear(light_count_color(uint(t * 32.0 + 0.5)));
     }
     return srgb_to_linear(light_count_color(light_grid_pixel_list(s, frag_coord).count));
 }

@@ -5,6 +5,7 @@
 #include "render/passes/depth_prepass.hpp"
 #include "render/passes/forward_pass.hpp"
 #include "render/passes/gbuffer_pass.hpp"
+#include "render/passes/grid_legend_pass.hpp"
 #include "render/passes/light_cull_pass.hpp"
 #include "render/passes/light_volume_pass.hpp"
 #include "render/passes/multipass_forward_pass.hpp"
@@ -23,6 +24,7 @@ struct FramePasses {
     MultipassForwardPass forward_multipass;
     TransparentPass transparent;
     TonemapPass tonemap;
+    GridLegendPass grid_legend;
     DepthComplexityPass depth_complexity;  // not part of a frame: Renderer::count_fragments plans it alone
 };
 

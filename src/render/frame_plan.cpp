@@ -77,6 +77,8 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     if (f.forward_opaque) add(s.forward_multipass ? passes.forward_multipass.plan(f) : passes.forward.plan(f));
     if (f.transparent) add(passes.transparent.plan(f));
     if (f.hdr) add(passes.tonemap.plan(f));
+    // The heat map's scale, over everything (debug views never tone map).
+    if (f.light_grid && s.view == ViewMode::GridLights) add(passes.grid_legend.plan(f));
     return plan;
 }
 

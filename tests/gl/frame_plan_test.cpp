@@ -84,6 +84,20 @@ TEST_F(FramePlanTest, EveryModeRunsItsPasses) {
     }
 }
 
+// The gridlights view ends with its legend (the heat map's scale over the whole picture), only where there is a grid.
+TEST_F(FramePlanTest, GridLightsViewEndsWithItsLegend) {
+    for (const RenderModeInfo& mode : render_modes()) {
+        SCOPED_TRACE(mode.name);
+        FrameFacts f = facts_for(mode, 0);
+        f.settings.view = ViewMode::GridLights;
+        const std::vector<std::string> steps = names(plan_frame(f, passes()));
+        const bool grid = mode.culling != LightCulling::None;
+        EXPECT_EQ(!steps.empty() && steps.back() == "legend", grid);
+        f.settings.view = ViewMode::Final;
+        for (const std::string& step : names(plan_frame(f, passes()))) EXPECT_NE(step, "legend");
+    }
+}
+
 TEST_F(FramePlanTest, WithoutPointLightsNothingIsCulled) {
     for (const RenderModeInfo& mode : render_modes()) {
         SCOPED_TRACE(mode.name);
