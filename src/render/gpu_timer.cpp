@@ -1,5 +1,7 @@
 #include "render/gpu_timer.hpp"
 
+#include "gl/finish.hpp"
+
 namespace lucerna {
 
 void GpuTimer::collect(Slot& slot, bool wait) {
@@ -18,9 +20,13 @@ void GpuTimer::begin_frame() {
     Slot& slot = slots_[std::size_t(frame_)];
     collect(slot, true);  // issued kLatency frames ago: done on any sane driver, so this does not stall
     slot.used = 0;
+    cpu_results_.clear();
 }
 
 void GpuTimer::begin(const std::string& pass) {
+    if (sync_) gl::finish();  // the previous work must not count towards this pass
+    cpu_results_.emplace_back(pass, 0.0);
+    cpu_start_ = std::chrono::steady_clock::now();
     Slot& slot = slots_[std::size_t(frame_ < 0 ? 0 : frame_)];
     if (slot.used == int(slot.queries.size())) slot.queries.emplace_back(pass, gl::Query(GL_TIME_ELAPSED));
     slot.queries[std::size_t(slot.used)].first = pass;
@@ -31,6 +37,10 @@ void GpuTimer::begin(const std::string& pass) {
 
 void GpuTimer::end() {
     glEndQuery(GL_TIME_ELAPSED);
+    if (sync_) gl::finish();
+    if (!cpu_results_.empty())
+        cpu_results_.back().second =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - cpu_start_).count();
 }
 
 std::vector<std::pair<std::string, double>> GpuTimer::resolve_now() {

@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 
@@ -272,6 +273,132 @@ TEST(Viewer, RejectsUnknownSetting) {
     const RunResult bad_value = lucerna("view --frames 1 --set normal_maps=maybe", dir);
     EXPECT_NE(bad_value.code, 0);
     EXPECT_NE(bad_value.output.find("on or off"), std::string::npos) << bad_value.output;
+}
+
+// The scripted run's summary: the mean frame time and the FPS come from the same numbers (FPS = 1000 / ms, to the
+// printed rounding), the CPU time per frame is labelled as such and is part of the frame time, and the CPU and GPU
+// time per pass name the same passes. (The summary used to print a smoothed CPU time that still carried the first
+// frame's shader compilation: "9.4 FPS after the first (895.78 ms CPU per frame)".)
+struct Summary {
+    int frames = 0;
+    double frame_ms = 0, fps = 0, cpu_ms = 0;
+    std::string timing;
+    std::vector<std::pair<std::string, double>> cpu_passes, gpu_passes;
+};
+
+std::vector<std::pair<std::string, double>> pass_list(const std::string& text) {
+    std::vector<std::pair<std::string, double>> passes;
+    std::stringstream words(text);
+    std::string name;
+    double ms = 0;
+    while (words >> name >> ms) passes.emplace_back(name, ms);
+    return passes;
+}
+
+Summary parse_summary(const std::string& output) {
+    Summary s;
+    std::smatch m;
+    const std::regex head(
+        R"(view: (\d+) frames at \d+x\d+, after the first: ([0-9.]+) ms per frame \(([0-9.]+) FPS\), )"
+        R"(CPU time ([0-9.]+) ms per frame, )");
+    EXPECT_TRUE(std::regex_search(output, m, head)) << output;
+    if (m.empty()) return s;
+    s.frames = std::stoi(m[1]);
+    s.frame_ms = std::stod(m[2]);
+    s.fps = std::stod(m[3]);
+    s.cpu_ms = std::stod(m[4]);
+    const std::regex cpu(R"(view: CPU time per pass \(ms per frame, timing (sync|async)\):([^\n]*))");
+    EXPECT_TRUE(std::regex_search(output, m, cpu)) << output;
+    if (!m.empty()) {
+        s.timing = m[1];
+        s.cpu_passes = pass_list(m[2]);
+    }
+    const std::regex gpu(R"(view: GPU time per pass \(ms, the last query read back\):([^\n]*))");
+    EXPECT_TRUE(std::regex_search(output, m, gpu)) << output;
+    if (!m.empty()) s.gpu_passes = pass_list(m[1]);
+    return s;
+}
+
+void expect_consistent(const Summary& s, int frames, const std::string& output) {
+    EXPECT_EQ(s.frames, frames) << output;
+    ASSERT_GT(s.frame_ms, 0.0) << output;
+    // 1000 / ms against the FPS printed to 0.1, with ms itself printed to 0.01.
+    EXPECT_NEAR(s.fps, 1000.0 / s.frame_ms, 0.05 + 1000.0 / (s.frame_ms * s.frame_ms) * 0.005 + 1e-9) << output;
+    EXPECT_LE(s.cpu_ms, s.frame_ms + 0.01) << "the CPU time is part of each frame's time\n" << output;
+    ASSERT_FALSE(s.cpu_passes.empty()) << output;
+    double pass_sum = 0;
+    for (const auto& [pass, ms] : s.cpu_passes) pass_sum += ms;
+    EXPECT_LE(pass_sum, s.cpu_ms + 0.01 * double(s.cpu_passes.size()) + 0.01)
+        << "the passes run inside the frame's CPU time\n"
+        << output;
+    ASSERT_EQ(s.cpu_passes.size(), s.gpu_passes.size()) << output;
+    for (std::size_t i = 0; i < s.cpu_passes.size(); ++i) EXPECT_EQ(s.cpu_passes[i].first, s.gpu_passes[i].first);
+}
+
+TEST(Viewer, ExitSummaryIsConsistent) {
+    REQUIRE_DISPLAY();
+    const fs::path dir = temp_dir("viewer_summary");
+    const RunResult run = lucerna("view " + kSize + " --frames 6 --set vsync=off", dir);
+    ASSERT_EQ(run.code, 0) << run.output;
+    const Summary s = parse_summary(run.output);
+    expect_consistent(s, 6, run.output);
+    EXPECT_EQ(s.timing, "async");
+}
+
+// --set timing=sync (the Stats panel's "timing: sync"): glFinish around each pass, so its CPU time includes its
+// execution. On llvmpipe, whose timer queries miss the rasterisation it defers to the flush, the passes then hold
+// most of the frame's CPU time (without sync they hold almost none of it: the work lands in whichever later call
+// flushes).
+TEST(Viewer, SyncTimingMeasuresEachPass) {
+    REQUIRE_DISPLAY();
+    const fs::path dir = temp_dir("viewer_sync_timing");
+    const RunResult run = lucerna("view " + kSize + " --frames 6 --set vsync=off --set timing=sync", dir);
+    ASSERT_EQ(run.code, 0) << run.output;
+    const Summary s = parse_summary(run.output);
+    expect_consistent(s, 6, run.output);
+    EXPECT_EQ(s.timing, "sync");
+    if (run.output.find("llvmpipe") != std::string::npos) {
+        double pass_sum = 0;
+        for (const auto& [pass, ms] : s.cpu_passes) pass_sum += ms;
+        EXPECT_GE(pass_sum, 0.5 * s.cpu_ms) << run.output;
+    }
+    EXPECT_NE(lucerna("view --frames 1 --set timing=sometimes", dir).output.find("sync or async"), std::string::npos);
+}
+
+// At the default 1280x720 the panels cover at most 35% of the window and no item reaches past a panel's right edge
+// (labels used to be cut: "occlusion streng"; the panels covered 54%). The viewer reports its panels' rectangles
+// ("ui:" line); the screenshot against the bare scene checks the share independently (a lower bound: panel pixels
+// over a background of the panel's own colour do not differ).
+void expect_panels_fit(const std::string& name, const std::string& scene) {
+    const fs::path dir = temp_dir("viewer_panels_" + name);
+    const RunResult run = lucerna(
+        "view " + scene + " --frames 4 --show-ui --set vsync=off --screenshot '" + (dir / "ui.png").string() + "'",
+        dir);
+    ASSERT_EQ(run.code, 0) << run.output;
+    std::smatch m;
+    ASSERT_TRUE(
+        std::regex_search(run.output, m, std::regex(R"(ui: panels cover ([0-9.]+)% of 1280x720 .*; cut off: (.*))")))
+        << run.output;
+    EXPECT_LE(std::stod(m[1]), 35.0) << run.output;
+    EXPECT_EQ(m[2].str(), "none") << run.output;
+    const RunResult bare = lucerna("render " + scene + " -q -o '" + (dir / "bare.png").string() + "'", dir);
+    ASSERT_EQ(bare.code, 0) << bare.output;
+    const auto diff = compare_images(load_png(dir / "ui.png"), load_png(dir / "bare.png"), 8);
+    ::testing::Test::RecordProperty(name + "_panel_pixels", std::to_string(diff.fraction_over));
+    EXPECT_GE(diff.fraction_over, 0.15) << "the panels are drawn";
+    EXPECT_LE(diff.fraction_over, 0.36) << "the screenshot agrees with the panel rectangles";
+}
+
+TEST(Viewer, PanelsLeaveMostOfTheWindowFree) {
+    REQUIRE_DISPLAY();
+    expect_panels_fit("demo", "");
+}
+
+TEST(Viewer, GltfMaterialPanelFitsAt1280x720) {
+    LUCERNA_REQUIRE_ASSETS();
+    REQUIRE_DISPLAY();
+    // A metallic-roughness material shows the longest labels (occlusion strength, emissive strength).
+    expect_panels_fit("gltf", "'" + (assets_or_empty() / "gltf" / "NormalTangentTest.glb").string() + "'");
 }
 
 // Waits until the file (the viewer's stdout/stderr) contains `needle` after its first `after` characters, or

@@ -1,6 +1,7 @@
 #pragma once
-// Frame timing for the Stats panel: the last few hundred frame times (for the graph), FPS over the last second,
-// and the CPU time the viewer spent building each frame.
+// Frame timing for the Stats panel: the last few hundred frame times (for the graph), and over the same window of
+// about half a second the mean frame time, the FPS it gives, and the mean CPU time the viewer spent on each frame
+// (its work from polling events to the swap, which on llvmpipe includes the rasterisation).
 #include <array>
 #include <chrono>
 #include <cstddef>
@@ -14,9 +15,10 @@ public:
     // Called once per frame, after the frame's CPU work (cpu_ms) was measured.
     void add(double frame_ms, double cpu_ms);
 
-    double fps() const { return fps_; }
-    double cpu_ms() const { return cpu_ms_; }
-    double frame_ms() const { return frame_ms_[newest()]; }
+    double fps() const { return mean_frame_ms_ > 0.0 ? 1000.0 / mean_frame_ms_ : 0.0; }
+    double mean_frame_ms() const { return mean_frame_ms_; }  // over the last window: fps() is 1000 / this
+    double cpu_ms() const { return mean_cpu_ms_; }           // over the same window
+    double frame_ms() const { return frame_ms_[newest()]; }  // the newest frame alone
     // Frame times, oldest first from offset() (ImGui::PlotLines takes a ring buffer and an offset).
     const float* frame_ms_data() const { return frame_ms_.data(); }
     int offset() const { return int(next_); }
@@ -27,8 +29,8 @@ private:
     std::size_t newest() const { return (next_ + kSize - 1) % kSize; }
     std::array<float, kSize> frame_ms_{};
     std::size_t next_ = 0, count_ = 0, frames_ = 0;
-    double cpu_ms_ = 0.0, fps_ = 0.0;
-    double window_ms_ = 0.0;
+    double mean_cpu_ms_ = 0.0, mean_frame_ms_ = 0.0;
+    double window_ms_ = 0.0, window_cpu_ms_ = 0.0;
     int window_frames_ = 0;
 };
 

@@ -13,6 +13,7 @@ namespace {
 
 const ImVec4 kErrorColor(1.0f, 0.45f, 0.4f, 1.0f);
 const ImVec4 kDimColor(0.7f, 0.7f, 0.7f, 1.0f);
+constexpr float kPanelWidth = 300.0f;
 
 std::size_t triangle_count(const Scene& scene) {
     std::size_t n = 0;
@@ -24,7 +25,9 @@ std::size_t triangle_count(const Scene& scene) {
 void scene_section(UiContext& ui, UiRequests& requests) {
     char* path = ui.memory.open_path;
     const Scene& scene = ui.scene;
-    ImGui::Text("%s", ui.scene_source.empty() ? "built-in demo scene" : ui.scene_source.c_str());
+    ImGui::PushTextWrapPos(0.0f);  // a long path wraps instead of running past the panel's edge
+    ImGui::TextUnformatted(ui.scene_source.empty() ? "built-in demo scene" : ui.scene_source.c_str());
+    ImGui::PopTextWrapPos();
     ImGui::TextColored(kDimColor, "%zu objects, %zu triangles, %zu lights", scene.objects.size(), triangle_count(scene),
                        scene.lights.size());
     ImGui::SetNextItemWidth(-110.0f);
@@ -76,7 +79,6 @@ void camera_section(UiContext& ui) {
     ImGui::SameLine();
     ImGui::RadioButton("Fly (Tab)", &fly, 1);
     cc.fly_mode = fly == 1;
-    ImGui::SameLine();
     if (ImGui::Button("Frame (F)")) cc.frame_scene();
     ImGui::SameLine();
     if (ImGui::Button("Reset (R)")) cc.reset();
@@ -85,8 +87,10 @@ void camera_section(UiContext& ui) {
     if (ImGui::DragFloat3("eye", &c.eye.x, step) | ImGui::DragFloat3("target", &c.target.x, step))
         cc.update_clip_planes();
     ImGui::SliderFloat("fov y", &c.fov_y_degrees, 10.0f, 120.0f, "%.0f deg");
+    ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(kDimColor, cc.fly_mode ? "drag: look, WASD: move, Q/E: down/up, shift: fast"
                                               : "drag: orbit, right/middle drag: pan, wheel: zoom");
+    ImGui::PopTextWrapPos();
 }
 
 void rendering_section(UiContext& ui, UiRequests& requests) {
@@ -168,17 +172,22 @@ UiRequests draw_main_panel(UiContext& ui) {
     UiRequests requests;
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowPos(ImVec2(10, 10), layout_condition(ui));
-    ImGui::SetNextWindowSize(ImVec2(360, 0), layout_condition(ui));  // height 0: fit the contents
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, 0), layout_condition(ui));  // height 0: fit the contents
     ImGui::SetNextWindowSizeConstraints(ImVec2(200, 100),
                                         ImVec2(std::max(200.0f, display.x - 20), std::max(100.0f, display.y - 20)));
     ImGui::Begin("Lucerna");
+    // Sliders and combos leave room for the longest label on their right, so no label is cut at the panel's edge.
+    ImGui::PushItemWidth(-(ImGui::CalcTextSize("exposure (EV)").x + ImGui::GetStyle().ItemInnerSpacing.x + 4.0f));
+    // Scene and Rendering start open, Camera and Lights closed: the panel then leaves most of a 1280x720 window free.
     if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) scene_section(ui, requests);
-    if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) camera_section(ui);
+    if (ImGui::CollapsingHeader("Camera")) camera_section(ui);
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) rendering_section(ui, requests);
-    if (ImGui::CollapsingHeader("Lights", ImGuiTreeNodeFlags_DefaultOpen)) lights_section(ui);
+    if (ImGui::CollapsingHeader("Lights")) lights_section(ui);
     // Open by default only when something went wrong, so a broken shader is impossible to miss.
     if (!ui.shaders.error().empty()) ImGui::SetNextItemOpen(true);
     if (ImGui::CollapsingHeader("Shaders")) shader_section(ui);
+    ImGui::PopItemWidth();
+    report_panel(ui, "Lucerna");
     ImGui::End();
     return requests;
 }

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "app/viewer/ui_context.hpp"
@@ -12,6 +13,7 @@ namespace lucerna::viewer {
 namespace {
 
 const ImVec4 kDimColor(0.7f, 0.7f, 0.7f, 1.0f);
+constexpr float kPanelWidth = 300.0f;
 
 void thumbnail(UiContext& ui, const char* label, const std::shared_ptr<const ImageAsset>& image, ColorSpace space) {
     ImGui::BeginGroup();
@@ -35,6 +37,8 @@ void map_toggle(const char* label, bool* use, bool present) {
     ImGui::BeginDisabled(!present);
     ImGui::Checkbox(label, use);
     ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+        ImGui::SetTooltip(present ? "use the %s map" : "no %s map", label);
 }
 
 int map_count(const SceneMaterial& m) {
@@ -43,21 +47,21 @@ int map_count(const SceneMaterial& m) {
 
 void material_controls(UiContext& ui, SceneMaterial& m) {
     Material& d = m.desc;
-    ImGui::PushItemWidth(200.0f);
-    map_toggle("diffuse map", &m.use_diffuse_map, m.maps.diffuse != nullptr);
+    // Room for the longest label on the right of every slider, so none is cut at the panel's edge.
+    ImGui::PushItemWidth(-(ImGui::CalcTextSize("occlusion strength").x + ImGui::GetStyle().ItemInnerSpacing.x + 4.0f));
+    map_toggle("diffuse", &m.use_diffuse_map, m.maps.diffuse != nullptr);
     ImGui::SameLine();
-    map_toggle("normal map", &m.use_normal_map, m.maps.normal != nullptr);
+    map_toggle("normal", &m.use_normal_map, m.maps.normal != nullptr);
     ImGui::SameLine();
-    map_toggle("specular map", &m.use_specular_map, m.maps.specular != nullptr);
+    map_toggle("specular", &m.use_specular_map, m.maps.specular != nullptr);
     ImGui::SliderFloat("normal factor", &d.normal_factor, 0.0f, 4.0f, "%.2f");
     ImGui::DragFloat2("uv scale", &d.uv_scale.x, 0.01f, -64.0f, 64.0f, "%.2f");
     ImGui::Checkbox("flip green", &d.flip_green);
-    ImGui::SameLine();
     int t = int(m.tangents);
-    ImGui::SetNextItemWidth(120.0f);
     if (ImGui::Combo("tangents", &t, "derivative\0vertex\0")) m.tangents = TangentMode(t);
     if (d.shading == ShadingModel::MetallicRoughness) {
         // glTF metallic-roughness parameters (the shaders read them from the material record every frame).
+        ImGui::SetNextItemWidth(-(ImGui::CalcTextSize("base colour").x + ImGui::GetStyle().ItemInnerSpacing.x + 4.0f));
         ImGui::ColorEdit4("base colour", &d.base_color.x, ImGuiColorEditFlags_Float);
         ImGui::SliderFloat("metallic", &d.metallic, 0.0f, 1.0f, "%.2f");
         ImGui::SliderFloat("roughness", &d.roughness, 0.0f, 1.0f, "%.2f");
@@ -66,7 +70,6 @@ void material_controls(UiContext& ui, SceneMaterial& m) {
         ImGui::SliderFloat("emissive strength", &d.emissive_strength, 0.0f, 100.0f, "%.2f",
                            ImGuiSliderFlags_Logarithmic);
         int alpha = int(d.alpha_mode);
-        ImGui::SetNextItemWidth(120.0f);
         if (ImGui::Combo("alpha mode", &alpha, "opaque\0mask\0blend\0")) d.alpha_mode = AlphaMode(alpha);
         if (d.alpha_mode == AlphaMode::Mask) ImGui::SliderFloat("alpha cutoff", &d.alpha_cutoff, 0.0f, 1.0f, "%.2f");
         ImGui::TextColored(kDimColor, "%s", d.double_sided ? "double-sided" : "single-sided (back faces culled)");
@@ -92,9 +95,12 @@ void material_controls(UiContext& ui, SceneMaterial& m) {
 
 void draw_material_panel(UiContext& ui) {
     const ImVec2 display = ImGui::GetIO().DisplaySize;
-    ImGui::SetNextWindowPos(ImVec2(display.x - 390, 290), layout_condition(ui));
-    ImGui::SetNextWindowSize(ImVec2(380, std::max(200.0f, display.y - 300)), layout_condition(ui));
+    // The lower right corner, under the Stats panel: a scrolling list, 40% of the window's height.
+    const float height = std::max(160.0f, std::floor(display.y * 0.4f));
+    ImGui::SetNextWindowPos(ImVec2(display.x - kPanelWidth - 10, display.y - height - 10), layout_condition(ui));
+    ImGui::SetNextWindowSize(ImVec2(kPanelWidth, height), layout_condition(ui));
     ImGui::Begin("Materials");
+    ImGui::PushStyleVar(ImGuiStyleVar_IndentSpacing, 10.0f);  // two levels of tree in a narrow panel
     for (std::size_t o = 0; o < ui.scene.objects.size(); ++o) {
         SceneObject& object = ui.scene.objects[o];
         Mesh& mesh = object.mesh;
@@ -128,6 +134,8 @@ void draw_material_panel(UiContext& ui) {
         }
         ImGui::PopID();
     }
+    ImGui::PopStyleVar();
+    report_panel(ui, "Materials");
     ImGui::End();
 }
 

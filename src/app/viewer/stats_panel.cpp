@@ -1,34 +1,113 @@
-// The Stats overlay: FPS, CPU frame time, GPU time per pass (timer queries, a few frames old so they never
-// stall), draw calls, triangles, the frame plan's passes, and a graph of recent frame times.
+// The Stats overlay: FPS and frame time (from the same numbers), CPU time per frame, per pass its GPU time (timer
+// queries, a few frames old so they never stall) beside its CPU wall time (this frame; with "timing: sync" each pass
+// is bracketed by glFinish, so it includes the pass's execution), draw calls, triangles, the frame plan's passes, and
+// a graph of recent frame times.
 #include <imgui.h>
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 #include "app/viewer/ui_context.hpp"
 
 namespace lucerna::viewer {
 
+namespace {
+
+const ImVec4 kDimColor(0.7f, 0.7f, 0.7f, 1.0f);
+const ImVec4 kWarnColor(1.0f, 0.8f, 0.4f, 1.0f);
+constexpr float kWidth = 250.0f;  // content width: the panel sizes itself around it
+
+struct PassRow {
+    std::string name;
+    double gpu_ms = -1.0, cpu_ms = -1.0;  // < 0: no number (yet)
+};
+
+std::vector<PassRow> pass_rows(const GpuTimer& timer) {
+    std::vector<PassRow> rows;
+    auto row = [&rows](const std::string& name) -> PassRow& {
+        for (auto& r : rows)
+            if (r.name == name) return r;
+        return rows.emplace_back(PassRow{name});
+    };
+    for (const auto& [pass, ms] : timer.cpu_results()) row(pass).cpu_ms = ms;
+    for (const auto& [pass, ms] : timer.results()) row(pass).gpu_ms = ms;
+    return rows;
+}
+
+void cell(double ms) {
+    if (ms >= 0.0)
+        ImGui::Text("%8.2f", ms);
+    else
+        ImGui::TextColored(kDimColor, "%8s", "-");
+}
+
+}  // namespace
+
 void draw_stats_panel(UiContext& ui) {
     const ImVec2 display = ImGui::GetIO().DisplaySize;
-    ImGui::SetNextWindowPos(ImVec2(display.x - 390, 10), layout_condition(ui));
+    ImGui::SetNextWindowPos(ImVec2(display.x - kWidth - 26, 10), layout_condition(ui));
     ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     const FrameHistory& h = ui.history;
-    ImGui::Text("%.1f FPS   frame %.2f ms   CPU %.2f ms", h.fps(), h.frame_ms(), h.cpu_ms());
-    double gpu_total = 0.0;
-    for (const auto& [pass, ms] : ui.renderer.timer().results()) {
-        ImGui::Text("GPU %-12s %7.3f ms", pass.c_str(), ms);
-        gpu_total += ms;
+    ImGui::Text("%.1f FPS = %.1f ms per frame", h.fps(), h.mean_frame_ms());
+    ImGui::Text("CPU time %.1f ms per frame", h.cpu_ms());
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the viewer's work from polling events to the swap (means over about 0.5 s)");
+
+    GpuTimer& timer = ui.renderer.timer();
+    const std::vector<PassRow> rows = pass_rows(timer);
+    double gpu_total = 0.0, cpu_total = 0.0;
+    if (ImGui::BeginTable("passes", 3, ImGuiTableFlags_SizingFixedFit | ImGuiTableFlags_RowBg)) {
+        ImGui::TableSetupColumn("pass");
+        ImGui::TableSetupColumn("GPU ms");
+        ImGui::TableSetupColumn("CPU ms");
+        ImGui::TableHeadersRow();
+        for (const PassRow& r : rows) {
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(r.name.c_str());
+            ImGui::TableNextColumn();
+            cell(r.gpu_ms);
+            ImGui::TableNextColumn();
+            cell(r.cpu_ms);
+            gpu_total += std::max(r.gpu_ms, 0.0);
+            cpu_total += std::max(r.cpu_ms, 0.0);
+        }
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted("total");
+        ImGui::TableNextColumn();
+        cell(gpu_total);
+        ImGui::TableNextColumn();
+        cell(cpu_total);
+        ImGui::EndTable();
     }
-    ImGui::Text("GPU %-12s %7.3f ms", "total", gpu_total);
+    ImGui::Checkbox("timing: sync", &ui.state.sync_timing);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(
+            "glFinish before and after each pass: its CPU time then includes its execution\n"
+            "(and the frame stalls twice per pass)");
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + kWidth);
+    // Timer queries on llvmpipe cover only the commands' submission: it rasterises when the target is flushed.
+    if (!ui.state.sync_timing && !timer.results().empty() && gpu_total < 0.25 * h.mean_frame_ms())
+        ImGui::TextColored(kWarnColor,
+                           "GPU queries miss work the driver defers (llvmpipe): frame time is the measure, or "
+                           "timing: sync for the CPU time per pass");
+    else if (ui.state.sync_timing)
+        ImGui::TextColored(kDimColor, "sync: CPU time per pass includes its execution; the frame is slower");
+    ImGui::PopTextWrapPos();
+
     const FrameStats& s = ui.renderer.stats();
-    ImGui::Text("%d draw calls, %zu triangles", s.draw_calls, s.triangles);
+    ImGui::Text("%d draws, %zu triangles", s.draw_calls, s.triangles);
     ImGui::Text("%d material, %d program changes", s.material_changes, s.program_changes);
     ImGui::Text("%dx%d", ui.renderer.width(), ui.renderer.height());
     // The passes this frame ran (render/frame_plan.hpp), as `lucerna render --print-plan` prints them in full.
     const FramePlan& plan = ui.renderer.last_plan();
     if (ImGui::CollapsingHeader("frame plan")) {
         const std::vector<std::string> steps = plan_summary(plan);
-        for (std::size_t i = 0; i < steps.size(); ++i) ImGui::Text("%zu. %s", i + 1, steps[i].c_str());
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + kWidth);
+        for (std::size_t i = 0; i < steps.size(); ++i) ImGui::TextWrapped("%zu. %s", i + 1, steps[i].c_str());
+        ImGui::PopTextWrapPos();
         if (steps.empty()) ImGui::TextUnformatted("(nothing to draw)");
     }
     const float* data = h.frame_ms_data();
@@ -36,7 +115,8 @@ void draw_stats_panel(UiContext& ui) {
     char overlay[32];
     std::snprintf(overlay, sizeof overlay, "frame ms (max %.1f)", top / 1.1f);
     ImGui::PlotLines("##frames", data, int(FrameHistory::kSize), h.offset(), overlay, 0.0f, top,
-                     ImVec2(360, 50));  // a fixed width: -1 means nothing in an auto-sized window
+                     ImVec2(kWidth, 40));  // a fixed width: -1 means nothing in an auto-sized window
+    report_panel(ui, "Stats");
     ImGui::End();
 }
 

@@ -29,6 +29,14 @@ struct PanelMemory {
     bool screenshot_with_ui = false;
 };
 
+// Where a panel ended up this frame, for the scripted run's report (how much of the window the interface covers,
+// and whether anything is cut off at a panel's right edge).
+struct PanelRect {
+    std::string name;
+    float x = 0, y = 0, width = 0, height = 0;
+    float overflow = 0;  // how far the widest item reaches past the panel's visible right edge, in pixels (> 0: cut)
+};
+
 struct UiContext {
     ViewerState& state;
     Scene& scene;
@@ -42,7 +50,13 @@ struct UiContext {
     PanelMemory& memory;
     bool relayout;         // first frame or the window changed size: panels go back to their places along the edges
     MtlColors mtl_colors;  // how the open scene's MTL colours were read
+    std::vector<PanelRect>& panels;  // each panel adds its rectangle (report_panel)
 };
+
+// Records the current panel's rectangle and horizontal overflow; call just before ImGui::End().
+void report_panel(UiContext& ui, const char* name);
+// "panels cover 31.2% of 1280x720 (...); cut off: none": the union of the rectangles, clipped to the window.
+std::string panel_report(const std::vector<PanelRect>& panels, int width, int height);
 
 // The condition for SetNextWindowPos/Size: forced on relayout, else only the first time (the user may move them).
 inline ImGuiCond layout_condition(const UiContext& ui) {

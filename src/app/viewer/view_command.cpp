@@ -59,7 +59,7 @@ Command add_view_command(CLI::App& app) {
         ->check(checked_by("--view", [](const std::string& text) { parse_view(text); }));
     cmd->add_option("--set", options->sets,
                     "key=value, repeatable: normal_maps|specular_maps|diffuse_maps=on|off, mode=..., view=..., "
-                    "tangents=derivative|vertex|material, normal_factor=F, vsync=on|off, ui=on|off, "
+                    "tangents=derivative|vertex|material, normal_factor=F, vsync=on|off, timing=sync|async, ui=on|off, "
                     "animate=on|off, markers=on|off, light_radius=F, light_intensity=F");
     cmd->add_option("--frames", v.frames, "draw N frames, then exit (scripted run; UI hidden unless --show-ui)")
         ->check(CLI::Range(1, 1 << 30));

@@ -196,17 +196,28 @@ void ViewerApp::frame(bool last) {
 
     const auto [width, height] = window_.framebuffer_size();
     UiRequests requests;
+    ++frames_drawn_;
     if (width > 0 && height > 0) {  // zero while minimised
         renderer_.resize(width, height);
+        renderer_.timer().set_sync(state_.sync_timing);
         renderer_.render(scene_, camera_.camera(), state_.settings);
+        if (frames_drawn_ > 1)
+            for (const auto& [pass, ms] : renderer_.timer().cpu_results()) {
+                auto& sums = after_first_.pass_cpu_ms;
+                auto it = std::find_if(sums.begin(), sums.end(), [&](const auto& p) { return p.first == pass; });
+                if (it == sums.end()) it = sums.insert(sums.end(), {pass, 0.0});
+                it->second += ms;
+            }
         present_to_window(renderer_.target().framebuffer(), width, height);
         if (state_.show_ui) {
             imgui_.begin_frame();
             const bool relayout = width != laid_out_for_.x || height != laid_out_for_.y;
             laid_out_for_ = {width, height};
+            panels_.clear();
             UiContext ui{state_,    scene_,        scene_source_,   camera_,
                          renderer_, history_,      shader_watcher_, thumbnails_,
-                         status_,   panel_memory_, relayout,        assets_.obj_options.mtl_colors};
+                         status_,   panel_memory_, relayout,        assets_.obj_options.mtl_colors,
+                         panels_};
             requests = draw_main_panel(ui);
             draw_stats_panel(ui);
             draw_material_panel(ui);
@@ -220,10 +231,51 @@ void ViewerApp::frame(bool last) {
                          requests.screenshot ? requests.screenshot_with_ui : screenshot_with_ui_);
         screenshot_requested_ = false;
     }
-    history_.add(frame_ms, cpu.ms());
+    const double cpu_ms = cpu.ms();
+    history_.add(frame_ms, cpu_ms);
+    if (frames_drawn_ > 1) {
+        ++after_first_.frames;
+        after_first_.cpu_ms += cpu_ms;
+    }
     window_.swap();
     if (requests.mtl_colors) assets_.obj_options.mtl_colors = *requests.mtl_colors;
     if (requests.open) open_scene(requests.open_path);
+}
+
+namespace {
+
+std::string format(const char* pattern, auto... values) {
+    char text[512];
+    std::snprintf(text, sizeof text, pattern, values...);
+    return text;
+}
+
+}  // namespace
+
+std::string run_summary(int frames, int width, int height, double after_first_wall_ms, int after_first_frames,
+                        double after_first_cpu_ms, const std::vector<std::pair<std::string, double>>& pass_cpu_ms,
+                        bool sync_timing, const std::vector<std::pair<std::string, double>>& gpu_ms,
+                        const std::string& renderer) {
+    std::string text = format("view: %d frames at %dx%d", frames, width, height);
+    if (after_first_frames > 0) {
+        const double frame_ms = after_first_wall_ms / after_first_frames;
+        text += format(", after the first: %.2f ms per frame (%.1f FPS), CPU time %.2f ms per frame", frame_ms,
+                       1000.0 / frame_ms, after_first_cpu_ms / after_first_frames);
+    } else {
+        text += " (the first frame, which compiles the shaders, is not timed)";
+    }
+    text += ", " + renderer + "\n";
+    if (after_first_frames > 0 && !pass_cpu_ms.empty()) {
+        text += format("view: CPU time per pass (ms per frame, timing %s):", sync_timing ? "sync" : "async");
+        for (const auto& [pass, ms] : pass_cpu_ms) text += format(" %s %.2f", pass.c_str(), ms / after_first_frames);
+        text += "\n";
+    }
+    if (!gpu_ms.empty()) {
+        text += "view: GPU time per pass (ms, the last query read back):";
+        for (const auto& [pass, ms] : gpu_ms) text += format(" %s %.3f", pass.c_str(), ms);
+        text += "\n";
+    }
+    return text;
 }
 
 int ViewerApp::run() {
@@ -252,10 +304,12 @@ int ViewerApp::run() {
         failed_ = true;
     }
     if (options_.frames > 0 && !options_.quiet) {
-        const double seconds = (run_clock_.ms() - after_first_ms) * 1e-3;
-        std::printf("view: %d frames at %dx%d, %.1f FPS after the first (%.2f ms CPU per frame), %s\n", drawn,
-                    renderer_.width(), renderer_.height(), drawn > 1 ? (drawn - 1) / seconds : 0.0, history_.cpu_ms(),
-                    gl::renderer_string().c_str());
+        const std::string summary =
+            run_summary(drawn, renderer_.width(), renderer_.height(), run_clock_.ms() - after_first_ms,
+                        after_first_.frames, after_first_.cpu_ms, after_first_.pass_cpu_ms, state_.sync_timing,
+                        renderer_.timer().results(), gl::renderer_string());
+        std::fputs(summary.c_str(), stdout);
+        if (state_.show_ui) std::printf("ui: %s\n", panel_report(panels_, width, height).c_str());
     }
     if (options_.debug_gl && gl::debug_error_count() > 0) {
         std::fprintf(stderr, "lucerna: error: %d GL errors (last: %s)\n", gl::debug_error_count(),

@@ -63,6 +63,7 @@ private:
     FrameHistory history_;
     StatusLine status_;
     PanelMemory panel_memory_;
+    std::vector<PanelRect> panels_;  // where the panels were last drawn (the scripted run's "ui:" line)
     Stopwatch run_clock_, frame_clock_;
     glm::dvec2 last_cursor_{0.0};
     glm::ivec2 laid_out_for_{0};  // window size the panels were last placed for
@@ -71,6 +72,22 @@ private:
     bool screenshot_with_ui_ = false;
     int screenshots_taken_ = 0;
     bool failed_ = false;  // a scripted run that could not do what it was asked exits non-zero
+    // Sums over the frames after the first (which compiles the shaders), for the scripted run's summary.
+    struct RunTotals {
+        int frames = 0;
+        double cpu_ms = 0.0;
+        std::vector<std::pair<std::string, double>> pass_cpu_ms;  // per pass, in the order passes first ran
+    };
+    RunTotals after_first_;
+    int frames_drawn_ = 0;
 };
+
+// The lines a scripted run prints at exit: the frame count, the mean frame time and the FPS it gives (both from the
+// wall time of the frames after the first), the mean CPU time per frame, then the CPU time per pass and the last
+// GPU query results.
+std::string run_summary(int frames, int width, int height, double after_first_wall_ms, int after_first_frames,
+                        double after_first_cpu_ms, const std::vector<std::pair<std::string, double>>& pass_cpu_ms,
+                        bool sync_timing, const std::vector<std::pair<std::string, double>>& gpu_ms,
+                        const std::string& renderer);
 
 }  // namespace lucerna::viewer

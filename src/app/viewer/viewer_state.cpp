@@ -50,7 +50,10 @@ void apply_setting(ViewerState& state, const std::string& key_value) {
         state.normal_factor = parse_float(key, value, 0.0f, 100.0f);
     else if (key == "vsync")
         state.vsync = parse_on_off(key, value);
-    else if (key == "ui")
+    else if (key == "timing") {
+        if (value != "sync" && value != "async") throw Error("--set " + key + "=" + value + ": expected sync or async");
+        state.sync_timing = value == "sync";
+    } else if (key == "ui")
         state.show_ui = parse_on_off(key, value);
     else if (key == "animate")
         state.lights.animate = parse_on_off(key, value);
@@ -70,7 +73,7 @@ void apply_setting(ViewerState& state, const std::string& key_value) {
     } else
         throw Error("--set '" + key_value +
                     "': unknown key (normal_maps, specular_maps, diffuse_maps, mode, view, tangents, normal_factor, "
-                    "vsync, ui, animate, markers, light_radius, light_intensity, tonemap, exposure)");
+                    "vsync, timing, ui, animate, markers, light_radius, light_intensity, tonemap, exposure)");
 }
 
 }  // namespace lucerna::viewer

@@ -22,6 +22,7 @@ struct LightSettings {
 struct ViewerState {
     RenderSettings settings;
     bool vsync = true;
+    bool sync_timing = false;  // glFinish around every pass, so the CPU time per pass includes its execution
     bool show_ui = true;
     LightSettings lights;
     std::optional<float> normal_factor;  // --set normal_factor=F: applied to every material of each loaded scene
@@ -31,7 +32,7 @@ struct ViewerState {
 // Applies one "key=value" (the --set option). Throws lucerna::Error naming the key or value when it is not one of:
 // normal_maps, specular_maps, diffuse_maps, animate, markers = on|off; mode = forward|deferred|scene;
 // view = final|albedo|normal|specular|depth|position|lightcount; tangents = derivative|vertex|material;
-// normal_factor = F; vsync, ui = on|off; light_radius, light_intensity = F (scales).
+// normal_factor = F; vsync, ui = on|off; light_radius, light_intensity = F (scales); timing = sync|async.
 void apply_setting(ViewerState& state, const std::string& key_value);
 
 }  // namespace lucerna::viewer
