@@ -9,6 +9,7 @@
 // derivative-based work (mip selection, screen-space tangent frames) at silhouettes and texel edges if the two
 // contexts rasterise with different tile or thread layouts. A real error (wrong camera, toggle ignored, double sRGB
 // encoding, a flipped image) changes far more than 0.5% of the pixels by far more than 2.
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -449,6 +450,107 @@ TEST(Viewer, ShaderHotReloadReportsErrorsAndKeepsRunning) {
     EXPECT_NE(output.find("forward.frag"), std::string::npos) << "the error names the file:\n" << output;
     EXPECT_TRUE(alive) << "a broken shader must not end the viewer:\n" << output;
     EXPECT_TRUE(recovered) << output;
+}
+
+// Synthetic pointer and key input through XTest, with libX11 and libXtst opened at run time (their headers are not
+// needed; without the libraries the test that uses this is skipped).
+class FakeInput {
+public:
+    FakeInput() {
+        x11_ = ::dlopen("libX11.so.6", RTLD_NOW);
+        xtst_ = ::dlopen("libXtst.so.6", RTLD_NOW);
+        if (!x11_ || !xtst_) return;
+        open_ = reinterpret_cast<void* (*)(const char*)>(::dlsym(x11_, "XOpenDisplay"));
+        close_ = reinterpret_cast<int (*)(void*)>(::dlsym(x11_, "XCloseDisplay"));
+        flush_ = reinterpret_cast<int (*)(void*)>(::dlsym(x11_, "XFlush"));
+        keysym_ = reinterpret_cast<unsigned long (*)(const char*)>(::dlsym(x11_, "XStringToKeysym"));
+        keycode_ = reinterpret_cast<unsigned char (*)(void*, unsigned long)>(::dlsym(x11_, "XKeysymToKeycode"));
+        motion_ =
+            reinterpret_cast<int (*)(void*, int, int, int, unsigned long)>(::dlsym(xtst_, "XTestFakeMotionEvent"));
+        button_ =
+            reinterpret_cast<int (*)(void*, unsigned, int, unsigned long)>(::dlsym(xtst_, "XTestFakeButtonEvent"));
+        key_ = reinterpret_cast<int (*)(void*, unsigned, int, unsigned long)>(::dlsym(xtst_, "XTestFakeKeyEvent"));
+        if (open_ && close_ && flush_ && keysym_ && keycode_ && motion_ && button_ && key_) display_ = open_(nullptr);
+    }
+    ~FakeInput() {
+        if (display_) close_(display_);
+        if (xtst_) ::dlclose(xtst_);
+        if (x11_) ::dlclose(x11_);
+    }
+    bool available() const { return display_ != nullptr; }
+    void click(int x, int y) {
+        motion_(display_, -1, x, y, 0);
+        flush_(display_);
+        ::usleep(300000);
+        button_(display_, 1, 1, 0);
+        flush_(display_);
+        ::usleep(300000);
+        button_(display_, 1, 0, 0);
+        flush_(display_);
+        ::usleep(500000);
+    }
+    // A keysym name ("t", "period", "Return") pressed and released `hold_ms` later.
+    void tap(const char* name, int hold_ms = 0) {
+        const unsigned code = keycode_(display_, keysym_(name));
+        key_(display_, code, 1, 0);
+        flush_(display_);
+        if (hold_ms > 0) ::usleep(useconds_t(hold_ms) * 1000);
+        key_(display_, code, 0, 0);
+        flush_(display_);
+        ::usleep(50000);
+    }
+
+private:
+    void *x11_ = nullptr, *xtst_ = nullptr, *display_ = nullptr;
+    void* (*open_)(const char*) = nullptr;
+    int (*close_)(void*) = nullptr;
+    int (*flush_)(void*) = nullptr;
+    unsigned long (*keysym_)(const char*) = nullptr;
+    unsigned char (*keycode_)(void*, unsigned long) = nullptr;
+    int (*motion_)(void*, int, int, int, unsigned long) = nullptr;
+    int (*button_)(void*, unsigned, int, unsigned long) = nullptr;
+    int (*key_)(void*, unsigned, int, unsigned long) = nullptr;
+};
+
+// Enter in the Scene panel's path field opens the file — with a normal 50 ms tap, shorter than one llvmpipe frame:
+// ImGui 1.86's GLFW backend only keeps whether a key is down, so a key pressed and released within one frame used
+// to be lost and the file stayed closed. Drives an interactive viewer with XTest on the test's own Xvfb (never on
+// someone's desktop).
+TEST(Viewer, EnterInThePathFieldOpensTheFile) {
+    REQUIRE_DISPLAY();
+    if (!Display::get().own_server()) GTEST_SKIP() << "synthetic input only on a private Xvfb";
+    FakeInput input;
+    if (!input.available()) GTEST_SKIP() << "no libX11/libXtst for synthetic input";
+    const fs::path dir = temp_dir("viewer_enter");
+    write_file(dir / "tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    const fs::path log = dir / "log.txt";
+    const pid_t viewer = ::fork();
+    if (viewer == 0) {
+        if (::chdir(dir.c_str()) != 0) ::_exit(126);  // the path typed is relative: no shifted characters needed
+        const int out = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        ::dup2(out, STDOUT_FILENO);
+        ::dup2(out, STDERR_FILENO);
+        ::execl(LUCERNA_EXE, LUCERNA_EXE, "view", "--size", "1280x720", "--set", "vsync=off",
+                static_cast<char*>(nullptr));
+        ::_exit(127);
+    }
+    ASSERT_GT(viewer, 0);
+    bool opened = false;
+    const bool started = wait_for_text(log, "lucerna view:", 60);
+    if (started) {
+        ::usleep(500000);
+        // The path field: the Lucerna panel's fourth row (panel at 10,10; title bar, Scene header, source, counts),
+        // with ImGui's default font; the window sits at the screen's origin (Xvfb has no window manager).
+        input.click(100, 103);
+        for (const char* key : {"t", "r", "i", "period", "o", "b", "j"}) input.tap(key);
+        input.tap("Return", 50);
+        opened = wait_for_text(log, "opened tri.obj", 30);
+    }
+    ::kill(viewer, SIGTERM);
+    ::waitpid(viewer, nullptr, 0);
+    const std::string output = read_text(log);
+    ASSERT_TRUE(started) << output;
+    EXPECT_TRUE(opened) << output;
 }
 
 TEST(Viewer, NanosuitMatchesRender) {

@@ -31,8 +31,9 @@ void scene_section(UiContext& ui, UiRequests& requests) {
     ImGui::TextColored(kDimColor, "%zu objects, %zu triangles, %zu lights", scene.objects.size(), triangle_count(scene),
                        scene.lights.size());
     ImGui::SetNextItemWidth(-110.0f);
-    const bool entered = ImGui::InputTextWithHint("##path", ".obj or scene .json", path, sizeof ui.memory.open_path,
-                                                  ImGuiInputTextFlags_EnterReturnsTrue);
+    bool entered = ImGui::InputTextWithHint("##path", ".obj or scene .json", path, sizeof ui.memory.open_path,
+                                            ImGuiInputTextFlags_EnterReturnsTrue);
+    entered |= ui.enter_pressed && ImGui::IsItemActive();  // a tap within one frame, which ImGui does not see
     ImGui::SameLine();
     if ((ImGui::Button("Open") || entered) && path[0]) {
         requests.open = true;

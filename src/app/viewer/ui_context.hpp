@@ -51,6 +51,10 @@ struct UiContext {
     bool relayout;         // first frame or the window changed size: panels go back to their places along the edges
     MtlColors mtl_colors;  // how the open scene's MTL colours were read
     std::vector<PanelRect>& panels;  // each panel adds its rectangle (report_panel)
+    // Enter (or keypad Enter) went down during this frame's event poll. ImGui 1.86's GLFW backend keeps only whether a
+    // key is down, so a key pressed and released within one slow frame (a normal tap at llvmpipe's 2-10 FPS) never
+    // reaches ImGui; the path field reads this instead.
+    bool enter_pressed = false;
 };
 
 // Records the current panel's rectangle and horizontal overflow; call just before ImGui::End().

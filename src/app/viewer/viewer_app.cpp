@@ -73,6 +73,10 @@ void ViewerApp::open_scene(const std::string& path) {
         install_scene(std::move(scene), path, "");
         status_.error.clear();
         status_.info = "opened " + (path.empty() ? std::string("the demo scene") : path);
+        if (options_.frames == 0 && !options_.quiet) {  // as "saved ...": a script driving the window can wait for it
+            std::printf("%s\n", status_.info.c_str());
+            std::fflush(stdout);
+        }
     } catch (const std::exception& e) {
         status_.error = "could not open " + path + ": " + e.what() + " (kept the previous scene)";
         std::fprintf(stderr, "lucerna: error: %s\n", status_.error.c_str());
@@ -218,6 +222,8 @@ void ViewerApp::frame(bool last) {
                          renderer_, history_,      shader_watcher_, thumbnails_,
                          status_,   panel_memory_, relayout,        assets_.obj_options.mtl_colors,
                          panels_};
+            ui.enter_pressed = std::any_of(events.pressed.begin(), events.pressed.end(),
+                                           [](int key) { return key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER; });
             requests = draw_main_panel(ui);
             draw_stats_panel(ui);
             draw_material_panel(ui);
