@@ -4,7 +4,7 @@
 //   LIGHT_GRID_TILED: the tile's depth range comes from the depth buffer (depth pre-pass or G-buffer); one cell per
 //   tile, none for a tile without covered pixels.
 //   otherwise (clustered): the tile's frustum near..far, then each depth slice's cluster tests the tile's lights.
-// Both use the shared test of common/light_grid.glsl, so the lists equal the CPU reference's.
+// Both use the shared geometry and test of common/light_grid_geometry.h, so the lists equal the CPU reference's.
 // Cost on CPU drivers (llvmpipe) is what shaped this: small groups (barriers switch every 8-lane batch), lights in
 // view space once per frame (u_grid_spheres, uploaded by the pass), one global atomic per tile rather than per cell,
 // and none at all for an empty cell.
@@ -48,11 +48,6 @@ shared uint s_slice_count[LIGHT_GRID_SLICES], s_slice_offset[LIGHT_GRID_SLICES];
 layout(binding = UNIT_GBUFFER_DEPTH) uniform sampler2D u_depth;
 shared uint s_min_bits, s_max_bits;  // raw depth in [0, 1): positive floats, whose bits order like the values
 #endif
-
-float view_distance(float depth) {
-    vec4 q = u_grid_inv_proj * vec4(0.0, 0.0, depth * 2.0 - 1.0, 1.0);
-    return -q.z / q.w;
-}
 
 // Reserves the tile's `total` entries with one global atomic (none when it has none): the tile's base offset, or
 // LIGHT_GRID_ALL_LIGHTS when they do not fit (then every cell of the tile falls back to all lights).
@@ -104,8 +99,8 @@ void main() {
         if (local == 0u) u_grid_cells[cell] = LightGridCell(0u, 0u);
         return;
     }
-    float z0 = max(view_distance(uintBitsToFloat(s_min_bits)), u_grid_depth.x);
-    float z1 = max(view_distance(uintBitsToFloat(s_max_bits)), u_grid_depth.x);
+    float z0 = max(light_grid_view_distance(uintBitsToFloat(s_min_bits)), u_grid_depth.x);
+    float z1 = max(light_grid_view_distance(uintBitsToFloat(s_max_bits)), u_grid_depth.x);
     CellBounds tile_bounds = light_grid_tile_bounds(tile, z0, z1);
 #else
     CellBounds tile_bounds = light_grid_tile_bounds(tile, u_grid_depth.x, u_grid_depth.y);
@@ -117,7 +112,7 @@ void main() {
     for (uint b = u_grid_bins[bin] + local; b < bin_end; b += GROUP_SIZE) {
         uint i = u_grid_bins[bin_lights + b];
         vec4 l = u_grid_spheres[i];
-        if (sphere_overlaps_cell(l.xyz, l.w, tile_bounds)) {
+        if (lg_sphere_overlaps_cell(l.xyz, l.w, tile_bounds)) {
             uint k = atomicAdd(s_count, 1u);
             if (k < SHARED_LIGHTS) s_lights[k] = i;
         }
@@ -152,7 +147,7 @@ void main() {
         vec4 l = u_grid_spheres[light];
         uint s0 = light_grid_slice(-l.z - l.w), s1 = min(light_grid_slice(-l.z + l.w) + 1u, slices - 1u);
         for (uint k = s0 > 0u ? s0 - 1u : 0u; k <= s1; ++k)
-            if (sphere_overlaps_cell(l.xyz, l.w, s_bounds[k])) atomicAdd(s_slice_count[k], 1u);
+            if (lg_sphere_overlaps_cell(l.xyz, l.w, s_bounds[k])) atomicAdd(s_slice_count[k], 1u);
     }
     barrier();
     uint slice = local;
@@ -186,7 +181,7 @@ void main() {
         vec4 l = u_grid_spheres[light];
         uint s0 = light_grid_slice(-l.z - l.w), s1 = min(light_grid_slice(-l.z + l.w) + 1u, slices - 1u);
         for (uint k = s0 > 0u ? s0 - 1u : 0u; k <= s1; ++k)
-            if (sphere_overlaps_cell(l.xyz, l.w, s_bounds[k]))
+            if (lg_sphere_overlaps_cell(l.xyz, l.w, s_bounds[k]))
                 u_light_indices[s_slice_offset[k] + atomicAdd(s_slice_count[k], 1u)] = light;
     }
 #endif

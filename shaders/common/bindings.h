@@ -13,7 +13,6 @@
 #define BINDING_LIGHT_GRID_CELLS 4    // buffer LightGridCells (std430 LightGridCell[cell count])
 #define BINDING_LIGHT_GRID_INDICES 5  // buffer LightGridIndices (std430 uint[index capacity])
 #define BINDING_LIGHT_GRID_COUNTERS 6 // buffer LightGridCounters (std430)
-#define BINDING_TILE_DEPTH 7          // buffer TileDepth (std430 vec2[tile count]: view-distance min/max)
 #define BINDING_LIGHT_GRID_BINS 9     // buffer LightGridBins (std430 uint[]: coarse screen bins, render/light_bins.hpp)
 #define BINDING_LIGHT_GRID_SPHERES 8  // buffer LightGridSpheres (std430 vec4[point lights]: view-space centre, radius)
 

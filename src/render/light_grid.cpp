@@ -7,6 +7,8 @@
 
 namespace lucerna {
 
+namespace lg = light_grid_geometry;
+
 namespace {
 
 void require(bool ok, const std::string& what) {
@@ -33,18 +35,12 @@ LightGrid::LightGrid(const LightGridConfig& config, const glm::mat4& proj) : con
     slice_bias_ = -float(config.slices) * std::log(config.near_plane) / log_ratio;
 
     inv_proj_ = glm::inverse(proj);
-    const glm::mat4& inv_proj = inv_proj_;
+    const glm::vec2 viewport(float(config.width), float(config.height));  // LightGridUniforms::viewport.xy
     corner_rays_.resize(std::size_t(tiles_x_ + 1) * std::size_t(tiles_y_ + 1));
     for (int cy = 0; cy <= tiles_y_; ++cy)
-        for (int cx = 0; cx <= tiles_x_; ++cx) {
-            const float px = float(std::min(cx * config.tile_size, config.width));
-            const float py = float(std::min(cy * config.tile_size, config.height));
-            const glm::vec4 ndc(px / float(config.width) * 2.0f - 1.0f, py / float(config.height) * 2.0f - 1.0f, -1.0f,
-                                1.0f);
-            const glm::vec4 q = inv_proj * ndc;
-            const glm::vec3 p = glm::vec3(q) / q.w;
-            corner_rays_[std::size_t(cy) * std::size_t(tiles_x_ + 1) + std::size_t(cx)] = p / -p.z;
-        }
+        for (int cx = 0; cx <= tiles_x_; ++cx)
+            corner_rays_[std::size_t(cy) * std::size_t(tiles_x_ + 1) + std::size_t(cx)] = lg::lg_corner_ray(
+                inv_proj_, viewport, std::uint32_t(config.tile_size), glm::uvec2(std::uint32_t(cx), std::uint32_t(cy)));
 }
 
 glm::vec3 LightGrid::corner_ray(int cx, int cy) const {
@@ -52,47 +48,18 @@ glm::vec3 LightGrid::corner_ray(int cx, int cy) const {
 }
 
 float LightGrid::slice_start(int k) const {
-    if (k <= 0) return config_.near_plane;
-    if (k >= config_.slices) return config_.far_plane;
-    return config_.near_plane * std::pow(config_.far_plane / config_.near_plane, float(k) / float(config_.slices));
+    return lg::lg_slice_start(std::uint32_t(std::max(k, 0)), std::uint32_t(config_.slices), config_.near_plane,
+                              config_.far_plane);
 }
 
 int LightGrid::slice_of(float view_distance) const {
-    if (!(view_distance > config_.near_plane)) return 0;
-    const int k = int(std::floor(std::log(view_distance) * slice_scale_ + slice_bias_));
-    return std::clamp(k, 0, config_.slices - 1);
+    return int(
+        lg::lg_slice_of(view_distance, config_.near_plane, slice_scale_, slice_bias_, std::uint32_t(config_.slices)));
 }
 
 CellBounds LightGrid::tile_bounds(int tx, int ty, float z0, float z1) const {
-    const glm::vec3 rays[4] = {corner_ray(tx, ty), corner_ray(tx + 1, ty), corner_ray(tx + 1, ty + 1),
-                               corner_ray(tx, ty + 1)};  // counter-clockwise from the bottom-left
-    CellBounds cell;
-    cell.min = glm::vec3(1e30f);
-    cell.max = glm::vec3(-1e30f);
-    for (const glm::vec3& r : rays)
-        for (float z : {z0, z1}) {
-            cell.min = glm::min(cell.min, r * z);
-            cell.max = glm::max(cell.max, r * z);
-        }
-    const glm::vec3 reach = glm::max(glm::abs(cell.min), glm::abs(cell.max));  // max is exact: GLSL agrees
-    const float extent = std::max(std::max(reach.x, reach.y), z1);
-    const float slack = light_grid::kBoundsSlack * extent;
-    cell.min -= glm::vec3(slack);
-    cell.max += glm::vec3(slack);
-
-    const glm::vec3 centre = rays[0] + rays[1] + rays[2] + rays[3];
-    for (int i = 0; i < 4; ++i) {
-        glm::vec3 n = glm::cross(rays[i], rays[(i + 1) % 4]);
-        const float len = glm::length(n);
-        if (len < 1e-12f) {  // degenerate (cannot happen with ceil-divided tiles): keep only the AABB
-            cell.planes[std::size_t(i)] = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-            continue;
-        }
-        n /= len;
-        if (glm::dot(n, centre) < 0.0f) n = -n;
-        cell.planes[std::size_t(i)] = glm::vec4(n, slack);
-    }
-    return cell;
+    return lg::lg_tile_bounds(corner_ray(tx, ty), corner_ray(tx + 1, ty), corner_ray(tx + 1, ty + 1),
+                              corner_ray(tx, ty + 1), z0, z1);
 }
 
 LightGridUniforms LightGrid::uniforms(std::uint32_t index_capacity) const {
@@ -108,16 +75,11 @@ LightGridUniforms LightGrid::uniforms(std::uint32_t index_capacity) const {
 }
 
 bool sphere_overlaps_cell(const glm::vec3& center, float radius, const CellBounds& cell) {
-    const glm::vec3 outside = glm::max(glm::max(cell.min - center, center - cell.max), glm::vec3(0.0f));
-    if (glm::dot(outside, outside) > radius * radius) return false;
-    for (const glm::vec4& plane : cell.planes)
-        if (glm::dot(glm::vec3(plane), center) + plane.w < -radius) return false;
-    return true;
+    return lg::lg_sphere_overlaps_cell(center, radius, cell);
 }
 
 float view_distance_from_depth(float depth, const glm::mat4& inv_proj) {
-    const glm::vec4 p = inv_proj * glm::vec4(0.0f, 0.0f, depth * 2.0f - 1.0f, 1.0f);
-    return -p.z / p.w;
+    return lg::lg_view_distance_from_depth(depth, inv_proj);
 }
 
 std::uint32_t initial_index_capacity(std::size_t cell_count, std::size_t light_count) {

@@ -8,13 +8,13 @@
 // distances [z_k, z_k+1) with z_k = near * (far / near)^(k / slices). A tile grid is the same grid with one slice
 // (or with one slice whose depth range comes from a depth pre-pass). Cell index = (slice * tiles_y + ty) * tiles_x +
 // tx. View space is OpenGL's: the camera looks down -z, "view distance" is -z.
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <vector>
 
 #include "common/bindings.h"
+#include "common/light_grid_geometry.h"  // the geometry, shared with GLSL (needs <cstdint> and glm first)
 
 namespace lucerna {
 
@@ -26,17 +26,15 @@ constexpr unsigned kGridUniformBinding = BINDING_LIGHT_GRID;       // uniform bl
 constexpr unsigned kCellBinding = BINDING_LIGHT_GRID_CELLS;        // std430 LightGridCell[cell_count]
 constexpr unsigned kIndexBinding = BINDING_LIGHT_GRID_INDICES;     // std430 uint[index_capacity]
 constexpr unsigned kCounterBinding = BINDING_LIGHT_GRID_COUNTERS;  // std430 LightGridCounters
-constexpr unsigned kTileDepthBinding = BINDING_TILE_DEPTH;       // std430 vec2[tile_count]: min/max, min > max if empty
-constexpr unsigned kBinBinding = BINDING_LIGHT_GRID_BINS;        // std430 uint[]: LightBins::packed
-constexpr unsigned kSphereBinding = BINDING_LIGHT_GRID_SPHERES;  // std430 vec4[lights]: view-space centre, radius
+constexpr unsigned kBinBinding = BINDING_LIGHT_GRID_BINS;          // std430 uint[]: LightBins::packed
+constexpr unsigned kSphereBinding = BINDING_LIGHT_GRID_SPHERES;    // std430 vec4[lights]: view-space centre, radius
 constexpr std::uint32_t kAllLights = LIGHT_GRID_ALL_LIGHTS;
 // First allocation: this many list entries per cell on average (grown from the measured need afterwards).
 constexpr std::uint32_t kInitialEntriesPerCell = 32;
 // Never allocate more list entries than this (256 MiB of indices); beyond it cells fall back to kAllLights.
 constexpr std::uint64_t kMaxIndexCapacity = 64ull << 20;
-// Relative slack added to every cell's bounds so that float differences between the pass that builds the lists
-// and the shader that picks a pixel's cell can only add lights, never lose one.
-constexpr float kBoundsSlack = 1e-4f;
+// Relative slack of every cell's bounds (common/light_grid_geometry.h).
+constexpr float kBoundsSlack = light_grid_geometry::LG_BOUNDS_SLACK;
 }  // namespace light_grid
 
 // ---- GPU layouts (mirrored by GLSL; the static_asserts pin them) ----
@@ -80,12 +78,8 @@ struct LightGridConfig {
     float near_plane = 0.05f, far_plane = 100.0f;
 };
 
-// A cell's view-space bounds: the AABB of its frustum piece and its four side planes (through the eye, normals
-// pointing inwards). Both are conservative; a sphere must pass both to be listed.
-struct CellBounds {
-    glm::vec3 min{0.0f}, max{0.0f};
-    std::array<glm::vec4, 4> planes{};  // xyz normal, w offset: inside when dot(n, p) + w >= 0
-};
+// A cell's view-space bounds (AABB lo..hi and four side planes), defined in common/light_grid_geometry.h.
+using light_grid_geometry::CellBounds;
 
 // Per-tile view-distance range of the covered pixels (from a depth pre-pass or the G-buffer).
 struct TileDepthRange {
@@ -108,7 +102,8 @@ public:
 
     std::size_t tile_index(int tx, int ty) const { return std::size_t(ty) * std::size_t(tiles_x_) + std::size_t(tx); }
     std::size_t cell_index(int tx, int ty, int slice) const {
-        return std::size_t(slice) * tile_count() + tile_index(tx, ty);
+        return light_grid_geometry::lg_cell_index(glm::uvec2(tx, ty), std::uint32_t(slice),
+                                                  glm::uvec2(tiles_x_, tiles_y_));
     }
     // Tile of a pixel (integer pixel coordinates, bottom-up rows).
     glm::ivec2 tile_of_pixel(int x, int y) const { return {x / config_.tile_size, y / config_.tile_size}; }
@@ -126,7 +121,8 @@ public:
     LightGridUniforms uniforms(std::uint32_t index_capacity) const;
 
 private:
-    glm::vec3 corner_ray(int cx, int cy) const;  // view-space direction through tile corner (cx, cy), z = -1
+    // View-space direction through tile corner (cx, cy), z = -1 (light_grid_geometry::lg_corner_ray, cached).
+    glm::vec3 corner_ray(int cx, int cy) const;
 
     LightGridConfig config_;
     int tiles_x_ = 0, tiles_y_ = 0;

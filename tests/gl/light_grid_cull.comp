@@ -17,7 +17,7 @@ void main() {
     uint count = 0u;
     for (uint i = 0u; i < u_light_count; ++i) {
         vec4 l = u_point_lights[i].position_radius;
-        if (sphere_overlaps_cell((u_view * vec4(l.xyz, 1.0)).xyz, l.w, b)) ++count;
+        if (lg_sphere_overlaps_cell((u_view * vec4(l.xyz, 1.0)).xyz, l.w, b)) ++count;
     }
     uint offset = atomicAdd(u_grid_requested, count);
     atomicMax(u_grid_max_cell_count, count);
@@ -29,7 +29,7 @@ void main() {
     uint n = 0u;
     for (uint i = 0u; i < u_light_count; ++i) {
         vec4 l = u_point_lights[i].position_radius;
-        if (sphere_overlaps_cell((u_view * vec4(l.xyz, 1.0)).xyz, l.w, b)) u_light_indices[offset + n++] = i;
+        if (lg_sphere_overlaps_cell((u_view * vec4(l.xyz, 1.0)).xyz, l.w, b)) u_light_indices[offset + n++] = i;
     }
     u_grid_cells[cell] = LightGridCell(offset, count);
 }

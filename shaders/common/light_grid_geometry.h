@@ -1,0 +1,114 @@
+// The light grid's geometry, written once for C++ and GLSL (like bindings.h): the slice formula, the cell index,
+// the corner rays, a tile's bounds, the sphere-vs-cell test and the view distance of a depth value. The CPU grid
+// (src/render/light_grid.hpp, which includes this inside namespace lucerna::light_grid_geometry) and the shaders
+// (common/light_grid.glsl, light_cull.comp) call these same functions, so both sides run the same float operations
+// in the same order and the GPU's lists equal the CPU reference's (docs/light-culling.md).
+//
+// Rules that keep it valid in both languages: by-value parameters only (no uniforms, references or arrays), GLSL
+// constructor syntax (vec3(x), int(x)), float literals with an `f` suffix, no swizzles (vec3(v) truncates a vec4 in
+// both), functions marked LG_FN and constants LG_CONST. C++ includes <cstdint> and <glm/glm.hpp> before this file
+// (the shader loader would read any #include here, even one under #ifdef).
+#ifndef LUCERNA_LIGHT_GRID_GEOMETRY_H
+#define LUCERNA_LIGHT_GRID_GEOMETRY_H
+
+#ifdef __cplusplus
+namespace lucerna::light_grid_geometry {
+using namespace glm;
+using uint = std::uint32_t;
+#define LG_FN inline
+#define LG_CONST inline constexpr
+#else
+#define LG_FN
+#define LG_CONST const
+#endif
+
+// Relative slack added to every cell's bounds so that float differences between the pass that builds the lists and
+// the shader that picks a pixel's cell can only add lights, never lose one.
+LG_CONST float LG_BOUNDS_SLACK = 1e-4f;
+
+// A cell's view-space bounds: the AABB of its frustum piece and its four side planes (through the eye, normals
+// pointing inwards). Both are conservative; a sphere must pass both to be listed.
+struct CellBounds {
+    vec3 lo;
+    vec3 hi;
+    vec4 planes[4];  // xyz normal, w offset: inside when dot(n, p) + w >= 0
+};
+
+// Cell index of tile `tile` (of `tiles` = tiles_x, tiles_y) in depth slice `slice`.
+LG_FN uint lg_cell_index(uvec2 tile, uint slice, uvec2 tiles) { return (slice * tiles.y + tile.y) * tiles.x + tile.x; }
+
+// Slice of a view distance: floor(log(z) * scale + bias), clamped to [0, slices - 1] (0 at or before near, and for
+// NaN). scale = slices / log(far / near), bias = -slices * log(near) / log(far / near).
+LG_FN uint lg_slice_of(float view_distance, float near_plane, float scale, float bias, uint slices) {
+    if (!(view_distance > near_plane)) return 0u;
+    int k = int(floor(log(view_distance) * scale + bias));
+    return uint(clamp(k, 0, int(slices) - 1));
+}
+
+// View distance where slice k starts: near * (far / near)^(k / slices); k >= slices gives far.
+LG_FN float lg_slice_start(uint k, uint slices, float near_plane, float far_plane) {
+    if (k == 0u) return near_plane;
+    if (k >= slices) return far_plane;
+    return near_plane * pow(far_plane / near_plane, float(k) / float(slices));
+}
+
+// View-space direction through tile corner `corner` (in tiles; clamped to the viewport's edge), scaled to z = -1.
+LG_FN vec3 lg_corner_ray(mat4 inv_proj, vec2 viewport, uint tile_size, uvec2 corner) {
+    vec2 px = min(vec2(corner * tile_size), viewport);
+    vec4 q = inv_proj * vec4(px / viewport * 2.0f - 1.0f, -1.0f, 1.0f);
+    vec3 p = vec3(q) / q.w;
+    return p / -p.z;
+}
+
+// Side plane through the eye and the corner rays a, b, normal towards `centre` (the sum of the four rays); `slack`
+// as the offset. Degenerate (parallel rays, impossible with ceil-divided tiles): a plane that rejects nothing.
+LG_FN vec4 lg_side_plane(vec3 a, vec3 b, vec3 centre, float slack) {
+    vec3 n = cross(a, b);
+    float len = length(n);
+    if (len < 1e-12f) return vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    n /= len;
+    if (dot(n, centre) < 0.0f) n = -n;
+    return vec4(n, slack);
+}
+
+// Bounds of the tile with corner rays r0..r3 (counter-clockwise from the bottom-left) between view distances
+// z0 <= z1, grown by LG_BOUNDS_SLACK times the largest coordinate.
+LG_FN CellBounds lg_tile_bounds(vec3 r0, vec3 r1, vec3 r2, vec3 r3, float z0, float z1) {
+    CellBounds c;
+    c.lo = min(min(min(r0 * z0, r0 * z1), min(r1 * z0, r1 * z1)), min(min(r2 * z0, r2 * z1), min(r3 * z0, r3 * z1)));
+    c.hi = max(max(max(r0 * z0, r0 * z1), max(r1 * z0, r1 * z1)), max(max(r2 * z0, r2 * z1), max(r3 * z0, r3 * z1)));
+    float extent = max(max(abs(c.lo.x), abs(c.hi.x)), max(max(abs(c.lo.y), abs(c.hi.y)), z1));
+    float slack = LG_BOUNDS_SLACK * extent;
+    c.lo -= vec3(slack);
+    c.hi += vec3(slack);
+    vec3 centre = r0 + r1 + r2 + r3;
+    c.planes[0] = lg_side_plane(r0, r1, centre, slack);
+    c.planes[1] = lg_side_plane(r1, r2, centre, slack);
+    c.planes[2] = lg_side_plane(r2, r3, centre, slack);
+    c.planes[3] = lg_side_plane(r3, r0, centre, slack);
+    return c;
+}
+
+// The culling test: the sphere (view space) touches the cell's AABB and is not wholly outside any side plane.
+// Conservative: a point of the cell within `radius` of `centre` always passes.
+LG_FN bool lg_sphere_overlaps_cell(vec3 centre, float radius, CellBounds c) {
+    vec3 outside = max(max(c.lo - centre, centre - c.hi), vec3(0.0f));
+    if (dot(outside, outside) > radius * radius) return false;
+    for (int i = 0; i < 4; ++i)
+        if (dot(vec3(c.planes[i]), centre) + c.planes[i].w < -radius) return false;
+    return true;
+}
+
+// View distance (-z in view space) of a window-space depth in [0, 1] (OpenGL's default depth range).
+LG_FN float lg_view_distance_from_depth(float depth, mat4 inv_proj) {
+    vec4 q = inv_proj * vec4(0.0f, 0.0f, depth * 2.0f - 1.0f, 1.0f);
+    return -q.z / q.w;
+}
+
+#undef LG_FN
+#undef LG_CONST
+#ifdef __cplusplus
+}  // namespace lucerna::light_grid_geometry
+#endif
+
+#endif
