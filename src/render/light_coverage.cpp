@@ -26,8 +26,9 @@ std::vector<glm::vec3> SurfaceImage::covered_positions() const {
     return out;
 }
 
-SurfaceImage surface_from_depth(const std::vector<float>& depth, int width, int height,
-                                const glm::mat4& inv_view_proj) {
+SurfaceImage surface_from_depth(const DepthImage& image, const glm::mat4& inv_view_proj) {
+    const int width = image.width, height = image.height;
+    const std::vector<float>& depth = image.depth;
     SurfaceImage surface;
     surface.width = width;
     surface.height = height;

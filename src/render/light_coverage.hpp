@@ -9,10 +9,17 @@
 
 namespace lucerna {
 
-// A point light as culling sees it.
+// A point light as culling sees it (world space): no light at distance >= radius, the shaders' cut-off.
 struct LightSphere {
     glm::vec3 position{0.0f};
     float radius = 0.0f;
+};
+
+// Window-space depth (OpenGL's [0, 1], 1 = nothing drawn), rows bottom-up as read back from GL.
+struct DepthImage {
+    int width = 0, height = 0;
+    std::vector<float> depth;  // width * height (fewer: every pixel uncovered)
+    float at(int x, int y) const { return depth[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
 };
 
 // shaders/common/gbuffer.glsl reconstruct_position on the CPU: frag_coord is gl_FragCoord.xy (pixel centres at
@@ -32,8 +39,8 @@ struct SurfaceImage {
     std::vector<glm::vec3> covered_positions() const;  // in pixel order
 };
 
-// From a depth image of width x height (rows bottom-up) and the frame's inverse view-projection.
-SurfaceImage surface_from_depth(const std::vector<float>& depth, int width, int height, const glm::mat4& inv_view_proj);
+// From a depth image and the frame's inverse view-projection.
+SurfaceImage surface_from_depth(const DepthImage& depth, const glm::mat4& inv_view_proj);
 
 // Lights bucketed in a uniform grid of cells at least as wide as the largest radius, so a query tests only the
 // cells around it. Huge radii degenerate it towards brute force, which stays exact.

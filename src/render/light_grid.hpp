@@ -1,6 +1,6 @@
 #pragma once
-// Light-grid geometry shared by the light-culling compute passes, the shaders that read their lists and the CPU
-// reference (render/light_culling_reference.hpp). Pure CPU code: glm only, no GL. docs/light-culling.md explains
+// The light grid shared by the light-culling compute passes, the shaders that read their lists and the CPU
+// oracle (tests/support/light_oracle.hpp). Pure CPU code: glm only, no GL. docs/light-culling.md explains
 // the choices.
 //
 // The grid: screen tiles of `tile_size` pixels (tile (0, 0) at the bottom-left, like gl_FragCoord), each split into

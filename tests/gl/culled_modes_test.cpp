@@ -8,13 +8,13 @@
 #include <cstdio>
 #include <set>
 
-#include "render/light_culling_reference.hpp"
 #include "render/render_modes.hpp"
 #include "scene/demo_scene.hpp"
 #include "scene/hall_setup.hpp"
 #include "scene/procedural_textures.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/image_compare.hpp"
+#include "support/light_oracle.hpp"
 #include "support/lit_plane.hpp"
 
 namespace lucerna::test {
@@ -276,7 +276,7 @@ TEST_F(CulledModes, ClusterListsEqualTheCpuReference) {
     const glm::mat4 proj = hall.camera.projection(float(kW) / float(kH));
     const LightGrid grid(
         {.width = kW, .height = kH, .near_plane = hall.camera.near_plane, .far_plane = hall.camera.far_plane}, proj);
-    std::vector<CullLight> lights;
+    std::vector<LightSphere> lights;
     for (const Light& l : hall.lights)
         if (l.type == Light::Type::Point) lights.push_back({l.position, l.radius});
     const CellLightSets cpu = cull_clusters(grid, hall.camera.view(), lights);
@@ -313,7 +313,7 @@ void add_lights_around_camera(Scene& scene) {
 TEST_F(CulledModes, ListsAreConservativeAgainstExactCoverage) {
     Scene hall = with_point_lights(make_hall(assets(), {}), 512, 37);
     add_lights_around_camera(hall);
-    std::vector<CullLight> lights;
+    std::vector<LightSphere> lights;
     for (const Light& l : hall.lights)
         if (l.type == Light::Type::Point) lights.push_back({l.position, l.radius});
     const glm::mat4 view = hall.camera.view(), proj = hall.camera.projection(float(kW) / float(kH));

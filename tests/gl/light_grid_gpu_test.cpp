@@ -1,142 +1,156 @@
-// The GLSL light grid (shaders/common/light_grid.glsl) against the CPU reference: cluster lists built on the GPU with
-// the same test are the same lists, cell by cell, and a too-small index buffer falls back and counts exactly as the
-// policy says.
+// The real light-cull pass (shaders/light_cull.comp through the Renderer) against the CPU oracle
+// (tests/support/light_oracle.hpp): in tiled and clustered modes, at a size with partial edge tiles, with lists
+// that fit and with a forced overflow (RenderSettings::light_list_limit), the cells, indices and counters the pass
+// wrote are the oracle's lists packed with the oracle's overflow policy (check_gpu_lists), up to (cell, light) pairs
+// within float noise of the sphere test's boundary.
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <glm/gtc/matrix_transform.hpp>
+#include <cmath>
+#include <cstdio>
 
-#include "core/paths.hpp"
-#include "gl/buffer.hpp"
-#include "gl/program.hpp"
-#include "gl/shader_source.hpp"
-#include "render/light_culling_reference.hpp"
-#include "scene/hall_scene.hpp"
+#include "render/render_modes.hpp"
+#include "scene/hall_setup.hpp"
 #include "support/gl_fixture.hpp"
+#include "support/light_oracle.hpp"
 
 namespace lucerna::test {
 namespace {
 
-struct GpuLists {
-    LightLists lists;
+struct Culled {
+    LightLists gpu;
+    CellLightSets cpu;
+    // The oracle's lists with every radius 1e-4 smaller and larger: a (cell, light) pair in `loose` but not in `tight`
+    // is within float noise of the test's boundary (the GLSL pow, length and dot of llvmpipe are not libm's, bit for
+    // bit), where the GPU may decide either way.
+    CellLightSets tight, loose;
     std::uint32_t capacity = 0;
+    std::size_t tile_count = 0, light_count = 0;
 };
 
 class LightGridGpu : public GlTest {
 protected:
-    static const gl::Program& kernel() {
-        static const gl::Program program = gl::Program::build(
-            {gl::load_shader_source(shader_dir(), LUCERNA_SOURCE_DIR "/tests/gl/light_grid_cull.comp",
-                                    GL_COMPUTE_SHADER, {"LIGHT_GRID_ACCESS"})
-                 .stage},
-            "light grid cull test");
-        return program;
-    }
-
-    static GpuLists cull(const LightGrid& grid, const glm::mat4& view, const std::vector<CullLight>& lights,
-                         std::uint32_t capacity) {
-        std::vector<glm::vec4> packed;  // PointLight: position_radius, colour
-        for (const CullLight& l : lights) packed.insert(packed.end(), {glm::vec4(l.position, l.radius), glm::vec4(1)});
-        const LightGridUniforms uniforms = grid.uniforms(capacity);
-        const LightGridCounters zero{};
-        gl::Buffer ubo(sizeof uniforms, &uniforms, GL_DYNAMIC_STORAGE_BIT, "grid uniforms");
-        gl::Buffer light_buffer(packed.size() * sizeof(glm::vec4), packed.data(), GL_DYNAMIC_STORAGE_BIT, "lights");
-        gl::Buffer cells(grid.cell_count() * sizeof(LightGridCell), nullptr, GL_DYNAMIC_STORAGE_BIT, "cells");
-        gl::Buffer indices(std::size_t(capacity) * 4, nullptr, GL_DYNAMIC_STORAGE_BIT, "indices");
-        gl::Buffer counters(sizeof zero, &zero, GL_DYNAMIC_STORAGE_BIT, "counters");
-        glBindBufferBase(GL_UNIFORM_BUFFER, light_grid::kGridUniformBinding, ubo.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BINDING_POINT_LIGHTS, light_buffer.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kCellBinding, cells.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kIndexBinding, indices.id());
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kCounterBinding, counters.id());
-        kernel().use();
-        kernel().set("u_view", view);
-        kernel().set("u_light_count", unsigned(lights.size()));
-        glDispatchCompute(GLuint((grid.cell_count() + 63) / 64), 1, 1);
-        glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
-        GpuLists out;
-        out.capacity = capacity;
-        out.lists.cells.resize(grid.cell_count());
-        out.lists.indices.resize(capacity);
-        glGetNamedBufferSubData(cells.id(), 0, GLsizeiptr(cells.size()), out.lists.cells.data());
-        glGetNamedBufferSubData(indices.id(), 0, GLsizeiptr(indices.size()), out.lists.indices.data());
-        glGetNamedBufferSubData(counters.id(), 0, sizeof zero, &out.lists.counters);
-        glUseProgram(0);
+    // Renders `scene` in `mode` at w x h (twice: the first frame sizes the lists), reads back what the pass wrote
+    // and computes the oracle's lists for the same frame (tiles bounded by the depth buffer read back).
+    static Culled cull(const Scene& scene, const char* mode, int w, int h, std::uint32_t limit = 0) {
+        RenderSettings settings;
+        apply_mode(render_mode(mode), settings);
+        settings.light_list_limit = limit;
+        render(scene, scene.camera, settings, w, h);
+        render(scene, scene.camera, settings, w, h);
+        const bool tiled = settings.culling == LightCulling::Tiled;
+        const LightCullPass& pass = renderer().light_cull_pass();
+        const glm::mat4 view = scene.camera.view(), proj = scene.camera.projection(float(w) / float(h));
+        const LightGrid grid({.width = w,
+                              .height = h,
+                              .slices = tiled ? 1 : light_grid::kDefaultSlices,
+                              .near_plane = scene.camera.near_plane,
+                              .far_plane = scene.camera.far_plane},
+                             proj);
+        std::vector<LightSphere> lights;
+        for (const Light& l : scene.lights)
+            if (l.type == Light::Type::Point) lights.push_back({l.position, l.radius});
+        Culled out;
+        out.capacity = pass.index_capacity();
+        out.tile_count = grid.tile_count();
+        out.light_count = lights.size();
+        out.gpu.cells.resize(grid.cell_count());
+        out.gpu.indices.resize(out.capacity);
+        glGetNamedBufferSubData(pass.cells().id(), 0, GLsizeiptr(out.gpu.cells.size() * sizeof(LightGridCell)),
+                                out.gpu.cells.data());
+        glGetNamedBufferSubData(pass.indices().id(), 0, GLsizeiptr(out.gpu.indices.size() * 4), out.gpu.indices.data());
+        out.gpu.counters = pass.counters();
+        const DepthImage depth{w, h, renderer().target().read_depth()};
+        const std::vector<TileDepthRange> ranges = tile_depth_ranges(grid, depth, proj);
+        const auto lists = [&](float scale) {
+            std::vector<LightSphere> scaled = lights;
+            for (LightSphere& l : scaled) l.radius *= scale;
+            return tiled ? cull_tiles(grid, view, scaled, &ranges) : cull_clusters(grid, view, scaled);
+        };
+        out.cpu = lists(1.0f);
+        out.tight = lists(1.0f - 1e-4f);
+        out.loose = lists(1.0f + 1e-4f);
         return out;
     }
 
-    // Same lists per cell as the CPU (as sets: the GPU's allocation order varies); fallback cells hold every light.
-    static void expect_same(const GpuLists& gpu, const CellLightSets& cpu, std::size_t light_count) {
-        std::size_t total = 0, fallback = 0, differing = 0;
-        for (const auto& c : cpu) total += c.size();
-        EXPECT_EQ(gpu.lists.counters.requested, total);
-        for (std::size_t c = 0; c < cpu.size(); ++c) {
-            std::vector<std::uint32_t> lights = gpu.lists.lights_of(c, light_count);
-            if (gpu.lists.cells[c].offset == light_grid::kAllLights) {
-                ++fallback;
-                EXPECT_EQ(lights.size(), light_count);
-                continue;
+    static Scene hall_with_lights(int count, unsigned seed) {
+        Scene hall = make_hall(assets(), {});
+        std::erase_if(hall.lights, [](const Light& l) { return l.type == Light::Type::Point; });
+        add_random_point_lights(hall, count, seed);
+        return hall;
+    }
+
+    static std::size_t total(const CellLightSets& lists) {
+        std::size_t n = 0;
+        for (const auto& l : lists) n += l.size();
+        return n;
+    }
+
+    // The GPU's lists are the oracle's, except that a cell may differ in pairs on the boundary (see Culled): such a
+    // cell's expected list is the GPU's when tight <= GPU <= loose; they must be rare. The packing (offsets, fallback
+    // cells, counters) must then be exactly the oracle's policy.
+    // `lists_from`: the run whose GPU lists settle the borderline pairs (an overflowed run's fallback cells hide
+    // them; the same frame without the limit shows them).
+    static void expect_matches_oracle(const Culled& c, const Culled* lists_from = nullptr) {
+        const Culled& l = lists_from ? *lists_from : c;
+        CellLightSets expected = c.cpu;
+        std::size_t borderline = 0, pairs = 0;
+        for (std::size_t cell = 0; cell < expected.size(); ++cell) {
+            pairs += c.cpu[cell].size();
+            const LightGridCell& g = l.gpu.cells[cell];
+            if (g.offset == light_grid::kAllLights || g.count == c.cpu[cell].size()) continue;
+            std::vector<std::uint32_t> listed = l.gpu.lights_of(cell, c.light_count);
+            std::sort(listed.begin(), listed.end());
+            if (std::includes(listed.begin(), listed.end(), c.tight[cell].begin(), c.tight[cell].end()) &&
+                std::includes(c.loose[cell].begin(), c.loose[cell].end(), listed.begin(), listed.end())) {
+                ++borderline;
+                expected[cell] = listed;
             }
-            std::sort(lights.begin(), lights.end());
-            differing += lights != cpu[c];
         }
-        EXPECT_EQ(differing, 0u);
-        EXPECT_EQ(gpu.lists.counters.overflowed_cells, fallback);
-        if (total <= gpu.capacity) {
-            EXPECT_EQ(fallback, 0u);
-        } else {
-            EXPECT_GT(fallback, 0u);
-        }
+        if (borderline)
+            std::printf("[ borderline ] %zu cells of %zu pairs differ within float noise\n", borderline, pairs);
+        EXPECT_LE(borderline * 10000, pairs + 10000) << "at most one borderline cell per 10000 pairs";
+        const std::vector<std::string> problems =
+            check_gpu_lists(c.gpu, expected, c.tile_count, c.capacity, c.light_count);
+        for (const std::string& p : problems) ADD_FAILURE() << p;
     }
 };
 
-std::vector<CullLight> hall_lights(const HallScene& hall, int extra) {
-    std::vector<CullLight> lights;
-    for (const HallPointLight& l : hall.lights) lights.push_back({l.position, l.radius});
-    std::uint64_t s = 99;
-    auto next = [&] {
-        s = s * 6364136223846793005ull + 1442695040888963407ull;
-        return float(s >> 40) / float(1ull << 24);
-    };
-    for (int i = 0; i < extra; ++i) {
-        const glm::vec3 t(next(), next(), next());
-        lights.push_back({glm::mix(hall.bounds.min - 3.0f, hall.bounds.max + 3.0f, t), 0.01f + 6.0f * next() * next()});
-    }
-    return lights;
+TEST_F(LightGridGpu, ListsEqualTheOracleAndOverflowFollowsItsPolicy) {
+    const Scene hall = hall_with_lights(1024, 43);
+    for (const char* mode : {"clustered-forward", "tiled-forward", "clustered-deferred", "tiled-deferred"})
+        for (auto [w, h] : {std::pair{320, 180}, std::pair{333, 201}}) {  // 333x201: partial edge tiles
+            SCOPED_TRACE(std::string(mode) + " " + std::to_string(w) + "x" + std::to_string(h));
+            const Culled fits = cull(hall, mode, w, h);
+            ASSERT_GT(total(fits.cpu), fits.tile_count) << "the lights must fill the lists";
+            EXPECT_EQ(fits.gpu.counters.overflowed_cells, 0u);
+            expect_matches_oracle(fits);
+            const auto limit = std::uint32_t(total(fits.cpu) / 2);
+            const Culled overflowed = cull(hall, mode, w, h, limit);
+            EXPECT_EQ(overflowed.capacity, limit);
+            EXPECT_GT(overflowed.gpu.counters.overflowed_cells, 0u);
+            expect_matches_oracle(overflowed, &fits);
+        }
 }
 
-TEST_F(LightGridGpu, ClusterListsEqualTheCpuReferenceAndOverflowFallsBack) {
-    const HallScene hall = make_hall_scene();
-    const std::vector<CullLight> lights = hall_lights(hall, 1024);
-    const glm::mat4 view = glm::lookAt(hall.eye, hall.target, {0, 1, 0});
-    for (auto [w, h] : {std::pair{320, 180}, std::pair{333, 201}}) {  // 333x201: partial edge tiles
-        SCOPED_TRACE(std::to_string(w) + "x" + std::to_string(h));
-        const glm::mat4 proj =
-            glm::perspective(glm::radians(hall.fov_y_degrees), float(w) / float(h), hall.near_plane, hall.far_plane);
-        const LightGrid grid(
-            {.width = w, .height = h, .slices = 24, .near_plane = hall.near_plane, .far_plane = hall.far_plane}, proj);
-        const CellLightSets cpu = cull_clusters(grid, view, lights);
-        std::size_t total = 0;
-        for (const auto& c : cpu) total += c.size();
-        ASSERT_GT(total, grid.cell_count()) << "the lights must fill the lists";
-        expect_same(cull(grid, view, lights, std::uint32_t(total)), cpu, lights.size());
-        expect_same(cull(grid, view, lights, std::uint32_t(total / 2)), cpu, lights.size());  // overflows
-    }
-}
-
-TEST_F(LightGridGpu, CameraInsideLightsWithAnOffCentreFrustum) {
-    const HallScene hall = make_hall_scene();
-    std::vector<CullLight> lights;
+// Lights around the eye: containing it, behind it, straddling the near plane, tiny and huge radii.
+TEST_F(LightGridGpu, CameraInsideLights) {
+    Scene hall = hall_with_lights(0, 1);
+    const Camera& cam = hall.camera;
+    const glm::vec3 forward = glm::normalize(cam.target - cam.eye);
     for (int i = 0; i < 300; ++i) {
         const float a = float(i) * 2.399f, r = 0.1f + 0.006f * float(i);
-        lights.push_back({hall.eye + glm::vec3(std::cos(a) * r, std::sin(a * 0.7f) * r, std::sin(a) * r),
-                          0.02f + 0.01f * float(i % 300)});
+        Light l;
+        l.position = cam.eye + forward * (float(i % 7) - 3.0f) * 0.3f +
+                     glm::vec3(std::cos(a) * r, std::sin(a * 0.7f) * r, std::sin(a) * r);
+        l.radius = i % 50 == 0 ? 30.0f : 0.02f + 0.01f * float(i % 100);
+        l.color = glm::vec3(0.2f);
+        hall.lights.push_back(l);
     }
-    const glm::mat4 view = glm::lookAt(hall.eye, hall.target, {0, 1, 0});
-    const glm::mat4 proj = glm::frustum(-0.03f, 0.08f, -0.02f, 0.04f, 0.05f, 40.0f);
-    const LightGrid grid({.width = 256, .height = 144, .slices = 16, .near_plane = 0.05f, .far_plane = 40.0f}, proj);
-    const CellLightSets cpu = cull_clusters(grid, view, lights);
-    expect_same(cull(grid, view, lights, initial_index_capacity(grid.cell_count(), lights.size())), cpu, lights.size());
+    for (const char* mode : {"clustered-forward", "tiled-forward"}) {
+        SCOPED_TRACE(mode);
+        expect_matches_oracle(cull(hall, mode, 256, 144));
+    }
 }
 
 }  // namespace

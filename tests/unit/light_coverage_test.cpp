@@ -77,7 +77,7 @@ TEST(LightCoverage, ReconstructPositionInvertsTheProjection) {
 TEST(LightCoverage, SurfaceFromDepthKeepsCoverageAndRebuildsThePlane) {
     const glm::mat4 vp = view_proj();
     const std::vector<float> depth = plane_depth(vp);
-    const SurfaceImage surface = surface_from_depth(depth, kWidth, kHeight, glm::inverse(vp));
+    const SurfaceImage surface = surface_from_depth({kWidth, kHeight, depth}, glm::inverse(vp));
     ASSERT_EQ(surface.positions.size(), depth.size());
     const std::size_t expected = std::size_t(std::count_if(depth.begin(), depth.end(), [](float d) { return d < 1; }));
     EXPECT_EQ(surface.covered_count(), expected);
@@ -91,7 +91,7 @@ TEST(LightCoverage, SurfaceFromDepthKeepsCoverageAndRebuildsThePlane) {
     }
     EXPECT_EQ(surface.covered_positions().size(), expected);
     // Too short a depth buffer: nothing covered rather than a read past its end.
-    EXPECT_EQ(surface_from_depth({0.5f}, kWidth, kHeight, glm::inverse(vp)).covered_count(), 0u);
+    EXPECT_EQ(surface_from_depth({kWidth, kHeight, {0.5f}}, glm::inverse(vp)).covered_count(), 0u);
 }
 
 TEST(LightCoverage, GridEqualsBruteForceForEveryRadius) {
@@ -120,7 +120,7 @@ TEST(LightCoverage, DistanceEqualToTheRadiusDoesNotReach) {
 
 TEST(LightCoverage, LightsPerPixelCountsEveryCoveredPixelExactly) {
     const glm::mat4 vp = view_proj();
-    const SurfaceImage surface = surface_from_depth(plane_depth(vp), kWidth, kHeight, glm::inverse(vp));
+    const SurfaceImage surface = surface_from_depth({kWidth, kHeight, plane_depth(vp)}, glm::inverse(vp));
     const std::vector<LightSphere> lights = random_lights(3, 120);
     const LightsPerPixel counts = lights_per_pixel(surface, lights);
     ASSERT_EQ(counts.counts.size(), surface.positions.size());
@@ -152,7 +152,7 @@ TEST(LightCoverage, OneLightOnTheFloorCoversItsDisc) {
     const glm::mat4 vp = proj * view;
     const float floor_depth = (vp * glm::vec4(0, 0, 0, 1)).z * 0.5f + 0.5f;  // w = 1 for orthographic
     const SurfaceImage surface =
-        surface_from_depth(std::vector<float>(std::size_t(w * h), floor_depth), w, h, glm::inverse(vp));
+        surface_from_depth({w, h, std::vector<float>(std::size_t(w * h), floor_depth)}, glm::inverse(vp));
     const LightsPerPixel counts = lights_per_pixel(surface, {{{0, 0, 0}, 2.0f}});
     long reached = 0;
     for (int c : counts.counts) reached += c;
@@ -162,7 +162,7 @@ TEST(LightCoverage, OneLightOnTheFloorCoversItsDisc) {
 
 TEST(LightCoverage, RectangleGetsTheUnionOfItsPixelsLights) {
     const glm::mat4 vp = view_proj();
-    const SurfaceImage surface = surface_from_depth(plane_depth(vp), kWidth, kHeight, glm::inverse(vp));
+    const SurfaceImage surface = surface_from_depth({kWidth, kHeight, plane_depth(vp)}, glm::inverse(vp));
     const std::vector<LightSphere> lights = random_lights(5, 200);
     const LightBuckets grid(lights);
     const int tile = 16;

@@ -1,5 +1,6 @@
-// Light-grid geometry: slices, cell bounds containing their pixels, the sphere test against sampled points, list
-// sizing and the overflow policy.
+// Light-grid geometry (common/light_grid_geometry.h through render/light_grid.hpp): slices against a direct
+// computation, cell bounds containing their pixels, the sphere test against sampled points, list sizing and the
+// overflow policy of the CPU oracle.
 #include "render/light_grid.hpp"
 
 #include <gtest/gtest.h>
@@ -8,7 +9,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/error.hpp"
-#include "render/light_culling_reference.hpp"
+#include "support/light_oracle.hpp"
 
 namespace lucerna {
 namespace {
@@ -47,26 +48,33 @@ TEST(LightGrid, CountsTilesAndCellsWithPartialEdgeTiles) {
     EXPECT_EQ(grid.tile_of_pixel(15, 16), glm::ivec2(0, 1));
 }
 
-TEST(LightGrid, SlicesAreExponentialAndTheShaderFormulaAgrees) {
+// The slices against an independent computation: z_k = near * (far / near)^(k / S) in double. slice_start(k) is
+// z_k, and slice_of (the formula the shaders run, from the uniforms' scale and bias) puts points just above a
+// boundary in the slice it starts and points just below it in the slice before.
+TEST(LightGrid, SlicesAreExponential) {
     const float n = 0.05f, f = 40.0f;
     const int slices = 16;
     const glm::mat4 proj = glm::perspective(glm::radians(45.0f), 16.0f / 9.0f, n, f);
     const LightGrid grid(config_of(320, 180, 16, slices, n, f), proj);
-    EXPECT_FLOAT_EQ(grid.slice_start(0), n);
-    EXPECT_FLOAT_EQ(grid.slice_start(slices), f);
-    const float ratio = std::pow(f / n, 1.0f / float(slices));
     const LightGridUniforms u = grid.uniforms(123);
     EXPECT_EQ(u.dims, glm::uvec4(20, 12, 16, 16));
     EXPECT_EQ(u.counts.x, 123u);
     EXPECT_EQ(u.counts.y, grid.cell_count());
-    for (int k = 0; k < slices; ++k) {
-        EXPECT_NEAR(grid.slice_start(k + 1) / grid.slice_start(k), ratio, 1e-4f) << k;
-        const float mid = std::sqrt(grid.slice_start(k) * grid.slice_start(k + 1));  // geometric middle
-        EXPECT_EQ(grid.slice_of(mid), k);
-        EXPECT_EQ(int(std::floor(std::log(mid) * u.depth.z + u.depth.w)), k) << "GLSL formula, slice " << k;
+    const auto boundary = [&](int k) { return double(n) * std::pow(double(f) / double(n), double(k) / slices); };
+    for (int k = 0; k <= slices; ++k) {
+        const double z = boundary(k);
+        EXPECT_NEAR(grid.slice_start(k), z, 1e-6 * z) << k;
+        if (k > 0) {
+            EXPECT_EQ(grid.slice_of(float(z * (1.0 - 1e-4))), k - 1) << "just below boundary " << k;
+        }
+        if (k < slices) {
+            EXPECT_EQ(grid.slice_of(float(z * (1.0 + 1e-4))), k) << "just above boundary " << k;
+            EXPECT_EQ(grid.slice_of(float(std::sqrt(z * boundary(k + 1)))), k) << "middle of slice " << k;
+        }
     }
     EXPECT_EQ(grid.slice_of(0.0f), 0);
     EXPECT_EQ(grid.slice_of(n * 0.5f), 0);
+    EXPECT_EQ(grid.slice_of(std::nanf("")), 0);
     EXPECT_EQ(grid.slice_of(f * 2.0f), slices - 1);
 }
 
@@ -156,29 +164,36 @@ TEST(LightListSizing, InitialCapacityAndGrowth) {
               light_grid::kMaxIndexCapacity);
 }
 
-// A list that does not fit falls back to every light (counted), never to a shorter list; after growing to the
-// requested size, the next frame fits and the packed lists equal the input.
+// The pass's overflow policy (one reservation per tile, all slices of a tile at once): a tile whose lists do not
+// fit falls back to every light in each of its non-empty cells (counted), never to a shorter list; after growing to
+// the requested size, the next frame fits and the packed lists equal the input. Two tiles, two slices: cell
+// index = slice * 2 + tile.
 TEST(LightListSizing, OverflowFallsBackToAllLightsAndGrowthFits) {
-    const std::size_t light_count = 10;
-    CellLightSets lists = {{0, 1, 2}, {}, {3, 4, 5, 6, 7}, {9}, {1, 2, 3, 4}};
-    LightLists small = pack_light_lists(lists, 6, light_count);
-    EXPECT_EQ(small.counters.requested, 13u);
+    const std::size_t light_count = 10, tiles = 2;
+    const CellLightSets lists = {{0, 1, 2}, {3, 4, 5, 6, 7}, {}, {1, 2, 3, 4}};  // tile 0: 3 + 0, tile 1: 5 + 4
+    const LightLists small = pack_light_lists(lists, tiles, 6, light_count);
+    EXPECT_EQ(small.counters.requested, 12u);
     EXPECT_EQ(small.counters.max_cell_count, 5u);
-    // The counter runs on past the capacity (it measures the need), so once one cell overflows, later ones do too.
-    EXPECT_EQ(small.counters.overflowed_cells, 3u);
+    EXPECT_EQ(small.counters.overflowed_cells, 2u);  // tile 1's two cells: 3 + 9 entries pass 6
     EXPECT_EQ(small.cells[0], (LightGridCell{0, 3}));
-    EXPECT_EQ(small.cells[1], (LightGridCell{3, 0}));
-    EXPECT_EQ(small.cells[2], (LightGridCell{light_grid::kAllLights, 10}));
+    EXPECT_EQ(small.cells[2], (LightGridCell{0, 0}));  // empty cell of a fitted tile
+    EXPECT_EQ(small.cells[1], (LightGridCell{light_grid::kAllLights, 10}));
     EXPECT_EQ(small.cells[3], (LightGridCell{light_grid::kAllLights, 10}));
-    EXPECT_EQ(small.lights_of(2, light_count).size(), light_count);
-    const CellLightSets unpacked = small.unpack(light_count);
-    const ListComparison c = compare_light_lists(unpacked, lists);
+    EXPECT_EQ(small.lights_of(1, light_count).size(), light_count);
+    const ListComparison c = compare_light_lists(small.unpack(light_count), lists);
     EXPECT_EQ(c.missing, 0u);
     EXPECT_GT(c.extra, 0u);
+    // Tile 1 first (the GPU's work groups run in any order): it fits, tile 0 does not.
+    const std::size_t order[] = {1, 0};
+    const LightLists other = pack_light_lists(lists, tiles, 9, light_count, order);
+    EXPECT_EQ(other.cells[1], (LightGridCell{0, 5}));
+    EXPECT_EQ(other.cells[3], (LightGridCell{5, 4}));
+    EXPECT_EQ(other.cells[0], (LightGridCell{light_grid::kAllLights, 10}));
+    EXPECT_EQ(other.counters.overflowed_cells, 1u);
 
     const std::uint32_t grown = grown_index_capacity(small.counters.requested, 6, lists.size(), light_count);
     EXPECT_GE(grown, small.counters.requested);
-    const LightLists fits = pack_light_lists(lists, grown, light_count);
+    const LightLists fits = pack_light_lists(lists, tiles, grown, light_count);
     EXPECT_EQ(fits.counters.overflowed_cells, 0u);
     EXPECT_EQ(fits.unpack(light_count), lists);
 }

@@ -126,7 +126,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     const float aspect = float(config.width) / float(config.height);
     const glm::mat4 inv_view_proj = glm::inverse(camera.projection(aspect) * camera.view());
     const std::vector<glm::vec3> positions =
-        surface_from_depth(renderer.target().read_depth(), config.width, config.height, inv_view_proj)
+        surface_from_depth({config.width, config.height, renderer.target().read_depth()}, inv_view_proj)
             .covered_positions();
     if (!positions.empty())
         report.scene.depth_complexity = double(renderer.count_fragments(scene, camera)) / double(positions.size());

@@ -1,35 +1,35 @@
 #pragma once
-// The CPU reference for light culling: the per-tile and per-cluster light lists the GPU passes must produce (the
-// same conservative test, render/light_grid.hpp), packed into the same buffers with the same overflow policy, and
-// the exact ground truth they are checked against: which lights really reach a covered pixel of each cell, from a
-// depth image. Pure CPU code.
+// The CPU oracle for light culling (tests only): the per-tile and per-cluster light lists the real culling pass
+// (shaders/light_cull.comp) must produce, by the shared test of render/light_grid.hpp; the pass's overflow policy
+// (the one statement of it in C++), with a check of what the GPU wrote against it; and the exact ground truth the
+// lists must cover, from render/light_coverage.hpp (the bench's exact lights per pixel): which lights really reach
+// a covered pixel of each cell. Pure CPU code.
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <span>
+#include <string>
 #include <vector>
 
+#include "render/light_coverage.hpp"
 #include "render/light_grid.hpp"
 
 namespace lucerna {
-
-struct CullLight {
-    glm::vec3 position{0.0f};  // world space
-    float radius = 1.0f;       // no light at distance >= radius (the shaders' cut-off)
-};
 
 // Per cell, the sorted indices of its lights.
 using CellLightSets = std::vector<std::vector<std::uint32_t>>;
 
 // Cluster lists (grid.cell_count() cells) by sphere_overlaps_cell, without depth information.
-CellLightSets cull_clusters(const LightGrid& grid, const glm::mat4& view, std::span<const CullLight> lights);
+CellLightSets cull_clusters(const LightGrid& grid, const glm::mat4& view, std::span<const LightSphere> lights);
 // Tile lists (grid.tile_count() cells). With `depth`, each tile is bounded by its covered pixels' depth range and
 // an empty tile gets no light; without, tiles span near..far.
-CellLightSets cull_tiles(const LightGrid& grid, const glm::mat4& view, std::span<const CullLight> lights,
+CellLightSets cull_tiles(const LightGrid& grid, const glm::mat4& view, std::span<const LightSphere> lights,
                          const std::vector<TileDepthRange>* depth = nullptr);
 
-// Lists packed as the GPU stores them, with its overflow policy: cells reserve their range in cell order (the GPU
-// in any order) from one counter; a cell whose range would pass `capacity` gets {kAllLights, light_count} and is
-// counted. `counters.requested` is what grown_index_capacity() needs for the next frame.
+// Lists packed as the culling pass stores them, with its overflow policy: each tile reserves the entries of all its
+// cells (slices in order) at once from one counter, in the order the GPU's work groups happen to run (`tile_order`;
+// empty: tile index order); a tile with no entries reserves nothing. A tile whose range would pass `capacity` puts
+// {kAllLights, light_count} in every non-empty cell and counts each; its empty cells stay {0, 0}. The counter runs
+// on past the capacity: `counters.requested` is what grown_index_capacity() needs for the next frame.
 struct LightLists {
     std::vector<LightGridCell> cells;
     std::vector<std::uint32_t> indices;  // capacity entries, those past counters.requested unused
@@ -39,28 +39,30 @@ struct LightLists {
     std::vector<std::uint32_t> lights_of(std::size_t cell, std::size_t light_count) const;
     CellLightSets unpack(std::size_t light_count) const;
 };
-LightLists pack_light_lists(const CellLightSets& lists, std::uint32_t capacity, std::size_t light_count);
+LightLists pack_light_lists(const CellLightSets& lists, std::size_t tile_count, std::uint32_t capacity,
+                            std::size_t light_count, std::span<const std::size_t> tile_order = {});
 
-// Window-space depth (OpenGL's [0, 1], 1 = nothing drawn), rows bottom-up as read back from GL.
-struct DepthImage {
-    int width = 0, height = 0;
-    std::vector<float> depth;
-    float at(int x, int y) const { return depth[std::size_t(y) * std::size_t(width) + std::size_t(x)]; }
-};
+// What the GPU wrote (`gpu`, read back) against the policy above applied to `lists` in the reservation order the GPU
+// used (recovered from its offsets): the same counters, the same fallback cells, each fitted tile's cells filling
+// its range exactly (the slices of a tile may reserve in any order), each list the same set. Empty when they agree;
+// else the first few differences, in words.
+std::vector<std::string> check_gpu_lists(const LightLists& gpu, const CellLightSets& lists, std::size_t tile_count,
+                                         std::uint32_t capacity, std::size_t light_count);
 
-// Per-tile view-distance range of the covered pixels: what the depth pre-pass reduction computes.
+// Per-tile view-distance range of the covered pixels, as the tiled pass reduces it: min and max raw depth of the
+// tile's pixels with depth < 1, each turned into a view distance no nearer than the near plane.
 std::vector<TileDepthRange> tile_depth_ranges(const LightGrid& grid, const DepthImage& depth, const glm::mat4& proj);
 
-// Ground truth: for every covered pixel (depth < 1), its world position is rebuilt from depth (as the deferred
-// shaders do) and every light with distance < radius is added to the pixel's tile and to its cluster (the slice of
-// the pixel's view distance). The image must match the grid's viewport.
+// Ground truth: every covered pixel's world position (surface_from_depth) and the lights reaching it
+// (LightBuckets::lights_at), added to the pixel's tile and to its cluster (the slice of the pixel's view distance).
+// The image must match the grid's viewport.
 struct ExactCoverage {
     CellLightSets tiles;                                     // grid.tile_count()
     CellLightSets clusters;                                  // grid.cell_count()
     std::vector<std::uint32_t> tile_pixels, cluster_pixels;  // covered pixels per cell
 };
 ExactCoverage exact_light_coverage(const LightGrid& grid, const DepthImage& depth, const glm::mat4& view,
-                                   const glm::mat4& proj, std::span<const CullLight> lights);
+                                   const glm::mat4& proj, std::span<const LightSphere> lights);
 
 // Lists against the exact sets. `missing` must be 0 (conservative); `extra` is what culling costs beyond the
 // truth, summed over cells. With `pixels` (covered pixels per cell), the pixel-weighted sums say how many lights

@@ -1,7 +1,8 @@
-// The CPU reference culler against the exact coverage of ray-cast depth images: seeded light sets (scattered, camera
-// inside lights, behind the camera, straddling the near plane, huge and tiny radii) and two cameras. Every light
-// that reaches a covered pixel of a tile/cluster must be in its list; the surplus is printed and bounded.
-#include "render/light_culling_reference.hpp"
+// The CPU oracle (tests/support/light_oracle.hpp) against the exact coverage of ray-cast depth images: seeded light
+// sets (scattered, camera inside lights, behind the camera, straddling the near plane, huge and tiny radii) and two
+// cameras. Every light that reaches a covered pixel of a tile/cluster must be in its list; the surplus is printed and
+// bounded.
+#include "support/light_oracle.hpp"
 
 #include <gtest/gtest.h>
 
@@ -114,7 +115,7 @@ std::vector<glm::vec3> surface_points(const DepthImage& depth, const View& v, Rn
     return points;
 }
 
-using LightSet = std::function<std::vector<CullLight>(const View&, const DepthImage&, Rng&)>;
+using LightSet = std::function<std::vector<LightSphere>(const View&, const DepthImage&, Rng&)>;
 
 struct Scenario {
     const char* name;
@@ -125,20 +126,20 @@ std::vector<Scenario> scenarios() {
     return {
         {"scattered",
          [](const View&, const DepthImage&, Rng& rng) {
-             std::vector<CullLight> l;
+             std::vector<LightSphere> l;
              for (int i = 0; i < 200; ++i) l.push_back({rng.in_box({-6, 0, -12}, {6, 5, 6}), rng.range(0.3f, 4.0f)});
              return l;
          }},
         {"camera_inside",
          [](const View& v, const DepthImage&, Rng& rng) {
-             std::vector<CullLight> l;
+             std::vector<LightSphere> l;
              for (int i = 0; i < 40; ++i)
                  l.push_back({v.eye + rng.in_box(glm::vec3(-1), glm::vec3(1)), rng.range(1.5f, 5.0f)});
              return l;
          }},
         {"behind_camera",
          [](const View& v, const DepthImage&, Rng& rng) {
-             std::vector<CullLight> l;
+             std::vector<LightSphere> l;
              for (int i = 0; i < 60; ++i) {
                  const glm::vec3 back = -v.forward * rng.range(0.2f, 8.0f);
                  l.push_back({v.eye + back + rng.in_box(glm::vec3(-3), glm::vec3(3)), rng.range(0.5f, 12.0f)});
@@ -147,7 +148,7 @@ std::vector<Scenario> scenarios() {
          }},
         {"straddling_near",
          [](const View& v, const DepthImage&, Rng& rng) {
-             std::vector<CullLight> l;
+             std::vector<LightSphere> l;
              const glm::vec3 right = glm::normalize(glm::cross(v.forward, glm::vec3(0, 1, 0)));
              const glm::vec3 up = glm::cross(right, v.forward);
              for (int i = 0; i < 60; ++i) {
@@ -160,13 +161,13 @@ std::vector<Scenario> scenarios() {
          }},
         {"huge_radii",
          [](const View&, const DepthImage&, Rng& rng) {
-             std::vector<CullLight> l;
+             std::vector<LightSphere> l;
              for (int i = 0; i < 8; ++i) l.push_back({rng.in_box({-50, -50, -50}, {50, 50, 50}), rng.range(500, 1000)});
              return l;
          }},
         {"tiny_radii_on_surfaces",
          [](const View& v, const DepthImage& depth, Rng& rng) {
-             std::vector<CullLight> l;
+             std::vector<LightSphere> l;
              for (const glm::vec3& p : surface_points(depth, v, rng, 100)) l.push_back({p, rng.range(0.002f, 0.05f)});
              return l;
          }},
@@ -188,7 +189,7 @@ void report(const std::string& what, const ListComparison& c) {
                 loop_surplus(c));
 }
 
-TEST(LightCullingReference, ListsAreConservativeForEveryScenarioAndCamera) {
+TEST(LightCullingOracle, ListsAreConservativeForEveryScenarioAndCamera) {
     const RayScene scene = hall();
     const View views[] = {make_view("hall", {0.0f, 1.7f, 5.5f}, {0.0f, 1.2f, -6.0f}, 60.0f),
                           make_view("wall_closeup", {1.0f, 1.0f, -11.6f}, {1.0f, 1.0f, -20.0f}, 90.0f)};
@@ -199,7 +200,7 @@ TEST(LightCullingReference, ListsAreConservativeForEveryScenarioAndCamera) {
         const std::vector<TileDepthRange> ranges = tile_depth_ranges(grid, depth, v.proj);
         for (const Scenario& s : scenarios()) {
             Rng rng(seed++);
-            const std::vector<CullLight> lights = s.make(v, depth, rng);
+            const std::vector<LightSphere> lights = s.make(v, depth, rng);
             const std::string name = std::string(v.name) + "/" + s.name;
             SCOPED_TRACE(name);
             const ExactCoverage exact = exact_light_coverage(grid, depth, v.view, v.proj, lights);
@@ -227,10 +228,10 @@ TEST(LightCullingReference, ListsAreConservativeForEveryScenarioAndCamera) {
 
             // Packed with the first frame's capacity, and with too small a capacity: still conservative.
             const std::uint32_t capacity = initial_index_capacity(clusters.size(), lights.size());
-            const LightLists packed = pack_light_lists(clusters, capacity, lights.size());
+            const LightLists packed = pack_light_lists(clusters, grid.tile_count(), capacity, lights.size());
             EXPECT_EQ(compare_light_lists(packed.unpack(lights.size()), exact.clusters).missing, 0u);
             const std::uint32_t small = std::max<std::uint32_t>(1, packed.counters.requested / 4);
-            const LightLists overflowed = pack_light_lists(clusters, small, lights.size());
+            const LightLists overflowed = pack_light_lists(clusters, grid.tile_count(), small, lights.size());
             if (packed.counters.requested > 1) {
                 EXPECT_GT(overflowed.counters.overflowed_cells, 0u);
             }
@@ -260,9 +261,9 @@ TEST(LightBins, EveryTileLightIsInItsBin) {
         for (const Scenario& sc : scenarios()) {
             SCOPED_TRACE(std::string(v.name) + " " + sc.name);
             Rng rng(seed++);
-            const std::vector<CullLight> lights = sc.make(v, depth, rng);
+            const std::vector<LightSphere> lights = sc.make(v, depth, rng);
             std::vector<glm::vec4> spheres;
-            for (const CullLight& l : lights)
+            for (const LightSphere& l : lights)
                 spheres.emplace_back(glm::vec3(v.view * glm::vec4(l.position, 1.0f)), l.radius);
             LightBins bins;
             bin_lights(spheres, v.proj, v.config.near_plane, grid.tiles_x(), grid.tiles_y(), 16, v.config.width,
