@@ -185,8 +185,7 @@ std::vector<std::string> check_gpu_lists(const LightLists& gpu, const CellLightS
 
     const LightGridCounters& g = gpu.counters;
     const LightGridCounters& e = expected.counters;
-    if (g.requested != e.requested || g.overflowed_cells != e.overflowed_cells ||
-        g.max_cell_count != e.max_cell_count)
+    if (g.requested != e.requested || g.overflowed_cells != e.overflowed_cells || g.max_cell_count != e.max_cell_count)
         problem("counters: GPU requested " + std::to_string(g.requested) + " overflowed " +
                 std::to_string(g.overflowed_cells) + " longest " + std::to_string(g.max_cell_count) + "; CPU " +
                 std::to_string(e.requested) + ", " + std::to_string(e.overflowed_cells) + ", " +
@@ -210,10 +209,9 @@ std::vector<std::string> check_gpu_lists(const LightLists& gpu, const CellLightS
                     for (std::uint32_t l : only_gpu) which += " GPU only: light " + std::to_string(l);
                     for (std::uint32_t l : only_cpu) which += " CPU only: light " + std::to_string(l);
                 }
-                problem("cell " + std::to_string(c) + " (tile " + std::to_string(t) + ", slice " +
-                        std::to_string(k) + "): GPU {" + std::to_string(gc.offset) + ", " +
-                        std::to_string(gc.count) + "}, CPU {" + std::to_string(ec.offset) + ", " +
-                        std::to_string(ec.count) + "}" + which);
+                problem("cell " + std::to_string(c) + " (tile " + std::to_string(t) + ", slice " + std::to_string(k) +
+                        "): GPU {" + std::to_string(gc.offset) + ", " + std::to_string(gc.count) + "}, CPU {" +
+                        std::to_string(ec.offset) + ", " + std::to_string(ec.count) + "}" + which);
                 continue;
             }
             if (gpu_all || gc.count == 0) continue;
