@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "app/cli_checks.hpp"
 #include "app/command.hpp"
@@ -11,6 +13,7 @@
 #include "core/image.hpp"
 #include "core/paths.hpp"
 #include "gl/debug.hpp"
+#include "gl/finish.hpp"
 #include "gl/headless_context.hpp"
 #include "render/renderer.hpp"
 
@@ -43,6 +46,47 @@ struct Progress {
     }
 };
 
+// `--timings`: the wall time (steady_clock) of each phase up to the written file, printed on stderr. GL work is
+// finished (glFinish) at the end of each GL phase so that its time is not counted in the next one.
+class PhaseTimer {
+public:
+    explicit PhaseTimer(bool on) : on_(on), start_(Clock::now()), last_(start_) {}
+    // Ends the phase that started at the previous call (or at construction).
+    void end(std::string name, std::string note = {}, bool gl_work = false) {
+        if (!on_) return;
+        if (gl_work) gl::finish();
+        const auto now = Clock::now();
+        phases_.push_back({std::move(name), std::chrono::duration<double>(now - last_).count(), std::move(note)});
+        last_ = now;
+    }
+    // Splits the last phase: `seconds` of it become a phase of their own, put after it.
+    void split_last(std::string name, double seconds, std::string note) {
+        if (!on_ || phases_.empty()) return;
+        seconds = std::min(seconds, phases_.back().seconds);
+        phases_.back().seconds -= seconds;
+        phases_.push_back({std::move(name), seconds, std::move(note)});
+    }
+    void print() const {
+        if (!on_) return;
+        std::fprintf(stderr, "lucerna: timings (first picture, wall clock):\n");
+        for (const Phase& p : phases_)
+            std::fprintf(stderr, "  %-16s %8.3f s%s%s\n", p.name.c_str(), p.seconds, p.note.empty() ? "" : "  ",
+                         p.note.c_str());
+        std::fprintf(stderr, "  %-16s %8.3f s\n", "total", std::chrono::duration<double>(last_ - start_).count());
+    }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    struct Phase {
+        std::string name;
+        double seconds;
+        std::string note;
+    };
+    bool on_;
+    Clock::time_point start_, last_;
+    std::vector<Phase> phases_;
+};
+
 }  // namespace
 
 int run_render(const RenderCommandOptions& options) {
@@ -70,6 +114,7 @@ int run_render(const RenderCommandOptions& options) {
         .size = std::to_string(width) + "x" + std::to_string(height) + ", about " + format_bytes(memory)};
 
     const auto start = std::chrono::steady_clock::now();
+    PhaseTimer timer(options.timings);
 #ifdef NDEBUG
     const bool debug = options.debug_gl;
 #else
@@ -77,6 +122,7 @@ int run_render(const RenderCommandOptions& options) {
 #endif
     gl::HeadlessContext context({.debug = debug, .echo_debug = debug});
     check_render_size_against_driver("--size", width, height, gl::target_limits());
+    timer.end("GL context");
     progress.stage("loading the scene");
     AssetCache assets;
     if (options.tangents == "mikktspace") assets.obj_options.tangent_method = VertexTangents::MikkTSpace;
@@ -87,6 +133,11 @@ int run_render(const RenderCommandOptions& options) {
     warn_ignored_depth_prepass(options, settings, scene);
     const Camera camera = choose_camera(scene, options.scene.camera, float(width) / float(height));
     apply_display(options.display, scene, settings);
+    timer.end("load geometry", "(scene, OBJ/MTL or glTF, materials)");
+    const ImageLibrary::Stats& decoded = assets.images.stats();
+    timer.split_last("decode images", decoded.seconds,
+                     "(" + std::to_string(decoded.files) + " files, " + std::to_string(decoded.max_threads) +
+                         (decoded.max_threads == 1 ? " thread)" : " threads)"));
 
     progress.stage("rendering");
     Renderer renderer(shader_dir());
@@ -96,13 +147,19 @@ int run_render(const RenderCommandOptions& options) {
                     describe_plan(renderer.plan(scene, camera, settings)).c_str());
         return 0;
     }
+    timer.end("shaders, targets", {}, true);
+    renderer.upload(scene, settings);
+    timer.end("GPU upload", "(geometry, textures and their mipmaps)", true);
     renderer.render(scene, camera, settings);
+    timer.end("first frame", "(render, incl. shader variants built on first use)", true);
     Image image = renderer.read_color();
+    timer.end("read back");
     progress.stage(("writing " + options.output).c_str());
     if (file_type == ImageFileType::Jpeg)
         write_jpg(options.output, image);
     else
         write_png(options.output, image);
+    timer.end("write file");
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!options.quiet) {
         const auto& stats = renderer.stats();
@@ -115,6 +172,7 @@ int run_render(const RenderCommandOptions& options) {
                 stats.light_list_entries, stats.light_list_capacity, stats.light_list_max,
                 stats.light_list_overflowed_cells, stats.light_list_grown);
     }
+    timer.print();
     if (debug && gl::debug_error_count() > 0) {
         std::fprintf(stderr, "lucerna: error: %d GL errors (last: %s)\n", gl::debug_error_count(),
                      gl::last_debug_error().c_str());
@@ -177,6 +235,9 @@ Command add_render_command(CLI::App& app) {
                   "effect on deferred meshes, with a warning)");
     cmd->add_flag("--print-plan", options->print_plan,
                   "print the frame plan (passes, shader variants, resources) for the scene and mode; render nothing");
+    cmd->add_flag("--timings", options->timings,
+                  "print on stderr how long each phase of the picture took (GL context, load geometry, decode "
+                  "images, shaders, GPU upload, first frame, read back, write file)");
     cmd->add_flag("--debug-gl", options->debug_gl, "GL debug context; fail on any GL error");
     cmd->add_flag("-q,--quiet", options->quiet, "print nothing on success");
     return {cmd, [options] {

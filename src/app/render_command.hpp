@@ -19,6 +19,7 @@ struct RenderCommandOptions {
     bool depth_prepass = false;
     bool quiet = false;
     bool print_plan = false;
+    bool timings = false;  // print the time of each phase of the first picture on stderr
 };
 
 // `lucerna render`: renders one frame headless (EGL) and writes a PNG. Returns the exit code.

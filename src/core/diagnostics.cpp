@@ -16,12 +16,12 @@ std::string Diagnostic::text() const {
 
 void Diagnostics::warn(std::string file, int line, std::string message) {
     items_.push_back({std::move(file), line, std::move(message), Severity::Warning});
-    if (g_echo) std::fprintf(stderr, "%s\n", items_.back().text().c_str());
+    if (g_echo && !muted_) std::fprintf(stderr, "%s\n", items_.back().text().c_str());
 }
 
 void Diagnostics::info(std::string file, int line, std::string message) {
     items_.push_back({std::move(file), line, std::move(message), Severity::Info});
-    if (g_echo) std::fprintf(stderr, "%s\n", items_.back().text().c_str());
+    if (g_echo && !muted_) std::fprintf(stderr, "%s\n", items_.back().text().c_str());
 }
 
 const Diagnostic* Diagnostics::first_warning(std::size_t from) const {

@@ -32,9 +32,12 @@ public:
     void append(const Diagnostics& other);
     // Also print each new warning to stderr as it arrives (the CLI turns this on).
     static void set_echo(bool echo);
+    // Never echo this list's warnings (collected on a worker thread, to be added to another list later).
+    void mute() { muted_ = true; }
 
 private:
     std::vector<Diagnostic> items_;
+    bool muted_ = false;
 };
 
 }  // namespace lucerna

@@ -27,6 +27,9 @@ public:
 
     void resize(int width, int height);
     void render(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+    // Uploads what the scene's objects and materials need (geometry, textures with their mipmaps, the material
+    // buffer), as render() does first; a render() right after finds it all there.
+    void upload(const Scene& scene, const RenderSettings& settings) { resources_.sync(scene, settings.toggles); }
     // The plan render() would run for this frame, without running it (syncs the scene's GPU resources).
     FramePlan plan(const Scene& scene, const Camera& camera, const RenderSettings& settings);
     // The plan of the last rendered frame.

@@ -64,6 +64,9 @@ const Material& set_material(const MeshData& mesh, std::size_t set) {
 
 Mesh AssetCache::make_mesh(std::shared_ptr<const MeshData> mesh, Scene& scene) {
     Mesh out;
+    std::vector<std::string> paths;  // decoded on a few threads first; make_scene_material then finds them ready
+    for (std::size_t set = 0; set < mesh->sets.size(); ++set) add_map_paths(set_material(*mesh, set), paths);
+    images.prefetch(paths);
     for (std::size_t set = 0; set < mesh->sets.size(); ++set)
         out.materials.push_back(
             scene.add_material(make_scene_material(set_material(*mesh, set), images, scene.diagnostics)));

@@ -191,6 +191,9 @@ SceneObject read_object(const Reader& r, const json& j, const std::string& where
         }
     }
     object.mesh.data = model;
+    std::vector<std::string> paths;  // decoded on a few threads first; make_scene_material then finds them ready
+    for (const Material& material : per_set) add_map_paths(material, paths);
+    assets.images.prefetch(paths);
     for (std::size_t set = 0; set < per_set.size(); ++set) {
         SceneMaterial material = make_scene_material(per_set[set], assets.images, diagnostics);
         material.tangents = tangents[set];

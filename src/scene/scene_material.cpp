@@ -2,6 +2,13 @@
 
 namespace lucerna {
 
+void add_map_paths(const Material& material, std::vector<std::string>& paths) {
+    for (const auto* map :
+         {&material.diffuse_map, &material.specular_map, &material.alpha_map, &material.metallic_roughness_map,
+          &material.occlusion_map, &material.emissive_map, &material.normal_map})
+        if (*map) paths.push_back((*map)->path);
+}
+
 SceneMaterial make_scene_material(const Material& material, ImageLibrary& images, Diagnostics& diagnostics) {
     SceneMaterial m;
     m.desc = material;

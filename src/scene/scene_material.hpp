@@ -2,6 +2,8 @@
 // A material as the scene uses it: the description (from MTL, code or a scene file), the images its maps resolved
 // to, the tangent method, and the per-material switches the viewer's material panel edits.
 #include <memory>
+#include <string>
+#include <vector>
 
 #include "assets/image_library.hpp"
 #include "assets/material.hpp"
@@ -40,5 +42,8 @@ struct SceneMaterial {
 // Resolves the material's maps through `images`. A bump map that turns out to be a height map is reported (file and
 // line of its statement) and not used as a normal map; `desc.bump_kind` records what it was.
 SceneMaterial make_scene_material(const Material& material, ImageLibrary& images, Diagnostics& diagnostics);
+
+// The image paths make_scene_material() will ask `images` for, in the order it asks: what to prefetch() first.
+void add_map_paths(const Material& material, std::vector<std::string>& paths);
 
 }  // namespace lucerna

@@ -169,3 +169,41 @@ TEST(InfoCli, JsonListsSetsOfAGeneratedObj) {
 
 }  // namespace
 }  // namespace lucerna::test
+
+namespace lucerna::test {
+namespace {
+
+// `render --timings` prints each phase of the first picture, with the number of image files decoded, on stderr.
+TEST(RenderCli, TimingsPrintEachPhase) {
+    const auto dir = temp_dir("cli_timings");
+    Image image(8, 8, 4);
+    for (std::size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = std::uint8_t(i * 13);
+    write_png((dir / "a.png").string(), image);
+    write_png((dir / "b.png").string(), image);
+    write_file(dir / "m.mtl", "newmtl A\nKd 1 1 1\nmap_Kd a.png\nmap_Ks b.png\nnewmtl B\nmap_Kd missing.png\n");
+    write_file(dir / "quad.obj",
+               "mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n"
+               "usemtl A\nf 1/1 2/2 3/3\nusemtl B\nf 1/1 3/3 4/4\n");
+    const std::string command = lucerna_exe() + " render -q --timings --size 64x36 --debug-gl '" +
+                                (dir / "quad.obj").string() + "' -o '" + (dir / "out.png").string() + "'";
+    const CommandResult r = run_command(command);
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* phase : {"GL context", "load geometry", "decode images", "shaders, targets", "GPU upload",
+                              "first frame", "read back", "write file", "total"})
+        EXPECT_NE(r.output.find(std::string("\n  ") + phase + " "), std::string::npos) << phase << "\n" << r.output;
+    EXPECT_NE(r.output.find("(3 files, "), std::string::npos) << r.output;
+    const std::string warning = "missing.png: warning: texture not found";
+    const std::size_t at = r.output.find(warning);
+    EXPECT_NE(at, std::string::npos) << r.output;
+    EXPECT_EQ(r.output.find(warning, at + 1), std::string::npos) << "the warning printed twice:\n" << r.output;
+    const CommandResult stdout_only = run_command(command + " 2>/dev/null");
+    EXPECT_EQ(stdout_only.exit_code, 0);
+    EXPECT_EQ(stdout_only.output, "") << "timings and warnings go to stderr";
+    const CommandResult without =
+        run_command(lucerna_exe() + " render -q --size 64x36 '" + (dir / "quad.obj").string() + "' -o '" +
+                    (dir / "out2.png").string() + "'");
+    EXPECT_EQ(without.output.find("timings"), std::string::npos) << without.output;
+}
+
+}  // namespace
+}  // namespace lucerna::test
