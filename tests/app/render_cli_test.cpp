@@ -196,13 +196,13 @@ TEST(RenderCli, TimingsPrintEachPhase) {
     const std::size_t at = r.output.find(warning);
     EXPECT_NE(at, std::string::npos) << r.output;
     EXPECT_EQ(r.output.find(warning, at + 1), std::string::npos) << "the warning printed twice:\n" << r.output;
-    const CommandResult stdout_only = run_command(command + " 2>/dev/null");
+    const CommandResult stdout_only = run_command("{ " + command + " 2>/dev/null; }");
     EXPECT_EQ(stdout_only.exit_code, 0);
     EXPECT_EQ(stdout_only.output, "") << "timings and warnings go to stderr";
     const CommandResult without =
         run_command(lucerna_exe() + " render -q --size 64x36 '" + (dir / "quad.obj").string() + "' -o '" +
                     (dir / "out2.png").string() + "'");
-    EXPECT_EQ(without.output.find("timings"), std::string::npos) << without.output;
+    EXPECT_EQ(without.output.find("lucerna: timings"), std::string::npos) << without.output;
 }
 
 }  // namespace

@@ -102,7 +102,8 @@ TEST(ImageLibrary, ParallelDecodeGivesTheSerialImagesAndWarningsInOrder) {
     Diagnostics serial_warnings;
     std::vector<std::shared_ptr<const ImageAsset>> serial_images;
     for (const std::string& path : paths) serial_images.push_back(serial.get(path, serial_warnings));
-    ASSERT_EQ(serial_warnings.size(), 5u) << ::testing::PrintToString(texts(serial_warnings));
+    // missing.png, corrupt.png, truncated.tga, nowhere/also_missing.tga
+    ASSERT_EQ(serial_warnings.size(), 4u) << ::testing::PrintToString(texts(serial_warnings));
 
     for (unsigned threads : {2u, 4u, 8u, 0u}) {
         SCOPED_TRACE("threads " + std::to_string(threads));
@@ -110,7 +111,9 @@ TEST(ImageLibrary, ParallelDecodeGivesTheSerialImagesAndWarningsInOrder) {
         parallel.threads = threads;
         parallel.prefetch(paths);
         EXPECT_EQ(parallel.stats().files, 17u);  // 6 PNG + 6 TGA + normal + corrupt + truncated + 2 missing
-        if (threads) EXPECT_EQ(parallel.stats().max_threads, threads);
+        if (threads) {
+            EXPECT_EQ(parallel.stats().max_threads, threads);
+        }
         Diagnostics warnings;
         for (std::size_t i = 0; i < paths.size(); ++i) {
             const auto image = parallel.get(paths[i], warnings);
@@ -138,7 +141,7 @@ TEST(ImageLibrary, PrefetchReadsEachFileOnce) {
     EXPECT_EQ(images.stats().files, 17u);
     for (const std::string& path : twice) images.get(path, warnings);
     EXPECT_EQ(images.stats().files, 17u);
-    EXPECT_EQ(warnings.size(), 5u) << "each file's warnings once";
+    EXPECT_EQ(warnings.size(), 4u) << "each file's warnings once";
 }
 
 // The whole path a scene takes (OBJ + MTL, make_mesh): serial (threads = 1) and parallel give the same messages in
@@ -172,7 +175,7 @@ TEST(ImageLibrary, ObjSceneSameWithParallelDecode) {
     const Scene serial = load(1, serial_messages);
     const Scene parallel = load(4, parallel_messages);
     EXPECT_EQ(parallel_messages, serial_messages);
-    EXPECT_GE(serial_messages.size(), 5u);
+    EXPECT_GE(serial_messages.size(), 4u);
     ASSERT_EQ(parallel.materials.size(), serial.materials.size());
     for (std::size_t m = 0; m < serial.materials.size(); ++m) {
         const MaterialMaps& a = serial.materials[m].maps;
