@@ -71,6 +71,7 @@ std::shared_ptr<const ImageAsset> ImageLibrary::get(const std::string& path, Dia
 }
 
 void ImageLibrary::prefetch(const std::vector<std::string>& paths) {
+    if (threads == 1) return;       // get() reads each file when asked, as without prefetch()
     std::vector<std::string> todo;  // in first-asked order, each once
     std::set<std::string> seen;
     for (const std::string& path : paths)

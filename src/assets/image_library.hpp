@@ -41,7 +41,7 @@ public:
     std::size_t size() const { return images_.size(); }
 
     static constexpr unsigned kMaxDecodeThreads = 8;
-    unsigned threads = 0;  // for prefetch(); 1 decodes on the calling thread
+    unsigned threads = 0;  // for prefetch(); 1: prefetch() does nothing, get() reads each file when asked
 
     // What decoding cost so far (for `render --timings`).
     struct Stats {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -175,7 +176,12 @@ TEST(ImageLibrary, ObjSceneSameWithParallelDecode) {
     const Scene serial = load(1, serial_messages);
     const Scene parallel = load(4, parallel_messages);
     EXPECT_EQ(parallel_messages, serial_messages);
-    EXPECT_GE(serial_messages.size(), 4u);
+    for (const char* file : {"missing.png", "corrupt.png", "truncated.tga", "also_missing.tga"})
+        EXPECT_EQ(
+            std::count_if(parallel_messages.begin(), parallel_messages.end(),
+                          [&](const std::string& m) { return m.find(std::string(file) + ": warning") != m.npos; }),
+            1)
+            << file;
     ASSERT_EQ(parallel.materials.size(), serial.materials.size());
     for (std::size_t m = 0; m < serial.materials.size(); ++m) {
         const MaterialMaps& a = serial.materials[m].maps;
