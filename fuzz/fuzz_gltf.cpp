@@ -20,7 +20,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 if (i >= d.vertices.size()) __builtin_trap();
             std::uint32_t next = 0;
             for (const lucerna::MaterialSet& set : d.sets) {
-                if (set.material >= d.materials.size() || set.first_index != next || set.index_count % 3)
+                const std::uint32_t per = set.primitive == lucerna::Primitive::Triangles ? 3u
+                                          : set.primitive == lucerna::Primitive::Lines   ? 2u
+                                                                                         : 1u;
+                if (set.material >= d.materials.size() || set.first_index != next || set.index_count % per)
                     __builtin_trap();
                 next += set.index_count;
             }

@@ -31,7 +31,11 @@ struct Bounds {
 
 // What a set's indices describe: triangles (3 per), or glTF's points (1 per) and lines (2 per; strips and loops
 // are turned into pairs on load).
-enum class Primitive : std::uint8_t { Triangles, Lines, Points };
+enum class Primitive : std::uint32_t {
+    Triangles,
+    Lines,
+    Points
+};  // 4 bytes: MaterialSet has no padding (fuzzers compare bytes)
 
 // One index range of a geometry drawn with one material (one draw call).
 struct MaterialSet {
@@ -45,6 +49,8 @@ struct MaterialSet {
     std::uint32_t upper_limit() const { return (first_index + index_count) / 3; }  // the lecture's material_sets[i]
     bool operator==(const MaterialSet&) const = default;
 };
+static_assert(sizeof(MaterialSet) == 16,
+              "no padding: loads are compared byte for byte (fuzz/, load_bench --child hash)");
 
 struct MeshData {
     std::string source;  // file it came from ("" for generated meshes)
