@@ -4,7 +4,8 @@
 // Every measurement runs in a fresh child process (fork + exec of this program), so each peak RSS (wait4's
 // ru_maxrss) belongs to one case alone.
 //
-//   load_bench [--runs N] [--grid-quads N] [--grid PATH] [--nanosuit PATH]
+//   load_bench [--runs N] [--grid-quads N] [--grid PATH] [--nanosuit PATH] [--json PATH]
+//   --json: every row as JSON (with the CPU, commit, date and load average), the input of scripts/perf_tables.py
 //   load_bench --child CASE FILE      (internal: run one case, print its milliseconds)
 //   load_bench --child hash FILE      (FNV-1a of the loaded vertices, indices and sets: checks that a change to the
 //                                      loader keeps its result byte for byte, for 1 and 2 threads)
@@ -20,9 +21,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "assets/obj_loader.hpp"
@@ -172,6 +176,30 @@ Run spawn(const std::string& self, const std::string& which, const std::string& 
     return r;
 }
 
+// `git rev-parse --short HEAD` of the source tree ("unknown" without git), with "+modified" when tracked files differ.
+std::string source_commit() {
+    const std::string git = "git -C '" + lucerna::shader_dir().parent_path().string() + "' ";
+    std::string commit;
+    if (std::FILE* p = popen((git + "rev-parse --short HEAD 2>/dev/null").c_str(), "r")) {
+        char buf[64];
+        while (std::fgets(buf, sizeof buf, p)) commit += buf;
+        if (pclose(p) != 0) commit.clear();
+    }
+    while (!commit.empty() && (commit.back() == '\n' || commit.back() == '\r')) commit.pop_back();
+    if (commit.empty()) return "unknown";
+    if (std::system((git + "diff --quiet HEAD -- 2>/dev/null").c_str()) != 0) commit += "+modified";
+    return commit;
+}
+
+std::string utc_now() {
+    const std::time_t now = std::time(nullptr);
+    std::tm utc{};
+    gmtime_r(&now, &utc);
+    char date[32];
+    std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
+    return date;
+}
+
 std::string cpu_model() {
     std::ifstream in("/proc/cpuinfo");
     for (std::string line; std::getline(in, line);)
@@ -187,6 +215,7 @@ int main(int argc, char** argv) {
     int runs = 5, quads = 710;  // 710^2 quads = 1,008,200 triangles
     std::string grid = (std::filesystem::temp_directory_path() / "lucerna_bench_grid.obj").string();
     std::string nanosuit = (lucerna::assets_dir() / "nanosuit" / "nanosuit.obj").string();
+    std::string json_path;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i];
         if (key == "--runs")
@@ -197,8 +226,10 @@ int main(int argc, char** argv) {
             grid = argv[i + 1];
         else if (key == "--nanosuit")
             nanosuit = argv[i + 1];
+        else if (key == "--json")
+            json_path = argv[i + 1];
         else {
-            std::fprintf(stderr, "usage: %s [--runs N] [--grid-quads N] [--grid PATH] [--nanosuit PATH]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--runs N] [--grid-quads N] [--grid PATH] [--nanosuit PATH] [--json PATH]\n", argv[0]);
             return 2;
         }
     }
@@ -230,6 +261,9 @@ int main(int argc, char** argv) {
     // Cases alternate within each round, so drift in machine speed (shared VMs) hits all of them alike.
     const char* cases[] = {"tinyobj", "lucerna-1-thread", "lucerna-2-threads", "lucerna-no-tangents"};
     int failures = 0;
+    double load_before[3] = {0, 0, 0};
+    getloadavg(load_before, 3);
+    nlohmann::json rows = nlohmann::json::array();
     for (const Input& input : {Input{"nanosuit", nanosuit}, Input{"grid", grid}}) {
         if (!std::filesystem::exists(input.path)) {
             std::printf("%-10s (missing: %s)\n", input.label, input.path.c_str());
@@ -260,9 +294,33 @@ int main(int argc, char** argv) {
             std::printf("%-10s %-20s %10zu %10zu %10.1f %10.1f %12.1f %8.2fx\n", input.label, cases[c],
                         last[c].triangles, last[c].vertices, times[c][times[c].size() / 2], times[c].front(),
                         rss[c] / 1024.0, speedup);
+            rows.push_back({{"file", input.label},
+                            {"case", cases[c]},
+                            {"triangles", last[c].triangles},
+                            {"vertices", last[c].vertices},
+                            {"median_ms", times[c][times[c].size() / 2]},
+                            {"min_ms", times[c].front()},
+                            {"peak_rss_mb", rss[c] / 1024.0},
+                            {"speedup", speedup},
+                            {"times_ms", times[c]}});
         }
     }
     std::printf(
         "\nvertices: tinyobj = positions in the file; lucerna = deduplicated vertices (no-tangents: 2 threads)\n");
+    if (!json_path.empty()) {
+        double load_after[3] = {0, 0, 0};
+        getloadavg(load_after, 3);
+        const nlohmann::json root = {{"tool", "load_bench"},
+                                     {"format_version", 1},
+                                     {"cpu", cpu_model()},
+                                     {"cpu_threads", std::thread::hardware_concurrency()},
+                                     {"commit", source_commit()},
+                                     {"date_utc", utc_now()},
+                                     {"runs", runs},
+                                     {"load_average", {load_before[0], load_after[0]}},
+                                     {"rows", rows}};
+        std::ofstream(json_path) << root.dump(1) << "\n";
+        std::printf("wrote %s\n", json_path.c_str());
+    }
     return failures ? 1 : 0;
 }

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (fuzz preset, clang) and runs each for SECONDS (default 20), seeded with a copy of the
+# Builds the libFuzzer targets (in the asan preset's build, clang: the sanitizer tests and the fuzzers share one build)
+# and runs each for SECONDS (default 20), seeded with a copy of the
 # shared OBJ fixtures (OBJ, differential and MTL targets), of fuzz/corpus/image plus the shared textures under 16 KiB
 # (image target), of fuzz/corpus/gltf (files our test glTF writer makes; regenerate with LUCERNA_GLTF_SEED_DIR, see
 # tests/unit/gltf_seeds_test.cpp) for fuzz_gltf and of fuzz/corpus/scene (scene .json files, resolved against the
 # shared OBJ fixtures) for fuzz_scene; the shared folder is read-only. Exits non-zero if a target crashes,
 # trips a sanitizer or (fuzz_obj_differential) finds a mismatch with tinyobjloader outside the listed differences;
-# the input is kept in build/fuzz/artifacts/.
+# the input is kept in build/asan/fuzz-artifacts/.
 # `scripts/fuzz.sh 600` is the long run (docs/performance.md "Fuzzing figures" has the executions it reaches); the two
 # OBJ targets need longer for 1M executions: `LUCERNA_FUZZ_TARGETS=fuzz_obj scripts/fuzz.sh 3000` and
 # `LUCERNA_FUZZ_TARGETS=fuzz_obj_differential scripts/fuzz.sh 1200`.
@@ -17,15 +18,15 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 assets="${LUCERNA_ASSETS:-$root/../shared/assets}"
 
-cmake --preset fuzz >/dev/null
+cmake --preset asan >/dev/null
 targets=(fuzz_obj fuzz_obj_differential fuzz_mtl fuzz_image fuzz_gltf fuzz_scene)
 # LUCERNA_FUZZ_TARGETS="fuzz_obj fuzz_mtl" runs only those.
 if [ -n "${LUCERNA_FUZZ_TARGETS:-}" ]; then read -r -a targets <<<"$LUCERNA_FUZZ_TARGETS"; fi
-cmake --build --preset fuzz --target "${targets[@]}"
+cmake --build --preset asan --target "${targets[@]}"
 
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
-artifacts="$root/build/fuzz/artifacts"
+artifacts="$root/build/asan/fuzz-artifacts"
 mkdir -p "$artifacts"
 
 status=0
@@ -49,7 +50,7 @@ for target in "${targets[@]}"; do
     esac
     cp "${seeds[@]}" "$corpus"/ 2>/dev/null || echo "fuzz.sh: no seeds for $target ($assets); starting empty" >&2
     echo "fuzz.sh: $target for ${seconds}s ($(ls "$corpus" | wc -l) seeds)"
-    if ! "build/fuzz/fuzz/$target" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+    if ! "build/asan/fuzz/$target" "$corpus" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
             -max_len="$max_len" -print_final_stats=1 -artifact_prefix="$artifacts/$target-" 2>"$work/$target.log"; then
         tail -n 60 "$work/$target.log" >&2
         echo "fuzz.sh: $target FAILED; inputs in $artifacts" >&2

@@ -18,24 +18,30 @@
 #include <type_traits>
 #include <vector>
 
+// The same allocator in every build. Under AddressSanitizer (the sanitizer tests and the fuzzers) each mapping ends
+// in at least one poisoned redzone, so that an access past the array's end is reported as it would be for operator new.
+#if defined(__SANITIZE_ADDRESS__)
+#define LUCERNA_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define LUCERNA_ASAN 1
+#endif
+#endif
+#ifdef LUCERNA_ASAN
+#include <sanitizer/asan_interface.h>
+#endif
+
 namespace lucerna {
 
 namespace detail {
 
 constexpr std::size_t kHugePage = std::size_t(2) << 20;
 
-// Under AddressSanitizer the arrays come from the ordinary allocator, which it checks: a mapping of our own would hide
-// out-of-bounds accesses from it (and from the fuzzers).
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kOwnMappings = false;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kOwnMappings = false;
+// The mappings end in at least this many poisoned bytes under AddressSanitizer.
+#ifdef LUCERNA_ASAN
+constexpr std::size_t kRedzone = 4096;
 #else
-constexpr bool kOwnMappings = true;
-#endif
-#else
-constexpr bool kOwnMappings = true;
+constexpr std::size_t kRedzone = 0;
 #endif
 
 inline void advise_huge_range(const void* data, std::size_t bytes) {
@@ -49,11 +55,12 @@ inline void advise_huge_range(const void* data, std::size_t bytes) {
 constexpr std::size_t kMinMappedBytes = std::size_t(1) << 20;
 
 inline bool own_mapping(std::size_t bytes) {
-    return kOwnMappings && bytes >= kMinMappedBytes;
+    return bytes >= kMinMappedBytes;
 }
 
+// The mapping's length for `bytes` of array: whole huge pages, with room for the redzone.
 inline std::size_t huge_length(std::size_t bytes) {
-    return (bytes + kHugePage - 1) / kHugePage * kHugePage;
+    return (bytes + kRedzone + kHugePage - 1) / kHugePage * kHugePage;
 }
 
 // A fresh, zero-filled mapping of huge_length(bytes) bytes starting on a 2 MiB boundary, advised for huge pages.
@@ -66,10 +73,16 @@ inline void* map_huge(std::size_t bytes) {
     if (a > r) munmap(raw, a - r);
     if (r + kHugePage > a) munmap(reinterpret_cast<void*>(a + length), r + kHugePage - a);
     madvise(reinterpret_cast<void*>(a), length, MADV_HUGEPAGE);
+#ifdef LUCERNA_ASAN
+    ASAN_POISON_MEMORY_REGION(reinterpret_cast<char*>(a) + bytes, length - bytes);
+#endif
     return reinterpret_cast<void*>(a);
 }
 
 inline void unmap_huge(void* p, std::size_t bytes) {
+#ifdef LUCERNA_ASAN
+    ASAN_UNPOISON_MEMORY_REGION(p, huge_length(bytes));
+#endif
     munmap(p, huge_length(bytes));
 }
 

@@ -32,7 +32,7 @@ void throw_if_strict(const Diagnostics& diag, const ObjLoadOptions& options) {
 }
 
 // Pages of a read-only file mapping that the parser has passed are dropped, so the mapped file does not add its
-// whole size to the peak memory.
+// whole size to the peak memory (the 83 MB grid: peak 105 MB instead of 169 MB, at no measurable cost in time).
 struct PageRelease {
     const char* from;
 };
@@ -245,9 +245,9 @@ class MappedFile {
 public:
     MappedFile(const std::string& name, int fd, std::size_t size) : size_(size) {
         if (size == 0) return;
-        // Populated up front: one call maps every page instead of a fault per few pages (the parser drops the pages
-        // behind it again, see release_pages).
-        void* p = mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+        // Not MAP_POPULATE: faulting the page-cache pages in up front measured no faster (docs/performance.md,
+        // "What each loader trick buys"); the parser drops the pages behind it (release_pages) for the peak memory.
+        void* p = mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
         if (p == MAP_FAILED) throw Error(name, 0, std::string("cannot map the file: ") + std::strerror(errno));
         data_ = static_cast<const char*>(p);
         madvise(p, size, MADV_SEQUENTIAL);
