@@ -80,6 +80,12 @@
 // slower), and the pass counts it. No light is ever dropped.
 #define LIGHT_GRID_ALL_LIGHTS 0xFFFFFFFFu
 #define MAX_DIRECTIONAL_LIGHTS 4
+// How a point light falls off with distance d (PointLight.color.w; scene Light::Falloff; docs/scene-format.md):
+// WINDOW, the lecture's radius lights: (1 - (d/r)^2)^2, no 1/d^2 (OBJ and built-in scenes, the bench);
+// INVERSE_SQUARE, physical lights (glTF KHR_lights_punctual, intensity in candela): max(min(1 - (d/r)^4, 1), 0) / d^2,
+// the extension's recommended range window, as the Khronos Sample Viewer draws it.
+#define LIGHT_FALLOFF_WINDOW 0
+#define LIGHT_FALLOFF_INVERSE_SQUARE 1
 // Materials per page of the material uniform buffer (256 bytes each: 16 KiB, the smallest uniform block size GL
 // promises, and a multiple of any offset alignment). Scenes with more materials bind the page of the material drawn.
 #define MATERIALS_PER_PAGE 64

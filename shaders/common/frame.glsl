@@ -16,7 +16,7 @@ layout(std140, binding = BINDING_FRAME) uniform Frame {
 
 struct PointLight {
     vec4 position_radius;  // xyz position, w radius (no light beyond it)
-    vec4 color;            // rgb colour * intensity
+    vec4 color;            // rgb colour * intensity, w LIGHT_FALLOFF_*
 };
 
 layout(std430, binding = BINDING_POINT_LIGHTS) readonly buffer PointLights {

@@ -41,9 +41,14 @@ vec3 surface_brdf(Surface s, vec3 L, vec3 radiance, vec3 V) {
     return blinn_phong(s, L, radiance, V);
 }
 
-// Smooth window that reaches exactly zero at the radius, so a light affects only pixels inside its sphere.
-float point_attenuation(float distance, float radius) {
+// Both falloffs reach exactly zero at the radius, so a light affects only pixels inside its sphere (which the light
+// volumes and the culled modes rely on). The formulas are in common/bindings.h.
+float point_attenuation(float distance, float radius, float falloff) {
     float x = distance / radius;
+    if (falloff == float(LIGHT_FALLOFF_INVERSE_SQUARE)) {
+        float x2 = x * x;
+        return clamp(1.0 - x2 * x2, 0.0, 1.0) / max(distance * distance, 1e-8);
+    }
     float w = clamp(1.0 - x * x, 0.0, 1.0);
     return w * w;
 }
@@ -51,7 +56,7 @@ float point_attenuation(float distance, float radius) {
 vec3 shade_point_light(Surface s, PointLight light, vec3 V) {
     vec3 to_light = light.position_radius.xyz - s.position;
     float d = length(to_light);
-    float att = point_attenuation(d, light.position_radius.w);
+    float att = point_attenuation(d, light.position_radius.w, light.color.w);
     if (att <= 0.0) return vec3(0.0);
     return surface_brdf(s, to_light / max(d, 1e-6), light.color.rgb * att, V);
 }

@@ -53,17 +53,25 @@ vec2 slot_uv(MaterialGpu m, int slot, vec2 uv) {
     return vec2(dot(m.uv_rows[2 * slot].xyz, h), dot(m.uv_rows[2 * slot + 1].xyz, h));
 }
 
-vec3 perturb_normal(MaterialGpu m, vec3 N, vec3 P, vec2 uv, vec4 tangent) {
+// N is the shading normal, already flipped on back faces. The whole tangent frame flips with it there (T, B and N, as
+// the glTF sample implementation and three.js do), so that a back face shows the front's relief seen from behind.
+// Both frames are built from the flipped N: the vertex one then has B flipped already, the cotangent one neither T
+// nor B (it follows the UV gradients on the surface), so what is left is flipped here.
+vec3 perturb_normal(MaterialGpu m, vec3 N, vec3 P, vec2 uv, vec4 tangent, bool front_facing) {
     vec3 t = texture(u_normal_map, uv).xyz * 2.0 - 1.0;
     if ((m.flags.x & MAT_FLIP_GREEN) != 0u) t.y = -t.y;
     t.xy *= m.emission_normal_factor.a;
     mat3 tbn;
     if ((m.flags.x & MAT_VERTEX_TANGENTS) != 0u) {
         vec3 T = normalize(tangent.xyz - N * dot(N, tangent.xyz));
-        vec3 B = tangent.w * cross(N, T);
-        tbn = mat3(T, B, N);
+        vec3 B = tangent.w * cross(N, T);  // flips with N
+        tbn = mat3(front_facing ? T : -T, B, N);
     } else {
         tbn = cotangent_frame(N, P, uv);
+        if (!front_facing) {
+            tbn[0] = -tbn[0];
+            tbn[1] = -tbn[1];
+        }
     }
     return normalize(tbn * t);
 }
@@ -79,7 +87,7 @@ Surface metallic_roughness_surface(MaterialGpu m, vec3 P, vec3 N_interp, vec2 uv
     if (!front_facing) N = -N;
     s.normal = N;
     if ((flags & MAT_NORMAL_MAP) != 0u && m.emission_normal_factor.a != 0.0)
-        s.normal = perturb_normal(m, N, P, slot_uv(m, UV_SLOT_NORMAL, uv_in), tangent);
+        s.normal = perturb_normal(m, N, P, slot_uv(m, UV_SLOT_NORMAL, uv_in), tangent, front_facing);
     s.position = P;
     vec4 base = m.diffuse_opacity;
     if ((flags & MAT_DIFFUSE_MAP) != 0u) base *= texture(u_diffuse_map, slot_uv(m, UV_SLOT_BASE, uv_in));
@@ -118,7 +126,7 @@ Surface material_surface(vec3 P, vec3 N_interp, vec2 uv_in, vec4 tangent, bool f
     // Derivatives are taken unconditionally (outside non-uniform control flow) inside cotangent_frame's callers.
     s.normal = N;
     if ((flags & MAT_NORMAL_MAP) != 0u && m.emission_normal_factor.a != 0.0)
-        s.normal = perturb_normal(m, N, P, uv, tangent);
+        s.normal = perturb_normal(m, N, P, uv, tangent, front_facing);
     s.position = P;
     s.albedo = m.diffuse_opacity.rgb;
     s.opacity = m.diffuse_opacity.a;

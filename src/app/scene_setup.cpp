@@ -31,6 +31,11 @@ void add_display_options(CLI::App* command, DisplayOptions& display) {
         ->add_option("--tonemap", display.tonemap,
                      "none, aces or khronos-neutral; default: the scene's (glTF files khronos-neutral, else none)")
         ->check(checked_by("--tonemap", [](const std::string& v) { parse_tonemap(v); }));
+    command
+        ->add_option("--anisotropy", display.anisotropy,
+                     "anisotropic filtering of mipmapped maps, 1 (off) to 16; maps with NEAREST filters never get it")
+        ->check(CLI::Range(1.0f, 16.0f))
+        ->capture_default_str();
 }
 
 float parse_exposure(const std::string& text) {
@@ -57,6 +62,7 @@ void apply_display(const DisplayOptions& display, const Scene& scene, RenderSett
                                                               : std::string("none"));
     settings.exposure = scene.exposure;
     if (!display.exposure.empty()) settings.exposure = parse_exposure(display.exposure);
+    settings.anisotropy = display.anisotropy;
 }
 
 Camera choose_camera(const Scene& scene, const std::string& camera_option, float aspect) {

@@ -16,6 +16,7 @@ namespace lucerna {
 struct DisplayOptions {
     std::string tonemap;
     std::string exposure;
+    float anisotropy = kDefaultAnisotropy;
 };
 
 struct SceneOptions {

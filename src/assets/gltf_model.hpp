@@ -72,8 +72,9 @@ struct GltfLight {
     glm::vec3 color{1.0f};
     float intensity = 1.0f;  // candela (point/spot) or lux (directional), as written
     float range = 0.0f;      // as written; 0 = not given (infinite in glTF)
-    // Our point-light radius (the window where the light fades to zero): `range` when given, else the distance at
-    // which intensity * max(color) / d^2 falls to 1/256: sqrt(256 * intensity * max(color)).
+    // Where the point light's window reaches zero (it falls off as 1/d^2 inside): `range` when given, else the
+    // distance at which intensity * max(color) / d^2 falls to 1/256 (below half an 8-bit step of display white):
+    // sqrt(256 * intensity * max(color)). glTF says "infinite" without a range; the culled modes need a finite one.
     float radius = 0.0f;
     float inner_cone = 0.0f, outer_cone = 0.785398f;  // spot only, radians
 };

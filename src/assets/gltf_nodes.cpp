@@ -97,7 +97,8 @@ void read_nodes(const Context& c) {
                           ? c.model.defaultScene
                           : (c.model.scenes.empty() ? -1 : 0);
     if (c.model.defaultScene >= 0 && scene != c.model.defaultScene)
-        c.warn("/scene", "scene " + std::to_string(c.model.defaultScene) + " does not exist; using scene 0");
+        c.warn("/scene", "scene " + std::to_string(c.model.defaultScene) + " does not exist; " +
+                             (scene >= 0 ? "using scene 0" : "the file has no scenes: drawing every root node"));
     if (scene >= 0) {
         const auto& roots = c.model.scenes[std::size_t(scene)].nodes;
         for (std::size_t k = 0; k < roots.size(); ++k) {

@@ -20,12 +20,15 @@ Texture::Texture(const TextureDesc& desc) : width_(desc.width), height_(desc.hei
     glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GLint(desc.min_filter));
     glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GLint(desc.mag_filter));
     set_wrap(desc.wrap);
-    if (desc.anisotropy > 1.0f && epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic")) {
-        float max_aniso = 1.0f;
-        glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &max_aniso);
-        glTextureParameterf(id, GL_TEXTURE_MAX_ANISOTROPY, std::min(desc.anisotropy, max_aniso));
-    }
+    if (desc.anisotropy > 1.0f) set_anisotropy(desc.anisotropy);
     if (desc.debug_name) label(GL_TEXTURE, id, desc.debug_name);
+}
+
+void Texture::set_anisotropy(float anisotropy) {
+    if (!epoxy_has_gl_extension("GL_ARB_texture_filter_anisotropic")) return;
+    float max_aniso = 1.0f;
+    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &max_aniso);
+    glTextureParameterf(handle_.id(), GL_TEXTURE_MAX_ANISOTROPY, std::clamp(anisotropy, 1.0f, max_aniso));
 }
 
 void Texture::set_wrap(GLenum wrap) {

@@ -25,6 +25,8 @@ public:
     // RGBA8 image (bottom row first) into level 0; mipmaps generated when the texture has more than one level.
     void upload(const Image& image);
     void set_wrap(GLenum wrap);
+    // GL_TEXTURE_MAX_ANISOTROPY, clamped to the driver's maximum (1: off; no-op without the extension).
+    void set_anisotropy(float anisotropy);
 
     GLuint id() const { return handle_.id(); }
     int width() const { return width_; }

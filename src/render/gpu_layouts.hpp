@@ -31,7 +31,7 @@ static_assert(sizeof(FrameUniforms) == 448);
 
 struct PointLightGpu {  // std430, buffer PointLights
     glm::vec4 position_radius;
-    glm::vec4 color;
+    glm::vec4 color;  // w: LIGHT_FALLOFF_*
 };
 static_assert(sizeof(PointLightGpu) == 32);
 

@@ -25,12 +25,19 @@ const gl::Texture& GpuTextures::get(const std::shared_ptr<const ImageAsset>& ima
     // A different image may have been allocated at a freed one's address: the weak pointer tells them apart.
     const bool same_image = !entry.image.owner_before(image) && !image.owner_before(entry.image);
     if (!entry.texture || !same_image || entry.image.expired() || entry.version != image->version) {
-        entry.texture = make_texture(*image, space, anisotropy);
+        entry.texture = make_texture(*image, space, anisotropy_);
         entry.image = image;
         entry.version = image->version;
     }
     entry.used = frame_;
     return entry.texture;
+}
+
+void GpuTextures::set_anisotropy(float anisotropy) {
+    if (anisotropy == anisotropy_) return;
+    anisotropy_ = anisotropy;
+    for (auto& [key, entry] : textures_)
+        if (entry.texture) entry.texture.set_anisotropy(anisotropy_);
 }
 
 const gl::Texture* GpuTextures::find(const ImageAsset& image, ColorSpace space) const {

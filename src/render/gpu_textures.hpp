@@ -8,6 +8,7 @@
 
 #include "assets/image_library.hpp"
 #include "gl/texture.hpp"
+#include "render/render_settings.hpp"
 
 namespace lucerna {
 
@@ -23,7 +24,10 @@ public:
     // The texture already made for `image`, or null (no upload; for UI thumbnails).
     const gl::Texture* find(const ImageAsset& image, ColorSpace space) const;
     std::size_t size() const { return textures_.size(); }
-    float anisotropy = 8.0f;
+    // Anisotropic filtering of every texture, the ones already made included (OBJ maps sample with the texture's
+    // own parameters).
+    void set_anisotropy(float anisotropy);
+    float anisotropy() const { return anisotropy_; }
 
 private:
     struct Entry {
@@ -33,6 +37,7 @@ private:
         gl::Texture texture;
     };
     std::uint64_t frame_ = 0;
+    float anisotropy_ = kDefaultAnisotropy;
     std::map<std::pair<const ImageAsset*, ColorSpace>, Entry> textures_;
 };
 

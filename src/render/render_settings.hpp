@@ -26,6 +26,10 @@ enum class ModeOverride { Scene, AllForward, AllDeferred };
 enum class LightCulling { None, Tiled, Clustered };
 enum class Tonemap : int { None = TONEMAP_NONE, Aces = TONEMAP_ACES, KhronosNeutral = TONEMAP_KHRONOS_NEUTRAL };
 
+// Anisotropic filtering (the most texels a lookup may take along a slanted footprint) of mipmapped, linearly
+// filtered maps; 1 = off. Maps whose glTF sampler asks for NEAREST filtering never get it.
+inline constexpr float kDefaultAnisotropy = 8.0f;
+
 struct RenderSettings {
     MaterialToggles toggles;
     ModeOverride mode = ModeOverride::Scene;
@@ -45,6 +49,7 @@ struct RenderSettings {
     // straight into the sRGB target (no HDR target); debug views ignore them.
     float exposure = 0.0f;
     Tonemap tonemap = Tonemap::None;
+    float anisotropy = kDefaultAnisotropy;  // 1..16 (clamped to the driver's maximum)
     bool hdr() const { return view == ViewMode::Final && (tonemap != Tonemap::None || exposure != 0.0f); }
 };
 

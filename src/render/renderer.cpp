@@ -39,7 +39,10 @@ void Renderer::upload_lights(const Scene& scene) {
     for (const Light& light : scene.lights)
         if (light.type == Light::Type::Point)
             light_scratch_.push_back(
-                {glm::vec4(light.position, light.radius), glm::vec4(light.color * light.intensity, 1.0f)});
+                {glm::vec4(light.position, light.radius),
+                 glm::vec4(light.color * light.intensity, light.falloff == Light::Falloff::InverseSquare
+                                                              ? float(LIGHT_FALLOFF_INVERSE_SQUARE)
+                                                              : float(LIGHT_FALLOFF_WINDOW))});
 }
 
 void Renderer::clear(const RenderSettings& settings) {
@@ -52,7 +55,7 @@ void Renderer::clear(const RenderSettings& settings) {
 }
 
 void Renderer::prepare_frame(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
-    resources_.sync(scene, settings.toggles);
+    resources_.sync(scene, settings.toggles, settings.anisotropy);
     upload_lights(scene);
     frame_.upload(frame_uniforms(scene, camera, settings), light_scratch_);
     frame_.bind();

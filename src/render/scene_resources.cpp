@@ -53,7 +53,8 @@ gl::SamplerDesc gl_sampler(const SamplerDesc& s, float anisotropy) {
             .mag_filter = s.mag_filter == TextureFilter::Linear ? GLenum(GL_LINEAR) : GLenum(GL_NEAREST),
             .wrap_s = wrap(s.wrap_s),
             .wrap_t = wrap(s.wrap_t),
-            .anisotropy = s.mipmaps() ? anisotropy : 1.0f};
+            // A file's NEAREST filters are kept: anisotropic filtering would blend texels they keep apart.
+            .anisotropy = s.mipmaps() && linear && s.mag_filter == TextureFilter::Linear ? anisotropy : 1.0f};
 }
 
 }  // namespace
@@ -78,8 +79,9 @@ MaterialGpu pack_material(const SceneMaterial& m, const MaterialToggles& toggles
                        .uv_rows = {}};
 }
 
-void SceneResources::sync(const Scene& scene, const MaterialToggles& toggles) {
+void SceneResources::sync(const Scene& scene, const MaterialToggles& toggles, float anisotropy) {
     ++frame_;
+    textures_.set_anisotropy(anisotropy);
     for (const SceneObject& object : scene.objects)
         if (object.mesh.data) sync_geometry(object.mesh.data);
     std::erase_if(geometries_, [this](const auto& item) { return item.second.used != frame_; });
@@ -114,10 +116,10 @@ void SceneResources::sync_materials(const Scene& scene, const MaterialToggles& t
     // glTF maps are sampled with their file's sampler; OBJ maps with the texture's own parameters (sampler 0).
     auto sampler = [this](const std::optional<TextureMap>& map, bool gltf) -> unsigned {
         if (!gltf || !map) return 0u;
-        auto key = std::make_pair(map->sampler, textures_.anisotropy);
+        auto key = std::make_pair(map->sampler, textures_.anisotropy());
         for (auto& [k, s] : samplers_)
             if (k == key) return s.id();
-        samplers_.emplace_back(key, gl::Sampler(gl_sampler(map->sampler, textures_.anisotropy)));
+        samplers_.emplace_back(key, gl::Sampler(gl_sampler(map->sampler, textures_.anisotropy())));
         return samplers_.back().second.id();
     };
     for (const SceneMaterial& m : scene.materials) {

@@ -24,7 +24,7 @@ MaterialGpu pack_material(const SceneMaterial& material, const MaterialToggles& 
 
 class SceneResources {
 public:
-    void sync(const Scene& scene, const MaterialToggles& toggles);
+    void sync(const Scene& scene, const MaterialToggles& toggles, float anisotropy = kDefaultAnisotropy);
 
     // The geometry uploaded for `mesh` by the last sync (null if it was not in the scene).
     const Geometry* geometry(const MeshData& mesh) const;
@@ -37,7 +37,6 @@ public:
     const gl::Texture* texture(const ImageAsset& image, ColorSpace space) const { return textures_.find(image, space); }
     std::size_t geometry_count() const { return geometries_.size(); }
     std::size_t texture_count() const { return textures_.size(); }
-    float& anisotropy() { return textures_.anisotropy; }
     // "ONLY_BLINN_PHONG" or "ONLY_METALLIC_ROUGHNESS" when every material of the scene uses that shading model,
     // null when they mix: the define that lets the shaders treat the model as a constant (common/surface.glsl).
     const char* shading_model_define() const;

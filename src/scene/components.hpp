@@ -32,7 +32,12 @@ struct Mesh {
 
 struct Light {
     enum class Type { Directional, Point };
+    // Point lights: Window is the lecture's model (full strength near the light, fading to zero at the radius);
+    // InverseSquare is physical (intensity / d^2, windowed to zero at the radius: glTF's lights). shaders/common/
+    // bindings.h has the formulas.
+    enum class Falloff { Window, InverseSquare };
     Type type = Type::Point;
+    Falloff falloff = Falloff::Window;
     glm::vec3 position{0.0f};      // point lights
     glm::vec3 direction{0, 1, 0};  // directional: towards the light
     glm::vec3 color{1.0f};

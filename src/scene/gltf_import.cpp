@@ -45,6 +45,7 @@ Light to_light(const GltfLight& l, const glm::mat4& world) {
         light.direction = glm::normalize(glm::vec3(world * glm::vec4(0, 0, 1, 0)));  // glTF lights shine along -Z
     } else {
         light.type = Light::Type::Point;
+        light.falloff = Light::Falloff::InverseSquare;  // the extension's candela and 1/d^2
         light.position = glm::vec3(world * glm::vec4(0, 0, 0, 1));
         light.radius = l.radius > 0.0f ? l.radius : 10.0f;
     }
@@ -128,8 +129,14 @@ std::size_t import_gltf(const std::filesystem::path& path, AssetCache& assets, S
     }
     if (options.camera && !flat.cameras.empty()) {
         const GltfInstance& c = flat.cameras.front();
-        scene.camera = to_camera(model.cameras[std::size_t(c.index)], options.placement * c.world, scene.bounds());
+        const GltfCamera& camera = model.cameras[std::size_t(c.index)];
+        scene.camera = to_camera(camera, options.placement * c.world, scene.bounds());
         scene.has_camera = true;
+        if (camera.type == GltfCamera::Type::Orthographic)
+            scene.diagnostics.warn(model.source, 0,
+                                   "/cameras/" + std::to_string(c.index) +
+                                       ": orthographic camera drawn as a 45 degree perspective camera at its place "
+                                       "(orthographic projection is not supported yet)");
     }
     if (options.lights)
         for (const GltfInstance& l : flat.lights)

@@ -238,7 +238,7 @@ void read_gltf_object(const Reader& r, const json& j, const std::string& where, 
 
 Light read_light(const Reader& r, const json& j, const std::string& where) {
     if (!j.is_object()) r.fail(where, "expected an object");
-    r.check_keys(j, where, {"type", "position", "direction", "color", "intensity", "radius"});
+    r.check_keys(j, where, {"type", "position", "direction", "color", "intensity", "radius", "falloff"});
     Light light;
     const std::string type = j.contains("type") ? r.string(j["type"], where + ".type") : "point";
     if (type == "point")
@@ -252,6 +252,15 @@ Light read_light(const Reader& r, const json& j, const std::string& where) {
     if (j.contains("color")) light.color = r.vec3(j["color"], where + ".color");
     if (j.contains("intensity")) light.intensity = r.number(j["intensity"], where + ".intensity");
     if (j.contains("radius")) light.radius = r.number(j["radius"], where + ".radius");
+    if (j.contains("falloff")) {
+        const std::string falloff = r.string(j["falloff"], where + ".falloff");
+        if (falloff == "window")
+            light.falloff = Light::Falloff::Window;
+        else if (falloff == "inverse-square")
+            light.falloff = Light::Falloff::InverseSquare;
+        else
+            r.fail(where + ".falloff", "expected \"window\" or \"inverse-square\"");
+    }
     if (light.type == Light::Type::Point && !(light.radius > 0.0f)) r.fail(where + ".radius", "must be > 0");
     if (light.type == Light::Type::Directional && glm::length(light.direction) < 1e-6f)
         r.fail(where + ".direction", "must not be zero");

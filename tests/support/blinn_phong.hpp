@@ -5,6 +5,8 @@
 #include <cmath>
 #include <glm/glm.hpp>
 
+#include "support/point_falloff.hpp"
+
 namespace lucerna::test {
 
 struct CpuSurface {
@@ -20,14 +22,12 @@ inline glm::dvec3 cpu_blinn_phong(const CpuSurface& s, glm::dvec3 L, glm::dvec3 
     return (s.albedo * ndl + s.specular * spec) * radiance;
 }
 
-// Point light with the smooth window (1 - (d/r)^2)^2 that reaches zero at the radius.
+// Point light whose falloff reaches zero at the radius.
 inline glm::dvec3 cpu_point_light(const CpuSurface& s, glm::dvec3 light_pos, double radius, glm::dvec3 color,
-                                  glm::dvec3 eye) {
+                                  glm::dvec3 eye, CpuFalloff falloff = CpuFalloff::Window) {
     const glm::dvec3 to_light = light_pos - s.position;
     const double d = glm::length(to_light);
-    const double x = d / radius;
-    const double w = std::clamp(1.0 - x * x, 0.0, 1.0);
-    return cpu_blinn_phong(s, to_light / d, color * (w * w), eye);
+    return cpu_blinn_phong(s, to_light / d, color * cpu_point_falloff(d, radius, falloff), eye);
 }
 
 }  // namespace lucerna::test

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <glm/glm.hpp>
 
+#include "support/point_falloff.hpp"
+
 namespace lucerna::test {
 
 struct CpuPbrSurface {
@@ -33,12 +35,10 @@ inline glm::dvec3 cpu_gltf_brdf(const CpuPbrSurface& s, glm::dvec3 L, glm::dvec3
 }
 
 inline glm::dvec3 cpu_gltf_point_light(const CpuPbrSurface& s, glm::dvec3 light_pos, double radius, glm::dvec3 color,
-                                       glm::dvec3 eye) {
+                                       glm::dvec3 eye, CpuFalloff falloff = CpuFalloff::Window) {
     const glm::dvec3 to_light = light_pos - s.position;
     const double d = glm::length(to_light);
-    const double x = d / radius;
-    const double w = std::clamp(1.0 - x * x, 0.0, 1.0);
-    return cpu_gltf_brdf(s, to_light / d, color * (w * w), eye);
+    return cpu_gltf_brdf(s, to_light / d, color * cpu_point_falloff(d, radius, falloff), eye);
 }
 
 }  // namespace lucerna::test

@@ -13,6 +13,7 @@ Scene lit_plane_scene(const std::string& name, const Material& material, float s
     point.radius = lights.point_radius;
     point.color = lights.point_color;
     point.intensity = lights.point_intensity;
+    point.falloff = lights.point_falloff;
     Light sun;
     sun.type = Light::Type::Directional;
     sun.direction = lights.sun_direction;

@@ -16,6 +16,7 @@ struct PlaneLights {
     float point_radius = 5.0f;
     glm::vec3 point_color{1.0f};
     float point_intensity = 1.0f;
+    Light::Falloff point_falloff = Light::Falloff::Window;
     glm::vec3 sun_direction = glm::normalize(glm::vec3(0.4f, 0.6f, 1.0f));  // towards the light
     glm::vec3 sun_color{1.0f};
     float sun_intensity = 1.0f;

@@ -328,6 +328,18 @@ TEST(GltfLoader, RequiredExtensionIsReportedBeforeWhatItExplains) {
     expect_error(w.glb(), "/extensionsRequired/0: required extension KHR_draco_mesh_compression is not supported");
 }
 
+// "scene": 0 in a file without scenes (the Khronos NoScene sample): every root node is drawn, and the warning says so.
+TEST(GltfLoader, DefaultSceneWithoutScenesDrawsEveryRoot) {
+    GltfWriter w = test::node_hierarchy();
+    w.doc().erase("scenes");
+    w.doc()["scene"] = 0;
+    const GltfModel m = load(w.gltf_embedded());
+    EXPECT_FALSE(m.roots.empty());
+    EXPECT_TRUE(m.diagnostics.contains("scene 0 does not exist; the file has no scenes: drawing every root node"))
+        << dump_warnings(m);
+    EXPECT_FALSE(m.diagnostics.contains("using scene 0")) << dump_warnings(m);
+}
+
 TEST(GltfLoader, LightsAndCameras) {
     GltfWriter w = test::node_hierarchy();
     w.doc()["extensionsUsed"] = {"KHR_lights_punctual"};

@@ -48,6 +48,40 @@ TEST(GltfScene, QuadBecomesOneObjectWithTwoMetallicRoughnessMaterials) {
     EXPECT_EQ(again.objects[0].mesh.data, object.mesh.data);
 }
 
+// A file's point lights are physical (1/d², candela); the default rig of a file without lights keeps the window.
+TEST(GltfScene, FileLightsFallOffAsInverseSquare) {
+    const auto dir = temp_dir("gltf_scene_lights");
+    GltfWriter w = node_hierarchy();
+    w.doc()["extensionsUsed"] = {"KHR_lights_punctual"};
+    w.doc()["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", 4.0}, {"range", 3.0}}};
+    w.doc()["nodes"][2]["extensions"]["KHR_lights_punctual"]["light"] = 0;
+    write_file(dir / "lit.gltf", w.gltf_embedded());
+    write_file(dir / "unlit.gltf", node_hierarchy().gltf_embedded());
+    AssetCache assets;
+    const Scene lit = load_scene(dir / "lit.gltf", assets);
+    ASSERT_EQ(lit.lights.size(), 1u);
+    EXPECT_EQ(lit.lights[0].falloff, Light::Falloff::InverseSquare);
+    EXPECT_FLOAT_EQ(lit.lights[0].radius, 3.0f);
+    EXPECT_FLOAT_EQ(lit.lights[0].intensity, 4.0f);
+    const Scene unlit = load_scene(dir / "unlit.gltf", assets);
+    ASSERT_FALSE(unlit.lights.empty());
+    for (const Light& l : unlit.lights) EXPECT_EQ(l.falloff, Light::Falloff::Window);
+}
+
+// Orthographic cameras are not drawn orthographically yet: the scene says so instead of drawing a silent perspective.
+TEST(GltfScene, OrthographicCameraWarns) {
+    const auto dir = temp_dir("gltf_scene_ortho");
+    GltfWriter w = node_hierarchy();
+    w.doc()["cameras"] = {{{"type", "orthographic"},
+                           {"orthographic", {{"xmag", 2.0}, {"ymag", 2.0}, {"znear", 0.1}, {"zfar", 50.0}}}}};
+    w.doc()["nodes"][0]["camera"] = 0;
+    write_file(dir / "ortho.gltf", w.gltf_embedded());
+    AssetCache assets;
+    const Scene scene = load_scene(dir / "ortho.gltf", assets);
+    EXPECT_TRUE(scene.has_camera);
+    EXPECT_TRUE(scene.diagnostics.contains("/cameras/0: orthographic camera drawn as a 45 degree perspective"));
+}
+
 TEST(GltfScene, NodeHierarchyGivesWorldTransforms) {
     const auto dir = temp_dir("gltf_scene_nodes");
     write_file(dir / "nodes.gltf", node_hierarchy().gltf_embedded());

@@ -89,11 +89,28 @@ TEST_F(SceneFile, LightsAndCameraAreRead) {
     ASSERT_EQ(scene.lights.size(), 2u);
     EXPECT_EQ(scene.lights[0].type, Light::Type::Point);
     EXPECT_EQ(scene.lights[0].radius, 3.0f);
+    EXPECT_EQ(scene.lights[0].falloff, Light::Falloff::Window);  // the default
     EXPECT_EQ(scene.lights[1].type, Light::Type::Directional);
     EXPECT_EQ(scene.ambient, glm::vec3(0.1f));
     EXPECT_TRUE(scene.has_camera);
     EXPECT_EQ(scene.camera.eye, glm::vec3(0, 1, 4));
     EXPECT_EQ(scene.camera.fov_y_degrees, 60.0f);
+}
+
+TEST_F(SceneFile, PointLightFalloffIsRead) {
+    const Scene scene = load("falloff", R"({"objects": [{"mesh": "plane"}],
+        "lights": [{"position": [0, 1, 0], "falloff": "inverse-square"}, {"position": [0, 2, 0], "falloff": "window"}]})");
+    ASSERT_EQ(scene.lights.size(), 2u);
+    EXPECT_EQ(scene.lights[0].falloff, Light::Falloff::InverseSquare);
+    EXPECT_EQ(scene.lights[1].falloff, Light::Falloff::Window);
+    try {
+        load("falloff_bad", R"({"objects": [{"mesh": "plane"}], "lights": [{"falloff": "quadratic"}]})");
+        ADD_FAILURE() << "no error for falloff \"quadratic\"";
+    } catch (const Error& e) {
+        const std::string m = e.what();
+        EXPECT_NE(m.find("falloff_bad.json"), std::string::npos) << m;
+        EXPECT_NE(m.find("lights[0].falloff"), std::string::npos) << m;
+    }
 }
 
 TEST_F(SceneFile, MissingTextureFallsBackToThePlaceholderWithAWarning) {

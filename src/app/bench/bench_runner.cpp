@@ -27,6 +27,7 @@ RenderSettings settings_for(const ModeSpec& mode) {
     RenderSettings settings;
     settings.exposure = g_display.exposure;
     settings.tonemap = g_display.tonemap;
+    settings.anisotropy = g_display.anisotropy;
     apply_mode(mode, settings);
     return settings;
 }
