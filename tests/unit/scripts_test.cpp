@@ -2,6 +2,7 @@
 // comes minutes sooner on a fresh machine), scripts/test.sh everything the tests run.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -31,6 +32,13 @@ TEST(Scripts, RunShBuildsOnlyTheLucernaTarget) {
     // Exactly one target, `lucerna`, and nothing after it.
     const std::string rest = line.substr(target + 9);
     EXPECT_EQ(rest.substr(0, rest.find_last_not_of(" \t") + 1), "lucerna") << line;
+}
+
+// docs/performance.md's generated tables say what docs/data holds (scripts/perf_tables.py --check).
+TEST(Scripts, PerfTablesMatchTheSavedData) {
+    const std::string command = "python3 '" + (std::filesystem::path(LUCERNA_SOURCE_DIR) / "scripts" /
+                                               "perf_tables.py").string() + "' --check";
+    EXPECT_EQ(std::system(command.c_str()), 0) << command << ": run scripts/perf_tables.py and commit the tables";
 }
 
 TEST(Scripts, TestShBuildsEveryTarget) {

@@ -46,10 +46,12 @@ Frame timed_frame(Renderer& renderer, const Scene& scene, const Camera& camera, 
     frame.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
     // Only the passes this frame's plan ran get a time: a pass that did not run is "-" in the table and absent from
     // the JSON and CSV, never a number from another frame or pass.
-    for (auto& [name, ms] : renderer.timer().resolve_now()) {
+    // (Plain variables, not structured bindings: clang 14, the sanitizer build's compiler, cannot capture those.)
+    for (auto& timed : renderer.timer().resolve_now()) {
+        const std::string& name = timed.first;
         const auto& steps = renderer.last_plan().steps;
         if (std::any_of(steps.begin(), steps.end(), [&](const PlannedPass& step) { return name == step.name(); }))
-            frame.passes.emplace_back(std::move(name), ms);
+            frame.passes.emplace_back(std::move(timed.first), timed.second);
     }
     return frame;
 }
@@ -68,11 +70,12 @@ void note_light_lists(LightListResult& l, const FrameStats& s) {
 
 void record(ModeResult& result, const Frame& frame) {
     result.frame_samples_ms.push_back(frame.wall_ms);
-    for (const auto& [name, ms] : frame.passes) {
+    for (const auto& timed : frame.passes) {
+        const std::string& name = timed.first;
         auto it = std::find_if(result.passes.begin(), result.passes.end(),
                                [&](const PassTimes& p) { return p.name == name; });
         if (it == result.passes.end()) it = result.passes.insert(result.passes.end(), PassTimes{name, {}, {}});
-        it->samples_ms.push_back(ms);
+        it->samples_ms.push_back(timed.second);
     }
 }
 
