@@ -62,7 +62,7 @@ protected:
         double worst = 0.0;
         for (std::size_t i = 0; i < directions.size(); ++i) {
             // atan2 of |a x b| and a . b: exact for small angles (acos of a float dot product is not).
-            const glm::dvec3 a(glm::vec3(directions[i])), d(glm::vec3(decoded[i]));
+            const glm::dvec3 a{glm::vec3(directions[i])}, d{glm::vec3(decoded[i])};
             worst = std::max(worst, glm::degrees(std::atan2(glm::length(glm::cross(a, d)), glm::dot(a, d))));
         }
         return worst;
