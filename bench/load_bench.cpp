@@ -229,7 +229,9 @@ int main(int argc, char** argv) {
         else if (key == "--json")
             json_path = argv[i + 1];
         else {
-            std::fprintf(stderr, "usage: %s [--runs N] [--grid-quads N] [--grid PATH] [--nanosuit PATH] [--json PATH]\n", argv[0]);
+            std::fprintf(stderr,
+                         "usage: %s [--runs N] [--grid-quads N] [--grid PATH] [--nanosuit PATH] [--json PATH]\n",
+                         argv[0]);
             return 2;
         }
     }

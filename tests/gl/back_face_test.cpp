@@ -69,16 +69,16 @@ TEST_F(BackFace, BackEqualsMirroredFrontInEveryModelTangentMethodAndMode) {
                 apply_mode(render_mode(mode), settings);
                 settings.toggles.override_tangents = true;
                 settings.toggles.tangents = tangents;
-                const std::string what = m.name + (tangents == TangentMode::Vertex ? "_vertex_" : "_derivative_") + mode;
+                const std::string what =
+                    m.name + (tangents == TangentMode::Vertex ? "_vertex_" : "_derivative_") + mode;
                 const Image front = render(front_scene, front_camera, settings, kSize, kSize);
                 const Image back = render(back_scene, back_camera, settings, kSize, kSize);
                 EXPECT_IMAGES_CLOSE(what, mirrored(front), back, 2, 0.002);
                 // The tilt shows: the front differs from the same plane without the normal map.
                 Material flat = m;
                 flat.normal_map.reset();
-                const Image untilted =
-                    render(lit_plane_scene(what + "_flat", flat, 6.0f, front_lights), front_camera, settings, kSize,
-                           kSize);
+                const Image untilted = render(lit_plane_scene(what + "_flat", flat, 6.0f, front_lights), front_camera,
+                                              settings, kSize, kSize);
                 EXPECT_GT(compare_images(front, untilted, 2).max_difference, 12) << what;
             }
     }

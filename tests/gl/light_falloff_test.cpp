@@ -20,9 +20,7 @@ constexpr float kFov = 30.0f;
 constexpr double kAlbedo = 0.5;
 
 glm::dvec3 plane_point(int px, int py) {
-    const double t = std::tan(glm::radians(double(kFov)) * 0.5);
-    const double nx = (px + 0.5) / kSize * 2.0 - 1.0, ny = (py + 0.5) / kSize * 2.0 - 1.0;
-    return {nx * t * kDistance, ny * t * kDistance, 0.0};
+    return test::plane_point(px, py, kSize, kDistance, kFov);
 }
 
 struct Case {

@@ -18,11 +18,8 @@ constexpr int kSize = 64;
 constexpr float kDistance = 5.0f;
 constexpr float kFov = 30.0f;
 
-// World position on the z = 0 plane seen through the centre of pixel (px, py) (camera on +Z looking at the origin).
 glm::dvec3 plane_point(int px, int py) {
-    const double t = std::tan(glm::radians(double(kFov)) * 0.5);
-    const double nx = (px + 0.5) / kSize * 2.0 - 1.0, ny = (py + 0.5) / kSize * 2.0 - 1.0;
-    return {nx * t * kDistance, ny * t * kDistance, 0.0};
+    return test::plane_point(px, py, kSize, kDistance, kFov);
 }
 
 struct LitPlane {

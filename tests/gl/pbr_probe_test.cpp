@@ -18,9 +18,7 @@ constexpr float kDistance = 5.0f;
 constexpr float kFov = 30.0f;
 
 glm::dvec3 plane_point(int px, int py) {
-    const double t = std::tan(glm::radians(double(kFov)) * 0.5);
-    const double nx = (px + 0.5) / kSize * 2.0 - 1.0, ny = (py + 0.5) / kSize * 2.0 - 1.0;
-    return {nx * t * kDistance, ny * t * kDistance, 0.0};
+    return test::plane_point(px, py, kSize, kDistance, kFov);
 }
 
 Image uniform_image(std::uint8_t r, std::uint8_t g, std::uint8_t b, std::uint8_t a = 255) {

@@ -1,5 +1,7 @@
 #include "support/lit_plane.hpp"
 
+#include <cmath>
+
 #include "scene/procedural_meshes.hpp"
 #include "support/gl_fixture.hpp"
 
@@ -21,6 +23,12 @@ Scene lit_plane_scene(const std::string& name, const Material& material, float s
     sun.intensity = lights.sun_intensity;
     scene.lights = {point, sun};
     return scene;
+}
+
+glm::dvec3 plane_point(int px, int py, int size, double distance, double fov_deg) {
+    const double t = std::tan(glm::radians(fov_deg) * 0.5);
+    const double nx = (px + 0.5) / size * 2.0 - 1.0, ny = (py + 0.5) / size * 2.0 - 1.0;
+    return {nx * t * distance, ny * t * distance, 0.0};
 }
 
 TextureMap test_texture(AssetCache& assets, const std::string& name, Image image, bool gltf_uv) {

@@ -25,6 +25,10 @@ struct PlaneLights {
 
 Scene lit_plane_scene(const std::string& name, const Material& material, float size, const PlaneLights& lights);
 
+// World position on the z = 0 plane seen through the centre of pixel (px, py) of a size x size picture taken by
+// camera_looking_at_origin(distance, fov_deg) (on +Z, looking at the origin).
+glm::dvec3 plane_point(int px, int py, int size, double distance, double fov_deg);
+
 // Adds `image` to `assets` under `name` and returns a map of it (gltf_uv: glTF's texture-coordinate convention).
 TextureMap test_texture(AssetCache& assets, const std::string& name, Image image, bool gltf_uv = false);
 

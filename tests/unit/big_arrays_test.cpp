@@ -1,18 +1,18 @@
 // The loader's huge-page arrays: storage that behaves like operator new's (aligned, zeroed where promised, freed),
 // and, in the sanitizer build, accesses past the end reported as for any heap array: the allocator that ships is the
 // one ASan and the fuzzers exercise.
+#include "assets/big_arrays.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <numeric>
 
-#include "assets/big_arrays.hpp"
-
 namespace lucerna {
 namespace {
 
 constexpr std::size_t kMapped = (std::size_t(3) << 20) / sizeof(std::uint32_t);  // 3 MiB: a mapping of its own
-constexpr std::size_t kSmall = 1000;                                              // operator new
+constexpr std::size_t kSmall = 1000;                                             // operator new
 
 TEST(BigArrays, HugeVectorHoldsWhatIsWritten) {
     for (const std::size_t n : {kSmall, kMapped}) {

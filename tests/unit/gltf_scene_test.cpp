@@ -72,8 +72,8 @@ TEST(GltfScene, FileLightsFallOffAsInverseSquare) {
 TEST(GltfScene, OrthographicCameraWarns) {
     const auto dir = temp_dir("gltf_scene_ortho");
     GltfWriter w = node_hierarchy();
-    w.doc()["cameras"] = {{{"type", "orthographic"},
-                           {"orthographic", {{"xmag", 2.0}, {"ymag", 2.0}, {"znear", 0.1}, {"zfar", 50.0}}}}};
+    w.doc()["cameras"] = {
+        {{"type", "orthographic"}, {"orthographic", {{"xmag", 2.0}, {"ymag", 2.0}, {"znear", 0.1}, {"zfar", 50.0}}}}};
     w.doc()["nodes"][0]["camera"] = 0;
     write_file(dir / "ortho.gltf", w.gltf_embedded());
     AssetCache assets;

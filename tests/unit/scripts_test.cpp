@@ -36,8 +36,8 @@ TEST(Scripts, RunShBuildsOnlyTheLucernaTarget) {
 
 // docs/performance.md's generated tables say what docs/data holds (scripts/perf_tables.py --check).
 TEST(Scripts, PerfTablesMatchTheSavedData) {
-    const std::string command = "python3 '" + (std::filesystem::path(LUCERNA_SOURCE_DIR) / "scripts" /
-                                               "perf_tables.py").string() + "' --check";
+    const std::string command =
+        "python3 '" + (std::filesystem::path(LUCERNA_SOURCE_DIR) / "scripts" / "perf_tables.py").string() + "' --check";
     EXPECT_EQ(std::system(command.c_str()), 0) << command << ": run scripts/perf_tables.py and commit the tables";
 }
 
