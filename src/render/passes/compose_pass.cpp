@@ -3,10 +3,7 @@
 namespace lucerna {
 
 void ComposePass::execute(FrameContext& frame, const PlannedPass&, const gl::Program&) {
-    if (!empty_vao_) empty_vao_ = gl::VertexArray::create("full-screen triangle");
-    glBindVertexArray(empty_vao_.id());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    ++frame.stats.draw_calls;
+    triangle_.draw(frame.stats);
 }
 
 }  // namespace lucerna

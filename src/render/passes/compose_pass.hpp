@@ -3,7 +3,7 @@
 // volumes, or looped over from the light grid in the culled modes), written to the frame's colour target with one
 // full-screen triangle. Pixels without deferred geometry are left alone.
 #include "gl/pipeline_state.hpp"
-#include "gl/vertex_array.hpp"
+#include "render/fullscreen_triangle.hpp"
 #include "render/passes/forward_pass.hpp"
 
 namespace lucerna {
@@ -36,7 +36,7 @@ public:
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 
 private:
-    gl::VertexArray empty_vao_;  // the triangle's vertices are made in the shader; core profile still wants a VAO
+    FullScreenTriangle triangle_;
 };
 
 }  // namespace lucerna

@@ -2,7 +2,7 @@
 // The gridlights view's legend: the heat map's colour bar and scale (0 to 32 lights) over the bottom of the picture,
 // after everything else, so it shows wherever the scene covers nothing too (shaders/grid_legend.frag).
 #include "gl/pipeline_state.hpp"
-#include "gl/vertex_array.hpp"
+#include "render/fullscreen_triangle.hpp"
 #include "render/passes/render_pass.hpp"
 
 namespace lucerna {
@@ -25,7 +25,7 @@ public:
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 
 private:
-    gl::VertexArray empty_vao_;
+    FullScreenTriangle triangle_;
 };
 
 }  // namespace lucerna

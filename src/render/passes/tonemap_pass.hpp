@@ -3,7 +3,7 @@
 // 2^exposure and tone mapped, into the sRGB output target (one full-screen triangle). Off by default and for debug
 // views, so the default path draws straight into the sRGB target as before.
 #include "gl/pipeline_state.hpp"
-#include "gl/vertex_array.hpp"
+#include "render/fullscreen_triangle.hpp"
 #include "render/passes/render_pass.hpp"
 
 namespace lucerna {
@@ -24,7 +24,7 @@ public:
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 
 private:
-    gl::VertexArray empty_vao_;
+    FullScreenTriangle triangle_;
 };
 
 }  // namespace lucerna
