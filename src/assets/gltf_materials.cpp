@@ -200,6 +200,8 @@ void read_materials(const Context& c) {
                                       v.GetNumberAsDouble(), 1.0, 0.0, 1e6)
                              : 1.0f;
         }
+        // KHR_materials_unlit: the base colour (factor x texture) as it is, no lighting; drawn forward in every mode.
+        m.unlit = src.extensions.count("KHR_materials_unlit") > 0;
         m.alpha_mode = alpha_mode(c, where + "/alphaMode", src.alphaMode);
         m.alpha_cutoff = factor(c, where + "/alphaCutoff", src.alphaCutoff, 0.5, 0.0, 1.0);
         m.double_sided = src.doubleSided;

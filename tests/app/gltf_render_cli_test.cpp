@@ -118,6 +118,54 @@ TEST(GltfRenderCli, NodeHierarchyLandsWhereItsTransformsPutIt) {
     }
 }
 
+// KHR_materials_unlit: a triangle with normals and a lit neighbour; under lights the unlit one shows its base colour
+// exactly (no tone map), the lit one does not, in every mode (unlit surfaces are drawn forward, also in the deferred
+// and culled modes). The extension may be required.
+TEST(GltfRenderCli, UnlitMaterialsShowTheirBaseColourInEveryMode) {
+    const auto dir = temp_dir("cli_gltf_unlit");
+    GltfWriter w;
+    w.add("materials", {{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.6, 1.0, 1.0}}}},
+                        {"extensions", {{"KHR_materials_unlit", nlohmann::json::object()}}}});
+    w.add("materials",
+          {{"pbrMetallicRoughness", {{"baseColorFactor", {0.2, 0.6, 1.0, 1.0}}, {"metallicFactor", 0.0}}}});
+    // Two quads side by side facing +z (two triangles each), with normals.
+    const int left = w.add_floats(
+        {-1, -0.5f, 0, -0.1f, -0.5f, 0, -0.1f, 0.5f, 0, -1, -0.5f, 0, -0.1f, 0.5f, 0, -1, 0.5f, 0}, "VEC3", true);
+    const int right = w.add_floats({0.1f, -0.5f, 0, 1, -0.5f, 0, 1, 0.5f, 0, 0.1f, -0.5f, 0, 1, 0.5f, 0, 0.1f, 0.5f, 0},
+                                   "VEC3", true);
+    std::vector<float> up;
+    for (int i = 0; i < 6; ++i) up.insert(up.end(), {0.0f, 0.0f, 1.0f});
+    const int normals = w.add_floats(up, "VEC3");
+    w.add("meshes", {{"primitives",
+                      {{{"attributes", {{"POSITION", left}, {"NORMAL", normals}}}, {"material", 0}},
+                       {{"attributes", {{"POSITION", right}, {"NORMAL", normals}}}, {"material", 1}}}}});
+    w.add("nodes", {{"mesh", 0}});
+    w.add("scenes", {{"nodes", {0}}});
+    w.doc()["extensionsUsed"] = {"KHR_materials_unlit"};
+    w.doc()["extensionsRequired"] = {"KHR_materials_unlit"};
+    write_file(dir / "unlit.gltf", w.gltf_embedded());
+    // The base colour (linear 0.2, 0.6, 1.0) in sRGB bytes.
+    const int want[3] = {124, 203, 255};
+    for (const char* mode : {"forward", "deferred", "tiled-deferred", "clustered-forward"}) {
+        SCOPED_TRACE(mode);
+        const auto out = dir / (std::string(mode) + ".png");
+        const CommandResult r =
+            run_command(lucerna_exe() + " render '" + (dir / "unlit.gltf").string() + "' -o '" + out.string() +
+                        "' -q --size 64x64 --tonemap none --lights 4 --camera 0,0,3:0,0,0 --mode " + mode);
+        ASSERT_EQ(r.exit_code, 0) << r.output;
+        EXPECT_EQ(r.output.find("not supported"), std::string::npos) << r.output;
+        int w_ = 0, h = 0, c = 0;
+        unsigned char* data = stbi_load(out.string().c_str(), &w_, &h, &c, 3);
+        ASSERT_TRUE(data && w_ == 64 && h == 64);
+        const unsigned char* l = data + (32 * 64 + 16) * 3;   // middle of the left (unlit) quad
+        const unsigned char* rt = data + (32 * 64 + 48) * 3;  // middle of the right (lit) quad
+        for (int k = 0; k < 3; ++k) EXPECT_NEAR(l[k], want[k], 1) << "channel " << k;
+        EXPECT_GT(std::abs(rt[0] - want[0]) + std::abs(rt[1] - want[1]) + std::abs(rt[2] - want[2]), 6)
+            << "the lit quad is shaded, not its base colour";
+        stbi_image_free(data);
+    }
+}
+
 // glTF points and lines (modes 0-3) are drawn, unlit without normals (their base colour exactly, with no tone
 // map), forward in every mode: a red line strip across the middle row, a green line loop around a square and blue
 // points; every mode gives the same picture.

@@ -340,6 +340,19 @@ TEST(GltfLoader, DefaultSceneWithoutScenesDrawsEveryRoot) {
     EXPECT_FALSE(m.diagnostics.contains("using scene 0")) << dump_warnings(m);
 }
 
+// KHR_materials_unlit marks the material unlit (required or not); materials without it stay lit.
+TEST(GltfLoader, UnlitExtension) {
+    GltfWriter w = test::two_primitive_quad();
+    w.doc()["materials"][0]["extensions"]["KHR_materials_unlit"] = nlohmann::json::object();
+    w.doc()["extensionsUsed"].push_back("KHR_materials_unlit");
+    w.doc()["extensionsRequired"] = {"KHR_materials_unlit"};
+    const GltfModel m = load(w.gltf_embedded());
+    ASSERT_GE(m.materials.size(), 2u);
+    EXPECT_TRUE(m.materials[0].unlit);
+    EXPECT_FALSE(m.materials[1].unlit);
+    EXPECT_FALSE(m.diagnostics.contains("not supported")) << dump_warnings(m);
+}
+
 TEST(GltfLoader, LightsAndCameras) {
     GltfWriter w = test::node_hierarchy();
     w.doc()["extensionsUsed"] = {"KHR_lights_punctual"};
