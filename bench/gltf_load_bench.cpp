@@ -3,7 +3,8 @@
 // generated grid of >= 1M triangles (.gltf + .bin, with a normal map so MikkTSpace runs on all of it). Every
 // measurement runs in a fresh child process (fork + exec), so each peak RSS (wait4's ru_maxrss) is one case's alone.
 //
-//   gltf_load_bench [--runs N] [--grid-quads N] [--grid PATH] [--model PATH]
+//   gltf_load_bench [--runs N] [--grid-quads N] [--grid PATH] [--model PATH] [--json PATH]
+//   --json: every row as JSON (with the CPU, commit, date and load average), the input of scripts/perf_tables.py
 //   gltf_load_bench --child CASE FILE      (internal)
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -23,6 +24,7 @@
 
 #include "assets/gltf_loader.hpp"
 #include "assets/tinygltf_config.hpp"
+#include "bench_environment.hpp"
 #include "core/paths.hpp"
 
 namespace {
@@ -188,13 +190,6 @@ Run spawn(const std::string& self, const std::string& which, const std::string& 
     return r;
 }
 
-std::string cpu_model() {
-    std::ifstream in("/proc/cpuinfo");
-    for (std::string line; std::getline(in, line);)
-        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-    return "unknown";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -202,6 +197,7 @@ int main(int argc, char** argv) {
     int runs = 5, quads = 710;  // 710^2 quads = 1,008,200 triangles
     std::string grid = (std::filesystem::temp_directory_path() / "lucerna_bench_grid.gltf").string();
     std::string model = (lucerna::assets_dir() / "gltf" / "NormalTangentTest.glb").string();
+    std::string json_path;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string key = argv[i];
         if (key == "--runs")
@@ -212,8 +208,11 @@ int main(int argc, char** argv) {
             grid = argv[i + 1];
         else if (key == "--model")
             model = argv[i + 1];
+        else if (key == "--json")
+            json_path = argv[i + 1];
         else {
-            std::fprintf(stderr, "usage: %s [--runs N] [--grid-quads N] [--grid PATH] [--model PATH]\n", argv[0]);
+            std::fprintf(stderr, "usage: %s [--runs N] [--grid-quads N] [--grid PATH] [--model PATH] [--json PATH]\n",
+                         argv[0]);
             return 2;
         }
     }
@@ -222,13 +221,15 @@ int main(int argc, char** argv) {
     write_grid(grid, quads);
 
     std::printf("CPU: %s\nruns per case: %d, cases interleaved (median and min time; peak RSS = max over runs)\n\n",
-                cpu_model().c_str(), runs);
+                lucerna::bench_env::cpu_model().c_str(), runs);
     std::printf("%-24s %-20s %10s %10s %10s %10s %12s\n", "file", "case", "triangles", "vertices", "median ms",
                 "min ms", "peak RSS MB");
     const Run idle = spawn(self, "noop", grid);
     std::printf("%-24s %-20s %10s %10s %10s %10s %12.1f\n", "-", "noop (process)", "-", "-", "-", "-",
                 idle.max_rss_kb / 1024.0);
     const std::vector<std::string> cases = {"tinygltf", "lucerna", "lucerna-no-tangents", "lucerna-no-images"};
+    const double load_before = lucerna::bench_env::load_average();
+    nlohmann::json rows = nlohmann::json::array();
     for (const std::string& file : {model, grid}) {
         if (!std::filesystem::exists(file)) {
             std::printf("%s: missing, skipped\n", file.c_str());
@@ -251,7 +252,28 @@ int main(int argc, char** argv) {
             std::printf("%-24s %-20s %10zu %10zu %10.1f %10.1f %12.1f%s\n",
                         std::filesystem::path(file).filename().string().c_str(), cases[c].c_str(), any.triangles,
                         any.vertices, ms[ms.size() / 2], ms[0], rss / 1024.0, ok ? "" : "  (FAILED)");
+            rows.push_back({{"file", file == grid ? "grid" : std::filesystem::path(file).stem().string()},
+                            {"case", cases[c]},
+                            {"ok", ok},
+                            {"triangles", any.triangles},
+                            {"vertices", any.vertices},
+                            {"median_ms", ms[ms.size() / 2]},
+                            {"min_ms", ms[0]},
+                            {"peak_rss_mb", rss / 1024.0},
+                            {"times_ms", ms}});
         }
+    }
+    if (!json_path.empty()) {
+        const nlohmann::json root = {{"tool", "gltf_load_bench"},
+                                     {"format_version", 1},
+                                     {"cpu", lucerna::bench_env::cpu_model()},
+                                     {"commit", lucerna::bench_env::source_commit()},
+                                     {"date_utc", lucerna::bench_env::utc_now()},
+                                     {"runs", runs},
+                                     {"load_average", {load_before, lucerna::bench_env::load_average()}},
+                                     {"rows", rows}};
+        std::ofstream(json_path) << root.dump(1) << "\n";
+        std::printf("wrote %s\n", json_path.c_str());
     }
     return 0;
 }

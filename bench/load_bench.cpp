@@ -30,6 +30,7 @@
 #include <vector>
 
 #include "assets/obj_loader.hpp"
+#include "bench_environment.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
 
@@ -176,37 +177,6 @@ Run spawn(const std::string& self, const std::string& which, const std::string& 
     return r;
 }
 
-// `git rev-parse --short HEAD` of the source tree ("unknown" without git), with "+modified" when tracked files differ.
-std::string source_commit() {
-    const std::string git = "git -C '" + lucerna::shader_dir().parent_path().string() + "' ";
-    std::string commit;
-    if (std::FILE* p = popen((git + "rev-parse --short HEAD 2>/dev/null").c_str(), "r")) {
-        char buf[64];
-        while (std::fgets(buf, sizeof buf, p)) commit += buf;
-        if (pclose(p) != 0) commit.clear();
-    }
-    while (!commit.empty() && (commit.back() == '\n' || commit.back() == '\r')) commit.pop_back();
-    if (commit.empty()) return "unknown";
-    if (std::system((git + "diff --quiet HEAD -- 2>/dev/null").c_str()) != 0) commit += "+modified";
-    return commit;
-}
-
-std::string utc_now() {
-    const std::time_t now = std::time(nullptr);
-    std::tm utc{};
-    gmtime_r(&now, &utc);
-    char date[32];
-    std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", &utc);
-    return date;
-}
-
-std::string cpu_model() {
-    std::ifstream in("/proc/cpuinfo");
-    for (std::string line; std::getline(in, line);)
-        if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-    return "unknown";
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -249,7 +219,7 @@ int main(int argc, char** argv) {
     std::printf(
         "CPU: %s\nruns per case: %d, cases interleaved (median and min time; peak RSS = max over runs; speed-up =\n"
         "median over the rounds of LoadObj's time / the case's time in the same round)\n\n",
-        cpu_model().c_str(), runs);
+        lucerna::bench_env::cpu_model().c_str(), runs);
     std::printf("%-10s %-20s %10s %10s %10s %10s %12s %9s\n", "file", "case", "triangles", "vertices", "median ms",
                 "min ms", "peak RSS MB", "speed-up");
     const Run idle = spawn(self, "noop", grid);
@@ -263,8 +233,7 @@ int main(int argc, char** argv) {
     // Cases alternate within each round, so drift in machine speed (shared VMs) hits all of them alike.
     const char* cases[] = {"tinyobj", "lucerna-1-thread", "lucerna-2-threads", "lucerna-no-tangents"};
     int failures = 0;
-    double load_before[3] = {0, 0, 0};
-    getloadavg(load_before, 3);
+    const double load_before = lucerna::bench_env::load_average();
     nlohmann::json rows = nlohmann::json::array();
     for (const Input& input : {Input{"nanosuit", nanosuit}, Input{"grid", grid}}) {
         if (!std::filesystem::exists(input.path)) {
@@ -310,16 +279,14 @@ int main(int argc, char** argv) {
     std::printf(
         "\nvertices: tinyobj = positions in the file; lucerna = deduplicated vertices (no-tangents: 2 threads)\n");
     if (!json_path.empty()) {
-        double load_after[3] = {0, 0, 0};
-        getloadavg(load_after, 3);
         const nlohmann::json root = {{"tool", "load_bench"},
                                      {"format_version", 1},
-                                     {"cpu", cpu_model()},
+                                     {"cpu", lucerna::bench_env::cpu_model()},
                                      {"cpu_threads", std::thread::hardware_concurrency()},
-                                     {"commit", source_commit()},
-                                     {"date_utc", utc_now()},
+                                     {"commit", lucerna::bench_env::source_commit()},
+                                     {"date_utc", lucerna::bench_env::utc_now()},
                                      {"runs", runs},
-                                     {"load_average", {load_before[0], load_after[0]}},
+                                     {"load_average", {load_before, lucerna::bench_env::load_average()}},
                                      {"rows", rows}};
         std::ofstream(json_path) << root.dump(1) << "\n";
         std::printf("wrote %s\n", json_path.c_str());

@@ -6,6 +6,7 @@
 
 Inputs (each written by the command shown in the table it feeds; docs/data/README.md lists them):
     load_obj.json                          build/release/bench/load_bench --json
+    load_gltf.json                         build/release/bench/gltf_load_bench --json
     culling_<scene>.json                   lucerna bench <scene> --lights-per-pixel 4 ... --json
     fwd_def_<scene>.json                   lucerna bench <scene> (fixed light radius) ... --json
     frame_plan/<scene>_<before|after>_<k>.json   the same bench with the binary before and after a change, alternating
@@ -66,6 +67,30 @@ def load_section():
                 continue
             bold = "**" if case == "lucerna-2-threads" else ""
             cells.append(f"{r['median_ms']:.1f} ms ({bold}{r['speedup']:.2f}×{bold}), {r['peak_rss_mb']:.0f} MB")
+        out.append(f"| {label}, {first['triangles']:,} triangles | " + " | ".join(cells) + " |")
+    return out + [""]
+
+
+def gltf_load_section():
+    path = os.path.join(DATA, "load_gltf.json")
+    if not os.path.exists(path):
+        return []
+    d = load(path)
+    rows = {(r["file"], r["case"]): r for r in d["rows"]}
+    cases = [("tinygltf", "tinygltf parse only"), ("lucerna", "`load_gltf` (images, MikkTSpace)"),
+             ("lucerna-no-tangents", "no tangent generation"), ("lucerna-no-images", "no image decoding")]
+    files = [("NormalTangentTest", "NormalTangentTest.glb"), ("grid", "grid (.gltf + .bin)")]
+    load_avg = f"{d['load_average'][0]:.1f} at the start, {d['load_average'][1]:.1f} at the end"
+    out = [f"**Loading glTF** (`build/release/bench/gltf_load_bench --runs {d['runs']} --json {rel(path)}`, commit "
+           f"{d['commit']}, {d['date_utc'][:10]}, {d['cpu']}, load average {load_avg}; median ms and peak RSS; "
+           f"details in \"glTF\"):", "",
+           "| file | " + " | ".join(label for _, label in cases) + " |", "|---|" + "---:|" * len(cases)]
+    for key, label in files:
+        first = rows.get((key, "tinygltf"))
+        if not first:
+            continue
+        cells = [f"{rows[(key, c)]['median_ms']:.1f} ms, {rows[(key, c)]['peak_rss_mb']:.0f} MB"
+                 if (key, c) in rows else "–" for c, _ in cases]
         out.append(f"| {label}, {first['triangles']:,} triangles | " + " | ".join(cells) + " |")
     return out + [""]
 
@@ -194,7 +219,7 @@ def frame_plan_section():
 
 def generated():
     lines = [BEGIN, ""]
-    for section in (load_section, fwd_def_section, culling_section, frame_plan_section):
+    for section in (load_section, gltf_load_section, fwd_def_section, culling_section, frame_plan_section):
         lines += section()
     return "\n".join(lines + [END])
 
