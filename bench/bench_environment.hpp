@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "core/paths.hpp"
@@ -46,6 +47,21 @@ inline double load_average() {
     double load[3] = {0, 0, 0};
     getloadavg(load, 3);
     return load[0];
+}
+
+// Writes {tool, format_version, cpu, commit, date_utc, runs, load_average: [before, now], rows} to `path`.
+inline void write_report(const std::string& path, const char* tool, int runs, double load_before,
+                         const nlohmann::json& rows) {
+    const nlohmann::json root = {{"tool", tool},
+                                 {"format_version", 1},
+                                 {"cpu", cpu_model()},
+                                 {"commit", source_commit()},
+                                 {"date_utc", utc_now()},
+                                 {"runs", runs},
+                                 {"load_average", {load_before, load_average()}},
+                                 {"rows", rows}};
+    std::ofstream(path) << root.dump(1) << "\n";
+    std::printf("wrote %s\n", path.c_str());
 }
 
 }  // namespace lucerna::bench_env

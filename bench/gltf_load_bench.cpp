@@ -264,16 +264,7 @@ int main(int argc, char** argv) {
         }
     }
     if (!json_path.empty()) {
-        const nlohmann::json root = {{"tool", "gltf_load_bench"},
-                                     {"format_version", 1},
-                                     {"cpu", lucerna::bench_env::cpu_model()},
-                                     {"commit", lucerna::bench_env::source_commit()},
-                                     {"date_utc", lucerna::bench_env::utc_now()},
-                                     {"runs", runs},
-                                     {"load_average", {load_before, lucerna::bench_env::load_average()}},
-                                     {"rows", rows}};
-        std::ofstream(json_path) << root.dump(1) << "\n";
-        std::printf("wrote %s\n", json_path.c_str());
+        lucerna::bench_env::write_report(json_path, "gltf_load_bench", runs, load_before, rows);
     }
     return 0;
 }

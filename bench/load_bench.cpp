@@ -279,17 +279,7 @@ int main(int argc, char** argv) {
     std::printf(
         "\nvertices: tinyobj = positions in the file; lucerna = deduplicated vertices (no-tangents: 2 threads)\n");
     if (!json_path.empty()) {
-        const nlohmann::json root = {{"tool", "load_bench"},
-                                     {"format_version", 1},
-                                     {"cpu", lucerna::bench_env::cpu_model()},
-                                     {"cpu_threads", std::thread::hardware_concurrency()},
-                                     {"commit", lucerna::bench_env::source_commit()},
-                                     {"date_utc", lucerna::bench_env::utc_now()},
-                                     {"runs", runs},
-                                     {"load_average", {load_before, lucerna::bench_env::load_average()}},
-                                     {"rows", rows}};
-        std::ofstream(json_path) << root.dump(1) << "\n";
-        std::printf("wrote %s\n", json_path.c_str());
+        lucerna::bench_env::write_report(json_path, "load_bench", runs, load_before, rows);
     }
     return failures ? 1 : 0;
 }

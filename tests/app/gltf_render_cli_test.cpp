@@ -31,6 +31,24 @@ void write_bytes(const std::filesystem::path& path, const std::string& bytes) {
     std::ofstream(path, std::ios::binary) << bytes;
 }
 
+// `lucerna render` of a 64 x 64 picture (no tone map, 4 seeded lights, camera on +z) in `mode`, read back as RGB
+// bytes (top row first); empty on failure, with the failure recorded. No "not supported" message may appear.
+std::vector<unsigned char> render_rgb64(const std::filesystem::path& scene, const std::string& mode) {
+    const auto out = scene.parent_path() / (scene.stem().string() + "_" + mode + ".png");
+    const CommandResult r =
+        run_command(lucerna_exe() + " render '" + scene.string() + "' -o '" + out.string() +
+                    "' -q --size 64x64 --tonemap none --lights 4 --camera 0,0,3:0,0,0 --mode " + mode);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_EQ(r.output.find("not supported"), std::string::npos) << r.output;
+    int w = 0, h = 0, c = 0;
+    unsigned char* data = stbi_load(out.string().c_str(), &w, &h, &c, 3);
+    std::vector<unsigned char> rgb;
+    if (data && w == 64 && h == 64) rgb.assign(data, data + 64 * 64 * 3);
+    if (data) stbi_image_free(data);
+    EXPECT_EQ(rgb.size(), std::size_t(64 * 64 * 3)) << out;
+    return rgb;
+}
+
 void expect_renders(const std::filesystem::path& scene, const std::string& extra, int min_lit) {
     for (const char* mode : {"forward", "deferred"}) {
         const auto out = scene.parent_path() / (scene.stem().string() + "_" + mode + ".png");
@@ -148,21 +166,13 @@ TEST(GltfRenderCli, UnlitMaterialsShowTheirBaseColourInEveryMode) {
     const int want[3] = {124, 203, 255};
     for (const char* mode : {"forward", "deferred", "tiled-deferred", "clustered-forward"}) {
         SCOPED_TRACE(mode);
-        const auto out = dir / (std::string(mode) + ".png");
-        const CommandResult r =
-            run_command(lucerna_exe() + " render '" + (dir / "unlit.gltf").string() + "' -o '" + out.string() +
-                        "' -q --size 64x64 --tonemap none --lights 4 --camera 0,0,3:0,0,0 --mode " + mode);
-        ASSERT_EQ(r.exit_code, 0) << r.output;
-        EXPECT_EQ(r.output.find("not supported"), std::string::npos) << r.output;
-        int w_ = 0, h = 0, c = 0;
-        unsigned char* data = stbi_load(out.string().c_str(), &w_, &h, &c, 3);
-        ASSERT_TRUE(data && w_ == 64 && h == 64);
-        const unsigned char* l = data + (32 * 64 + 16) * 3;   // middle of the left (unlit) quad
-        const unsigned char* rt = data + (32 * 64 + 48) * 3;  // middle of the right (lit) quad
+        const std::vector<unsigned char> rgb = render_rgb64(dir / "unlit.gltf", mode);
+        ASSERT_FALSE(rgb.empty());
+        const unsigned char* l = rgb.data() + (32 * 64 + 16) * 3;   // middle of the left (unlit) quad
+        const unsigned char* rt = rgb.data() + (32 * 64 + 48) * 3;  // middle of the right (lit) quad
         for (int k = 0; k < 3; ++k) EXPECT_NEAR(l[k], want[k], 1) << "channel " << k;
         EXPECT_GT(std::abs(rt[0] - want[0]) + std::abs(rt[1] - want[1]) + std::abs(rt[2] - want[2]), 6)
             << "the lit quad is shaded, not its base colour";
-        stbi_image_free(data);
     }
 }
 
@@ -187,17 +197,8 @@ TEST(GltfRenderCli, PointsAndLinesAreDrawnUnlitInEveryMode) {
     std::vector<std::vector<unsigned char>> images;
     for (const char* mode : {"forward", "deferred", "tiled-deferred", "clustered-forward"}) {
         SCOPED_TRACE(mode);
-        const auto out = dir / (std::string(mode) + ".png");
-        const CommandResult r =
-            run_command(lucerna_exe() + " render '" + (dir / "lines.gltf").string() + "' -o '" + out.string() +
-                        "' -q --size 64x64 --tonemap none --lights 4 --camera 0,0,3:0,0,0 --mode " + mode);
-        ASSERT_EQ(r.exit_code, 0) << r.output;
-        EXPECT_EQ(r.output.find("not supported"), std::string::npos) << r.output;
-        int w_ = 0, h = 0, c = 0;
-        unsigned char* data = stbi_load(out.string().c_str(), &w_, &h, &c, 3);
-        ASSERT_TRUE(data && w_ == 64 && h == 64);
-        images.emplace_back(data, data + 64 * 64 * 3);
-        stbi_image_free(data);
+        images.push_back(render_rgb64(dir / "lines.gltf", mode));
+        ASSERT_FALSE(images.back().empty());
     }
     auto count = [&](const std::vector<unsigned char>& img, int r, int g, int b) {
         int n = 0;
