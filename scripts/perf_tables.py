@@ -40,59 +40,44 @@ def machine(env):
     return f"{env['gl_renderer']} on {env['cpu']} ({env['cpu_threads']} threads)"
 
 
-def load_section():
-    path = os.path.join(DATA, "load_obj.json")
+def load_table(json_name, title, tool, what, cases, files, cell):
+    """A load benchmark's table (load_bench, gltf_load_bench): a row per file, a column per case."""
+    path = os.path.join(DATA, json_name)
     if not os.path.exists(path):
         return []
     d = load(path)
     rows = {(r["file"], r["case"]): r for r in d["rows"]}
-    cases = [("tinyobj", "tinyobjloader `LoadObj`"), ("lucerna-1-thread", "`load_obj` 1 thread"),
-             ("lucerna-2-threads", "`load_obj` 2 threads (default)"), ("lucerna-no-tangents", "no tangents")]
-    files = [("grid", "grid"), ("nanosuit", "Nanosuit")]
     load_avg = f"{d['load_average'][0]:.1f} at the start, {d['load_average'][1]:.1f} at the end"
-    out = [f"**Loading OBJ** (`build/release/bench/load_bench --runs {d['runs']} --json {rel(path)}`, commit "
-           f"{d['commit']}, {d['date_utc'][:10]}, {d['cpu']}, load average {load_avg}; median ms, speed-up over "
-           f"`LoadObj` in the same round, peak RSS; details in \"Loading\"):", "",
-           "| file | " + " | ".join(label for _, label in cases) + " |",
-           "|---|" + "---:|" * len(cases)]
+    out = [f"**{title}** (`build/release/bench/{tool} --runs {d['runs']} --json {rel(path)}`, commit "
+           f"{d['commit']}, {d['date_utc'][:10]}, {d['cpu']}, load average {load_avg}; {what}):", "",
+           "| file | " + " | ".join(label for _, label in cases) + " |", "|---|" + "---:|" * len(cases)]
     for key, label in files:
-        first = rows.get((key, "tinyobj"))
+        first = rows.get((key, cases[0][0]))
         if not first:
             continue
-        cells = []
-        for case, _ in cases:
-            r = rows.get((key, case))
-            if not r:
-                cells.append("–")
-                continue
-            bold = "**" if case == "lucerna-2-threads" else ""
-            cells.append(f"{r['median_ms']:.1f} ms ({bold}{r['speedup']:.2f}×{bold}), {r['peak_rss_mb']:.0f} MB")
+        cells = [cell(case, rows[(key, case)]) if (key, case) in rows else "–" for case, _ in cases]
         out.append(f"| {label}, {first['triangles']:,} triangles | " + " | ".join(cells) + " |")
     return out + [""]
+
+
+def load_section():
+    def cell(case, r):
+        bold = "**" if case == "lucerna-2-threads" else ""
+        return f"{r['median_ms']:.1f} ms ({bold}{r['speedup']:.2f}×{bold}), {r['peak_rss_mb']:.0f} MB"
+    return load_table("load_obj.json", "Loading OBJ", "load_bench",
+                      "median ms, speed-up over `LoadObj` in the same round, peak RSS; details in \"Loading\"",
+                      [("tinyobj", "tinyobjloader `LoadObj`"), ("lucerna-1-thread", "`load_obj` 1 thread"),
+                       ("lucerna-2-threads", "`load_obj` 2 threads (default)"), ("lucerna-no-tangents", "no tangents")],
+                      [("grid", "grid"), ("nanosuit", "Nanosuit")], cell)
 
 
 def gltf_load_section():
-    path = os.path.join(DATA, "load_gltf.json")
-    if not os.path.exists(path):
-        return []
-    d = load(path)
-    rows = {(r["file"], r["case"]): r for r in d["rows"]}
-    cases = [("tinygltf", "tinygltf parse only"), ("lucerna", "`load_gltf` (images, MikkTSpace)"),
-             ("lucerna-no-tangents", "no tangent generation"), ("lucerna-no-images", "no image decoding")]
-    files = [("NormalTangentTest", "NormalTangentTest.glb"), ("grid", "grid (.gltf + .bin)")]
-    load_avg = f"{d['load_average'][0]:.1f} at the start, {d['load_average'][1]:.1f} at the end"
-    out = [f"**Loading glTF** (`build/release/bench/gltf_load_bench --runs {d['runs']} --json {rel(path)}`, commit "
-           f"{d['commit']}, {d['date_utc'][:10]}, {d['cpu']}, load average {load_avg}; median ms and peak RSS; "
-           f"details in \"glTF\"):", "",
-           "| file | " + " | ".join(label for _, label in cases) + " |", "|---|" + "---:|" * len(cases)]
-    for key, label in files:
-        first = rows.get((key, "tinygltf"))
-        if not first:
-            continue
-        cells = [f"{rows[(key, c)]['median_ms']:.1f} ms, {rows[(key, c)]['peak_rss_mb']:.0f} MB"
-                 if (key, c) in rows else "–" for c, _ in cases]
-        out.append(f"| {label}, {first['triangles']:,} triangles | " + " | ".join(cells) + " |")
-    return out + [""]
+    return load_table("load_gltf.json", "Loading glTF", "gltf_load_bench",
+                      "median ms and peak RSS; details in \"glTF\"",
+                      [("tinygltf", "tinygltf parse only"), ("lucerna", "`load_gltf` (images, MikkTSpace)"),
+                       ("lucerna-no-tangents", "no tangent generation"), ("lucerna-no-images", "no image decoding")],
+                      [("NormalTangentTest", "NormalTangentTest.glb"), ("grid", "grid (.gltf + .bin)")],
+                      lambda case, r: f"{r['median_ms']:.1f} ms, {r['peak_rss_mb']:.0f} MB")
 
 
 def result_map(report):

@@ -1,6 +1,6 @@
 // Blinn-Phong and the glTF metallic-roughness BRDF, in linear colour, chosen per surface (Surface::model). The one
 // implementation both forward and deferred paths include. Mirrored on the CPU by tests/support/blinn_phong.hpp and
-// tests/support/gltf_brdf.hpp for probe-pixel tests.
+// tests/support/gltf_brdf.hpp (with tests/support/point_falloff.hpp) for probe-pixel tests.
 #include "common/frame.glsl"
 #include "common/surface.glsl"
 
