@@ -15,6 +15,8 @@
 #define BINDING_LIGHT_GRID_COUNTERS 6 // buffer LightGridCounters (std430)
 #define BINDING_LIGHT_GRID_BINS 9     // buffer LightGridBins (std430 uint[]: coarse screen bins, render/light_bins.hpp)
 #define BINDING_LIGHT_GRID_SPHERES 8  // buffer LightGridSpheres (std430 vec4[point lights]: view-space centre, radius)
+// Image-based lighting (src/render/environment_maps.hpp, common/environment.glsl, docs/environment.md).
+#define BINDING_ENVIRONMENT_SH 10  // buffer EnvironmentSH (std430 vec4[9]: irradiance / pi as SH, written by env_sh.comp)
 
 // Texture units.
 #define UNIT_DIFFUSE 0   // sRGB
@@ -31,6 +33,10 @@
 #define UNIT_OCCLUSION 13           // linear: R
 #define UNIT_EMISSIVE 14            // sRGB
 #define UNIT_HDR_COLOR 15           // the linear HDR target, read by the tone-map pass
+// The environment (image-based lighting and the background).
+#define UNIT_ENV_PREFILTERED 9  // samplerCube RGBA16F: radiance pre-filtered for GGX, one roughness per mip
+#define UNIT_ENV_DFG 10         // sampler2D RG32F: the split-sum DFG terms by (N.V, roughness)
+#define UNIT_ENV_EQUIRECT 11    // sampler2D RGBA32F: the source map, sharp (the background without blur)
 
 // Tone-map operators (tonemap.frag u_tonemap).
 #define TONEMAP_NONE 0
@@ -71,6 +77,12 @@
 #define VIEW_ROUGHNESS 10u  // perceptual roughness, grey (Blinn-Phong: 0)
 #define VIEW_METALLIC 11u   // grey (Blinn-Phong: 0)
 #define VIEW_OCCLUSION 12u  // grey (Blinn-Phong: 1)
+#define VIEW_IRRADIANCE 13u  // the environment's SH irradiance / pi at the pixel's normal (linear; black without one)
+#define VIEW_REFLECTION 14u  // the pre-filtered environment in the reflected direction at the surface's roughness
+
+// Environment flags (Frame::u_counts.w).
+#define ENV_ON 1u                   // image-based lighting replaces the flat ambient term
+#define ENV_ENERGY_COMPENSATION 2u  // multiple-scattering compensation of the GGX specular (Fdez-Aguera 2019)
 
 // Limits.
 #define LIGHT_GRID_TILE_SIZE 16  // pixels; a culling work group of 16x16 covers one tile

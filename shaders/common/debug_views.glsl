@@ -2,6 +2,7 @@
 // debug_view_color undoes that to show the raw value, e.g. normal (0,0,1) reads as (128,128,255)).
 #include "common/frame.glsl"
 #include "common/surface.glsl"
+#include "common/environment.glsl"
 
 vec3 srgb_to_linear(vec3 c) {
     return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
@@ -39,5 +40,11 @@ vec3 debug_view_color(uint view, Surface s, float depth, uint light_count) {
     else if (view == VIEW_ROUGHNESS) c = vec3(s.roughness);  // raw value, as the normal view shows it
     else if (view == VIEW_METALLIC) c = vec3(s.metallic);
     else if (view == VIEW_OCCLUSION) c = vec3(s.occlusion);
+    // Linear radiance as lighting uses it (black without an environment).
+    else if (view == VIEW_IRRADIANCE) return environment_on() ? environment_irradiance(s.normal) : vec3(0.0);
+    else if (view == VIEW_REFLECTION) {
+        vec3 R = reflect(-normalize(u_camera_pos.xyz - s.position), s.normal);
+        return environment_on() ? environment_radiance(R, environment_roughness(s)) : vec3(0.0);
+    }
     return srgb_to_linear(c);
 }

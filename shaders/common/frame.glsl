@@ -10,8 +10,9 @@ layout(std140, binding = BINDING_FRAME) uniform Frame {
     vec4 u_ambient;             // rgb: ambient light, multiplies the albedo
     vec4 u_dir_direction[MAX_DIRECTIONAL_LIGHTS];  // xyz: direction towards the light
     vec4 u_dir_color[MAX_DIRECTIONAL_LIGHTS];      // rgb: colour * intensity
-    uvec4 u_counts;             // x: point lights, y: directional lights, z: view mode
+    uvec4 u_counts;             // x: point lights, y: directional lights, z: view mode, w: ENV_* flags
     vec4 u_viewport;            // width, height, 1/width, 1/height
+    vec4 u_environment;         // x: intensity, y, z: cos, sin of its rotation about +Y, w: pre-filtered mips - 1
 };
 
 struct PointLight {

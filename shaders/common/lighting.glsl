@@ -3,6 +3,7 @@
 // tests/support/gltf_brdf.hpp (with tests/support/point_falloff.hpp) for probe-pixel tests.
 #include "common/frame.glsl"
 #include "common/surface.glsl"
+#include "common/environment.glsl"
 
 vec3 blinn_phong(Surface s, vec3 L, vec3 radiance, vec3 V) {
     float ndl = max(dot(s.normal, L), 0.0);
@@ -65,16 +66,16 @@ bool point_light_reaches(Surface s, PointLight light) {
     return distance(light.position_radius.xyz, s.position) < light.position_radius.w;
 }
 
-// Ambient, emission and every directional light. glTF surfaces: ambient x base colour x occlusion (a constant
-// term; image-based lighting may follow).
+// The environment (or, without one, the flat ambient term), emission and every directional light. Flat ambient on
+// glTF surfaces: ambient x base colour x occlusion.
 vec3 shade_ambient_directional(Surface s, vec3 V) {
     if (s.model == MODEL_METALLIC_ROUGHNESS) {
-        vec3 c = u_ambient.rgb * s.albedo * s.occlusion + s.emission;
+        vec3 c = (environment_on() ? environment_gltf(s, V) : u_ambient.rgb * s.albedo * s.occlusion) + s.emission;
         for (uint i = 0u; i < u_counts.y; ++i)
             c += gltf_brdf(s, normalize(u_dir_direction[i].xyz), u_dir_color[i].rgb, V);
         return c;
     }
-    vec3 c = u_ambient.rgb * s.albedo + s.emission;
+    vec3 c = (environment_on() ? environment_blinn_phong(s, V) : u_ambient.rgb * s.albedo) + s.emission;
     for (uint i = 0u; i < u_counts.y; ++i) c += blinn_phong(s, normalize(u_dir_direction[i].xyz), u_dir_color[i].rgb, V);
     return c;
 }

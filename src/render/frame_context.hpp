@@ -25,6 +25,7 @@ struct FrameContext {
     std::span<const PointLightGpu> lights;  // the frame's point lights, as uploaded (light culling)
     glm::mat4 view{1.0f}, proj{1.0f};       // the camera's (light culling)
     float near_plane = 0.05f, far_plane = 100.0f;
+    int environment_mips = 0;  // pre-filtered mips of the environment (0: none)
 
     // Looks a program up (building it on first use), makes it current and counts the change. The key is complete
     // (the plan added the frame's shading-model define, FrameFacts::program).

@@ -1,5 +1,6 @@
 #pragma once
 // Every pass object a frame can use, owned by the Renderer; plan_frame (render/frame_plan.cpp) picks from them.
+#include "render/passes/background_pass.hpp"
 #include "render/passes/compose_pass.hpp"
 #include "render/passes/depth_complexity_pass.hpp"
 #include "render/passes/depth_prepass.hpp"
@@ -22,6 +23,7 @@ struct FramePasses {
     ComposePass compose;
     ForwardPass forward;
     MultipassForwardPass forward_multipass;
+    BackgroundPass background;
     TransparentPass transparent;
     TonemapPass tonemap;
     GridLegendPass grid_legend;

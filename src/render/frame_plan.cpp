@@ -23,6 +23,8 @@ const char* resource_name(FrameResource resource) {
             return "light-accumulation";
         case FrameResource::LightGrid:
             return "light-grid";
+        case FrameResource::Environment:
+            return "environment";
         case FrameResource::Output:
             return "output";
     }
@@ -60,6 +62,8 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     // the (empty) lists, culled in this frame like any other.
     f.light_grid = culled && (f.point_lights > 0 || grid_view(s.view));
     f.cull_lights = f.light_grid && (f.forward_opaque || f.deferred_opaque || f.transparent);
+    f.image_lighting = f.environment && s.environment_lighting;
+    f.background_pass = f.environment && s.background == Background::Environment && s.view == ViewMode::Final;
 
     // Tiled culling takes its tile depth ranges from the opaque depth, so forward meshes get a pre-pass; without
     // point lights there is nothing to cull and none is needed.
@@ -75,7 +79,15 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     if (f.deferred_opaque && !f.light_grid) add(passes.light_volumes.plan(f));
     if (f.deferred_opaque) add(passes.compose.plan(f));
     if (f.forward_opaque) add(s.forward_multipass ? passes.forward_multipass.plan(f) : passes.forward.plan(f));
+    // The background after the opaque meshes (it fills only what they left) and before transparent ones blend.
+    if (f.background_pass) add(passes.background.plan(f));
     if (f.transparent) add(passes.transparent.plan(f));
+    // Shading steps read the environment (bound for the whole frame: no pass writes it).
+    if (f.image_lighting)
+        for (PlannedPass& step : plan.steps)
+            if (step.pass == &passes.compose || step.pass == &passes.forward || step.pass == &passes.forward_multipass ||
+                step.pass == &passes.transparent)
+                step.reads.push_back(FrameResource::Environment);
     if (f.hdr) add(passes.tonemap.plan(f));
     // The heat map's scale, over everything (debug views never tone map).
     if (f.light_grid && s.view == ViewMode::GridLights) add(passes.grid_legend.plan(f));
@@ -168,6 +180,11 @@ std::string describe_program(const ProgramKey& key) {
     return text;
 }
 
+const char* background_name(const FrameFacts& f) {
+    if (f.settings.background == Background::Transparent) return "transparent (alpha 0)";
+    return f.background_pass ? "the background colour (the environment pass covers it)" : "the background colour";
+}
+
 std::string list(const std::vector<FrameResource>& resources) {
     std::string text;
     for (FrameResource r : resources) text += (text.empty() ? "" : ", ") + std::string(resource_name(r));
@@ -182,7 +199,11 @@ std::string describe_plan(const FramePlan& plan) {
         << (f.point_lights == 1 ? "" : "s") << ", meshes:" << (f.forward_opaque ? " forward" : "")
         << (f.deferred_opaque ? " deferred" : "") << (f.transparent ? " transparent" : "")
         << (f.forward_opaque || f.deferred_opaque || f.transparent ? "" : " none") << "\n";
-    out << "  0. clear: color (" << (f.hdr ? "RGBA16F, HDR" : "sRGB8") << ") to the background, depth to 1\n";
+    if (f.image_lighting)
+        out << "  environment: image-based lighting in every shading step (pre-filtered cube, DFG table, SH "
+               "irradiance; bound for the whole frame)\n";
+    const char* clear_to = background_name(f);
+    out << "  0. clear: color (" << (f.hdr ? "RGBA16F, HDR" : "sRGB8") << ") to " << clear_to << ", depth to 1\n";
     int index = 1;
     for (const PlannedPass& step : plan.steps) {
         out << "  " << index++ << ". " << step.name() << ": " << describe_program(step.program) << "\n";

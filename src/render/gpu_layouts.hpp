@@ -21,13 +21,15 @@ struct FrameUniforms {  // std140, uniform Frame
     glm::vec4 ambient;
     glm::vec4 dir_direction[kMaxDirectionalLights];
     glm::vec4 dir_color[kMaxDirectionalLights];
-    glm::uvec4 counts;  // x point lights, y directional lights, z view mode
+    glm::uvec4 counts;  // x point lights, y directional lights, z view mode, w ENV_* flags
     glm::vec4 viewport;
+    glm::vec4 environment;  // x intensity, y cos(rotation), z sin(rotation), w pre-filtered mip count - 1
 };
 static_assert(offsetof(FrameUniforms, camera_pos) == 256);
 static_assert(offsetof(FrameUniforms, dir_direction) == 288);
 static_assert(offsetof(FrameUniforms, counts) == 416);
-static_assert(sizeof(FrameUniforms) == 448);
+static_assert(offsetof(FrameUniforms, environment) == 448);
+static_assert(sizeof(FrameUniforms) == 464);
 
 struct PointLightGpu {  // std430, buffer PointLights
     glm::vec4 position_radius;
@@ -63,6 +65,8 @@ enum class ViewMode : std::uint32_t {
     Roughness = VIEW_ROUGHNESS,
     Metallic = VIEW_METALLIC,
     Occlusion = VIEW_OCCLUSION,
+    Irradiance = VIEW_IRRADIANCE,
+    Reflection = VIEW_REFLECTION,
 };
 
 }  // namespace lucerna

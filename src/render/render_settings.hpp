@@ -26,6 +26,10 @@ enum class ModeOverride { Scene, AllForward, AllDeferred };
 enum class LightCulling { None, Tiled, Clustered };
 enum class Tonemap : int { None = TONEMAP_NONE, Aces = TONEMAP_ACES, KhronosNeutral = TONEMAP_KHRONOS_NEUTRAL };
 
+// What the pixels no geometry covers show: clear_color, the scene's environment (a colour where it has none), or
+// nothing (alpha 0, for compositing: the PNG keeps straight alpha).
+enum class Background { Color, Environment, Transparent };
+
 // Anisotropic filtering (the most texels a lookup may take along a slanted footprint) of mipmapped, linearly
 // filtered maps; 1 = off. Maps whose glTF sampler asks for NEAREST filtering never get it.
 inline constexpr float kDefaultAnisotropy = 8.0f;
@@ -35,6 +39,12 @@ struct RenderSettings {
     ModeOverride mode = ModeOverride::Scene;
     ViewMode view = ViewMode::Final;
     glm::vec3 clear_color{0.0f};  // linear
+    Background background = Background::Color;
+    float background_blur = 0.0f;  // 0..1: the environment background at this roughness (0: the sharp map)
+    // The scene's environment lights it (when it has one; docs/environment.md), with multiple-scattering energy
+    // compensation of the GGX specular (off only to show what it buys: rough metals lose up to ~40%).
+    bool environment_lighting = true;
+    bool energy_compensation = true;
     // Forward meshes with one additive pass per point light (the classic forward renderer) instead of all lights in
     // one shader. For benchmarks: it gives the same image, slower.
     bool forward_multipass = false;

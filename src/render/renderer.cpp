@@ -1,5 +1,7 @@
 #include "render/renderer.hpp"
 
+#include <cmath>
+
 #include "gl/pipeline_state.hpp"
 
 namespace lucerna {
@@ -28,7 +30,13 @@ FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera,
         f.dir_color[directional] = glm::vec4(light.color * light.intensity, 0.0f);
         ++directional;
     }
-    f.counts = glm::uvec4(std::uint32_t(light_scratch_.size()), directional, std::uint32_t(settings.view), 0u);
+    std::uint32_t environment = 0;
+    if (environment_.on() && settings.environment_lighting)
+        environment = ENV_ON | (settings.energy_compensation ? ENV_ENERGY_COMPENSATION : 0u);
+    f.counts = glm::uvec4(std::uint32_t(light_scratch_.size()), directional, std::uint32_t(settings.view), environment);
+    const float turn = glm::radians(scene.environment.rotation_degrees);
+    f.environment = glm::vec4(scene.environment.intensity, std::cos(turn), std::sin(turn),
+                              float(std::max(environment_.prefiltered_mips() - 1, 0)));
     f.viewport = glm::vec4(float(target_.width()), float(target_.height()), 1.0f / float(target_.width()),
                            1.0f / float(target_.height()));
     return f;
@@ -48,7 +56,8 @@ void Renderer::upload_lights(const Scene& scene) {
 void Renderer::clear(const RenderSettings& settings) {
     target_.bind();
     gl::apply(gl::PipelineState{});  // clears honour the depth and colour write masks
-    const glm::vec4 color(settings.clear_color, 1.0f);
+    const glm::vec4 color = settings.background == Background::Transparent ? glm::vec4(0.0f)
+                                                                            : glm::vec4(settings.clear_color, 1.0f);
     glClearNamedFramebufferfv(target_.draw_framebuffer().id(), GL_COLOR, 0, &color.x);
     const float one = 1.0f;
     glClearNamedFramebufferfv(target_.draw_framebuffer().id(), GL_DEPTH, 0, &one);
@@ -56,9 +65,11 @@ void Renderer::clear(const RenderSettings& settings) {
 
 void Renderer::prepare_frame(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
     resources_.sync(scene, settings.toggles, settings.anisotropy);
+    environment_.sync(shaders_, scene.environment.on() ? scene.environment.map : nullptr);
     upload_lights(scene);
     frame_.upload(frame_uniforms(scene, camera, settings), light_scratch_);
     frame_.bind();
+    environment_.bind(true);
     build_draw_lists(scene, resources_, camera.eye, settings.mode, lists_);
 }
 
@@ -76,6 +87,7 @@ FrameFacts Renderer::frame_facts(const RenderSettings& settings) const {
             .deferred_opaque = !lists_.deferred_opaque.empty(),
             .transparent = !lists_.transparent.empty(),
             .point_lights = int(light_scratch_.size()),
+            .environment = environment_.on(),
             .shading_model = resources_.shading_model_define(),
             .width = target_.width(),
             .height = target_.height()};
@@ -94,7 +106,8 @@ FrameContext Renderer::frame_context(const Camera& camera, const RenderSettings&
             .view = camera.view(),
             .proj = camera.projection(float(target_.width()) / float(std::max(target_.height(), 1))),
             .near_plane = camera.near_plane,
-            .far_plane = camera.far_plane};
+            .far_plane = camera.far_plane,
+            .environment_mips = environment_.prefiltered_mips()};
 }
 
 void Renderer::bind_target(PassTarget target, bool clear) {
@@ -149,6 +162,8 @@ void Renderer::bind_resource(FrameResource resource, bool bind) {
         case FrameResource::LightGrid:
             if (bind) passes_.light_cull.bind_lists();
             break;
+        case FrameResource::Environment:
+            break;  // bound for the whole frame (prepare_frame)
         case FrameResource::Output:
             break;  // read back after the frame, never sampled
     }

@@ -7,6 +7,7 @@
 
 #include "core/image.hpp"
 #include "render/draw_list.hpp"
+#include "render/environment_maps.hpp"
 #include "render/frame_passes.hpp"
 #include "render/frame_plan.hpp"
 #include "render/frame_resources.hpp"
@@ -48,6 +49,8 @@ public:
     GpuTimer& timer() { return timer_; }
     ShaderLibrary& shaders() { return shaders_; }
     SceneResources& resources() { return resources_; }
+    // The environment's GPU maps (made from the scene's environment on the first frame that has it).
+    const EnvironmentMaps& environment() const { return environment_; }
     int width() const { return target_.width(); }
     int height() const { return target_.height(); }
 
@@ -69,6 +72,7 @@ private:
 
     ShaderLibrary shaders_;
     SceneResources resources_;
+    EnvironmentMaps environment_;
     FrameResources frame_;
     RenderTarget target_;
     GBuffer gbuffer_;

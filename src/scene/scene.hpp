@@ -1,7 +1,9 @@
 #pragma once
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "assets/hdr_image.hpp"
 #include "core/diagnostics.hpp"
 #include "scene/components.hpp"
 #include "scene/scene_material.hpp"
@@ -14,6 +16,15 @@ struct SceneObject {
     Mesh mesh;
 };
 
+// Image-based lighting (docs/environment.md): an equirectangular map of radiance around the scene, turned about +Y.
+struct SceneEnvironment {
+    std::string name;                       // a built-in's name or the .hdr file it came from ("" = none)
+    std::shared_ptr<const FloatImage> map;  // null: none (the flat ambient term lights instead)
+    float intensity = 1.0f;
+    float rotation_degrees = 0.0f;  // the map turned about +Y, counter-clockwise seen from above
+    bool on() const { return map && !map->empty(); }
+};
+
 // Plain CPU data: objects with transforms and meshes, materials by handle, lights, camera. The renderer uploads
 // what it needs (src/render/scene_resources.hpp) and frees it when the scene drops it.
 struct Scene {
@@ -23,10 +34,16 @@ struct Scene {
     std::vector<Light> lights;
     Camera camera;
     bool has_camera = false;  // false: frame the bounds
-    glm::vec3 ambient{0.03f};
+    glm::vec3 ambient{0.03f};  // the flat ambient term, used when there is no environment
+    SceneEnvironment environment;
+    // The first `default_rig_lights` lights are a rig added because the file brought none (glTF): an environment
+    // replaces them, as in the Khronos Sample Viewer.
+    int default_rig_lights = 0;
     // Display defaults ("" = none; glTF files: "khronos-neutral"); command-line options override them.
     std::string tonemap;
     float exposure = 0.0f;
+    std::string background;  // display default ("" = the command's): "environment", "transparent" or "R,G,B"
+    float background_blur = 0.0f;
     // Light culling for the scene's own per-mesh modes (`--mode scene`): "" (none), "tiled" or "clustered".
     std::string light_culling;
     Diagnostics diagnostics;

@@ -47,7 +47,8 @@ TEST_F(BlockLayout, FrameUniforms) {
                    {"u_dir_direction[0]", offsetof(FrameUniforms, dir_direction)},
                    {"u_dir_color[0]", offsetof(FrameUniforms, dir_color)},
                    {"u_counts", offsetof(FrameUniforms, counts)},
-                   {"u_viewport", offsetof(FrameUniforms, viewport)}};
+                   {"u_viewport", offsetof(FrameUniforms, viewport)},
+                   {"u_environment", offsetof(FrameUniforms, environment)}};
     for (const auto& m : members) EXPECT_EQ(offset_of(p, GL_UNIFORM, m.name), GLint(m.offset)) << m.name;
     EXPECT_EQ(resource_property(p, GL_UNIFORM, "u_dir_direction[0]", GL_ARRAY_STRIDE), GLint(sizeof(glm::vec4)));
     EXPECT_EQ(resource_property(p, GL_UNIFORM_BLOCK, "Frame", GL_BUFFER_DATA_SIZE), GLint(sizeof(FrameUniforms)));

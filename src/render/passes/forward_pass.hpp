@@ -8,12 +8,13 @@ namespace lucerna {
 
 class ForwardPass : public RenderPass {
 public:
-    // Opaque surfaces leave the cleared alpha (1) alone: the image is opaque whatever the shaders write there.
-    static constexpr gl::PipelineState kState{.color_mask = gl::ColorMask::rgb()};
+    // Opaque surfaces write alpha 1 (forward.frag's opacity: opaque materials have 1), which a transparent
+    // background needs; over any other background the cleared alpha is 1 already.
+    static constexpr gl::PipelineState kState{};
     // After a depth pre-pass (render/passes/depth_prepass.hpp): only the visible surface passes, and the depth is
     // already the pre-pass's (the same meshes), so it is not written again.
     static constexpr gl::PipelineState kAfterPrepassState{
-        .depth_write = false, .depth_func = GL_LEQUAL, .color_mask = gl::ColorMask::rgb()};
+        .depth_write = false, .depth_func = GL_LEQUAL};
 
     const char* name() const override { return "forward"; }
     PlannedPass plan(const FrameFacts& f) {

@@ -8,9 +8,9 @@ namespace lucerna {
 
 class TransparentPass : public RenderPass {
 public:
-    // Blend colour over what is there; the target's alpha stays 1 so the PNG is opaque.
-    static constexpr gl::PipelineState kState{
-        .depth_write = false, .blend = gl::Blend::Alpha, .color_mask = gl::ColorMask::rgb()};
+    // Blend colour over what is there; alpha accumulates coverage (gl::Blend::Alpha), so it stays 1 over an opaque
+    // background and becomes the surface's opacity over a transparent one.
+    static constexpr gl::PipelineState kState{.depth_write = false, .blend = gl::Blend::Alpha};
 
     const char* name() const override { return "transparent"; }
     PlannedPass plan(const FrameFacts& f) {

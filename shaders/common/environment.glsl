@@ -1,0 +1,71 @@
+// Image-based lighting: the environment's irradiance (9 spherical-harmonic coefficients, Ramamoorthi & Hanrahan
+// 2001) for diffuse light and its GGX pre-filtered cube map with the DFG table for specular light (Karis 2013, the
+// split sum), with Filament's multiple-scattering energy compensation (Fdez-Aguera 2019). Everything is made once per
+// environment by the env_*.comp shaders (src/render/environment_maps.hpp); the conventions are in docs/environment.md.
+// Included by common/lighting.glsl, so every render path shades the environment with these same functions.
+#include "common/frame.glsl"
+#include "common/surface.glsl"
+
+layout(binding = UNIT_ENV_PREFILTERED) uniform samplerCube u_env_prefiltered;
+layout(binding = UNIT_ENV_DFG) uniform sampler2D u_env_dfg;
+layout(std430, binding = BINDING_ENVIRONMENT_SH) readonly buffer EnvironmentSH {
+    vec4 u_env_sh[9];  // rgb: irradiance / pi, band factors applied
+};
+
+bool environment_on() { return (u_counts.w & ENV_ON) != 0u; }
+
+// World direction -> the map's own: the environment turned by +rotation about +Y shows map direction m at world
+// direction R(rotation) m, so a lookup turns the world direction back.
+vec3 environment_direction(vec3 d) {
+    float c = u_environment.y, s = u_environment.z;
+    return vec3(c * d.x - s * d.z, d.y, s * d.x + c * d.z);
+}
+
+// Irradiance / pi at unit normal n (radiance units: a uniform environment of radiance 1 gives 1), times intensity.
+vec3 environment_irradiance(vec3 n) {
+    vec3 d = environment_direction(n);
+    vec3 e = u_env_sh[0].rgb * 0.282095;
+    e += u_env_sh[1].rgb * (0.488603 * d.y) + u_env_sh[2].rgb * (0.488603 * d.z) + u_env_sh[3].rgb * (0.488603 * d.x);
+    e += u_env_sh[4].rgb * (1.092548 * d.x * d.y) + u_env_sh[5].rgb * (1.092548 * d.y * d.z);
+    e += u_env_sh[6].rgb * (0.315392 * (3.0 * d.z * d.z - 1.0));
+    e += u_env_sh[7].rgb * (1.092548 * d.x * d.z) + u_env_sh[8].rgb * (0.546274 * (d.x * d.x - d.y * d.y));
+    return max(e, vec3(0.0)) * u_environment.x;
+}
+
+// Pre-filtered radiance towards `d` for perceptual roughness r: mip r * (mips - 1), as the maps were made.
+vec3 environment_radiance(vec3 d, float roughness) {
+    return textureLod(u_env_prefiltered, environment_direction(d), roughness * u_environment.w).rgb * u_environment.x;
+}
+
+// The roughness a Blinn-Phong exponent stands for: alpha = sqrt(2 / (n + 2)) (Walter et al. 2007, the GGX lobe of
+// the same width), perceptual roughness = sqrt(alpha). Ns 1 -> 0.90, 10 -> 0.64, 100 -> 0.38, 1000 -> 0.21.
+float blinn_phong_roughness(float shininess) { return pow(2.0 / (max(shininess, 0.0) + 2.0), 0.25); }
+
+// The surface's perceptual roughness for the environment lookup (Blinn-Phong from its exponent).
+float environment_roughness(Surface s) {
+    return s.model == MODEL_METALLIC_ROUGHNESS ? s.roughness : blinn_phong_roughness(s.shininess);
+}
+
+// glTF metallic-roughness under the environment: specular = pre-filtered radiance x DFG, diffuse = irradiance x
+// base x (1 - metal) x (1 - specular albedo), both times occlusion.
+vec3 environment_gltf(Surface s, vec3 V) {
+    vec3 N = s.normal;
+    float ndv = clamp(dot(N, V), 1e-4, 1.0);
+    vec2 dfg = textureLod(u_env_dfg, vec2(ndv, s.roughness), 0.0).xy;
+    vec3 f0 = mix(vec3(0.04), s.albedo, s.metallic);
+    vec3 albedo = mix(dfg.xxx, dfg.yyy, f0);  // single-scattering specular albedo
+    vec3 compensation = (u_counts.w & ENV_ENERGY_COMPENSATION) != 0u ? 1.0 + f0 * (1.0 / max(dfg.y, 1e-4) - 1.0)
+                                                                      : vec3(1.0);
+    vec3 specular = albedo * compensation * environment_radiance(reflect(-V, N), s.roughness);
+    vec3 diffuse = s.albedo * (1.0 - s.metallic) * (1.0 - albedo) * environment_irradiance(N);
+    return (diffuse + specular) * s.occlusion;
+}
+
+// Blinn-Phong under the environment: the irradiance where the flat ambient term was, and Ks (with its map) times the
+// pre-filtered reflection at the roughness of Ns. The model has no Fresnel term, so neither does this.
+vec3 environment_blinn_phong(Surface s, vec3 V) {
+    vec3 R = reflect(-V, s.normal);
+    return s.albedo * environment_irradiance(s.normal) +
+           s.specular * environment_radiance(R, blinn_phong_roughness(s.shininess));
+}
+
