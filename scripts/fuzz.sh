@@ -3,10 +3,11 @@
 # and runs each for SECONDS (default 20), seeded with a copy of the
 # shared OBJ fixtures (OBJ, differential and MTL targets), of fuzz/corpus/image plus the shared textures under 16 KiB
 # (image target), of fuzz/corpus/gltf (files our test glTF writer makes; regenerate with LUCERNA_GLTF_SEED_DIR, see
-# tests/unit/gltf_seeds_test.cpp) for fuzz_gltf and of fuzz/corpus/scene (scene .json files, resolved against the
-# shared OBJ fixtures) for fuzz_scene; the shared folder is read-only. Exits non-zero if a target crashes,
-# trips a sanitizer or (fuzz_obj_differential) finds a mismatch with tinyobjloader outside the listed differences;
-# the input is kept in build/asan/fuzz-artifacts/.
+# tests/unit/gltf_seeds_test.cpp) for fuzz_gltf, of fuzz/corpus/scene (scene .json files, resolved against the
+# shared OBJ fixtures) for fuzz_scene and of fuzz/corpus/hdr (tiny flat and run-length .hdr files from
+# stbi_write_hdr; regenerate with LUCERNA_HDR_SEED_DIR, see tests/unit/hdr_seeds_test.cpp) for fuzz_hdr; the shared
+# folder is read-only. Exits non-zero if a target crashes, trips a sanitizer or (fuzz_obj_differential) finds a
+# mismatch with tinyobjloader outside the listed differences; the input is kept in build/asan/fuzz-artifacts/.
 # `scripts/fuzz.sh 600` is the long run (docs/performance.md "Fuzzing figures" has the executions it reaches); the two
 # OBJ targets need longer for 1M executions: `LUCERNA_FUZZ_TARGETS=fuzz_obj scripts/fuzz.sh 3000` and
 # `LUCERNA_FUZZ_TARGETS=fuzz_obj_differential scripts/fuzz.sh 1200`.
@@ -19,7 +20,7 @@ cd "$root"
 assets="${LUCERNA_ASSETS:-$root/../shared/assets}"
 
 cmake --preset asan >/dev/null
-targets=(fuzz_obj fuzz_obj_differential fuzz_mtl fuzz_image fuzz_gltf fuzz_scene)
+targets=(fuzz_obj fuzz_obj_differential fuzz_mtl fuzz_image fuzz_gltf fuzz_scene fuzz_hdr)
 # LUCERNA_FUZZ_TARGETS="fuzz_obj fuzz_mtl" runs only those.
 if [ -n "${LUCERNA_FUZZ_TARGETS:-}" ]; then read -r -a targets <<<"$LUCERNA_FUZZ_TARGETS"; fi
 cmake --build --preset asan --target "${targets[@]}"
@@ -38,6 +39,7 @@ for target in "${targets[@]}"; do
         fuzz_mtl) seeds=("$assets"/obj_fixtures/*.mtl) ;;
         fuzz_gltf) seeds=("$root"/fuzz/corpus/gltf/*) ;;
         fuzz_scene) seeds=("$root"/fuzz/corpus/scene/*.json); max_len=16384 ;;
+        fuzz_hdr) seeds=("$root"/fuzz/corpus/hdr/*.hdr); max_len=16384 ;;
         fuzz_image)
             # Small pictures decode in microseconds: fuzz/corpus/image (16 x 16 and smaller PNG, raw and RLE TGA,
             # JPG, written with stb_image_write) and the shared textures under 16 KiB. stb_image itself is Debian's
