@@ -32,11 +32,12 @@ constexpr long long kMaxHdrPixels = 8192ll * 4096;
 
 // Reads a Radiance RGBE .hdr through stb_image (stbi_loadf). Returns nullopt and adds a warning naming the file when
 // it is missing, empty, not a Radiance file ("not a Radiance .hdr file"), truncated, zero-sized, or over max_pixels
-// (checked from the header before decoding). stb_image does not notice truncated pixel data (it fills the rest with
-// zeros or stale bytes, and can loop forever on a run-length scanline that ends early), so the scanlines are walked
-// here first; files that switch from run-length to flat scanlines part way (stb would decode them shifted) and
-// zero-length runs (stb never finishes those) are refused as corrupt. Non-finite or negative texels are set to 0
-// with one warning saying how many. A map is accepted only if some texel is > 0 (an all-black map: warning, nullopt).
+// (checked from the header before decoding; max_pixels can lower kMaxHdrPixels, not raise it). stb_image does not
+// notice truncated pixel data (it fills the rest with zeros or stale bytes, and can loop forever on a run-length
+// scanline that ends early), so the scanlines are walked here first; files that switch from run-length to flat
+// scanlines part way (stb would decode them shifted) and zero-length runs (stb never finishes those) are refused as
+// corrupt. Non-finite or negative texels are set to 0 with one warning saying how many. A map is accepted only if some
+// texel is > 0 (an all-black map: warning, nullopt).
 std::optional<FloatImage> load_hdr_image(const std::string& path, Diagnostics& diagnostics,
                                          long long max_pixels = kMaxHdrPixels);
 // Same from encoded bytes; `name` stands for the file in warnings.
