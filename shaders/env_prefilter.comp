@@ -1,7 +1,9 @@
 // Environment step 2: one mip of the GGX pre-filtered cube map (Karis 2013, "Real Shading in Unreal Engine 4": the
 // split sum with N = V = R), perceptual roughness u_roughness. Importance-sampled half vectors; each sample reads the
 // source cube at the mip whose texel solid angle matches the sample's (GPU Gems 3, ch. 20, "filtered importance
-// sampling"), so few samples give a smooth lobe. Roughness 0 is the source itself, at this mip's resolution.
+// sampling"), so few samples give a smooth lobe. No extra mip bias (GPU Gems adds +1 to hide noise): with 256 samples
+// the texels stay within 1% of a Monte-Carlo reference on smooth maps (tests/gl/environment_test.cpp), where +1
+// blurred rough mips by 4-5%. Roughness 0 is the source itself, at this mip's resolution.
 #include "common/bindings.h"
 #include "common/environment_maps.glsl"
 
@@ -34,7 +36,7 @@ void main() {
         // N = V: pdf(L) = D(h) (n.h) / (4 v.h) = D / 4.
         float pdf = ggx_distribution(max(dot(N, H), 0.0), alpha) * 0.25;
         float sample_solid_angle = 1.0 / (float(u_samples) * pdf + 1e-6);
-        float lod = clamp(0.5 * log2(sample_solid_angle / texel_solid_angle) + 1.0, 0.0, u_source_mips - 1.0);
+        float lod = clamp(0.5 * log2(sample_solid_angle / texel_solid_angle), 0.0, u_source_mips - 1.0);
         sum += textureLod(u_source, L, lod).rgb * ndl;
         weight += ndl;
     }

@@ -132,12 +132,15 @@ int run_render(const RenderCommandOptions& options) {
         throw UsageError("--view " + options.view + " with --mode " + mode_for(options.mode, scene).name + ": " + why);
     warn_ignored_depth_prepass(options, settings, scene);
     const Camera camera = choose_camera(scene, options.scene.camera, float(width) / float(height));
-    apply_display(options.display, scene, settings);
     timer.end("load geometry", "(scene, OBJ/MTL or glTF, materials)");
     const ImageLibrary::Stats& decoded = assets.images.stats();
     timer.split_last("decode images", decoded.seconds,
                      "(" + std::to_string(decoded.files) + " files, " + std::to_string(decoded.max_threads) +
                          (decoded.max_threads == 1 ? " thread)" : " threads)"));
+    apply_environment(options.display, scene);
+    if (!options.display.environment.empty())
+        timer.end("load environment", "(--environment: a built-in made, or the .hdr decoded)");
+    apply_display(options.display, scene, settings);  // after the environment: a background may show it
 
     progress.stage("rendering");
     Renderer renderer(shader_dir());
@@ -152,7 +155,11 @@ int run_render(const RenderCommandOptions& options) {
     timer.end("GPU upload", "(geometry, textures and their mipmaps)", true);
     renderer.render(scene, camera, settings);
     timer.end("first frame", "(render, incl. shader variants built on first use)", true);
+    if (scene.environment.on())
+        timer.split_last("environment maps", renderer.environment().last_build_ms() / 1000.0,
+                         "(GPU pre-computation: cube, GGX pre-filter, SH irradiance, DFG; once per map)");
     Image image = renderer.read_color();
+    if (settings.background == Background::Transparent) unpremultiply_srgb(image);
     timer.end("read back");
     progress.stage(("writing " + options.output).c_str());
     if (file_type == ImageFileType::Jpeg)
@@ -164,7 +171,8 @@ int run_render(const RenderCommandOptions& options) {
     if (!options.quiet) {
         const auto& stats = renderer.stats();
         std::printf("%s: %dx%d, %zu objects, %zu point lights, %d draws, %zu triangles, %.2f s (%s)\n",
-                    options.output.c_str(), width, height, scene.objects.size(), scene.point_light_count(),
+                    options.output.c_str(), width, height, scene.objects.size(),
+                    std::size_t(renderer.last_plan().facts.point_lights),
                     stats.draw_calls, stats.triangles, seconds, context.description().c_str());
         if (settings.culling != LightCulling::None)
             std::printf(

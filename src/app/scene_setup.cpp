@@ -10,6 +10,7 @@
 #include "render/render_modes.hpp"
 #include "scene/demo_scene.hpp"
 #include "scene/hall_setup.hpp"
+#include "scene/scene_environment.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace lucerna {
@@ -36,6 +37,49 @@ void add_display_options(CLI::App* command, DisplayOptions& display) {
                      "anisotropic filtering of mipmapped maps, 1 (off) to 16; maps with NEAREST filters never get it")
         ->check(CLI::Range(1.0f, 16.0f))
         ->capture_default_str();
+    command->add_option("--environment", display.environment,
+                        "image-based lighting: studio, sky, uniform (radiance 1, the furnace), none, or an "
+                        "equirectangular .hdr file; default: the scene's (glTF files studio, else none)");
+    command->add_option("--environment-intensity", display.environment_intensity, "scales the environment (default 1)")
+        ->check(CLI::Range(0.0f, 1e6f));
+    command->add_option("--environment-rotation", display.environment_rotation,
+                        "turns the environment about +Y, degrees (counter-clockwise seen from above)");
+    command
+        ->add_option("--background", display.background,
+                     "environment, transparent (RGBA PNG, straight alpha) or R,G,B in sRGB 0..1; default: the "
+                     "scene's, else mid grey")
+        ->check(checked_by("--background", [](const std::string& v) {
+            RenderSettings s;
+            parse_background(v, s);
+        }));
+    command->add_option("--background-blur", display.background_blur,
+                        "with --background environment: 0 (sharp) to 1 (the roughest pre-filtered mip)")
+        ->check(CLI::Range(0.0f, 1.0f));
+}
+
+void apply_environment(const DisplayOptions& display, Scene& scene) {
+    if (!display.environment.empty()) {
+        Diagnostics diagnostics;
+        set_environment(scene, make_environment(display.environment, diagnostics));
+        scene.diagnostics.append(diagnostics);
+    }
+    if (display.environment_intensity) scene.environment.intensity = *display.environment_intensity;
+    if (display.environment_rotation) scene.environment.rotation_degrees = *display.environment_rotation;
+}
+
+void parse_background(const std::string& text, RenderSettings& settings) {
+    if (text == "environment" || text == "transparent") {
+        settings.background = text == "environment" ? Background::Environment : Background::Transparent;
+        return;
+    }
+    float c[3] = {0, 0, 0};
+    char extra = 0;
+    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &c[0], &c[1], &c[2], &extra) != 3 || c[0] < 0 || c[0] > 1 ||
+        c[1] < 0 || c[1] > 1 || c[2] < 0 || c[2] > 1 || !std::isfinite(c[0] + c[1] + c[2]))
+        throw Error("--background '" + text + "': expected environment, transparent or R,G,B in sRGB 0..1 (e.g. 0.5,0.5,0.5)");
+    settings.background = Background::Color;
+    for (int i = 0; i < 3; ++i)
+        settings.clear_color[i] = c[i] <= 0.04045f ? c[i] / 12.92f : std::pow((c[i] + 0.055f) / 1.055f, 2.4f);
 }
 
 float parse_exposure(const std::string& text) {
@@ -63,6 +107,13 @@ void apply_display(const DisplayOptions& display, const Scene& scene, RenderSett
     settings.exposure = scene.exposure;
     if (!display.exposure.empty()) settings.exposure = parse_exposure(display.exposure);
     settings.anisotropy = display.anisotropy;
+    const float grey = kDefaultBackgroundSrgb;
+    parse_background(std::to_string(grey) + "," + std::to_string(grey) + "," + std::to_string(grey), settings);
+    const std::string& background = !display.background.empty() ? display.background : scene.background;
+    if (!background.empty()) parse_background(background, settings);
+    if (settings.background == Background::Environment && !scene.environment.on())
+        settings.background = Background::Color;  // nothing to show: the grey (or the colour given before)
+    settings.background_blur = display.background_blur ? *display.background_blur : scene.background_blur;
 }
 
 Camera choose_camera(const Scene& scene, const std::string& camera_option, float aspect) {

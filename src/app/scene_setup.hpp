@@ -17,7 +17,16 @@ struct DisplayOptions {
     std::string tonemap;
     std::string exposure;
     float anisotropy = kDefaultAnisotropy;
+    // The environment and background (docs/environment.md); "" / unset: the scene's.
+    std::string environment;
+    std::optional<float> environment_intensity, environment_rotation;
+    std::string background;
+    std::optional<float> background_blur;
 };
+
+// The background when neither the options nor the scene choose one: a neutral mid grey (sRGB 0.5, as f3d and the
+// three.js editor), so that black objects stay visible.
+inline constexpr float kDefaultBackgroundSrgb = 0.5f;
 
 struct SceneOptions {
     std::string scene;  // .obj or .json, or a built-in scene: "demo" (also empty) or "hall"
@@ -28,12 +37,18 @@ struct SceneOptions {
 };
 
 Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets);
-// Registers --exposure and --tonemap on `command`.
+// Registers --exposure, --tonemap, --anisotropy, --environment*, --background* on `command`.
 void add_display_options(CLI::App* command, DisplayOptions& display);
 // Exposure and tone map: the options where given, else the scene's (scene files' keys; glTF files default to
 // khronos-neutral, everything else to none and 0 EV). Throws lucerna::Error on bad values.
 void apply_display(const DisplayOptions& display, const Scene& scene, RenderSettings& settings);
 Tonemap parse_tonemap(const std::string& text);
+// The options' environment (where given) made the scene's; a file that cannot be read falls back to the studio with
+// a warning (printed, and kept in the scene's diagnostics).
+void apply_environment(const DisplayOptions& display, Scene& scene);
+// "environment", "transparent" or "R,G,B" (sRGB 0..1) into `settings` (background, clear_color); throws
+// lucerna::Error on anything else.
+void parse_background(const std::string& text, RenderSettings& settings);
 float parse_exposure(const std::string& text);  // "-1.5" -> -1.5 EV; throws lucerna::Error on anything else
 // The camera option's ("" = the scene's own, else auto-framed), framed for an image of `aspect` (width / height).
 Camera choose_camera(const Scene& scene, const std::string& camera_option, float aspect);

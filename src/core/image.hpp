@@ -21,6 +21,10 @@ struct Image {
     const std::uint8_t* at(int x, int y) const { return pixels.data() + (std::size_t(y) * width + x) * channels; }
 };
 
+// Turns colours premultiplied by alpha (what blending over a transparent background leaves) into straight alpha, as
+// PNG wants: each sRGB-encoded channel is decoded, divided by alpha and encoded again. Alpha 0 and 255 are unchanged.
+void unpremultiply_srgb(Image& image);
+
 // Writes a PNG (throws lucerna::Error naming the path on failure).
 void write_png(const std::string& path, const Image& image);
 // Writes a baseline JPEG of quality 1..100 (alpha is dropped; throws lucerna::Error naming the path on failure).

@@ -24,9 +24,9 @@ public:
     static constexpr int kMaxSourceSize = 512;      // cube face texels of the source (the sharpest reflection)
     static constexpr int kPrefilteredSize = 256;    // mip 0 of the pre-filtered cube (or the source's, if smaller)
     static constexpr int kPrefilteredMips = 6;      // 256 .. 8 texels: roughness 0, 0.2, .., 1
-    static constexpr int kPrefilterSamples = 128;   // GGX samples per texel (with filtered importance sampling)
+    static constexpr int kPrefilterSamples = 256;   // GGX samples per texel (with filtered importance sampling)
     static constexpr int kDfgSize = 64;
-    static constexpr int kDfgSamples = 512;
+    static constexpr int kDfgSamples = 2048;
 
     // Makes the maps for `map` when it is not the one they were made from (null or empty: none). Runs on the GPU
     // and returns without waiting; the first frame that samples the maps waits for them.
@@ -36,6 +36,7 @@ public:
     void bind(bool on) const;
     int prefiltered_mips() const { return prefiltered_mips_; }
     int source_size() const { return source_size_; }
+    int prefiltered_size() const { return prefiltered_size_; }  // mip 0's face size
     // Wall time of the last pre-computation (issue to finished, glFinish'ed) in milliseconds; 0 before any.
     double last_build_ms() const { return last_build_ms_; }
     // Bytes on the GPU: map, cubes with their mips, SH and the DFG table.

@@ -6,6 +6,13 @@
 
 namespace lucerna {
 
+namespace {
+// The scene's environment lights this frame (its default rig, Light::default_rig, then stays dark).
+bool image_lighting(const Scene& scene, const RenderSettings& settings) {
+    return scene.environment.on() && settings.environment_lighting;
+}
+}  // namespace
+
 Renderer::Renderer(const std::filesystem::path& shader_root) : shaders_(shader_root) {}
 Renderer::~Renderer() = default;
 
@@ -26,6 +33,7 @@ FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera,
     std::uint32_t directional = 0;
     for (const Light& light : scene.lights) {
         if (light.type != Light::Type::Directional || directional >= kMaxDirectionalLights) continue;
+        if (light.default_rig && image_lighting(scene, settings)) continue;
         f.dir_direction[directional] = glm::vec4(glm::normalize(light.direction), 0.0f);
         f.dir_color[directional] = glm::vec4(light.color * light.intensity, 0.0f);
         ++directional;
@@ -42,10 +50,10 @@ FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera,
     return f;
 }
 
-void Renderer::upload_lights(const Scene& scene) {
+void Renderer::upload_lights(const Scene& scene, const RenderSettings& settings) {
     light_scratch_.clear();
     for (const Light& light : scene.lights)
-        if (light.type == Light::Type::Point)
+        if (light.type == Light::Type::Point && !(light.default_rig && image_lighting(scene, settings)))
             light_scratch_.push_back(
                 {glm::vec4(light.position, light.radius),
                  glm::vec4(light.color * light.intensity, light.falloff == Light::Falloff::InverseSquare
@@ -66,7 +74,7 @@ void Renderer::clear(const RenderSettings& settings) {
 void Renderer::prepare_frame(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
     resources_.sync(scene, settings.toggles, settings.anisotropy);
     environment_.sync(shaders_, scene.environment.on() ? scene.environment.map : nullptr);
-    upload_lights(scene);
+    upload_lights(scene, settings);
     frame_.upload(frame_uniforms(scene, camera, settings), light_scratch_);
     frame_.bind();
     environment_.bind(true);

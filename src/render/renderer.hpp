@@ -64,7 +64,7 @@ private:
     void bind_target(PassTarget target, bool clear);
     void bind_resource(FrameResource resource, bool bind);
     FrameUniforms frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const;
-    void upload_lights(const Scene& scene);
+    void upload_lights(const Scene& scene, const RenderSettings& settings);
     // What every frame does before its passes: sync the scene's GPU resources, upload the frame's uniforms and
     // lights, build the draw lists.
     void prepare_frame(const Scene& scene, const Camera& camera, const RenderSettings& settings);

@@ -43,6 +43,9 @@ struct Light {
     glm::vec3 color{1.0f};
     float intensity = 1.0f;
     float radius = 10.0f;  // point lights: no light beyond it
+    // Part of the default rig, added because the scene brought no lights (add_default_lights): it stands in for an
+    // environment, so frames lit by one leave these lights out (as the Khronos Sample Viewer lights such files).
+    bool default_rig = false;
 };
 
 struct Camera {

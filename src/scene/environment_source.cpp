@@ -161,6 +161,10 @@ struct PreethamSky {
     }
 };
 
+// The sky's zenith radiance: with the sun, a surface facing up then gets irradiance / pi of about 1.1, as under the
+// studio, so switching between the two needs no exposure change.
+constexpr float kSkyScale = 0.25f;
+
 FloatImage make_sky(int width) {
     const glm::vec3 sun = builtin_sky_sun_direction();
     const PreethamSky sky(sun);
@@ -172,14 +176,13 @@ FloatImage make_sky(int width) {
         const float gamma = std::acos(std::clamp(glm::dot(d, sun), -1.0f, 1.0f));
         return 1.0f - smoothstep(sun_radius - sun_edge, sun_radius + sun_edge, gamma);
     };
-    // At 1024 x 512 the sun's radiance comes out about 7300 (luminance) and irradiance / pi on a surface facing it
-    // 6.76 (sun 5.07, the rest 1.69); facing +Y 4.33.
+    // The sun's radiance comes out about a quarter of 7300 (luminance) at 1024 x 512.
     FloatImage image = fill(width, [&](glm::vec3 d) {
         const float elevation = std::asin(std::clamp(d.y, -1.0f, 1.0f));
         const float t = smoothstep(-horizon_edge, horizon_edge, elevation);
         if (t <= 0.0f) return kGround;
         // Within the horizon's soft edge the sky is taken at the horizon.
-        return glm::mix(kGround, sky(glm::normalize(glm::vec3(d.x, std::max(d.y, 0.0f), d.z))), t);
+        return glm::mix(kGround, kSkyScale * sky(glm::normalize(glm::vec3(d.x, std::max(d.y, 0.0f), d.z))), t);
     });
     // The sun's radiance from the map as sampled: its irradiance on a surface facing it is kSunToSkyIrradiance times
     // that of the rest (in luminance), at any width.

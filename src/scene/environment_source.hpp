@@ -20,7 +20,7 @@ const char* builtin_environment_name(BuiltinEnvironment e);
 //   studio:  a neutral grey room (walls and ceiling 0.3..0.45, floor 0.15) with three soft rectangular panels of
 //            radiance 4..6: an overhead softbox, a key panel front-left (a camera on +Z looking at -Z sees it on its
 //            left), a rim strip behind-right. Irradiance / pi on a surface facing +Y is 1.13.
-//   sky:     Preetham et al. 1999 clear sky, turbidity 3, its zenith luminance normalised to 1, with a sun disc (see
+//   sky:     Preetham et al. 1999 clear sky, turbidity 3, its zenith luminance normalised to 0.25, with a sun disc (see
 //            below) and a constant dim, slightly warm ground (0.16, 0.145, 0.13) below the horizon.
 FloatImage make_builtin_environment(BuiltinEnvironment e, int width = 1024);
 

@@ -5,6 +5,7 @@
 
 #include "assets/image_io.hpp"
 #include "core/error.hpp"
+#include "scene/scene_environment.hpp"
 #include "scene/scene_loader.hpp"
 
 namespace lucerna {
@@ -149,6 +150,8 @@ Scene load_gltf_scene(const std::filesystem::path& path, AssetCache& assets) {
     scene.name = path.filename().string();
     import_gltf(path, assets, scene);
     scene.tonemap = "khronos-neutral";  // glTF materials are authored for a tone-mapped display
+    // Lit by the studio as in the Khronos Sample Viewer (a file without lights of its own: by it alone).
+    set_environment(scene, make_environment("studio", scene.diagnostics));
     if (scene.objects.empty()) throw Error(path.string(), 0, "the glTF scene has no meshes to draw");
     if (scene.lights.empty()) {
         // The glTF BRDF's diffuse term is base / pi: scaling the rig by pi lights a white glTF surface as brightly

@@ -36,9 +36,6 @@ struct Scene {
     bool has_camera = false;  // false: frame the bounds
     glm::vec3 ambient{0.03f};  // the flat ambient term, used when there is no environment
     SceneEnvironment environment;
-    // The first `default_rig_lights` lights are a rig added because the file brought none (glTF): an environment
-    // replaces them, as in the Khronos Sample Viewer.
-    int default_rig_lights = 0;
     // Display defaults ("" = none; glTF files: "khronos-neutral"); command-line options override them.
     std::string tonemap;
     float exposure = 0.0f;

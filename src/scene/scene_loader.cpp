@@ -12,6 +12,7 @@
 #include "assets/gltf_loader.hpp"
 #include "core/error.hpp"
 #include "scene/gltf_import.hpp"
+#include "scene/scene_environment.hpp"
 #include "scene/procedural_meshes.hpp"
 
 namespace lucerna {
@@ -267,6 +268,40 @@ Light read_light(const Reader& r, const json& j, const std::string& where) {
     return light;
 }
 
+// "environment": "studio" | "sky" | "uniform" | "none" | "file.hdr" (relative to the scene file), or
+// {"source": one of those, "intensity": 1, "rotation": degrees about +Y}.
+void read_environment(const Reader& r, const json& j, Scene& scene) {
+    const json* source = &j;
+    if (j.is_object()) {
+        r.check_keys(j, "environment", {"source", "intensity", "rotation"});
+        if (!j.contains("source")) r.fail("environment.source", "missing (a built-in name or an .hdr file)");
+        source = &j["source"];
+        if (j.contains("intensity")) {
+            scene.environment.intensity = r.number(j["intensity"], "environment.intensity");
+            if (!(scene.environment.intensity >= 0.0f)) r.fail("environment.intensity", "expected a number >= 0");
+        }
+        if (j.contains("rotation")) scene.environment.rotation_degrees = r.number(j["rotation"], "environment.rotation");
+    }
+    const std::string where = j.is_object() ? "environment.source" : "environment";
+    const std::string name = r.string(*source, where);
+    set_environment(scene, make_environment(is_builtin_environment(name) ? name : r.existing_file(*source, where),
+                                            scene.diagnostics));
+}
+
+// "background": "environment" | "transparent" | [r, g, b] (sRGB, 0..1), kept as the command-line option's text.
+std::string read_background(const Reader& r, const json& j) {
+    if (j.is_array()) {
+        const glm::vec3 c = r.vec3(j, "background");
+        if (glm::any(glm::lessThan(c, glm::vec3(0.0f))) || glm::any(glm::greaterThan(c, glm::vec3(1.0f))))
+            r.fail("background", "expected sRGB components from 0 to 1");
+        return std::to_string(c.r) + "," + std::to_string(c.g) + "," + std::to_string(c.b);
+    }
+    const std::string text = r.string(j, "background");
+    if (text != "environment" && text != "transparent")
+        r.fail("background", "expected \"environment\", \"transparent\" or [r, g, b]");
+    return text;
+}
+
 Scene parse_json_scene(const std::string& text, const std::filesystem::path& path, AssetCache& assets) {
     json root;
     try {
@@ -283,7 +318,8 @@ Scene parse_json_scene(const std::string& text, const std::filesystem::path& pat
     Reader r{path.string(), path.parent_path()};
     if (!root.is_object()) r.fail("(root)", "expected an object");
     r.check_keys(root, "(root)",
-                 {"objects", "lights", "camera", "ambient", "name", "tonemap", "exposure", "light_culling"});
+                 {"objects", "lights", "camera", "ambient", "name", "tonemap", "exposure", "light_culling", "environment",
+                  "background", "background_blur"});
     Scene scene;
     scene.name = path.filename().string();
     if (root.contains("objects")) {
@@ -304,6 +340,13 @@ Scene parse_json_scene(const std::string& text, const std::filesystem::path& pat
         scene.tonemap = r.string(root["tonemap"], "tonemap");
         if (scene.tonemap != "none" && scene.tonemap != "aces" && scene.tonemap != "khronos-neutral")
             r.fail("tonemap", "expected \"none\", \"aces\" or \"khronos-neutral\"");
+    }
+    if (root.contains("environment")) read_environment(r, root["environment"], scene);
+    if (root.contains("background")) scene.background = read_background(r, root["background"]);
+    if (root.contains("background_blur")) {
+        scene.background_blur = r.number(root["background_blur"], "background_blur");
+        if (!(scene.background_blur >= 0.0f && scene.background_blur <= 1.0f))
+            r.fail("background_blur", "expected a number from 0 (sharp) to 1 (the roughest mip)");
     }
     if (root.contains("light_culling")) {
         const std::string culling = r.string(root["light_culling"], "light_culling");
@@ -375,6 +418,7 @@ void add_default_lights(Scene& scene) {
     rim.radius = b.radius() * 2.5f;
     rim.color = glm::vec3(1.0f, 0.9f, 0.8f);
     rim.intensity = 1.0f;
+    for (Light* light : {&key, &fill, &rim}) light->default_rig = true;
     scene.lights.insert(scene.lights.end(), {key, fill, rim});
     scene.ambient = glm::vec3(0.06f);
 }

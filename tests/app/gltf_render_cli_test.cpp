@@ -103,7 +103,7 @@ TEST(GltfRenderCli, NodeHierarchyLandsWhereItsTransformsPutIt) {
         const auto out = dir / (std::string("nodes_") + mode + ".png");
         const CommandResult r =
             run_command(lucerna_exe() + " render '" + (dir / "nodes.gltf").string() + "' -o '" + out.string() +
-                        "' -q --size 128x128 --mode " + mode + " --camera 1.5,3.5,18:1.5,3.5,0");
+                        "' -q --size 128x128 --mode " + mode + " --camera 1.5,3.5,18:1.5,3.5,0 --background 0,0,0");
         ASSERT_EQ(r.exit_code, 0) << r.output;
         int w = 0, h = 0, c = 0;
         unsigned char* data = stbi_load(out.string().c_str(), &w, &h, &c, 3);

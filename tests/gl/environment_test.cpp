@@ -3,9 +3,14 @@
 
 #include <cmath>
 #include <memory>
+#include <optional>
 
+#include "render/render_modes.hpp"
+#include "scene/demo_scene.hpp"
+#include "scene/environment_source.hpp"
 #include "scene/procedural_meshes.hpp"
 #include "support/gl_fixture.hpp"
+#include "support/ibl_reference.hpp"
 #include "support/image_compare.hpp"
 
 namespace lucerna::test {
@@ -77,7 +82,73 @@ protected:
         return r;
     }
     std::shared_ptr<const FloatImage> uniform_ = constant_map(glm::vec3(1.0f));
+
+    // Makes the GPU maps of `map` (a frame with an empty scene is enough) and returns the renderer's.
+    static const EnvironmentMaps& maps_of(const std::shared_ptr<const FloatImage>& map) {
+        Scene scene = single_mesh_scene("env_probe", make_sphere(0.1f, 8, 4));
+        scene.environment.map = map;
+        render(scene, camera_looking_at_origin(4.0f), {}, 8, 8);
+        return renderer().environment();
+    }
 };
+
+// The test maps, made once: the built-in sky (coarse, for speed), one bright texel, and a smooth two-colour gradient.
+std::shared_ptr<const FloatImage> sky_map() {
+    static const auto map = std::make_shared<const FloatImage>(make_builtin_environment(BuiltinEnvironment::Sky, 256));
+    return map;
+}
+std::shared_ptr<const FloatImage> bright_texel_map() {
+    static const auto map = [] {
+        auto m = std::make_shared<FloatImage>(*constant_map(glm::vec3(0.0f), 128));
+        const std::size_t texel = (std::size_t(20) * 128 + 40) * 3;  // above the horizon, off every axis
+        m->rgb[texel] = 500.0f;
+        m->rgb[texel + 1] = 300.0f;
+        m->rgb[texel + 2] = 100.0f;
+        return std::shared_ptr<const FloatImage>(std::move(m));
+    }();
+    return map;
+}
+std::shared_ptr<const FloatImage> gradient_map() {
+    static const auto map = [] {
+        auto m = std::make_shared<FloatImage>(*constant_map(glm::vec3(0.0f), 256));
+        for (int y = 0; y < m->height; ++y)
+            for (int x = 0; x < m->width; ++x) {
+                const glm::vec3 d = equirect_direction({(x + 0.5f) / m->width, (y + 0.5f) / m->height});
+                const glm::vec3 c = glm::vec3(0.2f, 0.4f, 1.0f) * (1.2f + d.y) + glm::vec3(0.8f, 0.3f, 0.0f) * (1.0f + d.x);
+                for (int k = 0; k < 3; ++k) m->rgb[(std::size_t(y) * m->width + x) * 3 + k] = c[k];
+            }
+        return std::shared_ptr<const FloatImage>(std::move(m));
+    }();
+    return map;
+}
+
+// GPU SH coefficients (band factors applied, / pi) evaluated at n: the same basis as env_sh.comp.
+glm::vec3 gpu_irradiance(const std::array<glm::vec3, 9>& c, glm::vec3 d) {
+    return c[0] * 0.282095f + c[1] * (0.488603f * d.y) + c[2] * (0.488603f * d.z) + c[3] * (0.488603f * d.x) +
+           c[4] * (1.092548f * d.x * d.y) + c[5] * (1.092548f * d.y * d.z) +
+           c[6] * (0.315392f * (3.0f * d.z * d.z - 1.0f)) + c[7] * (1.092548f * d.x * d.z) +
+           c[8] * (0.546274f * (d.x * d.x - d.y * d.y));
+}
+
+// The unit normal of the sphere of radius 1 at the origin seen through the centre of pixel (x, y) of a size x size
+// picture from `camera`; nullopt off the sphere.
+std::optional<std::pair<glm::vec3, glm::vec3>> sphere_hit(const Camera& camera, int x, int y, int size) {
+    const glm::mat4 inv = glm::inverse(camera.projection(1.0f) * camera.view());
+    const glm::vec4 far = inv * glm::vec4((x + 0.5f) / size * 2 - 1, (y + 0.5f) / size * 2 - 1, 1, 1);
+    const glm::vec3 ray = glm::normalize(glm::vec3(far) / far.w - camera.eye);
+    const float b = glm::dot(camera.eye, ray), disc = b * b - (glm::dot(camera.eye, camera.eye) - 1.0f);
+    if (disc < 0.0f) return std::nullopt;
+    return std::pair{glm::normalize(camera.eye + ray * (-b - std::sqrt(disc))), ray};  // normal, view ray
+}
+
+std::vector<glm::vec3> test_directions() {
+    std::vector<glm::vec3> dirs = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    for (int i = 0; i < 20; ++i) {  // a spiral over the sphere
+        const float y = 1.0f - 2.0f * (i + 0.5f) / 20.0f, r = std::sqrt(1.0f - y * y), phi = 2.39996f * float(i);
+        dirs.push_back({r * std::cos(phi), y, r * std::sin(phi)});
+    }
+    return dirs;
+}
 
 // White furnace: a white sphere under a uniform environment disappears into it, whatever its metal and roughness,
 // in forward and deferred. Without the multiple-scattering compensation a rough metal loses energy and fails.
@@ -88,14 +159,201 @@ TEST_F(Environment, WhiteFurnaceSpheresMatchTheBackgroundInEveryPath) {
                 const Ratio r = furnace_ratio(furnace(metallic, roughness, mode));
                 SCOPED_TRACE(::testing::Message() << "mode " << int(mode) << " metallic " << metallic
                                                   << " roughness " << roughness << " mean " << r.mean);
-                std::printf("furnace mode %d metallic %.0f roughness %.2f: worst %.4f mean %.4f\n", int(mode), metallic, roughness, r.worst, r.mean);
                 EXPECT_GT(r.pixels, 2000);  // the sphere is there (not a blank picture)
                 EXPECT_LT(r.worst, 0.03);
             }
     const Ratio uncompensated = furnace_ratio(furnace(1.0f, 1.0f, ModeOverride::AllForward, false));
-    std::printf("uncompensated mean %.4f worst %.4f\n", uncompensated.mean, uncompensated.worst);
     EXPECT_GT(uncompensated.pixels, 2000);
     EXPECT_LT(uncompensated.mean, 0.97) << "without compensation a rough metal must lose energy";
+}
+
+// The GPU's SH projection equals the CPU's of the same map (tests/support/ibl_reference.hpp), within 1% of the
+// irradiance's peak, in every direction: uniform, a sky with a sun, and one bright texel.
+TEST_F(Environment, ShIrradianceEqualsTheCpuProjection) {
+    for (const auto& map : {uniform_, sky_map(), bright_texel_map()}) {
+        const std::array<glm::vec3, 9> gpu = maps_of(map).read_sh();
+        const std::array<glm::vec3, 9> cpu = sh9_project(*map);
+        float peak = 0.0f;
+        for (glm::vec3 d : test_directions()) peak = std::max(peak, glm::length(sh9_irradiance(cpu, d)));
+        ASSERT_GT(peak, 0.0f);
+        for (glm::vec3 d : test_directions()) {
+            const glm::vec3 e = sh9_irradiance(cpu, d), g = gpu_irradiance(gpu, d);
+            EXPECT_LT(glm::length(g - e), 0.01f * peak) << "map " << map->width << " direction " << d.x << "," << d.y
+                                                         << "," << d.z << ": gpu " << g.r << " cpu " << e.r;
+        }
+    }
+    // And it is the irradiance: a uniform map of 1 gives 1 everywhere.
+    const std::array<glm::vec3, 9> furnace = maps_of(uniform_).read_sh();
+    for (glm::vec3 d : test_directions()) EXPECT_NEAR(gpu_irradiance(furnace, d).g, 1.0f, 0.005f);
+}
+
+// The DFG table against a CPU integral of the same terms (4096 samples against the GPU's 2048).
+TEST_F(Environment, DfgTableEqualsTheCpuIntegral) {
+    const std::vector<glm::vec2> dfg = maps_of(uniform_).read_dfg();
+    const int n = EnvironmentMaps::kDfgSize;
+    for (int j : {0, 8, 21, 40, 63})
+        for (int i : {0, 5, 31, 63}) {
+            const float ndv = (i + 0.5f) / n, roughness = (j + 0.5f) / n;
+            const glm::vec2 cpu = dfg_reference(ndv, roughness);
+            const glm::vec2 gpu = dfg[std::size_t(j) * n + i];
+            EXPECT_NEAR(gpu.x, cpu.x, 0.01f) << "ndv " << ndv << " roughness " << roughness;
+            EXPECT_NEAR(gpu.y, cpu.y, 0.01f) << "ndv " << ndv << " roughness " << roughness;
+            EXPECT_GT(gpu.y, 0.3f);
+        }
+}
+
+// Pre-filtered texels against a CPU Monte-Carlo GGX integral of the map (no mip selection, 65536 samples), for a
+// few directions and every roughness mip, on a smooth map (where 256 filtered samples must converge): within 2%
+// (0.8% measured).
+TEST_F(Environment, PrefilteredTexelsEqualACpuGgxIntegral) {
+    const EnvironmentMaps& maps = maps_of(gradient_map());
+    ASSERT_EQ(maps.prefiltered_size(), 64);  // a 256-wide map: 64-texel source faces
+    for (int level = 0; level < maps.prefiltered_mips(); ++level) {
+        const float roughness = float(level) / float(maps.prefiltered_mips() - 1);
+        const int size = std::max(maps.prefiltered_size() >> level, 1);
+        for (int face : {0, 2, 3, 5}) {
+            const std::vector<glm::vec4> texels = maps.read_prefiltered(level, face);
+            for (glm::ivec2 t : {glm::ivec2(size / 2, size / 2), glm::ivec2(size / 5, size - 1 - size / 4)}) {
+                // The texel's direction, as env_prefilter.comp's cube_direction gives it.
+                const glm::vec2 c = (glm::vec2(t) + 0.5f) / float(size) * 2.0f - 1.0f;
+                const glm::vec3 dirs[6] = {{1, -c.y, -c.x}, {-1, -c.y, c.x}, {c.x, 1, c.y},
+                                           {c.x, -1, -c.y}, {c.x, -c.y, 1}, {-c.x, -c.y, -1}};
+                const glm::vec3 R = glm::normalize(dirs[face]);
+                const glm::vec3 cpu = prefiltered_reference(*gradient_map(), R, roughness, 16384);
+                const glm::vec3 gpu = texels[std::size_t(t.y) * size + t.x];
+                EXPECT_LT(glm::length(gpu - cpu), 0.02f * glm::length(cpu))
+                    << "level " << level << " face " << face << ": gpu " << gpu.r << "," << gpu.g << "," << gpu.b
+                    << " cpu " << cpu.r << "," << cpu.g << "," << cpu.b;
+            }
+        }
+    }
+}
+
+// Orientation: a diffuse sphere under the sky is bright on top and dark underneath (irradiance view, rotation-free
+// along Y); a mirror sphere shows the sun where the CPU reflects it, and turning the environment 90 degrees about +Y
+// moves the highlight to where the CPU says.
+TEST_F(Environment, SkyIsAboveAndTheSunHighlightFollowsTheRotation) {
+    Material grey;
+    grey.name = "grey";
+    grey.diffuse = glm::vec3(0.5f);
+    grey.specular = glm::vec3(0.0f);
+    Scene diffuse = single_mesh_scene("env_diffuse_sphere", make_sphere(1.0f, 48, 24, {grey}));
+    diffuse.environment.map = sky_map();
+    diffuse.environment.intensity = 0.5f;  // the top stays below 1 (no clipping)
+    RenderSettings irradiance;
+    irradiance.view = ViewMode::Irradiance;
+    const Camera camera = camera_looking_at_origin(4.0f, 40.0f);
+    const Image view = render(diffuse, camera, irradiance, 96, 96);
+    const std::array<glm::vec3, 9> sh = sh9_project(*sky_map());
+    double top = 0, bottom = 0;
+    for (int y : {18, 30, 48, 66, 78}) {  // bottom to top through the centre column
+        const auto hit = sphere_hit(camera, 48, y, 96);
+        ASSERT_TRUE(hit);
+        const glm::vec3 expected = 0.5f * sh9_irradiance(sh, hit->first);
+        for (int c = 0; c < 3; ++c)
+            EXPECT_NEAR(view.at(48, y)[c], to_srgb_byte(expected[c]), 3) << "row " << y << " channel " << c;
+        (y < 48 ? bottom : top) += srgb_byte_to_linear(view.at(48, y)[2]);
+    }
+    EXPECT_GT(top, 2.0 * bottom);  // the sky is above
+
+    Scene mirror = single_mesh_scene("env_mirror_sphere", make_sphere(1.0f, 96, 48, {white_pbr(1.0f, 0.05f)}));
+    mirror.environment.map = sky_map();
+    constexpr int kSize = 128;
+    for (float rotation : {0.0f, 90.0f}) {
+        mirror.environment.rotation_degrees = rotation;
+        const Image image = render(mirror, camera, {}, kSize, kSize);
+        // The highlight: the centroid of the saturated pixels.
+        glm::dvec2 sum(0.0);
+        int count = 0;
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x)
+                if (image.at(x, y)[0] == 255 && image.at(x, y)[1] == 255 && image.at(x, y)[2] == 255) {
+                    sum += glm::dvec2(x, y);
+                    ++count;
+                }
+        ASSERT_GT(count, 0) << "rotation " << rotation << ": no sun highlight";
+        // The CPU: the sun turned by the rotation about +Y, and the sphere pixel whose mirror direction is nearest.
+        const float t = glm::radians(rotation);
+        const glm::vec3 s = builtin_sky_sun_direction();
+        const glm::vec3 sun(std::cos(t) * s.x + std::sin(t) * s.z, s.y, -std::sin(t) * s.x + std::cos(t) * s.z);
+        double best = -2.0;
+        glm::dvec2 expected(0.0);
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x)
+                if (const auto hit = sphere_hit(camera, x, y, kSize)) {
+                    const double along = glm::dot(glm::reflect(hit->second, hit->first), sun);
+                    if (along > best) best = along, expected = glm::dvec2(x, y);
+                }
+        const glm::dvec2 seen = sum / double(count);
+        EXPECT_LT(glm::length(seen - expected), 3.0)
+            << "rotation " << rotation << ": highlight at " << seen.x << "," << seen.y << ", the CPU says "
+            << expected.x << "," << expected.y;
+    }
+}
+
+// Every mode gives forward's picture with an environment on (Blinn-Phong demo with point lights, and glTF spheres
+// of every metal and roughness), not blank.
+TEST_F(Environment, EveryModeMatchesForward) {
+    Scene demo = make_demo_scene(assets());  // its own point lights: multipass rounds once per light
+    demo.environment.map = sky_map();
+    std::vector<Material> materials;
+    for (float metallic : {0.0f, 1.0f})
+        for (float roughness : {0.1f, 0.5f, 0.9f}) materials.push_back(white_pbr(metallic, roughness));
+    Scene spheres = single_mesh_scene("env_spheres", make_sphere(1.0f, 48, 24, materials));
+    spheres.environment.map = sky_map();
+    spheres.environment.rotation_degrees = 30.0f;
+    const Camera sphere_camera = camera_looking_at_origin(4.0f, 40.0f);
+    for (const auto& [name, scene, camera] :
+         {std::tuple{"demo", &demo, demo.camera}, std::tuple{"spheres", &spheres, sphere_camera}}) {
+        RenderSettings settings;
+        settings.mode = ModeOverride::AllForward;
+        settings.background = Background::Environment;
+        const Image reference = render(*scene, camera, settings, 160, 90);
+        expect_not_blank(std::string(name) + "_forward", reference, 0.2);
+        for (const RenderModeInfo& m : render_modes()) {
+            if (!m.uniform() || &m == &forward_mode()) continue;
+            RenderSettings s = settings;
+            apply_mode(m, s);
+            render(*scene, camera, s, 160, 90);  // culled modes: the second frame has its lists grown
+            EXPECT_IMAGES_CLOSE(std::string(name) + "_" + m.name, reference, render(*scene, camera, s, 160, 90),
+                                m.tolerance.channel, m.tolerance.fraction);
+        }
+    }
+}
+
+// Transparent background: alpha 0 exactly where nothing is drawn, 1 on opaque surfaces, forward and deferred; the
+// environment background covers exactly the pixels geometry does not.
+TEST_F(Environment, TransparentAndEnvironmentBackgrounds) {
+    Scene scene = single_mesh_scene("env_background_sphere", make_sphere(1.0f, 48, 24, {white_pbr(0.0f, 0.5f)}));
+    scene.environment.map = uniform_;
+    scene.environment.intensity = 0.5f;
+    const Camera camera = camera_looking_at_origin(4.0f, 40.0f);
+    for (ModeOverride mode : {ModeOverride::AllForward, ModeOverride::AllDeferred}) {
+        RenderSettings settings;
+        settings.mode = mode;
+        settings.background = Background::Transparent;
+        const Image transparent = render(scene, camera, settings, 96, 96);
+        settings.background = Background::Environment;
+        const Image environment = render(scene, camera, settings, 96, 96);
+        settings.background = Background::Color;
+        settings.clear_color = glm::vec3(1.0f, 0.0f, 0.0f);
+        const Image red = render(scene, camera, settings, 96, 96);
+        int covered = 0, uncovered = 0;
+        for (int y = 0; y < 96; ++y)
+            for (int x = 0; x < 96; ++x) {
+                const std::uint8_t a = transparent.at(x, y)[3];
+                ASSERT_TRUE(a == 0 || a == 255) << x << "," << y << ": alpha " << int(a);
+                const bool drawn = red.at(x, y)[0] != 255 || red.at(x, y)[1] != 0;  // not the red clear
+                EXPECT_EQ(a == 255, drawn) << x << "," << y;
+                (a == 255 ? covered : uncovered)++;
+                if (a == 0) {  // the uniform background: 0.5 linear, sRGB 188
+                    EXPECT_NEAR(environment.at(x, y)[1], 188, 1) << x << "," << y;
+                    EXPECT_EQ(environment.at(x, y)[3], 255);
+                }
+            }
+        EXPECT_GT(covered, 2000);
+        EXPECT_GT(uncovered, 2000);
+    }
 }
 
 }  // namespace

@@ -98,9 +98,9 @@ TEST(EnvironmentSource, SkyIsBrighterAboveAndItsSunIsWhereItSays) {
             }
         }
     EXPECT_LT(degrees_between(best_dir, sun), 2.0f);
-    // Zenith luminance about 1; the ground dim.
+    // Zenith luminance about 0.25 (kSkyScale); the ground dim.
     const glm::vec3 zenith = test::sample_equirect(sky, {0, 1, 0});
-    EXPECT_NEAR(0.2126f * zenith.r + 0.7152f * zenith.g + 0.0722f * zenith.b, 1.0f, 0.05f);
+    EXPECT_NEAR(0.2126f * zenith.r + 0.7152f * zenith.g + 0.0722f * zenith.b, 0.25f, 0.0125f);
     EXPECT_GT(zenith.b, zenith.r);  // blue
     const glm::vec3 ground = test::sample_equirect(sky, {0.3f, -1, 0.2f});
     EXPECT_NEAR(ground.g, 0.145f, 1e-6f);

@@ -28,6 +28,9 @@ RenderSettings settings_for(const ModeSpec& mode) {
     settings.exposure = g_display.exposure;
     settings.tonemap = g_display.tonemap;
     settings.anisotropy = g_display.anisotropy;
+    settings.background = g_display.background;
+    settings.background_blur = g_display.background_blur;
+    settings.clear_color = g_display.clear_color;
     apply_mode(mode, settings);
     return settings;
 }
@@ -113,6 +116,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     scene_options.seed = config.seed;
     scene_options.obj = config.obj;
     Scene scene = load_scene_or_demo(scene_options, assets);
+    apply_environment(config.display, scene);
     // The benchmark's lights replace the scene's point lights, so "N lights" is exactly N; directional lights stay.
     std::erase_if(scene.lights, [](const Light& l) { return l.type == Light::Type::Point; });
     const std::vector<Light> base_lights = scene.lights;
