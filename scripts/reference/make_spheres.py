@@ -1,0 +1,90 @@
+#!/usr/bin/python3
+"""Writes small test .glb files of UV spheres (POSITION + NORMAL, no textures).
+
+    make_spheres.py mirror OUT.glb     # one unit sphere at the origin: metallic 1, roughness 0, base colour 1
+    make_spheres.py grid OUT.glb       # 2 rows x 5 spheres, radius 0.45, 1.0 apart, centred at the origin:
+                                       #   top row metal (base 0.95, 0.64, 0.54), bottom row dielectric (base 0.8,
+                                       #   0.1, 0.1); roughness 0, 0.25, 0.5, 0.75, 1 from left (-x) to right (+x)
+"""
+import json
+import struct
+import sys
+
+import numpy as np
+
+
+def uv_sphere(rows=64, cols=128):
+    pos, idx = [], []
+    for i in range(rows + 1):
+        theta = np.pi * i / rows
+        for j in range(cols + 1):
+            phi = 2 * np.pi * j / cols
+            pos.append((np.sin(theta) * np.cos(phi), np.cos(theta), -np.sin(theta) * np.sin(phi)))
+    for i in range(rows):
+        for j in range(cols):
+            a = i * (cols + 1) + j
+            b = a + cols + 1
+            if i != 0:
+                idx += [a, b, a + 1]
+            if i != rows - 1:
+                idx += [a + 1, b, b + 1]
+    p = np.array(pos, np.float32)
+    return p, p.copy(), np.array(idx, np.uint32)
+
+
+def write_glb(path, materials, placements):
+    pos, nor, idx = uv_sphere()
+    blob = pos.tobytes() + nor.tobytes() + idx.tobytes()
+    n_v, n_i = len(pos), len(idx)
+    gltf = {
+        "asset": {"version": "2.0", "generator": "lucerna scripts/reference/make_spheres.py"},
+        "buffers": [{"byteLength": len(blob)}],
+        "bufferViews": [
+            {"buffer": 0, "byteOffset": 0, "byteLength": pos.nbytes, "target": 34962},
+            {"buffer": 0, "byteOffset": pos.nbytes, "byteLength": nor.nbytes, "target": 34962},
+            {"buffer": 0, "byteOffset": pos.nbytes + nor.nbytes, "byteLength": idx.nbytes, "target": 34963},
+        ],
+        "accessors": [
+            {"bufferView": 0, "componentType": 5126, "count": n_v, "type": "VEC3",
+             "min": pos.min(0).tolist(), "max": pos.max(0).tolist()},
+            {"bufferView": 1, "componentType": 5126, "count": n_v, "type": "VEC3"},
+            {"bufferView": 2, "componentType": 5125, "count": n_i, "type": "SCALAR"},
+        ],
+        "materials": materials,
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1}, "indices": 2, "material": m}]}
+                   for m in range(len(materials))],
+        "nodes": [{"mesh": m, "translation": t, "scale": [s, s, s]} for m, t, s in placements],
+        "scenes": [{"nodes": list(range(len(placements)))}],
+        "scene": 0,
+    }
+    js = json.dumps(gltf).encode()
+    js += b" " * ((4 - len(js) % 4) % 4)
+    blob += b"\0" * ((4 - len(blob) % 4) % 4)
+    total = 12 + 8 + len(js) + 8 + len(blob)
+    with open(path, "wb") as f:
+        f.write(struct.pack("<III", 0x46546C67, 2, total))
+        f.write(struct.pack("<II", len(js), 0x4E4F534A) + js)
+        f.write(struct.pack("<II", len(blob), 0x004E4942) + blob)
+
+
+def main():
+    kind, out = sys.argv[1], sys.argv[2]
+    if kind == "mirror":
+        mats = [{"name": "mirror", "pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 1], "metallicFactor": 1.0,
+                                                             "roughnessFactor": 0.0}}]
+        write_glb(out, mats, [(0, [0, 0, 0], 1.0)])
+    elif kind == "grid":
+        mats, places = [], []
+        for row, (metal, base) in enumerate([(1.0, [0.95, 0.64, 0.54, 1]), (0.0, [0.8, 0.1, 0.1, 1])]):
+            for k, r in enumerate([0.0, 0.25, 0.5, 0.75, 1.0]):
+                mats.append({"name": f"{'metal' if metal else 'dielectric'}_r{r}",
+                             "pbrMetallicRoughness": {"baseColorFactor": base, "metallicFactor": metal,
+                                                      "roughnessFactor": r}})
+                places.append((len(mats) - 1, [k - 2.0, 0.5 - row, 0.0], 0.45))
+        write_glb(out, mats, places)
+    else:
+        sys.exit("usage: make_spheres.py mirror|grid OUT.glb")
+
+
+if __name__ == "__main__":
+    main()
