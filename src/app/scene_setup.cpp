@@ -156,7 +156,8 @@ ViewMode parse_view(const std::string& text) {
         {"lightcount", ViewMode::LightCount}, {"gridlights", ViewMode::GridLights},
         {"gridslices", ViewMode::GridSlices}, {"basecolor", ViewMode::BaseColor},
         {"roughness", ViewMode::Roughness},   {"metallic", ViewMode::Metallic},
-        {"occlusion", ViewMode::Occlusion}};
+        {"occlusion", ViewMode::Occlusion},   {"irradiance", ViewMode::Irradiance},
+        {"reflection", ViewMode::Reflection}};
     for (auto [name, mode] : names)
         if (text == name) return mode;
     throw Error("--view '" + text + "': expected " + std::string(kViewNames));

@@ -66,6 +66,7 @@ ViewMode parse_view(const std::string& text);
 MtlColors parse_mtl_colors(const std::string& text);  // "linear" | "srgb"
 inline constexpr const char* kViewNames =
     "final, albedo, normal, specular, depth, position, lightcount, gridlights (lights per tile/cluster; tiled and "
-    "clustered modes), gridslices (cluster depth slices), basecolor, roughness, metallic or occlusion";
+    "clustered modes), gridslices (cluster depth slices), basecolor, roughness, metallic, occlusion, irradiance (the "
+    "environment's SH irradiance at the normal) or reflection (its pre-filtered reflection)";
 
 }  // namespace lucerna

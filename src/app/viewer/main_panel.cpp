@@ -109,7 +109,7 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
     static const char* views[] = {"final",          "albedo",      "normal",      "specular",
                                   "depth",          "position",    "light count", "lights per tile/cluster",
                                   "cluster slices", "base colour", "roughness",   "metallic",
-                                  "occlusion"};  // ViewMode order
+                                  "occlusion",      "irradiance",  "reflection"};  // ViewMode order
     int view = int(s.view);
     if (ImGui::Combo("view", &view, views, IM_ARRAYSIZE(views))) s.view = ViewMode(view);
     ImGui::Checkbox("diffuse maps", &s.toggles.diffuse_maps);
@@ -127,7 +127,6 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
     int tonemap = int(s.tonemap);
     if (ImGui::Combo("tone map", &tonemap, tonemaps, IM_ARRAYSIZE(tonemaps))) s.tonemap = Tonemap(tonemap);
     ImGui::SliderFloat("exposure (EV)", &s.exposure, -6.0f, 6.0f, "%.1f");
-    ImGui::ColorEdit3("background", &s.clear_color.x, ImGuiColorEditFlags_Float);
     ImGui::Checkbox("vsync", &ui.state.vsync);
     ImGui::SameLine();
     bool& with_ui = ui.memory.screenshot_with_ui;
@@ -183,6 +182,7 @@ UiRequests draw_main_panel(UiContext& ui) {
     if (ImGui::CollapsingHeader("Scene", ImGuiTreeNodeFlags_DefaultOpen)) scene_section(ui, requests);
     if (ImGui::CollapsingHeader("Camera")) camera_section(ui);
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) rendering_section(ui, requests);
+    if (ImGui::CollapsingHeader("Environment")) environment_section(ui);
     if (ImGui::CollapsingHeader("Lights")) lights_section(ui);
     // Open by default only when something went wrong, so a broken shader is impossible to miss.
     if (!ui.shaders.error().empty()) ImGui::SetNextItemOpen(true);

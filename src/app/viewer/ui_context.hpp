@@ -3,6 +3,7 @@
 // place; anything that must wait for the frame to end (loading a file, saving a screenshot) comes back as a request.
 #include <imgui.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "app/viewer/thumbnails.hpp"
 #include "app/viewer/viewer_state.hpp"
 #include "assets/mtl_parser.hpp"
+#include "gl/texture.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 
@@ -26,7 +28,12 @@ struct StatusLine {
 // Widget state that must survive from one frame to the next (ImGui is immediate mode).
 struct PanelMemory {
     char open_path[1024] = "";
+    char environment_path[1024] = "";
     bool screenshot_with_ui = false;
+    // The environment's thumbnail and what it was made from.
+    gl::Texture thumbnail;
+    std::shared_ptr<const FloatImage> thumbnail_map;
+    float thumbnail_intensity = 0.0f;
 };
 
 // Where a panel ended up this frame, for the scripted run's report (how much of the window the interface covers,
@@ -77,6 +84,7 @@ struct UiRequests {
 
 // The panels, one file each: scene/camera/rendering/lights/shaders, materials, stats, light markers.
 UiRequests draw_main_panel(UiContext& ui);
+void environment_section(UiContext& ui);  // part of the main panel (environment_panel.cpp)
 void draw_material_panel(UiContext& ui);
 void draw_stats_panel(UiContext& ui);
 void draw_light_markers(const Scene& scene, const Camera& camera, float width, float height);

@@ -1,0 +1,105 @@
+#!/usr/bin/env bash
+# Issue 18's outside reference: renders each case with Lucerna and with three.js (three_gltf.sh), compares them
+# (compare.py) and prints a table. Everything goes to build/reference/ (ignored by git):
+#   build/reference/assets/         the generated env.hdr, test spheres, Nanosuit converted by gltfpack
+#   build/reference/CASE_lucerna.png, CASE_three.png, CASE_diff.png (|difference| x 4), results.json
+#
+#   scripts/reference/run_all.sh [CASE_FILTER]        # e.g. run_all.sh mirror
+#
+# Environment: LUCERNA (default build/release/src/lucerna), LUCERNA_ASSETS (default ../shared/assets).
+# Every case is rendered twice where it says env+lights: with the .hdr environment (no lights) and with two
+# directional lights and no environment (Lucerna: a scene .json wrapping the glTF, ambient 0). Both renderers get
+# the same explicit camera (vertical fov 45), Khronos PBR Neutral, exposure 1, transparent background.
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+lucerna="${LUCERNA:-$root/build/release/src/lucerna}"
+shared="${LUCERNA_ASSETS:-$root/../shared/assets}"
+out="$root/build/reference"
+assets="$out/assets"
+filter="${1:-}"
+py=/usr/bin/python3
+mkdir -p "$assets"
+
+# --- inputs --------------------------------------------------------------------------------------------------------
+[[ -f "$assets/env.hdr" ]] || $py "$here/make_hdr.py" "$assets/env.hdr"
+[[ -f "$assets/mirror_sphere.glb" ]] || $py "$here/make_spheres.py" mirror "$assets/mirror_sphere.glb"
+[[ -f "$assets/sphere_grid.glb" ]] || $py "$here/make_spheres.py" grid "$assets/sphere_grid.glb"
+if [[ ! -f "$assets/nanosuit.gltf" ]]; then
+    if ! command -v gltfpack > /dev/null; then
+        (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq gltfpack) >&2
+    fi
+    # -noq: no KHR_mesh_quantization (Lucerna refuses it). gltfpack keeps map_Kd only (base colour textures,
+    # metallic 0, roughness 1 by default); the image URIs are bare file names, so link the textures beside it.
+    gltfpack -i "$shared/nanosuit/nanosuit.obj" -o "$assets/nanosuit.gltf" -noq >&2
+    for f in "$shared"/nanosuit/*.png; do ln -sf "$f" "$assets/$(basename "$f")"; done
+fi
+env="$assets/env.hdr"
+
+# Two directional lights for the no-environment cases (direction towards the light; lux).
+key_dir=0.5,0.8,0.6;   key_col=1,0.96,0.9;  key_lux=3
+fill_dir=-0.7,0.3,0.4; fill_col=0.8,0.9,1;  fill_lux=1
+
+results="$out/results.jsonl"
+: > "$results"
+
+# run_case NAME MODEL SIZE CAMERA MODE [EXTRA...]   MODE: env | lights | env-rot90
+run_case() {
+    local name="$1" model="$2" size="$3" camera="$4" mode="$5"
+    shift 5
+    [[ -z "$filter" || "$name" == *"$filter"* ]] || return 0
+    local l="$out/${name}_lucerna.png" t="$out/${name}_three.png" d="$out/${name}_diff.png"
+    local common=(--size "$size" --camera "$camera" --tonemap khronos-neutral --background transparent)
+    case "$mode" in
+    env | env-rot90)
+        local rot=0
+        [[ "$mode" == env-rot90 ]] && rot=90
+        "$lucerna" render "$model" -o "$l" "${common[@]}" --environment "$env" --environment-rotation "$rot" -q "$@"
+        "$here/three_gltf.sh" "$model" "$t" "${common[@]}" --environment "$env" --environment-rotation "$rot" \
+            2> "$out/${name}_three.log"
+        ;;
+    lights)
+        local scene="$out/${name}_scene.json"
+        cat > "$scene" <<EOF
+{
+  "ambient": [0, 0, 0],
+  "lights": [
+    { "type": "directional", "direction": [$key_dir], "color": [$key_col], "intensity": $key_lux },
+    { "type": "directional", "direction": [$fill_dir], "color": [$fill_col], "intensity": $fill_lux }
+  ],
+  "objects": [ { "gltf": "$model" } ]
+}
+EOF
+        "$lucerna" render "$scene" -o "$l" "${common[@]}" --environment none -q "$@"
+        "$here/three_gltf.sh" "$model" "$t" "${common[@]}" --environment none \
+            --light "$key_dir:$key_col:$key_lux" --light "$fill_dir:$fill_col:$fill_lux" 2> "$out/${name}_three.log"
+        ;;
+    esac
+    $py "$here/compare.py" "$l" "$t" --diff "$d" --json |
+        $py -c "import json,sys; r=json.load(sys.stdin); r['case']='$name'; print(json.dumps(r))" >> "$results"
+    echo "done: $name" >&2
+}
+
+gltf="$shared/gltf"
+# orientation first: a mirror sphere seen from +Z (the orange blob must be up and right of centre, the green panel on
+# the left rim, in both), then the same with the environment turned 90 degrees about +Y
+run_case mirror_env "$assets/mirror_sphere.glb" 256x256 0,0,4:0,0,0 env
+run_case mirror_env_rot90 "$assets/mirror_sphere.glb" 256x256 0,0,4:0,0,0 env-rot90
+run_case spheres_env "$assets/sphere_grid.glb" 384x192 0,0,6.6:0,0,0 env
+run_case spheres_lights "$assets/sphere_grid.glb" 384x192 0,0,6.6:0,0,0 lights
+for m in NormalTangentTest NormalTangentMirrorTest; do
+    [[ -f "$gltf/$m.glb" ]] || { echo "skipped: $gltf/$m.glb missing" >&2; continue; }
+    run_case "${m}_env" "$gltf/$m.glb" 256x256 0.6,0.3,3.1:0,-0.08,0 env
+    run_case "${m}_lights" "$gltf/$m.glb" 256x256 0.6,0.3,3.1:0,-0.08,0 lights
+done
+run_case nanosuit_env "$assets/nanosuit.gltf" 256x256 6,9.5,19:0,7.7,0 env
+run_case nanosuit_lights "$assets/nanosuit.gltf" 256x256 6,9.5,19:0,7.7,0 lights
+
+$py - "$results" <<'EOF'
+import json, sys
+rows = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
+print(f"{'case':28} {'mean|L-T|':>9} {'<=8/255':>8} {'max':>4} {'L-T':>6} {'pixels':>7} {'edge-only':>9}")
+for r in rows:
+    print(f"{r['case']:28} {r['mean_abs_diff']:9.2f} {100*r['within_tolerance']:7.1f}% {r['max_diff']:4d} "
+          f"{r['mean_signed_diff']:+6.2f} {r['object_pixels']:7d} {r['alpha_only_in_one']:9d}")
+EOF
