@@ -32,8 +32,8 @@ if [[ ! -f "$assets/nanosuit.gltf" ]]; then
     # -noq: no KHR_mesh_quantization (Lucerna refuses it). gltfpack keeps map_Kd only (base colour textures,
     # metallic 0, roughness 1 by default); the image URIs are bare file names, so link the textures beside it.
     gltfpack -i "$shared/nanosuit/nanosuit.obj" -o "$assets/nanosuit.gltf" -noq >&2
-    for f in "$shared"/nanosuit/*.png; do ln -sf "$f" "$assets/$(basename "$f")"; done
 fi
+for f in "$shared"/nanosuit/*.png; do [[ -e "$assets/$(basename "$f")" ]] || ln -sf "$f" "$assets/$(basename "$f")"; done
 env="$assets/env.hdr"
 
 # Two directional lights for the no-environment cases (direction towards the light; lux).

@@ -113,6 +113,54 @@ TEST_F(SceneFile, PointLightFalloffIsRead) {
     }
 }
 
+TEST_F(SceneFile, EnvironmentAndBackgroundAreRead) {
+    const Scene plain = load("env_name", R"({"objects": [{"mesh": "cube"}], "environment": "sky",
+        "background": "environment", "background_blur": 0.25})");
+    EXPECT_TRUE(plain.environment.on());
+    EXPECT_EQ(plain.environment.name, "sky");
+    EXPECT_EQ(plain.background, "environment");
+    EXPECT_EQ(plain.background_blur, 0.25f);
+    const Scene full = load("env_object", R"({"objects": [{"mesh": "cube"}], "background": [0.5, 0.25, 1],
+        "environment": {"source": "studio", "intensity": 2, "rotation": 90}})");
+    EXPECT_EQ(full.environment.name, "studio");
+    EXPECT_EQ(full.environment.intensity, 2.0f);
+    EXPECT_EQ(full.environment.rotation_degrees, 90.0f);
+    EXPECT_EQ(full.background.substr(0, 3), "0.5");
+    // No environment: none, and a file without lights keeps its default rig (which an environment would replace).
+    const Scene none = load("env_none", R"({"objects": [{"mesh": "cube"}], "environment": "none"})");
+    EXPECT_FALSE(none.environment.on());
+    ASSERT_FALSE(none.lights.empty());
+    EXPECT_TRUE(none.lights.front().default_rig);
+}
+
+TEST_F(SceneFile, EnvironmentErrorsNameThePlace) {
+    auto message = [&](const std::string& name, const std::string& json) {
+        try {
+            load(name, json);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message("env_missing", R"({"objects": [{"mesh": "cube"}], "environment": "nothere.hdr"})")
+                  .find("environment: 'nothere.hdr': file not found"),
+              std::string::npos);
+    EXPECT_NE(message("env_key", R"({"objects": [{"mesh": "cube"}], "environment": {"source": "sky", "spin": 1}})")
+                  .find("environment.spin: unknown key"),
+              std::string::npos);
+    EXPECT_NE(message("env_bg", R"({"objects": [{"mesh": "cube"}], "background": "purple"})").find("background:"),
+              std::string::npos);
+    EXPECT_NE(message("env_blur", R"({"objects": [{"mesh": "cube"}], "background_blur": 2})").find("background_blur"),
+              std::string::npos);
+    // A file that is there but is no .hdr: a warning and the studio (as a missing texture: load what can be loaded).
+    const auto dir = temp_dir("scene_env_text");
+    write_file(dir / "text.hdr", "not an image");
+    write_file(dir / "s.json", R"({"objects": [{"mesh": "cube"}], "environment": "text.hdr"})");
+    const Scene scene = load_scene(dir / "s.json", assets);
+    EXPECT_EQ(scene.environment.name, "studio");
+    EXPECT_TRUE(scene.diagnostics.contains("lit by the built-in studio instead"));
+}
+
 TEST_F(SceneFile, MissingTextureFallsBackToThePlaceholderWithAWarning) {
     const Scene scene = load("missing_map", R"({"objects": [{"mesh": "cube", "material": {
         "diffuse_map": "no_such_texture.png"}}]})");

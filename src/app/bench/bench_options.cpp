@@ -14,6 +14,23 @@ BenchConfig make_config(const BenchOptions& options) {
     config.scene_label = options.scene.empty() ? "demo" : std::filesystem::path(options.scene).filename().string();
     config.camera = options.camera;
     config.display = options.display;
+    if (!options.display.environment.empty()) {
+        std::string list = options.display.environment;
+        std::string map;
+        for (std::size_t start = 0; start <= list.size();) {
+            const std::size_t comma = std::min(list.find(',', start), list.size());
+            const std::string name = list.substr(start, comma - start);
+            if (name.empty()) throw Error("--environment '" + list + "': an empty name in the list");
+            const std::string entry = name == "none" ? "" : name;
+            if (!entry.empty() && !map.empty() && entry != map)
+                throw Error("--environment '" + list + "': at most one environment besides none per run");
+            if (!entry.empty()) map = entry;
+            if (std::find(config.environments.begin(), config.environments.end(), entry) == config.environments.end())
+                config.environments.push_back(entry);
+            start = comma + 1;
+        }
+        config.display.environment.clear();
+    }
     config.seed = options.seed;
     config.obj = options.obj;
     std::tie(config.width, config.height) = parse_size(options.size);

@@ -52,6 +52,9 @@ struct BenchConfig {
     std::string scene_label;
     std::string camera;
     DisplayOptions display;
+    // --environment as a list ("none,studio"): every mode runs under each, interleaved, in one run; "" = none. At
+    // most one map per run (several names but one map: the lists differ only in whether it lights the frame).
+    std::vector<std::string> environments;
     unsigned seed = 1;
     std::vector<int> lights;  // ascending, unique
     std::vector<ModeRun> modes;

@@ -14,14 +14,14 @@ const LightSet& BenchReport::light_set(int lights) const {
 
 const ModeResult* BenchReport::find(const std::string& mode, int lights) const {
     for (const ModeResult& r : results)
-        if (r.mode->name == mode && r.lights == lights) return &r;
+        if (r.label() == mode && r.lights == lights) return &r;
     return nullptr;
 }
 
 std::optional<double> BenchReport::over_floor_ms(const ModeResult& r) const {
     if (r.skipped || r.lights == 0) return std::nullopt;
     for (const ModeResult& floor : results)
-        if (floor.mode == r.mode && floor.lights == 0 && !floor.skipped)
+        if (floor.mode == r.mode && floor.environment == r.environment && floor.lights == 0 && !floor.skipped)
             return r.frame_ms.median - floor.frame_ms.median;
     return std::nullopt;
 }

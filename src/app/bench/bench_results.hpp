@@ -42,6 +42,9 @@ struct LightListResult {
 struct ModeResult {
     const ModeSpec* mode = nullptr;
     int lights = 0;
+    std::string environment;  // "" = none (the flat ambient term); else the run's environment lights the frame
+    // "forward" or "forward +studio": what tables, CSV and the plot call the row.
+    std::string label() const { return environment.empty() ? mode->name : mode->name + " +" + environment; }
     bool skipped = false;  // above the mode's light limit
     std::vector<double> frame_samples_ms;
     Summary frame_ms;               // wall time of render() + gl::finish()
@@ -68,7 +71,8 @@ struct BenchReport {
     SceneInfo scene;
     std::string command_line;
     std::vector<LightSet> light_sets;  // one per light count, ascending
-    std::vector<ModeResult> results;   // light count major, then registry order
+    std::vector<ModeResult> results;   // light count major, then environment, then registry order
+    std::vector<std::string> environments;  // the environment axis as run ("" = none)
     double seconds = 0;                // whole run (so far, while it runs)
     bool complete = true;              // every light count ran (false in the files written during the run)
 

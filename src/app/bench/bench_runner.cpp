@@ -13,6 +13,7 @@
 #include "gl/headless_context.hpp"
 #include "render/light_coverage.hpp"
 #include "render/renderer.hpp"
+#include "scene/scene_environment.hpp"
 
 namespace lucerna::bench {
 
@@ -23,8 +24,10 @@ using Clock = std::chrono::steady_clock;
 // Exposure and tone map of the run (the options, else the scene's), the same for every mode.
 RenderSettings g_display;
 
-RenderSettings settings_for(const ModeSpec& mode) {
+// With an environment axis (--environment none,studio), whether the run's environment lights this frame.
+RenderSettings settings_for(const ModeSpec& mode, bool environment = true) {
     RenderSettings settings;
+    settings.environment_lighting = environment;
     settings.exposure = g_display.exposure;
     settings.tonemap = g_display.tonemap;
     settings.anisotropy = g_display.anisotropy;
@@ -93,8 +96,11 @@ void summarize(ModeResult& result) {
     result.gpu_ms = bench::summarize(totals);
 }
 
-std::string image_name(const std::string& dir, const BenchConfig& config, const ModeSpec& mode, int lights) {
-    return (std::filesystem::path(dir) / (config.scene_label + "_" + std::to_string(lights) + "_" + mode.name + ".png"))
+std::string image_name(const std::string& dir, const BenchConfig& config, const ModeSpec& mode, int lights,
+                       const std::string& environment) {
+    const std::string env = environment.empty() ? "" : "_" + std::filesystem::path(environment).stem().string();
+    return (std::filesystem::path(dir) /
+            (config.scene_label + "_" + std::to_string(lights) + "_" + mode.name + env + ".png"))
         .string();
 }
 
@@ -116,12 +122,23 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     scene_options.seed = config.seed;
     scene_options.obj = config.obj;
     Scene scene = load_scene_or_demo(scene_options, assets);
-    apply_environment(config.display, scene);
+    // The environment axis: each mode runs once per listed environment ("" = none, the flat ambient), interleaved.
+    DisplayOptions display = config.display;
+    std::vector<std::string> environments = config.environments;
+    for (const std::string& e : environments)
+        if (!e.empty()) display.environment = e;
+    if (environments.size() == 1 && environments[0].empty()) display.environment = "none";
+    apply_environment(display, scene);
+    if (environments.size() == 1 && !scene.environment.on()) environments = {""};
+    if (environments.empty()) environments = {scene.environment.on() ? scene.environment.name : ""};
+    for (std::string& e : environments)  // rows are labelled by a built-in's name or the file's stem
+        if (!is_builtin_environment(e)) e = std::filesystem::path(e).stem().string();
+    report.environments = environments;
     // The benchmark's lights replace the scene's point lights, so "N lights" is exactly N; directional lights stay.
     std::erase_if(scene.lights, [](const Light& l) { return l.type == Light::Type::Point; });
     const std::vector<Light> base_lights = scene.lights;
     const Camera camera = choose_camera(scene, config.camera, float(config.width) / float(config.height));
-    apply_display(config.display, scene, g_display);
+    apply_display(display, scene, g_display);
     const Bounds bounds = scene.bounds();
 
     report.scene.label = config.scene_label;
@@ -152,8 +169,9 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                  .max_seconds = config.max_seconds};
     for (int n : config.lights) {
         plan.counts.push_back({n, {}});
-        for (std::size_t i = 0; i < config.modes.size(); ++i)
-            if (config.modes[i].runs_at(n)) plan.counts.back().modes.push_back(i);
+        for (std::size_t e = 0; e < environments.size(); ++e)
+            for (std::size_t i = 0; i < config.modes.size(); ++i)
+                if (config.modes[i].runs_at(n)) plan.counts.back().modes.push_back(i);
     }
     Progress progress(plan, config.progress);
     const auto mode_index = [&](const ModeSpec* spec) {
@@ -191,25 +209,28 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
 
         // Validation: one untimed frame per mode (it also compiles the mode's shaders), compared with the
         // reference mode's (single-pass forward unless --reference says otherwise).
-        renderer.render(scene, camera, settings_for(reference));
+        std::vector<ModeResult> results;
+        for (const std::string& environment : environments) {
+        const bool lit = !environment.empty();
+        renderer.render(scene, camera, settings_for(reference, lit));
         const Image reference_image = renderer.read_color();
         const FrameStats reference_stats = renderer.stats();
         if (!config.save_images.empty())
-            write_png(image_name(config.save_images, config, reference, n), reference_image);
-        std::vector<ModeResult> results;
+            write_png(image_name(config.save_images, config, reference, n, environment), reference_image);
         for (const ModeRun& m : config.modes) {
             ModeResult result;
             result.mode = m.spec;
             result.lights = n;
+            result.environment = environment;
             if (!m.runs_at(n)) {
                 result.skipped = true;
                 results.push_back(std::move(result));
                 continue;
             }
-            const std::string what = std::to_string(n) + " lights, " + m.spec->name;
+            const std::string what = std::to_string(n) + " lights, " + result.label();
             Image image = reference_image;
             if (m.spec != &reference) {
-                renderer.render(scene, camera, settings_for(*m.spec));
+                renderer.render(scene, camera, settings_for(*m.spec, lit));
                 image = renderer.read_color();
                 note_light_lists(result.light_lists, renderer.stats());
             } else {
@@ -218,9 +239,10 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
             result.image = check_image(image, reference_image, check_tolerance(*m.spec, reference));
             result.image.reference = m.spec == &reference;
             if (!config.save_images.empty() && m.spec != &reference)
-                write_png(image_name(config.save_images, config, *m.spec, n), image);
+                write_png(image_name(config.save_images, config, *m.spec, n, environment), image);
             progress.checked(n, mode_index(m.spec), what + " (check)");
             results.push_back(std::move(result));
+        }
         }
 
         // Timing, interleaved: warm-up rounds first, then the measured ones; with --max-seconds whole rounds stop
@@ -236,22 +258,23 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
             }
             for (ModeResult& result : results) {
                 if (result.skipped) continue;
-                const Frame frame = timed_frame(renderer, scene, camera, settings_for(*result.mode));
+                const Frame frame =
+                    timed_frame(renderer, scene, camera, settings_for(*result.mode, !result.environment.empty()));
                 if (round >= config.warmup) record(result, frame);
                 note_light_lists(result.light_lists, renderer.stats());
                 progress.framed(
                     n, mode_index(result.mode),
-                    std::to_string(n) + " lights, " + result.mode->name + (round < config.warmup ? " (warm-up)" : ""));
+                    std::to_string(n) + " lights, " + result.label() + (round < config.warmup ? " (warm-up)" : ""));
             }
         }
 
-        // Speed-ups are against single-pass forward whichever mode the images are checked against.
-        const ModeResult* forward = nullptr;
+        // Speed-ups are against single-pass forward (under the same environment) whichever mode the images are
+        // checked against.
+        for (ModeResult& result : results) summarize(result);
         for (ModeResult& result : results) {
-            summarize(result);
-            if (result.mode == &forward_mode() && !result.skipped) forward = &result;
-        }
-        for (ModeResult& result : results) {
+            const ModeResult* forward = nullptr;
+            for (const ModeResult& f : results)
+                if (f.mode == &forward_mode() && !f.skipped && f.environment == result.environment) forward = &f;
             if (result.skipped || !forward || result.frame_ms.median <= 0) continue;
             result.speedup_unchecked = forward->frame_ms.median / result.frame_ms.median;
             if (result.image.matches) result.speedup = result.speedup_unchecked;

@@ -35,7 +35,7 @@ std::string to_csv(const BenchReport& report) {
     for (const ModeResult& r : report.results) {
         const LightSet& set = report.light_set(r.lights);
         std::string row = field(report.scene.label) + "," + std::to_string(report.config.width) + "," +
-                          std::to_string(report.config.height) + "," + field(r.mode->name) + "," +
+                          std::to_string(report.config.height) + "," + field(r.label()) + "," +
                           std::to_string(r.lights) + "," + number(set.radius) + "," + number(set.lights_per_pixel) +
                           "," + std::to_string(r.frame_ms.count) + "," + (r.skipped ? "1" : "0");
         auto summary = [&](const Summary& s) {

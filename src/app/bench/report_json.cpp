@@ -84,6 +84,7 @@ std::string to_json(const BenchReport& report) {
     json results = json::array();
     for (const ModeResult& r : report.results) {
         json row{{"mode", r.mode->name}, {"lights", r.lights}, {"skipped", r.skipped}};
+        if (!r.environment.empty()) row["environment"] = r.environment;
         if (!r.skipped) {
             row["frame_ms"] = summary_json(r.frame_ms);
             row["frame_ms"]["samples"] = r.frame_samples_ms;

@@ -78,6 +78,7 @@ BenchReport report_from_json(const std::string& path) {
             if (!result.mode) throw Error(path, 0, "unknown mode '" + r.at("mode").get<std::string>() + "'");
             result.lights = r.at("lights").get<int>();
             result.skipped = r.at("skipped").get<bool>();
+            result.environment = r.value("environment", std::string());
             if (!result.skipped) {
                 result.frame_ms = summary_from(r.at("frame_ms"));
                 result.frame_samples_ms = r.at("frame_ms").value("samples", std::vector<double>{});

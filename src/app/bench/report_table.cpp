@@ -140,7 +140,7 @@ std::string format_table(const BenchReport& report) {
                 {false, false, true, false, false, false, false, false, true});
     for (const ModeResult& r : report.results) {
         const LightSet& set = report.light_set(r.lights);
-        std::vector<std::string> row{std::to_string(r.lights), per_pixel(set.lights_per_pixel), r.mode->name};
+        std::vector<std::string> row{std::to_string(r.lights), per_pixel(set.lights_per_pixel), r.label()};
         if (r.skipped) {
             row.insert(row.end(),
                        {"-", "skipped", "", "", "", format("(above %d lights)", max_lights(report, *r.mode))});
@@ -167,7 +167,7 @@ std::string format_pass_table(const BenchReport& report) {
     Table table(header, {false, true});
     for (const ModeResult& r : report.results) {
         if (r.skipped) continue;
-        std::vector<std::string> row{std::to_string(r.lights), r.mode->name};
+        std::vector<std::string> row{std::to_string(r.lights), r.label()};
         for (const std::string& name : passes) {
             auto it =
                 std::find_if(r.passes.begin(), r.passes.end(), [&](const PassTimes& p) { return p.name == name; });
@@ -188,7 +188,7 @@ std::string format_light_list_table(const BenchReport& report) {
         if (r.skipped || !r.light_lists.culled) continue;
         any = true;
         const LightListResult& l = r.light_lists;
-        table.add({std::to_string(r.lights), r.mode->name, std::to_string(l.max_list),
+        table.add({std::to_string(r.lights), r.label(), std::to_string(l.max_list),
                    std::to_string(l.entries) + " / " + std::to_string(l.capacity), std::to_string(l.overflowed_cells),
                    std::to_string(l.overflowed_frames), std::to_string(l.grown)});
     }
