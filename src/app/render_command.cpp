@@ -172,8 +172,8 @@ int run_render(const RenderCommandOptions& options) {
         const auto& stats = renderer.stats();
         std::printf("%s: %dx%d, %zu objects, %zu point lights, %d draws, %zu triangles, %.2f s (%s)\n",
                     options.output.c_str(), width, height, scene.objects.size(),
-                    std::size_t(renderer.last_plan().facts.point_lights),
-                    stats.draw_calls, stats.triangles, seconds, context.description().c_str());
+                    std::size_t(renderer.last_plan().facts.point_lights), stats.draw_calls, stats.triangles, seconds,
+                    context.description().c_str());
         if (settings.culling != LightCulling::None)
             std::printf(
                 "light lists: %zu entries of %zu, longest %zu, %zu cells overflowed (all lights), grown %d times\n",

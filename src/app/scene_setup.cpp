@@ -52,8 +52,9 @@ void add_display_options(CLI::App* command, DisplayOptions& display) {
             RenderSettings s;
             parse_background(v, s);
         }));
-    command->add_option("--background-blur", display.background_blur,
-                        "with --background environment: 0 (sharp) to 1 (the roughest pre-filtered mip)")
+    command
+        ->add_option("--background-blur", display.background_blur,
+                     "with --background environment: 0 (sharp) to 1 (the roughest pre-filtered mip)")
         ->check(CLI::Range(0.0f, 1.0f));
 }
 
@@ -74,9 +75,10 @@ void parse_background(const std::string& text, RenderSettings& settings) {
     }
     float c[3] = {0, 0, 0};
     char extra = 0;
-    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &c[0], &c[1], &c[2], &extra) != 3 || c[0] < 0 || c[0] > 1 ||
-        c[1] < 0 || c[1] > 1 || c[2] < 0 || c[2] > 1 || !std::isfinite(c[0] + c[1] + c[2]))
-        throw Error("--background '" + text + "': expected environment, transparent or R,G,B in sRGB 0..1 (e.g. 0.5,0.5,0.5)");
+    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &c[0], &c[1], &c[2], &extra) != 3 || c[0] < 0 || c[0] > 1 || c[1] < 0 ||
+        c[1] > 1 || c[2] < 0 || c[2] > 1 || !std::isfinite(c[0] + c[1] + c[2]))
+        throw Error("--background '" + text +
+                    "': expected environment, transparent or R,G,B in sRGB 0..1 (e.g. 0.5,0.5,0.5)");
     settings.background = Background::Color;
     for (int i = 0; i < 3; ++i)
         settings.clear_color[i] = c[i] <= 0.04045f ? c[i] / 12.92f : std::pow((c[i] + 0.055f) / 1.055f, 2.4f);

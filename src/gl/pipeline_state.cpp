@@ -18,7 +18,8 @@ void apply(const PipelineState& s) {
     enable(GL_DEPTH_CLAMP, s.depth_clamp);
     enable(GL_BLEND, s.blend != Blend::None);
     // Alpha is coverage (a + dst (1 - a)): a transparent background ends with the alpha its meshes cover.
-    if (s.blend == Blend::Alpha) glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    if (s.blend == Blend::Alpha)
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     if (s.blend == Blend::Additive) glBlendFunc(GL_ONE, GL_ONE);
     apply_faces(s.cull, s.front_face);
     glColorMaski(0, s.color_mask.r, s.color_mask.g, s.color_mask.b, s.color_mask.a);

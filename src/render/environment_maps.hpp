@@ -21,10 +21,10 @@ namespace lucerna {
 
 class EnvironmentMaps {
 public:
-    static constexpr int kMaxSourceSize = 512;      // cube face texels of the source (the sharpest reflection)
-    static constexpr int kPrefilteredSize = 256;    // mip 0 of the pre-filtered cube (or the source's, if smaller)
-    static constexpr int kPrefilteredMips = 6;      // 256 .. 8 texels: roughness 0, 0.2, .., 1
-    static constexpr int kPrefilterSamples = 256;   // GGX samples per texel (with filtered importance sampling)
+    static constexpr int kMaxSourceSize = 512;     // cube face texels of the source (the sharpest reflection)
+    static constexpr int kPrefilteredSize = 256;   // mip 0 of the pre-filtered cube (or the source's, if smaller)
+    static constexpr int kPrefilteredMips = 6;     // 256 .. 8 texels: roughness 0, 0.2, .., 1
+    static constexpr int kPrefilterSamples = 256;  // GGX samples per texel (with filtered importance sampling)
     static constexpr int kDfgSize = 64;
     static constexpr int kDfgSamples = 2048;
 

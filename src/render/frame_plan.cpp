@@ -85,8 +85,8 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     // Shading steps read the environment (bound for the whole frame: no pass writes it).
     if (f.image_lighting)
         for (PlannedPass& step : plan.steps)
-            if (step.pass == &passes.compose || step.pass == &passes.forward || step.pass == &passes.forward_multipass ||
-                step.pass == &passes.transparent)
+            if (step.pass == &passes.compose || step.pass == &passes.forward ||
+                step.pass == &passes.forward_multipass || step.pass == &passes.transparent)
                 step.reads.push_back(FrameResource::Environment);
     if (f.hdr) add(passes.tonemap.plan(f));
     // The heat map's scale, over everything (debug views never tone map).

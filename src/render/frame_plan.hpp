@@ -58,16 +58,16 @@ struct FrameFacts {
     RenderSettings settings;
     bool forward_opaque = false, deferred_opaque = false, transparent = false;  // non-empty draw lists
     int point_lights = 0;
-    bool environment = false;  // the scene has an environment map (made for the GPU)
+    bool environment = false;             // the scene has an environment map (made for the GPU)
     const char* shading_model = nullptr;  // SceneResources::shading_model_define()
     int width = 0, height = 0;
 
     // Decisions.
-    bool hdr = false;            // passes draw into the HDR target; a tone-map step ends the frame
-    bool depth_prepass = false;  // forward opaque meshes write depth first (asked for, or tiled culling)
-    bool cull_lights = false;    // the light-cull compute step runs (a culled mode with point lights)
-    bool light_grid = false;     // shading reads the light grid (culled with lights, or a light-grid view)
-    bool image_lighting = false;  // the environment lights the shading steps (in place of the flat ambient term)
+    bool hdr = false;              // passes draw into the HDR target; a tone-map step ends the frame
+    bool depth_prepass = false;    // forward opaque meshes write depth first (asked for, or tiled culling)
+    bool cull_lights = false;      // the light-cull compute step runs (a culled mode with point lights)
+    bool light_grid = false;       // shading reads the light grid (culled with lights, or a light-grid view)
+    bool image_lighting = false;   // the environment lights the shading steps (in place of the flat ambient term)
     bool background_pass = false;  // the environment is drawn behind the opaque geometry
     // The drawing program for these files and defines, with the frame's shading-model define added.
     ProgramKey program(std::string vertex, std::string fragment, std::vector<std::string> defines = {}) const;

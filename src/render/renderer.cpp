@@ -64,8 +64,8 @@ void Renderer::upload_lights(const Scene& scene, const RenderSettings& settings)
 void Renderer::clear(const RenderSettings& settings) {
     target_.bind();
     gl::apply(gl::PipelineState{});  // clears honour the depth and colour write masks
-    const glm::vec4 color = settings.background == Background::Transparent ? glm::vec4(0.0f)
-                                                                            : glm::vec4(settings.clear_color, 1.0f);
+    const glm::vec4 color =
+        settings.background == Background::Transparent ? glm::vec4(0.0f) : glm::vec4(settings.clear_color, 1.0f);
     glClearNamedFramebufferfv(target_.draw_framebuffer().id(), GL_COLOR, 0, &color.x);
     const float one = 1.0f;
     glClearNamedFramebufferfv(target_.draw_framebuffer().id(), GL_DEPTH, 0, &one);

@@ -33,7 +33,7 @@ struct Scene {
     std::vector<SceneMaterial> materials;  // Mesh::materials index this
     std::vector<Light> lights;
     Camera camera;
-    bool has_camera = false;  // false: frame the bounds
+    bool has_camera = false;   // false: frame the bounds
     glm::vec3 ambient{0.03f};  // the flat ambient term, used when there is no environment
     SceneEnvironment environment;
     // Display defaults ("" = none; glTF files: "khronos-neutral"); command-line options override them.

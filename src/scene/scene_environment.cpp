@@ -19,8 +19,8 @@ FloatImage fit_width(FloatImage map) {
         half.rgb.resize(std::size_t(half.width) * half.height * 3);
         for (int y = 0; y < half.height; ++y)
             for (int x = 0; x < half.width; ++x) {
-                const glm::vec3 sum =
-                    map.at(2 * x, 2 * y) + map.at(2 * x + 1, 2 * y) + map.at(2 * x, 2 * y + 1) + map.at(2 * x + 1, 2 * y + 1);
+                const glm::vec3 sum = map.at(2 * x, 2 * y) + map.at(2 * x + 1, 2 * y) + map.at(2 * x, 2 * y + 1) +
+                                      map.at(2 * x + 1, 2 * y + 1);
                 float* out = half.rgb.data() + (std::size_t(y) * half.width + x) * 3;
                 out[0] = sum.r * 0.25f;
                 out[1] = sum.g * 0.25f;

@@ -12,8 +12,8 @@
 #include "assets/gltf_loader.hpp"
 #include "core/error.hpp"
 #include "scene/gltf_import.hpp"
-#include "scene/scene_environment.hpp"
 #include "scene/procedural_meshes.hpp"
+#include "scene/scene_environment.hpp"
 
 namespace lucerna {
 
@@ -280,7 +280,8 @@ void read_environment(const Reader& r, const json& j, Scene& scene) {
             scene.environment.intensity = r.number(j["intensity"], "environment.intensity");
             if (!(scene.environment.intensity >= 0.0f)) r.fail("environment.intensity", "expected a number >= 0");
         }
-        if (j.contains("rotation")) scene.environment.rotation_degrees = r.number(j["rotation"], "environment.rotation");
+        if (j.contains("rotation"))
+            scene.environment.rotation_degrees = r.number(j["rotation"], "environment.rotation");
     }
     const std::string where = j.is_object() ? "environment.source" : "environment";
     const std::string name = r.string(*source, where);
@@ -318,8 +319,8 @@ Scene parse_json_scene(const std::string& text, const std::filesystem::path& pat
     Reader r{path.string(), path.parent_path()};
     if (!root.is_object()) r.fail("(root)", "expected an object");
     r.check_keys(root, "(root)",
-                 {"objects", "lights", "camera", "ambient", "name", "tonemap", "exposure", "light_culling", "environment",
-                  "background", "background_blur"});
+                 {"objects", "lights", "camera", "ambient", "name", "tonemap", "exposure", "light_culling",
+                  "environment", "background", "background_blur"});
     Scene scene;
     scene.name = path.filename().string();
     if (root.contains("objects")) {

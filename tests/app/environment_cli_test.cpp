@@ -37,7 +37,8 @@ std::filesystem::path write_test_hdr(const std::filesystem::path& dir) {
     map.height = 32;
     for (int y = 0; y < map.height; ++y)
         for (int x = 0; x < map.width; ++x)
-            for (float c : y < 16 ? std::array{0.4f, 0.6f, 1.0f} : std::array{0.05f, 0.04f, 0.03f}) map.rgb.push_back(c);
+            for (float c : y < 16 ? std::array{0.4f, 0.6f, 1.0f} : std::array{0.05f, 0.04f, 0.03f})
+                map.rgb.push_back(c);
     const auto path = dir / "sky.hdr";
     write_hdr(path.string(), map);
     return path;
@@ -84,12 +85,13 @@ TEST(EnvironmentCli, BadHdrFilesWarnAndFallBackToTheStudio) {
 
 TEST(EnvironmentCli, BadOptionValuesAreUsageErrors) {
     const auto out = temp_dir("cli_env_usage") / "x.png";
-    for (const std::string args : {"--background purple", "--background 2,0,0", "--background-blur 3",
-                                   "--environment-intensity -1"}) {
+    for (const std::string args :
+         {"--background purple", "--background 2,0,0", "--background-blur 3", "--environment-intensity -1"}) {
         const CommandResult r = render(args, out);
         EXPECT_NE(r.exit_code, 0) << args;
-        EXPECT_NE(r.output.find("--background") == std::string::npos && r.output.find("--environment") == std::string::npos,
-                  true)
+        EXPECT_NE(
+            r.output.find("--background") == std::string::npos && r.output.find("--environment") == std::string::npos,
+            true)
             << args << ": " << r.output;
     }
 }

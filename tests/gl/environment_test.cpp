@@ -114,7 +114,8 @@ std::shared_ptr<const FloatImage> gradient_map() {
         for (int y = 0; y < m->height; ++y)
             for (int x = 0; x < m->width; ++x) {
                 const glm::vec3 d = equirect_direction({(x + 0.5f) / m->width, (y + 0.5f) / m->height});
-                const glm::vec3 c = glm::vec3(0.2f, 0.4f, 1.0f) * (1.2f + d.y) + glm::vec3(0.8f, 0.3f, 0.0f) * (1.0f + d.x);
+                const glm::vec3 c =
+                    glm::vec3(0.2f, 0.4f, 1.0f) * (1.2f + d.y) + glm::vec3(0.8f, 0.3f, 0.0f) * (1.0f + d.x);
                 for (int k = 0; k < 3; ++k) m->rgb[(std::size_t(y) * m->width + x) * 3 + k] = c[k];
             }
         return std::shared_ptr<const FloatImage>(std::move(m));
@@ -157,8 +158,8 @@ TEST_F(Environment, WhiteFurnaceSpheresMatchTheBackgroundInEveryPath) {
         for (float metallic : {0.0f, 1.0f})
             for (float roughness : {0.05f, 0.5f, 1.0f}) {
                 const Ratio r = furnace_ratio(furnace(metallic, roughness, mode));
-                SCOPED_TRACE(::testing::Message() << "mode " << int(mode) << " metallic " << metallic
-                                                  << " roughness " << roughness << " mean " << r.mean);
+                SCOPED_TRACE(::testing::Message() << "mode " << int(mode) << " metallic " << metallic << " roughness "
+                                                  << roughness << " mean " << r.mean);
                 EXPECT_GT(r.pixels, 2000);  // the sphere is there (not a blank picture)
                 EXPECT_LT(r.worst, 0.03);
             }
@@ -179,7 +180,7 @@ TEST_F(Environment, ShIrradianceEqualsTheCpuProjection) {
         for (glm::vec3 d : test_directions()) {
             const glm::vec3 e = sh9_irradiance(cpu, d), g = gpu_irradiance(gpu, d);
             EXPECT_LT(glm::length(g - e), 0.01f * peak) << "map " << map->width << " direction " << d.x << "," << d.y
-                                                         << "," << d.z << ": gpu " << g.r << " cpu " << e.r;
+                                                        << "," << d.z << ": gpu " << g.r << " cpu " << e.r;
         }
     }
     // And it is the irradiance: a uniform map of 1 gives 1 everywhere.
@@ -217,7 +218,7 @@ TEST_F(Environment, PrefilteredTexelsEqualACpuGgxIntegral) {
                 // The texel's direction, as env_prefilter.comp's cube_direction gives it.
                 const glm::vec2 c = (glm::vec2(t) + 0.5f) / float(size) * 2.0f - 1.0f;
                 const glm::vec3 dirs[6] = {{1, -c.y, -c.x}, {-1, -c.y, c.x}, {c.x, 1, c.y},
-                                           {c.x, -1, -c.y}, {c.x, -c.y, 1}, {-c.x, -c.y, -1}};
+                                           {c.x, -1, -c.y}, {c.x, -c.y, 1},  {-c.x, -c.y, -1}};
                 const glm::vec3 R = glm::normalize(dirs[face]);
                 const glm::vec3 cpu = prefiltered_reference(*gradient_map(), R, roughness, 16384);
                 const glm::vec3 gpu = texels[std::size_t(t.y) * size + t.x];
@@ -285,9 +286,8 @@ TEST_F(Environment, SkyIsAboveAndTheSunHighlightFollowsTheRotation) {
                     if (along > best) best = along, expected = glm::dvec2(x, y);
                 }
         const glm::dvec2 seen = sum / double(count);
-        EXPECT_LT(glm::length(seen - expected), 3.0)
-            << "rotation " << rotation << ": highlight at " << seen.x << "," << seen.y << ", the CPU says "
-            << expected.x << "," << expected.y;
+        EXPECT_LT(glm::length(seen - expected), 3.0) << "rotation " << rotation << ": highlight at " << seen.x << ","
+                                                     << seen.y << ", the CPU says " << expected.x << "," << expected.y;
     }
 }
 

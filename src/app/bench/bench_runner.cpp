@@ -211,38 +211,38 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
         // reference mode's (single-pass forward unless --reference says otherwise).
         std::vector<ModeResult> results;
         for (const std::string& environment : environments) {
-        const bool lit = !environment.empty();
-        renderer.render(scene, camera, settings_for(reference, lit));
-        const Image reference_image = renderer.read_color();
-        const FrameStats reference_stats = renderer.stats();
-        if (!config.save_images.empty())
-            write_png(image_name(config.save_images, config, reference, n, environment), reference_image);
-        for (const ModeRun& m : config.modes) {
-            ModeResult result;
-            result.mode = m.spec;
-            result.lights = n;
-            result.environment = environment;
-            if (!m.runs_at(n)) {
-                result.skipped = true;
+            const bool lit = !environment.empty();
+            renderer.render(scene, camera, settings_for(reference, lit));
+            const Image reference_image = renderer.read_color();
+            const FrameStats reference_stats = renderer.stats();
+            if (!config.save_images.empty())
+                write_png(image_name(config.save_images, config, reference, n, environment), reference_image);
+            for (const ModeRun& m : config.modes) {
+                ModeResult result;
+                result.mode = m.spec;
+                result.lights = n;
+                result.environment = environment;
+                if (!m.runs_at(n)) {
+                    result.skipped = true;
+                    results.push_back(std::move(result));
+                    continue;
+                }
+                const std::string what = std::to_string(n) + " lights, " + result.label();
+                Image image = reference_image;
+                if (m.spec != &reference) {
+                    renderer.render(scene, camera, settings_for(*m.spec, lit));
+                    image = renderer.read_color();
+                    note_light_lists(result.light_lists, renderer.stats());
+                } else {
+                    note_light_lists(result.light_lists, reference_stats);
+                }
+                result.image = check_image(image, reference_image, check_tolerance(*m.spec, reference));
+                result.image.reference = m.spec == &reference;
+                if (!config.save_images.empty() && m.spec != &reference)
+                    write_png(image_name(config.save_images, config, *m.spec, n, environment), image);
+                progress.checked(n, mode_index(m.spec), what + " (check)");
                 results.push_back(std::move(result));
-                continue;
             }
-            const std::string what = std::to_string(n) + " lights, " + result.label();
-            Image image = reference_image;
-            if (m.spec != &reference) {
-                renderer.render(scene, camera, settings_for(*m.spec, lit));
-                image = renderer.read_color();
-                note_light_lists(result.light_lists, renderer.stats());
-            } else {
-                note_light_lists(result.light_lists, reference_stats);
-            }
-            result.image = check_image(image, reference_image, check_tolerance(*m.spec, reference));
-            result.image.reference = m.spec == &reference;
-            if (!config.save_images.empty() && m.spec != &reference)
-                write_png(image_name(config.save_images, config, *m.spec, n, environment), image);
-            progress.checked(n, mode_index(m.spec), what + " (check)");
-            results.push_back(std::move(result));
-        }
         }
 
         // Timing, interleaved: warm-up rounds first, then the measured ones; with --max-seconds whole rounds stop

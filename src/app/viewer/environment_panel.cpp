@@ -71,8 +71,12 @@ void environment_section(UiContext& ui) {
         // The thumbnail follows the map and its intensity.
         PanelMemory& m = ui.memory;
         if (m.thumbnail_map != env.map || m.thumbnail_intensity != env.intensity) {
-            m.thumbnail = gl::Texture({.width = kThumbWidth, .height = kThumbHeight, .internal_format = GL_RGBA8,
-                                       .levels = 1, .wrap = GL_CLAMP_TO_EDGE, .debug_name = "environment thumbnail"});
+            m.thumbnail = gl::Texture({.width = kThumbWidth,
+                                       .height = kThumbHeight,
+                                       .internal_format = GL_RGBA8,
+                                       .levels = 1,
+                                       .wrap = GL_CLAMP_TO_EDGE,
+                                       .debug_name = "environment thumbnail"});
             m.thumbnail.upload(thumbnail_image(*env.map, env.intensity));
             m.thumbnail_map = env.map;
             m.thumbnail_intensity = env.intensity;

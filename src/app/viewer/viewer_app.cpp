@@ -53,7 +53,7 @@ void ViewerApp::install_scene(Scene scene, const std::string& source, const std:
         choose_camera(scene, camera_option,
                       height > 0 ? float(width) / float(height) : 0.0f);  // may throw: nothing has changed yet
     apply_environment(state_.display, scene);
-    apply_display(state_.display, scene, state_.settings);                // glTF scenes: khronos-neutral unless told
+    apply_display(state_.display, scene, state_.settings);  // glTF scenes: khronos-neutral unless told
     // The file's light culling for its per-mesh modes (scene-tiled / scene-clustered; the mode combo can change it).
     if (state_.settings.mode == ModeOverride::Scene && !scene.light_culling.empty())
         state_.settings.culling = scene_mode(scene.light_culling).culling;

@@ -13,8 +13,7 @@ public:
     static constexpr gl::PipelineState kState{};
     // After a depth pre-pass (render/passes/depth_prepass.hpp): only the visible surface passes, and the depth is
     // already the pre-pass's (the same meshes), so it is not written again.
-    static constexpr gl::PipelineState kAfterPrepassState{
-        .depth_write = false, .depth_func = GL_LEQUAL};
+    static constexpr gl::PipelineState kAfterPrepassState{.depth_write = false, .depth_func = GL_LEQUAL};
 
     const char* name() const override { return "forward"; }
     PlannedPass plan(const FrameFacts& f) {
