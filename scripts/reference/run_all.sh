@@ -89,8 +89,8 @@ run_case spheres_env "$assets/sphere_grid.glb" 384x192 0,0,6.6:0,0,0 env
 run_case spheres_lights "$assets/sphere_grid.glb" 384x192 0,0,6.6:0,0,0 lights
 for m in NormalTangentTest NormalTangentMirrorTest; do
     [[ -f "$gltf/$m.glb" ]] || { echo "skipped: $gltf/$m.glb missing" >&2; continue; }
-    run_case "${m}_env" "$gltf/$m.glb" 256x256 0.6,0.3,3.1:0,-0.08,0 env
-    run_case "${m}_lights" "$gltf/$m.glb" 256x256 0.6,0.3,3.1:0,-0.08,0 lights
+    run_case "${m}_env" "$gltf/$m.glb" 256x256 0.5,0.25,3.9:0,-0.08,0 env
+    run_case "${m}_lights" "$gltf/$m.glb" 256x256 0.5,0.25,3.9:0,-0.08,0 lights
 done
 run_case nanosuit_env "$assets/nanosuit.gltf" 256x256 6,9.5,19:0,7.7,0 env
 run_case nanosuit_lights "$assets/nanosuit.gltf" 256x256 6,9.5,19:0,7.7,0 lights

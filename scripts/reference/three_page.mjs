@@ -10,6 +10,16 @@ const o = JSON.parse(new URLSearchParams(location.search).get('o'));
 function log(...args) { console.log('[three]', ...args); }
 
 async function main() {
+    // --raw-roughness (diagnostic): drop three.js's minimum roughness (0.045) and its geometric specular anti-aliasing
+    // (roughness += the screen-space derivative of the geometric normal), so the material's roughness is the file's.
+    if (o.rawRoughness) {
+        const chunk = THREE.ShaderChunk.lights_physical_fragment;
+        const patched = chunk.replace('material.roughness = max( roughnessFactor, 0.045 );', 'material.roughness = roughnessFactor;')
+                             .replace('material.roughness += geometryRoughness;', '');
+        if (patched === chunk) throw new Error('--raw-roughness: lights_physical_fragment has changed; patch not applied');
+        THREE.ShaderChunk.lights_physical_fragment = patched;
+    }
+
     const canvas = document.createElement('canvas');
     canvas.width = o.width;
     canvas.height = o.height;

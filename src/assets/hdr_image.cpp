@@ -11,26 +11,12 @@
 #include <fstream>
 #include <limits>
 
+#include "assets/file_bytes.hpp"
 #include "core/error.hpp"
 
 namespace lucerna {
 
 namespace {
-
-std::string stb_reason() {
-    const char* r = stbi_failure_reason();
-    return r ? r : "unknown reason";
-}
-
-bool read_file(const std::string& path, std::vector<std::uint8_t>& out) {
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    if (!in) return false;
-    const std::streamoff size = in.tellg();
-    if (size < 0) return false;
-    out.resize(std::size_t(size));
-    in.seekg(0);
-    return bool(in.read(reinterpret_cast<char*>(out.data()), size));
-}
 
 // Where stb's header parse leaves off: it reads lines (up to '\n' or the end of the data), the signature and header
 // lines until an empty one, then the resolution line; the pixels follow. Only called once stbi_info accepted the
@@ -119,7 +105,7 @@ std::optional<FloatImage> load_hdr_image(const std::string& path, Diagnostics& d
         return std::nullopt;
     }
     std::vector<std::uint8_t> bytes;
-    if (!read_file(path, bytes)) {
+    if (!read_file_bytes(path, bytes)) {
         diagnostics.warn(path, 0, "cannot read environment map");
         return std::nullopt;
     }
@@ -173,7 +159,7 @@ std::optional<FloatImage> load_hdr_from_memory(const std::uint8_t* data, std::si
     StbFloats pixels;
     pixels.data = stbi_loadf_from_memory(data, length, &w, &h, &channels, 3);
     if (!pixels.data) {
-        diagnostics.warn(name, 0, "cannot decode .hdr file: " + stb_reason());
+        diagnostics.warn(name, 0, "cannot decode .hdr file: " + stb_failure_text());
         return std::nullopt;
     }
     FloatImage image;

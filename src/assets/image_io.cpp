@@ -14,24 +14,11 @@
 #include <limits>
 #include <vector>
 
+#include "assets/file_bytes.hpp"
+
 namespace lucerna {
 
 namespace {
-
-std::string stb_reason() {
-    const char* r = stbi_failure_reason();
-    return r ? r : "unknown reason";
-}
-
-bool read_file(const std::string& path, std::vector<std::uint8_t>& out) {
-    std::ifstream in(path, std::ios::binary | std::ios::ate);
-    if (!in) return false;
-    const std::streamoff size = in.tellg();
-    if (size < 0) return false;
-    out.resize(std::size_t(size));
-    in.seekg(0);
-    return bool(in.read(reinterpret_cast<char*>(out.data()), size));
-}
 
 bool has_tga_extension(const std::string& path) {
     std::string ext = std::filesystem::path(path).extension().string();
@@ -84,7 +71,7 @@ std::optional<Image> load_image(const std::string& path, Diagnostics& diagnostic
         return std::nullopt;
     }
     std::vector<std::uint8_t> bytes;
-    if (!read_file(path, bytes)) {
+    if (!read_file_bytes(path, bytes)) {
         diagnostics.warn(path, 0, "cannot read texture file");
         return std::nullopt;
     }
@@ -105,7 +92,7 @@ std::optional<Image> load_image_from_memory(const std::uint8_t* data, std::size_
     const int length = int(size);
     int w = 0, h = 0, channels = 0;
     if (!stbi_info_from_memory(data, length, &w, &h, &channels)) {
-        diagnostics.warn(path, 0, "cannot read texture: " + stb_reason());
+        diagnostics.warn(path, 0, "cannot read texture: " + stb_failure_text());
         return std::nullopt;
     }
     if (w <= 0 || h <= 0 || (long long)w * h > std::min(max_pixels, kMaxImagePixels)) {
@@ -119,7 +106,7 @@ std::optional<Image> load_image_from_memory(const std::uint8_t* data, std::size_
     StbPixels pixels;
     pixels.data = stbi_load_from_memory(data, length, &w, &h, &channels, 4);
     if (!pixels.data) {
-        diagnostics.warn(path, 0, "cannot decode texture: " + stb_reason());
+        diagnostics.warn(path, 0, "cannot decode texture: " + stb_failure_text());
         return std::nullopt;
     }
     Image image(w, h, 4);

@@ -21,6 +21,18 @@ int source_face_size(const FloatImage& map) {
     return std::clamp(int(std::bit_ceil(unsigned(quarter))), 32, EnvironmentMaps::kMaxSourceSize);
 }
 
+// An RGBA16F cube map, trilinear (levels 0: the full chain).
+gl::Texture cube_texture(int size, int levels, const char* name) {
+    return gl::Texture({.target = GL_TEXTURE_CUBE_MAP,
+                        .width = size,
+                        .height = size,
+                        .internal_format = GL_RGBA16F,
+                        .levels = levels,
+                        .min_filter = GL_LINEAR_MIPMAP_LINEAR,
+                        .wrap = GL_CLAMP_TO_EDGE,
+                        .debug_name = name});
+}
+
 }  // namespace
 
 void EnvironmentMaps::sync(ShaderLibrary& shaders, const std::shared_ptr<const FloatImage>& map) {
@@ -67,14 +79,7 @@ void EnvironmentMaps::build(ShaderLibrary& shaders, const FloatImage& map) {
     glTextureSubImage2D(equirect_.id(), 0, 0, 0, map.width, map.height, GL_RGB, GL_FLOAT, map.rgb.data());
 
     source_size_ = source_face_size(map);
-    source_ = gl::Texture({.target = GL_TEXTURE_CUBE_MAP,
-                           .width = source_size_,
-                           .height = source_size_,
-                           .internal_format = GL_RGBA16F,
-                           .levels = 0,
-                           .min_filter = GL_LINEAR_MIPMAP_LINEAR,
-                           .wrap = GL_CLAMP_TO_EDGE,
-                           .debug_name = "environment cube"});
+    source_ = cube_texture(source_size_, 0, "environment cube");
     {
         const gl::Program& program = shaders.get(ProgramKey::compute_program("env_cube.comp"));
         program.use();
@@ -91,14 +96,7 @@ void EnvironmentMaps::build(ShaderLibrary& shaders, const FloatImage& map) {
 
     prefiltered_size_ = std::min(source_size_, kPrefilteredSize);
     prefiltered_mips_ = std::min(kPrefilteredMips, gl::Texture::full_mip_levels(prefiltered_size_, prefiltered_size_));
-    prefiltered_ = gl::Texture({.target = GL_TEXTURE_CUBE_MAP,
-                                .width = prefiltered_size_,
-                                .height = prefiltered_size_,
-                                .internal_format = GL_RGBA16F,
-                                .levels = prefiltered_mips_,
-                                .min_filter = GL_LINEAR_MIPMAP_LINEAR,
-                                .wrap = GL_CLAMP_TO_EDGE,
-                                .debug_name = "environment pre-filtered"});
+    prefiltered_ = cube_texture(prefiltered_size_, prefiltered_mips_, "environment pre-filtered");
     {
         const gl::Program& program = shaders.get(ProgramKey::compute_program("env_prefilter.comp"));
         program.use();
