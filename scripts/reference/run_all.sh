@@ -2,7 +2,10 @@
 # Issue 18's outside reference: renders each case with Lucerna and with three.js (three_gltf.sh), compares them
 # (compare.py) and prints a table. Everything goes to build/reference/ (ignored by git):
 #   build/reference/assets/         the generated env.hdr, test spheres, Nanosuit converted by gltfpack
-#   build/reference/CASE_lucerna.png, CASE_three.png, CASE_diff.png (|difference| x 4), results.json
+#   build/reference/CASE_lucerna.png, CASE_three.png, CASE_diff.png (|difference| x 4), CASE_montage.png (the three
+#   side by side), CASE_three_diag.png + CASE_diff_diag.png (three.js with --raw-roughness --ao-specular: no 0.045
+#   minimum roughness, no geometric specular anti-aliasing, occlusion on indirect specular as Lucerna does it),
+#   results.jsonl
 #
 #   scripts/reference/run_all.sh [CASE_FILTER]        # e.g. run_all.sh mirror
 #
@@ -49,6 +52,8 @@ run_case() {
     shift 5
     [[ -z "$filter" || "$name" == *"$filter"* ]] || return 0
     local l="$out/${name}_lucerna.png" t="$out/${name}_three.png" d="$out/${name}_diff.png"
+    local tg="$out/${name}_three_diag.png" dg="$out/${name}_diff_diag.png"
+    local diag=(--raw-roughness --ao-specular)
     local common=(--size "$size" --camera "$camera" --tonemap khronos-neutral --background transparent)
     case "$mode" in
     env | env-rot90)
@@ -57,6 +62,8 @@ run_case() {
         "$lucerna" render "$model" -o "$l" "${common[@]}" --environment "$env" --environment-rotation "$rot" -q "$@"
         "$here/three_gltf.sh" "$model" "$t" "${common[@]}" --environment "$env" --environment-rotation "$rot" \
             2> "$out/${name}_three.log"
+        "$here/three_gltf.sh" "$model" "$tg" "${common[@]}" --environment "$env" --environment-rotation "$rot" \
+            "${diag[@]}" 2>> "$out/${name}_three.log"
         ;;
     lights)
         local scene="$out/${name}_scene.json"
@@ -73,10 +80,16 @@ EOF
         "$lucerna" render "$scene" -o "$l" "${common[@]}" --environment none -q "$@"
         "$here/three_gltf.sh" "$model" "$t" "${common[@]}" --environment none \
             --light "$key_dir:$key_col:$key_lux" --light "$fill_dir:$fill_col:$fill_lux" 2> "$out/${name}_three.log"
+        "$here/three_gltf.sh" "$model" "$tg" "${common[@]}" --environment none "${diag[@]}" \
+            --light "$key_dir:$key_col:$key_lux" --light "$fill_dir:$fill_col:$fill_lux" 2>> "$out/${name}_three.log"
         ;;
     esac
-    $py "$here/compare.py" "$l" "$t" --diff "$d" --json |
-        $py -c "import json,sys; r=json.load(sys.stdin); r['case']='$name'; print(json.dumps(r))" >> "$results"
+    {
+        $py "$here/compare.py" "$l" "$t" --diff "$d" --json
+        $py "$here/compare.py" "$l" "$tg" --diff "$dg" --json
+    } | $py -c "import json,sys; a,b=[json.loads(x) for x in sys.stdin]; a['case']='$name'; a['diag']=b; print(json.dumps(a))" \
+        >> "$results"
+    $py "$here/montage.py" "$out/$name"
     echo "done: $name" >&2
 }
 
@@ -98,8 +111,15 @@ run_case nanosuit_lights "$assets/nanosuit.gltf" 256x256 6,9.5,19:0,7.7,0 lights
 $py - "$results" <<'EOF'
 import json, sys
 rows = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
-print(f"{'case':28} {'mean|L-T|':>9} {'<=8/255':>8} {'max':>4} {'L-T':>6} {'pixels':>7} {'edge-only':>9}")
+print(f"{'':31}{'Lucerna vs three.js':^32} | {'vs three.js diagnostic':^25}")
+print(f"{'case':30} {'mean|L-T|':>9} {'<=8/255':>8} {'max':>4} {'L-T':>6} | {'mean':>6} {'<=8/255':>8} {'max':>4} "
+      f"{'pixels':>7} {'edge-only':>9}")
 for r in rows:
-    print(f"{r['case']:28} {r['mean_abs_diff']:9.2f} {100*r['within_tolerance']:7.1f}% {r['max_diff']:4d} "
-          f"{r['mean_signed_diff']:+6.2f} {r['object_pixels']:7d} {r['alpha_only_in_one']:9d}")
+    g = r["diag"]
+    print(f"{r['case']:30} {r['mean_abs_diff']:9.2f} {100*r['within_tolerance']:7.1f}% {r['max_diff']:4d} "
+          f"{r['mean_signed_diff']:+6.2f} | {g['mean_abs_diff']:6.2f} {100*g['within_tolerance']:7.1f}% {g['max_diff']:4d} "
+          f"{r['object_pixels']:7d} {r['alpha_only_in_one']:9d}")
+print("mean|L-T|: mean absolute difference over object pixels' RGB (0..255); <=8/255: share of object pixels whose")
+print("largest channel difference is within 8/255; L-T: mean signed difference (negative: Lucerna darker); edge-only:")
+print("pixels covered in one picture only. Diagnostic: three.js with --raw-roughness --ao-specular.")
 EOF

@@ -5,14 +5,15 @@
 #   scripts/reference/three_gltf.sh MODEL.glb OUT.png [--size WxH] [--camera ex,ey,ez:tx,ty,tz] [--fov 45]
 #       [--near N --far F] [--environment FILE.hdr|none] [--environment-intensity F] [--environment-rotation DEG]
 #       [--background transparent|environment|R,G,B] [--tonemap none|aces|khronos-neutral] [--exposure F]
-#       [--light dx,dy,dz:r,g,b:lux]... [--raw-roughness]
+#       [--light dx,dy,dz:r,g,b:lux]... [--raw-roughness] [--ao-specular]
 #
 # Defaults: 256x256, camera 0,0,4:0,0,0, vertical fov 45, near/far as Lucerna's explicit camera, no environment,
 # transparent background, khronos-neutral (three.js NeutralToneMapping), exposure 1, sRGB output. --light adds a
 # three.js DirectionalLight (direction towards the light, intensity in lux as glTF's KHR_lights_punctual).
 # --raw-roughness is a diagnostic: it patches three.js's lights_physical_fragment chunk to drop its minimum
 # roughness (0.045) and its geometric specular anti-aliasing (roughness += |d(normal)/d(screen)|), so the material
-# sees the file's roughness as Lucerna does. The environment goes through HDRLoader (RGBELoader's successor) -> PMREMGenerator.fromEquirectangular ->
+# sees the file's roughness as Lucerna does; --ao-specular makes the occlusion map scale indirect specular by the
+# occlusion (Lucerna's and the Khronos Sample Viewer's rule) instead of three.js's specular occlusion. The environment goes through HDRLoader (RGBELoader's successor) -> PMREMGenerator.fromEquirectangular ->
 # scene.environment; materials are what GLTFLoader makes (MeshStandardMaterial / MeshPhysicalMaterial).
 #
 # Needs node (>= 18) and Debian's chromium (installed with apt-get when /usr/bin/chromium is missing). The npm

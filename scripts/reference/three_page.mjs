@@ -19,6 +19,15 @@ async function main() {
         if (patched === chunk) throw new Error('--raw-roughness: lights_physical_fragment has changed; patch not applied');
         THREE.ShaderChunk.lights_physical_fragment = patched;
     }
+    // --ao-specular (diagnostic): the occlusion map darkens indirect specular by the occlusion itself (as Lucerna and
+    // the Khronos Sample Viewer do) instead of three.js's specular occlusion (Lagarde's, from n.v and roughness).
+    if (o.aoSpecular) {
+        const chunk = THREE.ShaderChunk.aomap_fragment;
+        const patched = chunk.replace('*= computeSpecularOcclusion( dotNV, ambientOcclusion, material.roughness );',
+                                      '*= ambientOcclusion;');
+        if (patched === chunk) throw new Error('--ao-specular: aomap_fragment has changed; patch not applied');
+        THREE.ShaderChunk.aomap_fragment = patched;
+    }
 
     const canvas = document.createElement('canvas');
     canvas.width = o.width;

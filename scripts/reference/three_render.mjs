@@ -4,9 +4,10 @@
 //   node three_render.mjs MODEL.glb|.gltf OUT.png [--size WxH] [--camera ex,ey,ez:tx,ty,tz] [--fov DEG]
 //        [--near N --far F] [--environment FILE.hdr|none] [--environment-intensity F] [--environment-rotation DEG]
 //        [--background transparent|environment|R,G,B] [--tonemap none|aces|khronos-neutral] [--exposure F]
-//        [--light dx,dy,dz:r,g,b:intensity]... [--raw-roughness]
+//        [--light dx,dy,dz:r,g,b:intensity]... [--raw-roughness] [--ao-specular]
 //
 // --raw-roughness (a diagnostic): no 0.045 minimum roughness and no geometric specular anti-aliasing in three.js.
+// --ao-specular (a diagnostic): the occlusion map scales indirect specular by the occlusion (as Lucerna does).
 //
 // NODE_PATH-style lookup: the packages are found in $LUCERNA_THREE_MODULES (a node_modules folder).
 import fs from 'node:fs';
@@ -32,7 +33,7 @@ const argv = process.argv.slice(2);
 const pos = [];
 const o = { width: 256, height: 256, eye: [0, 0, 4], target: [0, 0, 0], fov: 45, near: null, far: null,
             environment: null, environmentIntensity: 1, environmentRotation: 0, background: 'transparent',
-            tonemap: 'khronos-neutral', exposure: 1, lights: [], rawRoughness: false };
+            tonemap: 'khronos-neutral', exposure: 1, lights: [], rawRoughness: false, aoSpecular: false };
 for (let i = 0; i < argv.length; ++i) {
     const a = argv[i];
     const next = () => { if (i + 1 >= argv.length) fail(`${a} needs a value`); return argv[++i]; };
@@ -48,6 +49,7 @@ for (let i = 0; i < argv.length; ++i) {
     else if (a === '--tonemap') { o.tonemap = next(); if (!['none', 'aces', 'khronos-neutral'].includes(o.tonemap)) fail('--tonemap none|aces|khronos-neutral'); }
     else if (a === '--exposure') o.exposure = +next();
     else if (a === '--raw-roughness') o.rawRoughness = true;
+    else if (a === '--ao-specular') o.aoSpecular = true;
     else if (a === '--light') {
         const [d, c, k] = next().split(':');
         o.lights.push({ direction: vec3(d, '--light direction'), color: vec3(c ?? '', '--light colour'), intensity: +(k ?? 1) });
