@@ -37,6 +37,15 @@ vec3 environment_radiance(vec3 d, float roughness) {
     return textureLod(u_env_prefiltered, environment_direction(d), roughness * u_environment.w).rgb * u_environment.x;
 }
 
+// Where to read the pre-filtered map for a surface: the mirror direction, bent towards the normal as roughness grows
+// (Filament's dominant direction, mix(R, N, alpha^2)). The pre-filter assumed N = V = R; for a rough lobe seen at an
+// angle the light that reaches the eye comes from nearer the normal. Looking up along R alone left rough metals'
+// downward-facing sides 30-40% too dark against a Monte-Carlo integral of the BRDF (scripts/reference/mc_pixels.py).
+vec3 environment_reflection(vec3 N, vec3 V, float roughness) {
+    float alpha = roughness * roughness;
+    return normalize(mix(reflect(-V, N), N, alpha * alpha));
+}
+
 // The roughness a Blinn-Phong exponent stands for: alpha = sqrt(2 / (n + 2)) (Walter et al. 2007, the GGX lobe of
 // the same width), perceptual roughness = sqrt(alpha). Ns 1 -> 0.90, 10 -> 0.64, 100 -> 0.38, 1000 -> 0.21.
 float blinn_phong_roughness(float shininess) { return pow(2.0 / (max(shininess, 0.0) + 2.0), 0.25); }
@@ -56,7 +65,7 @@ vec3 environment_gltf(Surface s, vec3 V) {
     vec3 albedo = mix(dfg.xxx, dfg.yyy, f0);  // single-scattering specular albedo
     vec3 compensation = (u_counts.w & ENV_ENERGY_COMPENSATION) != 0u ? 1.0 + f0 * (1.0 / max(dfg.y, 1e-4) - 1.0)
                                                                       : vec3(1.0);
-    vec3 specular = albedo * compensation * environment_radiance(reflect(-V, N), s.roughness);
+    vec3 specular = albedo * compensation * environment_radiance(environment_reflection(N, V, s.roughness), s.roughness);
     vec3 diffuse = s.albedo * (1.0 - s.metallic) * (1.0 - albedo) * environment_irradiance(N);
     return (diffuse + specular) * s.occlusion;
 }
@@ -64,8 +73,8 @@ vec3 environment_gltf(Surface s, vec3 V) {
 // Blinn-Phong under the environment: the irradiance where the flat ambient term was, and Ks (with its map) times the
 // pre-filtered reflection at the roughness of Ns. The model has no Fresnel term, so neither does this.
 vec3 environment_blinn_phong(Surface s, vec3 V) {
-    vec3 R = reflect(-V, s.normal);
+    float roughness = blinn_phong_roughness(s.shininess);
     return s.albedo * environment_irradiance(s.normal) +
-           s.specular * environment_radiance(R, blinn_phong_roughness(s.shininess));
+           s.specular * environment_radiance(environment_reflection(s.normal, V, roughness), roughness);
 }
 
