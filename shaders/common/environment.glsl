@@ -39,8 +39,10 @@ vec3 environment_radiance(vec3 d, float roughness) {
 
 // Where to read the pre-filtered map for a surface: the mirror direction, bent towards the normal as roughness grows
 // (Filament's dominant direction, mix(R, N, alpha^2)). The pre-filter assumed N = V = R; for a rough lobe seen at an
-// angle the light that reaches the eye comes from nearer the normal. Looking up along R alone left rough metals'
-// downward-facing sides 30-40% too dark against a Monte-Carlo integral of the BRDF (scripts/reference/mc_pixels.py).
+// angle the light that reaches the eye comes from nearer the normal. Against a Monte-Carlo integral of the BRDF under
+// a sharp map (scripts/reference/mc_pixels.py), a roughness-1 metal's downward side reads 185 (sRGB red) for a truth
+// of 195, where R alone gave 123. three.js bends by alpha (closer at roughness 0.75 facing down, 129 against 116 for a
+// truth of 156, but 16 too bright facing up at 0.5; 82.5% against 84.8% of pixels within 8/255 of three.js).
 vec3 environment_reflection(vec3 N, vec3 V, float roughness) {
     float alpha = roughness * roughness;
     return normalize(mix(reflect(-V, N), N, alpha * alpha));
