@@ -214,6 +214,17 @@ TEST(Viewer, DemoSceneMatchesRender) {
     expect_matches("demo", p);
 }
 
+// The environment options reach the viewer as they reach render: lighting, rotation and the blurred background.
+TEST(Viewer, EnvironmentMatchesRender) {
+    REQUIRE_DISPLAY();
+    const std::string scene =
+        kSize + " --environment sky --environment-rotation 40 --background environment --background-blur 0.3";
+    const Pictures p = render_both("environment", scene, "", "");
+    expect_matches("environment", p);
+    const Pictures plain = render_both("environment_none", kSize, "", "");
+    if (!plain.render.empty()) expect_changed("environment", plain.render, p.render, 0.5);
+}
+
 TEST(Viewer, SharedSceneOptionsMatchRender) {
     REQUIRE_DISPLAY();
     const std::string scene = kSize + " --lights 12 --seed 7 --camera 2,3,7:0,0.5,0";
