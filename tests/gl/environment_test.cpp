@@ -48,14 +48,14 @@ class Environment : public GlTest {
 protected:
     // A white sphere under a uniform environment of radiance 0.5 (so that 8-bit sRGB resolves +-3% around it, and
     // a too bright sphere does not clip at 1), transparent background: alpha marks the sphere.
-    Image furnace(float metallic, float roughness, ModeOverride mode, bool compensation = true) {
+    Image furnace(float metallic, float roughness, const RenderModeInfo& mode, bool compensation = true) {
         Scene scene = single_mesh_scene("furnace_" + std::to_string(metallic) + "_" + std::to_string(roughness),
                                         make_sphere(1.0f, 48, 24, {white_pbr(metallic, roughness)}));
         scene.environment.name = "uniform";
         scene.environment.map = uniform_;
         scene.environment.intensity = 0.5f;
         RenderSettings settings;
-        settings.mode = mode;
+        apply_mode(mode, settings);
         settings.background = Background::Transparent;
         settings.energy_compensation = compensation;
         return render(scene, camera_looking_at_origin(4.0f, 40.0f), settings, 96, 96);
@@ -152,18 +152,20 @@ std::vector<glm::vec3> test_directions() {
 }
 
 // White furnace: a white sphere under a uniform environment disappears into it, whatever its metal and roughness,
-// in forward and deferred. Without the multiple-scattering compensation a rough metal loses energy and fails.
-TEST_F(Environment, WhiteFurnaceSpheresMatchTheBackgroundInEveryPath) {
-    for (ModeOverride mode : {ModeOverride::AllForward, ModeOverride::AllDeferred})
+// in every mode. Without the multiple-scattering compensation a rough metal loses energy and fails.
+TEST_F(Environment, WhiteFurnaceSpheresMatchTheBackgroundInEveryMode) {
+    for (const RenderModeInfo& mode : render_modes()) {
+        if (!mode.uniform()) continue;
         for (float metallic : {0.0f, 1.0f})
             for (float roughness : {0.05f, 0.5f, 1.0f}) {
                 const Ratio r = furnace_ratio(furnace(metallic, roughness, mode));
-                SCOPED_TRACE(::testing::Message() << "mode " << int(mode) << " metallic " << metallic << " roughness "
-                                                  << roughness << " mean " << r.mean);
+                SCOPED_TRACE(::testing::Message() << mode.name << " metallic " << metallic << " roughness " << roughness
+                                                  << " mean " << r.mean);
                 EXPECT_GT(r.pixels, 2000);  // the sphere is there (not a blank picture)
                 EXPECT_LT(r.worst, 0.03);
             }
-    const Ratio uncompensated = furnace_ratio(furnace(1.0f, 1.0f, ModeOverride::AllForward, false));
+    }
+    const Ratio uncompensated = furnace_ratio(furnace(1.0f, 1.0f, forward_mode(), false));
     EXPECT_GT(uncompensated.pixels, 2000);
     EXPECT_LT(uncompensated.mean, 0.97) << "without compensation a rough metal must lose energy";
 }
