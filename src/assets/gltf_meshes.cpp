@@ -2,6 +2,7 @@
 // Strips and fans become triangle lists, non-indexed primitives get indices, primitives without normals get flat
 // normals (the glTF rule; their tangents are then ignored) and normal-mapped primitives without TANGENT get
 // MikkTSpace tangents.
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -68,6 +69,26 @@ const AccessorRequest kTexcoord{
     {TINYGLTF_TYPE_VEC2},
     {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
     true};
+// KHR_mesh_quantization (what gltfpack writes by default): integer attributes, the dequantization scale and offset
+// in the node transform (positions) or a KHR_texture_transform (texture coordinates). Normals and tangents must be
+// normalized signed integers; positions and texture coordinates may be any 8/16-bit integers, normalized or not.
+constexpr int kByte = TINYGLTF_COMPONENT_TYPE_BYTE, kUByte = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE;
+constexpr int kShort = TINYGLTF_COMPONENT_TYPE_SHORT, kUShort = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+const AccessorRequest kQuantizedPosition{
+    "POSITION", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT, kByte, kUByte, kShort, kUShort}, false};
+const AccessorRequest kQuantizedNormal{
+    "NORMAL", {TINYGLTF_TYPE_VEC3}, {TINYGLTF_COMPONENT_TYPE_FLOAT, kByte, kShort}, true};
+const AccessorRequest kQuantizedTangent{
+    "TANGENT", {TINYGLTF_TYPE_VEC4}, {TINYGLTF_COMPONENT_TYPE_FLOAT, kByte, kShort}, true};
+const AccessorRequest kQuantizedTexcoord{
+    "TEXCOORD_0", {TINYGLTF_TYPE_VEC2}, {TINYGLTF_COMPONENT_TYPE_FLOAT, kByte, kUByte, kShort, kUShort}, false};
+
+bool uses_quantization(const tinygltf::Model& model) {
+    return std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), "KHR_mesh_quantization") !=
+               model.extensionsUsed.end() ||
+           std::find(model.extensionsRequired.begin(), model.extensionsRequired.end(), "KHR_mesh_quantization") !=
+               model.extensionsRequired.end();
+}
 
 // Reads an optional attribute whose count must match POSITION's; returns false (and warns) when unusable.
 bool optional_attribute(const Context& c, const tinygltf::Primitive& p, const char* name, const AccessorRequest& req,
@@ -118,19 +139,24 @@ public:
             mesh_.primitives.push_back(std::move(info));
             return;
         }
+        const bool quantized = uses_quantization(c_.model);
         int components = 0;
         const std::vector<float> positions =
-            read_floats(c_.model, pos->second, kPosition, c_.file, where + "/attributes/POSITION", components);
+            read_floats(c_.model, pos->second, quantized ? kQuantizedPosition : kPosition, c_.file,
+                        where + "/attributes/POSITION", components);
         const std::size_t n = positions.size() / 3;
         for (std::size_t i = 0; i < positions.size(); ++i)
             if (!std::isfinite(positions[i]))
                 throw Error(c_.file, 0,
                             where + "/attributes/POSITION: vertex " + std::to_string(i / 3) + " is not finite");
         std::vector<float> normals, uvs, tangents;
-        info.normals_supplied = optional_attribute(c_, p, "NORMAL", kNormal, where, n, normals);
-        const bool has_uv = optional_attribute(c_, p, "TEXCOORD_0", kTexcoord, where, n, uvs);
+        info.normals_supplied =
+            optional_attribute(c_, p, "NORMAL", quantized ? kQuantizedNormal : kNormal, where, n, normals);
+        const bool has_uv =
+            optional_attribute(c_, p, "TEXCOORD_0", quantized ? kQuantizedTexcoord : kTexcoord, where, n, uvs);
         info.tangents_supplied =
-            info.normals_supplied && optional_attribute(c_, p, "TANGENT", kTangent, where, n, tangents);
+            info.normals_supplied &&
+            optional_attribute(c_, p, "TANGENT", quantized ? kQuantizedTangent : kTangent, where, n, tangents);
         if (!info.normals_supplied && p.attributes.count("TANGENT"))
             c_.warn(where + "/attributes/TANGENT", "ignored: the primitive has no normals (flat normals computed)");
 

@@ -1,6 +1,7 @@
 #include "scene/gltf_import.hpp"
 
-#include <glm/gtx/matrix_decompose.hpp>
+#include <cmath>
+#include <glm/gtc/quaternion.hpp>
 #include <map>
 
 #include "assets/image_io.hpp"
@@ -12,13 +13,21 @@ namespace lucerna {
 
 namespace {
 
-// A node's world matrix as our TRS transform (glTF nodes are TRS or matrices; matrices with shear lose it).
+// A node's world matrix as our TRS transform (glTF nodes are TRS or matrices; matrices with shear lose it): the
+// columns' lengths are the scale (one made negative for a mirror), the normalised columns the rotation. Not
+// glm::decompose: it refuses matrices whose determinant is under float epsilon, i.e. any scale below about 0.005 (a
+// millimetre-to-metre node, or gltfpack's dequantisation scale of 0.0009), and the node then landed untransformed.
 Transform to_transform(const glm::mat4& m) {
     Transform t;
-    glm::vec3 skew;
-    glm::vec4 perspective;
-    if (!glm::decompose(m, t.scale, t.rotation, t.translation, skew, perspective)) return Transform{};
-    t.rotation = glm::normalize(t.rotation);
+    t.translation = glm::vec3(m[3]);
+    glm::mat3 axes(m);
+    for (int i = 0; i < 3; ++i) t.scale[i] = glm::length(axes[i]);
+    if (glm::determinant(axes) < 0.0f) t.scale.x = -t.scale.x;
+    for (int i = 0; i < 3; ++i) {
+        if (t.scale[i] == 0.0f || !std::isfinite(t.scale[i])) return Transform{};  // degenerate: nothing to draw well
+        axes[i] /= t.scale[i];
+    }
+    t.rotation = glm::normalize(glm::quat_cast(axes));
     return t;
 }
 

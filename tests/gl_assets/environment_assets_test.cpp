@@ -46,8 +46,8 @@ TEST_F(EnvironmentAssets, NanosuitUnderTheSkyInEveryMode) {
 TEST_F(EnvironmentAssets, KhronosNormalTangentModelsUnderTheStudioInEveryMode) {
     LUCERNA_REQUIRE_ASSETS();
     for (const char* file : {"NormalTangentTest.glb", "NormalTangentMirrorTest.glb"})
-        expect_every_mode_matches(std::string("env_") + file,
-                                  load_scene(assets_or_empty() / "gltf" / file, assets()), "studio");
+        expect_every_mode_matches(std::string("env_") + file, load_scene(assets_or_empty() / "gltf" / file, assets()),
+                                  "studio");
 }
 
 }  // namespace

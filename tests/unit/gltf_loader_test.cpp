@@ -299,6 +299,39 @@ TEST(GltfLoader, NormalizedIntegerTexcoordsAndSparseAccessors) {
     EXPECT_EQ(d.vertices[5].position, glm::vec3(0, 2, 0));
 }
 
+// KHR_mesh_quantization (gltfpack's default output): integer positions (the node's transform dequantizes them),
+// normalized byte normals and short tangents, byte texture coordinates; without the extension the same file is refused.
+TEST(GltfLoader, MeshQuantizationReadsIntegerAttributes) {
+    GltfWriter w = test::two_primitive_quad();
+    const std::uint16_t positions[9] = {0, 0, 0, 4, 0, 0, 4, 4, 0};  // x 0.25 by the node: the unit quad's corners
+    const std::int8_t normals[12] = {0, 0, 127, 0, 0, 0, 127, 0, 0, 0, 127, 0};  // VEC3 elements padded to 4 bytes
+    const std::int16_t tangents[12] = {32767, 0, 0, -32767, 32767, 0, 0, -32767, 32767, 0, 0, -32767};
+    const std::uint8_t uvs[6] = {0, 2, 2, 2, 2, 0};  // not normalized: the texture transform would scale them
+    nlohmann::json& attributes = w.doc()["meshes"][0]["primitives"][0]["attributes"];
+    attributes["POSITION"] = w.add_accessor(w.add_view(positions, sizeof positions), 5123, 3, "VEC3");
+    w.doc()["accessors"][attributes["POSITION"].get<int>()]["min"] = {0, 0, 0};
+    w.doc()["accessors"][attributes["POSITION"].get<int>()]["max"] = {4, 4, 0};
+    attributes["NORMAL"] = w.add_accessor(w.add_view(normals, sizeof normals, 4), 5120, 3, "VEC3", true);
+    attributes["TANGENT"] = w.add_accessor(w.add_view(tangents, sizeof tangents), 5122, 3, "VEC4", true);
+    attributes["TEXCOORD_0"] = w.add_accessor(w.add_view(uvs, sizeof uvs), 5121, 3, "VEC2");
+    w.doc()["nodes"][0]["scale"] = {0.25, 0.25, 0.25};
+    const std::string unquantized = w.gltf_embedded();
+    expect_error(unquantized, "POSITION has component type UNSIGNED_SHORT");
+    w.doc()["extensionsUsed"].push_back("KHR_mesh_quantization");
+    w.doc()["extensionsRequired"] = {"KHR_mesh_quantization"};
+    const GltfModel m = load(w.gltf_embedded());
+    EXPECT_TRUE(m.diagnostics.empty()) << dump_warnings(m);
+    const MeshData& d = m.meshes[0].data;
+    EXPECT_EQ(d.vertices[1].position, glm::vec3(4, 0, 0));
+    EXPECT_EQ(d.vertices[0].normal, glm::vec3(0, 0, 1));
+    EXPECT_EQ(d.vertices[0].tangent, glm::vec4(1, 0, 0, -1));
+    EXPECT_FLOAT_EQ(d.vertices[1].uv.x, 2.0f);
+    EXPECT_FLOAT_EQ(d.vertices[1].uv.y, -1.0f);  // glTF v = 2 is ours 1 - 2
+    // Normals must stay normalized integers, even with the extension.
+    w.doc()["accessors"][attributes["NORMAL"].get<int>()]["normalized"] = false;
+    expect_error(w.gltf_embedded(), "NORMAL uses BYTE without normalized: true");
+}
+
 TEST(GltfLoader, ExtensionsRequiredAndUsed) {
     GltfWriter w = test::two_primitive_quad();
     w.doc()["extensionsUsed"].push_back("KHR_materials_clearcoat");

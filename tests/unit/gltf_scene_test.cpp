@@ -98,6 +98,31 @@ TEST(GltfScene, NodeHierarchyGivesWorldTransforms) {
     EXPECT_TRUE(found) << "no object at the child's world transform";
 }
 
+// Small and mirrored scales keep their transform: glm::decompose refused determinants under float epsilon (any scale
+// below about 0.005, e.g. gltfpack's dequantisation scale), which left such nodes untransformed.
+TEST(GltfScene, SmallAndMirroredNodeScalesKeepTheirTransform) {
+    for (const glm::vec3 scale : {glm::vec3(0.001f), glm::vec3(-0.0009f, 0.0009f, 0.0009f), glm::vec3(3.0f)}) {
+        GltfWriter w = two_primitive_quad();
+        w.doc()["nodes"][0]["scale"] = {scale.x, scale.y, scale.z};
+        w.doc()["nodes"][0]["translation"] = {-4.0, 0.5, 2.0};
+        w.doc()["nodes"][0]["rotation"] = {0.0, 0.38268343, 0.0, 0.92387953};  // 45 degrees about +Y
+        const auto dir = temp_dir("gltf_scene_scale");
+        write_file(dir / "scaled.gltf", w.gltf_embedded());
+        AssetCache assets;
+        const Scene scene = load_scene(dir / "scaled.gltf", assets);
+        ASSERT_EQ(scene.objects.size(), 1u);
+        const glm::mat4 expected = glm::translate(glm::mat4(1.0f), glm::vec3(-4.0f, 0.5f, 2.0f)) *
+                                   glm::rotate(glm::mat4(1.0f), glm::radians(45.0f), glm::vec3(0, 1, 0)) *
+                                   glm::scale(glm::mat4(1.0f), scale);
+        const glm::mat4 got = scene.objects[0].transform.matrix();
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                EXPECT_NEAR(got[c][r], expected[c][r], 1e-6f + 1e-5f * std::abs(expected[c][r]))
+                    << "scale " << scale.x << " element " << c << "," << r;
+        EXPECT_EQ(glm::determinant(glm::mat3(got)) < 0.0f, scale.x < 0.0f);  // a mirror stays a mirror (winding)
+    }
+}
+
 TEST(GltfScene, SceneFilePlacesTheModel) {
     const auto dir = temp_dir("gltf_scene_json");
     { std::ofstream(dir / "quad.glb", std::ios::binary) << two_primitive_quad(true).glb(); }
