@@ -21,6 +21,8 @@ struct Context {
     }
 };
 
+// EXT_meshopt_compression: decodes compressed buffer views into buffers of their own (gltf_meshopt.cpp).
+void decode_meshopt(tinygltf::Model& model, const std::string& file);
 void read_materials(const Context& c);             // gltf_materials.cpp (needs images read first)
 void read_meshes(const Context& c);                // gltf_meshes.cpp
 void read_nodes_cameras_lights(const Context& c);  // gltf_nodes.cpp

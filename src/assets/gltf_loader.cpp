@@ -20,9 +20,9 @@ namespace lucerna {
 namespace {
 
 // Extensions whose meaning we implement (or, for lights' spot cones, report).
-const std::set<std::string> kSupported = {"KHR_lights_punctual", "KHR_texture_transform",
-                                          "KHR_materials_emissive_strength", "KHR_materials_unlit",
-                                          "KHR_mesh_quantization"};
+const std::set<std::string> kSupported = {
+    "KHR_lights_punctual", "KHR_texture_transform", "KHR_materials_emissive_strength",
+    "KHR_materials_unlit", "KHR_mesh_quantization", "EXT_meshopt_compression"};
 
 // tinygltf calls this for data-URI images (bytes decoded from base64) and for buffer-view images (bytes straight
 // from the buffer, their range unchecked). We keep data-URI bytes for our own decoder and read buffer views
@@ -175,6 +175,12 @@ GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& nam
         // schema check found follows its message.
         std::string found;
         for (std::size_t i = 0; i < schema.size() && i < 4; ++i) found += (i ? "; " : "") + schema[i];
+        // gltfpack -c writes a fallback buffer without a uri, which tinygltf accepts only in a .glb.
+        if (!glb && err.find("'uri' is missing") != std::string::npos &&
+            bytes.find("EXT_meshopt_compression") != std::string::npos)
+            throw Error(name, 0,
+                        "EXT_meshopt_compression: the fallback buffer has no uri, which is read only from .glb files "
+                        "(write it as .glb, e.g. gltfpack -c -i model.obj -o model.glb)");
         if (schema.size() > 4) found += "; " + std::to_string(schema.size() - 4) + " more";
         throw Error(name, 0,
                     "cannot parse glTF: " + (err.empty() ? std::string("unknown error") : trim_lines(err)) +
@@ -189,6 +195,7 @@ GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& nam
         if (!line.empty()) out.diagnostics.warn(name, 0, "tinygltf: " + line);
     check_version(model, name);
     check_extensions(model, name, out);
+    gltf::decode_meshopt(model, name);
     report_unsupported(model, name, out);
     read_images(model, name, base_dir, options, out);
     const gltf::Context context{model, name, out, options};

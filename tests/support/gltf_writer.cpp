@@ -126,17 +126,25 @@ int GltfWriter::add_texture(int image, int sampler) {
     return add("textures", t);
 }
 
-std::string GltfWriter::gltf_embedded() const {
+// The document with the binary buffer as buffer 0, before any buffers a test added to doc()["buffers"].
+nlohmann::json GltfWriter::with_buffer(nlohmann::json bin) const {
     nlohmann::json d = doc_;
-    if (!bin_.empty())
-        d["buffers"] = {{{"byteLength", bin_.size()},
-                         {"uri", "data:application/octet-stream;base64," + base64(bin_.data(), bin_.size())}}};
-    return d.dump(1);
+    if (bin_.empty()) return d;
+    nlohmann::json buffers = nlohmann::json::array({std::move(bin)});
+    if (doc_.contains("buffers"))
+        for (const auto& extra : doc_["buffers"]) buffers.push_back(extra);
+    d["buffers"] = std::move(buffers);
+    return d;
+}
+
+std::string GltfWriter::gltf_embedded() const {
+    return with_buffer({{"byteLength", bin_.size()},
+                        {"uri", "data:application/octet-stream;base64," + base64(bin_.data(), bin_.size())}})
+        .dump(1);
 }
 
 std::filesystem::path GltfWriter::write_gltf_bin(const std::filesystem::path& dir, const std::string& name) const {
-    nlohmann::json d = doc_;
-    if (!bin_.empty()) d["buffers"] = {{{"byteLength", bin_.size()}, {"uri", name + ".bin"}}};
+    const nlohmann::json d = with_buffer({{"byteLength", bin_.size()}, {"uri", name + ".bin"}});
     std::filesystem::create_directories(dir);
     std::ofstream(dir / (name + ".bin"), std::ios::binary)
         .write(reinterpret_cast<const char*>(bin_.data()), std::streamsize(bin_.size()));
@@ -146,9 +154,7 @@ std::filesystem::path GltfWriter::write_gltf_bin(const std::filesystem::path& di
 }
 
 std::string GltfWriter::glb() const {
-    nlohmann::json d = doc_;
-    if (!bin_.empty()) d["buffers"] = {{{"byteLength", bin_.size()}}};
-    std::string json = d.dump();
+    std::string json = with_buffer({{"byteLength", bin_.size()}}).dump();
     while (json.size() % 4) json += ' ';
     std::string bin(bin_.begin(), bin_.end());
     while (bin.size() % 4) bin += '\0';

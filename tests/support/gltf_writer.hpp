@@ -17,7 +17,8 @@ public:
     GltfWriter();
     nlohmann::json& doc() { return doc_; }
 
-    // Appends bytes to the one binary buffer (4-byte aligned); returns the new bufferView.
+    // Appends bytes to the one binary buffer (buffer 0, 4-byte aligned); returns the new bufferView. Buffers a test
+    // adds to doc()["buffers"] come after it (index 1 on).
     int add_view(const void* data, std::size_t size, std::size_t stride = 0);
     // An accessor over a view (componentType, count, "VEC3" ...). min/max are added when given.
     int add_accessor(int view, int component_type, std::size_t count, const std::string& type, bool normalized = false,
@@ -40,6 +41,7 @@ public:
     std::string glb() const;
 
 private:
+    nlohmann::json with_buffer(nlohmann::json bin) const;
     nlohmann::json doc_;
     std::vector<std::uint8_t> bin_;
 };

@@ -3,7 +3,9 @@
 #include "assets/gltf_loader.hpp"
 
 #include <gtest/gtest.h>
+#include <meshoptimizer.h>
 
+#include <array>
 #include <cmath>
 #include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
@@ -332,13 +334,69 @@ TEST(GltfLoader, MeshQuantizationReadsIntegerAttributes) {
     expect_error(w.gltf_embedded(), "NORMAL uses BYTE without normalized: true");
 }
 
+// EXT_meshopt_compression (gltfpack -c): compressed views decode to what they hold; bad parameters and corrupt data
+// are errors naming the view, never a decoder assertion.
+GltfWriter meshopt_quad(int stride_override = 0, bool corrupt = false) {
+    GltfWriter w = test::two_primitive_quad();
+    const float positions[9] = {0, 0, 0, 1, 0, 0, 1, 1, 0};
+    std::vector<unsigned char> vb(meshopt_encodeVertexBufferBound(3, 12)), ib(meshopt_encodeIndexBufferBound(3, 3));
+    vb.resize(meshopt_encodeVertexBuffer(vb.data(), vb.size(), positions, 3, 12));
+    const unsigned int indices[3] = {0, 1, 2};
+    ib.resize(meshopt_encodeIndexBuffer(ib.data(), ib.size(), indices, 3));
+    if (corrupt) vb[vb.size() / 2] ^= 0xFF, vb.resize(vb.size() - 3);
+    const int vview = w.add_view(vb.data(), vb.size()), iview = w.add_view(ib.data(), ib.size());
+    nlohmann::json& doc = w.doc();
+    const int fallback = 1;  // after the writer's binary buffer (GltfWriter::add_view)
+    doc["buffers"].push_back({{"byteLength", 64}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
+    auto compressed = [&](int source_view, std::size_t stride, std::size_t count, const char* mode) {
+        const nlohmann::json src = doc["bufferViews"][std::size_t(source_view)];
+        const std::size_t used_stride = stride_override ? std::size_t(stride_override) : stride;
+        nlohmann::json ext = {{"buffer", 0},
+                              {"byteOffset", src.value("byteOffset", 0)},
+                              {"byteLength", src["byteLength"]},
+                              {"byteStride", used_stride},
+                              {"count", count},
+                              {"mode", mode}};
+        return w.add("bufferViews", {{"buffer", fallback},
+                                     {"byteOffset", 0},
+                                     {"byteLength", stride * count},
+                                     {"extensions", {{"EXT_meshopt_compression", ext}}}});
+    };
+    const int pos_view = compressed(vview, 12, 3, "ATTRIBUTES");
+    const int idx_view = compressed(iview, 2, 3, "TRIANGLES");
+    nlohmann::json& prim = doc["meshes"][0]["primitives"][0];
+    prim["attributes"]["POSITION"] = w.add("accessors", {{"bufferView", pos_view},
+                                                         {"componentType", 5126},
+                                                         {"count", 3},
+                                                         {"type", "VEC3"},
+                                                         {"min", {0, 0, 0}},
+                                                         {"max", {1, 1, 0}}});
+    prim["indices"] =
+        w.add("accessors", {{"bufferView", idx_view}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}});
+    doc["extensionsUsed"].push_back("EXT_meshopt_compression");
+    doc["extensionsRequired"] = {"EXT_meshopt_compression"};
+    return w;
+}
+
+TEST(GltfLoader, MeshoptCompressedViewsDecode) {
+    const GltfModel m = load(meshopt_quad().glb());
+    EXPECT_TRUE(m.diagnostics.empty()) << dump_warnings(m);
+    const MeshData& d = m.meshes[0].data;
+    ASSERT_GE(d.vertices.size(), 3u);
+    EXPECT_EQ(d.vertices[1].position, glm::vec3(1, 0, 0));
+    EXPECT_EQ(d.vertices[2].position, glm::vec3(1, 1, 0));
+    expect_error(meshopt_quad(6).glb(),
+                 "EXT_meshopt_compression: ATTRIBUTES need a byteStride that is a multiple of 4");
+    expect_error(meshopt_quad(0, true).glb(), "EXT_meshopt_compression: the compressed data is corrupt");
+    expect_error(meshopt_quad().gltf_embedded(), "the fallback buffer has no uri, which is read only from .glb files");
+}
+
 TEST(GltfLoader, ExtensionsRequiredAndUsed) {
     GltfWriter w = test::two_primitive_quad();
     w.doc()["extensionsUsed"].push_back("KHR_materials_clearcoat");
-    w.doc()["extensionsUsed"].push_back("EXT_meshopt_compression");
+    w.doc()["extensionsUsed"].push_back("EXT_texture_webp");
     const GltfModel m = load(w.gltf_embedded());
-    EXPECT_TRUE(
-        m.diagnostics.contains("unsupported extensions ignored: KHR_materials_clearcoat, EXT_meshopt_compression"))
+    EXPECT_TRUE(m.diagnostics.contains("unsupported extensions ignored: KHR_materials_clearcoat, EXT_texture_webp"))
         << dump_warnings(m);
     EXPECT_EQ(m.diagnostics.size(), 1u);
     w.doc()["extensionsRequired"] = {"KHR_texture_transform", "KHR_draco_mesh_compression"};
