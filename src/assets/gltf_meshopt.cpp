@@ -4,6 +4,7 @@
 // parameter is checked first: the decoders assert on a wrong stride or count rather than report it.
 #include <meshoptimizer.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,11 @@ void decode_meshopt(tinygltf::Model& model, const std::string& file) {
         if (offset > source.size() || length > source.size() - offset) fail("the compressed bytes lie outside buffer");
         if (count == 0 || stride == 0 || count > kMaxDecodedBytes / stride)
             fail("count " + std::to_string(count) + " x byteStride " + std::to_string(stride) + " is empty or too large");
+        // Neither codec packs more than a few dozen bytes into one (all-zero vertex groups cost 2 bits per 16
+        // bytes): a claim far beyond that is a corrupt header, refused before it allocates.
+        if (count * stride > std::max<std::size_t>(std::size_t(1) << 20, length * 1024))
+            fail("count " + std::to_string(count) + " x byteStride " + std::to_string(stride) +
+                 " cannot come from " + std::to_string(length) + " compressed bytes");
         std::vector<unsigned char> decoded(count * stride);
         int rc = -1;
         if (mode == "ATTRIBUTES") {
