@@ -33,6 +33,7 @@ find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(meshoptimizer REQUIRED)  # decoders for glTF EXT_meshopt_compression
+find_package(draco REQUIRED)          # decoder for glTF KHR_draco_mesh_compression
 find_package(CLI11 REQUIRED)
 # tinygltf: Debian's libtinygltf-dev header; we compile its implementation ourselves (src/assets/tinygltf_impl.cpp).
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)

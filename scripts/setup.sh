@@ -7,7 +7,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libglfw3-dev libglm-dev libstb-dev libtinyobjloader-dev libimgui-dev
   libgtest-dev libgmock-dev nlohmann-json3-dev libcli11-dev libepoxy-dev libtinygltf-dev
-  libmeshoptimizer-dev  # glTF EXT_meshopt_compression (gltfpack -c) decoding
+  libmeshoptimizer-dev libdraco-dev  # glTF EXT_meshopt_compression (gltfpack -c) and Draco decoding
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri mesa-utils
   xvfb xauth x11-utils
   clang libclang-rt-14-dev clang-format

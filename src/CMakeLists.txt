@@ -33,7 +33,7 @@ target_link_libraries(lucerna_core PUBLIC glm::glm PRIVATE PkgConfig::STB)
 
 lucerna_layer(assets SEES core assets)
 target_link_libraries(lucerna_assets PUBLIC lucerna_core PRIVATE PkgConfig::STB Threads::Threads nlohmann_json::nlohmann_json
-  meshoptimizer::meshoptimizer)
+  meshoptimizer::meshoptimizer draco::draco)
 target_include_directories(lucerna_assets PRIVATE ${TINYGLTF_INCLUDE_DIR})
 # Third-party implementation (tinygltf's, compiled once here): not ours to make warning-clean.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/assets/tinygltf_impl.cpp PROPERTIES COMPILE_OPTIONS "-w")

@@ -29,8 +29,8 @@ foreach(group unit gl assets gl_assets app app_assets)
     add_dependencies(lucerna_${group}_tests lucerna)  # these tests run the executable
   endif()
   if(group STREQUAL "unit")
-    # The EXT_meshopt_compression tests encode with meshoptimizer (the loader only decodes).
-    target_link_libraries(lucerna_unit_tests PRIVATE meshoptimizer::meshoptimizer)
+    # The EXT_meshopt_compression and Draco tests encode with meshoptimizer and Draco (the loader only decodes).
+    target_link_libraries(lucerna_unit_tests PRIVATE meshoptimizer::meshoptimizer draco::draco)
     # The bench's time-left estimate is plain C++ compiled into the executable (not lucerna_lib): test it here.
     target_sources(lucerna_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/app/bench/run_estimate.cpp)
   endif()

@@ -21,8 +21,8 @@ namespace {
 
 // Extensions whose meaning we implement (or, for lights' spot cones, report).
 const std::set<std::string> kSupported = {
-    "KHR_lights_punctual", "KHR_texture_transform", "KHR_materials_emissive_strength",
-    "KHR_materials_unlit", "KHR_mesh_quantization", "EXT_meshopt_compression"};
+    "KHR_lights_punctual",   "KHR_texture_transform",   "KHR_materials_emissive_strength", "KHR_materials_unlit",
+    "KHR_mesh_quantization", "EXT_meshopt_compression", "KHR_draco_mesh_compression"};
 
 // tinygltf calls this for data-URI images (bytes decoded from base64) and for buffer-view images (bytes straight
 // from the buffer, their range unchecked). We keep data-URI bytes for our own decoder and read buffer views
@@ -159,14 +159,15 @@ GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& nam
     tinygltf::Model model;
     std::string err, warn;
     const bool glb = bytes.size() >= 4 && bytes.compare(0, 4, "glTF") == 0;
+    const std::string prepared = gltf::prepare_draco_json(bytes);
     bool ok = false;
     try {
         const std::string dir = base_dir.empty() ? std::string(".") : base_dir.string();
-        ok =
-            glb ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(bytes.data()),
-                                              static_cast<unsigned int>(bytes.size()), dir)
-                : loader.LoadASCIIFromString(&model, &err, &warn, bytes.data(), static_cast<unsigned int>(bytes.size()),
-                                             dir);
+        ok = glb ? loader.LoadBinaryFromMemory(&model, &err, &warn,
+                                               reinterpret_cast<const unsigned char*>(prepared.data()),
+                                               static_cast<unsigned int>(prepared.size()), dir)
+                 : loader.LoadASCIIFromString(&model, &err, &warn, prepared.data(),
+                                              static_cast<unsigned int>(prepared.size()), dir);
     } catch (const std::exception& e) {
         throw Error(name, 0, std::string("cannot parse glTF: ") + e.what());
     }
@@ -196,6 +197,7 @@ GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& nam
     check_version(model, name);
     check_extensions(model, name, out);
     gltf::decode_meshopt(model, name);
+    gltf::decode_draco(model, name);
     report_unsupported(model, name, out);
     read_images(model, name, base_dir, options, out);
     const gltf::Context context{model, name, out, options};

@@ -54,16 +54,18 @@ void decode_meshopt(tinygltf::Model& model, const std::string& file) {
         const std::vector<unsigned char>& source = model.buffers[buffer].data;
         if (offset > source.size() || length > source.size() - offset) fail("the compressed bytes lie outside buffer");
         if (count == 0 || stride == 0 || count > kMaxDecodedBytes / stride)
-            fail("count " + std::to_string(count) + " x byteStride " + std::to_string(stride) + " is empty or too large");
+            fail("count " + std::to_string(count) + " x byteStride " + std::to_string(stride) +
+                 " is empty or too large");
         // Neither codec packs more than a few dozen bytes into one (all-zero vertex groups cost 2 bits per 16
         // bytes): a claim far beyond that is a corrupt header, refused before it allocates.
         if (count * stride > std::max<std::size_t>(std::size_t(1) << 20, length * 1024))
-            fail("count " + std::to_string(count) + " x byteStride " + std::to_string(stride) +
-                 " cannot come from " + std::to_string(length) + " compressed bytes");
+            fail("count " + std::to_string(count) + " x byteStride " + std::to_string(stride) + " cannot come from " +
+                 std::to_string(length) + " compressed bytes");
         std::vector<unsigned char> decoded(count * stride);
         int rc = -1;
         if (mode == "ATTRIBUTES") {
-            if (stride % 4 != 0 || stride > 256) fail("ATTRIBUTES need a byteStride that is a multiple of 4, at most 256");
+            if (stride % 4 != 0 || stride > 256)
+                fail("ATTRIBUTES need a byteStride that is a multiple of 4, at most 256");
             rc = meshopt_decodeVertexBuffer(decoded.data(), count, stride, source.data() + offset, length);
         } else if (mode == "TRIANGLES" || mode == "INDICES") {
             if (stride != 2 && stride != 4) fail(mode + " need a byteStride of 2 or 4");
@@ -76,7 +78,8 @@ void decode_meshopt(tinygltf::Model& model, const std::string& file) {
         }
         if (rc != 0) fail("the compressed data is corrupt (meshoptimizer error " + std::to_string(rc) + ")");
         if (filter == "OCTAHEDRAL") {
-            if (mode != "ATTRIBUTES" || (stride != 4 && stride != 8)) fail("OCTAHEDRAL needs ATTRIBUTES of stride 4 or 8");
+            if (mode != "ATTRIBUTES" || (stride != 4 && stride != 8))
+                fail("OCTAHEDRAL needs ATTRIBUTES of stride 4 or 8");
             meshopt_decodeFilterOct(decoded.data(), count, stride);
         } else if (filter == "QUATERNION") {
             if (mode != "ATTRIBUTES" || stride != 8) fail("QUATERNION needs ATTRIBUTES of stride 8");

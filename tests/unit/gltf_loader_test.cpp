@@ -2,6 +2,8 @@
 // primitive, hierarchy matrices, strips/fans, non-indexed primitives, and bad input with its JSON-path message.
 #include "assets/gltf_loader.hpp"
 
+#include <draco/compression/encode.h>
+#include <draco/mesh/triangle_soup_mesh_builder.h>
 #include <gtest/gtest.h>
 #include <meshoptimizer.h>
 
@@ -391,6 +393,68 @@ TEST(GltfLoader, MeshoptCompressedViewsDecode) {
     expect_error(meshopt_quad().gltf_embedded(), "the fallback buffer has no uri, which is read only from .glb files");
 }
 
+// KHR_draco_mesh_compression: primitive 0 of the quad replaced by a Draco-encoded triangle (positions and UVs; its
+// accessors have no bufferView, as Draco files have them). It decodes to the triangle; corrupt data is an error
+// naming the primitive.
+std::string draco_quad(bool corrupt, bool glb) {
+    draco::TriangleSoupMeshBuilder builder;
+    builder.Start(1);
+    const int pos = builder.AddAttribute(draco::GeometryAttribute::POSITION, 3, draco::DT_FLOAT32);
+    const int uv = builder.AddAttribute(draco::GeometryAttribute::TEX_COORD, 2, draco::DT_FLOAT32);
+    const float p0[3] = {0, 0, 0}, p1[3] = {1, 0, 0}, p2[3] = {1, 1, 0};
+    const float t0[2] = {0, 1}, t1[2] = {1, 1}, t2[2] = {1, 0};
+    builder.SetAttributeValuesForFace(pos, draco::FaceIndex(0), p0, p1, p2);
+    builder.SetAttributeValuesForFace(uv, draco::FaceIndex(0), t0, t1, t2);
+    const std::unique_ptr<draco::Mesh> mesh = builder.Finalize();
+    draco::Encoder encoder;
+    encoder.SetSpeedOptions(10, 10);
+    draco::EncoderBuffer out;
+    EXPECT_TRUE(encoder.EncodeMeshToBuffer(*mesh, &out).ok());
+    std::vector<char> bytes(out.data(), out.data() + out.size());
+    if (corrupt) bytes.resize(bytes.size() / 2);
+    GltfWriter w = test::two_primitive_quad();
+    const int view = w.add_view(bytes.data(), bytes.size());
+    nlohmann::json& doc = w.doc();
+    const int positions = w.add(
+        "accessors", {{"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}});
+    const int uvs = w.add("accessors", {{"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
+    const int indices = w.add("accessors", {{"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}});
+    nlohmann::json& prim = doc["meshes"][0]["primitives"][0];
+    prim["attributes"] = {{"POSITION", positions}, {"TEXCOORD_0", uvs}};
+    prim["indices"] = indices;
+    prim["extensions"]["KHR_draco_mesh_compression"] = {
+        {"bufferView", view},
+        {"attributes",
+         {{"POSITION", mesh->attribute(pos)->unique_id()}, {"TEXCOORD_0", mesh->attribute(uv)->unique_id()}}}};
+    doc["extensionsUsed"].push_back("KHR_draco_mesh_compression");
+    doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+    return glb ? w.glb() : w.gltf_embedded();
+}
+
+TEST(GltfLoader, DracoCompressedPrimitivesDecode) {
+    for (bool glb : {true, false}) {
+        SCOPED_TRACE(glb ? "glb" : "gltf");
+        const GltfModel m = load(draco_quad(false, glb));
+        EXPECT_TRUE(m.diagnostics.empty()) << dump_warnings(m);
+        const MeshData& d = m.meshes[0].data;
+        ASSERT_EQ(d.sets.size(), 2u);
+        ASSERT_EQ(d.sets[0].index_count, 3u);
+        std::vector<glm::vec3> corners;
+        for (std::uint32_t k = 0; k < 3; ++k)
+            corners.push_back(d.vertices[d.indices[d.sets[0].first_index + k]].position);
+        for (const glm::vec3 expected : {glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(1, 1, 0)})
+            EXPECT_NE(std::find(corners.begin(), corners.end(), expected), corners.end())
+                << expected.x << "," << expected.y;
+        // glTF v = 1 at (0,0,0): our v = 0 there.
+        for (std::uint32_t k = 0; k < 3; ++k) {
+            const Vertex& v = d.vertices[d.indices[d.sets[0].first_index + k]];
+            if (v.position == glm::vec3(0)) EXPECT_EQ(v.uv, glm::vec2(0, 0));
+        }
+        expect_error(draco_quad(true, glb),
+                     "/meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: cannot decode");
+    }
+}
+
 TEST(GltfLoader, ExtensionsRequiredAndUsed) {
     GltfWriter w = test::two_primitive_quad();
     w.doc()["extensionsUsed"].push_back("KHR_materials_clearcoat");
@@ -399,14 +463,13 @@ TEST(GltfLoader, ExtensionsRequiredAndUsed) {
     EXPECT_TRUE(m.diagnostics.contains("unsupported extensions ignored: KHR_materials_clearcoat, EXT_texture_webp"))
         << dump_warnings(m);
     EXPECT_EQ(m.diagnostics.size(), 1u);
-    w.doc()["extensionsRequired"] = {"KHR_texture_transform", "KHR_draco_mesh_compression"};
-    expect_error(w.gltf_embedded(),
-                 "/extensionsRequired/1: required extension KHR_draco_mesh_compression is not supported");
+    w.doc()["extensionsRequired"] = {"KHR_texture_transform", "KHR_materials_volume"};
+    expect_error(w.gltf_embedded(), "/extensionsRequired/1: required extension KHR_materials_volume is not supported");
 }
 
-// Draco files have accessors without a bufferView (the data is in the extension): the required extension is what to
-// report, not tinygltf's "accessor[0] invalid bufferView" (assimp's draco/2CylinderEngine.gltf).
-TEST(GltfLoader, RequiredExtensionIsReportedBeforeWhatItExplains) {
+// Draco files have accessors without a bufferView (the data is in the extension): what is wrong with the Draco data is
+// what to report, not tinygltf's "accessor[0] invalid bufferView" (assimp's draco/2CylinderEngine.gltf).
+TEST(GltfLoader, DracoProblemsAreReportedNotTinygltfsBufferView) {
     GltfWriter w = test::two_primitive_quad();
     nlohmann::json& primitive = w.doc()["meshes"][0]["primitives"][0];
     const int indices = primitive["indices"].get<int>();
@@ -414,9 +477,10 @@ TEST(GltfLoader, RequiredExtensionIsReportedBeforeWhatItExplains) {
     primitive["extensions"]["KHR_draco_mesh_compression"] = {{"bufferView", 0}, {"attributes", {{"POSITION", 0}}}};
     w.doc()["extensionsUsed"] = {"KHR_draco_mesh_compression"};
     w.doc()["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-    expect_error(w.gltf_embedded(),
-                 "/extensionsRequired/0: required extension KHR_draco_mesh_compression is not supported");
-    expect_error(w.glb(), "/extensionsRequired/0: required extension KHR_draco_mesh_compression is not supported");
+    const char* expected =
+        "/meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: cannot decode the Draco data: Not a Draco file";
+    expect_error(w.gltf_embedded(), expected);
+    expect_error(w.glb(), expected);
 }
 
 // "scene": 0 in a file without scenes (the Khronos NoScene sample): every root node is drawn, and the warning says so.
