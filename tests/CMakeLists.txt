@@ -10,7 +10,9 @@ include(GoogleTest)
 file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_library(lucerna_test_support STATIC ${support_sources})
 target_include_directories(lucerna_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(lucerna_test_support PUBLIC lucerna_lib GTest::gtest PkgConfig::STB PRIVATE lucerna_warnings)
+# meshoptimizer and Draco encode the compressed glTF test files (the loader only decodes).
+target_link_libraries(lucerna_test_support PUBLIC lucerna_lib GTest::gtest PkgConfig::STB
+  PRIVATE lucerna_warnings meshoptimizer::meshoptimizer draco::draco)
 target_compile_definitions(lucerna_test_support PRIVATE LUCERNA_EXE="$<TARGET_FILE:lucerna>" LUCERNA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(group unit gl assets gl_assets app app_assets)
@@ -29,8 +31,6 @@ foreach(group unit gl assets gl_assets app app_assets)
     add_dependencies(lucerna_${group}_tests lucerna)  # these tests run the executable
   endif()
   if(group STREQUAL "unit")
-    # The EXT_meshopt_compression and Draco tests encode with meshoptimizer and Draco (the loader only decodes).
-    target_link_libraries(lucerna_unit_tests PRIVATE meshoptimizer::meshoptimizer draco::draco)
     # The bench's time-left estimate is plain C++ compiled into the executable (not lucerna_lib): test it here.
     target_sources(lucerna_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src/app/bench/run_estimate.cpp)
   endif()

@@ -1,5 +1,9 @@
 #include "support/gltf_writer.hpp"
 
+#include <draco/compression/encode.h>
+#include <draco/mesh/triangle_soup_mesh_builder.h>
+#include <meshoptimizer.h>
+
 #include <stb_image_write.h>
 
 #include <cmath>
@@ -236,6 +240,83 @@ GltfWriter node_hierarchy() {
     w.add("nodes", {{"name", "lone"}, {"matrix", {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 5, 6, 7, 1}}, {"mesh", 0}});
     w.add("scenes", {{"nodes", {0, 2}}});
     return w;
+}
+
+GltfWriter meshopt_quad(int stride_override, bool corrupt) {
+    GltfWriter w = two_primitive_quad();
+    const float positions[9] = {0, 0, 0, 1, 0, 0, 1, 1, 0};
+    std::vector<unsigned char> vb(meshopt_encodeVertexBufferBound(3, 12)), ib(meshopt_encodeIndexBufferBound(3, 3));
+    vb.resize(meshopt_encodeVertexBuffer(vb.data(), vb.size(), positions, 3, 12));
+    const unsigned int indices[3] = {0, 1, 2};
+    ib.resize(meshopt_encodeIndexBuffer(ib.data(), ib.size(), indices, 3));
+    if (corrupt) vb[vb.size() / 2] ^= 0xFF, vb.resize(vb.size() - 3);
+    const int vview = w.add_view(vb.data(), vb.size()), iview = w.add_view(ib.data(), ib.size());
+    nlohmann::json& doc = w.doc();
+    const int fallback = 1;  // after the writer's binary buffer (GltfWriter::add_view)
+    doc["buffers"].push_back({{"byteLength", 64}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
+    auto compressed = [&](int source_view, std::size_t stride, std::size_t count, const char* mode) {
+        const nlohmann::json src = doc["bufferViews"][std::size_t(source_view)];
+        const std::size_t used_stride = stride_override ? std::size_t(stride_override) : stride;
+        nlohmann::json ext = {{"buffer", 0},
+                              {"byteOffset", src.value("byteOffset", 0)},
+                              {"byteLength", src["byteLength"]},
+                              {"byteStride", used_stride},
+                              {"count", count},
+                              {"mode", mode}};
+        return w.add("bufferViews", {{"buffer", fallback},
+                                     {"byteOffset", 0},
+                                     {"byteLength", stride * count},
+                                     {"extensions", {{"EXT_meshopt_compression", ext}}}});
+    };
+    const int pos_view = compressed(vview, 12, 3, "ATTRIBUTES");
+    const int idx_view = compressed(iview, 2, 3, "TRIANGLES");
+    nlohmann::json& prim = doc["meshes"][0]["primitives"][0];
+    prim["attributes"]["POSITION"] = w.add("accessors", {{"bufferView", pos_view},
+                                                         {"componentType", 5126},
+                                                         {"count", 3},
+                                                         {"type", "VEC3"},
+                                                         {"min", {0, 0, 0}},
+                                                         {"max", {1, 1, 0}}});
+    prim["indices"] =
+        w.add("accessors", {{"bufferView", idx_view}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}});
+    doc["extensionsUsed"].push_back("EXT_meshopt_compression");
+    doc["extensionsRequired"] = {"EXT_meshopt_compression"};
+    return w;
+}
+
+std::string draco_quad(bool corrupt, bool glb) {
+    draco::TriangleSoupMeshBuilder builder;
+    builder.Start(1);
+    const int pos = builder.AddAttribute(draco::GeometryAttribute::POSITION, 3, draco::DT_FLOAT32);
+    const int uv = builder.AddAttribute(draco::GeometryAttribute::TEX_COORD, 2, draco::DT_FLOAT32);
+    const float p0[3] = {0, 0, 0}, p1[3] = {1, 0, 0}, p2[3] = {1, 1, 0};
+    const float t0[2] = {0, 1}, t1[2] = {1, 1}, t2[2] = {1, 0};
+    builder.SetAttributeValuesForFace(pos, draco::FaceIndex(0), p0, p1, p2);
+    builder.SetAttributeValuesForFace(uv, draco::FaceIndex(0), t0, t1, t2);
+    const std::unique_ptr<draco::Mesh> mesh = builder.Finalize();
+    draco::Encoder encoder;
+    encoder.SetSpeedOptions(10, 10);
+    draco::EncoderBuffer out;
+    if (!encoder.EncodeMeshToBuffer(*mesh, &out).ok()) return {};
+    std::vector<char> bytes(out.data(), out.data() + out.size());
+    if (corrupt) bytes.resize(bytes.size() / 2);
+    GltfWriter w = two_primitive_quad();
+    const int view = w.add_view(bytes.data(), bytes.size());
+    nlohmann::json& doc = w.doc();
+    const int positions = w.add(
+        "accessors", {{"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}});
+    const int uvs = w.add("accessors", {{"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
+    const int indices = w.add("accessors", {{"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}});
+    nlohmann::json& prim = doc["meshes"][0]["primitives"][0];
+    prim["attributes"] = {{"POSITION", positions}, {"TEXCOORD_0", uvs}};
+    prim["indices"] = indices;
+    prim["extensions"]["KHR_draco_mesh_compression"] = {
+        {"bufferView", view},
+        {"attributes",
+         {{"POSITION", mesh->attribute(pos)->unique_id()}, {"TEXCOORD_0", mesh->attribute(uv)->unique_id()}}}};
+    doc["extensionsUsed"].push_back("KHR_draco_mesh_compression");
+    doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+    return glb ? w.glb() : w.gltf_embedded();
 }
 
 }  // namespace lucerna::test

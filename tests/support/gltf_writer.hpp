@@ -61,4 +61,11 @@ GltfWriter two_primitive_quad(bool images_in_buffer = false);
 // (matrix: translate (0,1,0)) holding a one-triangle mesh; a second root "lone" with a matrix node.
 GltfWriter node_hierarchy();
 
+// two_primitive_quad with primitive 0's positions and indices in EXT_meshopt_compression views (encoded by
+// meshoptimizer; `stride_override` writes a wrong byteStride, `corrupt` damages the data).
+GltfWriter meshopt_quad(int stride_override = 0, bool corrupt = false);
+// two_primitive_quad with primitive 0 a KHR_draco_mesh_compression triangle (positions and UVs encoded by libdraco;
+// `corrupt` cuts the data in half), as a .glb or an embedded .gltf.
+std::string draco_quad(bool corrupt, bool glb);
+
 }  // namespace lucerna::test

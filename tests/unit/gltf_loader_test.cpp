@@ -338,103 +338,26 @@ TEST(GltfLoader, MeshQuantizationReadsIntegerAttributes) {
 
 // EXT_meshopt_compression (gltfpack -c): compressed views decode to what they hold; bad parameters and corrupt data
 // are errors naming the view, never a decoder assertion.
-GltfWriter meshopt_quad(int stride_override = 0, bool corrupt = false) {
-    GltfWriter w = test::two_primitive_quad();
-    const float positions[9] = {0, 0, 0, 1, 0, 0, 1, 1, 0};
-    std::vector<unsigned char> vb(meshopt_encodeVertexBufferBound(3, 12)), ib(meshopt_encodeIndexBufferBound(3, 3));
-    vb.resize(meshopt_encodeVertexBuffer(vb.data(), vb.size(), positions, 3, 12));
-    const unsigned int indices[3] = {0, 1, 2};
-    ib.resize(meshopt_encodeIndexBuffer(ib.data(), ib.size(), indices, 3));
-    if (corrupt) vb[vb.size() / 2] ^= 0xFF, vb.resize(vb.size() - 3);
-    const int vview = w.add_view(vb.data(), vb.size()), iview = w.add_view(ib.data(), ib.size());
-    nlohmann::json& doc = w.doc();
-    const int fallback = 1;  // after the writer's binary buffer (GltfWriter::add_view)
-    doc["buffers"].push_back({{"byteLength", 64}, {"extensions", {{"EXT_meshopt_compression", {{"fallback", true}}}}}});
-    auto compressed = [&](int source_view, std::size_t stride, std::size_t count, const char* mode) {
-        const nlohmann::json src = doc["bufferViews"][std::size_t(source_view)];
-        const std::size_t used_stride = stride_override ? std::size_t(stride_override) : stride;
-        nlohmann::json ext = {{"buffer", 0},
-                              {"byteOffset", src.value("byteOffset", 0)},
-                              {"byteLength", src["byteLength"]},
-                              {"byteStride", used_stride},
-                              {"count", count},
-                              {"mode", mode}};
-        return w.add("bufferViews", {{"buffer", fallback},
-                                     {"byteOffset", 0},
-                                     {"byteLength", stride * count},
-                                     {"extensions", {{"EXT_meshopt_compression", ext}}}});
-    };
-    const int pos_view = compressed(vview, 12, 3, "ATTRIBUTES");
-    const int idx_view = compressed(iview, 2, 3, "TRIANGLES");
-    nlohmann::json& prim = doc["meshes"][0]["primitives"][0];
-    prim["attributes"]["POSITION"] = w.add("accessors", {{"bufferView", pos_view},
-                                                         {"componentType", 5126},
-                                                         {"count", 3},
-                                                         {"type", "VEC3"},
-                                                         {"min", {0, 0, 0}},
-                                                         {"max", {1, 1, 0}}});
-    prim["indices"] =
-        w.add("accessors", {{"bufferView", idx_view}, {"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}});
-    doc["extensionsUsed"].push_back("EXT_meshopt_compression");
-    doc["extensionsRequired"] = {"EXT_meshopt_compression"};
-    return w;
-}
-
 TEST(GltfLoader, MeshoptCompressedViewsDecode) {
-    const GltfModel m = load(meshopt_quad().glb());
+    const GltfModel m = load(test::meshopt_quad().glb());
     EXPECT_TRUE(m.diagnostics.empty()) << dump_warnings(m);
     const MeshData& d = m.meshes[0].data;
     ASSERT_GE(d.vertices.size(), 3u);
     EXPECT_EQ(d.vertices[1].position, glm::vec3(1, 0, 0));
     EXPECT_EQ(d.vertices[2].position, glm::vec3(1, 1, 0));
-    expect_error(meshopt_quad(6).glb(),
+    expect_error(test::meshopt_quad(6).glb(),
                  "EXT_meshopt_compression: ATTRIBUTES need a byteStride that is a multiple of 4");
-    expect_error(meshopt_quad(0, true).glb(), "EXT_meshopt_compression: the compressed data is corrupt");
-    expect_error(meshopt_quad().gltf_embedded(), "the fallback buffer has no uri, which is read only from .glb files");
+    expect_error(test::meshopt_quad(0, true).glb(), "EXT_meshopt_compression: the compressed data is corrupt");
+    expect_error(test::meshopt_quad().gltf_embedded(), "the fallback buffer has no uri, which is read only from .glb files");
 }
 
 // KHR_draco_mesh_compression: primitive 0 of the quad replaced by a Draco-encoded triangle (positions and UVs; its
 // accessors have no bufferView, as Draco files have them). It decodes to the triangle; corrupt data is an error
 // naming the primitive.
-std::string draco_quad(bool corrupt, bool glb) {
-    draco::TriangleSoupMeshBuilder builder;
-    builder.Start(1);
-    const int pos = builder.AddAttribute(draco::GeometryAttribute::POSITION, 3, draco::DT_FLOAT32);
-    const int uv = builder.AddAttribute(draco::GeometryAttribute::TEX_COORD, 2, draco::DT_FLOAT32);
-    const float p0[3] = {0, 0, 0}, p1[3] = {1, 0, 0}, p2[3] = {1, 1, 0};
-    const float t0[2] = {0, 1}, t1[2] = {1, 1}, t2[2] = {1, 0};
-    builder.SetAttributeValuesForFace(pos, draco::FaceIndex(0), p0, p1, p2);
-    builder.SetAttributeValuesForFace(uv, draco::FaceIndex(0), t0, t1, t2);
-    const std::unique_ptr<draco::Mesh> mesh = builder.Finalize();
-    draco::Encoder encoder;
-    encoder.SetSpeedOptions(10, 10);
-    draco::EncoderBuffer out;
-    EXPECT_TRUE(encoder.EncodeMeshToBuffer(*mesh, &out).ok());
-    std::vector<char> bytes(out.data(), out.data() + out.size());
-    if (corrupt) bytes.resize(bytes.size() / 2);
-    GltfWriter w = test::two_primitive_quad();
-    const int view = w.add_view(bytes.data(), bytes.size());
-    nlohmann::json& doc = w.doc();
-    const int positions = w.add(
-        "accessors", {{"componentType", 5126}, {"count", 3}, {"type", "VEC3"}, {"min", {0, 0, 0}}, {"max", {1, 1, 0}}});
-    const int uvs = w.add("accessors", {{"componentType", 5126}, {"count", 3}, {"type", "VEC2"}});
-    const int indices = w.add("accessors", {{"componentType", 5123}, {"count", 3}, {"type", "SCALAR"}});
-    nlohmann::json& prim = doc["meshes"][0]["primitives"][0];
-    prim["attributes"] = {{"POSITION", positions}, {"TEXCOORD_0", uvs}};
-    prim["indices"] = indices;
-    prim["extensions"]["KHR_draco_mesh_compression"] = {
-        {"bufferView", view},
-        {"attributes",
-         {{"POSITION", mesh->attribute(pos)->unique_id()}, {"TEXCOORD_0", mesh->attribute(uv)->unique_id()}}}};
-    doc["extensionsUsed"].push_back("KHR_draco_mesh_compression");
-    doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-    return glb ? w.glb() : w.gltf_embedded();
-}
-
 TEST(GltfLoader, DracoCompressedPrimitivesDecode) {
     for (bool glb : {true, false}) {
         SCOPED_TRACE(glb ? "glb" : "gltf");
-        const GltfModel m = load(draco_quad(false, glb));
+        const GltfModel m = load(test::draco_quad(false, glb));
         EXPECT_TRUE(m.diagnostics.empty()) << dump_warnings(m);
         const MeshData& d = m.meshes[0].data;
         ASSERT_EQ(d.sets.size(), 2u);
@@ -450,7 +373,7 @@ TEST(GltfLoader, DracoCompressedPrimitivesDecode) {
             const Vertex& v = d.vertices[d.indices[d.sets[0].first_index + k]];
             if (v.position == glm::vec3(0)) EXPECT_EQ(v.uv, glm::vec2(0, 0));
         }
-        expect_error(draco_quad(true, glb),
+        expect_error(test::draco_quad(true, glb),
                      "/meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: cannot decode");
     }
 }

@@ -24,7 +24,9 @@ TEST(GltfSeeds, WriterFilesLoad) {
         {"quad.glb", test::two_primitive_quad(true).glb()},
         {"tree.gltf", test::node_hierarchy().gltf_embedded()},
         {"tree.glb", test::node_hierarchy().glb()},
-        {"strip.gltf", strip.gltf_embedded()}};
+        {"strip.gltf", strip.gltf_embedded()},
+        {"meshopt.glb", test::meshopt_quad().glb()},
+        {"draco.glb", test::draco_quad(false, true)}};
     const char* dir = std::getenv("LUCERNA_GLTF_SEED_DIR");
     for (const auto& [name, bytes] : seeds) {
         EXPECT_NO_THROW(load_gltf_from_memory(bytes, name, {})) << name;
