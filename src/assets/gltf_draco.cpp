@@ -6,7 +6,6 @@
 #include <draco/compression/decode.h>
 
 #include <cstring>
-
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>

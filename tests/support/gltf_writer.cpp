@@ -3,7 +3,6 @@
 #include <draco/compression/encode.h>
 #include <draco/mesh/triangle_soup_mesh_builder.h>
 #include <meshoptimizer.h>
-
 #include <stb_image_write.h>
 
 #include <cmath>

@@ -348,7 +348,8 @@ TEST(GltfLoader, MeshoptCompressedViewsDecode) {
     expect_error(test::meshopt_quad(6).glb(),
                  "EXT_meshopt_compression: ATTRIBUTES need a byteStride that is a multiple of 4");
     expect_error(test::meshopt_quad(0, true).glb(), "EXT_meshopt_compression: the compressed data is corrupt");
-    expect_error(test::meshopt_quad().gltf_embedded(), "the fallback buffer has no uri, which is read only from .glb files");
+    expect_error(test::meshopt_quad().gltf_embedded(),
+                 "the fallback buffer has no uri, which is read only from .glb files");
 }
 
 // KHR_draco_mesh_compression: primitive 0 of the quad replaced by a Draco-encoded triangle (positions and UVs; its

@@ -37,7 +37,18 @@ Image thumbnail_image(const FloatImage& map, float intensity) {
     return image;
 }
 
+// Asks for `source`; apply_pending makes it the scene's on the next frame.
 void choose(UiContext& ui, const std::string& source) {
+    ui.memory.pending_environment = source;
+    ui.status.error.clear();
+    ui.status.info =
+        "pre-computing the environment maps for " + (source.empty() ? std::string("none") : source) + "...";
+}
+
+void apply_pending(UiContext& ui) {
+    if (!ui.memory.pending_environment) return;
+    const std::string source = *ui.memory.pending_environment;
+    ui.memory.pending_environment.reset();
     Diagnostics diagnostics;
     set_environment(ui.scene, make_environment(source, diagnostics));
     ui.state.display.environment = source.empty() ? "none" : source;  // kept when another scene is opened
@@ -50,6 +61,7 @@ void choose(UiContext& ui, const std::string& source) {
 }  // namespace
 
 void environment_section(UiContext& ui) {
+    apply_pending(ui);
     SceneEnvironment& env = ui.scene.environment;
     RenderSettings& s = ui.state.settings;
     const char* names[] = {"none", "studio", "sky", "uniform"};

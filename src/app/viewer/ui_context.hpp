@@ -29,6 +29,9 @@ struct StatusLine {
 struct PanelMemory {
     char open_path[1024] = "";
     char environment_path[1024] = "";
+    // An environment chosen in the panel, applied a frame later so the status line says it is being pre-computed
+    // (about half a second on llvmpipe) before the frame that does it.
+    std::optional<std::string> pending_environment;
     bool screenshot_with_ui = false;
     // The environment's thumbnail and what it was made from.
     gl::Texture thumbnail;
