@@ -5,6 +5,7 @@
 // each invocation sums a stride of texels, then the group adds its sums up.
 #include "common/bindings.h"
 #include "common/environment_maps.glsl"
+#include "common/sh9.glsl"
 
 layout(local_size_x = 256) in;
 layout(binding = UNIT_ENV_EQUIRECT) uniform sampler2D u_equirect;
@@ -23,16 +24,9 @@ void main() {
         vec3 L = texelFetch(u_equirect, p, 0).rgb;
         float theta0 = ENV_PI * float(p.y) / float(size.y), theta1 = ENV_PI * float(p.y + 1) / float(size.y);
         L *= (cos(theta0) - cos(theta1)) * dphi;
-        vec3 d = equirect_direction((vec2(p) + 0.5) / vec2(size));
-        c[0] += L * 0.282095;
-        c[1] += L * (0.488603 * d.y);
-        c[2] += L * (0.488603 * d.z);
-        c[3] += L * (0.488603 * d.x);
-        c[4] += L * (1.092548 * d.x * d.y);
-        c[5] += L * (1.092548 * d.y * d.z);
-        c[6] += L * (0.315392 * (3.0 * d.z * d.z - 1.0));
-        c[7] += L * (1.092548 * d.x * d.z);
-        c[8] += L * (0.546274 * (d.x * d.x - d.y * d.y));
+        float b[9];
+        sh9_basis(equirect_direction((vec2(p) + 0.5) / vec2(size)), b);
+        for (int k = 0; k < 9; ++k) c[k] += L * b[k];
     }
     const float band[9] = float[9](1.0, 2.0 / 3.0, 2.0 / 3.0, 2.0 / 3.0, 0.25, 0.25, 0.25, 0.25, 0.25);
     for (int k = 0; k < 9; ++k) {

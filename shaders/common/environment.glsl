@@ -5,6 +5,7 @@
 // Included by common/lighting.glsl, so every render path shades the environment with these same functions.
 #include "common/frame.glsl"
 #include "common/surface.glsl"
+#include "common/sh9.glsl"
 
 layout(binding = UNIT_ENV_PREFILTERED) uniform samplerCube u_env_prefiltered;
 layout(binding = UNIT_ENV_DFG) uniform sampler2D u_env_dfg;
@@ -23,12 +24,10 @@ vec3 environment_direction(vec3 d) {
 
 // Irradiance / pi at unit normal n (radiance units: a uniform environment of radiance 1 gives 1), times intensity.
 vec3 environment_irradiance(vec3 n) {
-    vec3 d = environment_direction(n);
-    vec3 e = u_env_sh[0].rgb * 0.282095;
-    e += u_env_sh[1].rgb * (0.488603 * d.y) + u_env_sh[2].rgb * (0.488603 * d.z) + u_env_sh[3].rgb * (0.488603 * d.x);
-    e += u_env_sh[4].rgb * (1.092548 * d.x * d.y) + u_env_sh[5].rgb * (1.092548 * d.y * d.z);
-    e += u_env_sh[6].rgb * (0.315392 * (3.0 * d.z * d.z - 1.0));
-    e += u_env_sh[7].rgb * (1.092548 * d.x * d.z) + u_env_sh[8].rgb * (0.546274 * (d.x * d.x - d.y * d.y));
+    float b[9];
+    sh9_basis(environment_direction(n), b);
+    vec3 e = vec3(0.0);
+    for (int k = 0; k < 9; ++k) e += u_env_sh[k].rgb * b[k];
     return max(e, vec3(0.0)) * u_environment.x;
 }
 
@@ -49,7 +48,7 @@ vec3 environment_reflection(vec3 N, vec3 V, float roughness) {
 }
 
 // The roughness a Blinn-Phong exponent stands for: alpha = sqrt(2 / (n + 2)) (Walter et al. 2007, the GGX lobe of
-// the same width), perceptual roughness = sqrt(alpha). Ns 1 -> 0.90, 10 -> 0.64, 100 -> 0.38, 1000 -> 0.21.
+// the same width), perceptual roughness = sqrt(alpha). Ns 1 -> 0.90, 10 -> 0.64, 100 -> 0.37, 1000 -> 0.21.
 float blinn_phong_roughness(float shininess) { return pow(2.0 / (max(shininess, 0.0) + 2.0), 0.25); }
 
 // The surface's perceptual roughness for the environment lookup (Blinn-Phong from its exponent).

@@ -7,6 +7,7 @@
 #include "app/cli_checks.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
+#include "core/srgb.hpp"
 #include "render/render_modes.hpp"
 #include "scene/demo_scene.hpp"
 #include "scene/hall_setup.hpp"
@@ -80,8 +81,7 @@ void parse_background(const std::string& text, RenderSettings& settings) {
         throw Error("--background '" + text +
                     "': expected environment, transparent or R,G,B in sRGB 0..1 (e.g. 0.5,0.5,0.5)");
     settings.background = Background::Color;
-    for (int i = 0; i < 3; ++i)
-        settings.clear_color[i] = c[i] <= 0.04045f ? c[i] / 12.92f : std::pow((c[i] + 0.055f) / 1.055f, 2.4f);
+    for (int i = 0; i < 3; ++i) settings.clear_color[i] = srgb_to_linear(c[i]);
 }
 
 float parse_exposure(const std::string& text) {
@@ -109,8 +109,8 @@ void apply_display(const DisplayOptions& display, const Scene& scene, RenderSett
     settings.exposure = scene.exposure;
     if (!display.exposure.empty()) settings.exposure = parse_exposure(display.exposure);
     settings.anisotropy = display.anisotropy;
-    const float grey = kDefaultBackgroundSrgb;
-    parse_background(std::to_string(grey) + "," + std::to_string(grey) + "," + std::to_string(grey), settings);
+    settings.background = Background::Color;
+    settings.clear_color = glm::vec3(srgb_to_linear(kDefaultBackgroundSrgb));
     const std::string& background = !display.background.empty() ? display.background : scene.background;
     if (!background.empty()) parse_background(background, settings);
     if (settings.background == Background::Environment && !scene.environment.on())

@@ -10,6 +10,7 @@
 
 #include "assets/text_scan.hpp"
 #include "core/error.hpp"
+#include "core/srgb.hpp"
 
 namespace lucerna {
 
@@ -48,12 +49,8 @@ std::optional<TextureMap>& slot_of(Material& m, Slot slot) {
     return m.ambient_map;
 }
 
-float srgb_to_linear(float c) {
-    return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-}
-
 glm::vec3 srgb_to_linear(glm::vec3 c) {
-    return {srgb_to_linear(c.r), srgb_to_linear(c.g), srgb_to_linear(c.b)};
+    return {lucerna::srgb_to_linear(c.r), lucerna::srgb_to_linear(c.g), lucerna::srgb_to_linear(c.b)};
 }
 
 // The message of an Error without its "file:line: " prefix.

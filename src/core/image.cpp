@@ -6,19 +6,18 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/srgb.hpp"
 
 namespace lucerna {
 
 void unpremultiply_srgb(Image& image) {
     if (image.channels != 4) return;
-    auto decode = [](double c) { return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4); };
-    auto encode = [](double c) { return c <= 0.0031308 ? c * 12.92 : 1.055 * std::pow(c, 1.0 / 2.4) - 0.055; };
     for (std::size_t i = 0; i + 3 < image.pixels.size(); i += 4) {
         const int a = image.pixels[i + 3];
         if (a == 0 || a == 255) continue;
         for (int c = 0; c < 3; ++c) {
-            const double straight = std::min(decode(image.pixels[i + c] / 255.0) * 255.0 / a, 1.0);
-            image.pixels[i + c] = std::uint8_t(std::lround(encode(straight) * 255.0));
+            const float straight = std::min(srgb_to_linear(image.pixels[i + c] / 255.0f) * 255.0f / float(a), 1.0f);
+            image.pixels[i + c] = std::uint8_t(std::lround(linear_to_srgb(straight) * 255.0f));
         }
     }
 }

@@ -1,5 +1,5 @@
 #pragma once
-// The one draw of a full-screen pass (compose, tone map, grid legend): a triangle whose vertices
+// The one draw of a full-screen pass (compose, background, tone map, grid legend): a triangle whose vertices
 // shaders/fullscreen.vert makes from gl_VertexID. Core profile still wants a vertex array bound, so this owns an
 // empty one, made on first use (a GL context is current by then).
 #include "gl/vertex_array.hpp"

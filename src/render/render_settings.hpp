@@ -42,7 +42,8 @@ struct RenderSettings {
     Background background = Background::Color;
     float background_blur = 0.0f;  // 0..1: the environment background at this roughness (0: the sharp map)
     // The scene's environment lights it (when it has one; docs/environment.md), with multiple-scattering energy
-    // compensation of the GGX specular (off only to show what it buys: rough metals lose up to ~40%).
+    // compensation of the GGX specular (off only to show what it buys: without it a white metal of roughness 1 keeps
+    // 42% of a uniform environment).
     bool environment_lighting = true;
     bool energy_compensation = true;
     // Forward meshes with one additive pass per point light (the classic forward renderer) instead of all lights in

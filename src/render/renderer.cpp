@@ -39,7 +39,7 @@ FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera,
         ++directional;
     }
     std::uint32_t environment = 0;
-    if (environment_.on() && settings.environment_lighting)
+    if (image_lighting(scene, settings))
         environment = ENV_ON | (settings.energy_compensation ? ENV_ENERGY_COMPENSATION : 0u);
     f.counts = glm::uvec4(std::uint32_t(light_scratch_.size()), directional, std::uint32_t(settings.view), environment);
     const float turn = glm::radians(scene.environment.rotation_degrees);

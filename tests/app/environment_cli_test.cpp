@@ -1,29 +1,21 @@
 // `lucerna render` with environments (docs/environment.md): built-ins, .hdr files good and bad, backgrounds, the plan.
 #include <gtest/gtest.h>
-#include <stb_image.h>
 
 #include <array>
 #include <fstream>
 #include <vector>
 
 #include "assets/hdr_image.hpp"
+#include "assets/image_io.hpp"
 #include "support/test_support.hpp"
 
 namespace lucerna::test {
 namespace {
 
-struct Png {
-    int width = 0, height = 0;
-    std::vector<unsigned char> rgba;
-    const unsigned char* at(int x, int y) const { return rgba.data() + (std::size_t(y) * width + x) * 4; }  // top-down
-};
-Png read_png(const std::filesystem::path& path) {
-    Png png;
-    int channels = 0;
-    unsigned char* data = stbi_load(path.string().c_str(), &png.width, &png.height, &channels, 4);
-    if (data) png.rgba.assign(data, data + std::size_t(png.width) * png.height * 4);
-    stbi_image_free(data);
-    return png;
+// The written PNG as RGBA8, bottom row first (an empty image if it cannot be read).
+Image read_png(const std::filesystem::path& path) {
+    Diagnostics diagnostics;
+    return load_image(path.string(), diagnostics).value_or(Image{});
 }
 
 CommandResult render(const std::string& args, const std::filesystem::path& out) {
@@ -55,11 +47,11 @@ TEST(EnvironmentCli, BuiltInsAndAnHdrFileRenderWithTheirBackground) {
             render("--environment '" + env + "' --background environment --debug-gl --camera 0,1,40:0,1,80", out);
         ASSERT_EQ(r.exit_code, 0) << r.output;
         EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
-        const Png png = read_png(out);
+        const Image png = read_png(out);
         ASSERT_EQ(png.width, 96);
-        if (env == hdr.string()) {  // the test map's sky on top, its ground below (the camera looks level)
-            EXPECT_GT(png.at(2, 0)[2], 150);
-            EXPECT_LT(png.at(2, 53)[2], 100);
+        if (env == hdr.string()) {             // the test map's sky on top, its ground below (the camera looks level)
+            EXPECT_GT(png.at(2, 53)[2], 150);  // top row
+            EXPECT_LT(png.at(2, 0)[2], 100);   // bottom row
         }
     }
 }
@@ -89,10 +81,9 @@ TEST(EnvironmentCli, BadOptionValuesAreUsageErrors) {
          {"--background purple", "--background 2,0,0", "--background-blur 3", "--environment-intensity -1"}) {
         const CommandResult r = render(args, out);
         EXPECT_NE(r.exit_code, 0) << args;
-        EXPECT_NE(
-            r.output.find("--background") == std::string::npos && r.output.find("--environment") == std::string::npos,
-            true)
-            << args << ": " << r.output;
+        // The message names the option that was wrong.
+        const std::string option = args.substr(0, args.find(' '));
+        EXPECT_NE(r.output.find(option), std::string::npos) << args << ": " << r.output;
     }
 }
 
@@ -103,7 +94,7 @@ TEST(EnvironmentCli, TransparentBackgroundGivesAlpha) {
     const auto out = dir / "alpha.png";
     const CommandResult r = render("--background transparent --camera 0,1,40:0,1,0", out);
     ASSERT_EQ(r.exit_code, 0) << r.output;
-    const Png png = read_png(out);
+    const Image png = read_png(out);
     ASSERT_EQ(png.width, 96);
     int zero = 0, opaque = 0;
     for (int y = 0; y < png.height; ++y)
@@ -112,7 +103,7 @@ TEST(EnvironmentCli, TransparentBackgroundGivesAlpha) {
             zero += a == 0;
             opaque += a == 255;
         }
-    EXPECT_EQ(png.at(0, 0)[3], 0);
+    EXPECT_EQ(png.at(0, png.height - 1)[3], 0);  // the top-left corner
     EXPECT_GT(zero, 100);
     EXPECT_GT(opaque, 20);
     EXPECT_EQ(zero + opaque, png.width * png.height);  // the demo has no transparent material
@@ -127,9 +118,9 @@ TEST(EnvironmentCli, PlanShowsTheEnvironmentAndTheDefaultIsGrey) {
     EXPECT_NE(plan.output.find("background: fullscreen.vert + background.frag"), std::string::npos) << plan.output;
     const auto out = temp_dir("cli_env_grey") / "grey.png";
     ASSERT_EQ(render("--camera 0,1,40:0,1,0", out).exit_code, 0);
-    const Png png = read_png(out);
+    const Image png = read_png(out);
     ASSERT_EQ(png.width, 96);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(png.at(0, 0)[c], 128, 1);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(png.at(0, png.height - 1)[c], 128, 1);  // top-left
 }
 
 }  // namespace

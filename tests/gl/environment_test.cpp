@@ -29,11 +29,6 @@ std::shared_ptr<const FloatImage> constant_map(glm::vec3 radiance, int width = 6
     return map;
 }
 
-double srgb_to_linear(std::uint8_t v) {
-    const double c = v / 255.0;
-    return c <= 0.04045 ? c / 12.92 : std::pow((c + 0.055) / 1.055, 2.4);
-}
-
 Material white_pbr(float metallic, float roughness) {
     Material m;
     m.name = "furnace";
@@ -72,7 +67,7 @@ protected:
                 const std::uint8_t* p = image.at(x, y);
                 if (p[3] != 255) continue;
                 for (int c = 0; c < 3; ++c) {
-                    const double ratio = srgb_to_linear(p[c]) / 0.5;
+                    const double ratio = srgb_byte_to_linear(p[c]) / 0.5;
                     r.worst = std::max(r.worst, std::abs(ratio - 1.0));
                     r.mean += ratio;
                 }

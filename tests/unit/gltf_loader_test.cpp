@@ -372,7 +372,9 @@ TEST(GltfLoader, DracoCompressedPrimitivesDecode) {
         // glTF v = 1 at (0,0,0): our v = 0 there.
         for (std::uint32_t k = 0; k < 3; ++k) {
             const Vertex& v = d.vertices[d.indices[d.sets[0].first_index + k]];
-            if (v.position == glm::vec3(0)) EXPECT_EQ(v.uv, glm::vec2(0, 0));
+            if (v.position == glm::vec3(0)) {
+                EXPECT_EQ(v.uv, glm::vec2(0, 0));
+            }
         }
         expect_error(test::draco_quad(true, glb),
                      "/meshes/0/primitives/0/extensions/KHR_draco_mesh_compression: cannot decode");

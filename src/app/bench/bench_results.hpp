@@ -70,11 +70,10 @@ struct BenchReport {
     Environment environment;
     SceneInfo scene;
     std::string command_line;
-    std::vector<LightSet> light_sets;       // one per light count, ascending
-    std::vector<ModeResult> results;        // light count major, then environment, then registry order
-    std::vector<std::string> environments;  // the environment axis as run ("" = none)
-    double seconds = 0;                     // whole run (so far, while it runs)
-    bool complete = true;                   // every light count ran (false in the files written during the run)
+    std::vector<LightSet> light_sets;  // one per light count, ascending
+    std::vector<ModeResult> results;   // light count major, then environment, then registry order
+    double seconds = 0;                // whole run (so far, while it runs)
+    bool complete = true;              // every light count ran (false in the files written during the run)
 
     const LightSet& light_set(int lights) const;
     const ModeResult* find(const std::string& mode, int lights) const;

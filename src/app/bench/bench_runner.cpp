@@ -129,11 +129,9 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
         if (!e.empty()) display.environment = e;
     if (environments.size() == 1 && environments[0].empty()) display.environment = "none";
     apply_environment(display, scene);
-    if (environments.size() == 1 && !scene.environment.on()) environments = {""};
     if (environments.empty()) environments = {scene.environment.on() ? scene.environment.name : ""};
     for (std::string& e : environments)  // rows are labelled by a built-in's name or the file's stem
         if (!is_builtin_environment(e)) e = std::filesystem::path(e).stem().string();
-    report.environments = environments;
     // The benchmark's lights replace the scene's point lights, so "N lights" is exactly N; directional lights stay.
     std::erase_if(scene.lights, [](const Light& l) { return l.type == Light::Type::Point; });
     const std::vector<Light> base_lights = scene.lights;

@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "app/viewer/ui_context.hpp"
+#include "core/srgb.hpp"
 #include "scene/scene_environment.hpp"
 
 namespace lucerna::viewer {
@@ -29,8 +30,7 @@ Image thumbnail_image(const FloatImage& map, float intensity) {
             std::uint8_t* p = image.at(x, kThumbHeight - 1 - y);  // the map's row 0 (zenith) on top
             for (int k = 0; k < 3; ++k) {
                 const float t = c[k] / (1.0f + c[k]);
-                const float s = t <= 0.0031308f ? t * 12.92f : 1.055f * std::pow(t, 1.0f / 2.4f) - 0.055f;
-                p[k] = std::uint8_t(std::clamp(s, 0.0f, 1.0f) * 255.0f + 0.5f);
+                p[k] = std::uint8_t(std::clamp(linear_to_srgb(t), 0.0f, 1.0f) * 255.0f + 0.5f);
             }
             p[3] = 255;
         }

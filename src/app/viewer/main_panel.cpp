@@ -30,6 +30,11 @@ void scene_section(UiContext& ui, UiRequests& requests) {
     ImGui::PopTextWrapPos();
     ImGui::TextColored(kDimColor, "%zu objects, %zu triangles, %zu lights", scene.objects.size(), triangle_count(scene),
                        scene.lights.size());
+    // The default rig stands aside while the environment lights the scene (Light::default_rig): say so.
+    const auto rig =
+        std::count_if(scene.lights.begin(), scene.lights.end(), [](const Light& l) { return l.default_rig; });
+    if (rig > 0 && scene.environment.on() && ui.state.settings.environment_lighting)
+        ImGui::TextColored(kDimColor, "(%d of them off: the default rig)", int(rig));
     ImGui::SetNextItemWidth(-110.0f);
     bool entered = ImGui::InputTextWithHint("##path", ".obj or scene .json", path, sizeof ui.memory.open_path,
                                             ImGuiInputTextFlags_EnterReturnsTrue);
