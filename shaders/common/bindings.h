@@ -17,6 +17,15 @@
 #define BINDING_LIGHT_GRID_SPHERES 8  // buffer LightGridSpheres (std430 vec4[point lights]: view-space centre, radius)
 // Image-based lighting (src/render/environment_maps.hpp, common/environment.glsl, docs/environment.md).
 #define BINDING_ENVIRONMENT_SH 10  // buffer EnvironmentSH (std430 vec4[9]: irradiance / pi as SH, written by env_sh.comp)
+// Skins and morph targets (deform.comp, src/render/mesh_deformer.hpp): std430 arrays of 32-bit words.
+#define BINDING_DEFORM_REST 11        // float[12 per vertex]: the rest vertices (the Vertex layout)
+#define BINDING_DEFORM_OUT 12         // float[12 per vertex]: the object's own vertex buffer, written
+#define BINDING_DEFORM_INFLUENCES 13  // uint[2 x influences per vertex]: joint, weight (float bits)
+#define BINDING_DEFORM_DELTAS 14      // float[targets][attributes][vertices][3]: position, normal, tangent deltas
+#define BINDING_DEFORM_POSE 15        // float[]: joint matrices (16 each, column-major), then the morph weights
+#define DEFORM_GROUP_SIZE 64
+#define DEFORM_NORMAL_DELTAS 1u       // u_delta_attributes bits
+#define DEFORM_TANGENT_DELTAS 2u
 
 // Texture units.
 #define UNIT_DIFFUSE 0   // sRGB

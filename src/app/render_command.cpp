@@ -197,6 +197,12 @@ void add_scene_options(CLI::App* command, SceneOptions& scene) {
     command->add_option("--seed", scene.seed, "seed for --lights");
     command->add_option("--camera", scene.camera, "auto (frame the bounds) or EYE:TARGET as x,y,z:x,y,z")
         ->check(checked_by("--camera", [](const std::string& v) { parse_camera(v, Bounds{}); }));
+    command->add_option("--animation", scene.animation,
+                        "animated glTF files: the clip to pose, by index or name (default the first; none: the rest "
+                        "pose); `lucerna info` lists them");
+    command
+        ->add_option("--time", scene.time, "animated glTF files: the time in seconds to pose the clip at (default 0)")
+        ->check(CLI::Range(0.0f, 1e7f));
     add_obj_options(command, scene.obj);
 }
 

@@ -23,7 +23,22 @@ Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets) {
                   : options.scene == "hall"                        ? make_hall(assets, assets_dir())
                                                                    : load_scene(options.scene, assets);
     add_random_point_lights(scene, options.lights, options.seed);
+    if (!scene.rigs.empty()) scene.animate(options.time, choose_clip(scene, options.animation));
     return scene;
+}
+
+int choose_clip(const Scene& scene, const std::string& animation) {
+    const std::vector<AnimationClip> clips = scene.clips();
+    if (animation == "none" || (animation.empty() && clips.empty())) return -1;
+    if (animation.empty()) return 0;
+    for (std::size_t i = 0; i < clips.size(); ++i)
+        if (clips[i].name == animation || std::to_string(i) == animation) return int(i);
+    std::string list;
+    for (std::size_t i = 0; i < clips.size(); ++i)
+        list += (i ? ", " : "") + std::to_string(i) + " \"" + clips[i].name + "\"";
+    throw Error("--animation", 0,
+                "no animation \"" + animation + "\" in the scene (" +
+                    (clips.empty() ? std::string("it has none") : "it has " + list) + "; or none)");
 }
 
 void add_display_options(CLI::App* command, DisplayOptions& display) {

@@ -34,9 +34,17 @@ struct SceneOptions {
     unsigned seed = 1;
     std::string camera = "";  // "" = the scene's camera (or auto), "auto", or "x,y,z:x,y,z"
     ObjLoadOptions obj;       // --strict, --mtl-colors
+    // Animated glTF files (docs/animation.md): the clip (an index or a name; "" the first, "none" the rest pose)
+    // and the time in seconds it is posed at.
+    std::string animation;
+    float time = 0.0f;
 };
 
+// Loads the scene and poses it at options.time into options.animation.
 Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets);
+// The clip an --animation value names in `scene`: -1 for "none" (and for a scene without clips), 0 for "". Throws
+// lucerna::Error listing the clips for an index or a name it does not have.
+int choose_clip(const Scene& scene, const std::string& animation);
 // Registers --exposure, --tonemap, --anisotropy, --environment*, --background* on `command`.
 void add_display_options(CLI::App* command, DisplayOptions& display);
 // Exposure and tone map: the options where given, else the scene's (scene files' keys; glTF files default to

@@ -128,17 +128,6 @@ void read_images(const tinygltf::Model& model, const std::string& file, const st
     }
 }
 
-void report_unsupported(const tinygltf::Model& model, const std::string& file, GltfModel& out) {
-    if (!model.skins.empty())
-        out.diagnostics.warn(file, 0,
-                             "/skins: " + std::to_string(model.skins.size()) +
-                                 " skins are not supported; meshes are shown in their bind pose");
-    if (!model.animations.empty())
-        out.diagnostics.warn(file, 0,
-                             "/animations: " + std::to_string(model.animations.size()) +
-                                 " animations are not supported; the static pose is shown");
-}
-
 }  // namespace
 
 bool is_gltf_path(const std::filesystem::path& path) {
@@ -198,12 +187,12 @@ GltfModel load_gltf_from_memory(const std::string& bytes, const std::string& nam
     check_extensions(model, name, out);
     gltf::decode_meshopt(model, name);
     gltf::decode_draco(model, name);
-    report_unsupported(model, name, out);
     read_images(model, name, base_dir, options, out);
     const gltf::Context context{model, name, out, options};
     gltf::read_materials(context);
     gltf::read_meshes(context);
     gltf::read_nodes_cameras_lights(context);
+    gltf::read_skins_animations(context);
     if (!schema.empty()) {
         // A schema violation that leaves nothing to draw (the only mesh's `primitives` not an array) is an error,
         // not a black picture.

@@ -113,8 +113,8 @@ bool optional_attribute(const Context& c, const tinygltf::Primitive& p, const ch
 
 class MeshBuilder {
 public:
-    MeshBuilder(const Context& c, GltfMesh& mesh, std::set<std::string>& ignored)
-        : c_(c), mesh_(mesh), ignored_(ignored) {}
+    MeshBuilder(const Context& c, GltfMesh& mesh, std::set<std::string>& ignored, DeformationBuilder& deformation)
+        : c_(c), mesh_(mesh), ignored_(ignored), deformation_(deformation) {}
 
     void add(const tinygltf::Primitive& p, const std::string& where) {
         GltfPrimitiveInfo info;
@@ -122,11 +122,11 @@ public:
         info.indexed = p.indices >= 0;
         for (const auto& [name, accessor] : p.attributes) {
             info.attributes.push_back(name);
-            if (name != "POSITION" && name != "NORMAL" && name != "TANGENT" && name != "TEXCOORD_0")
+            if (name != "POSITION" && name != "NORMAL" && name != "TANGENT" && name != "TEXCOORD_0" &&
+                name.rfind("JOINTS_", 0) != 0 && name.rfind("WEIGHTS_", 0) != 0)
                 ignored_.insert(name);
         }
         info.material = material_index(p.material, where);
-        if (!p.targets.empty()) c_.warn(where + "/targets", "morph targets are not supported; the base shape is used");
         if (info.mode < TINYGLTF_MODE_POINTS || info.mode > TINYGLTF_MODE_TRIANGLE_FAN) {
             c_.warn(where + "/mode", std::string(mode_name(info.mode)) + " (mode " + std::to_string(info.mode) +
                                          ") is not a glTF primitive mode; primitive skipped");
@@ -173,7 +173,7 @@ public:
             for (std::size_t i = 0; i < n; ++i) stream[i] = std::uint32_t(i);
         }
         if (info.mode <= TINYGLTF_MODE_LINE_STRIP) {
-            add_points_or_lines(info, where, stream, positions, normals, uvs, has_uv);
+            add_points_or_lines(p, info, where, stream, positions, normals, uvs, has_uv);
             return;
         }
         const std::vector<std::uint32_t> tris = triangles(c_, where, info.mode, stream);
@@ -202,10 +202,14 @@ public:
         const std::size_t base = d.vertices.size();
         if (d.vertices.size() + (info.normals_supplied ? n : tris.size()) > std::size_t(UINT32_MAX))
             throw Error(c_.file, 0, where + ": too many vertices in one mesh");
+        std::vector<std::uint32_t> origin;  // the source vertex of each vertex appended
         if (info.normals_supplied) {
             for (std::size_t i = 0; i < n; ++i) d.vertices.push_back(vertex(i));
             for (std::uint32_t t : tris) d.indices.push_back(std::uint32_t(base + t));
+            origin.resize(n);
+            for (std::size_t i = 0; i < n; ++i) origin[i] = std::uint32_t(i);
         } else {
+            origin = tris;
             // Flat normals: every triangle gets its own three vertices.
             for (std::size_t t = 0; t < tris.size(); t += 3) {
                 Vertex a = vertex(tris[t]), b = vertex(tris[t + 1]), e = vertex(tris[t + 2]);
@@ -223,10 +227,11 @@ public:
             if (!has_uv)
                 c_.warn(where, "material '" + material.name + "' has a normal map but the primitive has no TEXCOORD_0");
             else if (c_.options.generate_tangents) {
-                apply_mikktspace_tangents(d.vertices, d.indices, first_index, d.indices.size() - first_index);
+                apply_mikktspace_tangents(d.vertices, d.indices, first_index, d.indices.size() - first_index, &origin);
                 info.tangents_generated = true;
             }
         }
+        deformation_.add(p, where, n, origin);
         all_normals_ &= info.normals_supplied;
         any_uvs_ |= has_uv;
         if (material.normal_map) all_tangents_ &= info.tangents_supplied || info.tangents_generated;
@@ -241,12 +246,13 @@ public:
         d.has_uvs = any_uvs_;
         d.has_tangents = all_tangents_ && !d.vertices.empty();
         compute_bounds(d);
+        deformation_.finish(d);
     }
 
 private:
     // Points and lines (modes 0-3) keep their vertices as they are; strips and loops become pairs. Without normals
     // they are unlit, as the spec says (their material's base colour, no lighting); with normals, lit as surfaces.
-    void add_points_or_lines(GltfPrimitiveInfo& info, const std::string& where,
+    void add_points_or_lines(const tinygltf::Primitive& p, GltfPrimitiveInfo& info, const std::string& where,
                              const std::vector<std::uint32_t>& stream, const std::vector<float>& positions,
                              const std::vector<float>& normals, const std::vector<float>& uvs, bool has_uv) {
         std::vector<std::uint32_t> elements;
@@ -284,6 +290,9 @@ private:
             d.vertices.push_back(v);
         }
         for (std::uint32_t e : elements) d.indices.push_back(std::uint32_t(base + e));
+        std::vector<std::uint32_t> origin(n);
+        for (std::size_t i = 0; i < n; ++i) origin[i] = std::uint32_t(i);
+        deformation_.add(p, where, n, origin);
         any_uvs_ |= has_uv;
         all_normals_ &= info.normals_supplied;
         d.close_set(local_material(info.material, !info.normals_supplied), primitive);
@@ -322,6 +331,7 @@ private:
     const Context& c_;
     GltfMesh& mesh_;
     std::set<std::string>& ignored_;
+    DeformationBuilder& deformation_;
     bool all_normals_ = true, any_uvs_ = false, all_tangents_ = true;
 };
 
@@ -335,7 +345,8 @@ void read_meshes(const Context& c) {
         GltfMesh mesh;
         mesh.name = src.name.empty() ? "mesh " + std::to_string(m) : src.name;
         mesh.data.source = c.file;
-        MeshBuilder builder(c, mesh, ignored);
+        DeformationBuilder deformation(c, src, where);
+        MeshBuilder builder(c, mesh, ignored, deformation);
         for (std::size_t p = 0; p < src.primitives.size(); ++p)
             builder.add(src.primitives[p], where + "/primitives/" + std::to_string(p));
         builder.finish();

@@ -4,6 +4,7 @@
 // cameras and KHR_lights_punctual lights. Coordinates are glTF's (right-handed, +Y up, metres); UVs are flipped to
 // our v-up convention at load (v' = 1 - v) so images stay bottom-up like OBJ textures.
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,10 +48,48 @@ struct GltfMesh {
 struct GltfNode {
     std::string name;
     glm::mat4 local{1.0f};  // `matrix`, else T * R * S
+    // The TRS parts (identity for a `matrix` node: the spec forbids animating those), which animations replace.
+    glm::vec3 translation{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+    glm::vec3 scale{1.0f};
+    bool has_matrix = false;
     int mesh = -1;
+    int skin = -1;
+    std::vector<float> weights;  // morph target weights of this instance (empty: the mesh's own)
     int camera = -1;
     int light = -1;  // KHR_lights_punctual
     std::vector<int> children;
+};
+
+// A skin: the joints (nodes) a skinned mesh's JOINTS_n index, and their inverse bind matrices.
+struct GltfSkin {
+    std::string name;
+    std::vector<int> joints;
+    std::vector<glm::mat4> inverse_bind;  // one per joint (identity when the file gives none)
+};
+
+// One keyframe track: `times` (seconds, increasing) and `components` floats per key in `values` (three times that
+// for CUBICSPLINE: in-tangent, value, out-tangent per key).
+struct GltfAnimationSampler {
+    enum class Interpolation { Linear, Step, CubicSpline };
+    Interpolation interpolation = Interpolation::Linear;
+    std::vector<float> times;
+    std::vector<float> values;
+    int components = 0;
+};
+
+struct GltfAnimationChannel {
+    enum class Path { Translation, Rotation, Scale, Weights };
+    int node = -1;
+    Path path = Path::Translation;
+    int sampler = -1;  // into GltfAnimation::samplers
+};
+
+struct GltfAnimation {
+    std::string name;  // as written, else "animation N"
+    std::vector<GltfAnimationSampler> samplers;
+    std::vector<GltfAnimationChannel> channels;  // only usable ones (bad references are warned and dropped)
+    float duration = 0.0f;                       // the last key time of any sampler
 };
 
 struct GltfCamera {
@@ -88,6 +127,8 @@ struct GltfModel {
     std::vector<int> roots;  // root nodes: the default scene's, else scenes[0]'s, else every parentless node
     std::vector<GltfCamera> cameras;
     std::vector<GltfLight> lights;
+    std::vector<GltfSkin> skins;
+    std::vector<GltfAnimation> animations;
     std::vector<std::string> extensions_used;
     std::vector<std::string> extensions_required;
     Diagnostics diagnostics;
@@ -107,5 +148,8 @@ struct GltfFlattened {
 // twice (a cycle, or a node with two parents) is not entered again; each case adds a warning naming the node's JSON
 // path to `diagnostics`.
 GltfFlattened flatten_nodes(const GltfModel& model, Diagnostics& diagnostics);
+
+// T * R * S, as glTF composes a node's parts.
+glm::mat4 trs_matrix(const glm::vec3& translation, const glm::quat& rotation, const glm::vec3& scale);
 
 }  // namespace lucerna

@@ -17,15 +17,19 @@ bool all_finite(const std::vector<double>& v) {
     return true;
 }
 
-glm::mat4 local_matrix(const Context& c, const tinygltf::Node& n, const std::string& where) {
+// Fills out.local (and its TRS parts).
+void local_matrix(const Context& c, const tinygltf::Node& n, const std::string& where, GltfNode& out) {
     if (!n.matrix.empty()) {
+        out.has_matrix = true;
         if (n.matrix.size() == 16 && all_finite(n.matrix)) {
             glm::mat4 m;
             for (int i = 0; i < 16; ++i) glm::value_ptr(m)[i] = float(n.matrix[std::size_t(i)]);  // column-major
-            return m;
+            out.local = m;
+            return;
         }
         c.warn(where + "/matrix", "needs 16 finite numbers; identity used");
-        return glm::mat4(1.0f);
+        out.local = glm::mat4(1.0f);
+        return;
     }
     glm::vec3 t(0.0f), s(1.0f);
     glm::quat r(1.0f, 0.0f, 0.0f, 0.0f);  // glm::quat(w, x, y, z)
@@ -53,12 +57,10 @@ glm::mat4 local_matrix(const Context& c, const tinygltf::Node& n, const std::str
         else
             c.warn(where + "/scale", "needs 3 finite numbers; ignored");
     }
-    glm::mat4 m = glm::mat4_cast(r);
-    m[0] *= s.x;
-    m[1] *= s.y;
-    m[2] *= s.z;
-    m[3] = glm::vec4(t, 1.0f);
-    return m;
+    out.translation = t;
+    out.rotation = r;
+    out.scale = s;
+    out.local = trs_matrix(t, r, s);
 }
 
 int checked(const Context& c, int index, std::size_t size, const std::string& where, const char* what) {
@@ -75,14 +77,16 @@ void read_nodes(const Context& c) {
         const std::string where = "/nodes/" + std::to_string(i);
         GltfNode n;
         n.name = src.name.empty() ? "node " + std::to_string(i) : src.name;
-        n.local = local_matrix(c, src, where);
+        local_matrix(c, src, where, n);
         n.mesh = checked(c, src.mesh, c.model.meshes.size(), where + "/mesh", "mesh");
         n.camera = checked(c, src.camera, c.model.cameras.size(), where + "/camera", "camera");
         auto light = src.extensions.find("KHR_lights_punctual");
         if (light != src.extensions.end() && light->second.Has("light") && light->second.Get("light").IsNumber())
             n.light = checked(c, light->second.Get("light").GetNumberAsInt(), c.model.lights.size(),
                               where + "/extensions/KHR_lights_punctual/light", "light");
-        if (src.skin >= 0) c.warn(where + "/skin", "skinning is not supported; bind pose shown");
+        n.skin = checked(c, src.skin, c.model.skins.size(), where + "/skin", "skin");
+        if (n.skin >= 0 && n.mesh < 0) c.warn(where + "/skin", "a skin on a node without a mesh; ignored");
+        for (double w : src.weights) n.weights.push_back(std::isfinite(w) ? float(w) : 0.0f);
         for (std::size_t k = 0; k < src.children.size(); ++k) {
             const int child = checked(c, src.children[k], count, where + "/children/" + std::to_string(k), "node");
             if (child == int(i))
@@ -187,6 +191,15 @@ void read_nodes_cameras_lights(const Context& c) {
 }  // namespace lucerna::gltf
 
 namespace lucerna {
+
+glm::mat4 trs_matrix(const glm::vec3& t, const glm::quat& r, const glm::vec3& s) {
+    glm::mat4 m = glm::mat4_cast(r);
+    m[0] *= s.x;
+    m[1] *= s.y;
+    m[2] *= s.z;
+    m[3] = glm::vec4(t, 1.0f);
+    return m;
+}
 
 GltfFlattened flatten_nodes(const GltfModel& model, Diagnostics& diagnostics) {
     GltfFlattened out;

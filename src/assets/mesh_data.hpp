@@ -9,25 +9,11 @@
 #include <vector>
 
 #include "assets/material.hpp"
+#include "assets/mesh_deformation.hpp"
+#include "assets/vertex.hpp"
 #include "core/diagnostics.hpp"
 
 namespace lucerna {
-
-struct Vertex {
-    glm::vec3 position{0.0f};
-    glm::vec3 normal{0.0f, 0.0f, 1.0f};
-    glm::vec2 uv{0.0f};
-    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};  // xyz tangent, w handedness (+1/-1): B = w * cross(N, T)
-};
-static_assert(sizeof(Vertex) == 48, "Vertex layout is shared with the vertex shader");
-
-struct Bounds {
-    glm::vec3 min{0.0f};
-    glm::vec3 max{0.0f};
-    glm::vec3 center() const { return (min + max) * 0.5f; }
-    glm::vec3 size() const { return max - min; }
-    float radius() const { return glm::length(size()) * 0.5f; }
-};
 
 // What a set's indices describe: triangles (3 per), or glTF's points (1 per) and lines (2 per; strips and loops
 // are turned into pairs on load).
@@ -59,9 +45,10 @@ struct MeshData {
     std::vector<MaterialSet> sets;       // contiguous, in index order, covering every index
     std::vector<Material> materials;
     bool has_uvs = false;
-    bool has_normals = false;   // normals came from the file (else computed)
-    bool has_tangents = false;  // per-vertex tangents computed
-    Bounds bounds;
+    bool has_normals = false;     // normals came from the file (else computed)
+    bool has_tangents = false;    // per-vertex tangents computed
+    Bounds bounds;                // of the rest vertices
+    MeshDeformation deformation;  // skin and morph targets (glTF), empty for static meshes
     Diagnostics diagnostics;
 
     // Triangles of the closed sets (points and lines are not counted), or indices / 3 before any set is closed.

@@ -341,7 +341,7 @@ std::vector<glm::vec4> mikktspace_corner_tangents(const std::vector<Vertex>& ver
 }
 
 std::size_t apply_mikktspace_tangents(std::vector<Vertex>& vertices, std::vector<std::uint32_t>& indices,
-                                      std::size_t first, std::size_t count) {
+                                      std::size_t first, std::size_t count, std::vector<std::uint32_t>* origin) {
     count -= count % 3;
     const std::vector<glm::vec4> corners = mikktspace_corner_tangents(vertices, indices, first, count);
     // First tangent given to each vertex; a corner that disagrees gets (or reuses) a copy of the vertex.
@@ -366,6 +366,7 @@ std::size_t apply_mikktspace_tangents(std::vector<Vertex>& vertices, std::vector
             copy.tangent = t;
             found = std::uint32_t(vertices.size());
             vertices.push_back(copy);
+            if (origin) origin->push_back((*origin)[v]);
             list.push_back(found);
         }
         indices[first + c] = found;

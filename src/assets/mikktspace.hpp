@@ -20,9 +20,11 @@ std::vector<glm::vec4> mikktspace_corner_tangents(const std::vector<Vertex>& ver
 
 // Writes MikkTSpace tangents into the vertices used by indices[first, first + count). A vertex whose corners get
 // different tangents (a vertex shared by triangles of opposite UV orientation, say) is split: copies are appended
-// and those indices rewritten. Returns the number of vertices added.
+// and those indices rewritten. Returns the number of vertices added. `origin` (when given, one entry per vertex)
+// grows with the copies: a copy's entry is its original's (what a loader's per-vertex data is looked up by).
 std::size_t apply_mikktspace_tangents(std::vector<Vertex>& vertices, std::vector<std::uint32_t>& indices,
-                                      std::size_t first, std::size_t count);
+                                      std::size_t first, std::size_t count,
+                                      std::vector<std::uint32_t>* origin = nullptr);
 
 // The whole mesh (the OBJ path's `--tangents mikktspace`): sets has_tangents; returns vertices added.
 std::size_t compute_mikktspace_tangents(MeshData& mesh);

@@ -9,13 +9,14 @@ void build_draw_lists(const Scene& scene, const SceneResources& resources, const
     lists.forward_opaque.clear();
     lists.deferred_opaque.clear();
     lists.transparent.clear();
-    for (const auto& object : scene.objects) {
+    for (std::size_t index = 0; index < scene.objects.size(); ++index) {
+        const SceneObject& object = scene.objects[index];
         const Mesh& mesh = object.mesh;
-        const Geometry* geometry = mesh.data ? resources.geometry(*mesh.data) : nullptr;
+        const Geometry* geometry = resources.geometry(index);
         if (!geometry) continue;
         const glm::mat4 model = object.transform.matrix();
         const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(model)));
-        const glm::vec3 center = glm::vec3(model * glm::vec4(mesh.data->bounds.center(), 1.0f));
+        const glm::vec3 center = glm::vec3(model * glm::vec4(object.local_bounds().center(), 1.0f));
         const bool deferred = mode == ModeOverride::AllDeferred ||
                               (mode == ModeOverride::Scene && mesh.render_mode == RenderMode::Deferred);
         for (std::uint32_t set = 0; set < geometry->set_count(); ++set) {

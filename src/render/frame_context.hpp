@@ -16,6 +16,7 @@ namespace lucerna {
 struct FrameContext {
     ShaderLibrary& shaders;
     const SceneResources& resources;
+    MeshDeformer& deformer;  // the resources' skinned and morphed objects (the deform step writes them)
     const DrawLists& lists;
     const RenderSettings& settings;
     const RenderTarget& target;

@@ -2,6 +2,7 @@
 // Every pass object a frame can use, owned by the Renderer; plan_frame (render/frame_plan.cpp) picks from them.
 #include "render/passes/background_pass.hpp"
 #include "render/passes/compose_pass.hpp"
+#include "render/passes/deform_pass.hpp"
 #include "render/passes/depth_complexity_pass.hpp"
 #include "render/passes/depth_prepass.hpp"
 #include "render/passes/forward_pass.hpp"
@@ -16,6 +17,7 @@
 namespace lucerna {
 
 struct FramePasses {
+    DeformPass deform;
     GBufferPass gbuffer;
     DepthPrepass depth_prepass;
     LightCullPass light_cull;

@@ -27,6 +27,8 @@ const char* resource_name(FrameResource resource) {
             return "environment";
         case FrameResource::Output:
             return "output";
+        case FrameResource::Vertices:
+            return "deformed-vertices";
     }
     return "?";
 }
@@ -70,6 +72,8 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     f.depth_prepass = f.forward_opaque && (s.depth_prepass || (s.culling == LightCulling::Tiled && f.light_grid));
     FramePlan plan{.facts = f, .steps = {}};
     auto add = [&](PlannedPass step) { plan.steps.push_back(std::move(step)); };
+    // Skinned and morphed vertices before anything draws them.
+    if (f.deform > 0) add(passes.deform.plan(f));
     // Deferred meshes first: they fill the depth buffer that forward and transparent meshes then test against.
     if (f.deferred_opaque) add(passes.gbuffer.plan(f));
     // The pre-pass and light culling follow: tiled culling reads the whole opaque depth.

@@ -28,6 +28,7 @@ enum class FrameResource {
     LightAccumulation,  // deferred point lights, summed (UNIT_LIGHT_ACCUMULATION)
     LightGrid,          // per-tile/cluster light lists (BINDING_LIGHT_GRID*)
     Environment,        // image-based lighting: pre-filtered cube, DFG table, SH irradiance, the map (UNIT_ENV_*)
+    Vertices,           // deformed objects' own vertex buffers (skins, morph targets), drawn by every mesh step
     Output,             // the sRGB image read back or shown (== Color without tone mapping)
 };
 const char* resource_name(FrameResource resource);
@@ -58,6 +59,7 @@ struct FrameFacts {
     RenderSettings settings;
     bool forward_opaque = false, deferred_opaque = false, transparent = false;  // non-empty draw lists
     int point_lights = 0;
+    int deform = 0;                       // deformed objects whose pose changed since their vertices were written
     bool environment = false;             // the scene has an environment map (made for the GPU)
     const char* shading_model = nullptr;  // SceneResources::shading_model_define()
     int width = 0, height = 0;

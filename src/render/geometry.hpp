@@ -25,6 +25,8 @@ public:
     std::size_t triangle_count() const { return triangle_count_; }
     std::size_t vertex_count() const { return vertex_count_; }
     const Bounds& bounds() const { return bounds_; }
+    // The vertex buffer (render/mesh_deformer.cpp writes a deformed object's).
+    GLuint vertex_buffer() const { return vertices_.id(); }
 
 private:
     gl::Buffer vertices_;

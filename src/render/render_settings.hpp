@@ -78,6 +78,7 @@ struct FrameStats {
     std::size_t light_list_overflowed_cells = 0;
     std::size_t light_list_max = 0;
     int light_list_grown = 0;
+    std::size_t deformed_vertices = 0;  // written by the deform step (skins, morph targets)
     bool light_culled = false;  // the frame ran the light-cull pass (the light_list_* figures are read when asked)
     void reset() { *this = FrameStats{}; }
 };

@@ -95,6 +95,7 @@ FrameFacts Renderer::frame_facts(const RenderSettings& settings) const {
             .deferred_opaque = !lists_.deferred_opaque.empty(),
             .transparent = !lists_.transparent.empty(),
             .point_lights = int(light_scratch_.size()),
+            .deform = int(resources_.deformer().pending()),
             .environment = environment_.on(),
             .shading_model = resources_.shading_model_define(),
             .width = target_.width(),
@@ -104,6 +105,7 @@ FrameFacts Renderer::frame_facts(const RenderSettings& settings) const {
 FrameContext Renderer::frame_context(const Camera& camera, const RenderSettings& settings, FrameStats& stats) {
     return {.shaders = shaders_,
             .resources = resources_,
+            .deformer = resources_.deformer(),
             .lists = lists_,
             .settings = settings,
             .target = target_,
@@ -174,6 +176,8 @@ void Renderer::bind_resource(FrameResource resource, bool bind) {
             break;  // bound for the whole frame (prepare_frame)
         case FrameResource::Output:
             break;  // read back after the frame, never sampled
+        case FrameResource::Vertices:
+            break;  // vertex buffers, bound by the draws
     }
 }
 
@@ -211,7 +215,9 @@ std::uint64_t Renderer::count_fragments(const Scene& scene, const Camera& camera
     RenderSettings settings;
     settings.mode = ModeOverride::AllForward;
     prepare_frame(scene, camera, settings);
-    FramePlan plan{.facts = frame_facts(settings), .steps = {passes_.depth_complexity.plan(frame_facts(settings))}};
+    FramePlan plan{.facts = frame_facts(settings), .steps = {}};
+    if (plan.facts.deform > 0) plan.steps.push_back(passes_.deform.plan(plan.facts));
+    plan.steps.push_back(passes_.depth_complexity.plan(plan.facts));
     FrameStats stats;
     FrameContext frame = frame_context(camera, settings, stats);
     execute(plan, frame, false);

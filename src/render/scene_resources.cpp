@@ -82,8 +82,14 @@ MaterialGpu pack_material(const SceneMaterial& m, const MaterialToggles& toggles
 void SceneResources::sync(const Scene& scene, const MaterialToggles& toggles, float anisotropy) {
     ++frame_;
     textures_.set_anisotropy(anisotropy);
-    for (const SceneObject& object : scene.objects)
-        if (object.mesh.data) sync_geometry(object.mesh.data);
+    object_geometries_.assign(scene.objects.size(), nullptr);
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const SceneObject& object = scene.objects[i];
+        if (!object.mesh.data) continue;
+        object_geometries_[i] =
+            object.deformed() ? deformer_.sync(i, object.mesh.data, object.pose) : sync_geometry(object.mesh.data);
+    }
+    deformer_.end_sync();
     std::erase_if(geometries_, [this](const auto& item) { return item.second.used != frame_; });
     sync_materials(scene, toggles);
 }
@@ -93,7 +99,7 @@ const char* SceneResources::shading_model_define() const {
     return any_metallic_roughness_ ? "ONLY_METALLIC_ROUGHNESS" : "ONLY_BLINN_PHONG";
 }
 
-void SceneResources::sync_geometry(const std::shared_ptr<const MeshData>& mesh) {
+const Geometry* SceneResources::sync_geometry(const std::shared_ptr<const MeshData>& mesh) {
     GeometryEntry& entry = geometries_[mesh.get()];
     const bool same_mesh = !entry.mesh.owner_before(mesh) && !mesh.owner_before(entry.mesh);
     if (!entry.geometry || !same_mesh || entry.mesh.expired()) {
@@ -101,6 +107,7 @@ void SceneResources::sync_geometry(const std::shared_ptr<const MeshData>& mesh) 
         entry.mesh = mesh;
     }
     entry.used = frame_;
+    return entry.geometry.get();
 }
 
 void SceneResources::sync_materials(const Scene& scene, const MaterialToggles& toggles) {
@@ -149,11 +156,6 @@ void SceneResources::sync_materials(const Scene& scene, const MaterialToggles& t
     }
     material_buffer_.update(0, packed_.size() * sizeof(MaterialGpu), packed_.data());
     uploaded_ = packed_;
-}
-
-const Geometry* SceneResources::geometry(const MeshData& mesh) const {
-    auto it = geometries_.find(&mesh);
-    return it == geometries_.end() ? nullptr : it->second.geometry.get();
 }
 
 void SceneResources::bind_material(const gl::Program& program, MaterialHandle handle) const {

@@ -14,6 +14,7 @@
 #include "render/geometry.hpp"
 #include "render/gpu_layouts.hpp"
 #include "render/gpu_textures.hpp"
+#include "render/mesh_deformer.hpp"
 #include "render/render_settings.hpp"
 #include "scene/scene.hpp"
 
@@ -26,8 +27,14 @@ class SceneResources {
 public:
     void sync(const Scene& scene, const MaterialToggles& toggles, float anisotropy = kDefaultAnisotropy);
 
-    // The geometry uploaded for `mesh` by the last sync (null if it was not in the scene).
-    const Geometry* geometry(const MeshData& mesh) const;
+    // The geometry object `object` (an index into Scene::objects) draws with, as of the last sync: its mesh's, or
+    // its own deformed copy when the mesh has a skin or morph targets (null: no mesh).
+    const Geometry* geometry(std::size_t object) const {
+        return object < object_geometries_.size() ? object_geometries_[object] : nullptr;
+    }
+    // Skinned and morphed objects (the deform step runs them).
+    MeshDeformer& deformer() { return deformer_; }
+    const MeshDeformer& deformer() const { return deformer_; }
     // Makes material `handle` current for `program`: its page of the material buffer (when it differs from the
     // page bound last), its index in the page, and its maps on their units (empty where it has no such map).
     void bind_material(const gl::Program& program, MaterialHandle handle) const;
@@ -47,10 +54,12 @@ private:
         std::unique_ptr<Geometry> geometry;
         std::uint64_t used = 0;
     };
-    void sync_geometry(const std::shared_ptr<const MeshData>& mesh);
+    const Geometry* sync_geometry(const std::shared_ptr<const MeshData>& mesh);
     void sync_materials(const Scene& scene, const MaterialToggles& toggles);
 
     std::map<const MeshData*, GeometryEntry> geometries_;
+    std::vector<const Geometry*> object_geometries_;
+    MeshDeformer deformer_;
     GpuTextures textures_;
     std::uint64_t frame_ = 0;
     std::vector<MaterialGpu> packed_;    // this frame's materials

@@ -9,6 +9,23 @@ glm::mat4 Transform::matrix() const {
     return glm::translate(glm::mat4(1.0f), translation) * glm::mat4_cast(rotation) * glm::scale(glm::mat4(1.0f), scale);
 }
 
+// Not glm::decompose: it refuses matrices whose determinant is under float epsilon, i.e. any scale below about
+// 0.005 (a millimetre-to-metre node, or gltfpack's dequantisation scale of 0.0009), and the node then landed
+// untransformed.
+Transform Transform::from_matrix(const glm::mat4& m) {
+    Transform t;
+    t.translation = glm::vec3(m[3]);
+    glm::mat3 axes(m);
+    for (int i = 0; i < 3; ++i) t.scale[i] = glm::length(axes[i]);
+    if (glm::determinant(axes) < 0.0f) t.scale.x = -t.scale.x;
+    for (int i = 0; i < 3; ++i) {
+        if (t.scale[i] == 0.0f || !std::isfinite(t.scale[i])) return Transform{};  // degenerate: nothing to draw well
+        axes[i] /= t.scale[i];
+    }
+    t.rotation = glm::normalize(glm::quat_cast(axes));
+    return t;
+}
+
 glm::vec3 Camera::view_up() const {
     const glm::vec3 forward = target - eye;
     const float forward_length = glm::length(forward), up_length = glm::length(up);

@@ -22,6 +22,9 @@ struct Transform {
     glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
     glm::vec3 scale{1.0f};
     glm::mat4 matrix() const;
+    // A matrix as translation, rotation and scale (a shear is lost): the columns' lengths are the scale (one made
+    // negative for a mirror), the normalised columns the rotation. A degenerate matrix gives the identity.
+    static Transform from_matrix(const glm::mat4& m);
 };
 
 struct Mesh {

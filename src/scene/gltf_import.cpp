@@ -13,24 +13,6 @@ namespace lucerna {
 
 namespace {
 
-// A node's world matrix as our TRS transform (glTF nodes are TRS or matrices; matrices with shear lose it): the
-// columns' lengths are the scale (one made negative for a mirror), the normalised columns the rotation. Not
-// glm::decompose: it refuses matrices whose determinant is under float epsilon, i.e. any scale below about 0.005 (a
-// millimetre-to-metre node, or gltfpack's dequantisation scale of 0.0009), and the node then landed untransformed.
-Transform to_transform(const glm::mat4& m) {
-    Transform t;
-    t.translation = glm::vec3(m[3]);
-    glm::mat3 axes(m);
-    for (int i = 0; i < 3; ++i) t.scale[i] = glm::length(axes[i]);
-    if (glm::determinant(axes) < 0.0f) t.scale.x = -t.scale.x;
-    for (int i = 0; i < 3; ++i) {
-        if (t.scale[i] == 0.0f || !std::isfinite(t.scale[i])) return Transform{};  // degenerate: nothing to draw well
-        axes[i] /= t.scale[i];
-    }
-    t.rotation = glm::normalize(glm::quat_cast(axes));
-    return t;
-}
-
 Camera to_camera(const GltfCamera& c, const glm::mat4& world, const Bounds& bounds) {
     Camera camera;
     camera.eye = glm::vec3(world * glm::vec4(0, 0, 0, 1));
@@ -119,13 +101,19 @@ std::size_t import_gltf(const std::filesystem::path& path, AssetCache& assets, S
 
     const std::string stem = path.stem().string();
     std::size_t added = 0;
+    // Files that move keep their hierarchy, so Scene::animate can pose them.
+    bool moves = !model.animations.empty() || !model.skins.empty();
+    for (const auto& data : asset->meshes) moves |= data->deformation.any();
+    AnimationRig rig;
+    rig.model = std::shared_ptr<const GltfModel>(asset, &asset->model);
+    rig.placement = options.placement;
     for (const GltfInstance& instance : flat.meshes) {
         const GltfMesh& mesh = model.meshes[std::size_t(instance.index)];
         const auto& data = asset->meshes[std::size_t(instance.index)];
         SceneObject object;
         const std::string& node = model.nodes[std::size_t(instance.node)].name;
         object.name = !node.empty() ? node : !mesh.name.empty() ? mesh.name : stem;
-        object.transform = to_transform(options.placement * instance.world);
+        object.transform = Transform::from_matrix(options.placement * instance.world);
         object.mesh.data = data;
         object.mesh.render_mode = options.render_mode;
         for (const MaterialSet& set : data->sets) {
@@ -134,8 +122,26 @@ std::size_t import_gltf(const std::filesystem::path& path, AssetCache& assets, S
             const bool unlit = set.material < data->materials.size() && data->materials[set.material].unlit;
             object.mesh.materials.push_back(handle(gltf_material, unlit));
         }
+        const GltfNode& gltf_node = model.nodes[std::size_t(instance.node)];
+        if (gltf_node.skin >= 0 && data->deformation.skinned() &&
+            data->deformation.joint_count > model.skins[std::size_t(gltf_node.skin)].joints.size())
+            scene.diagnostics.warn(model.source, 0,
+                                   "/nodes/" + std::to_string(instance.node) + ": mesh '" + mesh.name +
+                                       "' names joint " + std::to_string(data->deformation.joint_count - 1) +
+                                       " of a skin with " +
+                                       std::to_string(model.skins[std::size_t(gltf_node.skin)].joints.size()) +
+                                       "; those vertices stay at their bind pose");
+        if (data->deformation.skinned() && gltf_node.skin < 0)
+            scene.diagnostics.warn(model.source, 0,
+                                   "/nodes/" + std::to_string(instance.node) + ": mesh '" + mesh.name +
+                                       "' has JOINTS_0 but the node has no skin; drawn unskinned");
+        if (moves) rig.instances.push_back({scene.objects.size(), instance.node});
         scene.objects.push_back(std::move(object));
         ++added;
+    }
+    if (!rig.instances.empty()) {
+        pose_rig(rig, 0.0f, 0, scene.objects);  // the first clip's first frame (the rest pose when there is none)
+        scene.rigs.push_back(std::move(rig));
     }
     if (options.camera && !flat.cameras.empty()) {
         const GltfInstance& c = flat.cameras.front();

@@ -15,7 +15,7 @@ Bounds Scene::bounds() const {
     bool any = false;
     for (const auto& object : objects) {
         if (!object.mesh.data) continue;
-        const Bounds& b = object.mesh.data->bounds;
+        const Bounds b = object.local_bounds();
         const glm::mat4 m = object.transform.matrix();
         for (int i = 0; i < 8; ++i) {
             glm::vec3 corner((i & 1) ? b.max.x : b.min.x, (i & 2) ? b.max.y : b.min.y, (i & 4) ? b.max.z : b.min.z);
@@ -37,6 +37,10 @@ MaterialHandle Scene::add_material(SceneMaterial material) {
 void Scene::append(Scene other) {
     const auto base = MaterialHandle(materials.size());
     for (SceneMaterial& m : other.materials) materials.push_back(std::move(m));
+    for (AnimationRig& rig : other.rigs) {
+        for (AnimationRig::Instance& instance : rig.instances) instance.object += objects.size();
+        rigs.push_back(std::move(rig));
+    }
     for (SceneObject& object : other.objects) {
         for (MaterialHandle& handle : object.mesh.materials) handle += base;
         objects.push_back(std::move(object));

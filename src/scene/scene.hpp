@@ -5,6 +5,7 @@
 
 #include "assets/hdr_image.hpp"
 #include "core/diagnostics.hpp"
+#include "scene/animation.hpp"
 #include "scene/components.hpp"
 #include "scene/scene_material.hpp"
 
@@ -14,6 +15,13 @@ struct SceneObject {
     std::string name;
     Transform transform;
     Mesh mesh;
+    // Joint matrices (into the space `transform` maps to world) and morph weights, when the mesh has a
+    // deformation (MeshData::deformation); written by Scene::animate.
+    DeformationPose pose;
+
+    bool deformed() const { return mesh.data && mesh.data->deformation.any(); }
+    // The mesh's box in object space, in its current pose.
+    Bounds local_bounds() const;
 };
 
 // Image-based lighting (docs/environment.md): an equirectangular map of radiance around the scene, turned about +Y.
@@ -43,11 +51,18 @@ struct Scene {
     float background_blur = 0.0f;
     // Light culling for the scene's own per-mesh modes (`--mode scene`): "" (none), "tiled" or "clustered".
     std::string light_culling;
+    std::vector<AnimationRig> rigs;  // imported files with skins, morph targets or animations
     Diagnostics diagnostics;
 
     // World-space bounds of all objects (transformed corners of each geometry's box).
     Bounds bounds() const;
     std::size_t point_light_count() const;
+    // The clips that `animate` can play: clip i is animation i of every rig that has one (names and durations
+    // from the first such rig).
+    std::vector<AnimationClip> clips() const;
+    // Poses every rig at `seconds` into `clip` (each sampler clamped to its keys; -1: no clip, the rest pose),
+    // updating the transforms and deformation poses of the objects the rigs made.
+    void animate(float seconds, int clip);
     // Appends a material and returns its handle.
     MaterialHandle add_material(SceneMaterial material);
     // Moves `other`'s objects (their materials re-numbered into this scene's) and lights into this scene.

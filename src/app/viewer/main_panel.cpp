@@ -188,6 +188,8 @@ UiRequests draw_main_panel(UiContext& ui) {
     if (ImGui::CollapsingHeader("Camera")) camera_section(ui);
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) rendering_section(ui, requests);
     if (ImGui::CollapsingHeader("Environment")) environment_section(ui);
+    if (!ui.scene.rigs.empty() && ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen))
+        animation_section(ui);
     if (ImGui::CollapsingHeader("Lights")) lights_section(ui);
     // Open by default only when something went wrong, so a broken shader is impossible to miss.
     if (!ui.shaders.error().empty()) ImGui::SetNextItemOpen(true);

@@ -6,6 +6,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 
@@ -29,6 +30,7 @@ ViewerApp::ViewerApp(const ViewerOptions& options, const ViewerState& state)
       shader_watcher_(shader_dir()) {
     window_.set_vsync(state_.vsync);
     vsync_applied_ = state_.vsync;
+    if (options.frames > 0 && !state_.animation.play_set) state_.animation.playing = false;
     glfwGetCursorPos(window_.handle(), &last_cursor_.x, &last_cursor_.y);
 
     // The first scene is loaded exactly as `lucerna render` loads it; the seeded extra lights go through the light
@@ -39,6 +41,8 @@ ViewerApp::ViewerApp(const ViewerOptions& options, const ViewerState& state)
     first.lights = 0;
     try {
         install_scene(load_scene_or_demo(first, assets_), first.scene, first.camera);
+        state_.animation.clip = choose_clip(scene_, options.scene.animation);  // as `render` posed it
+        state_.animation.time = options.scene.time;
     } catch (const Error& e) {
         if (options.frames > 0) throw;  // a scripted run must not quietly show something else
         status_.error = e.what();
@@ -61,6 +65,9 @@ void ViewerApp::install_scene(Scene scene, const std::string& source, const std:
         for (auto& material : scene.materials) material.desc.normal_factor = *state_.normal_factor;
     thumbnails_.clear();
     lights_.capture(scene);
+    state_.animation.clip = scene.clips().empty() ? -1 : 0;
+    state_.animation.time = 0.0f;
+    posed_clip_ = -2;
     scene_ = std::move(scene);
     scene_source_ = source;
     camera_.set_home(home, scene_.bounds());
@@ -103,7 +110,30 @@ void ViewerApp::handle_keys(const WindowEvents& events) {
             camera_.frame_scene();
         else if (key == GLFW_KEY_R)
             camera_.reset();
+        else if (key == GLFW_KEY_SPACE)
+            state_.animation.playing = !state_.animation.playing;
     }
+}
+
+void ViewerApp::animate(float seconds) {
+    if (scene_.rigs.empty()) return;
+    AnimationSettings& a = state_.animation;
+    const std::vector<AnimationClip> clips = scene_.clips();
+    const float duration = a.clip >= 0 && a.clip < int(clips.size()) ? clips[std::size_t(a.clip)].duration : 0.0f;
+    if (a.playing && duration > 0.0f && posed_clip_ == a.clip) {  // the first frame of a clip shows its start
+        a.time += seconds * a.speed;
+        if (a.loop) {
+            a.time = std::fmod(a.time, duration);
+            if (a.time < 0.0f) a.time += duration;
+        } else if (a.time >= duration || a.time <= 0.0f) {
+            a.time = std::clamp(a.time, 0.0f, duration);
+            a.playing = false;
+        }
+    }
+    if (a.clip == posed_clip_ && a.time == posed_time_) return;  // paused: nothing to re-pose (or re-skin)
+    scene_.animate(a.time, a.clip);
+    posed_clip_ = a.clip;
+    posed_time_ = a.time;
 }
 
 void ViewerApp::handle_camera(const WindowEvents& events, float seconds) {
@@ -197,6 +227,8 @@ void ViewerApp::frame(bool last) {
                          shader_watcher_.error().c_str());
     }
     if (interactive) handle_camera(events, float(frame_ms * 1e-3));
+    // Scripted runs step a fixed 1/30 s per frame, so their pictures depend on the options alone.
+    animate(interactive ? float(frame_ms * 1e-3) : 1.0f / 30.0f);
     lights_.apply(scene_, state_.lights, run_clock_.ms() * 1e-3);
 
     const auto [width, height] = window_.framebuffer_size();

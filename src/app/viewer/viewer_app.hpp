@@ -42,6 +42,7 @@ private:
     void present(int width, int height);
     void handle_keys(const WindowEvents& events);
     void handle_camera(const WindowEvents& events, float seconds);
+    void animate(float seconds);  // advances the clip's time (when playing) and poses the scene where it changed
     void open_scene(const std::string& path);  // "" = the built-in demo; on failure the current scene stays
     void install_scene(Scene scene, const std::string& source, const std::string& camera_option);
     void take_screenshots(bool last, bool requested, bool with_ui);
@@ -68,6 +69,8 @@ private:
     glm::dvec2 last_cursor_{0.0};
     glm::ivec2 laid_out_for_{0};  // window size the panels were last placed for
     bool vsync_applied_ = false;
+    int posed_clip_ = -2;  // what scene_ was last posed at (animate)
+    float posed_time_ = -1.0f;
     bool screenshot_requested_ = false;  // F12 (with shift: the window, UI included)
     bool screenshot_with_ui_ = false;
     int screenshots_taken_ = 0;

@@ -57,6 +57,11 @@ void apply_setting(ViewerState& state, const std::string& key_value) {
         state.show_ui = parse_on_off(key, value);
     else if (key == "animate")
         state.lights.animate = parse_on_off(key, value);
+    else if (key == "play") {
+        state.animation.playing = parse_on_off(key, value);
+        state.animation.play_set = true;
+    } else if (key == "animation_speed")
+        state.animation.speed = parse_float(key, value, -10.0f, 10.0f);
     else if (key == "markers")
         state.lights.show_markers = parse_on_off(key, value);
     else if (key == "light_radius")
@@ -73,7 +78,8 @@ void apply_setting(ViewerState& state, const std::string& key_value) {
     } else
         throw Error("--set '" + key_value +
                     "': unknown key (normal_maps, specular_maps, diffuse_maps, mode, view, tangents, normal_factor, "
-                    "vsync, timing, ui, animate, markers, light_radius, light_intensity, tonemap, exposure)");
+                    "vsync, timing, ui, animate, play, animation_speed, markers, light_radius, light_intensity, "
+                    "tonemap, exposure)");
 }
 
 }  // namespace lucerna::viewer

@@ -19,12 +19,23 @@ struct LightSettings {
     bool show_markers = false;  // a dot per point light and a circle for its reach (drawn with the UI)
 };
 
+// Animated glTF files (docs/animation.md): which clip plays, where it is, and whether it moves.
+struct AnimationSettings {
+    int clip = -1;          // Scene::clips() index; -1: the rest pose
+    float time = 0.0f;      // seconds into the clip
+    bool playing = true;    // interactive runs play; scripted runs only with --set play=on (1/30 s per frame)
+    float speed = 1.0f;     // x real time
+    bool loop = true;       // wrap at the clip's end (else stop there)
+    bool play_set = false;  // --set play=on|off was given
+};
+
 struct ViewerState {
     RenderSettings settings;
     bool vsync = true;
     bool sync_timing = false;  // glFinish around every pass, so the CPU time per pass includes its execution
     bool show_ui = true;
     LightSettings lights;
+    AnimationSettings animation;
     std::optional<float> normal_factor;  // --set normal_factor=F: applied to every material of each loaded scene
     DisplayOptions display;              // --exposure / --tonemap; each loaded scene's own defaults where not given
 };
@@ -32,7 +43,8 @@ struct ViewerState {
 // Applies one "key=value" (the --set option). Throws lucerna::Error naming the key or value when it is not one of:
 // normal_maps, specular_maps, diffuse_maps, animate, markers = on|off; mode = forward|deferred|scene;
 // view = final|albedo|normal|specular|depth|position|lightcount; tangents = derivative|vertex|material;
-// normal_factor = F; vsync, ui = on|off; light_radius, light_intensity = F (scales); timing = sync|async.
+// normal_factor = F; vsync, ui = on|off; light_radius, light_intensity = F (scales); timing = sync|async;
+// play = on|off (animated files), animation_speed = F.
 void apply_setting(ViewerState& state, const std::string& key_value);
 
 }  // namespace lucerna::viewer
