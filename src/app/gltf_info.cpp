@@ -175,7 +175,9 @@ json to_json(const GltfModel& m, const GltfFlattened& flat, const Diagnostics& e
                    {"has_normals", d.has_normals},
                    {"has_uvs", d.has_uvs},
                    {"has_tangents", d.has_tangents},
-                   {"bounds", {{"min", vec(d.bounds.min)}, {"max", vec(d.bounds.max)}}}};
+                   {"bounds", {{"min", vec(d.bounds.min)}, {"max", vec(d.bounds.max)}}},
+                   {"skin_influences", d.deformation.influences},
+                   {"morph_targets", d.deformation.target_count}};
         mj["primitives"] = json::array();
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
             const GltfPrimitiveInfo& info = mesh.primitives[p];
@@ -236,6 +238,14 @@ json to_json(const GltfModel& m, const GltfFlattened& flat, const Diagnostics& e
                                {"intensity", l.intensity},
                                {"range", l.range},
                                {"radius", l.radius}});
+    j["skins"] = json::array();
+    for (const GltfSkin& s : m.skins) j["skins"].push_back({{"name", s.name}, {"joints", s.joints.size()}});
+    j["animations"] = json::array();
+    for (const GltfAnimation& a : m.animations)
+        j["animations"].push_back({{"name", a.name},
+                                   {"duration", a.duration},
+                                   {"channels", a.channels.size()},
+                                   {"samplers", a.samplers.size()}});
     j["warnings"] = json::array();
     for (const Diagnostics* ds : {&m.diagnostics, &extra})
         for (const auto& d : ds->items())
@@ -336,6 +346,16 @@ void print_table(const json& j, std::ostream& out) {
             out << "  light " << l["name"].get<std::string>() << "  " << l["type"].get<std::string>() << "  colour "
                 << vtext(l["color"]) << "  intensity " << num(l["intensity"]) << "  radius " << num(l["radius"])
                 << "\n";
+    }
+    if (!j["skins"].empty() || !j["animations"].empty()) {
+        out << "\nSkins (" << j["skins"].size() << "), animations (" << j["animations"].size()
+            << "; render --animation N|NAME --time T)\n";
+        for (const auto& s : j["skins"])
+            out << "  skin " << s["name"].get<std::string>() << "  " << s["joints"] << " joints\n";
+        std::size_t index = 0;
+        for (const auto& a : j["animations"])
+            out << "  [" << index++ << "] " << a["name"].get<std::string>() << "  " << num(a["duration"]) << " s  "
+                << a["channels"] << " channels\n";
     }
     out << "\nWarnings (" << j["warnings"].size() << ")\n";
     for (const auto& w : j["warnings"]) out << "  " << w["text"].get<std::string>() << "\n";

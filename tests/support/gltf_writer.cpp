@@ -5,6 +5,7 @@
 #include <meshoptimizer.h>
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -316,6 +317,91 @@ std::string draco_quad(bool corrupt, bool glb) {
     doc["extensionsUsed"].push_back("KHR_draco_mesh_compression");
     doc["extensionsRequired"] = {"KHR_draco_mesh_compression"};
     return glb ? w.glb() : w.gltf_embedded();
+}
+
+GltfWriter skinned_cylinder() {
+    GltfWriter w;
+    std::vector<float> positions, normals, weights;
+    std::vector<std::uint8_t> joints;
+    for (int r = 0; r < kCylinderRings; ++r) {
+        const float y = 2.0f * float(r) / float(kCylinderRings - 1);
+        const float tip = std::clamp(y - 0.5f, 0.0f, 1.0f);
+        for (int k = 0; k < kCylinderSegments; ++k) {
+            const float a = 6.2831853f * float(k) / float(kCylinderSegments);
+            positions.insert(positions.end(), {0.25f * std::cos(a), y, -0.25f * std::sin(a)});
+            normals.insert(normals.end(), {std::cos(a), 0.0f, -std::sin(a)});
+            joints.insert(joints.end(), {0, 1, 0, 0});
+            weights.insert(weights.end(), {1.0f - tip, tip, 0.0f, 0.0f});
+        }
+    }
+    std::vector<std::uint32_t> indices;
+    for (int r = 0; r + 1 < kCylinderRings; ++r)
+        for (int k = 0; k < kCylinderSegments; ++k) {
+            const auto a = std::uint32_t(r * kCylinderSegments + k);
+            const auto b = std::uint32_t(r * kCylinderSegments + (k + 1) % kCylinderSegments);
+            const auto c = a + kCylinderSegments, d = b + kCylinderSegments;
+            indices.insert(indices.end(), {a, b, d, a, d, c});
+        }
+    const int pos = w.add_floats(positions, "VEC3", true);
+    const int nrm = w.add_floats(normals, "VEC3");
+    const int jnt = w.add_accessor(w.add_view(joints.data(), joints.size()), 5121, joints.size() / 4, "VEC4");
+    const int wgt = w.add_floats(weights, "VEC4");
+    const int idx = w.add_indices(indices);
+    w.add("materials",
+          {{"name", "cylinder"},
+           {"pbrMetallicRoughness", {{"baseColorFactor", {0.8, 0.5, 0.3, 1.0}}, {"metallicFactor", 0.0}}}});
+    w.add("meshes", {{"name", "cylinder"},
+                     {"primitives",
+                      {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}, {"JOINTS_0", jnt}, {"WEIGHTS_0", wgt}}},
+                        {"indices", idx},
+                        {"material", 0}}}}});
+    const int ibm = w.add_floats({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0,  0, 1,  //
+                                  1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, -1, 0, 1},
+                                 "MAT4");
+    w.add("nodes", {{"name", "cylinder"}, {"mesh", 0}, {"skin", 0}, {"translation", {5, 0, 0}}});
+    w.add("nodes", {{"name", "root"}, {"children", {2}}});
+    w.add("nodes", {{"name", "tip"}, {"translation", {0, 1, 0}}});
+    w.add("skins", {{"joints", {1, 2}}, {"inverseBindMatrices", ibm}});
+    w.add("scenes", {{"nodes", {0, 1}}});
+    const float s = std::sqrt(0.5f);
+    const int bend_in = w.add_floats({0.0f, 1.0f}, "SCALAR");
+    const int bend_out = w.add_floats({0, 0, 0, 1, 0, 0, s, s}, "VEC4");
+    w.add("animations", {{"name", "bend"},
+                         {"samplers", {{{"input", bend_in}, {"output", bend_out}, {"interpolation", "LINEAR"}}}},
+                         {"channels", {{{"sampler", 0}, {"target", {{"node", 2}, {"path", "rotation"}}}}}}});
+    const int lift_in = w.add_floats({0.0f, 2.0f}, "SCALAR");
+    // CUBICSPLINE: in-tangent, value, out-tangent per key.
+    const int lift_out = w.add_floats({0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0}, "VEC3");
+    w.add("animations", {{"name", "lift"},
+                         {"samplers", {{{"input", lift_in}, {"output", lift_out}, {"interpolation", "CUBICSPLINE"}}}},
+                         {"channels", {{{"sampler", 0}, {"target", {{"node", 1}, {"path", "translation"}}}}}}});
+    return w;
+}
+
+GltfWriter morph_quad() {
+    GltfWriter w;
+    const int pos = w.add_floats({0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0}, "VEC3", true);
+    const int nrm = w.add_floats({0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
+    const int lift = w.add_floats({0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 1, 0}, "VEC3", true);
+    const int push = w.add_floats({0, 0, 0, 0.5f, 0, 0, 0.5f, 0, 0, 0, 0, 0}, "VEC3", true);
+    const int zero = w.add_floats(std::vector<float>(12, 0.0f), "VEC3");
+    const int idx = w.add_indices({0, 1, 2, 0, 2, 3});
+    w.add("materials", {{"name", "quad"}, {"pbrMetallicRoughness", {{"metallicFactor", 0.0}}}, {"doubleSided", true}});
+    w.add("meshes", {{"name", "quad"},
+                     {"primitives",
+                      {{{"attributes", {{"POSITION", pos}, {"NORMAL", nrm}}},
+                        {"indices", idx},
+                        {"material", 0},
+                        {"targets", {{{"POSITION", lift}}, {{"POSITION", push}, {"NORMAL", zero}}}}}}},
+                     {"weights", {0.5, 0.0}}});
+    w.add("nodes", {{"name", "quad"}, {"mesh", 0}});
+    w.add("scenes", {{"nodes", {0}}});
+    const int in = w.add_floats({0.0f, 1.0f}, "SCALAR");
+    const int out = w.add_floats({0, 0, 1, 1}, "SCALAR");
+    w.add("animations", {{"name", "grow"},
+                         {"samplers", {{{"input", in}, {"output", out}, {"interpolation", "STEP"}}}},
+                         {"channels", {{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}}}});
+    return w;
 }
 
 }  // namespace lucerna::test

@@ -68,4 +68,16 @@ GltfWriter meshopt_quad(int stride_override = 0, bool corrupt = false);
 // `corrupt` cuts the data in half), as a .glb or an embedded .gltf.
 std::string draco_quad(bool corrupt, bool glb);
 
+// A cylinder along +Y (y from 0 to 2, radius 0.25, kCylinderRings rings of kCylinderSegments vertices, normals
+// outward, no caps) skinned to two joints: "root" at the origin and its child "tip" at y = 1. Vertices below y = 0.5
+// follow root, above 1.5 tip, blended linearly between (JOINTS_0 as UNSIGNED_BYTE). Animation 0, "bend", turns tip
+// about +Z from 0 degrees at t = 0 to 90 at t = 1 (LINEAR); animation 1, "lift", moves root up by 1 over 2 s
+// (CUBICSPLINE, zero tangents). The mesh's node is translated by (5, 0, 0), which a skinned mesh must ignore.
+inline constexpr int kCylinderRings = 9, kCylinderSegments = 12;
+GltfWriter skinned_cylinder();
+// A unit quad in z = 0 (corners (0,0), (1,0), (1,1), (0,1)) with two morph targets: 0 lifts the top edge by +1 in y,
+// 1 pushes the right edge by +0.5 in x (and has NORMAL deltas of zero). Mesh weights [0.5, 0]; animation 0, "grow",
+// steps the weights from [0, 0] at t = 0 to [1, 1] at t = 1 (STEP).
+GltfWriter morph_quad();
+
 }  // namespace lucerna::test
