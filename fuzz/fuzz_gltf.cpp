@@ -8,6 +8,7 @@
 
 #include "assets/gltf_loader.hpp"
 #include "core/error.hpp"
+#include "scene/animation.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string bytes(reinterpret_cast<const char*>(data), size);
@@ -32,7 +33,36 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) || !std::isfinite(v.position.z) ||
                     !std::isfinite(v.tangent.x) || (v.tangent.w != 1.0f && v.tangent.w != -1.0f))
                     __builtin_trap();
+            // Skin and morph data: one block per vertex, and the CPU deformation runs over it with any pose.
+            const lucerna::MeshDeformation& def = d.deformation;
+            const std::size_t n = d.vertices.size();
+            if (def.joints.size() != n * def.influences || def.weights.size() != n * def.influences ||
+                def.position_deltas.size() != n * def.target_count ||
+                (!def.normal_deltas.empty() && def.normal_deltas.size() != n * def.target_count) ||
+                def.default_weights.size() != def.target_count)
+                __builtin_trap();
+            if (def.any()) {
+                lucerna::DeformationPose pose;
+                pose.joint_matrices.assign(def.joint_count / 2, glm::mat4(2.0f));  // some joints missing: identity
+                pose.weights = def.default_weights;
+                (void)lucerna::deform_vertices(d.vertices, def, pose);
+                (void)lucerna::deformed_bounds(d.bounds, def, pose);
+            }
         }
+        // Every usable channel samples to the element size its path needs.
+        std::vector<float> value;
+        for (const lucerna::GltfAnimation& a : model.animations)
+            for (const lucerna::GltfAnimationChannel& c : a.channels) {
+                const auto& s = a.samplers.at(std::size_t(c.sampler));
+                for (float t : {-1.0f, 0.0f, 0.5f * a.duration, a.duration, a.duration + 1.0f}) {
+                    lucerna::sample_animation(s, t, c.path == lucerna::GltfAnimationChannel::Path::Rotation, value);
+                    const std::size_t want = c.path == lucerna::GltfAnimationChannel::Path::Rotation  ? 4
+                                             : c.path == lucerna::GltfAnimationChannel::Path::Weights ? value.size()
+                                                                                                      : 3;
+                    if (value.size() != want || c.node < 0 || std::size_t(c.node) >= model.nodes.size())
+                        __builtin_trap();
+                }
+            }
         for (const lucerna::Material& m : model.materials)
             for (const auto* map :
                  {&m.diffuse_map, &m.normal_map, &m.metallic_roughness_map, &m.occlusion_map, &m.emissive_map})

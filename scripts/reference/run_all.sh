@@ -60,10 +60,10 @@ run_case() {
         local rot=0
         [[ "$mode" == env-rot90 ]] && rot=90
         "$lucerna" render "$model" -o "$l" "${common[@]}" --environment "$env" --environment-rotation "$rot" -q "$@"
-        "$here/three_gltf.sh" "$model" "$t" "${common[@]}" --environment "$env" --environment-rotation "$rot" \
+        "$here/three_gltf.sh" "$model" "$t" "${common[@]}" --environment "$env" --environment-rotation "$rot" "$@" \
             2> "$out/${name}_three.log"
         "$here/three_gltf.sh" "$model" "$tg" "${common[@]}" --environment "$env" --environment-rotation "$rot" \
-            "${diag[@]}" 2>> "$out/${name}_three.log"
+            "${diag[@]}" "$@" 2>> "$out/${name}_three.log"
         ;;
     lights)
         local scene="$out/${name}_scene.json"
@@ -78,9 +78,9 @@ run_case() {
 }
 EOF
         "$lucerna" render "$scene" -o "$l" "${common[@]}" --environment none -q "$@"
-        "$here/three_gltf.sh" "$model" "$t" "${common[@]}" --environment none \
+        "$here/three_gltf.sh" "$model" "$t" "${common[@]}" --environment none "$@" \
             --light "$key_dir:$key_col:$key_lux" --light "$fill_dir:$fill_col:$fill_lux" 2> "$out/${name}_three.log"
-        "$here/three_gltf.sh" "$model" "$tg" "${common[@]}" --environment none "${diag[@]}" \
+        "$here/three_gltf.sh" "$model" "$tg" "${common[@]}" --environment none "${diag[@]}" "$@" \
             --light "$key_dir:$key_col:$key_lux" --light "$fill_dir:$fill_col:$fill_lux" 2>> "$out/${name}_three.log"
         ;;
     esac
@@ -105,6 +105,19 @@ for m in NormalTangentTest NormalTangentMirrorTest; do
     run_case "${m}_env" "$gltf/$m.glb" 256x256 0.5,0.25,3.9:0,-0.08,0 env
     run_case "${m}_lights" "$gltf/$m.glb" 256x256 0.5,0.25,3.9:0,-0.08,0 lights
 done
+# skins, morph targets and animation (EXTRA goes to both renderers): assimp's test models (Debian assimp-testmodels)
+am="${ASSIMP_MODELS:-/usr/share/assimp/models/glTF2}"
+if [[ -d "$am" ]]; then
+    for t in 0.5 1.0 1.5; do
+        run_case "simple_skin_t$t" "$am/simple_skin/simple_skin.gltf" 256x256 0.5,1,4.5:0.5,1,0 lights --animation 0 --time "$t"
+    done
+    for t in 0.6 1.4 2.8; do
+        run_case "AnimatedMorphCube_t$t" "$am/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf" \
+            256x256 2.5,1.5,3.5:0,0,0 env --animation 0 --time "$t"
+    done
+else
+    echo "skipped: $am (apt-get install assimp-testmodels) for the animation cases" >&2
+fi
 run_case nanosuit_env "$assets/nanosuit.gltf" 256x256 6,9.5,19:0,7.7,0 env
 run_case nanosuit_lights "$assets/nanosuit.gltf" 256x256 6,9.5,19:0,7.7,0 lights
 

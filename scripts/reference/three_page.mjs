@@ -48,6 +48,12 @@ async function main() {
     const scene = new THREE.Scene();
     const gltf = await new GLTFLoader().loadAsync('/model');
     scene.add(gltf.scene);
+    if (o.animation !== undefined && gltf.animations[o.animation]) {  // the clip at --time (within its duration)
+        const mixer = new THREE.AnimationMixer(gltf.scene);
+        mixer.clipAction(gltf.animations[o.animation]).play();
+        mixer.setTime(o.time ?? 0);
+        log('animation', gltf.animations[o.animation].name, 'at', o.time ?? 0);
+    }
     scene.updateMatrixWorld(true);
 
     let envTexture = null;

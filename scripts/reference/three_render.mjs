@@ -4,7 +4,7 @@
 //   node three_render.mjs MODEL.glb|.gltf OUT.png [--size WxH] [--camera ex,ey,ez:tx,ty,tz] [--fov DEG]
 //        [--near N --far F] [--environment FILE.hdr|none] [--environment-intensity F] [--environment-rotation DEG]
 //        [--background transparent|environment|R,G,B] [--tonemap none|aces|khronos-neutral] [--exposure F]
-//        [--light dx,dy,dz:r,g,b:intensity]... [--raw-roughness] [--ao-specular]
+//        [--light dx,dy,dz:r,g,b:intensity]... [--raw-roughness] [--ao-specular] [--animation N --time T]
 //
 // --raw-roughness (a diagnostic): no 0.045 minimum roughness and no geometric specular anti-aliasing in three.js.
 // --ao-specular (a diagnostic): the occlusion map scales indirect specular by the occlusion (as Lucerna does).
@@ -48,6 +48,8 @@ for (let i = 0; i < argv.length; ++i) {
     else if (a === '--background') { const v = next(); o.background = (v === 'transparent' || v === 'environment') ? v : vec3(v, '--background'); }
     else if (a === '--tonemap') { o.tonemap = next(); if (!['none', 'aces', 'khronos-neutral'].includes(o.tonemap)) fail('--tonemap none|aces|khronos-neutral'); }
     else if (a === '--exposure') o.exposure = +next();
+    else if (a === '--animation') o.animation = +next();  // a clip index (AnimationMixer), posed at --time
+    else if (a === '--time') o.time = +next();
     else if (a === '--raw-roughness') o.rawRoughness = true;
     else if (a === '--ao-specular') o.aoSpecular = true;
     else if (a === '--light') {

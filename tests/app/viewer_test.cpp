@@ -25,6 +25,7 @@
 #include <string>
 
 #include "assets/image_io.hpp"
+#include "support/gltf_writer.hpp"
 #include "support/image_compare.hpp"
 #include "support/test_support.hpp"
 
@@ -223,6 +224,22 @@ TEST(Viewer, EnvironmentMatchesRender) {
     expect_matches("environment", p);
     const Pictures plain = render_both("environment_none", kSize, "", "");
     if (!plain.render.empty()) expect_changed("environment", plain.render, p.render, 0.5);
+}
+
+// Animated files: a scripted run stays at --time unless told to play, and then steps 1/30 s per frame (the first
+// frame shows --time itself), so its third frame is `render --time T + 2/30`.
+TEST(Viewer, AnimationPlaysInFixedStepsAndPausesAtTime) {
+    REQUIRE_DISPLAY();
+    const fs::path dir = temp_dir("viewer_animation_file");
+    write_file(dir / "cylinder.gltf", skinned_cylinder().gltf_embedded());
+    const std::string scene = "'" + (dir / "cylinder.gltf").string() + "' " + kSize + " --camera 0,1.2,5:-0.3,1,0";
+    const Pictures paused = render_both("animation_paused", scene + " --time 0.3", "", "");
+    expect_matches("animation paused", paused);
+    const Pictures playing = render_both("animation_playing", scene, "--time 0.3 --set play=on",
+                                         "--time " + std::to_string(0.3 + 2.0 / 30.0));
+    expect_matches("animation playing", playing);
+    if (!paused.render.empty() && !playing.render.empty())
+        expect_changed("animation", paused.render, playing.render, 0.002);
 }
 
 TEST(Viewer, SharedSceneOptionsMatchRender) {

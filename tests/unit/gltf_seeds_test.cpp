@@ -26,7 +26,9 @@ TEST(GltfSeeds, WriterFilesLoad) {
         {"tree.glb", test::node_hierarchy().glb()},
         {"strip.gltf", strip.gltf_embedded()},
         {"meshopt.glb", test::meshopt_quad().glb()},
-        {"draco.glb", test::draco_quad(false, true)}};
+        {"draco.glb", test::draco_quad(false, true)},
+        {"skin.glb", test::skinned_cylinder().glb()},
+        {"morph.gltf", test::morph_quad().gltf_embedded()}};
     const char* dir = std::getenv("LUCERNA_GLTF_SEED_DIR");
     for (const auto& [name, bytes] : seeds) {
         EXPECT_NO_THROW(load_gltf_from_memory(bytes, name, {})) << name;
