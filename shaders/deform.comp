@@ -1,8 +1,8 @@
 // Skins and morph targets (docs/animation.md): one invocation per vertex writes the object's own vertex buffer
 // from the rest vertex, the morph targets' deltas times their weights, then the skin matrix (the weighted sum of
-// the vertex's joint matrices). Normals go through the skin matrix's cofactor (its inverse transpose up to scale;
-// signed so mirroring joints keep them outward), tangents through the matrix. src/assets/mesh_deformation.cpp is
-// the same sum on the CPU.
+// the vertex's joint matrices). Normals go through the weighted sum of the joints' normal matrices (each joint's
+// inverse transpose, made on the CPU: the Khronos Sample Viewer's rule), tangents through the skin matrix.
+// src/assets/mesh_deformation.cpp is the same sum on the CPU.
 #include "common/bindings.h"
 
 layout(local_size_x = DEFORM_GROUP_SIZE) in;
@@ -14,7 +14,7 @@ layout(std430, binding = BINDING_DEFORM_POSE) readonly buffer Pose { float pose[
 
 uniform uint u_vertex_count;
 uniform uint u_influences;       // joint slots per vertex (0: no skin)
-uniform uint u_joint_count;      // matrices at the start of Pose
+uniform uint u_joint_count;      // joints (DEFORM_JOINT_FLOATS each) at the start of Pose
 uniform uint u_targets;          // morph targets (weights follow the matrices in Pose)
 uniform uint u_delta_attributes; // DEFORM_NORMAL_DELTAS | DEFORM_TANGENT_DELTAS
 
@@ -30,10 +30,17 @@ vec3 delta(uint target, uint slot, uint slots, uint v) {
 
 mat4 joint_matrix(uint j) {
     if (j >= u_joint_count) return mat4(1.0);
-    uint i = j * 16u;
+    uint i = j * uint(DEFORM_JOINT_FLOATS);
     return mat4(pose[i], pose[i + 1u], pose[i + 2u], pose[i + 3u], pose[i + 4u], pose[i + 5u], pose[i + 6u],
                 pose[i + 7u], pose[i + 8u], pose[i + 9u], pose[i + 10u], pose[i + 11u], pose[i + 12u],
                 pose[i + 13u], pose[i + 14u], pose[i + 15u]);
+}
+
+mat3 joint_normal_matrix(uint j) {
+    if (j >= u_joint_count) return mat3(1.0);
+    uint i = j * uint(DEFORM_JOINT_FLOATS) + 16u;
+    return mat3(pose[i], pose[i + 1u], pose[i + 2u], pose[i + 3u], pose[i + 4u], pose[i + 5u], pose[i + 6u],
+                pose[i + 7u], pose[i + 8u]);
 }
 
 vec3 normalize_or(vec3 v, vec3 fallback) {
@@ -51,7 +58,7 @@ void main() {
     uint attributes = 1u + ((u_delta_attributes & DEFORM_NORMAL_DELTAS) != 0u ? 1u : 0u) +
                       ((u_delta_attributes & DEFORM_TANGENT_DELTAS) != 0u ? 1u : 0u);
     for (uint t = 0u; t < u_targets; ++t) {
-        float w = pose[u_joint_count * 16u + t];
+        float w = pose[u_joint_count * uint(DEFORM_JOINT_FLOATS) + t];
         if (w == 0.0) continue;
         uint a = 0u;
         position += w * delta(t, a++, attributes, v);
@@ -61,20 +68,20 @@ void main() {
 
     if (u_influences > 0u) {
         mat4 m = mat4(0.0);
+        mat3 n = mat3(0.0);
         float total = 0.0;
         for (uint k = 0u; k < u_influences; ++k) {
             uint i = (v * u_influences + k) * 2u;
             float w = uintBitsToFloat(influences[i + 1u]);
             if (w == 0.0) continue;
             m += w * joint_matrix(influences[i]);
+            n += w * joint_normal_matrix(influences[i]);
             total += w;
         }
         if (total > 0.0) {
             position = (m * vec4(position, 1.0)).xyz;
-            mat3 a = mat3(m);
-            mat3 cofactor = mat3(cross(a[1], a[2]), cross(a[2], a[0]), cross(a[0], a[1]));
-            normal = (determinant(a) < 0.0 ? -cofactor : cofactor) * normal;
-            tangent = a * tangent;
+            normal = n * normal;
+            tangent = mat3(m) * tangent;
         }
     }
     normal = normalize_or(normal, rest_normal);

@@ -108,9 +108,12 @@ done
 # skins, morph targets and animation (EXTRA goes to both renderers): assimp's test models (Debian assimp-testmodels)
 am="${ASSIMP_MODELS:-/usr/share/assimp/models/glTF2}"
 if [[ -d "$am" ]]; then
+    # simple_skin has no material: glTF's default, metallic 1 roughness 1, where three.js r187's multiple-scattering
+    # compensation of direct light (Lucerna: single scattering, as the spec) makes the lights case 1.7x brighter.
     for t in 0.5 1.0 1.5; do
-        run_case "simple_skin_t$t" "$am/simple_skin/simple_skin.gltf" 256x256 0.5,1,4.5:0.5,1,0 lights --animation 0 --time "$t"
+        run_case "simple_skin_env_t$t" "$am/simple_skin/simple_skin.gltf" 256x256 0.5,1,4.5:0.5,1,0 env --animation 0 --time "$t"
     done
+    run_case "simple_skin_lights_t1.0" "$am/simple_skin/simple_skin.gltf" 256x256 0.5,1,4.5:0.5,1,0 lights --animation 0 --time 1.0
     for t in 0.6 1.4 2.8; do
         run_case "AnimatedMorphCube_t$t" "$am/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf" \
             256x256 2.5,1.5,3.5:0,0,0 env --animation 0 --time "$t"
@@ -118,6 +121,12 @@ if [[ -d "$am" ]]; then
 else
     echo "skipped: $am (apt-get install assimp-testmodels) for the animation cases" >&2
 fi
+# the skinned cylinder of tests/support (blended weights, normals, a material; the fuzz seed skin.glb)
+for t in 0.4 1.0; do
+    run_case "skinned_cylinder_bend_t$t" "$root/fuzz/corpus/gltf/skin.glb" 256x256 0,1.2,5:-0.3,1,0 env --animation 0 --time "$t"
+done
+run_case "skinned_cylinder_lights_t0.7" "$root/fuzz/corpus/gltf/skin.glb" 256x256 0,1.2,5:-0.3,1,0 lights --animation 0 --time 0.7
+run_case "skinned_cylinder_lift_t1.3" "$root/fuzz/corpus/gltf/skin.glb" 256x256 0,1.2,5:-0.3,1,0 env --animation 1 --time 1.3
 run_case nanosuit_env "$assets/nanosuit.gltf" 256x256 6,9.5,19:0,7.7,0 env
 run_case nanosuit_lights "$assets/nanosuit.gltf" 256x256 6,9.5,19:0,7.7,0 lights
 

@@ -50,7 +50,11 @@ async function main() {
     scene.add(gltf.scene);
     if (o.animation !== undefined && gltf.animations[o.animation]) {  // the clip at --time (within its duration)
         const mixer = new THREE.AnimationMixer(gltf.scene);
-        mixer.clipAction(gltf.animations[o.animation]).play();
+        // Played once and held at its end: glTF samplers clamp, where three.js's default loop wraps t = duration to 0.
+        const action = mixer.clipAction(gltf.animations[o.animation]);
+        action.setLoop(THREE.LoopOnce);
+        action.clampWhenFinished = true;
+        action.play();
         mixer.setTime(o.time ?? 0);
         log('animation', gltf.animations[o.animation].name, 'at', o.time ?? 0);
     }

@@ -22,7 +22,8 @@
 #define BINDING_DEFORM_OUT 12         // float[12 per vertex]: the object's own vertex buffer, written
 #define BINDING_DEFORM_INFLUENCES 13  // uint[2 x influences per vertex]: joint, weight (float bits)
 #define BINDING_DEFORM_DELTAS 14      // float[targets][attributes][vertices][3]: position, normal, tangent deltas
-#define BINDING_DEFORM_POSE 15        // float[]: joint matrices (16 each, column-major), then the morph weights
+#define BINDING_DEFORM_POSE 15        // float[]: per joint its matrix (16, column-major) and normal matrix (9), then the morph weights
+#define DEFORM_JOINT_FLOATS 25
 #define DEFORM_GROUP_SIZE 64
 #define DEFORM_NORMAL_DELTAS 1u       // u_delta_attributes bits
 #define DEFORM_TANGENT_DELTAS 2u

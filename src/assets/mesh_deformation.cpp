@@ -10,13 +10,6 @@ namespace lucerna {
 
 namespace {
 
-// The matrix that carries normals under `m`: its cofactor (det(m) * inverse-transpose), signed so a mirroring
-// matrix keeps normals outward. Cheaper than an inverse and defined for singular matrices.
-glm::mat3 normal_matrix(const glm::mat3& m) {
-    glm::mat3 c(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
-    return glm::determinant(m) < 0.0f ? -c : c;
-}
-
 glm::vec3 safe_normalize(const glm::vec3& v, const glm::vec3& fallback) {
     const float len = glm::length(v);
     return len > 0.0f && std::isfinite(len) ? v / len : fallback;
@@ -32,21 +25,34 @@ void grow(Bounds& b, const glm::vec3& p, bool& empty) {
     b.max = glm::max(b.max, p);
 }
 
-// The skin matrix of vertex `v`: the weighted sum of its joints' matrices (identity where it has no weight).
-glm::mat4 skin_matrix(const MeshDeformation& d, const DeformationPose& pose, std::size_t v) {
-    glm::mat4 m(0.0f);
+// The skin matrix of vertex `v` and its normal matrix: the weighted sums of its joints' (identity where it has no
+// weight). `normals` holds each joint's normal matrix.
+void skin_matrices(const MeshDeformation& d, const DeformationPose& pose, const std::vector<glm::mat3>& normals,
+                   std::size_t v, glm::mat4& m, glm::mat3& n) {
+    m = glm::mat4(0.0f);
+    n = glm::mat3(0.0f);
     float total = 0.0f;
     for (std::uint32_t k = 0; k < d.influences; ++k) {
         const float w = d.weights[v * d.influences + k];
         if (w == 0.0f) continue;
         const std::uint32_t j = d.joints[v * d.influences + k];
-        m += w * (j < pose.joint_matrices.size() ? pose.joint_matrices[j] : glm::mat4(1.0f));
+        const bool known = j < pose.joint_matrices.size();
+        m += w * (known ? pose.joint_matrices[j] : glm::mat4(1.0f));
+        n += w * (known ? normals[j] : glm::mat3(1.0f));
         total += w;
     }
-    return total > 0.0f ? m : glm::mat4(1.0f);
+    if (total <= 0.0f) m = glm::mat4(1.0f), n = glm::mat3(1.0f);
 }
 
 }  // namespace
+
+glm::mat3 joint_normal_matrix(const glm::mat4& matrix) {
+    const glm::mat3 m(matrix);
+    const float det = glm::determinant(m);
+    if (std::abs(det) > 1e-12f && std::isfinite(det)) return glm::transpose(glm::inverse(m));
+    glm::mat3 c(glm::cross(m[1], m[2]), glm::cross(m[2], m[0]), glm::cross(m[0], m[1]));
+    return det < 0.0f ? -c : c;
+}
 
 void compute_deformation_bounds(MeshDeformation& d, std::span<const Vertex> rest) {
     const std::size_t n = rest.size();
@@ -86,13 +92,17 @@ std::vector<Vertex> deform_vertices(std::span<const Vertex> rest, const MeshDefo
             if (!d.tangent_deltas.empty()) out[v].tangent += glm::vec4(w * d.tangent_deltas[t * n + v], 0.0f);
         }
     }
+    std::vector<glm::mat3> normals;
+    for (const glm::mat4& j : pose.joint_matrices) normals.push_back(joint_normal_matrix(j));
     for (std::size_t v = 0; v < n; ++v) {
         Vertex& o = out[v];
         glm::vec3 normal = o.normal, tangent = glm::vec3(o.tangent);
         if (d.skinned()) {
-            const glm::mat4 m = skin_matrix(d, pose, v);
+            glm::mat4 m;
+            glm::mat3 nm;
+            skin_matrices(d, pose, normals, v, m, nm);
             o.position = glm::vec3(m * glm::vec4(o.position, 1.0f));
-            normal = normal_matrix(glm::mat3(m)) * normal;
+            normal = nm * normal;
             tangent = glm::mat3(m) * tangent;
         }
         o.normal = safe_normalize(normal, rest[v].normal);

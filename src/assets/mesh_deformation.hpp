@@ -43,6 +43,11 @@ struct DeformationPose {
     bool operator==(const DeformationPose&) const = default;
 };
 
+// How joint matrix `m` carries normals: its inverse transpose (the cofactor, signed, where m is singular). A skinned
+// normal is the weighted sum of its joints' normal matrices times the normal, as the Khronos Sample Viewer skins
+// (for rigid joints the same as three.js's blended skin matrix).
+glm::mat3 joint_normal_matrix(const glm::mat4& m);
+
 // Fills joint_bounds and target_bounds from the vertices (call once, after loading).
 void compute_deformation_bounds(MeshDeformation& deformation, std::span<const Vertex> rest);
 

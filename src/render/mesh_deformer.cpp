@@ -105,7 +105,12 @@ std::size_t MeshDeformer::run(const gl::Program& program) {
         const DeformationPose& pose = *in.wanted;
         const Source& s = *in.source;
         scratch_.clear();
-        for (const glm::mat4& m : pose.joint_matrices) scratch_.insert(scratch_.end(), &m[0][0], &m[0][0] + 16);
+        for (const glm::mat4& m : pose.joint_matrices) {
+            const glm::mat3 n = joint_normal_matrix(m);
+            scratch_.insert(scratch_.end(), &m[0][0], &m[0][0] + 16);
+            scratch_.insert(scratch_.end(), &n[0][0], &n[0][0] + 9);
+        }
+        static_assert(DEFORM_JOINT_FLOATS == 16 + 9);
         scratch_.insert(scratch_.end(), pose.weights.begin(), pose.weights.end());
         scratch_.resize(std::max<std::size_t>(scratch_.size(), 1), 0.0f);
         if (scratch_.size() > in.pose_capacity) {

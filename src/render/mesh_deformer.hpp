@@ -41,7 +41,7 @@ private:
         std::weak_ptr<const MeshData> mesh;
         std::shared_ptr<Source> source;
         std::unique_ptr<Geometry> geometry;
-        gl::Buffer pose;  // joint matrices, then weights
+        gl::Buffer pose;  // joint and normal matrices, then weights
         std::size_t pose_capacity = 0;
         DeformationPose written;                  // what the vertex buffer holds
         const DeformationPose* wanted = nullptr;  // this frame's
