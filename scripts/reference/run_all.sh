@@ -55,15 +55,19 @@ run_case() {
     local tg="$out/${name}_three_diag.png" dg="$out/${name}_diff_diag.png"
     local diag=(--raw-roughness --ao-specular)
     local common=(--size "$size" --camera "$camera" --tonemap khronos-neutral --background transparent)
+    # CAMERA "file": both draw the file's first camera
+    [[ "$camera" == file ]] && common=(--size "$size" --tonemap khronos-neutral --background transparent)
+    local three_camera=()
+    [[ "$camera" == file ]] && three_camera=(--file-camera)
     case "$mode" in
     env | env-rot90)
         local rot=0
         [[ "$mode" == env-rot90 ]] && rot=90
         "$lucerna" render "$model" -o "$l" "${common[@]}" --environment "$env" --environment-rotation "$rot" -q "$@"
-        "$here/three_gltf.sh" "$model" "$t" "${common[@]}" --environment "$env" --environment-rotation "$rot" "$@" \
+        "$here/three_gltf.sh" "$model" "$t" "${common[@]}" "${three_camera[@]}" --environment "$env" --environment-rotation "$rot" "$@" \
             2> "$out/${name}_three.log"
         "$here/three_gltf.sh" "$model" "$tg" "${common[@]}" --environment "$env" --environment-rotation "$rot" \
-            "${diag[@]}" "$@" 2>> "$out/${name}_three.log"
+            "${three_camera[@]}" "${diag[@]}" "$@" 2>> "$out/${name}_three.log"
         ;;
     lights)
         local scene="$out/${name}_scene.json"
@@ -78,9 +82,9 @@ run_case() {
 }
 EOF
         "$lucerna" render "$scene" -o "$l" "${common[@]}" --environment none -q "$@"
-        "$here/three_gltf.sh" "$model" "$t" "${common[@]}" --environment none "$@" \
+        "$here/three_gltf.sh" "$model" "$t" "${common[@]}" "${three_camera[@]}" --environment none "$@" \
             --light "$key_dir:$key_col:$key_lux" --light "$fill_dir:$fill_col:$fill_lux" 2> "$out/${name}_three.log"
-        "$here/three_gltf.sh" "$model" "$tg" "${common[@]}" --environment none "${diag[@]}" "$@" \
+        "$here/three_gltf.sh" "$model" "$tg" "${common[@]}" "${three_camera[@]}" --environment none "${diag[@]}" "$@" \
             --light "$key_dir:$key_col:$key_lux" --light "$fill_dir:$fill_col:$fill_lux" 2>> "$out/${name}_three.log"
         ;;
     esac
@@ -118,8 +122,15 @@ if [[ -d "$am" ]]; then
         run_case "AnimatedMorphCube_t$t" "$am/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf" \
             256x256 2.5,1.5,3.5:0,0,0 env --animation 0 --time "$t"
     done
+    # orthographic: assimp's Cameras.gltf with its orthographic camera (xmag = ymag = 1) moved first
+    $py -c "import json,sys; d=json.load(open(sys.argv[1])); d['cameras'].reverse(); json.dump(d, open(sys.argv[2], 'w'))" \
+        "$am/cameras/Cameras.gltf" "$assets/cameras_ortho.gltf"
+    ln -sf "$am/cameras/simpleSquare.bin" "$assets/simpleSquare.bin"
+    # (env only: the lights case wraps the file in a scene .json, which takes no camera from it)
+    run_case "Cameras_orthographic_env" "$assets/cameras_ortho.gltf" 256x256 file env
+    run_case "Cameras_orthographic_env_wide" "$assets/cameras_ortho.gltf" 384x192 file env
 else
-    echo "skipped: $am (apt-get install assimp-testmodels) for the animation cases" >&2
+    echo "skipped: $am (apt-get install assimp-testmodels) for the animation and camera cases" >&2
 fi
 # the skinned cylinder of tests/support (blended weights, normals, a material; the fuzz seed skin.glb)
 for t in 0.4 1.0; do

@@ -90,10 +90,22 @@ async function main() {
     const radius = 0.5 * box.getSize(new THREE.Vector3()).length();
     const reach = eye.distanceTo(target) + 2 * radius + centre.distanceTo(target);
     const near = o.near ?? Math.max(reach * 1e-3, 1e-3), far = o.far ?? reach * 1.5;
-    const camera = new THREE.PerspectiveCamera(o.fov, o.width / o.height, near, far);
+    let camera = new THREE.PerspectiveCamera(o.fov, o.width / o.height, near, far);
     camera.position.copy(eye);
     camera.up.set(0, 1, 0);
     camera.lookAt(target);
+    if (o.fileCamera && gltf.cameras.length) {
+        // As Lucerna draws a file's camera: an orthographic one is ymag high and ymag x the picture's aspect wide.
+        camera = gltf.cameras[0];
+        if (camera.isOrthographicCamera) {
+            const h = camera.top, a = o.width / o.height;
+            camera.left = -h * a; camera.right = h * a;
+        } else {
+            camera.aspect = o.width / o.height;
+        }
+        camera.updateProjectionMatrix();
+        log('file camera', camera.type);
+    }
     log('bounds', box.min.toArray().join(','), box.max.toArray().join(','), 'near', near, 'far', far);
 
     if (o.background === 'transparent') {

@@ -5,6 +5,7 @@
 //        [--near N --far F] [--environment FILE.hdr|none] [--environment-intensity F] [--environment-rotation DEG]
 //        [--background transparent|environment|R,G,B] [--tonemap none|aces|khronos-neutral] [--exposure F]
 //        [--light dx,dy,dz:r,g,b:intensity]... [--raw-roughness] [--ao-specular] [--animation N --time T]
+//        [--file-camera]
 //
 // --raw-roughness (a diagnostic): no 0.045 minimum roughness and no geometric specular anti-aliasing in three.js.
 // --ao-specular (a diagnostic): the occlusion map scales indirect specular by the occlusion (as Lucerna does).
@@ -50,6 +51,7 @@ for (let i = 0; i < argv.length; ++i) {
     else if (a === '--exposure') o.exposure = +next();
     else if (a === '--animation') o.animation = +next();  // a clip index (AnimationMixer), posed at --time
     else if (a === '--time') o.time = +next();
+    else if (a === '--file-camera') o.fileCamera = true;  // the file's first camera (orthographic: ymag x aspect wide)
     else if (a === '--raw-roughness') o.rawRoughness = true;
     else if (a === '--ao-specular') o.aoSpecular = true;
     else if (a === '--light') {

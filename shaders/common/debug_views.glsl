@@ -44,7 +44,7 @@ vec3 debug_view_color(uint view, Surface s, float depth, uint light_count) {
     else if (view == VIEW_IRRADIANCE) return environment_on() ? environment_irradiance(s.normal) : vec3(0.0);
     else if (view == VIEW_REFLECTION) {
         float roughness = environment_roughness(s);
-        vec3 R = environment_reflection(s.normal, normalize(u_camera_pos.xyz - s.position), roughness);
+        vec3 R = environment_reflection(s.normal, view_vector(s.position), roughness);
         return environment_on() ? environment_radiance(R, roughness) : vec3(0.0);
     }
     return srgb_to_linear(c);

@@ -50,10 +50,15 @@ vec3 light_grid_corner_ray(uvec2 corner) {
     return lg_corner_ray(u_grid_inv_proj, u_grid_viewport.xy, u_grid_dims.w, corner);
 }
 
+vec3 light_grid_corner_origin(uvec2 corner) {
+    return lg_corner_origin(u_grid_inv_proj, u_grid_viewport.xy, u_grid_dims.w, corner);
+}
+
 CellBounds light_grid_tile_bounds(uvec2 tile, float z0, float z1) {
-    return lg_tile_bounds(light_grid_corner_ray(tile), light_grid_corner_ray(tile + uvec2(1u, 0u)),
-                          light_grid_corner_ray(tile + uvec2(1u, 1u)), light_grid_corner_ray(tile + uvec2(0u, 1u)), z0,
-                          z1);
+    uvec2 t1 = tile + uvec2(1u, 0u), t2 = tile + uvec2(1u, 1u), t3 = tile + uvec2(0u, 1u);
+    return lg_tile_bounds(light_grid_corner_origin(tile), light_grid_corner_ray(tile), light_grid_corner_origin(t1),
+                          light_grid_corner_ray(t1), light_grid_corner_origin(t2), light_grid_corner_ray(t2),
+                          light_grid_corner_origin(t3), light_grid_corner_ray(t3), z0, z1);
 }
 
 CellBounds light_grid_cluster_bounds(uvec2 tile, uint slice) {

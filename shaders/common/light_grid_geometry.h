@@ -1,5 +1,6 @@
 // The light grid's geometry, written once for C++ and GLSL (like bindings.h): the slice formula, the cell index,
-// the corner rays, a tile's bounds, the sphere-vs-cell test and the view distance of a depth value. The CPU grid
+// the corner lines (through the eye for a perspective projection, parallel to -Z for an orthographic one), a tile's
+// bounds, the sphere-vs-cell test and the view distance of a depth value. The CPU grid
 // (src/render/light_grid.hpp, which includes this inside namespace lucerna::light_grid_geometry) and the shaders
 // (common/light_grid.glsl, light_cull.comp) call these same functions, so both sides run the same float operations
 // in the same order and the GPU's lists equal the CPU reference's (docs/light-culling.md).
@@ -52,40 +53,61 @@ LG_FN float lg_slice_start(uint k, uint slices, float near_plane, float far_plan
     return near_plane * pow(far_plane / near_plane, float(k) / float(slices));
 }
 
-// View-space direction through tile corner `corner` (in tiles; clamped to the viewport's edge), scaled to z = -1.
+// An orthographic projection keeps w: its inverse's last row is (0, 0, 0, 1). A perspective one divides by -z.
+LG_FN bool lg_orthographic(mat4 inv_proj) {
+    return inv_proj[0][3] == 0.0f && inv_proj[1][3] == 0.0f && inv_proj[2][3] == 0.0f && inv_proj[3][3] == 1.0f;
+}
+
+// A tile corner's line in view space is origin + ray * d at view distance d. The ray: through the eye and corner
+// `corner` (in tiles; clamped to the viewport's edge), scaled to z = -1, or (orthographic) straight down -Z.
 LG_FN vec3 lg_corner_ray(mat4 inv_proj, vec2 viewport, uint tile_size, uvec2 corner) {
+    if (lg_orthographic(inv_proj)) return vec3(0.0f, 0.0f, -1.0f);
     vec2 px = min(vec2(corner * tile_size), viewport);
     vec4 q = inv_proj * vec4(px / viewport * 2.0f - 1.0f, -1.0f, 1.0f);
     vec3 p = vec3(q) / q.w;
     return p / -p.z;
 }
 
-// Side plane through the eye and the corner rays a, b, normal towards `centre` (the sum of the four rays); `slack`
-// as the offset. Degenerate (parallel rays, impossible with ceil-divided tiles): a plane that rejects nothing.
-LG_FN vec4 lg_side_plane(vec3 a, vec3 b, vec3 centre, float slack) {
-    vec3 n = cross(a, b);
+// The origin: the eye (0) for a perspective projection, the corner's x, y at z = 0 for an orthographic one.
+LG_FN vec3 lg_corner_origin(mat4 inv_proj, vec2 viewport, uint tile_size, uvec2 corner) {
+    if (!lg_orthographic(inv_proj)) return vec3(0.0f);
+    vec2 px = min(vec2(corner * tile_size), viewport);
+    vec4 q = inv_proj * vec4(px / viewport * 2.0f - 1.0f, -1.0f, 1.0f);
+    return vec3(q.x, q.y, 0.0f);
+}
+
+// Side plane through the corner lines a (oa + ra d) and b (ob + rb d), normal towards `centre` (a point inside the
+// tile); `slack` added to the offset. Through the eye (perspective: oa = ob = 0) it is cross(ra, rb) with offset
+// slack, the float operations unchanged by the origins. Degenerate (impossible with ceil-divided tiles): a plane
+// that rejects nothing.
+LG_FN vec4 lg_side_plane(vec3 oa, vec3 ra, vec3 ob, vec3 rb, vec3 centre, float slack) {
+    vec3 n = cross(ra, (ob + rb) - oa);
     float len = length(n);
     if (len < 1e-12f) return vec4(0.0f, 0.0f, 0.0f, 1.0f);
     n /= len;
-    if (dot(n, centre) < 0.0f) n = -n;
-    return vec4(n, slack);
+    if (dot(n, centre - oa) < 0.0f) n = -n;
+    return vec4(n, slack - dot(n, oa));
 }
 
-// Bounds of the tile with corner rays r0..r3 (counter-clockwise from the bottom-left) between view distances
-// z0 <= z1, grown by LG_BOUNDS_SLACK times the largest coordinate.
-LG_FN CellBounds lg_tile_bounds(vec3 r0, vec3 r1, vec3 r2, vec3 r3, float z0, float z1) {
+// Bounds of the tile with corner lines (o0, r0)..(o3, r3) (counter-clockwise from the bottom-left) between view
+// distances z0 <= z1, grown by LG_BOUNDS_SLACK times the largest coordinate.
+LG_FN CellBounds lg_tile_bounds(vec3 o0, vec3 r0, vec3 o1, vec3 r1, vec3 o2, vec3 r2, vec3 o3, vec3 r3, float z0,
+                                float z1) {
     CellBounds c;
-    c.lo = min(min(min(r0 * z0, r0 * z1), min(r1 * z0, r1 * z1)), min(min(r2 * z0, r2 * z1), min(r3 * z0, r3 * z1)));
-    c.hi = max(max(max(r0 * z0, r0 * z1), max(r1 * z0, r1 * z1)), max(max(r2 * z0, r2 * z1), max(r3 * z0, r3 * z1)));
+    vec3 a0 = o0 + r0 * z0, a1 = o1 + r1 * z0, a2 = o2 + r2 * z0, a3 = o3 + r3 * z0;
+    vec3 b0 = o0 + r0 * z1, b1 = o1 + r1 * z1, b2 = o2 + r2 * z1, b3 = o3 + r3 * z1;
+    c.lo = min(min(min(a0, b0), min(a1, b1)), min(min(a2, b2), min(a3, b3)));
+    c.hi = max(max(max(a0, b0), max(a1, b1)), max(max(a2, b2), max(a3, b3)));
     float extent = max(max(abs(c.lo.x), abs(c.hi.x)), max(max(abs(c.lo.y), abs(c.hi.y)), z1));
     float slack = LG_BOUNDS_SLACK * extent;
     c.lo -= vec3(slack);
     c.hi += vec3(slack);
-    vec3 centre = r0 + r1 + r2 + r3;
-    c.planes[0] = lg_side_plane(r0, r1, centre, slack);
-    c.planes[1] = lg_side_plane(r1, r2, centre, slack);
-    c.planes[2] = lg_side_plane(r2, r3, centre, slack);
-    c.planes[3] = lg_side_plane(r3, r0, centre, slack);
+    vec3 centre = (o0 + r0) + (o1 + r1) + (o2 + r2) + (o3 + r3);  // 4x the tile's centre at d = 1 (0 + r: exact)
+    centre = centre * 0.25f;
+    c.planes[0] = lg_side_plane(o0, r0, o1, r1, centre, slack);
+    c.planes[1] = lg_side_plane(o1, r1, o2, r2, centre, slack);
+    c.planes[2] = lg_side_plane(o2, r2, o3, r3, centre, slack);
+    c.planes[3] = lg_side_plane(o3, r3, o0, r0, centre, slack);
     return c;
 }
 

@@ -80,4 +80,3 @@ vec3 shade_ambient_directional(Surface s, vec3 V) {
     return c;
 }
 
-vec3 view_vector(vec3 position) { return normalize(u_camera_pos.xyz - position); }

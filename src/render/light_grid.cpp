@@ -25,8 +25,11 @@ LightGrid::LightGrid(const LightGridConfig& config, const glm::mat4& proj) : con
     require(config.near_plane > 0.0f && config.far_plane > config.near_plane,
             "depth range " + std::to_string(config.near_plane) + ".." + std::to_string(config.far_plane) +
                 " is not 0 < near < far");
-    // A perspective matrix has w_clip = -z_view: column 2 row 3 is -1, column 3 row 3 is 0.
-    require(proj[2][3] < 0.0f && std::abs(proj[3][3]) < 1e-6f, "the projection is not a perspective projection");
+    // A perspective matrix has w_clip = -z_view: column 2 row 3 is -1, column 3 row 3 is 0; an orthographic one keeps
+    // w = 1 (row 3 is 0, 0, 0, 1).
+    const bool perspective = proj[2][3] < 0.0f && std::abs(proj[3][3]) < 1e-6f;
+    const bool orthographic = proj[0][3] == 0.0f && proj[1][3] == 0.0f && proj[2][3] == 0.0f && proj[3][3] == 1.0f;
+    require(perspective || orthographic, "the projection is neither perspective nor orthographic");
 
     tiles_x_ = (config.width + config.tile_size - 1) / config.tile_size;
     tiles_y_ = (config.height + config.tile_size - 1) / config.tile_size;
@@ -37,14 +40,22 @@ LightGrid::LightGrid(const LightGridConfig& config, const glm::mat4& proj) : con
     inv_proj_ = glm::inverse(proj);
     const glm::vec2 viewport(float(config.width), float(config.height));  // LightGridUniforms::viewport.xy
     corner_rays_.resize(std::size_t(tiles_x_ + 1) * std::size_t(tiles_y_ + 1));
+    corner_origins_.resize(corner_rays_.size());
     for (int cy = 0; cy <= tiles_y_; ++cy)
-        for (int cx = 0; cx <= tiles_x_; ++cx)
-            corner_rays_[std::size_t(cy) * std::size_t(tiles_x_ + 1) + std::size_t(cx)] = lg::lg_corner_ray(
-                inv_proj_, viewport, std::uint32_t(config.tile_size), glm::uvec2(std::uint32_t(cx), std::uint32_t(cy)));
+        for (int cx = 0; cx <= tiles_x_; ++cx) {
+            const std::size_t i = std::size_t(cy) * std::size_t(tiles_x_ + 1) + std::size_t(cx);
+            const glm::uvec2 corner{std::uint32_t(cx), std::uint32_t(cy)};
+            corner_rays_[i] = lg::lg_corner_ray(inv_proj_, viewport, std::uint32_t(config.tile_size), corner);
+            corner_origins_[i] = lg::lg_corner_origin(inv_proj_, viewport, std::uint32_t(config.tile_size), corner);
+        }
 }
 
 glm::vec3 LightGrid::corner_ray(int cx, int cy) const {
     return corner_rays_[std::size_t(cy) * std::size_t(tiles_x_ + 1) + std::size_t(cx)];
+}
+
+glm::vec3 LightGrid::corner_origin(int cx, int cy) const {
+    return corner_origins_[std::size_t(cy) * std::size_t(tiles_x_ + 1) + std::size_t(cx)];
 }
 
 float LightGrid::slice_start(int k) const {
@@ -58,8 +69,9 @@ int LightGrid::slice_of(float view_distance) const {
 }
 
 CellBounds LightGrid::tile_bounds(int tx, int ty, float z0, float z1) const {
-    return lg::lg_tile_bounds(corner_ray(tx, ty), corner_ray(tx + 1, ty), corner_ray(tx + 1, ty + 1),
-                              corner_ray(tx, ty + 1), z0, z1);
+    return lg::lg_tile_bounds(corner_origin(tx, ty), corner_ray(tx, ty), corner_origin(tx + 1, ty),
+                              corner_ray(tx + 1, ty), corner_origin(tx + 1, ty + 1), corner_ray(tx + 1, ty + 1),
+                              corner_origin(tx, ty + 1), corner_ray(tx, ty + 1), z0, z1);
 }
 
 LightGridUniforms LightGrid::uniforms(std::uint32_t index_capacity) const {

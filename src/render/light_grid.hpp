@@ -123,12 +123,15 @@ public:
 private:
     // View-space direction through tile corner (cx, cy), z = -1 (light_grid_geometry::lg_corner_ray, cached).
     glm::vec3 corner_ray(int cx, int cy) const;
+    // Where that corner's line meets z = 0: the eye (0) in perspective, the corner's x, y in orthographic projection.
+    glm::vec3 corner_origin(int cx, int cy) const;
 
     LightGridConfig config_;
     int tiles_x_ = 0, tiles_y_ = 0;
     float slice_scale_ = 0.0f, slice_bias_ = 0.0f;
     glm::mat4 inv_proj_{1.0f};
     std::vector<glm::vec3> corner_rays_;  // (tiles_x + 1) * (tiles_y + 1)
+    std::vector<glm::vec3> corner_origins_;
 };
 
 // The test both the GPU passes and the CPU reference use: the sphere (view space) touches the cell's AABB and is not

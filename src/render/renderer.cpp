@@ -28,7 +28,8 @@ FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera,
     f.proj = camera.projection(aspect);
     f.view_proj = f.proj * f.view;
     f.inv_view_proj = glm::inverse(f.view_proj);
-    f.camera_pos = glm::vec4(camera.eye, 1.0f);
+    // Homogeneous: an orthographic camera's eye is at infinity, in the direction towards the camera.
+    f.camera_pos = camera.orthographic ? glm::vec4(-camera.forward(), 0.0f) : glm::vec4(camera.eye, 1.0f);
     f.ambient = glm::vec4(scene.ambient, 0.0f);
     std::uint32_t directional = 0;
     for (const Light& light : scene.lights) {

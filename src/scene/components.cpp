@@ -42,7 +42,17 @@ glm::mat4 Camera::view() const {
 }
 
 glm::mat4 Camera::projection(float aspect) const {
+    if (orthographic) {
+        const float h = ortho_half_height;
+        return glm::ortho(-h * aspect, h * aspect, -h, h, near_plane, far_plane);
+    }
     return glm::perspective(glm::radians(fov_y_degrees), aspect, near_plane, far_plane);
+}
+
+glm::vec3 Camera::forward() const {
+    const glm::vec3 f = target - eye;
+    const float len = glm::length(f);
+    return len > 0.0f ? f / len : glm::vec3(0.0f, 0.0f, -1.0f);
 }
 
 }  // namespace lucerna

@@ -56,11 +56,16 @@ struct Camera {
     glm::vec3 target{0.0f};
     glm::vec3 up{0, 1, 0};
     float fov_y_degrees = 45.0f;
+    // Orthographic projection (glTF's `orthographic` cameras): `ortho_half_height` world units above and below the
+    // view axis, the width from the image's aspect; fov_y_degrees is then unused.
+    bool orthographic = false;
+    float ortho_half_height = 1.0f;
     float near_plane = 0.05f;
     float far_plane = 100.0f;
 
     glm::mat4 view() const;
     glm::mat4 projection(float aspect) const;
+    glm::vec3 forward() const;  // unit view direction (towards the target; -Z when the eye is the target)
     // `up`, or, when it is parallel to the view direction (a camera looking straight down or up) or zero, a
     // perpendicular one: the top of the picture towards -Z looking down, +Z looking up (as if pitched from -Z).
     glm::vec3 view_up() const;

@@ -22,6 +22,10 @@ Camera to_camera(const GltfCamera& c, const glm::mat4& world, const Bounds& boun
     const float depth = std::max(glm::dot(bounds.center() - camera.eye, forward), 1e-3f);
     camera.target = camera.eye + forward * depth;
     if (c.type == GltfCamera::Type::Perspective) camera.fov_y_degrees = glm::degrees(c.yfov);
+    // Orthographic: ymag is the half height; the width follows the image (xmag / ymag is the file's intended aspect,
+    // as a perspective camera's aspectRatio: the picture's size decides instead, as in the Sample Viewer).
+    camera.orthographic = c.type == GltfCamera::Type::Orthographic;
+    if (camera.orthographic) camera.ortho_half_height = c.ymag;
     camera.near_plane = std::max(c.znear, 1e-4f);
     const float reach = glm::length(camera.eye - bounds.center()) + bounds.radius();
     camera.far_plane = c.zfar > camera.near_plane ? c.zfar : std::max(reach * 2.0f, camera.near_plane * 10.0f);
@@ -148,11 +152,6 @@ std::size_t import_gltf(const std::filesystem::path& path, AssetCache& assets, S
         const GltfCamera& camera = model.cameras[std::size_t(c.index)];
         scene.camera = to_camera(camera, options.placement * c.world, scene.bounds());
         scene.has_camera = true;
-        if (camera.type == GltfCamera::Type::Orthographic)
-            scene.diagnostics.warn(model.source, 0,
-                                   "/cameras/" + std::to_string(c.index) +
-                                       ": orthographic camera drawn as a 45 degree perspective camera at its place "
-                                       "(orthographic projection is not supported yet)");
     }
     if (options.lights)
         for (const GltfInstance& l : flat.lights)

@@ -133,6 +133,19 @@ TEST_F(LightGridGpu, ListsEqualTheOracleAndOverflowFollowsItsPolicy) {
         }
 }
 
+// An orthographic camera: the corner lines are parallel (light_grid_geometry.h), the GPU's lists still the oracle's.
+TEST_F(LightGridGpu, OrthographicListsEqualTheOracle) {
+    Scene hall = hall_with_lights(1024, 44);
+    hall.camera.orthographic = true;
+    hall.camera.ortho_half_height = 0.3f * hall.bounds().radius();
+    for (const char* mode : {"clustered-forward", "tiled-forward", "clustered-deferred", "tiled-deferred"}) {
+        SCOPED_TRACE(std::string("orthographic ") + mode);
+        const Culled c = cull(hall, mode, 320, 180);
+        ASSERT_GT(total(c.cpu), c.tile_count) << "the lights must fill the lists";
+        expect_matches_oracle(c);
+    }
+}
+
 // Lights around the eye: containing it, behind it, straddling the near plane, tiny and huge radii.
 TEST_F(LightGridGpu, CameraInsideLights) {
     Scene hall = hall_with_lights(0, 1);

@@ -68,18 +68,29 @@ TEST(GltfScene, FileLightsFallOffAsInverseSquare) {
     for (const Light& l : unlit.lights) EXPECT_EQ(l.falloff, Light::Falloff::Window);
 }
 
-// Orthographic cameras are not drawn orthographically yet: the scene says so instead of drawing a silent perspective.
-TEST(GltfScene, OrthographicCameraWarns) {
+// Orthographic cameras become orthographic scene cameras: ymag the half height, the near and far planes the file's.
+TEST(GltfScene, OrthographicCameraIsOrthographic) {
     const auto dir = temp_dir("gltf_scene_ortho");
     GltfWriter w = node_hierarchy();
     w.doc()["cameras"] = {
-        {{"type", "orthographic"}, {"orthographic", {{"xmag", 2.0}, {"ymag", 2.0}, {"znear", 0.1}, {"zfar", 50.0}}}}};
+        {{"type", "orthographic"}, {"orthographic", {{"xmag", 3.0}, {"ymag", 2.0}, {"znear", 0.1}, {"zfar", 50.0}}}}};
     w.doc()["nodes"][0]["camera"] = 0;
     write_file(dir / "ortho.gltf", w.gltf_embedded());
     AssetCache assets;
     const Scene scene = load_scene(dir / "ortho.gltf", assets);
     EXPECT_TRUE(scene.has_camera);
-    EXPECT_TRUE(scene.diagnostics.contains("/cameras/0: orthographic camera drawn as a 45 degree perspective"));
+    EXPECT_TRUE(scene.camera.orthographic);
+    EXPECT_FLOAT_EQ(scene.camera.ortho_half_height, 2.0f);
+    EXPECT_FLOAT_EQ(scene.camera.near_plane, 0.1f);
+    EXPECT_FLOAT_EQ(scene.camera.far_plane, 50.0f);
+    EXPECT_FALSE(scene.diagnostics.contains("orthographic"));
+    // The projection maps y = +-ymag to the picture's top and bottom whatever the distance.
+    const glm::mat4 p = scene.camera.projection(1.5f);
+    for (float z : {-1.0f, -20.0f}) {
+        const glm::vec4 top = p * glm::vec4(3.0f, 2.0f, z, 1.0f);
+        EXPECT_NEAR(top.y / top.w, 1.0f, 1e-6f);
+        EXPECT_NEAR(top.x / top.w, 1.0f, 1e-6f);  // x: ymag times the aspect
+    }
 }
 
 TEST(GltfScene, NodeHierarchyGivesWorldTransforms) {

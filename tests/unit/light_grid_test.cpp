@@ -30,9 +30,12 @@ LightGridConfig config_of(int w, int h, int tile, int slices, float n, float f) 
 }
 
 // View-space point of pixel coordinate (px, py) (any real position inside the viewport) at view distance z.
+// The view-space point at view distance z through pixel position (px, py): on the eye's ray, or (orthographic,
+// w_clip = 1) straight behind the pixel's near-plane point.
 glm::vec3 view_point(const glm::mat4& proj, int w, int h, float px, float py, float z) {
     const glm::vec4 q = glm::inverse(proj) * glm::vec4(px / float(w) * 2 - 1, py / float(h) * 2 - 1, -1, 1);
     const glm::vec3 p = glm::vec3(q) / q.w;
+    if (proj[3][3] == 1.0f) return glm::vec3(p.x, p.y, -z);
     return p / -p.z * z;
 }
 
@@ -92,9 +95,11 @@ TEST(LightGrid, RejectsBadConfigurationsWithAMessage) {
     EXPECT_NE(message(config_of(10, 10, 0, 4, 0.1f, 10), proj).find("tile size 0"), std::string::npos);
     EXPECT_NE(message(config_of(10, 10, 16, 0, 0.1f, 10), proj).find("slice count 0"), std::string::npos);
     EXPECT_NE(message(config_of(10, 10, 16, 4, 1.0f, 0.5f), proj).find("near < far"), std::string::npos);
-    EXPECT_NE(
-        message(config_of(10, 10, 16, 4, 0.1f, 10), glm::ortho(-1.f, 1.f, -1.f, 1.f, 0.1f, 10.f)).find("perspective"),
-        std::string::npos);
+    glm::mat4 neither = proj;
+    neither[2][3] = 0.5f;  // w from +z: no camera we draw with
+    EXPECT_NE(message(config_of(10, 10, 16, 4, 0.1f, 10), neither).find("neither perspective nor orthographic"),
+              std::string::npos);
+    EXPECT_EQ(message(config_of(10, 10, 16, 4, 0.1f, 10), glm::ortho(-1.f, 1.f, -1.f, 1.f, 0.1f, 10.f)), "no error");
 }
 
 // Every point of a cell (any sub-pixel position of the tile, any distance in the slice) is inside its bounds: a
@@ -103,7 +108,8 @@ TEST(LightGrid, RejectsBadConfigurationsWithAMessage) {
 TEST(LightGrid, CellBoundsContainEveryPointOfTheirCell) {
     const int w = 203, h = 117;
     const glm::mat4 projs[] = {glm::perspective(glm::radians(70.0f), float(w) / float(h), 0.1f, 80.0f),
-                               glm::frustum(-0.02f, 0.09f, -0.03f, 0.05f, 0.1f, 80.0f)};
+                               glm::frustum(-0.02f, 0.09f, -0.03f, 0.05f, 0.1f, 80.0f),
+                               glm::ortho(-7.0f, 5.0f, -2.0f, 4.5f, 0.1f, 80.0f)};  // off-centre orthographic
     for (const glm::mat4& proj : projs) {
         const LightGrid grid(config_of(w, h, 16, 12, 0.1f, 80.0f), proj);
         Rng rng(7);

@@ -51,6 +51,7 @@ void CameraController::frame_scene() {
     const float distance = radius / std::sin(glm::radians(camera_.fov_y_degrees) * 0.5f);
     camera_.target = bounds_.center();
     camera_.eye = camera_.target + direction * distance;
+    if (camera_.orthographic) camera_.ortho_half_height = radius;  // the bounding sphere fills the height
     update_clip_planes();
 }
 
@@ -62,8 +63,9 @@ void CameraController::orbit(glm::vec2 pixels) {
 
 void CameraController::pan(glm::vec2 pixels, int viewport_height) {
     // World units per pixel at the target's depth, so the point under the cursor follows it.
-    const float per_pixel =
-        2.0f * distance() * std::tan(glm::radians(camera_.fov_y_degrees) * 0.5f) / float(std::max(viewport_height, 1));
+    const float half_height = camera_.orthographic ? camera_.ortho_half_height
+                                                   : distance() * std::tan(glm::radians(camera_.fov_y_degrees) * 0.5f);
+    const float per_pixel = 2.0f * half_height / float(std::max(viewport_height, 1));
     const glm::vec3 r = right();
     const glm::vec3 u = glm::cross(r, forward());
     const glm::vec3 move = (-pixels.x * r + pixels.y * u) * per_pixel;
@@ -73,6 +75,11 @@ void CameraController::pan(glm::vec2 pixels, int viewport_height) {
 }
 
 void CameraController::zoom(float wheel_steps) {
+    if (camera_.orthographic) {  // moving closer changes nothing: zoom scales the view instead
+        camera_.ortho_half_height =
+            std::max(camera_.ortho_half_height * std::pow(kZoomPerStep, wheel_steps), bounds_.radius() * 1e-4f + 1e-6f);
+        return;
+    }
     const float d = std::max(distance() * std::pow(kZoomPerStep, wheel_steps), bounds_.radius() * 1e-3f);
     camera_.eye = camera_.target - forward() * d;
     update_clip_planes();

@@ -12,7 +12,11 @@ void draw_light_markers(const Scene& scene, const Camera& camera, float width, f
     constexpr std::size_t kMaxMarkers = 4096;  // beyond this the overlay costs more than it shows
     ImDrawList* list = ImGui::GetBackgroundDrawList();
     const glm::mat4 view_proj = camera.projection(width / std::max(height, 1.0f)) * camera.view();
-    const float pixels_per_unit = 0.5f * height / std::tan(glm::radians(camera.fov_y_degrees) * 0.5f);
+    // Pixels per world unit at view distance 1 (perspective; divided by clip.w below) or anywhere (orthographic: w =
+    // 1).
+    const float pixels_per_unit = camera.orthographic
+                                      ? 0.5f * height / camera.ortho_half_height
+                                      : 0.5f * height / std::tan(glm::radians(camera.fov_y_degrees) * 0.5f);
     std::size_t drawn = 0;
     for (const Light& light : scene.lights) {
         if (light.type != Light::Type::Point) continue;

@@ -92,7 +92,11 @@ void camera_section(UiContext& ui) {
     const float step = 0.01f * std::max(cc.distance(), 1e-3f);
     if (ImGui::DragFloat3("eye", &c.eye.x, step) | ImGui::DragFloat3("target", &c.target.x, step))
         cc.update_clip_planes();
-    ImGui::SliderFloat("fov y", &c.fov_y_degrees, 10.0f, 120.0f, "%.0f deg");
+    if (c.orthographic)
+        ImGui::DragFloat("half height", &c.ortho_half_height, step, 1e-4f, 1e6f, "%.3f");  // orthographic: the size
+    else
+        ImGui::SliderFloat("fov y", &c.fov_y_degrees, 10.0f, 120.0f, "%.0f deg");
+    ImGui::Checkbox("orthographic", &c.orthographic);
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(kDimColor, cc.fly_mode ? "drag: look, WASD: move, Q/E: down/up, shift: fast"
                                               : "drag: orbit, right/middle drag: pan, wheel: zoom");
