@@ -33,6 +33,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
                 if (!std::isfinite(v.position.x) || !std::isfinite(v.position.y) || !std::isfinite(v.position.z) ||
                     !std::isfinite(v.tangent.x) || (v.tangent.w != 1.0f && v.tangent.w != -1.0f))
                     __builtin_trap();
+            if (!d.extras.empty() && d.extras.size() != d.vertices.size()) __builtin_trap();  // COLOR_0, TEXCOORD_1
             // Skin and morph data: one block per vertex, and the CPU deformation runs over it with any pose.
             const lucerna::MeshDeformation& def = d.deformation;
             const std::size_t n = d.vertices.size();

@@ -15,6 +15,8 @@ in VertexData {
     vec3 normal;
     vec2 uv;
     vec4 tangent;
+    vec4 color;
+    vec2 uv1;
 } v_in;
 
 layout(location = 0) out vec4 o_color;
@@ -24,7 +26,8 @@ uniform int u_light_index;  // -1: ambient and directional lights
 #endif
 
 void main() {
-    Surface s = material_surface(v_in.world_position, v_in.normal, v_in.uv, v_in.tangent, gl_FrontFacing);
+    Surface s = material_surface(v_in.world_position, v_in.normal, v_in.uv, v_in.uv1, v_in.color, v_in.tangent,
+                                 gl_FrontFacing);
     vec3 V = view_vector(s.position);
     uint view = u_counts.z;
     if (view == VIEW_FINAL && (u_materials[u_material].flags.x & MAT_UNLIT) != 0u) {

@@ -8,6 +8,8 @@ in VertexData {
     vec3 normal;
     vec2 uv;
     vec4 tangent;
+    vec4 color;
+    vec2 uv1;
 } v_in;
 
 layout(location = 0) out vec4 o_albedo;
@@ -15,7 +17,8 @@ layout(location = 1) out vec4 o_specular;
 layout(location = 2) out vec2 o_normal;
 
 void main() {
-    Surface s = material_surface(v_in.world_position, v_in.normal, v_in.uv, v_in.tangent, gl_FrontFacing);
+    Surface s = material_surface(v_in.world_position, v_in.normal, v_in.uv, v_in.uv1, v_in.color, v_in.tangent,
+                                 gl_FrontFacing);
     if (s.model == MODEL_METALLIC_ROUGHNESS) {
         o_albedo = vec4(s.albedo, 1.0);
         o_specular = vec4(s.metallic, s.roughness, s.occlusion, 1.0);

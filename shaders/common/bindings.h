@@ -112,6 +112,7 @@
 // promises, and a multiple of any offset alignment). Scenes with more materials bind the page of the material drawn.
 #define MATERIALS_PER_PAGE 64
 // Texture slots with their own UV transform in MaterialGpu::uv_rows (glTF KHR_texture_transform).
+// MaterialGpu::flags.y: bit UV_SLOT_x set = that map reads TEXCOORD_1 (glTF texCoord 1), else TEXCOORD_0.
 #define UV_SLOT_BASE 0
 #define UV_SLOT_NORMAL 1
 #define UV_SLOT_METALLIC_ROUGHNESS 2

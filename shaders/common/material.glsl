@@ -47,9 +47,10 @@ mat3 cotangent_frame(vec3 N, vec3 p, vec2 uv) {
     return mat3(T * invmax, B * invmax, N);
 }
 
-// glTF: each texture slot has its own UV transform (KHR_texture_transform), rows of a 2x3 matrix.
-vec2 slot_uv(MaterialGpu m, int slot, vec2 uv) {
-    vec3 h = vec3(uv, 1.0);
+// glTF: each texture slot reads TEXCOORD_0 or (its bit in flags.y) TEXCOORD_1, through its own UV transform
+// (KHR_texture_transform), rows of a 2x3 matrix.
+vec2 slot_uv(MaterialGpu m, int slot, vec2 uv0, vec2 uv1) {
+    vec3 h = vec3((m.flags.y & (1u << uint(slot))) != 0u ? uv1 : uv0, 1.0);
     return vec2(dot(m.uv_rows[2 * slot].xyz, h), dot(m.uv_rows[2 * slot + 1].xyz, h));
 }
 
@@ -76,28 +77,28 @@ vec3 perturb_normal(MaterialGpu m, vec3 N, vec3 P, vec2 uv, vec4 tangent, bool f
     return normalize(tbn * t);
 }
 
-// glTF metallic-roughness: base colour x texture, metal (B) and roughness (G), occlusion (R) with its strength,
+// glTF metallic-roughness: base colour x texture x COLOR_0, metal (B) and roughness (G), occlusion (R) with its strength,
 // emissive x texture (strength already in the factor), MASK discards below the cutoff. Back faces of double-sided
 // materials get the flipped normal, as the spec asks (single-sided ones are culled by the draw loop).
-Surface metallic_roughness_surface(MaterialGpu m, vec3 P, vec3 N_interp, vec2 uv_in, vec4 tangent,
-                                   bool front_facing) {
+Surface metallic_roughness_surface(MaterialGpu m, vec3 P, vec3 N_interp, vec2 uv_in, vec2 uv1, vec4 color,
+                                   vec4 tangent, bool front_facing) {
     uint flags = m.flags.x;
     Surface s;
     vec3 N = normalize(N_interp);
     if (!front_facing) N = -N;
     s.normal = N;
     if ((flags & MAT_NORMAL_MAP) != 0u && m.emission_normal_factor.a != 0.0)
-        s.normal = perturb_normal(m, N, P, slot_uv(m, UV_SLOT_NORMAL, uv_in), tangent, front_facing);
+        s.normal = perturb_normal(m, N, P, slot_uv(m, UV_SLOT_NORMAL, uv_in, uv1), tangent, front_facing);
     s.position = P;
-    vec4 base = m.diffuse_opacity;
-    if ((flags & MAT_DIFFUSE_MAP) != 0u) base *= texture(u_diffuse_map, slot_uv(m, UV_SLOT_BASE, uv_in));
+    vec4 base = m.diffuse_opacity * color;
+    if ((flags & MAT_DIFFUSE_MAP) != 0u) base *= texture(u_diffuse_map, slot_uv(m, UV_SLOT_BASE, uv_in, uv1));
     if ((flags & MAT_ALPHA_MASK) != 0u && base.a < m.pbr.w) discard;
     s.albedo = base.rgb;
     s.opacity = (flags & MAT_ALPHA_BLEND) != 0u ? base.a : 1.0;
     s.metallic = m.pbr.x;
     s.roughness = m.pbr.y;
     if ((flags & MAT_METALLIC_ROUGHNESS_MAP) != 0u) {
-        vec4 mr = texture(u_metallic_roughness_map, slot_uv(m, UV_SLOT_METALLIC_ROUGHNESS, uv_in));
+        vec4 mr = texture(u_metallic_roughness_map, slot_uv(m, UV_SLOT_METALLIC_ROUGHNESS, uv_in, uv1));
         s.metallic *= mr.b;
         s.roughness *= mr.g;
     }
@@ -105,20 +106,22 @@ Surface metallic_roughness_surface(MaterialGpu m, vec3 P, vec3 N_interp, vec2 uv
     s.roughness = clamp(s.roughness, 0.0, 1.0);
     s.occlusion = 1.0;
     if ((flags & MAT_OCCLUSION_MAP) != 0u)
-        s.occlusion = 1.0 + m.pbr.z * (texture(u_occlusion_map, slot_uv(m, UV_SLOT_OCCLUSION, uv_in)).r - 1.0);
+        s.occlusion = 1.0 + m.pbr.z * (texture(u_occlusion_map, slot_uv(m, UV_SLOT_OCCLUSION, uv_in, uv1)).r - 1.0);
     s.emission = m.emission_normal_factor.rgb;
-    if ((flags & MAT_EMISSIVE_MAP) != 0u) s.emission *= texture(u_emissive_map, slot_uv(m, UV_SLOT_EMISSIVE, uv_in)).rgb;
+    if ((flags & MAT_EMISSIVE_MAP) != 0u)
+        s.emission *= texture(u_emissive_map, slot_uv(m, UV_SLOT_EMISSIVE, uv_in, uv1)).rgb;
     s.specular = vec3(0.04);
     s.shininess = 1.0;
     s.model = MODEL_METALLIC_ROUGHNESS;
     return s;
 }
 
-Surface material_surface(vec3 P, vec3 N_interp, vec2 uv_in, vec4 tangent, bool front_facing) {
+// `color`: the vertex colour (glTF COLOR_0; white for OBJ meshes), `uv1` TEXCOORD_1 (glTF maps that name it).
+Surface material_surface(vec3 P, vec3 N_interp, vec2 uv_in, vec2 uv1, vec4 color, vec4 tangent, bool front_facing) {
     MaterialGpu m = u_materials[u_material];
     uint flags = m.flags.x;
     if (surface_model((flags & MAT_METALLIC_ROUGHNESS) != 0u) == MODEL_METALLIC_ROUGHNESS)
-        return metallic_roughness_surface(m, P, N_interp, uv_in, tangent, front_facing);
+        return metallic_roughness_surface(m, P, N_interp, uv_in, uv1, color, tangent, front_facing);
     Surface s;
     vec2 uv = material_uv(m, uv_in);
     vec3 N = normalize(N_interp);
@@ -128,8 +131,8 @@ Surface material_surface(vec3 P, vec3 N_interp, vec2 uv_in, vec4 tangent, bool f
     if ((flags & MAT_NORMAL_MAP) != 0u && m.emission_normal_factor.a != 0.0)
         s.normal = perturb_normal(m, N, P, uv, tangent, front_facing);
     s.position = P;
-    s.albedo = m.diffuse_opacity.rgb;
-    s.opacity = m.diffuse_opacity.a;
+    s.albedo = m.diffuse_opacity.rgb * color.rgb;
+    s.opacity = m.diffuse_opacity.a * color.a;
     if ((flags & MAT_DIFFUSE_MAP) != 0u) {
         // The diffuse map's alpha is not opacity: many assets (Nanosuit) keep other data there. Opacity comes from
         // d and map_d.

@@ -143,9 +143,11 @@ std::optional<TextureMap> texture(const Context& c, const Info& info, const std:
         if (t.Has("texCoord") && t.Get("texCoord").IsNumber())
             map.texcoord = std::max(0, t.Get("texCoord").GetNumberAsInt());
     }
-    if (map.texcoord != 0)
-        c.warn(where + "/texCoord",
-               "TEXCOORD_" + std::to_string(map.texcoord) + " is not supported yet; the texture uses TEXCOORD_0");
+    if (map.texcoord > 1) {
+        c.warn(where + "/texCoord", "TEXCOORD_" + std::to_string(map.texcoord) +
+                                        " is not read (TEXCOORD_0 and 1 are); the texture uses TEXCOORD_0");
+        map.texcoord = 0;
+    }
     return map;
 }
 

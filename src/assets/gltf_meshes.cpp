@@ -82,6 +82,8 @@ const AccessorRequest kQuantizedTangent{
     "TANGENT", {TINYGLTF_TYPE_VEC4}, {TINYGLTF_COMPONENT_TYPE_FLOAT, kByte, kShort}, true};
 const AccessorRequest kQuantizedTexcoord{
     "TEXCOORD_0", {TINYGLTF_TYPE_VEC2}, {TINYGLTF_COMPONENT_TYPE_FLOAT, kByte, kUByte, kShort, kUShort}, false};
+const AccessorRequest kColor{
+    "COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, {TINYGLTF_COMPONENT_TYPE_FLOAT, kUByte, kUShort}, true};
 
 bool uses_quantization(const tinygltf::Model& model) {
     return std::find(model.extensionsUsed.begin(), model.extensionsUsed.end(), "KHR_mesh_quantization") !=
@@ -123,7 +125,8 @@ public:
         for (const auto& [name, accessor] : p.attributes) {
             info.attributes.push_back(name);
             if (name != "POSITION" && name != "NORMAL" && name != "TANGENT" && name != "TEXCOORD_0" &&
-                name.rfind("JOINTS_", 0) != 0 && name.rfind("WEIGHTS_", 0) != 0)
+                name != "TEXCOORD_1" && name != "COLOR_0" && name.rfind("JOINTS_", 0) != 0 &&
+                name.rfind("WEIGHTS_", 0) != 0)
                 ignored_.insert(name);
         }
         info.material = material_index(p.material, where);
@@ -232,6 +235,7 @@ public:
             }
         }
         deformation_.add(p, where, n, origin);
+        add_extras(p, where, n, origin, quantized);
         all_normals_ &= info.normals_supplied;
         any_uvs_ |= has_uv;
         if (material.normal_map) all_tangents_ &= info.tangents_supplied || info.tangents_generated;
@@ -247,6 +251,11 @@ public:
         d.has_tangents = all_tangents_ && !d.vertices.empty();
         compute_bounds(d);
         deformation_.finish(d);
+        if (any_color_ || any_uv1_) {
+            d.extras = std::move(extras_);
+            d.has_colors = any_color_;
+            d.has_uv1 = any_uv1_;
+        }
     }
 
 private:
@@ -293,11 +302,45 @@ private:
         std::vector<std::uint32_t> origin(n);
         for (std::size_t i = 0; i < n; ++i) origin[i] = std::uint32_t(i);
         deformation_.add(p, where, n, origin);
+        add_extras(p, where, n, origin, uses_quantization(c_.model));
         any_uvs_ |= has_uv;
         all_normals_ &= info.normals_supplied;
         d.close_set(local_material(info.material, !info.normals_supplied), primitive);
         info.set = int(d.sets.size()) - 1;
         mesh_.primitives.push_back(std::move(info));
+    }
+
+    // COLOR_0 (RGB or RGBA: float or normalised) and TEXCOORD_1 of the vertices just appended (source vertices
+    // `origin`), white and 0 where absent.
+    void add_extras(const tinygltf::Primitive& p, const std::string& where, std::size_t count,
+                    const std::vector<std::uint32_t>& origin, bool quantized) {
+        std::vector<float> colors, uv1;
+        int color_components = 0;
+        if (auto it = p.attributes.find("COLOR_0"); it != p.attributes.end()) {
+            const std::string path = where + "/attributes/COLOR_0";
+            colors = read_floats(c_.model, it->second, kColor, c_.file, path, color_components);
+            if (colors.size() != count * std::size_t(color_components))
+                throw Error(c_.file, 0,
+                            path + ": count " + std::to_string(colors.size() / std::size_t(color_components)) +
+                                " differs from POSITION's " + std::to_string(count));
+            for (float& v : colors) v = std::isfinite(v) ? std::clamp(v, 0.0f, 1.0f) : 1.0f;
+        }
+        AccessorRequest uv1_request = quantized ? kQuantizedTexcoord : kTexcoord;
+        uv1_request.what = "TEXCOORD_1";
+        const bool has_uv1 = optional_attribute(c_, p, "TEXCOORD_1", uv1_request, where, count, uv1);
+        any_color_ |= !colors.empty();
+        any_uv1_ |= has_uv1;
+        const std::size_t first = extras_.size();
+        extras_.resize(first + origin.size());
+        for (std::size_t i = 0; i < origin.size(); ++i) {
+            VertexExtra& e = extras_[first + i];
+            const std::size_t v = origin[i];
+            if (!colors.empty()) {
+                const float* c = &colors[v * std::size_t(color_components)];
+                e.color = glm::vec4(c[0], c[1], c[2], color_components == 4 ? c[3] : 1.0f);
+            }
+            if (has_uv1) e.uv1 = {uv1[v * 2], 1.0f - uv1[v * 2 + 1]};  // glTF v runs down; ours up
+        }
     }
 
     int material_index(int index, const std::string& where) {
@@ -332,6 +375,8 @@ private:
     GltfMesh& mesh_;
     std::set<std::string>& ignored_;
     DeformationBuilder& deformation_;
+    std::vector<VertexExtra> extras_;  // one per vertex appended so far
+    bool any_color_ = false, any_uv1_ = false;
     bool all_normals_ = true, any_uvs_ = false, all_tangents_ = true;
 };
 

@@ -49,6 +49,11 @@ struct MeshData {
     bool has_tangents = false;    // per-vertex tangents computed
     Bounds bounds;                // of the rest vertices
     MeshDeformation deformation;  // skin and morph targets (glTF), empty for static meshes
+    // COLOR_0 and TEXCOORD_1 per vertex (glTF), or empty: one per vertex when any primitive has either (white and
+    // 0 for those that do not).
+    std::vector<VertexExtra> extras;
+    bool has_colors = false;  // some primitive has COLOR_0
+    bool has_uv1 = false;     // some primitive has TEXCOORD_1
     Diagnostics diagnostics;
 
     // Triangles of the closed sets (points and lines are not counted), or indices / 3 before any set is closed.

@@ -12,6 +12,15 @@ struct Vertex {
 };
 static_assert(sizeof(Vertex) == 48, "Vertex layout is shared with the vertex shader");
 
+// What a few glTF meshes add per vertex: COLOR_0 (multiplies the base colour) and TEXCOORD_1 (for maps that name
+// texCoord 1). A second vertex stream, only for meshes that have them (MeshData::extras), so every other mesh keeps
+// the 48-byte Vertex.
+struct VertexExtra {
+    glm::vec4 color{1.0f};
+    glm::vec2 uv1{0.0f};  // v up, as Vertex::uv
+};
+static_assert(sizeof(VertexExtra) == 24, "VertexExtra layout is shared with the vertex shader");
+
 struct Bounds {
     glm::vec3 min{0.0f};
     glm::vec3 max{0.0f};

@@ -26,6 +26,21 @@ Geometry::Geometry(const MeshData& mesh, const std::string& debug_name)
     attribute(1, 3, offsetof(Vertex, normal));
     attribute(2, 2, offsetof(Vertex, uv));
     attribute(3, 4, offsetof(Vertex, tangent));
+    // Stream 1: COLOR_0 and TEXCOORD_1 per vertex where the mesh has them, else one white, zero-uv element read by
+    // every vertex (stride 0), so the shaders need no variant.
+    const bool extras = mesh.extras.size() == mesh.vertices.size() && !mesh.extras.empty();
+    const std::string xb_name = debug_name + (extras ? " colours, uv1" : " default colour");
+    const VertexExtra fallback{};
+    extras_ = extras ? gl::Buffer::from(std::span(mesh.extras), 0, xb_name.c_str())
+                     : gl::Buffer(sizeof fallback, &fallback, 0, xb_name.c_str());
+    glVertexArrayVertexBuffer(vao, 1, extras_.id(), 0, extras ? GLsizei(sizeof(VertexExtra)) : 0);
+    auto extra = [vao](GLuint index, GLint size, std::size_t offset) {
+        glEnableVertexArrayAttrib(vao, index);
+        glVertexArrayAttribFormat(vao, index, size, GL_FLOAT, GL_FALSE, GLuint(offset));
+        glVertexArrayAttribBinding(vao, index, 1);
+    };
+    extra(4, 4, offsetof(VertexExtra, color));
+    extra(5, 2, offsetof(VertexExtra, uv1));
     // A geometry without sets is drawn whole as one set with material 0.
     if (sets_.empty() && !mesh.indices.empty()) sets_.push_back({0, std::uint32_t(mesh.indices.size()), 0});
 }

@@ -31,6 +31,7 @@ public:
 private:
     gl::Buffer vertices_;
     gl::Buffer indices_;
+    gl::Buffer extras_;  // COLOR_0 / TEXCOORD_1 (render/geometry.cpp)
     gl::VertexArray vao_;
     std::vector<MaterialSet> sets_;
     std::size_t triangle_count_ = 0;

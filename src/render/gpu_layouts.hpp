@@ -42,7 +42,7 @@ struct MaterialGpu {  // std140 (vec4s only: the same bytes as std430), uniform 
     glm::vec4 specular_shininess;      // a: max(Ns, 1)
     glm::vec4 emission_normal_factor;  // a: normal factor
     glm::vec4 uv_scale_offset;
-    glm::uvec4 flags;                 // x: MAT_* flags
+    glm::uvec4 flags;                 // x: MAT_* flags, y: slots reading TEXCOORD_1 (bit UV_SLOT_*)
     glm::vec4 pbr;                    // glTF: metallic, roughness, occlusion strength, alpha cutoff
     glm::vec4 uv_rows[2 * UV_SLOTS];  // glTF: per texture slot, the rows of its 2x3 UV transform
     bool operator==(const MaterialGpu&) const = default;

@@ -24,11 +24,17 @@ MaterialGpu pack_metallic_roughness(const SceneMaterial& m, const MaterialToggle
     if (d.alpha_mode == AlphaMode::Blend) flags |= MAT_ALPHA_BLEND;
     if (d.unlit) flags |= MAT_UNLIT;
     (void)toggles;
+    // flags.y: the slots that read TEXCOORD_1 (common/material.glsl slot_uv).
+    std::uint32_t texcoord1 = 0;
+    const std::optional<TextureMap>* slots[UV_SLOTS] = {&d.diffuse_map, &d.normal_map, &d.metallic_roughness_map,
+                                                        &d.occlusion_map, &d.emissive_map};
+    for (int slot = 0; slot < UV_SLOTS; ++slot)
+        if (*slots[slot] && (*slots[slot])->texcoord == 1) texcoord1 |= 1u << slot;
     MaterialGpu g{.diffuse_opacity = d.base_color,
                   .specular_shininess = glm::vec4(glm::vec3(0.04f), 1.0f),
                   .emission_normal_factor = glm::vec4(d.emission * d.emissive_strength, d.normal_factor),
                   .uv_scale_offset = glm::vec4(1.0f, 1.0f, 0.0f, 0.0f),
-                  .flags = glm::uvec4(flags, 0u, 0u, 0u),
+                  .flags = glm::uvec4(flags, texcoord1, 0u, 0u),
                   .pbr = glm::vec4(d.metallic, d.roughness, d.occlusion_strength, d.alpha_cutoff),
                   .uv_rows = {}};
     pack_uv(g, UV_SLOT_BASE, d.diffuse_map);

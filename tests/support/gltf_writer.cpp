@@ -404,4 +404,41 @@ GltfWriter morph_quad() {
     return w;
 }
 
+GltfWriter vertex_colour_quad(bool lit, bool texcoord1_checker, bool scale_instead) {
+    GltfWriter w;
+    const int pos = w.add_floats({-0.5f, -0.5f, 0, 0.5f, -0.5f, 0, 0.5f, 0.5f, 0, -0.5f, 0.5f, 0}, "VEC3", true);
+    const int nrm = w.add_floats({0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1}, "VEC3");
+    const int uv0 = w.add_floats({0, 1, 1, 1, 1, 0, 0, 0}, "VEC2");  // glTF v runs down
+    const int uv1 = w.add_floats({0, 2, 2, 2, 2, 0, 0, 0}, "VEC2");
+    std::vector<std::uint8_t> colours = {255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 255, 255, 255, 255, 255};
+    if (texcoord1_checker) colours.assign(16, 255);
+    const int col = w.add_accessor(w.add_view(colours.data(), colours.size()), 5121, 4, "VEC4", true);
+    const int idx = w.add_indices({0, 1, 2, 0, 2, 3});
+    nlohmann::json material = {{"name", "colour"},
+                               {"pbrMetallicRoughness", {{"metallicFactor", 0.0}, {"roughnessFactor", 0.6}}}};
+    if (!lit) material["extensions"] = {{"KHR_materials_unlit", nlohmann::json::object()}};
+    if (texcoord1_checker) {
+        const std::uint8_t blue[4] = {30, 60, 200, 255}, white[4] = {255, 255, 255, 255};
+        const int image = w.add_png_image(checker_image(2, 2, 1, blue, white), true);
+        const int sampler = w.add("samplers", {{"magFilter", 9728}, {"minFilter", 9728}});
+        nlohmann::json info = {{"index", w.add_texture(image, sampler)}};
+        if (scale_instead)
+            info["extensions"] = {{"KHR_texture_transform", {{"scale", {2.0, 2.0}}}}};
+        else
+            info["texCoord"] = 1;
+        material["pbrMetallicRoughness"]["baseColorTexture"] = info;
+    }
+    w.add("materials", material);
+    w.add("meshes",
+          {{"primitives",
+            {{{"attributes",
+               {{"POSITION", pos}, {"NORMAL", nrm}, {"TEXCOORD_0", uv0}, {"TEXCOORD_1", uv1}, {"COLOR_0", col}}},
+              {"indices", idx},
+              {"material", 0}}}}});
+    w.add("nodes", {{"mesh", 0}});
+    w.add("scenes", {{"nodes", {0}}});
+    w.doc()["extensionsUsed"] = {"KHR_materials_unlit", "KHR_texture_transform"};
+    return w;
+}
+
 }  // namespace lucerna::test

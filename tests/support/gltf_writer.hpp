@@ -80,4 +80,12 @@ GltfWriter skinned_cylinder();
 // steps the weights from [0, 0] at t = 0 to [1, 1] at t = 1 (STEP).
 GltfWriter morph_quad();
 
+// A unit quad in z = 0 centred on the origin (corners (-0.5,-0.5) .. (0.5,0.5)), facing +Z, with COLOR_0 (RGBA
+// unsigned byte, normalised) red, green, blue, white at the corners in that order (bottom-left, bottom-right,
+// top-right, top-left), TEXCOORD_0 0..1 and TEXCOORD_1 = 2 x TEXCOORD_0. Material 0 ("colour"): white, unlit (or lit
+// metallic 0 roughness 0.6 when `lit`). With `texcoord1_checker`, a 2x2 blue/white checker as base colour texture
+// read through texCoord 1 (nearest, repeat); `scale_instead` reads it through TEXCOORD_0 with KHR_texture_transform
+// scale 2 (the same picture); either way the vertex colours are white.
+GltfWriter vertex_colour_quad(bool lit, bool texcoord1_checker = false, bool scale_instead = false);
+
 }  // namespace lucerna::test
