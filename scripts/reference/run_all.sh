@@ -132,6 +132,11 @@ if [[ -d "$am" ]]; then
 else
     echo "skipped: $am (apt-get install assimp-testmodels) for the animation and camera cases" >&2
 fi
+# vertex colours and TEXCOORD_1 (tests/support's vertex_colour_quad: the fuzz seeds colours.gltf, texcoord1.gltf)
+seeds="$root/fuzz/corpus/gltf"
+run_case colours_env "$seeds/colours.gltf" 256x256 0.3,0.2,1.6:0,0,0 env
+run_case colours_lights "$seeds/colours.gltf" 256x256 0.3,0.2,1.6:0,0,0 lights
+run_case texcoord1_env "$seeds/texcoord1.gltf" 256x256 0.3,0.2,1.6:0,0,0 env
 # the skinned cylinder of tests/support (blended weights, normals, a material; the fuzz seed skin.glb)
 for t in 0.4 1.0; do
     run_case "skinned_cylinder_bend_t$t" "$root/fuzz/corpus/gltf/skin.glb" 256x256 0,1.2,5:-0.3,1,0 env --animation 0 --time "$t"

@@ -28,7 +28,9 @@ TEST(GltfSeeds, WriterFilesLoad) {
         {"meshopt.glb", test::meshopt_quad().glb()},
         {"draco.glb", test::draco_quad(false, true)},
         {"skin.glb", test::skinned_cylinder().glb()},
-        {"morph.gltf", test::morph_quad().gltf_embedded()}};
+        {"morph.gltf", test::morph_quad().gltf_embedded()},
+        {"colours.gltf", test::vertex_colour_quad(true).gltf_embedded()},
+        {"texcoord1.gltf", test::vertex_colour_quad(false, true).gltf_embedded()}};
     const char* dir = std::getenv("LUCERNA_GLTF_SEED_DIR");
     for (const auto& [name, bytes] : seeds) {
         EXPECT_NO_THROW(load_gltf_from_memory(bytes, name, {})) << name;
