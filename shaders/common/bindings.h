@@ -67,6 +67,9 @@
 #define MAT_ALPHA_MASK 1024u            // glTF MASK: discard below MaterialGpu::pbr.w
 #define MAT_ALPHA_BLEND 2048u           // glTF BLEND: opacity is base colour alpha (times its texture's)
 #define MAT_UNLIT 4096u                 // the base colour as it is, no lighting (always drawn forward)
+// Metallic-roughness materials use Blinn-Phong's specular and alpha bits and units for KHR_materials_specular's maps.
+#define MAT_KHR_SPECULAR_COLOR_MAP MAT_SPECULAR_MAP  // specularColorTexture on UNIT_SPECULAR (sRGB)
+#define MAT_KHR_SPECULAR_MAP MAT_ALPHA_MAP           // specularTexture (A) on UNIT_ALPHA
 
 // Shading models (Surface::model; the G-buffer keeps one bit for it, docs/gbuffer.md).
 #define MODEL_BLINN_PHONG 0u
@@ -119,5 +122,7 @@
 #define UV_SLOT_OCCLUSION 3
 #define UV_SLOT_EMISSIVE 4
 #define UV_SLOTS 5
+#define UV_SLOT_SPECULAR_COLOR 5  // flags.y bits only: these two maps have no UV transform
+#define UV_SLOT_SPECULAR 6
 
 #endif

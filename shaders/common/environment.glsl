@@ -62,8 +62,11 @@ vec3 environment_gltf(Surface s, vec3 V) {
     vec3 N = s.normal;
     float ndv = clamp(dot(N, V), 1e-4, 1.0);
     vec2 dfg = textureLod(u_env_dfg, vec2(ndv, s.roughness), 0.0).xy;
-    vec3 f0 = mix(vec3(0.04), s.albedo, s.metallic);
-    vec3 albedo = mix(dfg.xxx, dfg.yyy, f0);  // single-scattering specular albedo
+    // The split sum's scale and bias with the dielectric lobe's F0 x w and f90 = w (KHR_materials_specular; 0.04, 1
+    // without it): albedo = f0 (dfg.y - dfg.x) + f90 dfg.x.
+    vec3 f0 = mix(s.specular * s.specular_weight, s.albedo, s.metallic);
+    vec3 f90 = vec3(mix(s.specular_weight, 1.0, s.metallic));
+    vec3 albedo = f0 * (dfg.y - dfg.x) + f90 * dfg.x;  // single-scattering specular albedo
     vec3 compensation = (u_counts.w & ENV_ENERGY_COMPENSATION) != 0u ? 1.0 + f0 * (1.0 / max(dfg.y, 1e-4) - 1.0)
                                                                       : vec3(1.0);
     vec3 specular = albedo * compensation * environment_radiance(environment_reflection(N, V, s.roughness), s.roughness);

@@ -68,9 +68,11 @@ Surface gbuffer_surface(ivec2 pixel, vec2 frag_coord, float depth) {
         surface.metallic = s.r;
         surface.roughness = s.g;
         surface.occlusion = s.b;
-        surface.specular = vec3(0.04);
+        surface.specular = vec3(0.04);  // materials with other F0s or weights are drawn forward
+        surface.specular_weight = 1.0;
         surface.shininess = 1.0;
     } else {
+        surface.specular_weight = 1.0;
         surface.metallic = 0.0;
         surface.roughness = 0.0;
         surface.occlusion = 1.0;

@@ -27,8 +27,11 @@ vec3 gltf_brdf(Surface s, vec3 L, vec3 radiance, vec3 V) {
     float vdh = max(dot(V, H), 0.0);
     float alpha = s.roughness * s.roughness;
     float a2 = max(alpha * alpha, 1e-8);
-    vec3 f0 = mix(vec3(0.04), s.albedo, s.metallic);
-    vec3 F = f0 + (1.0 - f0) * pow(1.0 - vdh, 5.0);
+    // Fresnel: the dielectric lobe's Schlick from F0 to 1 weighted by KHR_materials_specular's factor (the Sample
+    // Viewer's F_Schlick(F0 w, w)), the metal's from the base colour; mixed by metallic. Without the extension
+    // (F0 0.04, w 1) this is Schlick from mix(0.04, base, metallic).
+    float x = pow(1.0 - vdh, 5.0);
+    vec3 F = mix(s.specular_weight * (s.specular + (1.0 - s.specular) * x), s.albedo + (1.0 - s.albedo) * x, s.metallic);
     float d = ndh * ndh * (a2 - 1.0) + 1.0;
     float D = a2 / (PI * d * d);
     float vis_denom = ndl * sqrt(ndv * ndv * (1.0 - a2) + a2) + ndv * sqrt(ndl * ndl * (1.0 - a2) + a2);

@@ -110,7 +110,14 @@ Surface metallic_roughness_surface(MaterialGpu m, vec3 P, vec3 N_interp, vec2 uv
     s.emission = m.emission_normal_factor.rgb;
     if ((flags & MAT_EMISSIVE_MAP) != 0u)
         s.emission *= texture(u_emissive_map, slot_uv(m, UV_SLOT_EMISSIVE, uv_in, uv1)).rgb;
-    s.specular = vec3(0.04);
+    // KHR_materials_ior / KHR_materials_specular: F0 and weight from the factors (0.04 and 1 without them) and maps.
+    s.specular = m.specular_shininess.rgb;
+    s.specular_weight = m.specular_shininess.a;
+    if ((flags & MAT_KHR_SPECULAR_COLOR_MAP) != 0u)
+        s.specular = min(s.specular * texture(u_specular_map, (m.flags.y & (1u << UV_SLOT_SPECULAR_COLOR)) != 0u ? uv1 : uv_in).rgb,
+                         vec3(1.0));
+    if ((flags & MAT_KHR_SPECULAR_MAP) != 0u)
+        s.specular_weight *= texture(u_alpha_map, (m.flags.y & (1u << UV_SLOT_SPECULAR)) != 0u ? uv1 : uv_in).a;
     s.shininess = 1.0;
     s.model = MODEL_METALLIC_ROUGHNESS;
     return s;
@@ -143,6 +150,7 @@ Surface material_surface(vec3 P, vec3 N_interp, vec2 uv_in, vec2 uv1, vec4 color
     if ((flags & MAT_SPECULAR_MAP) != 0u) s.specular *= texture(u_specular_map, uv).rgb;
     s.emission = m.emission_normal_factor.rgb;
     s.shininess = max(m.specular_shininess.a, 1.0);
+    s.specular_weight = 1.0;
     s.metallic = 0.0;
     s.roughness = 0.0;
     s.occlusion = 1.0;

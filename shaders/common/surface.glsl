@@ -10,7 +10,9 @@ struct Surface {
     vec3 emission;
     float shininess;
     float opacity;
-    // glTF metallic-roughness (model == MODEL_METALLIC_ROUGHNESS): albedo is the base colour, specular unused.
+    // glTF metallic-roughness (model == MODEL_METALLIC_ROUGHNESS): albedo is the base colour, specular the dielectric
+    // F0 (0.04, or KHR_materials_ior x specular colour), specular_weight KHR_materials_specular's factor (1).
+    float specular_weight;
     float metallic;
     float roughness;  // perceptual
     float occlusion;  // 1 = unoccluded; multiplies the ambient term

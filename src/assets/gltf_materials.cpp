@@ -159,6 +159,66 @@ AlphaMode alpha_mode(const Context& c, const std::string& where, const std::stri
     return AlphaMode::Opaque;
 }
 
+// A texture info written inside an extension (a JSON object: index, texCoord, extensions), as tinygltf's type.
+std::optional<TextureMap> extension_texture(const Context& c, const tinygltf::Value& v, const std::string& where) {
+    if (!v.IsObject()) {
+        c.warn(where, "needs an object; ignored");
+        return std::nullopt;
+    }
+    tinygltf::TextureInfo info;
+    if (v.Has("index") && v.Get("index").IsNumber()) info.index = v.Get("index").GetNumberAsInt();
+    if (v.Has("texCoord") && v.Get("texCoord").IsNumber()) info.texCoord = v.Get("texCoord").GetNumberAsInt();
+    if (v.Has("extensions") && v.Get("extensions").IsObject())
+        for (const std::string& key : v.Get("extensions").Keys()) info.extensions[key] = v.Get("extensions").Get(key);
+    if (info.index < 0) c.warn(where + "/index", "missing; slot left empty");
+    return texture(c, info, where);
+}
+
+// KHR_materials_ior (ior >= 1) and KHR_materials_specular (factor, colour factor, their textures).
+void read_ior_specular(const Context& c, const tinygltf::Material& src, const std::string& where, Material& m) {
+    if (auto e = src.extensions.find("KHR_materials_ior"); e != src.extensions.end() && e->second.Has("ior")) {
+        const std::string at = where + "/extensions/KHR_materials_ior/ior";
+        const tinygltf::Value& v = e->second.Get("ior");
+        const double ior = v.IsNumber() ? v.GetNumberAsDouble() : -1.0;
+        if (finite(ior) && ior >= 1.0 && ior <= 10.0)
+            m.ior = float(ior);
+        else
+            c.warn(at, "needs a number in [1, 10]; 1.5 used");
+    }
+    auto e = src.extensions.find("KHR_materials_specular");
+    if (e == src.extensions.end() || !e->second.IsObject()) return;
+    const tinygltf::Value& s = e->second;
+    const std::string at = where + "/extensions/KHR_materials_specular";
+    if (s.Has("specularFactor")) {
+        const tinygltf::Value& v = s.Get("specularFactor");
+        m.specular_weight =
+            v.IsNumber() ? factor(c, at + "/specularFactor", v.GetNumberAsDouble(), 1.0, 0.0, 1.0) : 1.0f;
+    }
+    if (s.Has("specularColorFactor")) {
+        const tinygltf::Value& v = s.Get("specularColorFactor");
+        bool ok = v.IsArray() && v.ArrayLen() == 3;
+        for (int k = 0; ok && k < 3; ++k) ok = v.Get(k).IsNumber() && finite(v.Get(k).GetNumberAsDouble());
+        if (ok)
+            m.specular_color =
+                glm::max(glm::vec3(float(v.Get(0).GetNumberAsDouble()), float(v.Get(1).GetNumberAsDouble()),
+                                   float(v.Get(2).GetNumberAsDouble())),
+                         0.0f);
+        else
+            c.warn(at + "/specularColorFactor", "needs 3 finite numbers; white used");
+    }
+    if (s.Has("specularTexture"))
+        m.specular_weight_map = extension_texture(c, s.Get("specularTexture"), at + "/specularTexture");
+    if (s.Has("specularColorTexture"))
+        m.specular_color_map = extension_texture(c, s.Get("specularColorTexture"), at + "/specularColorTexture");
+    // These two maps read their set's uvs as they are (the material's UV transforms hold five slots).
+    for (auto* map : {&m.specular_weight_map, &m.specular_color_map})
+        if (*map &&
+            ((*map)->scale != glm::vec2(1.0f) || (*map)->offset != glm::vec2(0.0f) || (*map)->rotation != 0.0f)) {
+            c.warn(at, "KHR_texture_transform on the specular textures is not applied");
+            (*map)->scale = glm::vec2(1.0f), (*map)->offset = glm::vec2(0.0f), (*map)->rotation = 0.0f;
+        }
+}
+
 }  // namespace
 
 void read_materials(const Context& c) {
@@ -202,6 +262,8 @@ void read_materials(const Context& c) {
                                       v.GetNumberAsDouble(), 1.0, 0.0, 1e6)
                              : 1.0f;
         }
+        m.ior = 1.5f;  // glTF's, unless KHR_materials_ior says otherwise
+        read_ior_specular(c, src, where, m);
         // KHR_materials_unlit: the base colour (factor x texture) as it is, no lighting; drawn forward in every mode.
         m.unlit = src.extensions.count("KHR_materials_unlit") > 0;
         m.alpha_mode = alpha_mode(c, where + "/alphaMode", src.alphaMode);
@@ -210,7 +272,11 @@ void read_materials(const Context& c) {
         // Blinn-Phong view of the same material (used until the renderer shades metallic-roughness).
         m.diffuse = glm::vec3(m.base_color);
         m.opacity = m.alpha_mode == AlphaMode::Blend ? m.base_color.a : 1.0f;
+        // The dielectric F0 from the IOR and the specular colour (KHR_materials_ior, KHR_materials_specular).
         m.specular = glm::vec3(0.04f);
+        const float r = (m.ior - 1.0f) / (m.ior + 1.0f);
+        if (m.ior != 1.5f || m.specular_color != glm::vec3(1.0f))  // else exactly 0.04, as without the extensions
+            m.dielectric_f0 = glm::min(glm::vec3(r * r) * m.specular_color, glm::vec3(1.0f));
         c.out.materials.push_back(std::move(m));
     }
 }

@@ -62,7 +62,7 @@ struct Material {
     glm::vec3 specular{0.0f};  // Ks
     glm::vec3 emission{0.0f};  // Ke
     float shininess = 32.0f;   // Ns
-    float ior = 1.0f;          // Ni
+    float ior = 1.0f;          // Ni; glTF: KHR_materials_ior (1.5 by default)
     float opacity = 1.0f;      // d (or 1 - Tr)
     int illum = 2;
 
@@ -97,6 +97,20 @@ struct Material {
     std::optional<TextureMap> metallic_roughness_map;  // B = metallic, G = roughness (linear)
     std::optional<TextureMap> occlusion_map;           // R = occlusion (linear)
     std::optional<TextureMap> emissive_map;            // sRGB
+    // KHR_materials_ior and KHR_materials_specular (glTF metallic-roughness): the dielectric F0,
+    // min(((ior - 1) / (ior + 1))^2 x specularColorFactor, 1) (0.04 without them); specularFactor weighs the
+    // dielectric specular lobe and its f90. The Sample Viewer's formulation (docs/gltf.md).
+    glm::vec3 dielectric_f0{0.04f};
+    float specular_weight = 1.0f;                   // specularFactor
+    glm::vec3 specular_color{1.0f};                 // specularColorFactor (as written; folded into `specular`)
+    std::optional<TextureMap> specular_weight_map;  // specularTexture: A scales specularFactor (linear)
+    std::optional<TextureMap> specular_color_map;   // specularColorTexture: RGB scales the F0 (sRGB)
+    // Anything but the defaults of both extensions: such materials are drawn forward in the deferred modes (the
+    // G-buffer keeps no F0 or weight for metallic-roughness surfaces).
+    bool has_specular_extension() const {
+        return dielectric_f0 != glm::vec3(0.04f) || specular_weight != 1.0f || specular_weight_map ||
+               specular_color_map;
+    }
 
     std::string file;  // MTL file and line of `newmtl` (empty/0 for built-in materials)
     int line = 0;

@@ -23,15 +23,19 @@ MaterialGpu pack_metallic_roughness(const SceneMaterial& m, const MaterialToggle
     if (d.alpha_mode == AlphaMode::Mask) flags |= MAT_ALPHA_MASK;
     if (d.alpha_mode == AlphaMode::Blend) flags |= MAT_ALPHA_BLEND;
     if (d.unlit) flags |= MAT_UNLIT;
-    (void)toggles;
+    if (m.maps.specular_color && m.use_specular_map && toggles.specular_maps) flags |= MAT_KHR_SPECULAR_COLOR_MAP;
+    if (m.maps.specular_weight && m.use_specular_map && toggles.specular_maps) flags |= MAT_KHR_SPECULAR_MAP;
     // flags.y: the slots that read TEXCOORD_1 (common/material.glsl slot_uv).
     std::uint32_t texcoord1 = 0;
     const std::optional<TextureMap>* slots[UV_SLOTS] = {&d.diffuse_map, &d.normal_map, &d.metallic_roughness_map,
                                                         &d.occlusion_map, &d.emissive_map};
     for (int slot = 0; slot < UV_SLOTS; ++slot)
         if (*slots[slot] && (*slots[slot])->texcoord == 1) texcoord1 |= 1u << slot;
+    if (d.specular_color_map && d.specular_color_map->texcoord == 1) texcoord1 |= 1u << UV_SLOT_SPECULAR_COLOR;
+    if (d.specular_weight_map && d.specular_weight_map->texcoord == 1) texcoord1 |= 1u << UV_SLOT_SPECULAR;
     MaterialGpu g{.diffuse_opacity = d.base_color,
-                  .specular_shininess = glm::vec4(glm::vec3(0.04f), 1.0f),
+                  // The dielectric F0 (KHR_materials_ior x specularColorFactor) and the specular weight.
+                  .specular_shininess = glm::vec4(d.dielectric_f0, d.specular_weight),
                   .emission_normal_factor = glm::vec4(d.emission * d.emissive_strength, d.normal_factor),
                   .uv_scale_offset = glm::vec4(1.0f, 1.0f, 0.0f, 0.0f),
                   .flags = glm::uvec4(flags, texcoord1, 0u, 0u),
@@ -137,15 +141,19 @@ void SceneResources::sync_materials(const Scene& scene, const MaterialToggles& t
     };
     for (const SceneMaterial& m : scene.materials) {
         packed_.push_back(pack_material(m, toggles));
-        units_.push_back({unit(m.maps.diffuse, ColorSpace::Srgb), unit(m.maps.normal, ColorSpace::Linear),
-                          unit(m.maps.specular, ColorSpace::Linear), unit(m.maps.alpha, ColorSpace::Linear),
-                          unit(m.maps.metallic_roughness, ColorSpace::Linear),
-                          unit(m.maps.occlusion, ColorSpace::Linear), unit(m.maps.emissive, ColorSpace::Srgb)});
+        const bool pbr = m.desc.shading == ShadingModel::MetallicRoughness;  // its specular maps on units 2 and 3
+        units_.push_back(
+            {unit(m.maps.diffuse, ColorSpace::Srgb), unit(m.maps.normal, ColorSpace::Linear),
+             pbr ? unit(m.maps.specular_color, ColorSpace::Srgb) : unit(m.maps.specular, ColorSpace::Linear),
+             pbr ? unit(m.maps.specular_weight, ColorSpace::Linear) : unit(m.maps.alpha, ColorSpace::Linear),
+             unit(m.maps.metallic_roughness, ColorSpace::Linear), unit(m.maps.occlusion, ColorSpace::Linear),
+             unit(m.maps.emissive, ColorSpace::Srgb)});
         const bool gltf = m.desc.shading == ShadingModel::MetallicRoughness;
         single_sided_.push_back(gltf && !m.desc.double_sided);
         (gltf ? any_metallic_roughness_ : any_blinn_phong_) = true;
         const Material& d = m.desc;
-        sampler_units_.push_back({sampler(d.diffuse_map, gltf), sampler(d.normal_map, gltf), 0u, 0u,
+        sampler_units_.push_back({sampler(d.diffuse_map, gltf), sampler(d.normal_map, gltf),
+                                  sampler(d.specular_color_map, gltf), sampler(d.specular_weight_map, gltf),
                                   sampler(d.metallic_roughness_map, gltf), sampler(d.occlusion_map, gltf),
                                   sampler(d.emissive_map, gltf)});
     }

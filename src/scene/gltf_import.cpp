@@ -77,6 +77,8 @@ SceneMaterial make_gltf_material(const Material& material, const std::string& ke
     m.maps.metallic_roughness = resolve(material.metallic_roughness_map, "metallicRoughnessTexture");
     m.maps.occlusion = resolve(material.occlusion_map, "occlusionTexture");
     m.maps.emissive = resolve(material.emissive_map, "emissiveTexture");
+    m.maps.specular_color = resolve(material.specular_color_map, "specularColorTexture");
+    m.maps.specular_weight = resolve(material.specular_weight_map, "specularTexture");
     if (m.maps.normal) m.desc.bump_kind = BumpKind::NormalMap;
     return m;
 }

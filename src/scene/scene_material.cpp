@@ -3,9 +3,9 @@
 namespace lucerna {
 
 void add_map_paths(const Material& material, std::vector<std::string>& paths) {
-    for (const auto* map :
-         {&material.diffuse_map, &material.specular_map, &material.alpha_map, &material.metallic_roughness_map,
-          &material.occlusion_map, &material.emissive_map, &material.normal_map})
+    for (const auto* map : {&material.diffuse_map, &material.specular_map, &material.alpha_map,
+                            &material.metallic_roughness_map, &material.occlusion_map, &material.emissive_map,
+                            &material.normal_map, &material.specular_color_map, &material.specular_weight_map})
         if (*map) paths.push_back((*map)->path);
 }
 
@@ -21,6 +21,9 @@ SceneMaterial make_scene_material(const Material& material, ImageLibrary& images
         m.maps.metallic_roughness = images.get(material.metallic_roughness_map->path, diagnostics);
     if (material.occlusion_map) m.maps.occlusion = images.get(material.occlusion_map->path, diagnostics);
     if (material.emissive_map) m.maps.emissive = images.get(material.emissive_map->path, diagnostics);
+    if (material.specular_color_map) m.maps.specular_color = images.get(material.specular_color_map->path, diagnostics);
+    if (material.specular_weight_map)
+        m.maps.specular_weight = images.get(material.specular_weight_map->path, diagnostics);
     if (material.normal_map && material.shading == ShadingModel::MetallicRoughness) {
         m.maps.normal = images.get(material.normal_map->path, diagnostics);  // glTF normal textures are normal maps
         m.desc.bump_kind = BumpKind::NormalMap;

@@ -22,6 +22,8 @@ struct MaterialMaps {
     std::shared_ptr<const ImageAsset> metallic_roughness;  // B metal, G roughness (linear)
     std::shared_ptr<const ImageAsset> occlusion;           // R (linear)
     std::shared_ptr<const ImageAsset> emissive;            // sRGB
+    std::shared_ptr<const ImageAsset> specular_color;      // KHR_materials_specular specularColorTexture (sRGB)
+    std::shared_ptr<const ImageAsset> specular_weight;     // its specularTexture (A, linear)
 };
 
 struct SceneMaterial {
@@ -37,8 +39,12 @@ struct SceneMaterial {
     }
     // The G-buffer has no room for emission: emissive materials are drawn forward.
     bool emissive() const { return glm::any(glm::greaterThan(desc.emission, glm::vec3(0.0f))); }
-    // Nor for a surface without lighting: unlit materials are drawn forward too.
-    bool forward_only() const { return emissive() || desc.unlit; }
+    // Nor for a surface without lighting: unlit materials are drawn forward too, and so are glTF materials with
+    // KHR_materials_ior / KHR_materials_specular (no room for their F0 and weight).
+    bool forward_only() const {
+        return emissive() || desc.unlit ||
+               (desc.shading == ShadingModel::MetallicRoughness && desc.has_specular_extension());
+    }
 };
 
 // Resolves the material's maps through `images`. A bump map that turns out to be a height map is reported (file and

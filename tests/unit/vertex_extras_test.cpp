@@ -22,7 +22,8 @@ TEST(VertexExtras, ColoursAndSecondUvsArePerVertex) {
         EXPECT_FLOAT_EQ(d.extras[i].uv1.x, 2.0f * d.vertices[i].uv.x);
         EXPECT_FLOAT_EQ(d.extras[i].uv1.y, 1.0f - 2.0f * (1.0f - d.vertices[i].uv.y));
     }
-    for (const Diagnostic& w : m.diagnostics.items()) EXPECT_EQ(w.message.find("COLOR_0"), std::string::npos) << w.text();
+    for (const Diagnostic& w : m.diagnostics.items())
+        EXPECT_EQ(w.message.find("COLOR_0"), std::string::npos) << w.text();
 }
 
 TEST(VertexExtras, RgbFloatColoursAndPrimitivesWithoutThem) {
