@@ -5,6 +5,9 @@
     make_spheres.py grid OUT.glb       # 2 rows x 5 spheres, radius 0.45, 1.0 apart, centred at the origin:
                                        #   top row metal (base 0.95, 0.64, 0.54), bottom row dielectric (base 0.8,
                                        #   0.1, 0.1); roughness 0, 0.25, 0.5, 0.75, 1 from left (-x) to right (+x)
+    make_spheres.py specular OUT.glb   # 2 rows x 4 dark blue dielectric spheres (roughness 0.3): top row
+                                       #   KHR_materials_ior 1.0, 1.5, 2.0, 3.0; bottom row KHR_materials_specular
+                                       #   factor 0, 0.5, colour (1, 0.3, 0.1), factor 0.5 + colour (0.2, 0.6, 1)
 """
 import json
 import struct
@@ -82,8 +85,32 @@ def main():
                                                       "roughnessFactor": r}})
                 places.append((len(mats) - 1, [k - 2.0, 0.5 - row, 0.0], 0.45))
         write_glb(out, mats, places)
+    elif kind == "specular":
+        base = {"baseColorFactor": [0.05, 0.08, 0.2, 1], "metallicFactor": 0.0, "roughnessFactor": 0.3}
+        exts = [{"KHR_materials_ior": {"ior": v}} for v in (1.0, 1.5, 2.0, 3.0)] + [
+            {"KHR_materials_specular": {"specularFactor": 0.0}},
+            {"KHR_materials_specular": {"specularFactor": 0.5}},
+            {"KHR_materials_specular": {"specularColorFactor": [1.0, 0.3, 0.1]}},
+            {"KHR_materials_specular": {"specularFactor": 0.5, "specularColorFactor": [0.2, 0.6, 1.0]}}]
+        mats, places = [], []
+        for k, e in enumerate(exts):
+            mats.append({"name": f"specular_{k}", "pbrMetallicRoughness": base, "extensions": e})
+            places.append((k, [(k % 4) - 1.5, 0.5 - k // 4, 0.0], 0.45))
+        write_glb(out, mats, places)
+        # extensionsUsed: written after the fact (write_glb is shared)
+        data = open(out, "rb").read()
+        jlen = struct.unpack("<I", data[12:16])[0]
+        doc = json.loads(data[20:20 + jlen])
+        doc["extensionsUsed"] = ["KHR_materials_ior", "KHR_materials_specular"]
+        js = json.dumps(doc).encode()
+        js += b" " * ((4 - len(js) % 4) % 4)
+        rest = data[20 + jlen:]
+        with open(out, "wb") as f:
+            f.write(struct.pack("<III", 0x46546C67, 2, 12 + 8 + len(js) + len(rest)))
+            f.write(struct.pack("<II", len(js), 0x4E4F534A) + js)
+            f.write(rest)
     else:
-        sys.exit("usage: make_spheres.py mirror|grid OUT.glb")
+        sys.exit("usage: make_spheres.py mirror|grid|specular OUT.glb")
 
 
 if __name__ == "__main__":

@@ -28,6 +28,7 @@ mkdir -p "$assets"
 [[ -f "$assets/env.hdr" ]] || $py "$here/make_hdr.py" "$assets/env.hdr"
 [[ -f "$assets/mirror_sphere.glb" ]] || $py "$here/make_spheres.py" mirror "$assets/mirror_sphere.glb"
 [[ -f "$assets/sphere_grid.glb" ]] || $py "$here/make_spheres.py" grid "$assets/sphere_grid.glb"
+[[ -f "$assets/specular_spheres.glb" ]] || $py "$here/make_spheres.py" specular "$assets/specular_spheres.glb"
 if [[ ! -f "$assets/nanosuit.gltf" ]]; then
     if ! command -v gltfpack > /dev/null; then
         (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq gltfpack) >&2
@@ -104,6 +105,9 @@ run_case mirror_env "$assets/mirror_sphere.glb" 256x256 0,0,4:0,0,0 env
 run_case mirror_env_rot90 "$assets/mirror_sphere.glb" 256x256 0,0,4:0,0,0 env-rot90
 run_case spheres_env "$assets/sphere_grid.glb" 384x192 0,0,6.6:0,0,0 env
 run_case spheres_lights "$assets/sphere_grid.glb" 384x192 0,0,6.6:0,0,0 lights
+# KHR_materials_ior and KHR_materials_specular on dielectric spheres
+run_case specular_spheres_env "$assets/specular_spheres.glb" 384x192 0,0,5.4:0,0,0 env
+run_case specular_spheres_lights "$assets/specular_spheres.glb" 384x192 0,0,5.4:0,0,0 lights
 for m in NormalTangentTest NormalTangentMirrorTest; do
     [[ -f "$gltf/$m.glb" ]] || { echo "skipped: $gltf/$m.glb missing" >&2; continue; }
     run_case "${m}_env" "$gltf/$m.glb" 256x256 0.5,0.25,3.9:0,-0.08,0 env

@@ -68,11 +68,11 @@ struct Slot {
     const char* name;
     std::optional<TextureMap> Material::*map;
 };
-constexpr Slot kSlots[] = {{"base_color", &Material::diffuse_map},
-                           {"metallic_roughness", &Material::metallic_roughness_map},
-                           {"normal", &Material::normal_map},
-                           {"occlusion", &Material::occlusion_map},
-                           {"emissive", &Material::emissive_map}};
+constexpr Slot kSlots[] = {
+    {"base_color", &Material::diffuse_map},      {"metallic_roughness", &Material::metallic_roughness_map},
+    {"normal", &Material::normal_map},           {"occlusion", &Material::occlusion_map},
+    {"emissive", &Material::emissive_map},       {"specular_color", &Material::specular_color_map},
+    {"specular", &Material::specular_weight_map}};
 
 json texture_json(const GltfModel& m, const TextureMap& t) {
     json j = {{"image", t.image},
@@ -108,7 +108,13 @@ json material_json(const GltfModel& m, std::size_t i) {
               {"occlusion_strength", mt.occlusion_strength},
               {"alpha_mode", alpha_name(mt.alpha_mode)},
               {"alpha_cutoff", mt.alpha_cutoff},
-              {"double_sided", mt.double_sided}};
+              {"double_sided", mt.double_sided},
+              {"ior", mt.ior},
+              {"dielectric_f0", vec(mt.dielectric_f0)},
+              {"specular_factor", mt.specular_weight},
+              {"specular_color_factor", vec(mt.specular_color)},
+              {"drawn_forward", mt.has_specular_extension() || mt.unlit ||
+                                    glm::any(glm::greaterThan(mt.emission * mt.emissive_strength, glm::vec3(0.0f)))}};
     j["textures"] = json::object();
     for (const Slot& s : kSlots)
         if (const auto& t = mt.*s.map) j["textures"][s.name] = texture_json(m, *t);
@@ -317,6 +323,12 @@ void print_table(const json& j, std::ostream& out) {
             << num(m["occlusion_strength"]) << "\n      alpha " << m["alpha_mode"].get<std::string>();
         if (m["alpha_mode"] == "MASK") out << " cutoff " << num(m["alpha_cutoff"]);
         out << (m["double_sided"].get<bool>() ? "  double-sided" : "") << "\n";
+        if (m["ior"] != 1.5 || m["specular_factor"] != 1.0 ||
+            m["specular_color_factor"] != json::array({1.0, 1.0, 1.0}))
+            out << "      ior " << num(m["ior"]) << "  specular " << num(m["specular_factor"]) << " colour "
+                << vtext(m["specular_color_factor"]) << " -> dielectric F0 " << vtext(m["dielectric_f0"]) << "\n";
+        if (m["drawn_forward"].get<bool>())
+            out << "      drawn forward in the deferred modes (the G-buffer cannot hold it)\n";
         for (const auto& [slot, tex] : m["textures"].items()) {
             const json& s = tex["sampler"];
             // An unnamed image is called "image N" already: its index is not printed twice.

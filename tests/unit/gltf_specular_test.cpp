@@ -18,15 +18,14 @@ GltfWriter with_extensions(nlohmann::json extensions) {
 
 TEST(GltfSpecular, IorAndSpecularGiveTheDielectricF0AndWeight) {
     const nlohmann::json texture = {{"index", 0}, {"texCoord", 1}};
-    const GltfModel m = load_gltf_from_memory(
-        with_extensions({{"KHR_materials_ior", {{"ior", 2.0}}},
-                         {"KHR_materials_specular",
-                          {{"specularFactor", 0.5},
-                           {"specularColorFactor", {1.0, 0.5, 0.25}},
-                           {"specularTexture", texture},
-                           {"specularColorTexture", texture}}}})
-            .gltf_embedded(),
-        "spec.gltf", ".");
+    const GltfModel m = load_gltf_from_memory(with_extensions({{"KHR_materials_ior", {{"ior", 2.0}}},
+                                                               {"KHR_materials_specular",
+                                                                {{"specularFactor", 0.5},
+                                                                 {"specularColorFactor", {1.0, 0.5, 0.25}},
+                                                                 {"specularTexture", texture},
+                                                                 {"specularColorTexture", texture}}}})
+                                                  .gltf_embedded(),
+                                              "spec.gltf", ".");
     const Material& mat = m.materials.at(0);
     const float f0 = 1.0f / 9.0f;  // ((2 - 1) / (2 + 1))^2
     EXPECT_FLOAT_EQ(mat.ior, 2.0f);
