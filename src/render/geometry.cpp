@@ -17,10 +17,10 @@ Geometry::Geometry(const MeshData& mesh, const std::string& debug_name)
     const GLuint vao = vao_.id();
     glVertexArrayVertexBuffer(vao, 0, vertices_.id(), 0, sizeof(Vertex));
     glVertexArrayElementBuffer(vao, indices_.id());
-    auto attribute = [vao](GLuint index, GLint size, std::size_t offset) {
+    auto attribute = [vao](GLuint index, GLint size, std::size_t offset, GLuint binding = 0) {
         glEnableVertexArrayAttrib(vao, index);
         glVertexArrayAttribFormat(vao, index, size, GL_FLOAT, GL_FALSE, GLuint(offset));
-        glVertexArrayAttribBinding(vao, index, 0);
+        glVertexArrayAttribBinding(vao, index, binding);
     };
     attribute(0, 3, offsetof(Vertex, position));
     attribute(1, 3, offsetof(Vertex, normal));
@@ -34,13 +34,8 @@ Geometry::Geometry(const MeshData& mesh, const std::string& debug_name)
     extras_ = extras ? gl::Buffer::from(std::span(mesh.extras), 0, xb_name.c_str())
                      : gl::Buffer(sizeof fallback, &fallback, 0, xb_name.c_str());
     glVertexArrayVertexBuffer(vao, 1, extras_.id(), 0, extras ? GLsizei(sizeof(VertexExtra)) : 0);
-    auto extra = [vao](GLuint index, GLint size, std::size_t offset) {
-        glEnableVertexArrayAttrib(vao, index);
-        glVertexArrayAttribFormat(vao, index, size, GL_FLOAT, GL_FALSE, GLuint(offset));
-        glVertexArrayAttribBinding(vao, index, 1);
-    };
-    extra(4, 4, offsetof(VertexExtra, color));
-    extra(5, 2, offsetof(VertexExtra, uv1));
+    attribute(4, 4, offsetof(VertexExtra, color), 1);
+    attribute(5, 2, offsetof(VertexExtra, uv1), 1);
     // A geometry without sets is drawn whole as one set with material 0.
     if (sets_.empty() && !mesh.indices.empty()) sets_.push_back({0, std::uint32_t(mesh.indices.size()), 0});
 }

@@ -16,9 +16,7 @@ namespace {
 class Deform : public GlTest {
 protected:
     static Scene load(const std::string& name, const GltfWriter& w) {
-        const auto dir = temp_dir("deform_" + name);
-        write_file(dir / (name + ".gltf"), w.gltf_embedded());
-        return load_scene(dir / (name + ".gltf"), assets());
+        return load_written_gltf("deform_" + name, w, assets());
     }
     // What the GPU wrote into object `index`'s vertex buffer in the last frame.
     static std::vector<Vertex> gpu_vertices(std::size_t index, std::size_t count) {

@@ -16,9 +16,7 @@ namespace {
 class VertexAttributes : public GlTest {
 protected:
     static Scene load(const std::string& name, const GltfWriter& w) {
-        const auto dir = temp_dir("vertex_attributes_" + name);
-        write_file(dir / (name + ".gltf"), w.gltf_embedded());
-        Scene scene = load_scene(dir / (name + ".gltf"), assets());
+        Scene scene = load_written_gltf("vertex_attributes_" + name, w, assets());
         scene.tonemap = "none";
         return scene;
     }

@@ -10,6 +10,9 @@
 #include <cstring>
 #include <fstream>
 
+#include "scene/scene_loader.hpp"
+#include "support/test_support.hpp"
+
 namespace lucerna::test {
 
 namespace {
@@ -439,6 +442,12 @@ GltfWriter vertex_colour_quad(bool lit, bool texcoord1_checker, bool scale_inste
     w.add("scenes", {{"nodes", {0}}});
     w.doc()["extensionsUsed"] = {"KHR_materials_unlit", "KHR_texture_transform"};
     return w;
+}
+
+Scene load_written_gltf(const std::string& name, const GltfWriter& w, AssetCache& assets) {
+    const auto dir = temp_dir("gltf_" + name);
+    write_file(dir / (name + ".gltf"), w.gltf_embedded());
+    return load_scene(dir / (name + ".gltf"), assets);
 }
 
 }  // namespace lucerna::test

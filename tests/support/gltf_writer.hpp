@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/image.hpp"
+#include "scene/asset_cache.hpp"
 
 namespace lucerna::test {
 
@@ -45,6 +46,9 @@ private:
     nlohmann::json doc_;
     std::vector<std::uint8_t> bin_;
 };
+
+// Writes `w` as NAME.gltf (embedded buffer) into a fresh temporary folder and loads it as a scene through `assets`.
+Scene load_written_gltf(const std::string& name, const GltfWriter& w, AssetCache& assets);
 
 std::string base64(const std::uint8_t* data, std::size_t size);
 std::vector<std::uint8_t> png_bytes(const Image& image);

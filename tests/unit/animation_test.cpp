@@ -98,10 +98,8 @@ TEST(AnimationLoad, SkinnedCylinderHasNormalisedInfluencesSkinAndClips) {
 }
 
 Scene load(const std::string& name, const GltfWriter& w) {
-    const auto dir = temp_dir("animation_" + name);
-    write_file(dir / (name + ".gltf"), w.gltf_embedded());
     AssetCache assets;
-    return load_scene(dir / (name + ".gltf"), assets);
+    return load_written_gltf("animation_" + name, w, assets);
 }
 
 // Where a vertex of the cylinder's top ring (weight 1 on tip) lands with tip turned `degrees` about Z at (0, 1, 0).
