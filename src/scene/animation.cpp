@@ -138,17 +138,27 @@ void pose_rig(const AnimationRig& rig, float seconds, int clip, std::vector<Scen
             for (int child : model.nodes[i].children)
                 if (parent[std::size_t(child)] < 0) parent[std::size_t(child)] = int(i);
         std::vector<glm::mat4> world(count);
-        std::vector<char> state(count, 0);  // 0 to do, 1 on the stack, 2 done
+        std::vector<char> state(count, 0);  // 0 to do, 1 on the chain being walked, 2 done
+        std::vector<std::size_t> chain;
         auto local = [&](std::size_t i) {
             return model.nodes[i].has_matrix && !animated[i] ? model.nodes[i].local : trs_matrix(t[i], r[i], s[i]);
         };
-        auto world_of = [&](auto&& self, std::size_t i) -> const glm::mat4& {
-            if (state[i] == 2) return world[i];
-            state[i] = 1;
-            const int p = parent[i];
-            world[i] = p >= 0 && state[std::size_t(p)] != 1 ? self(self, std::size_t(p)) * local(i) : local(i);
-            state[i] = 2;
-            return world[i];
+        // Walks up to the first done node (or a root, or where a cycle closes) and composes back down: no recursion,
+        // so a file's chain of a million nodes cannot exhaust the stack.
+        auto world_of = [&](std::size_t node) -> const glm::mat4& {
+            chain.clear();
+            for (std::size_t i = node; state[i] == 0;) {
+                state[i] = 1;
+                chain.push_back(i);
+                if (parent[i] < 0) break;
+                i = std::size_t(parent[i]);
+            }
+            for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
+                const int p = parent[*it];
+                world[*it] = p >= 0 && state[std::size_t(p)] == 2 ? world[std::size_t(p)] * local(*it) : local(*it);
+                state[*it] = 2;
+            }
+            return world[node];
         };
         for (const AnimationRig::Instance& instance : rig.instances) {
             if (instance.object >= objects.size()) continue;
@@ -157,16 +167,15 @@ void pose_rig(const AnimationRig& rig, float seconds, int clip, std::vector<Scen
             const MeshDeformation* deformation = object.mesh.data ? &object.mesh.data->deformation : nullptr;
             const bool skinned = deformation && deformation->skinned() && node.skin >= 0;
             // A skinned mesh ignores its node's transform: the joints place it (glTF 2.0, "Skins").
-            const glm::mat4 m =
-                skinned ? rig.placement : rig.placement * world_of(world_of, std::size_t(instance.node));
+            const glm::mat4 m = skinned ? rig.placement : rig.placement * world_of(std::size_t(instance.node));
             object.transform = Transform::from_matrix(m);
             object.pose.joint_matrices.clear();
             if (skinned) {
                 const GltfSkin& skin = model.skins[std::size_t(node.skin)];
                 for (std::size_t j = 0; j < skin.joints.size(); ++j)
-                    object.pose.joint_matrices.push_back(
-                        skin.joints[j] >= 0 ? world_of(world_of, std::size_t(skin.joints[j])) * skin.inverse_bind[j]
-                                            : glm::mat4(1.0f));
+                    object.pose.joint_matrices.push_back(skin.joints[j] >= 0 ? world_of(std::size_t(skin.joints[j])) *
+                                                                                   skin.inverse_bind[j]
+                                                                             : glm::mat4(1.0f));
             }
             if (deformation && deformation->morphed()) {
                 const std::vector<float>& w = !weights[std::size_t(instance.node)].empty()

@@ -227,6 +227,33 @@ TEST(AnimationInput, MorphWeightsCountAndMissingSkinAreWarned) {
         << all(scene.diagnostics);
 }
 
+// A chain of 100,000 nodes above a skinned mesh's joint: posing walks it without recursion (no stack overflow), and
+// a cycle in the hierarchy is cut where it closes.
+TEST(AnimationInput, DeepChainsAndCyclesPose) {
+    GltfWriter w = skinned_cylinder();
+    auto& nodes = w.doc()["nodes"];
+    const int first = int(nodes.size()), depth = 100000;
+    for (int k = 0; k < depth; ++k) {
+        nlohmann::json n = {{"translation", {0.0, 2e-5, 0.0}}};
+        n["children"] = {k + 1 < depth ? first + k + 1 : 1};  // the last one holds "root"
+        nodes.push_back(n);
+    }
+    w.doc()["scenes"][0]["nodes"] = {0, first};
+    Scene scene = load("deep", w);
+    scene.animate(1.0f, 0);
+    const auto& joints = scene.objects.at(0).pose.joint_matrices;
+    ASSERT_EQ(joints.size(), 2u);
+    EXPECT_NEAR(joints[0][3][1], 2.0f, 0.01f);  // root lifted by 100,000 x 2e-5 (float sums: within 0.01)
+
+    GltfWriter cyclic = skinned_cylinder();
+    cyclic.doc()["nodes"][2]["children"] = {1};  // tip -> root -> tip
+    Scene looped = load("cycle", cyclic);
+    looped.animate(0.5f, 0);
+    for (const glm::mat4& m : looped.objects.at(0).pose.joint_matrices)
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) EXPECT_TRUE(std::isfinite(m[c][r]));
+}
+
 TEST(AnimationInput, ClipChoiceByIndexNameOrNoneAndAnErrorListingThem) {
     Scene scene = load("choice", skinned_cylinder());
     EXPECT_EQ(choose_clip(scene, ""), 0);
