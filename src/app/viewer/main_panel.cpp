@@ -2,6 +2,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "app/viewer/ui_context.hpp"
@@ -96,7 +97,9 @@ void camera_section(UiContext& ui) {
         ImGui::DragFloat("half height", &c.ortho_half_height, step, 1e-4f, 1e6f, "%.3f");  // orthographic: the size
     else
         ImGui::SliderFloat("fov y", &c.fov_y_degrees, 10.0f, 120.0f, "%.0f deg");
-    ImGui::Checkbox("orthographic", &c.orthographic);
+    // Switching keeps the picture's size at the target: half height = distance x tan(fov / 2).
+    if (ImGui::Checkbox("orthographic", &c.orthographic) && c.orthographic)
+        c.ortho_half_height = std::max(cc.distance(), 1e-3f) * std::tan(glm::radians(c.fov_y_degrees) * 0.5f);
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(kDimColor, cc.fly_mode ? "drag: look, WASD: move, Q/E: down/up, shift: fast"
                                               : "drag: orbit, right/middle drag: pan, wheel: zoom");
