@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Issue 18's outside reference: renders each case with Lucerna and with three.js (three_gltf.sh), compares them
+# The outside reference (issues 18, 22): renders each case with Lucerna, with three.js (three_gltf.sh) and, for the
+# env cases, with the Khronos glTF Sample Viewer (three_gltf.sh --sample-viewer), compares them
 # (compare.py) and prints a table. Everything goes to build/reference/ (ignored by git):
 #   build/reference/assets/         the generated env.hdr, test spheres, Nanosuit converted by gltfpack
 #   build/reference/CASE_lucerna.png, CASE_three.png, CASE_diff.png (|difference| x 4), CASE_montage.png (the three
@@ -53,6 +54,7 @@ run_case() {
     shift 5
     [[ -z "$filter" || "$name" == *"$filter"* ]] || return 0
     local l="$out/${name}_lucerna.png" t="$out/${name}_three.png" d="$out/${name}_diff.png"
+    local sv="$out/${name}_sample_viewer.png" dsv="$out/${name}_diff_sample_viewer.png"
     local tg="$out/${name}_three_diag.png" dg="$out/${name}_diff_diag.png"
     local diag=(--raw-roughness --ao-specular)
     local common=(--size "$size" --camera "$camera" --tonemap khronos-neutral --background transparent)
@@ -69,6 +71,9 @@ run_case() {
             2> "$out/${name}_three.log"
         "$here/three_gltf.sh" "$model" "$tg" "${common[@]}" --environment "$env" --environment-rotation "$rot" \
             "${three_camera[@]}" "${diag[@]}" "$@" 2>> "$out/${name}_three.log"
+        # the Khronos Sample Viewer (env cases only: it draws no lights but a file's own)
+        "$here/three_gltf.sh" "$model" "$sv" "${common[@]}" "${three_camera[@]}" --environment "$env" \
+            --environment-rotation "$rot" --sample-viewer "$@" 2> "$out/${name}_sample_viewer.log" || rm -f "$sv"
         ;;
     lights)
         local scene="$out/${name}_scene.json"
@@ -92,7 +97,8 @@ EOF
     {
         $py "$here/compare.py" "$l" "$t" --diff "$d" --json
         $py "$here/compare.py" "$l" "$tg" --diff "$dg" --json
-    } | $py -c "import json,sys; a,b=[json.loads(x) for x in sys.stdin]; a['case']='$name'; a['diag']=b; print(json.dumps(a))" \
+        if [[ -f "$sv" && "$mode" != lights ]]; then $py "$here/compare.py" "$l" "$sv" --diff "$dsv" --json; else echo null; fi
+    } | $py -c "import json,sys; a,b,c=[json.loads(x) for x in sys.stdin]; a['case']='$name'; a['diag']=b; a['sv']=c; print(json.dumps(a))" \
         >> "$results"
     $py "$here/montage.py" "$out/$name"
     echo "done: $name" >&2
@@ -153,14 +159,15 @@ run_case nanosuit_lights "$assets/nanosuit.gltf" 256x256 6,9.5,19:0,7.7,0 lights
 $py - "$results" <<'EOF'
 import json, sys
 rows = [json.loads(l) for l in open(sys.argv[1]) if l.strip()]
-print(f"{'':31}{'Lucerna vs three.js':^32} | {'vs three.js diagnostic':^25}")
+print(f"{'':31}{'Lucerna vs three.js':^32} | {'vs three.js diagnostic':^25} | {'vs Sample Viewer':^20}")
 print(f"{'case':30} {'mean|L-T|':>9} {'<=8/255':>8} {'max':>4} {'L-T':>6} | {'mean':>6} {'<=8/255':>8} {'max':>4} "
-      f"{'pixels':>7} {'edge-only':>9}")
+      f"| {'mean':>6} {'<=8/255':>8} {'max':>4} {'pixels':>7} {'edge-only':>9}")
 for r in rows:
-    g = r["diag"]
+    g, s = r["diag"], r.get("sv")
+    sv = f"{s['mean_abs_diff']:6.2f} {100*s['within_tolerance']:7.1f}% {s['max_diff']:4d}" if s else f"{'-':>6} {'-':>8} {'-':>4}"
     print(f"{r['case']:30} {r['mean_abs_diff']:9.2f} {100*r['within_tolerance']:7.1f}% {r['max_diff']:4d} "
           f"{r['mean_signed_diff']:+6.2f} | {g['mean_abs_diff']:6.2f} {100*g['within_tolerance']:7.1f}% {g['max_diff']:4d} "
-          f"{r['object_pixels']:7d} {r['alpha_only_in_one']:9d}")
+          f"| {sv} {r['object_pixels']:7d} {r['alpha_only_in_one']:9d}")
 print("mean|L-T|: mean absolute difference over object pixels' RGB (0..255); <=8/255: share of object pixels whose")
 print("largest channel difference is within 8/255; L-T: mean signed difference (negative: Lucerna darker); edge-only:")
 print("pixels covered in one picture only. Diagnostic: three.js with --raw-roughness --ao-specular.")

@@ -5,7 +5,12 @@
 #   scripts/reference/three_gltf.sh MODEL.glb OUT.png [--size WxH] [--camera ex,ey,ez:tx,ty,tz] [--fov 45]
 #       [--near N --far F] [--environment FILE.hdr|none] [--environment-intensity F] [--environment-rotation DEG]
 #       [--background transparent|environment|R,G,B] [--tonemap none|aces|khronos-neutral] [--exposure F]
-#       [--light dx,dy,dz:r,g,b:lux]... [--raw-roughness] [--ao-specular]
+#       [--light dx,dy,dz:r,g,b:lux]... [--raw-roughness] [--ao-specular] [--animation N --time T]
+#       [--file-camera] [--sample-viewer]
+#
+# --sample-viewer renders with the Khronos glTF Sample Viewer's renderer (npm @khronosgroup/gltf-viewer 1.1.0,
+# sv_page.mjs) instead of three.js, with the same camera, environment, tone map and clip (no --light: it draws only
+# a file's own lights).
 #
 # Defaults: 256x256, camera 0,0,4:0,0,0, vertical fov 45, near/far as Lucerna's explicit camera, no environment,
 # transparent background, khronos-neutral (three.js NeutralToneMapping), exposure 1, sRGB output. --light adds a

@@ -5,7 +5,11 @@
 //        [--near N --far F] [--environment FILE.hdr|none] [--environment-intensity F] [--environment-rotation DEG]
 //        [--background transparent|environment|R,G,B] [--tonemap none|aces|khronos-neutral] [--exposure F]
 //        [--light dx,dy,dz:r,g,b:intensity]... [--raw-roughness] [--ao-specular] [--animation N --time T]
-//        [--file-camera]
+//        [--file-camera] [--sample-viewer]
+//
+// --sample-viewer: render with the Khronos glTF Sample Viewer's renderer (npm @khronosgroup/gltf-viewer 1.1.0,
+// sv_page.mjs) instead of three.js: environment, camera, tone map, clip and background as given; --light is not
+// available there (it draws only a file's own lights), nor are the three.js diagnostics.
 //
 // --raw-roughness (a diagnostic): no 0.045 minimum roughness and no geometric specular anti-aliasing in three.js.
 // --ao-specular (a diagnostic): the occlusion map scales indirect specular by the occlusion (as Lucerna does).
@@ -51,7 +55,8 @@ for (let i = 0; i < argv.length; ++i) {
     else if (a === '--exposure') o.exposure = +next();
     else if (a === '--animation') o.animation = +next();  // a clip index (AnimationMixer), posed at --time
     else if (a === '--time') o.time = +next();
-    else if (a === '--file-camera') o.fileCamera = true;  // the file's first camera (orthographic: ymag x aspect wide)
+    else if (a === '--file-camera') o.fileCamera = true;
+    else if (a === '--sample-viewer') o.sampleViewer = true;  // the file's first camera (orthographic: ymag x aspect wide)
     else if (a === '--raw-roughness') o.rawRoughness = true;
     else if (a === '--ao-specular') o.aoSpecular = true;
     else if (a === '--light') {
@@ -66,11 +71,13 @@ if (!fs.existsSync(model)) fail(`${model}: not found`);
 if (o.environment && !fs.existsSync(o.environment)) fail(`${o.environment}: not found`);
 if (o.background === 'environment' && !o.environment) fail('--background environment needs --environment');
 const envFile = o.environment;
+o.modelUrl = '/model' + path.extname(model).toLowerCase();
 o.environment = envFile !== null;
 
 const types = { '.js': 'text/javascript', '.mjs': 'text/javascript', '.html': 'text/html', '.png': 'image/png',
                 '.jpg': 'image/jpeg', '.jpeg': 'image/jpeg', '.bin': 'application/octet-stream',
-                '.gltf': 'model/gltf+json', '.glb': 'model/gltf-binary', '.hdr': 'application/octet-stream' };
+                '.gltf': 'model/gltf+json', '.glb': 'model/gltf-binary', '.hdr': 'application/octet-stream',
+                '.wasm': 'application/wasm' };
 const page_html = `<!doctype html><html><head><meta charset="utf-8"><style>body{margin:0;background:transparent}</style>
 <script type="importmap">{"imports":{"three":"/three/build/three.module.js","three/addons/":"/three/examples/jsm/"}}</script>
 </head><body><script type="module" src="/page.mjs"></script></body></html>`;
@@ -79,8 +86,10 @@ function route(url) {
     const p = decodeURIComponent(url.split('?')[0]);
     if (p === '/' || p === '/index.html') return { body: page_html, type: 'text/html' };
     if (p === '/favicon.ico') return { body: '', type: 'image/x-icon' };
-    if (p === '/page.mjs') return { file: path.join(here, 'three_page.mjs') };
-    if (p === '/model') return { file: model, type: types[path.extname(model).toLowerCase()] };
+    if (p === '/page.mjs') return { file: path.join(here, o.sampleViewer ? 'sv_page.mjs' : 'three_page.mjs') };
+    if (p === '/model' || p === '/model' + path.extname(model).toLowerCase())
+        return { file: model, type: types[path.extname(model).toLowerCase()] };
+    if (p.startsWith('/sv/')) return { file: path.join(modules, '@khronosgroup', 'gltf-viewer', 'dist', p.slice(4)) };
     if (p === '/environment.hdr' && envFile) return { file: envFile };
     if (p.startsWith('/three/')) return { file: path.join(modules, 'three', p.slice(7)) };
     // anything else: a file next to the model (a .gltf's .bin and images)
