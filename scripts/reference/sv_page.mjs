@@ -9,7 +9,8 @@ const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a
 const normalize = (v) => { const l = Math.hypot(...v); return v.map((x) => x / l); };
 
 // The Sample Viewer's own front end turns the environment by 90 degrees by default; at 0 its orientation is ours and
-// three.js's (the mirror sphere, run_all.sh's first case: 100% of pixels within 8/255 at 0, 70-72% at 90, 180, 270).
+// three.js's, and it turns the other way: environmentRotation = -ours (the mirror sphere at 0 and 90 degrees: 100%
+// and 99.99% of pixels within 8/255; +90 gave 71.8%).
 const ROTATION_OFFSET = 0;
 
 async function main() {
@@ -50,7 +51,7 @@ async function main() {
         state.environment = await loader.loadEnvironment('/environment.hdr', { lut_sheen_E_file: white });
         p.useIBL = true;
         p.iblIntensity = o.environmentIntensity;
-        p.environmentRotation = ROTATION_OFFSET + o.environmentRotation;
+        p.environmentRotation = ROTATION_OFFSET - o.environmentRotation;  // it turns the other way
     } else {
         p.useIBL = false;
         p.useDirectionalLightsWithDisabledIBL = false;
