@@ -81,6 +81,14 @@ void sample_animation(const GltfAnimationSampler& s, float time, bool rotation, 
     }
 }
 
+std::vector<int> rig_parents(const GltfModel& model) {
+    std::vector<int> parent(model.nodes.size(), -1);
+    for (std::size_t i = 0; i < model.nodes.size(); ++i)
+        for (int child : model.nodes[i].children)
+            if (parent[std::size_t(child)] < 0) parent[std::size_t(child)] = int(i);
+    return parent;
+}
+
 std::vector<AnimationClip> Scene::clips() const {
     std::vector<AnimationClip> out;
     for (const AnimationRig& rig : rigs)
@@ -133,10 +141,7 @@ void pose_rig(const AnimationRig& rig, float seconds, int clip, std::vector<Scen
             }
         }
         // World matrices through each node's (first) parent; a cycle is cut where it closes.
-        std::vector<int> parent(count, -1);
-        for (std::size_t i = 0; i < count; ++i)
-            for (int child : model.nodes[i].children)
-                if (parent[std::size_t(child)] < 0) parent[std::size_t(child)] = int(i);
+        const std::vector<int>& parent = rig.parents;
         std::vector<glm::mat4> world(count);
         std::vector<char> state(count, 0);  // 0 to do, 1 on the chain being walked, 2 done
         std::vector<std::size_t> chain;

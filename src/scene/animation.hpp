@@ -17,6 +17,7 @@ namespace lucerna {
 struct AnimationRig {
     std::shared_ptr<const GltfModel> model;  // nodes, skins and animations (shared with the asset cache)
     glm::mat4 placement{1.0f};               // the import's placement, on top of every node
+    std::vector<int> parents;                // each node's first parent (-1: a root), from model (rig_parents)
     struct Instance {
         std::size_t object = 0;  // index into Scene::objects
         int node = -1;           // the mesh node it came from
@@ -25,6 +26,9 @@ struct AnimationRig {
 };
 
 struct SceneObject;
+
+// Each node's first parent in `model` (-1 for roots): what posing walks up, computed once per rig.
+std::vector<int> rig_parents(const GltfModel& model);
 
 // Scene::animate for one rig.
 void pose_rig(const AnimationRig& rig, float seconds, int clip, std::vector<SceneObject>& objects);

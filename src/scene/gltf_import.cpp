@@ -113,6 +113,7 @@ std::size_t import_gltf(const std::filesystem::path& path, AssetCache& assets, S
     AnimationRig rig;
     rig.model = std::shared_ptr<const GltfModel>(asset, &asset->model);
     rig.placement = options.placement;
+    if (moves) rig.parents = rig_parents(model);
     for (const GltfInstance& instance : flat.meshes) {
         const GltfMesh& mesh = model.meshes[std::size_t(instance.index)];
         const auto& data = asset->meshes[std::size_t(instance.index)];

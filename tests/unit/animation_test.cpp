@@ -180,7 +180,9 @@ TEST(AnimationPose, MorphTargetsUseMeshWeightsThenTheClip) {
     EXPECT_GE(b.max.y, 2.0f);
 }
 
-TEST(AnimationPose, TwoInstancesOfOneSkinnedMeshKeepTheirOwnPoses) {
+// Both instances share one geometry and, bound to the same skin, get the same joints (each draws its own buffer:
+// tests/gl/deform_test.cpp TwoInstancesDrawTheirOwnPoses).
+TEST(AnimationPose, TwoInstancesOfOneSkinnedMeshShareItsGeometryAndSkin) {
     GltfWriter w = skinned_cylinder();
     w.doc()["nodes"].push_back({{"name", "second"}, {"mesh", 0}, {"skin", 0}});
     w.doc()["scenes"][0]["nodes"].push_back(3);
