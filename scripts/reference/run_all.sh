@@ -10,7 +10,8 @@
 #
 #   scripts/reference/run_all.sh [CASE_FILTER]        # e.g. run_all.sh mirror
 #
-# Environment: LUCERNA (default build/release/src/lucerna), LUCERNA_ASSETS (default ../shared/assets).
+# Environment: LUCERNA (default build/release/src/lucerna), LUCERNA_ASSETS (default ../shared/assets),
+# REFERENCE_TIMEOUT_S (seconds per outside picture, default 300; the Sample Viewer needs more on a busy machine).
 # Every case is rendered twice where it says env+lights: with the .hdr environment (no lights) and with two
 # directional lights and no environment (Lucerna: a scene .json wrapping the glTF, ambient 0). Both renderers get
 # the same explicit camera (vertical fov 45), Khronos PBR Neutral, exposure 1, transparent background.
@@ -97,7 +98,8 @@ EOF
     {
         $py "$here/compare.py" "$l" "$t" --diff "$d" --json
         $py "$here/compare.py" "$l" "$tg" --diff "$dg" --json
-        if [[ -f "$sv" && "$mode" != lights ]]; then $py "$here/compare.py" "$l" "$sv" --diff "$dsv" --json; else echo null; fi
+        # the Sample Viewer encodes pow(c, 1/2.2), not sRGB: re-encoded before comparing (compare.py --b-gamma)
+        if [[ -f "$sv" && "$mode" != lights ]]; then $py "$here/compare.py" "$l" "$sv" --b-gamma 2.2 --diff "$dsv" --json; else echo null; fi
     } | $py -c "import json,sys; a,b,c=[json.loads(x) for x in sys.stdin]; a['case']='$name'; a['diag']=b; a['sv']=c; print(json.dumps(a))" \
         >> "$results"
     $py "$here/montage.py" "$out/$name"
@@ -132,6 +134,9 @@ if [[ -d "$am" ]]; then
         run_case "AnimatedMorphCube_t$t" "$am/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf" \
             256x256 2.5,1.5,3.5:0,0,0 env --animation 0 --time "$t"
     done
+    # KHR_materials_clearcoat: the Khronos ClearCoatTest (base, coated and coat-only columns; coat normal maps)
+    run_case ClearCoatTest_env "$am/ClearCoat-glTF/ClearCoatTest.gltf" 256x320 0.4,0.3,17.5:0.4,0.3,0 env
+    run_case ClearCoatTest_lights "$am/ClearCoat-glTF/ClearCoatTest.gltf" 256x320 0.4,0.3,17.5:0.4,0.3,0 lights
     # orthographic: assimp's Cameras.gltf with its orthographic camera (xmag = ymag = 1) moved first
     $py -c "import json,sys; d=json.load(open(sys.argv[1])); d['cameras'].reverse(); json.dump(d, open(sys.argv[2], 'w'))" \
         "$am/cameras/Cameras.gltf" "$assets/cameras_ortho.gltf"

@@ -108,7 +108,11 @@ const server = http.createServer((req, res) => {
 await new Promise((ok) => server.listen(0, '127.0.0.1', ok));
 const port = server.address().port;
 
+// REFERENCE_TIMEOUT_S (default 300): the Sample Viewer pre-filters the map on SwiftShader, minutes per picture, with
+// the page's thread busy all along (so the DevTools protocol calls need the same patience).
+const timeout = 1000 * Number(process.env.REFERENCE_TIMEOUT_S || 300);
 const browser = await puppeteer.launch({
+    protocolTimeout: timeout + 60000,
     executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
     headless: true,
     args: ['--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader', '--ignore-gpu-blocklist',
@@ -120,7 +124,7 @@ try {
     page.on('console', (m) => console.error(m.text()));
     page.on('pageerror', (e) => console.error('page error: ' + e.message));
     await page.goto(`http://127.0.0.1:${port}/?o=${encodeURIComponent(JSON.stringify(o))}`);
-    await page.waitForFunction('window.__result || window.__error', { timeout: 300000, polling: 200 });
+    await page.waitForFunction('window.__result || window.__error', { timeout, polling: 200 });
     const err = await page.evaluate(() => window.__error);
     if (err) { console.error('three_render: ' + err); code = 1; }
     else {

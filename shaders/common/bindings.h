@@ -38,6 +38,10 @@
 #define UNIT_GBUFFER_NORMAL 6
 #define UNIT_GBUFFER_DEPTH 7
 #define UNIT_LIGHT_ACCUMULATION 8
+// glTF KHR_materials_clearcoat maps: forward-only materials, so the G-buffer's units are free when they are drawn.
+#define UNIT_CLEARCOAT UNIT_GBUFFER_ALBEDO             // linear: R
+#define UNIT_CLEARCOAT_ROUGHNESS UNIT_GBUFFER_SPECULAR  // linear: G
+#define UNIT_CLEARCOAT_NORMAL UNIT_GBUFFER_NORMAL       // linear, tangent space
 // glTF metallic-roughness maps (kept apart from the numbers above so other passes can take 9..11).
 #define UNIT_METALLIC_ROUGHNESS 12  // linear: B metal, G roughness
 #define UNIT_OCCLUSION 13           // linear: R
@@ -70,6 +74,13 @@
 // Metallic-roughness materials use Blinn-Phong's specular and alpha bits and units for KHR_materials_specular's maps.
 #define MAT_KHR_SPECULAR_COLOR_MAP MAT_SPECULAR_MAP  // specularColorTexture on UNIT_SPECULAR (sRGB)
 #define MAT_KHR_SPECULAR_MAP MAT_ALPHA_MAP           // specularTexture (A) on UNIT_ALPHA
+// KHR_materials_clearcoat (MaterialGpu::flags.z: packHalf2x16(clearcoatFactor, clearcoatRoughnessFactor), flags.w:
+// the clearcoat normal texture's scale as float bits). Its maps are on the G-buffer's units (below): clearcoat
+// materials are drawn forward only, and no step that draws materials samples the G-buffer (tests/gl/frame_plan_test).
+#define MAT_CLEARCOAT 8192u                 // the layer is on (clearcoatFactor > 0); programs built with CLEARCOAT
+#define MAT_CLEARCOAT_MAP 16384u            // clearcoatTexture (R) on UNIT_CLEARCOAT
+#define MAT_CLEARCOAT_ROUGHNESS_MAP 32768u  // clearcoatRoughnessTexture (G) on UNIT_CLEARCOAT_ROUGHNESS
+#define MAT_CLEARCOAT_NORMAL_MAP 65536u     // clearcoatNormalTexture on UNIT_CLEARCOAT_NORMAL
 
 // Shading models (Surface::model; the G-buffer keeps one bit for it, docs/gbuffer.md).
 #define MODEL_BLINN_PHONG 0u
@@ -122,7 +133,10 @@
 #define UV_SLOT_OCCLUSION 3
 #define UV_SLOT_EMISSIVE 4
 #define UV_SLOTS 5
-#define UV_SLOT_SPECULAR_COLOR 5  // flags.y bits only: these two maps have no UV transform
+#define UV_SLOT_SPECULAR_COLOR 5  // flags.y bits only: these maps have no UV transform
 #define UV_SLOT_SPECULAR 6
+#define UV_SLOT_CLEARCOAT 7
+#define UV_SLOT_CLEARCOAT_ROUGHNESS 8
+#define UV_SLOT_CLEARCOAT_NORMAL 9
 
 #endif

@@ -74,6 +74,18 @@ vec3 environment_gltf(Surface s, vec3 V) {
     return (diffuse + specular) * s.occlusion;
 }
 
+#ifdef CLEARCOAT
+// KHR_materials_clearcoat's layer under the environment, before its Fresnel weight and occlusion: the pre-filtered
+// radiance along its reflection at its roughness, times the lobe's directional albedo without Fresnel (dfg.y). The
+// Sample Viewer takes that albedo as 1 (the same for a smooth coat).
+vec3 environment_clearcoat(Surface s, vec3 V) {
+    vec3 N = s.clearcoat_normal;
+    float ndv = clamp(dot(N, V), 1e-4, 1.0);
+    float dfg = textureLod(u_env_dfg, vec2(ndv, s.clearcoat_roughness), 0.0).y;
+    return dfg * environment_radiance(environment_reflection(N, V, s.clearcoat_roughness), s.clearcoat_roughness);
+}
+#endif
+
 // Blinn-Phong under the environment: the irradiance where the flat ambient term was, and Ks (with its map) times the
 // pre-filtered reflection at the roughness of Ns. The model has no Fresnel term, so neither does this.
 vec3 environment_blinn_phong(Surface s, vec3 V) {

@@ -14,10 +14,19 @@ vec3 blinn_phong(Surface s, vec3 L, vec3 radiance, vec3 V) {
 
 const float PI = 3.14159265358979;
 
+// GGX distribution times the height-correlated Smith-GGX visibility term, for alpha = roughness^2.
+float ggx_specular(float ndl, float ndv, float ndh, float alpha) {
+    float a2 = max(alpha * alpha, 1e-8);
+    float d = ndh * ndh * (a2 - 1.0) + 1.0;
+    float D = a2 / (PI * d * d);
+    float vis_denom = ndl * sqrt(ndv * ndv * (1.0 - a2) + a2) + ndv * sqrt(ndl * ndl * (1.0 - a2) + a2);
+    return vis_denom > 0.0 ? D * 0.5 / vis_denom : 0.0;
+}
+
 // glTF 2.0 specification, appendix B: Cook-Torrance with the GGX distribution, the height-correlated Smith-GGX
 // visibility term, Schlick's Fresnel with F0 = mix(0.04, base, metallic), and Lambert diffuse (1 - F)(1 - metal)
 // base / pi. Roughness is perceptual (alpha = roughness^2).
-vec3 gltf_brdf(Surface s, vec3 L, vec3 radiance, vec3 V) {
+vec3 gltf_base_brdf(Surface s, vec3 L, vec3 radiance, vec3 V) {
     vec3 N = s.normal;
     float ndl = dot(N, L);
     if (ndl <= 0.0) return vec3(0.0);
@@ -25,19 +34,41 @@ vec3 gltf_brdf(Surface s, vec3 L, vec3 radiance, vec3 V) {
     vec3 H = normalize(L + V);
     float ndh = max(dot(N, H), 0.0);
     float vdh = max(dot(V, H), 0.0);
-    float alpha = s.roughness * s.roughness;
-    float a2 = max(alpha * alpha, 1e-8);
     // Fresnel: the dielectric lobe's Schlick from F0 to 1 weighted by KHR_materials_specular's factor (the Sample
     // Viewer's F_Schlick(F0 w, w)), the metal's from the base colour; mixed by metallic. Without the extension
     // (F0 0.04, w 1) this is Schlick from mix(0.04, base, metallic).
     float x = pow(1.0 - vdh, 5.0);
     vec3 F = mix(s.specular_weight * (s.specular + (1.0 - s.specular) * x), s.albedo + (1.0 - s.albedo) * x, s.metallic);
-    float d = ndh * ndh * (a2 - 1.0) + 1.0;
-    float D = a2 / (PI * d * d);
-    float vis_denom = ndl * sqrt(ndv * ndv * (1.0 - a2) + a2) + ndv * sqrt(ndl * ndl * (1.0 - a2) + a2);
-    float Vis = vis_denom > 0.0 ? 0.5 / vis_denom : 0.0;
     vec3 diffuse = (1.0 - F) * (1.0 - s.metallic) * s.albedo / PI;
-    return (diffuse + F * D * Vis) * radiance * ndl;
+    return (diffuse + F * ggx_specular(ndl, ndv, ndh, s.roughness * s.roughness)) * radiance * ndl;
+}
+
+#ifdef CLEARCOAT
+// KHR_materials_clearcoat: a dielectric layer (IOR 1.5, F0 0.04) over the material, its GGX lobe on its own normal
+// and roughness. The spec's fresnel_coat: mix(base, layer, clearcoat x Fresnel(N_coat . V)), so the coat takes away
+// from everything beneath it (light, environment and emission) what it reflects.
+float clearcoat_weight(Surface s, vec3 V) {
+    float ndv = clamp(dot(s.clearcoat_normal, V), 0.0, 1.0);
+    return s.clearcoat * (0.04 + 0.96 * pow(1.0 - ndv, 5.0));
+}
+
+vec3 clearcoat_lobe(Surface s, vec3 L, vec3 radiance, vec3 V) {
+    vec3 N = s.clearcoat_normal;
+    float ndl = dot(N, L);
+    if (ndl <= 0.0) return vec3(0.0);
+    float ndv = max(abs(dot(N, V)), 1e-4);
+    float ndh = max(dot(N, normalize(L + V)), 0.0);
+    float alpha = s.clearcoat_roughness * s.clearcoat_roughness;
+    return ggx_specular(ndl, ndv, ndh, alpha) * radiance * ndl;
+}
+#endif
+
+vec3 gltf_brdf(Surface s, vec3 L, vec3 radiance, vec3 V) {
+    vec3 c = gltf_base_brdf(s, L, radiance, V);
+#ifdef CLEARCOAT
+    if (s.clearcoat > 0.0) c = mix(c, clearcoat_lobe(s, L, radiance, V), clearcoat_weight(s, V));
+#endif
+    return c;
 }
 
 vec3 surface_brdf(Surface s, vec3 L, vec3 radiance, vec3 V) {
@@ -74,6 +105,12 @@ bool point_light_reaches(Surface s, PointLight light) {
 vec3 shade_ambient_directional(Surface s, vec3 V) {
     if (s.model == MODEL_METALLIC_ROUGHNESS) {
         vec3 c = (environment_on() ? environment_gltf(s, V) : u_ambient.rgb * s.albedo * s.occlusion) + s.emission;
+#ifdef CLEARCOAT
+        // The coat reflects the environment (or the flat ambient light, as a uniform environment would) over it.
+        if (s.clearcoat > 0.0)
+            c = mix(c, (environment_on() ? environment_clearcoat(s, V) : u_ambient.rgb) * s.occlusion,
+                    clearcoat_weight(s, V));
+#endif
         for (uint i = 0u; i < u_counts.y; ++i)
             c += gltf_brdf(s, normalize(u_dir_direction[i].xyz), u_dir_color[i].rgb, V);
         return c;

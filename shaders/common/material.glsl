@@ -57,11 +57,9 @@ vec2 slot_uv(MaterialGpu m, int slot, vec2 uv0, vec2 uv1) {
 // N is the shading normal, already flipped on back faces. The whole tangent frame flips with it there (T, B and N, as
 // the glTF sample implementation and three.js do), so that a back face shows the front's relief seen from behind.
 // Both frames are built from the flipped N: the vertex one then has B flipped already, the cotangent one neither T
-// nor B (it follows the UV gradients on the surface), so what is left is flipped here.
-vec3 perturb_normal(MaterialGpu m, vec3 N, vec3 P, vec2 uv, vec4 tangent, bool front_facing) {
-    vec3 t = texture(u_normal_map, uv).xyz * 2.0 - 1.0;
-    if ((m.flags.x & MAT_FLIP_GREEN) != 0u) t.y = -t.y;
-    t.xy *= m.emission_normal_factor.a;
+// nor B (it follows the UV gradients on the surface), so what is left is flipped here. `t` is the map's texel
+// (tangent space, [-1, 1]) with its strength applied to xy.
+vec3 perturb_normal_with(MaterialGpu m, vec3 t, vec3 N, vec3 P, vec2 uv, vec4 tangent, bool front_facing) {
     mat3 tbn;
     if ((m.flags.x & MAT_VERTEX_TANGENTS) != 0u) {
         vec3 T = normalize(tangent.xyz - N * dot(N, tangent.xyz));
@@ -76,6 +74,45 @@ vec3 perturb_normal(MaterialGpu m, vec3 N, vec3 P, vec2 uv, vec4 tangent, bool f
     }
     return normalize(tbn * t);
 }
+
+vec3 perturb_normal(MaterialGpu m, vec3 N, vec3 P, vec2 uv, vec4 tangent, bool front_facing) {
+    vec3 t = texture(u_normal_map, uv).xyz * 2.0 - 1.0;
+    if ((m.flags.x & MAT_FLIP_GREEN) != 0u) t.y = -t.y;
+    t.xy *= m.emission_normal_factor.a;
+    return perturb_normal_with(m, t, N, P, uv, tangent, front_facing);
+}
+
+#ifdef CLEARCOAT
+layout(binding = UNIT_CLEARCOAT) uniform sampler2D u_clearcoat_map;
+layout(binding = UNIT_CLEARCOAT_ROUGHNESS) uniform sampler2D u_clearcoat_roughness_map;
+layout(binding = UNIT_CLEARCOAT_NORMAL) uniform sampler2D u_clearcoat_normal_map;
+
+// KHR_materials_clearcoat: factor x texture R, roughness factor x texture G, and the layer's normal: its own normal
+// map (scale in flags.w) in the same tangent frame, else the geometric normal N, never the base's normal map (the
+// spec's rule: a coat over a bumpy base stays smooth). The three maps read their TEXCOORD as it is (no transform).
+void clearcoat_layer(MaterialGpu m, inout Surface s, vec3 N, vec3 P, vec2 uv0, vec2 uv1, vec4 tangent,
+                     bool front_facing) {
+    vec2 factors = unpackHalf2x16(m.flags.z);
+    s.clearcoat = factors.x;
+    s.clearcoat_roughness = factors.y;
+    s.clearcoat_normal = N;
+    uint flags = m.flags.x;
+    if ((flags & MAT_CLEARCOAT) == 0u) return;
+    if ((flags & MAT_CLEARCOAT_MAP) != 0u)
+        s.clearcoat *= texture(u_clearcoat_map, (m.flags.y & (1u << UV_SLOT_CLEARCOAT)) != 0u ? uv1 : uv0).r;
+    if ((flags & MAT_CLEARCOAT_ROUGHNESS_MAP) != 0u)
+        s.clearcoat_roughness *=
+            texture(u_clearcoat_roughness_map, (m.flags.y & (1u << UV_SLOT_CLEARCOAT_ROUGHNESS)) != 0u ? uv1 : uv0).g;
+    if ((flags & MAT_CLEARCOAT_NORMAL_MAP) != 0u) {
+        vec2 uv = (m.flags.y & (1u << UV_SLOT_CLEARCOAT_NORMAL)) != 0u ? uv1 : uv0;
+        vec3 t = texture(u_clearcoat_normal_map, uv).xyz * 2.0 - 1.0;
+        t.xy *= uintBitsToFloat(m.flags.w);
+        s.clearcoat_normal = perturb_normal_with(m, t, N, P, uv, tangent, front_facing);
+    }
+    s.clearcoat = clamp(s.clearcoat, 0.0, 1.0);
+    s.clearcoat_roughness = clamp(s.clearcoat_roughness, 0.0, 1.0);
+}
+#endif
 
 // glTF metallic-roughness: base colour x texture x COLOR_0, metal (B) and roughness (G), occlusion (R) with its strength,
 // emissive x texture (strength already in the factor), MASK discards below the cutoff. Back faces of double-sided
@@ -120,6 +157,9 @@ Surface metallic_roughness_surface(MaterialGpu m, vec3 P, vec3 N_interp, vec2 uv
         s.specular_weight *= texture(u_alpha_map, (m.flags.y & (1u << UV_SLOT_SPECULAR)) != 0u ? uv1 : uv_in).a;
     s.shininess = 1.0;
     s.model = MODEL_METALLIC_ROUGHNESS;
+#ifdef CLEARCOAT
+    clearcoat_layer(m, s, N, P, uv_in, uv1, tangent, front_facing);
+#endif
     return s;
 }
 
@@ -155,5 +195,10 @@ Surface material_surface(vec3 P, vec3 N_interp, vec2 uv_in, vec2 uv1, vec4 color
     s.roughness = 0.0;
     s.occlusion = 1.0;
     s.model = MODEL_BLINN_PHONG;
+#ifdef CLEARCOAT
+    s.clearcoat = 0.0;
+    s.clearcoat_roughness = 0.0;
+    s.clearcoat_normal = N;
+#endif
     return s;
 }

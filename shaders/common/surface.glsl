@@ -17,6 +17,13 @@ struct Surface {
     float roughness;  // perceptual
     float occlusion;  // 1 = unoccluded; multiplies the ambient term
     uint model;       // MODEL_*
+#ifdef CLEARCOAT
+    // KHR_materials_clearcoat (forward programs of frames with a clearcoat material): the layer's weight (0 = none),
+    // perceptual roughness and normal (the geometric normal unless the layer has its own normal map).
+    float clearcoat;
+    float clearcoat_roughness;
+    vec3 clearcoat_normal;
+#endif
 };
 
 // The model a surface is shaded with. When every material of the frame uses one model, the renderer builds the

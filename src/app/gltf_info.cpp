@@ -68,11 +68,16 @@ struct Slot {
     const char* name;
     std::optional<TextureMap> Material::*map;
 };
-constexpr Slot kSlots[] = {
-    {"base_color", &Material::diffuse_map},      {"metallic_roughness", &Material::metallic_roughness_map},
-    {"normal", &Material::normal_map},           {"occlusion", &Material::occlusion_map},
-    {"emissive", &Material::emissive_map},       {"specular_color", &Material::specular_color_map},
-    {"specular", &Material::specular_weight_map}};
+constexpr Slot kSlots[] = {{"base_color", &Material::diffuse_map},
+                           {"metallic_roughness", &Material::metallic_roughness_map},
+                           {"normal", &Material::normal_map},
+                           {"occlusion", &Material::occlusion_map},
+                           {"emissive", &Material::emissive_map},
+                           {"specular_color", &Material::specular_color_map},
+                           {"specular", &Material::specular_weight_map},
+                           {"clearcoat", &Material::clearcoat_map},
+                           {"clearcoat_roughness", &Material::clearcoat_roughness_map},
+                           {"clearcoat_normal", &Material::clearcoat_normal_map}};
 
 json texture_json(const GltfModel& m, const TextureMap& t) {
     json j = {{"image", t.image},
@@ -113,7 +118,10 @@ json material_json(const GltfModel& m, std::size_t i) {
               {"dielectric_f0", vec(mt.dielectric_f0)},
               {"specular_factor", mt.specular_weight},
               {"specular_color_factor", vec(mt.specular_color)},
-              {"drawn_forward", mt.has_specular_extension() || mt.unlit ||
+              {"clearcoat", mt.clearcoat},
+              {"clearcoat_roughness", mt.clearcoat_roughness},
+              {"clearcoat_normal_scale", mt.clearcoat_normal_scale},
+              {"drawn_forward", mt.has_forward_lobes() || mt.unlit ||
                                     glm::any(glm::greaterThan(mt.emission * mt.emissive_strength, glm::vec3(0.0f)))}};
     j["textures"] = json::object();
     for (const Slot& s : kSlots)
@@ -327,6 +335,9 @@ void print_table(const json& j, std::ostream& out) {
             m["specular_color_factor"] != json::array({1.0, 1.0, 1.0}))
             out << "      ior " << num(m["ior"]) << "  specular " << num(m["specular_factor"]) << " colour "
                 << vtext(m["specular_color_factor"]) << " -> dielectric F0 " << vtext(m["dielectric_f0"]) << "\n";
+        if (m["clearcoat"] != 0.0)
+            out << "      clearcoat " << num(m["clearcoat"]) << "  roughness " << num(m["clearcoat_roughness"])
+                << "  normal scale " << num(m["clearcoat_normal_scale"]) << "\n";
         if (m["drawn_forward"].get<bool>())
             out << "      drawn forward in the deferred modes (the G-buffer cannot hold it)\n";
         for (const auto& [slot, tex] : m["textures"].items()) {

@@ -72,6 +72,11 @@ void add_display_options(CLI::App* command, DisplayOptions& display) {
         ->add_option("--background-blur", display.background_blur,
                      "with --background environment: 0 (sharp) to 1 (the roughest pre-filtered mip)")
         ->check(CLI::Range(0.0f, 1.0f));
+    command
+        ->add_option("--energy-compensation", display.energy_compensation,
+                     "on or off: the environment's multiple-scattering compensation of rough specular (Filament's; "
+                     "the Khronos Sample Viewer has none)")
+        ->capture_default_str();
 }
 
 void apply_environment(const DisplayOptions& display, Scene& scene) {
@@ -131,6 +136,7 @@ void apply_display(const DisplayOptions& display, const Scene& scene, RenderSett
     if (settings.background == Background::Environment && !scene.environment.on())
         settings.background = Background::Color;  // nothing to show: the grey (or the colour given before)
     settings.background_blur = display.background_blur ? *display.background_blur : scene.background_blur;
+    settings.energy_compensation = display.energy_compensation;
 }
 
 Camera choose_camera(const Scene& scene, const std::string& camera_option, float aspect) {

@@ -22,6 +22,7 @@ struct DisplayOptions {
     std::optional<float> environment_intensity, environment_rotation;
     std::string background;
     std::optional<float> background_blur;
+    bool energy_compensation = true;  // multiple-scattering compensation of the environment's GGX specular
 };
 
 // The background when neither the options nor the scene choose one: a neutral mid grey (sRGB 0.5, as f3d and the

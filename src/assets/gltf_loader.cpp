@@ -21,9 +21,9 @@ namespace {
 
 // Extensions whose meaning we implement (or, for lights' spot cones, report).
 const std::set<std::string> kSupported = {
-    "KHR_lights_punctual",   "KHR_texture_transform",   "KHR_materials_emissive_strength",
-    "KHR_materials_unlit",   "KHR_materials_ior",       "KHR_materials_specular",
-    "KHR_mesh_quantization", "EXT_meshopt_compression", "KHR_draco_mesh_compression"};
+    "KHR_lights_punctual",     "KHR_texture_transform",     "KHR_materials_emissive_strength", "KHR_materials_unlit",
+    "KHR_materials_ior",       "KHR_materials_specular",    "KHR_materials_clearcoat",         "KHR_mesh_quantization",
+    "EXT_meshopt_compression", "KHR_draco_mesh_compression"};
 
 // tinygltf calls this for data-URI images (bytes decoded from base64) and for buffer-view images (bytes straight
 // from the buffer, their range unchecked). We keep data-URI bytes for our own decoder and read buffer views

@@ -174,6 +174,18 @@ std::optional<TextureMap> extension_texture(const Context& c, const tinygltf::Va
     return texture(c, info, where);
 }
 
+// Extension maps read their set's uvs as they are (the material's UV transforms hold five slots): a transform on
+// one is warned and dropped, so what is drawn is what `info` reports.
+void drop_transforms(const Context& c, const std::string& at, const char* what,
+                     std::initializer_list<std::optional<TextureMap>*> maps) {
+    for (auto* map : maps)
+        if (*map &&
+            ((*map)->scale != glm::vec2(1.0f) || (*map)->offset != glm::vec2(0.0f) || (*map)->rotation != 0.0f)) {
+            c.warn(at, std::string("KHR_texture_transform on the ") + what + " textures is not applied");
+            (*map)->scale = glm::vec2(1.0f), (*map)->offset = glm::vec2(0.0f), (*map)->rotation = 0.0f;
+        }
+}
+
 // KHR_materials_ior (ior >= 1) and KHR_materials_specular (factor, colour factor, their textures).
 void read_ior_specular(const Context& c, const tinygltf::Material& src, const std::string& where, Material& m) {
     if (auto e = src.extensions.find("KHR_materials_ior"); e != src.extensions.end() && e->second.Has("ior")) {
@@ -210,13 +222,43 @@ void read_ior_specular(const Context& c, const tinygltf::Material& src, const st
         m.specular_weight_map = extension_texture(c, s.Get("specularTexture"), at + "/specularTexture");
     if (s.Has("specularColorTexture"))
         m.specular_color_map = extension_texture(c, s.Get("specularColorTexture"), at + "/specularColorTexture");
-    // These two maps read their set's uvs as they are (the material's UV transforms hold five slots).
-    for (auto* map : {&m.specular_weight_map, &m.specular_color_map})
-        if (*map &&
-            ((*map)->scale != glm::vec2(1.0f) || (*map)->offset != glm::vec2(0.0f) || (*map)->rotation != 0.0f)) {
-            c.warn(at, "KHR_texture_transform on the specular textures is not applied");
-            (*map)->scale = glm::vec2(1.0f), (*map)->offset = glm::vec2(0.0f), (*map)->rotation = 0.0f;
-        }
+    drop_transforms(c, at, "specular", {&m.specular_weight_map, &m.specular_color_map});
+}
+
+// The number at `key` of an extension object, if present: in [lo, hi], else warned and `fallback`.
+float extension_factor(const Context& c, const tinygltf::Value& e, const std::string& at, const char* key,
+                       double fallback, double lo, double hi) {
+    if (!e.Has(key)) return float(fallback);
+    const tinygltf::Value& v = e.Get(key);
+    if (v.IsNumber()) return factor(c, at + "/" + key, v.GetNumberAsDouble(), fallback, lo, hi);
+    c.warn(at + "/" + key, "needs a number; " + std::to_string(fallback) + " used");
+    return float(fallback);
+}
+
+// KHR_materials_clearcoat: factor and roughness factor, their textures (R, G) and the coat's normal texture.
+void read_clearcoat(const Context& c, const tinygltf::Material& src, const std::string& where, Material& m) {
+    auto e = src.extensions.find("KHR_materials_clearcoat");
+    if (e == src.extensions.end()) return;
+    const std::string at = where + "/extensions/KHR_materials_clearcoat";
+    const tinygltf::Value& v = e->second;
+    if (!v.IsObject()) {
+        c.warn(at, "needs an object; no clearcoat");
+        return;
+    }
+    m.clearcoat = extension_factor(c, v, at, "clearcoatFactor", 0.0, 0.0, 1.0);
+    m.clearcoat_roughness = extension_factor(c, v, at, "clearcoatRoughnessFactor", 0.0, 0.0, 1.0);
+    if (v.Has("clearcoatTexture"))
+        m.clearcoat_map = extension_texture(c, v.Get("clearcoatTexture"), at + "/clearcoatTexture");
+    if (v.Has("clearcoatRoughnessTexture"))
+        m.clearcoat_roughness_map =
+            extension_texture(c, v.Get("clearcoatRoughnessTexture"), at + "/clearcoatRoughnessTexture");
+    if (v.Has("clearcoatNormalTexture")) {
+        const tinygltf::Value& n = v.Get("clearcoatNormalTexture");
+        m.clearcoat_normal_map = extension_texture(c, n, at + "/clearcoatNormalTexture");
+        if (m.clearcoat_normal_map && n.Has("scale"))
+            m.clearcoat_normal_scale = extension_factor(c, n, at + "/clearcoatNormalTexture", "scale", 1.0, -1e6, 1e6);
+    }
+    drop_transforms(c, at, "clearcoat", {&m.clearcoat_map, &m.clearcoat_roughness_map, &m.clearcoat_normal_map});
 }
 
 }  // namespace
@@ -264,6 +306,7 @@ void read_materials(const Context& c) {
         }
         m.ior = 1.5f;  // glTF's, unless KHR_materials_ior says otherwise
         read_ior_specular(c, src, where, m);
+        read_clearcoat(c, src, where, m);
         // KHR_materials_unlit: the base colour (factor x texture) as it is, no lighting; drawn forward in every mode.
         m.unlit = src.extensions.count("KHR_materials_unlit") > 0;
         m.alpha_mode = alpha_mode(c, where + "/alphaMode", src.alphaMode);

@@ -226,7 +226,7 @@ public:
             }
         }
         const Material& material = c_.out.materials[std::size_t(info.material)];
-        if (material.normal_map && !info.tangents_supplied) {
+        if (material.has_normal_maps() && !info.tangents_supplied) {
             if (!has_uv)
                 c_.warn(where, "material '" + material.name + "' has a normal map but the primitive has no TEXCOORD_0");
             else if (c_.options.generate_tangents) {
@@ -238,7 +238,7 @@ public:
         add_extras(p, where, n, origin, quantized);
         all_normals_ &= info.normals_supplied;
         any_uvs_ |= has_uv;
-        if (material.normal_map) all_tangents_ &= info.tangents_supplied || info.tangents_generated;
+        if (material.has_normal_maps()) all_tangents_ &= info.tangents_supplied || info.tangents_generated;
         d.close_set(local_material(info.material));
         info.set = int(d.sets.size()) - 1;
         mesh_.primitives.push_back(std::move(info));

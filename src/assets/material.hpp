@@ -112,6 +112,20 @@ struct Material {
                specular_color_map;
     }
 
+    // KHR_materials_clearcoat (glTF metallic-roughness): a dielectric coat (IOR 1.5) with its own roughness and
+    // normal over the material. clearcoat 0 = no coat. Coated materials are drawn forward in the deferred modes.
+    float clearcoat = 0.0f;                             // clearcoatFactor
+    float clearcoat_roughness = 0.0f;                   // clearcoatRoughnessFactor (perceptual)
+    float clearcoat_normal_scale = 1.0f;                // clearcoatNormalTexture.scale
+    std::optional<TextureMap> clearcoat_map;            // clearcoatTexture: R scales the factor (linear)
+    std::optional<TextureMap> clearcoat_roughness_map;  // clearcoatRoughnessTexture: G scales the roughness (linear)
+    std::optional<TextureMap> clearcoat_normal_map;     // clearcoatNormalTexture (linear, tangent space)
+    bool has_clearcoat() const { return clearcoat > 0.0f; }
+    // Lobes the G-buffer cannot carry (KHR_materials_specular/ior, clearcoat): drawn forward in the deferred modes.
+    // A tangent frame is needed (glTF: supplied or MikkTSpace tangents).
+    bool has_normal_maps() const { return normal_map || clearcoat_normal_map; }
+    bool has_forward_lobes() const { return has_specular_extension() || has_clearcoat(); }
+
     std::string file;  // MTL file and line of `newmtl` (empty/0 for built-in materials)
     int line = 0;
 

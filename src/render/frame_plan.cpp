@@ -47,6 +47,7 @@ bool PlannedPass::reads_resource(FrameResource r) const {
 
 ProgramKey FrameFacts::program(std::string vertex, std::string fragment, std::vector<std::string> defines) const {
     if (shading_model) defines.emplace_back(shading_model);
+    if (clearcoat && fragment == "forward.frag") defines.emplace_back("CLEARCOAT");
     return {.vertex = std::move(vertex), .fragment = std::move(fragment), .defines = std::move(defines)};
 }
 

@@ -62,6 +62,7 @@ struct FrameFacts {
     int deform = 0;                       // deformed objects whose pose changed since their vertices were written
     bool environment = false;             // the scene has an environment map (made for the GPU)
     const char* shading_model = nullptr;  // SceneResources::shading_model_define()
+    bool clearcoat = false;               // some material has a clearcoat layer (SceneResources::any_clearcoat)
     int width = 0, height = 0;
 
     // Decisions.
@@ -71,7 +72,9 @@ struct FrameFacts {
     bool light_grid = false;       // shading reads the light grid (culled with lights, or a light-grid view)
     bool image_lighting = false;   // the environment lights the shading steps (in place of the flat ambient term)
     bool background_pass = false;  // the environment is drawn behind the opaque geometry
-    // The drawing program for these files and defines, with the frame's shading-model define added.
+    // The drawing program for these files and defines, with the frame's shading-model define added, and CLEARCOAT
+    // for forward.frag when some material has a coat (the only program that draws coated materials: they are
+    // forward-only; without a coat in the frame no light loop carries the layer).
     ProgramKey program(std::string vertex, std::string fragment, std::vector<std::string> defines = {}) const;
 };
 

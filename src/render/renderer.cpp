@@ -99,6 +99,7 @@ FrameFacts Renderer::frame_facts(const RenderSettings& settings) const {
             .deform = int(resources_.deformer().pending()),
             .environment = environment_.on(),
             .shading_model = resources_.shading_model_define(),
+            .clearcoat = resources_.any_clearcoat(),
             .width = target_.width(),
             .height = target_.height()};
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <glm/gtc/packing.hpp>
 
 namespace lucerna {
 
@@ -25,6 +26,12 @@ MaterialGpu pack_metallic_roughness(const SceneMaterial& m, const MaterialToggle
     if (d.unlit) flags |= MAT_UNLIT;
     if (m.maps.specular_color && m.use_specular_map && toggles.specular_maps) flags |= MAT_KHR_SPECULAR_COLOR_MAP;
     if (m.maps.specular_weight && m.use_specular_map && toggles.specular_maps) flags |= MAT_KHR_SPECULAR_MAP;
+    if (d.has_clearcoat()) {
+        flags |= MAT_CLEARCOAT;
+        if (m.maps.clearcoat) flags |= MAT_CLEARCOAT_MAP;
+        if (m.maps.clearcoat_roughness) flags |= MAT_CLEARCOAT_ROUGHNESS_MAP;
+        if (m.maps.clearcoat_normal && m.use_normal_map && toggles.normal_maps) flags |= MAT_CLEARCOAT_NORMAL_MAP;
+    }
     // flags.y: the slots that read TEXCOORD_1 (common/material.glsl slot_uv).
     std::uint32_t texcoord1 = 0;
     const std::optional<TextureMap>* slots[UV_SLOTS] = {&d.diffuse_map, &d.normal_map, &d.metallic_roughness_map,
@@ -33,12 +40,18 @@ MaterialGpu pack_metallic_roughness(const SceneMaterial& m, const MaterialToggle
         if (*slots[slot] && (*slots[slot])->texcoord == 1) texcoord1 |= 1u << slot;
     if (d.specular_color_map && d.specular_color_map->texcoord == 1) texcoord1 |= 1u << UV_SLOT_SPECULAR_COLOR;
     if (d.specular_weight_map && d.specular_weight_map->texcoord == 1) texcoord1 |= 1u << UV_SLOT_SPECULAR;
+    if (d.clearcoat_map && d.clearcoat_map->texcoord == 1) texcoord1 |= 1u << UV_SLOT_CLEARCOAT;
+    if (d.clearcoat_roughness_map && d.clearcoat_roughness_map->texcoord == 1)
+        texcoord1 |= 1u << UV_SLOT_CLEARCOAT_ROUGHNESS;
+    if (d.clearcoat_normal_map && d.clearcoat_normal_map->texcoord == 1) texcoord1 |= 1u << UV_SLOT_CLEARCOAT_NORMAL;
     MaterialGpu g{.diffuse_opacity = d.base_color,
                   // The dielectric F0 (KHR_materials_ior x specularColorFactor) and the specular weight.
                   .specular_shininess = glm::vec4(d.dielectric_f0, d.specular_weight),
                   .emission_normal_factor = glm::vec4(d.emission * d.emissive_strength, d.normal_factor),
                   .uv_scale_offset = glm::vec4(1.0f, 1.0f, 0.0f, 0.0f),
-                  .flags = glm::uvec4(flags, texcoord1, 0u, 0u),
+                  // z, w: KHR_materials_clearcoat's factor and roughness (halves), its normal scale (float bits).
+                  .flags = glm::uvec4(flags, texcoord1, glm::packHalf2x16({d.clearcoat, d.clearcoat_roughness}),
+                                      std::bit_cast<std::uint32_t>(d.clearcoat_normal_scale)),
                   .pbr = glm::vec4(d.metallic, d.roughness, d.occlusion_strength, d.alpha_cutoff),
                   .uv_rows = {}};
     pack_uv(g, UV_SLOT_BASE, d.diffuse_map);
@@ -126,7 +139,7 @@ void SceneResources::sync_materials(const Scene& scene, const MaterialToggles& t
     units_.clear();
     sampler_units_.clear();
     single_sided_.clear();
-    any_blinn_phong_ = any_metallic_roughness_ = false;
+    any_blinn_phong_ = any_metallic_roughness_ = any_clearcoat_ = false;
     auto unit = [this](const std::shared_ptr<const ImageAsset>& image, ColorSpace space) {
         return image ? textures_.get(image, space).id() : 0u;
     };
@@ -147,15 +160,18 @@ void SceneResources::sync_materials(const Scene& scene, const MaterialToggles& t
              pbr ? unit(m.maps.specular_color, ColorSpace::Srgb) : unit(m.maps.specular, ColorSpace::Linear),
              pbr ? unit(m.maps.specular_weight, ColorSpace::Linear) : unit(m.maps.alpha, ColorSpace::Linear),
              unit(m.maps.metallic_roughness, ColorSpace::Linear), unit(m.maps.occlusion, ColorSpace::Linear),
-             unit(m.maps.emissive, ColorSpace::Srgb)});
+             unit(m.maps.emissive, ColorSpace::Srgb), unit(m.maps.clearcoat, ColorSpace::Linear),
+             unit(m.maps.clearcoat_roughness, ColorSpace::Linear), unit(m.maps.clearcoat_normal, ColorSpace::Linear)});
         const bool gltf = m.desc.shading == ShadingModel::MetallicRoughness;
         single_sided_.push_back(gltf && !m.desc.double_sided);
         (gltf ? any_metallic_roughness_ : any_blinn_phong_) = true;
+        any_clearcoat_ |= gltf && m.desc.has_clearcoat();
         const Material& d = m.desc;
         sampler_units_.push_back({sampler(d.diffuse_map, gltf), sampler(d.normal_map, gltf),
                                   sampler(d.specular_color_map, gltf), sampler(d.specular_weight_map, gltf),
                                   sampler(d.metallic_roughness_map, gltf), sampler(d.occlusion_map, gltf),
-                                  sampler(d.emissive_map, gltf)});
+                                  sampler(d.emissive_map, gltf), sampler(d.clearcoat_map, gltf),
+                                  sampler(d.clearcoat_roughness_map, gltf), sampler(d.clearcoat_normal_map, gltf)});
     }
     textures_.end_frame();
     bound_page_ = ~std::size_t(0);                         // bind again at the first draw of the frame
@@ -186,8 +202,13 @@ void SceneResources::bind_material(const gl::Program& program, MaterialHandle ha
     static_assert(UNIT_NORMAL == UNIT_DIFFUSE + 1 && UNIT_SPECULAR == UNIT_DIFFUSE + 2 &&
                   UNIT_ALPHA == UNIT_DIFFUSE + 3);
     static_assert(UNIT_OCCLUSION == UNIT_METALLIC_ROUGHNESS + 1 && UNIT_EMISSIVE == UNIT_METALLIC_ROUGHNESS + 2);
-    for (unsigned i = 0; i < 7; ++i) {
-        const unsigned u = i < 4 ? UNIT_DIFFUSE + i : UNIT_METALLIC_ROUGHNESS + (i - 4);
+    static_assert(UNIT_CLEARCOAT_ROUGHNESS == UNIT_CLEARCOAT + 1 && UNIT_CLEARCOAT_NORMAL == UNIT_CLEARCOAT + 2);
+    // The clearcoat units are the G-buffer's: emptied here for materials without a coat, and never bound while a
+    // step samples the G-buffer (those steps draw no materials).
+    for (unsigned i = 0; i < kMaterialUnits; ++i) {
+        const unsigned u = i < 4   ? UNIT_DIFFUSE + i
+                           : i < 7 ? UNIT_METALLIC_ROUGHNESS + (i - 4)
+                                   : UNIT_CLEARCOAT + (i - 7);
         glBindTextureUnit(u, units[i]);
         glBindSampler(u, samplers[i]);
     }

@@ -47,6 +47,8 @@ public:
     // "ONLY_BLINN_PHONG" or "ONLY_METALLIC_ROUGHNESS" when every material of the scene uses that shading model,
     // null when they mix: the define that lets the shaders treat the model as a constant (common/surface.glsl).
     const char* shading_model_define() const;
+    // Some material has a KHR_materials_clearcoat layer: the forward programs are built with CLEARCOAT.
+    bool any_clearcoat() const { return any_clearcoat_; }
 
 private:
     struct GeometryEntry {
@@ -64,12 +66,13 @@ private:
     std::uint64_t frame_ = 0;
     std::vector<MaterialGpu> packed_;    // this frame's materials
     std::vector<MaterialGpu> uploaded_;  // what the buffer holds
-    // Texture and sampler per unit (diffuse, normal, specular, alpha, metallic-roughness, occlusion, emissive) per
-    // material; sampler 0 = the texture's own parameters.
-    std::vector<std::array<unsigned, 7>> units_;
-    std::vector<std::array<unsigned, 7>> sampler_units_;
+    // Texture and sampler per unit (diffuse, normal, specular, alpha, metallic-roughness, occlusion, emissive,
+    // clearcoat, its roughness and its normal) per material; sampler 0 = the texture's own parameters.
+    static constexpr unsigned kMaterialUnits = 10;
+    std::vector<std::array<unsigned, kMaterialUnits>> units_;
+    std::vector<std::array<unsigned, kMaterialUnits>> sampler_units_;
     std::vector<char> single_sided_;
-    bool any_blinn_phong_ = false, any_metallic_roughness_ = false;
+    bool any_blinn_phong_ = false, any_metallic_roughness_ = false, any_clearcoat_ = false;
     std::vector<std::pair<std::pair<SamplerDesc, float>, gl::Sampler>> samplers_;  // few distinct ones per scene
     gl::Buffer material_buffer_;
     std::size_t material_capacity_ = 0;  // a whole number of pages

@@ -79,6 +79,9 @@ SceneMaterial make_gltf_material(const Material& material, const std::string& ke
     m.maps.emissive = resolve(material.emissive_map, "emissiveTexture");
     m.maps.specular_color = resolve(material.specular_color_map, "specularColorTexture");
     m.maps.specular_weight = resolve(material.specular_weight_map, "specularTexture");
+    m.maps.clearcoat = resolve(material.clearcoat_map, "clearcoatTexture");
+    m.maps.clearcoat_roughness = resolve(material.clearcoat_roughness_map, "clearcoatRoughnessTexture");
+    m.maps.clearcoat_normal = resolve(material.clearcoat_normal_map, "clearcoatNormalTexture");
     if (m.maps.normal) m.desc.bump_kind = BumpKind::NormalMap;
     return m;
 }

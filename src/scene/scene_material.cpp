@@ -5,7 +5,8 @@ namespace lucerna {
 void add_map_paths(const Material& material, std::vector<std::string>& paths) {
     for (const auto* map : {&material.diffuse_map, &material.specular_map, &material.alpha_map,
                             &material.metallic_roughness_map, &material.occlusion_map, &material.emissive_map,
-                            &material.normal_map, &material.specular_color_map, &material.specular_weight_map})
+                            &material.normal_map, &material.specular_color_map, &material.specular_weight_map,
+                            &material.clearcoat_map, &material.clearcoat_roughness_map, &material.clearcoat_normal_map})
         if (*map) paths.push_back((*map)->path);
 }
 
@@ -24,6 +25,11 @@ SceneMaterial make_scene_material(const Material& material, ImageLibrary& images
     if (material.specular_color_map) m.maps.specular_color = images.get(material.specular_color_map->path, diagnostics);
     if (material.specular_weight_map)
         m.maps.specular_weight = images.get(material.specular_weight_map->path, diagnostics);
+    if (material.clearcoat_map) m.maps.clearcoat = images.get(material.clearcoat_map->path, diagnostics);
+    if (material.clearcoat_roughness_map)
+        m.maps.clearcoat_roughness = images.get(material.clearcoat_roughness_map->path, diagnostics);
+    if (material.clearcoat_normal_map)
+        m.maps.clearcoat_normal = images.get(material.clearcoat_normal_map->path, diagnostics);
     if (material.normal_map && material.shading == ShadingModel::MetallicRoughness) {
         m.maps.normal = images.get(material.normal_map->path, diagnostics);  // glTF normal textures are normal maps
         m.desc.bump_kind = BumpKind::NormalMap;

@@ -19,11 +19,14 @@ struct MaterialMaps {
     std::shared_ptr<const ImageAsset> specular;
     std::shared_ptr<const ImageAsset> alpha;
     // glTF metallic-roughness materials.
-    std::shared_ptr<const ImageAsset> metallic_roughness;  // B metal, G roughness (linear)
-    std::shared_ptr<const ImageAsset> occlusion;           // R (linear)
-    std::shared_ptr<const ImageAsset> emissive;            // sRGB
-    std::shared_ptr<const ImageAsset> specular_color;      // KHR_materials_specular specularColorTexture (sRGB)
-    std::shared_ptr<const ImageAsset> specular_weight;     // its specularTexture (A, linear)
+    std::shared_ptr<const ImageAsset> metallic_roughness;   // B metal, G roughness (linear)
+    std::shared_ptr<const ImageAsset> occlusion;            // R (linear)
+    std::shared_ptr<const ImageAsset> emissive;             // sRGB
+    std::shared_ptr<const ImageAsset> specular_color;       // KHR_materials_specular specularColorTexture (sRGB)
+    std::shared_ptr<const ImageAsset> specular_weight;      // its specularTexture (A, linear)
+    std::shared_ptr<const ImageAsset> clearcoat;            // KHR_materials_clearcoat clearcoatTexture (R, linear)
+    std::shared_ptr<const ImageAsset> clearcoat_roughness;  // clearcoatRoughnessTexture (G, linear)
+    std::shared_ptr<const ImageAsset> clearcoat_normal;     // clearcoatNormalTexture (linear)
 };
 
 struct SceneMaterial {
@@ -40,10 +43,10 @@ struct SceneMaterial {
     // The G-buffer has no room for emission: emissive materials are drawn forward.
     bool emissive() const { return glm::any(glm::greaterThan(desc.emission, glm::vec3(0.0f))); }
     // Nor for a surface without lighting: unlit materials are drawn forward too, and so are glTF materials with
-    // KHR_materials_ior / KHR_materials_specular (no room for their F0 and weight).
+    // KHR_materials_ior / KHR_materials_specular (no room for their F0 and weight) or KHR_materials_clearcoat.
     bool forward_only() const {
         return emissive() || desc.unlit ||
-               (desc.shading == ShadingModel::MetallicRoughness && desc.has_specular_extension());
+               (desc.shading == ShadingModel::MetallicRoughness && desc.has_forward_lobes());
     }
 };
 

@@ -77,8 +77,8 @@ TEST(EnvironmentCli, BadHdrFilesWarnAndFallBackToTheStudio) {
 
 TEST(EnvironmentCli, BadOptionValuesAreUsageErrors) {
     const auto out = temp_dir("cli_env_usage") / "x.png";
-    for (const std::string args :
-         {"--background purple", "--background 2,0,0", "--background-blur 3", "--environment-intensity -1"}) {
+    for (const std::string args : {"--background purple", "--background 2,0,0", "--background-blur 3",
+                                   "--environment-intensity -1", "--energy-compensation maybe"}) {
         const CommandResult r = render(args, out);
         EXPECT_NE(r.exit_code, 0) << args;
         // The message names the option that was wrong.

@@ -43,9 +43,15 @@ class Environment : public GlTest {
 protected:
     // A white sphere under a uniform environment of radiance 0.5 (so that 8-bit sRGB resolves +-3% around it, and
     // a too bright sphere does not clip at 1), transparent background: alpha marks the sphere.
-    Image furnace(float metallic, float roughness, const RenderModeInfo& mode, bool compensation = true) {
-        Scene scene = single_mesh_scene("furnace_" + std::to_string(metallic) + "_" + std::to_string(roughness),
-                                        make_sphere(1.0f, 48, 24, {white_pbr(metallic, roughness)}));
+    // clearcoat: KHR_materials_clearcoat's factor, with a smooth coat (roughness 0.05).
+    Image furnace(float metallic, float roughness, const RenderModeInfo& mode, bool compensation = true,
+                  float clearcoat = 0.0f) {
+        Material material = white_pbr(metallic, roughness);
+        material.clearcoat = clearcoat;
+        material.clearcoat_roughness = 0.05f;
+        Scene scene = single_mesh_scene(
+            "furnace_" + std::to_string(metallic) + "_" + std::to_string(roughness) + "_" + std::to_string(clearcoat),
+            make_sphere(1.0f, 48, 24, {material}));
         scene.environment.name = "uniform";
         scene.environment.map = uniform_;
         scene.environment.intensity = 0.5f;
@@ -163,6 +169,21 @@ TEST_F(Environment, WhiteFurnaceSpheresMatchTheBackgroundInEveryMode) {
     const Ratio uncompensated = furnace_ratio(furnace(1.0f, 1.0f, forward_mode(), false));
     EXPECT_GT(uncompensated.pixels, 2000);
     EXPECT_LT(uncompensated.mean, 0.97) << "without compensation a rough metal must lose energy";
+}
+
+// A smooth clearcoat (KHR_materials_clearcoat) reflects what it takes from the layer beneath: mix(base, coat,
+// clearcoat x Fresnel) of two furnace-white layers is white, in every mode (the material is drawn forward in the
+// deferred ones). A coat that added its reflection on top, or darkened the base without reflecting, fails.
+TEST_F(Environment, CoatedWhiteFurnaceSpheresMatchTheBackground) {
+    for (const RenderModeInfo& mode : render_modes()) {
+        if (!mode.uniform()) continue;
+        for (float metallic : {0.0f, 1.0f}) {
+            const Ratio r = furnace_ratio(furnace(metallic, 0.5f, mode, true, 1.0f));
+            SCOPED_TRACE(::testing::Message() << mode.name << " metallic " << metallic << " mean " << r.mean);
+            EXPECT_GT(r.pixels, 2000);
+            EXPECT_LT(r.worst, 0.03);
+        }
+    }
 }
 
 // The GPU's SH projection equals the CPU's of the same map (tests/support/ibl_reference.hpp), within 1% of the

@@ -56,6 +56,8 @@ struct PbrPlane {
         s.normal = glm::dvec3(0, 0, 1);
         const glm::dvec3 eye(0, 0, kDistance);
         glm::dvec3 c = glm::dvec3(lights.ambient) * s.base_color * s.occlusion + s.emission;
+        // A coat reflects the flat ambient light as a uniform environment of that radiance, over what is beneath.
+        c = glm::mix(c, glm::dvec3(lights.ambient) * s.occlusion, cpu_clearcoat_weight(s, eye));
         c += cpu_gltf_brdf(s, glm::dvec3(lights.sun_direction), glm::dvec3(lights.sun_color), eye);
         c += cpu_gltf_point_light(s, glm::dvec3(lights.point_position), lights.point_radius,
                                   glm::dvec3(lights.point_color), eye);
@@ -151,6 +153,31 @@ TEST_F(PbrProbe, EmissiveTimesStrength) {
     plane.surface.roughness = 0.8;
     plane.surface.emission = glm::dvec3(0.2, 0.1, 0.0);
     check(plane, "emissive");
+}
+
+// KHR_materials_clearcoat over a rough dielectric and over a smooth metal: every light's lobe and the flat ambient
+// term mixed with the coat's GGX lobe by clearcoat x Fresnel(N.V); drawn forward in the deferred mode.
+TEST_F(PbrProbe, ClearcoatLayersItsLobeByItsFresnel) {
+    struct Case {
+        const char* name;
+        glm::vec3 base;
+        float metallic, roughness, clearcoat, clearcoat_roughness;
+    };
+    const Case cases[] = {{"coat_dielectric", {0.5f, 0.02f, 0.01f}, 0.0f, 0.6f, 1.0f, 0.05f},
+                          {"coat_metal_half", {0.9f, 0.7f, 0.4f}, 1.0f, 0.3f, 0.5f, 0.4f}};
+    for (const Case& c : cases) {
+        PbrPlane plane;
+        plane.material = pbr_material(c.base, c.metallic, c.roughness);
+        plane.material.clearcoat = c.clearcoat;
+        plane.material.clearcoat_roughness = c.clearcoat_roughness;
+        plane.surface.base_color = glm::dvec3(c.base);
+        plane.surface.metallic = c.metallic;
+        plane.surface.roughness = c.roughness;
+        plane.surface.clearcoat = c.clearcoat;
+        plane.surface.clearcoat_roughness = c.clearcoat_roughness;
+        plane.lights.ambient = glm::vec3(0.2f);
+        check(plane, c.name);
+    }
 }
 
 // Furnace-style bound: a white sphere under one directional light of radiance E, no ambient. No pixel may be

@@ -383,10 +383,10 @@ TEST(GltfLoader, DracoCompressedPrimitivesDecode) {
 
 TEST(GltfLoader, ExtensionsRequiredAndUsed) {
     GltfWriter w = test::two_primitive_quad();
-    w.doc()["extensionsUsed"].push_back("KHR_materials_clearcoat");
+    w.doc()["extensionsUsed"].push_back("KHR_materials_sheen");
     w.doc()["extensionsUsed"].push_back("EXT_texture_webp");
     const GltfModel m = load(w.gltf_embedded());
-    EXPECT_TRUE(m.diagnostics.contains("unsupported extensions ignored: KHR_materials_clearcoat, EXT_texture_webp"))
+    EXPECT_TRUE(m.diagnostics.contains("unsupported extensions ignored: KHR_materials_sheen, EXT_texture_webp"))
         << dump_warnings(m);
     EXPECT_EQ(m.diagnostics.size(), 1u);
     w.doc()["extensionsRequired"] = {"KHR_texture_transform", "KHR_materials_volume"};

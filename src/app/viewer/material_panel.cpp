@@ -69,6 +69,9 @@ void material_controls(UiContext& ui, SceneMaterial& m) {
         ImGui::ColorEdit3("emissive", &d.emission.x, ImGuiColorEditFlags_Float);
         ImGui::SliderFloat("emissive strength", &d.emissive_strength, 0.0f, 100.0f, "%.2f",
                            ImGuiSliderFlags_Logarithmic);
+        // KHR_materials_clearcoat (a coat > 0 moves the material to the forward draws in the deferred modes).
+        ImGui::SliderFloat("clearcoat", &d.clearcoat, 0.0f, 1.0f, "%.2f");
+        if (d.has_clearcoat()) ImGui::SliderFloat("coat roughness", &d.clearcoat_roughness, 0.0f, 1.0f, "%.2f");
         int alpha = int(d.alpha_mode);
         if (ImGui::Combo("alpha mode", &alpha, "opaque\0mask\0blend\0")) d.alpha_mode = AlphaMode(alpha);
         if (d.alpha_mode == AlphaMode::Mask) ImGui::SliderFloat("alpha cutoff", &d.alpha_cutoff, 0.0f, 1.0f, "%.2f");
@@ -88,6 +91,13 @@ void material_controls(UiContext& ui, SceneMaterial& m) {
         thumbnail(ui, "occlusion", m.maps.occlusion, ColorSpace::Linear);
         ImGui::SameLine();
         thumbnail(ui, "emissive", m.maps.emissive, ColorSpace::Srgb);
+        if (m.maps.clearcoat || m.maps.clearcoat_roughness || m.maps.clearcoat_normal) {
+            thumbnail(ui, "coat", m.maps.clearcoat, ColorSpace::Linear);
+            ImGui::SameLine();
+            thumbnail(ui, "coat rough", m.maps.clearcoat_roughness, ColorSpace::Linear);
+            ImGui::SameLine();
+            thumbnail(ui, "coat normal", m.maps.clearcoat_normal, ColorSpace::Linear);
+        }
     }
 }
 
