@@ -1,4 +1,5 @@
-// Point-light volumes: one instance per light, a unit icosphere scaled to enclose the light's radius.
+// Point- and spot-light volumes: one instance per light, a unit icosphere scaled to enclose the light's bounding
+// sphere (a spot's cone is enclosed by a smaller one, common/light_shape.h).
 #include "common/frame.glsl"
 
 layout(location = 0) in vec3 a_position;
@@ -9,7 +10,8 @@ flat out uint v_light;
 
 void main() {
     PointLight light = u_point_lights[gl_InstanceID];
-    vec3 world = light.position_radius.xyz + a_position * light.position_radius.w * u_volume_scale;
+    vec4 bounds = ls_bounding_sphere(light.position_radius, light.spot);
+    vec3 world = bounds.xyz + a_position * bounds.w * u_volume_scale;
     v_light = uint(gl_InstanceID);
     gl_Position = u_view_proj * vec4(world, 1.0);
 }

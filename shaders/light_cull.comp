@@ -13,8 +13,22 @@
 #include "common/light_grid.glsl"
 
 layout(std430, binding = BINDING_LIGHT_GRID_SPHERES) readonly buffer LightGridSpheres {
-    vec4 u_grid_spheres[];  // view-space centre and radius of u_point_lights[i]
+    vec4 u_grid_spheres[];  // view-space centre and radius of u_point_lights[i]'s bounding sphere
 };
+layout(std430, binding = BINDING_LIGHT_GRID_CONES) readonly buffer LightGridCones {
+    vec4 u_grid_cones[];  // 2 per light: view-space apex and radius, axis and cos(outer half angle) (-2: a point light)
+};
+
+// Light i (its bounding sphere `l`) may reach the cell: the sphere test, then for a spot the cone test (only in
+// frames with spots: u_grid_counts.z, uniform, so other frames read no cone).
+bool light_touches(uint i, vec4 l, CellBounds bounds) {
+    if (!lg_sphere_overlaps_cell(l.xyz, l.w, bounds)) return false;
+    if (u_grid_counts.z == 0u) return true;
+    vec4 axis = u_grid_cones[2u * i + 1u];
+    if (axis.w < -1.5) return true;
+    vec4 apex = u_grid_cones[2u * i];
+    return lg_cone_overlaps_cell(apex.xyz, axis.xyz, axis.w, apex.w, bounds);
+}
 // Coarse bins of 8x8 tiles (src/render/light_bins.hpp, built on the CPU): bins + 1 offsets, then the light indices
 // of each bin. A tile tests only its bin's lights: a superset of those that can touch it.
 layout(std430, binding = BINDING_LIGHT_GRID_BINS) readonly buffer LightGridBins { uint u_grid_bins[]; };
@@ -112,7 +126,7 @@ void main() {
     for (uint b = u_grid_bins[bin] + local; b < bin_end; b += GROUP_SIZE) {
         uint i = u_grid_bins[bin_lights + b];
         vec4 l = u_grid_spheres[i];
-        if (lg_sphere_overlaps_cell(l.xyz, l.w, tile_bounds)) {
+        if (light_touches(i, l, tile_bounds)) {
             uint k = atomicAdd(s_count, 1u);
             if (k < SHARED_LIGHTS) s_lights[k] = i;
         }
@@ -147,7 +161,7 @@ void main() {
         vec4 l = u_grid_spheres[light];
         uint s0 = light_grid_slice(-l.z - l.w), s1 = min(light_grid_slice(-l.z + l.w) + 1u, slices - 1u);
         for (uint k = s0 > 0u ? s0 - 1u : 0u; k <= s1; ++k)
-            if (lg_sphere_overlaps_cell(l.xyz, l.w, s_bounds[k])) atomicAdd(s_slice_count[k], 1u);
+            if (light_touches(light, l, s_bounds[k])) atomicAdd(s_slice_count[k], 1u);
     }
     barrier();
     uint slice = local;
@@ -181,7 +195,7 @@ void main() {
         vec4 l = u_grid_spheres[light];
         uint s0 = light_grid_slice(-l.z - l.w), s1 = min(light_grid_slice(-l.z + l.w) + 1u, slices - 1u);
         for (uint k = s0 > 0u ? s0 - 1u : 0u; k <= s1; ++k)
-            if (lg_sphere_overlaps_cell(l.xyz, l.w, s_bounds[k]))
+            if (light_touches(light, l, s_bounds[k]))
                 u_light_indices[s_slice_offset[k] + atomicAdd(s_slice_count[k], 1u)] = light;
     }
 #endif

@@ -15,6 +15,9 @@
 #define BINDING_LIGHT_GRID_COUNTERS 6 // buffer LightGridCounters (std430)
 #define BINDING_LIGHT_GRID_BINS 9     // buffer LightGridBins (std430 uint[]: coarse screen bins, render/light_bins.hpp)
 #define BINDING_LIGHT_GRID_SPHERES 8  // buffer LightGridSpheres (std430 vec4[point lights]: view-space centre, radius)
+// buffer LightGridCones (std430 vec4[2 x point lights]: view-space apex and radius, axis and cos(outer half angle);
+// cos -2 for a point light), read when LightGridUniforms::counts.z is 1 (the frame has spots)
+#define BINDING_LIGHT_GRID_CONES 7
 // Image-based lighting (src/render/environment_maps.hpp, common/environment.glsl, docs/environment.md).
 #define BINDING_ENVIRONMENT_SH 10  // buffer EnvironmentSH (std430 vec4[9]: irradiance / pi as SH, written by env_sh.comp)
 // Skins and morph targets (deform.comp, src/render/mesh_deformer.hpp): std430 arrays of 32-bit words.

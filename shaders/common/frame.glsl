@@ -1,5 +1,6 @@
 // Per-frame data shared by every pass. Layout mirrors lucerna::FrameUniforms (src/render/gpu_layouts.hpp).
 #include "common/bindings.h"
+#include "common/light_shape.h"
 
 layout(std140, binding = BINDING_FRAME) uniform Frame {
     mat4 u_view;
@@ -19,9 +20,10 @@ layout(std140, binding = BINDING_FRAME) uniform Frame {
 // orthographic camera (its eye is at infinity: u_camera_pos.w = 0).
 vec3 view_vector(vec3 position) { return normalize(u_camera_pos.xyz - position * u_camera_pos.w); }
 
-struct PointLight {
+struct PointLight {         // point and spot lights
     vec4 position_radius;  // xyz position, w radius (no light beyond it)
     vec4 color;            // rgb colour * intensity, w LIGHT_FALLOFF_*
+    vec4 spot;             // the cone, packed (common/light_shape.h); (0, 0, 0, 1) for a point light
 };
 
 layout(std430, binding = BINDING_POINT_LIGHTS) readonly buffer PointLights {

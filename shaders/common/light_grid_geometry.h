@@ -121,6 +121,23 @@ LG_FN bool lg_sphere_overlaps_cell(vec3 centre, float radius, CellBounds c) {
     return true;
 }
 
+// A spot's cone (view-space apex, unit axis, cosine of its half angle up to 90 degrees, length `range`) against the
+// sphere around the cell's AABB (Wronski's cone-sphere test). Conservative: cos x perpendicular - along x sin is never
+// more than the distance from the sphere's centre to the cone, so a cell the cone touches always passes. Applied
+// after lg_sphere_overlaps_cell with the cone's bounding sphere, it drops the cells beside a narrow cone.
+LG_FN bool lg_cone_overlaps_cell(vec3 apex, vec3 axis, float cos_half, float range, CellBounds c) {
+    vec3 centre = (c.lo + c.hi) * 0.5f;
+    vec3 half_size = (c.hi - c.lo) * 0.5f;
+    float r = length(half_size);
+    vec3 v = centre - apex;
+    float along = dot(v, axis);
+    float perpendicular = sqrt(max(dot(v, v) - along * along, 0.0f));
+    float sin_half = sqrt(max(1.0f - cos_half * cos_half, 0.0f));
+    if (cos_half * perpendicular - along * sin_half > r) return false;  // beside the cone
+    if (along > r + range) return false;                                 // beyond its reach
+    return along >= -r;                                                  // not behind the apex
+}
+
 // View distance (-z in view space) of a window-space depth in [0, 1] (OpenGL's default depth range).
 LG_FN float lg_view_distance_from_depth(float depth, mat4 inv_proj) {
     vec4 q = inv_proj * vec4(0.0f, 0.0f, depth * 2.0f - 1.0f, 1.0f);

@@ -88,16 +88,20 @@ float point_attenuation(float distance, float radius, float falloff) {
     return w * w;
 }
 
+// Point and spot lights: a spot's cone multiplies the falloff (1 for a point light, with no branch on the type).
 vec3 shade_point_light(Surface s, PointLight light, vec3 V) {
     vec3 to_light = light.position_radius.xyz - s.position;
     float d = length(to_light);
-    float att = point_attenuation(d, light.position_radius.w, light.color.w);
+    vec3 L = to_light / max(d, 1e-6);
+    float att = point_attenuation(d, light.position_radius.w, light.color.w) * ls_spot_attenuation(light.spot, L);
     if (att <= 0.0) return vec3(0.0);
-    return surface_brdf(s, to_light / max(d, 1e-6), light.color.rgb * att, V);
+    return surface_brdf(s, L, light.color.rgb * att, V);
 }
 
 bool point_light_reaches(Surface s, PointLight light) {
-    return distance(light.position_radius.xyz, s.position) < light.position_radius.w;
+    vec3 to_light = light.position_radius.xyz - s.position;
+    float d = length(to_light);
+    return d < light.position_radius.w && ls_spot_attenuation(light.spot, to_light / max(d, 1e-6)) > 0.0;
 }
 
 // The environment (or, without one, the flat ambient term), emission and every directional light. Flat ambient on

@@ -247,11 +247,13 @@ json to_json(const GltfModel& m, const GltfFlattened& flat, const Diagnostics& e
         j["lights"].push_back({{"name", l.name},
                                {"type", l.type == GltfLight::Type::Point         ? "point"
                                         : l.type == GltfLight::Type::Directional ? "directional"
-                                                                                 : "spot (as point)"},
+                                                                                 : "spot"},
                                {"color", vec(l.color)},
                                {"intensity", l.intensity},
                                {"range", l.range},
-                               {"radius", l.radius}});
+                               {"radius", l.radius},
+                               {"inner_cone", l.inner_cone},
+                               {"outer_cone", l.outer_cone}});
     j["skins"] = json::array();
     for (const GltfSkin& s : m.skins) j["skins"].push_back({{"name", s.name}, {"joints", s.joints.size()}});
     j["animations"] = json::array();
@@ -368,6 +370,8 @@ void print_table(const json& j, std::ostream& out) {
         for (const auto& l : j["lights"])
             out << "  light " << l["name"].get<std::string>() << "  " << l["type"].get<std::string>() << "  colour "
                 << vtext(l["color"]) << "  intensity " << num(l["intensity"]) << "  radius " << num(l["radius"])
+                << (l["type"] == "spot" ? "  cone " + num(l["inner_cone"]) + " .. " + num(l["outer_cone"]) + " rad"
+                                        : std::string())
                 << "\n";
     }
     if (!j["skins"].empty() || !j["animations"].empty()) {

@@ -19,7 +19,7 @@ namespace lucerna {
 
 namespace {
 
-// Extensions whose meaning we implement (or, for lights' spot cones, report).
+// Extensions whose meaning we implement.
 const std::set<std::string> kSupported = {
     "KHR_lights_punctual",     "KHR_texture_transform",     "KHR_materials_emissive_strength", "KHR_materials_unlit",
     "KHR_materials_ior",       "KHR_materials_specular",    "KHR_materials_clearcoat",         "KHR_mesh_quantization",

@@ -17,7 +17,7 @@ struct GltfLoadOptions {
 // Throws lucerna::Error("file: /json/path: message") for files that cannot be used: malformed JSON or GLB, missing
 // buffers, accessors out of range or of the wrong type, indices past the vertex count, non-finite positions,
 // required extensions we lack. Recoverable problems (unsupported used extensions, missing or corrupt images, points
-// and lines, morph targets, skins, spot lights, bad factors) are warnings in GltfModel::diagnostics.
+// and lines, morph targets, skins, bad factors) are warnings in GltfModel::diagnostics.
 GltfModel load_gltf(const std::filesystem::path& path, const GltfLoadOptions& options = {});
 
 // Same, from memory (tests, fuzzer): `bytes` is a .gltf (JSON) or a .glb (binary, told apart by its magic); `name`

@@ -103,7 +103,7 @@ struct GltfCamera {
     float xmag = 1.0f, ymag = 1.0f;  // orthographic half extents
 };
 
-// KHR_lights_punctual. Spot lights are approximated as point lights (cone ignored; a warning says so).
+// KHR_lights_punctual: point, spot (a cone with the spec's smooth falloff) and directional lights.
 struct GltfLight {
     enum class Type { Point, Directional, Spot };
     std::string name;

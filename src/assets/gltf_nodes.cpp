@@ -159,9 +159,16 @@ void read_lights(const Context& c) {
             l.type = GltfLight::Type::Directional;
         } else if (src.type == "spot") {
             l.type = GltfLight::Type::Spot;
-            l.inner_cone = float(src.spot.innerConeAngle);
-            l.outer_cone = float(src.spot.outerConeAngle);
-            c.warn(where, "spot light approximated as a point light (its cone is ignored)");
+            // The spec's 0 <= inner < outer <= pi/2; out of range: its defaults (0, pi/4), said.
+            const double inner = src.spot.innerConeAngle, outer = src.spot.outerConeAngle;
+            if (std::isfinite(outer) && outer > 0.0 && outer <= 1.5707963268)
+                l.outer_cone = float(outer);
+            else
+                c.warn(where + "/spot/outerConeAngle", "needs a number in (0, pi/2]; pi/4 used");
+            if (std::isfinite(inner) && inner >= 0.0 && inner < l.outer_cone)
+                l.inner_cone = float(inner);
+            else
+                c.warn(where + "/spot/innerConeAngle", "needs a number in [0, outerConeAngle); 0 used");
         } else if (src.type != "point") {
             c.warn(where + "/type", "unknown light type \"" + src.type + "\"; treated as a point light");
         }

@@ -31,11 +31,12 @@ static_assert(offsetof(FrameUniforms, counts) == 416);
 static_assert(offsetof(FrameUniforms, environment) == 448);
 static_assert(sizeof(FrameUniforms) == 464);
 
-struct PointLightGpu {  // std430, buffer PointLights
+struct PointLightGpu {  // std430, buffer PointLights: point and spot lights
     glm::vec4 position_radius;
     glm::vec4 color;  // w: LIGHT_FALLOFF_*
+    glm::vec4 spot;   // the cone (shaders/common/light_shape.h); (0, 0, 0, 1) for a point light
 };
-static_assert(sizeof(PointLightGpu) == 32);
+static_assert(sizeof(PointLightGpu) == 48);
 
 struct MaterialGpu {  // std140 (vec4s only: the same bytes as std430), uniform Materials, one per scene material
     glm::vec4 diffuse_opacity;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <thread>
 
+#include "render/light_shape.hpp"
+
 namespace lucerna {
 
 glm::vec3 reconstruct_position(glm::vec2 frag_coord, float depth, glm::ivec2 viewport_size,
@@ -89,7 +91,9 @@ void LightBuckets::visit(const glm::vec3& p, Visit&& visit) const {
                     const int light = sorted_[std::size_t(i)];
                     const LightSphere& l = lights_[std::size_t(light)];
                     const glm::vec3 d = l.position - p;
-                    if (glm::dot(d, d) < l.radius * l.radius) visit(light);
+                    if (glm::dot(d, d) < l.radius * l.radius &&
+                        ls_spot_attenuation(l.spot, d / std::max(std::sqrt(glm::dot(d, d)), 1e-6f)) > 0.0f)
+                        visit(light);
                 }
             }
 }

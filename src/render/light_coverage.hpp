@@ -9,10 +9,12 @@
 
 namespace lucerna {
 
-// A point light as culling sees it (world space): no light at distance >= radius, the shaders' cut-off.
+// A point or spot light as culling sees it (world space): no light at distance >= radius, the shaders' cut-off, nor
+// outside a spot's cone. `spot` is the packed cone of PointLightGpu::spot (shaders/common/light_shape.h).
 struct LightSphere {
     glm::vec3 position{0.0f};
     float radius = 0.0f;
+    glm::vec4 spot{0.0f, 0.0f, 0.0f, 1.0f};  // a point light's
 };
 
 // Window-space depth (OpenGL's [0, 1], 1 = nothing drawn), rows bottom-up as read back from GL.

@@ -27,6 +27,7 @@ constexpr unsigned kCellBinding = BINDING_LIGHT_GRID_CELLS;        // std430 Lig
 constexpr unsigned kIndexBinding = BINDING_LIGHT_GRID_INDICES;     // std430 uint[index_capacity]
 constexpr unsigned kCounterBinding = BINDING_LIGHT_GRID_COUNTERS;  // std430 LightGridCounters
 constexpr unsigned kBinBinding = BINDING_LIGHT_GRID_BINS;          // std430 uint[]: LightBins::packed
+constexpr unsigned kConeBinding = BINDING_LIGHT_GRID_CONES;        // std430 vec4[2 x lights]: spots' cones (view space)
 constexpr unsigned kSphereBinding = BINDING_LIGHT_GRID_SPHERES;    // std430 vec4[lights]: view-space centre, radius
 constexpr std::uint32_t kAllLights = LIGHT_GRID_ALL_LIGHTS;
 // First allocation: this many list entries per cell on average (grown from the measured need afterwards).

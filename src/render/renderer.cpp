@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "gl/pipeline_state.hpp"
+#include "render/light_shape.hpp"
 
 namespace lucerna {
 
@@ -54,12 +55,14 @@ FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera,
 void Renderer::upload_lights(const Scene& scene, const RenderSettings& settings) {
     light_scratch_.clear();
     for (const Light& light : scene.lights)
-        if (light.type == Light::Type::Point && !(light.default_rig && image_lighting(scene, settings)))
+        if (light.local() && !(light.default_rig && image_lighting(scene, settings)))
             light_scratch_.push_back(
                 {glm::vec4(light.position, light.radius),
                  glm::vec4(light.color * light.intensity, light.falloff == Light::Falloff::InverseSquare
                                                               ? float(LIGHT_FALLOFF_INVERSE_SQUARE)
-                                                              : float(LIGHT_FALLOFF_WINDOW))});
+                                                              : float(LIGHT_FALLOFF_WINDOW)),
+                 light.type == Light::Type::Spot ? spot_record(light.spot_axis, light.inner_cone, light.outer_cone)
+                                                 : ls_point_spot()});
 }
 
 void Renderer::clear(const RenderSettings& settings) {

@@ -34,7 +34,8 @@ struct Mesh {
 };
 
 struct Light {
-    enum class Type { Directional, Point };
+    // Point and spot lights are local (a position and a radius, in the point-light buffer); a spot also has a cone.
+    enum class Type { Directional, Point, Spot };
     // Point lights: Window is the lecture's model (full strength near the light, fading to zero at the radius);
     // InverseSquare is physical (intensity / d^2, windowed to zero at the radius: glTF's lights). shaders/common/
     // bindings.h has the formulas.
@@ -45,10 +46,16 @@ struct Light {
     glm::vec3 direction{0, 1, 0};  // directional: towards the light
     glm::vec3 color{1.0f};
     float intensity = 1.0f;
-    float radius = 10.0f;  // point lights: no light beyond it
+    float radius = 10.0f;  // point and spot lights: no light beyond it
+    // Spot lights: the way the cone points (unit) and its half angles in radians, full strength inside `inner_cone`
+    // fading to zero at `outer_cone` (KHR_lights_punctual's smooth falloff; 0 <= inner < outer <= pi / 2).
+    glm::vec3 spot_axis{0, -1, 0};
+    float inner_cone = 0.0f, outer_cone = 0.785398163f;
     // Part of the default rig, added because the scene brought no lights (add_default_lights): it stands in for an
     // environment, so frames lit by one leave these lights out (as the Khronos Sample Viewer lights such files).
     bool default_rig = false;
+
+    bool local() const { return type != Type::Directional; }
 };
 
 struct Camera {

@@ -40,10 +40,14 @@ Light to_light(const GltfLight& l, const glm::mat4& world) {
         light.type = Light::Type::Directional;
         light.direction = glm::normalize(glm::vec3(world * glm::vec4(0, 0, 1, 0)));  // glTF lights shine along -Z
     } else {
-        light.type = Light::Type::Point;
+        light.type = l.type == GltfLight::Type::Spot ? Light::Type::Spot : Light::Type::Point;
         light.falloff = Light::Falloff::InverseSquare;  // the extension's candela and 1/d^2
         light.position = glm::vec3(world * glm::vec4(0, 0, 0, 1));
         light.radius = l.radius > 0.0f ? l.radius : 10.0f;
+        const glm::vec3 axis = glm::vec3(world * glm::vec4(0, 0, -1, 0));  // spots shine along the node's -Z too
+        if (glm::length(axis) > 0.0f) light.spot_axis = glm::normalize(axis);
+        light.inner_cone = l.inner_cone;
+        light.outer_cone = l.outer_cone;
     }
     return light;
 }

@@ -50,8 +50,7 @@ void Scene::append(Scene other) {
 }
 
 std::size_t Scene::point_light_count() const {
-    return std::size_t(
-        std::count_if(lights.begin(), lights.end(), [](const Light& l) { return l.type == Light::Type::Point; }));
+    return std::size_t(std::count_if(lights.begin(), lights.end(), [](const Light& l) { return l.local(); }));
 }
 
 Camera frame_bounds(const Bounds& bounds, float fov_y_degrees, float aspect) {

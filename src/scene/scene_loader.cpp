@@ -239,17 +239,41 @@ void read_gltf_object(const Reader& r, const json& j, const std::string& where, 
 
 Light read_light(const Reader& r, const json& j, const std::string& where) {
     if (!j.is_object()) r.fail(where, "expected an object");
-    r.check_keys(j, where, {"type", "position", "direction", "color", "intensity", "radius", "falloff"});
+    r.check_keys(
+        j, where,
+        {"type", "position", "direction", "color", "intensity", "radius", "falloff", "inner_angle", "outer_angle"});
     Light light;
     const std::string type = j.contains("type") ? r.string(j["type"], where + ".type") : "point";
     if (type == "point")
         light.type = Light::Type::Point;
     else if (type == "directional")
         light.type = Light::Type::Directional;
+    else if (type == "spot")
+        light.type = Light::Type::Spot;
     else
-        r.fail(where + ".type", "expected \"point\" or \"directional\"");
+        r.fail(where + ".type", "expected \"point\", \"spot\" or \"directional\"");
     if (j.contains("position")) light.position = r.vec3(j["position"], where + ".position");
-    if (j.contains("direction")) light.direction = r.vec3(j["direction"], where + ".direction");
+    // A directional light's direction points towards the light; a spot's, the way it shines.
+    if (j.contains("direction")) {
+        const glm::vec3 d = r.vec3(j["direction"], where + ".direction");
+        (light.type == Light::Type::Spot ? light.spot_axis : light.direction) = d;
+    }
+    if (light.type == Light::Type::Spot) {
+        // Half angles from the axis, in degrees (KHR_lights_punctual's defaults: 0 and 45).
+        auto angle = [&](const char* key, float fallback) {
+            if (!j.contains(key)) return glm::radians(fallback);
+            const float deg = r.number(j[key], where + "." + key);
+            if (!(deg >= 0.0f && deg <= 90.0f)) r.fail(where + "." + key, "must be in [0, 90] degrees");
+            return glm::radians(deg);
+        };
+        light.inner_cone = angle("inner_angle", 0.0f);
+        light.outer_cone = angle("outer_angle", 45.0f);
+        if (light.inner_cone > light.outer_cone) r.fail(where + ".inner_angle", "must not exceed outer_angle");
+        if (glm::length(light.spot_axis) < 1e-6f) r.fail(where + ".direction", "must not be zero");
+        light.spot_axis = glm::normalize(light.spot_axis);
+    } else if (j.contains("inner_angle") || j.contains("outer_angle")) {
+        r.fail(where + ".inner_angle", "only spot lights have a cone");
+    }
     if (j.contains("color")) light.color = r.vec3(j["color"], where + ".color");
     if (j.contains("intensity")) light.intensity = r.number(j["intensity"], where + ".intensity");
     if (j.contains("radius")) light.radius = r.number(j["radius"], where + ".radius");
@@ -262,7 +286,7 @@ Light read_light(const Reader& r, const json& j, const std::string& where) {
         else
             r.fail(where + ".falloff", "expected \"window\" or \"inverse-square\"");
     }
-    if (light.type == Light::Type::Point && !(light.radius > 0.0f)) r.fail(where + ".radius", "must be > 0");
+    if (light.local() && !(light.radius > 0.0f)) r.fail(where + ".radius", "must be > 0");
     if (light.type == Light::Type::Directional && glm::length(light.direction) < 1e-6f)
         r.fail(where + ".direction", "must not be zero");
     return light;

@@ -73,6 +73,7 @@ TEST_F(BlockLayout, MaterialsAndPointLights) {
     EXPECT_EQ(offset_of(p, GL_BUFFER_VARIABLE, "u_point_lights[0].position_radius"),
               GLint(offsetof(PointLightGpu, position_radius)));
     EXPECT_EQ(offset_of(p, GL_BUFFER_VARIABLE, "u_point_lights[0].color"), GLint(offsetof(PointLightGpu, color)));
+    EXPECT_EQ(offset_of(p, GL_BUFFER_VARIABLE, "u_point_lights[0].spot"), GLint(offsetof(PointLightGpu, spot)));
     EXPECT_EQ(resource_property(p, GL_BUFFER_VARIABLE, "u_point_lights[0].color", GL_TOP_LEVEL_ARRAY_STRIDE),
               GLint(sizeof(PointLightGpu)));
 }

@@ -75,7 +75,8 @@ TEST_F(Clearcoat, TheCoatKeepsTheGeometricNormalUnlessItHasItsOwnMap) {
     const Image smooth = shade(coat("coat_smooth"));
     // The base's normal map tilts the base, which shows nothing here: the coat must not follow it.
     Material base_bumped = coat("coat_base_bumped");
-    base_bumped.normal_map = texture("test:coat_tilt", make_constant_normal_map(4, glm::normalize(glm::vec3(0.5f, 0, 1))));
+    base_bumped.normal_map =
+        texture("test:coat_tilt", make_constant_normal_map(4, glm::normalize(glm::vec3(0.5f, 0, 1))));
     EXPECT_IMAGES_CLOSE("coat_base_bumped", shade(base_bumped), smooth, 1, 0.0);
     // A flat coat normal map is no map; a tilted one moves the coat's highlight.
     Material flat = coat("coat_flat_map");

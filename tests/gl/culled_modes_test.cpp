@@ -276,9 +276,7 @@ TEST_F(CulledModes, ClusterListsEqualTheCpuReference) {
     const glm::mat4 proj = hall.camera.projection(float(kW) / float(kH));
     const LightGrid grid(
         {.width = kW, .height = kH, .near_plane = hall.camera.near_plane, .far_plane = hall.camera.far_plane}, proj);
-    std::vector<LightSphere> lights;
-    for (const Light& l : hall.lights)
-        if (l.type == Light::Type::Point) lights.push_back({l.position, l.radius});
+    const std::vector<LightSphere> lights = culling_lights(hall.lights);
     const CellLightSets cpu = cull_clusters(grid, hall.camera.view(), lights);
     const CellLightSets unpacked = read_lists(pass, grid.cell_count()).unpack(lights.size());
     std::size_t differing = 0;
@@ -313,9 +311,7 @@ void add_lights_around_camera(Scene& scene) {
 TEST_F(CulledModes, ListsAreConservativeAgainstExactCoverage) {
     Scene hall = with_point_lights(make_hall(assets(), {}), 512, 37);
     add_lights_around_camera(hall);
-    std::vector<LightSphere> lights;
-    for (const Light& l : hall.lights)
-        if (l.type == Light::Type::Point) lights.push_back({l.position, l.radius});
+    const std::vector<LightSphere> lights = culling_lights(hall.lights);
     const glm::mat4 view = hall.camera.view(), proj = hall.camera.projection(float(kW) / float(kH));
     const Image reference = forward(hall);
     for (LightCulling culling : {LightCulling::Tiled, LightCulling::Clustered}) {

@@ -20,9 +20,9 @@ namespace {
 struct Culled {
     LightLists gpu;
     CellLightSets cpu;
-    // The oracle's lists with every radius 1e-4 smaller and larger: a (cell, light) pair in `loose` but not in `tight`
-    // is within float noise of the test's boundary (the GLSL pow, length and dot of llvmpipe are not libm's, bit for
-    // bit), where the GPU may decide either way.
+    // The oracle's lists with every radius (and spot cone) 1e-4 smaller and larger: a (cell, light) pair in `loose` but
+    // not in `tight` is within float noise of the test's boundary (the GLSL pow, length and dot of llvmpipe are not
+    // libm's, bit for bit), where the GPU may decide either way.
     CellLightSets tight, loose;
     std::uint32_t capacity = 0;
     std::size_t tile_count = 0, light_count = 0;
@@ -47,9 +47,7 @@ protected:
                               .near_plane = scene.camera.near_plane,
                               .far_plane = scene.camera.far_plane},
                              proj);
-        std::vector<LightSphere> lights;
-        for (const Light& l : scene.lights)
-            if (l.type == Light::Type::Point) lights.push_back({l.position, l.radius});
+        const std::vector<LightSphere> lights = culling_lights(scene.lights);
         Culled out;
         out.capacity = pass.index_capacity();
         out.tile_count = grid.tile_count();
@@ -64,7 +62,10 @@ protected:
         const std::vector<TileDepthRange> ranges = tile_depth_ranges(grid, depth, proj);
         const auto lists = [&](float scale) {
             std::vector<LightSphere> scaled = lights;
-            for (LightSphere& l : scaled) l.radius *= scale;
+            for (LightSphere& l : scaled) {
+                l.radius *= scale;
+                l.spot.w *= 2.0f - scale;  // a spot's cos(outer) the other way: its cone a little narrower or wider
+            }
             return tiled ? cull_tiles(grid, view, scaled, &ranges) : cull_clusters(grid, view, scaled);
         };
         out.cpu = lists(1.0f);
@@ -143,6 +144,33 @@ TEST_F(LightGridGpu, OrthographicListsEqualTheOracle) {
         const Culled c = cull(hall, mode, 320, 180);
         ASSERT_GT(total(c.cpu), c.tile_count) << "the lights must fill the lists";
         expect_matches_oracle(c);
+    }
+}
+
+// Spot lights: the lists come from each cone's bounding sphere and then the cone test (lg_cone_overlaps_cell), the
+// GPU's equal to the oracle's; and the cones list fewer lights than the same lights as full spheres would.
+TEST_F(LightGridGpu, SpotListsEqualTheOracleAndAreShorterThanSpheres) {
+    Scene hall = hall_with_lights(1024, 45);
+    Scene as_points = hall;
+    int i = 0;
+    for (Light& l : hall.lights) {
+        if (!l.local()) continue;
+        l.type = Light::Type::Spot;
+        const float a = 2.39996f * float(i++);  // every direction, and half angles from 10 to 70 degrees
+        l.spot_axis = glm::normalize(glm::vec3(std::cos(a), -0.8f + 0.6f * std::sin(0.7f * a), std::sin(a)));
+        l.outer_cone = glm::radians(10.0f + float(i % 7) * 10.0f);
+        l.inner_cone = 0.5f * l.outer_cone;
+    }
+    for (const char* mode : {"clustered-forward", "tiled-forward", "clustered-deferred", "tiled-deferred"}) {
+        SCOPED_TRACE(std::string("spots ") + mode);
+        const Culled spots = cull(hall, mode, 320, 180);
+        ASSERT_GT(total(spots.cpu), spots.tile_count) << "the lights must fill the lists";
+        expect_matches_oracle(spots);
+        const Culled spheres = cull(as_points, mode, 320, 180);
+        EXPECT_LT(double(total(spots.cpu)), 0.7 * double(total(spheres.cpu)))
+            << "cones: " << total(spots.cpu) << " entries, spheres: " << total(spheres.cpu);
+        ::testing::Test::RecordProperty(std::string("entries_spots_vs_spheres_") + mode,
+                                        std::to_string(total(spots.cpu)) + " / " + std::to_string(total(spheres.cpu)));
     }
 }
 

@@ -6,22 +6,44 @@
 #include <tuple>
 
 #include "core/error.hpp"
+#include "render/light_shape.hpp"
 
 namespace lucerna {
 
 namespace {
 
-std::vector<glm::vec3> view_centres(const glm::mat4& view, std::span<const LightSphere> lights) {
-    std::vector<glm::vec3> centres;
-    centres.reserve(lights.size());
-    for (const LightSphere& l : lights) centres.push_back(glm::vec3(view * glm::vec4(l.position, 1.0f)));
-    return centres;
+// The lights in view space as the culling pass uploads them (LightCullPass::upload_shapes): each light's bounding
+// sphere, and a spot's cone (apex, axis, cos of its outer half angle).
+struct ViewLight {
+    glm::vec3 centre;
+    float radius;
+    bool spot;
+    glm::vec3 apex, axis;
+    float cos_outer, range;
+};
+
+std::vector<ViewLight> view_lights(const glm::mat4& view, std::span<const LightSphere> lights) {
+    std::vector<ViewLight> out;
+    out.reserve(lights.size());
+    for (const LightSphere& l : lights) {
+        const glm::vec4 bounds = light_shape::ls_bounding_sphere(glm::vec4(l.position, l.radius), l.spot);
+        const bool spot = light_shape::ls_is_spot(l.spot);
+        out.push_back({glm::vec3(view * glm::vec4(glm::vec3(bounds), 1.0f)), bounds.w, spot,
+                       glm::vec3(view * glm::vec4(l.position, 1.0f)),
+                       spot ? glm::normalize(glm::vec3(view * glm::vec4(glm::vec3(l.spot), 0.0f))) : glm::vec3(0.0f),
+                       spot ? light_shape::ls_cos_outer(l.spot) : -2.0f, l.radius});
+    }
+    return out;
 }
 
-void cull_cell(const CellBounds& bounds, const std::vector<glm::vec3>& centres, std::span<const LightSphere> lights,
-               std::vector<std::uint32_t>& out) {
-    for (std::size_t i = 0; i < lights.size(); ++i)
-        if (sphere_overlaps_cell(centres[i], lights[i].radius, bounds)) out.push_back(std::uint32_t(i));
+void cull_cell(const CellBounds& bounds, const std::vector<ViewLight>& lights, std::vector<std::uint32_t>& out) {
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+        const ViewLight& l = lights[i];
+        if (!sphere_overlaps_cell(l.centre, l.radius, bounds)) continue;
+        if (l.spot && !light_grid_geometry::lg_cone_overlaps_cell(l.apex, l.axis, l.cos_outer, l.range, bounds))
+            continue;
+        out.push_back(std::uint32_t(i));
+    }
 }
 
 void require_matching(const LightGrid& grid, const DepthImage& depth) {
@@ -60,13 +82,23 @@ private:
 
 }  // namespace
 
+std::vector<LightSphere> culling_lights(const std::vector<Light>& lights) {
+    std::vector<LightSphere> out;
+    for (const Light& l : lights)
+        if (l.local())
+            out.push_back({l.position, l.radius,
+                           l.type == Light::Type::Spot ? spot_record(l.spot_axis, l.inner_cone, l.outer_cone)
+                                                       : light_shape::ls_point_spot()});
+    return out;
+}
+
 CellLightSets cull_clusters(const LightGrid& grid, const glm::mat4& view, std::span<const LightSphere> lights) {
-    const std::vector<glm::vec3> centres = view_centres(view, lights);
+    const std::vector<ViewLight> view_space = view_lights(view, lights);
     CellLightSets lists(grid.cell_count());
     for (int k = 0; k < grid.slices(); ++k)
         for (int ty = 0; ty < grid.tiles_y(); ++ty)
             for (int tx = 0; tx < grid.tiles_x(); ++tx)
-                cull_cell(grid.cluster_bounds(tx, ty, k), centres, lights, lists[grid.cell_index(tx, ty, k)]);
+                cull_cell(grid.cluster_bounds(tx, ty, k), view_space, lists[grid.cell_index(tx, ty, k)]);
     return lists;
 }
 
@@ -75,7 +107,7 @@ CellLightSets cull_tiles(const LightGrid& grid, const glm::mat4& view, std::span
     if (depth && depth->size() != grid.tile_count())
         throw Error("light oracle: " + std::to_string(depth->size()) + " tile depth ranges for " +
                     std::to_string(grid.tile_count()) + " tiles");
-    const std::vector<glm::vec3> centres = view_centres(view, lights);
+    const std::vector<ViewLight> view_space = view_lights(view, lights);
     CellLightSets lists(grid.tile_count());
     const float near_plane = grid.config().near_plane, far_plane = grid.config().far_plane;
     for (int ty = 0; ty < grid.tiles_y(); ++ty)
@@ -88,7 +120,7 @@ CellLightSets cull_tiles(const LightGrid& grid, const glm::mat4& view, std::span
                 z0 = range.min_z;
                 z1 = range.max_z;
             }
-            cull_cell(grid.tile_bounds(tx, ty, z0, z1), centres, lights, lists[t]);
+            cull_cell(grid.tile_bounds(tx, ty, z0, z1), view_space, lists[t]);
         }
     return lists;
 }

@@ -12,8 +12,12 @@
 
 #include "render/light_coverage.hpp"
 #include "render/light_grid.hpp"
+#include "scene/components.hpp"
 
 namespace lucerna {
+
+// The local (point and spot) lights of `lights` as the renderer uploads them, in order.
+std::vector<LightSphere> culling_lights(const std::vector<Light>& lights);
 
 // Per cell, the sorted indices of its lights.
 using CellLightSets = std::vector<std::vector<std::uint32_t>>;

@@ -434,6 +434,22 @@ TEST(GltfLoader, UnlitExtension) {
     EXPECT_FALSE(m.diagnostics.contains("not supported")) << dump_warnings(m);
 }
 
+TEST(GltfLoader, SpotConesOutOfRangeAreWarnedAndDefaulted) {
+    GltfWriter w = test::node_hierarchy();
+    w.doc()["extensionsUsed"] = {"KHR_lights_punctual"};
+    w.doc()["extensions"]["KHR_lights_punctual"]["lights"] = {
+        {{"type", "spot"}, {"spot", {{"innerConeAngle", 0.9}, {"outerConeAngle", 0.6}}}},
+        {{"type", "spot"}, {"spot", {{"outerConeAngle", 2.0}}}}};
+    const GltfModel m = load(w.gltf_embedded());
+    ASSERT_EQ(m.lights.size(), 2u);
+    EXPECT_TRUE(m.diagnostics.contains("/extensions/KHR_lights_punctual/lights/0/spot/innerConeAngle"))
+        << dump_warnings(m);
+    EXPECT_FLOAT_EQ(m.lights[0].inner_cone, 0.0f);
+    EXPECT_FLOAT_EQ(m.lights[0].outer_cone, 0.6f);
+    EXPECT_TRUE(m.diagnostics.contains("/extensions/KHR_lights_punctual/lights/1/spot/outerConeAngle"));
+    EXPECT_NEAR(m.lights[1].outer_cone, 0.785398f, 1e-6f);
+}
+
 TEST(GltfLoader, LightsAndCameras) {
     GltfWriter w = test::node_hierarchy();
     w.doc()["extensionsUsed"] = {"KHR_lights_punctual"};
@@ -451,7 +467,9 @@ TEST(GltfLoader, LightsAndCameras) {
     EXPECT_EQ(m.lights[1].type, GltfLight::Type::Directional);
     EXPECT_EQ(m.lights[2].type, GltfLight::Type::Spot);
     EXPECT_FLOAT_EQ(m.lights[2].radius, 7.0f);
-    EXPECT_TRUE(m.diagnostics.contains("spot light approximated as a point light")) << dump_warnings(m);
+    EXPECT_FLOAT_EQ(m.lights[2].outer_cone, 0.5f);
+    EXPECT_FLOAT_EQ(m.lights[2].inner_cone, 0.0f);  // the spec's default
+    EXPECT_TRUE(m.diagnostics.empty()) << dump_warnings(m);
     ASSERT_EQ(m.cameras.size(), 1u);
     EXPECT_FLOAT_EQ(m.cameras[0].yfov, 0.6f);
     EXPECT_FLOAT_EQ(m.cameras[0].zfar, 0.0f);

@@ -68,6 +68,30 @@ TEST(GltfScene, FileLightsFallOffAsInverseSquare) {
     for (const Light& l : unlit.lights) EXPECT_EQ(l.falloff, Light::Falloff::Window);
 }
 
+// KHR_lights_punctual spots: a spot shines along its node's -Z (here turned 90 degrees about +X: along +Y), with the
+// file's cone angles.
+TEST(GltfScene, SpotLightsShineAlongTheirNodesMinusZ) {
+    const auto dir = temp_dir("gltf_scene_spot");
+    GltfWriter w = node_hierarchy();
+    w.doc()["extensionsUsed"] = {"KHR_lights_punctual"};
+    w.doc()["extensions"]["KHR_lights_punctual"]["lights"] = {
+        {{"type", "spot"}, {"range", 4.0}, {"spot", {{"innerConeAngle", 0.2}, {"outerConeAngle", 0.4}}}}};
+    w.doc()["nodes"][2]["matrix"] = {1, 0, 0, 0, 0, 0, 1, 0, 0, -1, 0, 0, 5, 6, 7, 1};
+    w.doc()["nodes"][2]["extensions"]["KHR_lights_punctual"]["light"] = 0;
+    write_file(dir / "spot.gltf", w.gltf_embedded());
+    AssetCache assets;
+    const Scene scene = load_scene(dir / "spot.gltf", assets);
+    ASSERT_EQ(scene.lights.size(), 1u);
+    const Light& l = scene.lights[0];
+    EXPECT_EQ(l.type, Light::Type::Spot);
+    EXPECT_EQ(l.falloff, Light::Falloff::InverseSquare);
+    EXPECT_NEAR(glm::distance(l.spot_axis, glm::vec3(0, 1, 0)), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::distance(l.position, glm::vec3(5, 6, 7)), 0.0f, 1e-6f);
+    EXPECT_FLOAT_EQ(l.inner_cone, 0.2f);
+    EXPECT_FLOAT_EQ(l.outer_cone, 0.4f);
+    EXPECT_FALSE(scene.diagnostics.contains("spot")) << "no warning: spots are spots";
+}
+
 // Orthographic cameras become orthographic scene cameras: ymag the half height, the near and far planes the file's.
 TEST(GltfScene, OrthographicCameraIsOrthographic) {
     const auto dir = temp_dir("gltf_scene_ortho");

@@ -113,6 +113,35 @@ TEST_F(SceneFile, PointLightFalloffIsRead) {
     }
 }
 
+TEST_F(SceneFile, SpotLightsAreRead) {
+    const Scene scene = load("spots", R"({"objects": [{"mesh": "plane"}],
+        "lights": [{"type": "spot", "position": [0, 3, 0], "direction": [0, -2, 0], "inner_angle": 10,
+                    "outer_angle": 30, "radius": 8}, {"type": "spot"}]})");
+    ASSERT_EQ(scene.lights.size(), 2u);
+    const Light& l = scene.lights[0];
+    EXPECT_EQ(l.type, Light::Type::Spot);
+    EXPECT_TRUE(l.local());
+    EXPECT_EQ(l.spot_axis, glm::vec3(0, -1, 0)) << "normalised: the way it shines";
+    EXPECT_FLOAT_EQ(l.inner_cone, glm::radians(10.0f));
+    EXPECT_FLOAT_EQ(l.outer_cone, glm::radians(30.0f));
+    EXPECT_FLOAT_EQ(scene.lights[1].inner_cone, 0.0f);  // KHR_lights_punctual's defaults
+    EXPECT_FLOAT_EQ(scene.lights[1].outer_cone, glm::radians(45.0f));
+    EXPECT_EQ(scene.point_light_count(), 2u) << "spots are local lights";
+    const std::pair<const char*, const char*> bad[] = {
+        {R"({"type": "spot", "outer_angle": 95})", "lights[0].outer_angle"},
+        {R"({"type": "spot", "inner_angle": 40, "outer_angle": 30})", "lights[0].inner_angle"},
+        {R"({"type": "spot", "direction": [0, 0, 0]})", "lights[0].direction"},
+        {R"({"type": "point", "outer_angle": 30})", "lights[0].inner_angle: only spot lights have a cone"}};
+    for (const auto& [light, where] : bad) {
+        try {
+            load("spot_bad", std::string(R"({"objects": [{"mesh": "plane"}], "lights": [)") + light + "]}");
+            ADD_FAILURE() << "no error for " << light;
+        } catch (const Error& e) {
+            EXPECT_NE(std::string(e.what()).find(where), std::string::npos) << e.what();
+        }
+    }
+}
+
 TEST_F(SceneFile, EnvironmentAndBackgroundAreRead) {
     const Scene plain = load("env_name", R"({"objects": [{"mesh": "cube"}], "environment": "sky",
         "background": "environment", "background_blur": 0.25})");

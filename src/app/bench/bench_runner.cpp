@@ -133,7 +133,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     for (std::string& e : environments)  // rows are labelled by a built-in's name or the file's stem
         if (!is_builtin_environment(e)) e = std::filesystem::path(e).stem().string();
     // The benchmark's lights replace the scene's point lights, so "N lights" is exactly N; directional lights stay.
-    std::erase_if(scene.lights, [](const Light& l) { return l.type == Light::Type::Point; });
+    std::erase_if(scene.lights, [](const Light& l) { return l.local(); });
     const std::vector<Light> base_lights = scene.lights;
     const Camera camera = choose_camera(scene, config.camera, float(config.width) / float(config.height));
     apply_display(display, scene, g_display);

@@ -19,7 +19,7 @@ void draw_light_markers(const Scene& scene, const Camera& camera, float width, f
                                       : 0.5f * height / std::tan(glm::radians(camera.fov_y_degrees) * 0.5f);
     std::size_t drawn = 0;
     for (const Light& light : scene.lights) {
-        if (light.type != Light::Type::Point) continue;
+        if (!light.local()) continue;
         if (++drawn > kMaxMarkers) break;
         const glm::vec4 clip = view_proj * glm::vec4(light.position, 1.0f);
         if (clip.w <= camera.near_plane) continue;  // behind the eye

@@ -33,7 +33,7 @@ void LightRig::apply(Scene& scene, const LightSettings& settings, double seconds
     for (std::size_t i = 0; i < scene.lights.size(); ++i) {
         Light& light = scene.lights[i];
         light.intensity *= settings.intensity_scale;
-        if (light.type != Light::Type::Point) continue;
+        if (!light.local()) continue;
         light.radius *= settings.radius_scale;
         if (settings.animate) {
             // Each light circles its own place with its own phase and direction, so the picture keeps changing.

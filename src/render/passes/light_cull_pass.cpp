@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "render/light_shape.hpp"
+
 namespace lucerna {
 
 LightGridConfig light_grid_config(const FrameContext& frame) {
@@ -83,7 +85,8 @@ void LightCullPass::prepare(Grid& g, const LightGrid& layout, std::size_t lights
 }
 
 void LightCullPass::dispatch(const LightGrid& layout, Grid& g) {
-    const LightGridUniforms u = layout.uniforms(g.capacity);
+    LightGridUniforms u = layout.uniforms(g.capacity);
+    u.counts.z = spots_ ? 1u : 0u;  // light_cull.comp reads the cones only then
     uniforms_.update(0, sizeof u, &u);
     const LightGridCounters zero{};
     if (g.fence) {  // an earlier copy not read yet: this frame's counters replace it
@@ -98,21 +101,42 @@ void LightCullPass::dispatch(const LightGrid& layout, Grid& g) {
     g.fence = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
 }
 
-void LightCullPass::execute(FrameContext& frame, const PlannedPass&, const gl::Program&) {
-    const LightGrid layout(light_grid_config(frame), frame.proj);
-    const std::size_t lights = frame.lights.size();
-    if (!uniforms_)
-        uniforms_ = gl::Buffer(sizeof(LightGridUniforms), nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid uniforms");
+void LightCullPass::upload_shapes(const FrameContext& frame) {
     // The lights in view space, once per frame (as the CPU reference transforms them).
+    const std::size_t lights = frame.lights.size();
     sphere_scratch_.clear();
-    for (const PointLightGpu& l : frame.lights)
-        sphere_scratch_.emplace_back(glm::vec3(frame.view * glm::vec4(glm::vec3(l.position_radius), 1.0f)),
-                                     l.position_radius.w);
+    cone_scratch_.clear();
+    spots_ = std::any_of(frame.lights.begin(), frame.lights.end(),
+                         [](const PointLightGpu& l) { return light_shape::ls_is_spot(l.spot); });
+    for (const PointLightGpu& l : frame.lights) {
+        const glm::vec4 bounds = ls_bounding_sphere(l.position_radius, l.spot);  // a spot's cone: a smaller sphere
+        sphere_scratch_.emplace_back(glm::vec3(frame.view * glm::vec4(glm::vec3(bounds), 1.0f)), bounds.w);
+        if (!spots_) continue;
+        const bool spot = light_shape::ls_is_spot(l.spot);
+        const glm::vec3 apex = glm::vec3(frame.view * glm::vec4(glm::vec3(l.position_radius), 1.0f));
+        const glm::vec3 axis =
+            spot ? glm::normalize(glm::vec3(frame.view * glm::vec4(glm::vec3(l.spot), 0.0f))) : glm::vec3(0.0f);
+        cone_scratch_.emplace_back(apex, l.position_radius.w);
+        cone_scratch_.emplace_back(axis, spot ? light_shape::ls_cos_outer(l.spot) : -2.0f);
+    }
     if (lights > sphere_capacity_ || !spheres_) {  // at least one sphere: a light-grid view culls zero lights too
         sphere_capacity_ = std::max<std::size_t>({lights, 2 * sphere_capacity_, 1});
         spheres_ = gl::Buffer(sphere_capacity_ * sizeof(glm::vec4), nullptr, GL_DYNAMIC_STORAGE_BIT, "light spheres");
     }
     spheres_.update(0, lights * sizeof(glm::vec4), sphere_scratch_.data());
+    if (cone_scratch_.size() > cone_capacity_ || !cones_) {  // bound every frame, so never empty
+        cone_capacity_ = std::max<std::size_t>({cone_scratch_.size(), 2 * cone_capacity_, 2});
+        cones_ = gl::Buffer(cone_capacity_ * sizeof(glm::vec4), nullptr, GL_DYNAMIC_STORAGE_BIT, "light cones");
+    }
+    if (!cone_scratch_.empty()) cones_.update(0, cone_scratch_.size() * sizeof(glm::vec4), cone_scratch_.data());
+}
+
+void LightCullPass::execute(FrameContext& frame, const PlannedPass&, const gl::Program&) {
+    const LightGrid layout(light_grid_config(frame), frame.proj);
+    const std::size_t lights = frame.lights.size();
+    if (!uniforms_)
+        uniforms_ = gl::Buffer(sizeof(LightGridUniforms), nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid uniforms");
+    upload_shapes(frame);
     // Coarse bins, so that a tile tests the lights near it rather than every light.
     bin_lights(sphere_scratch_, frame.proj, frame.near_plane, layout.tiles_x(), layout.tiles_y(),
                light_grid::kDefaultTileSize, frame.target.width(), frame.target.height(), bin_scratch_);
@@ -131,6 +155,7 @@ void LightCullPass::execute(FrameContext& frame, const PlannedPass&, const gl::P
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kCounterBinding, g.counters.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kIndexBinding, g.indices.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kSphereBinding, spheres_.id());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kConeBinding, cones_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kBinBinding, bins_.id());
     dispatch(layout, g);
     frame.stats.light_list_capacity = g.capacity;

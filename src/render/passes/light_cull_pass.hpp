@@ -68,12 +68,16 @@ private:
     };
     void prepare(Grid& grid, const LightGrid& layout, std::size_t lights, std::uint32_t limit);
     void dispatch(const LightGrid& layout, Grid& grid);
+    // The lights' view-space bounding spheres (and, when some are spots, their cones) for this frame.
+    void upload_shapes(const FrameContext& frame);
     const Grid& last() const { return grids_[last_]; }
 
-    gl::Buffer uniforms_, spheres_, bins_;
-    std::size_t sphere_capacity_ = 0, bin_capacity_ = 0;
+    gl::Buffer uniforms_, spheres_, cones_, bins_;
+    std::size_t sphere_capacity_ = 0, cone_capacity_ = 0, bin_capacity_ = 0;
     LightBins bin_scratch_;
     std::vector<glm::vec4> sphere_scratch_;
+    std::vector<glm::vec4> cone_scratch_;  // 2 per light when the frame has spots, else empty
+    bool spots_ = false;
     std::array<Grid, 2> grids_;  // tiled, clustered
     int last_ = 0;
 };
