@@ -19,27 +19,17 @@ class Clearcoat : public GlTest {
 protected:
     // Only the coat shows: a black base without a specular lobe.
     static Material coat_only(const std::string& name, float clearcoat = 1.0f, float roughness = 0.2f) {
-        Material m;
-        m.name = name;
-        m.shading = ShadingModel::MetallicRoughness;
-        m.base_color = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-        m.metallic = 0.0f;
-        m.roughness = 0.5f;
+        Material m = black_dielectric(name, 0.5f);
         m.specular_weight = 0.0f;
-        m.double_sided = true;
         m.clearcoat = clearcoat;
         m.clearcoat_roughness = roughness;
         return m;
     }
     static Image shade(const Material& m, const RenderModeInfo& mode = forward_mode()) {
-        PlaneLights lights;
-        lights.point_color = glm::vec3(4.0f);
-        lights.point_position = {0.3f, 0.2f, 1.2f};
-        lights.ambient = glm::vec3(0.0f);
-        lights.sun_direction = glm::normalize(glm::vec3(-0.2f, 0.1f, 1.0f));
         RenderSettings settings;
         apply_mode(mode, settings);
-        return render(lit_plane_scene(m.name, m, 6.0f, lights), camera_looking_at_origin(3.0f), settings, 96, 96);
+        return render(lit_plane_scene(m.name, m, 6.0f, specular_lobe_lights(4.0f)), camera_looking_at_origin(3.0f),
+                      settings, 96, 96);
     }
     TextureMap texture(const std::string& name, Image image) { return test_texture(assets(), name, std::move(image)); }
 };

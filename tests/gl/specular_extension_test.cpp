@@ -15,25 +15,12 @@ namespace {
 
 class SpecularExtension : public GlTest {
 protected:
-    static Material black_dielectric(const std::string& name) {
-        Material m;
-        m.name = name;
-        m.shading = ShadingModel::MetallicRoughness;
-        m.base_color = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-        m.metallic = 0.0f;
-        m.roughness = 0.35f;
-        m.double_sided = true;
-        return m;
-    }
+    static Material black_dielectric(const std::string& name) { return test::black_dielectric(name, 0.35f); }
     static Image shade(const Material& m, const RenderModeInfo& mode = forward_mode()) {
-        PlaneLights lights;
-        lights.point_color = glm::vec3(3.0f);
-        lights.point_position = {0.3f, 0.2f, 1.2f};
-        lights.ambient = glm::vec3(0.0f);
-        lights.sun_direction = glm::normalize(glm::vec3(-0.2f, 0.1f, 1.0f));
         RenderSettings settings;
         apply_mode(mode, settings);
-        return render(lit_plane_scene(m.name, m, 6.0f, lights), camera_looking_at_origin(3.0f), settings, 96, 96);
+        return render(lit_plane_scene(m.name, m, 6.0f, specular_lobe_lights(3.0f)), camera_looking_at_origin(3.0f),
+                      settings, 96, 96);
     }
     static int max_channel(const Image& image, int channel) {
         int m = 0;

@@ -25,6 +25,26 @@ Scene lit_plane_scene(const std::string& name, const Material& material, float s
     return scene;
 }
 
+PlaneLights specular_lobe_lights(float point) {
+    PlaneLights lights;
+    lights.point_color = glm::vec3(point);
+    lights.point_position = {0.3f, 0.2f, 1.2f};
+    lights.ambient = glm::vec3(0.0f);
+    lights.sun_direction = glm::normalize(glm::vec3(-0.2f, 0.1f, 1.0f));
+    return lights;
+}
+
+Material black_dielectric(const std::string& name, float roughness) {
+    Material m;
+    m.name = name;
+    m.shading = ShadingModel::MetallicRoughness;
+    m.base_color = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
+    m.metallic = 0.0f;
+    m.roughness = roughness;
+    m.double_sided = true;
+    return m;
+}
+
 glm::dvec3 plane_point(int px, int py, int size, double distance, double fov_deg) {
     const double t = std::tan(glm::radians(fov_deg) * 0.5);
     const double nx = (px + 0.5) / size * 2.0 - 1.0, ny = (py + 0.5) / size * 2.0 - 1.0;

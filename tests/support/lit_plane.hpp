@@ -25,6 +25,12 @@ struct PlaneLights {
 
 Scene lit_plane_scene(const std::string& name, const Material& material, float size, const PlaneLights& lights);
 
+// A point light of `point` (colour x intensity) close to the plane and a sun nearly behind a camera on +Z, no
+// ambient: a black dielectric shows only its specular lobes (the material-extension tests).
+PlaneLights specular_lobe_lights(float point);
+// A double-sided black glTF dielectric (base colour 0, metallic 0): under those lights, its specular lobe alone.
+Material black_dielectric(const std::string& name, float roughness);
+
 // World position on the z = 0 plane seen through the centre of pixel (px, py) of a size x size picture taken by
 // camera_looking_at_origin(distance, fov_deg) (on +Z, looking at the origin).
 glm::dvec3 plane_point(int px, int py, int size, double distance, double fov_deg);
