@@ -10,6 +10,9 @@ layout(location = 5) in vec2 a_uv1;    // glTF TEXCOORD_1
 
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
+#ifdef SHADOW_CASTER
+uniform mat4 u_shadow_caster_view_proj;  // the cascade being drawn (shadow step)
+#endif
 
 out VertexData {
     vec3 world_position;
@@ -28,5 +31,9 @@ void main() {
     v_out.tangent = vec4(mat3(u_model) * a_tangent.xyz, a_tangent.w);
     v_out.color = a_color;
     v_out.uv1 = a_uv1;
+#ifdef SHADOW_CASTER
+    gl_Position = u_shadow_caster_view_proj * world;
+#else
     gl_Position = u_view_proj * world;
+#endif
 }

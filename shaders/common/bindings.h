@@ -18,6 +18,8 @@
 // buffer LightGridCones (std430 vec4[2 x point lights]: view-space apex and radius, axis and cos(outer half angle);
 // cos -2 for a point light), read when LightGridUniforms::counts.z is 1 (the frame has spots)
 #define BINDING_LIGHT_GRID_CONES 7
+// Directional shadows (src/render/shadow_map.hpp, common/shadows.glsl, docs/shadows.md).
+#define BINDING_SHADOWS 16  // uniform Shadows (std140 ShadowUniforms)
 // Image-based lighting (src/render/environment_maps.hpp, common/environment.glsl, docs/environment.md).
 #define BINDING_ENVIRONMENT_SH 10  // buffer EnvironmentSH (std430 vec4[9]: irradiance / pi as SH, written by env_sh.comp)
 // Skins and morph targets (deform.comp, src/render/mesh_deformer.hpp): std430 arrays of 32-bit words.
@@ -50,6 +52,9 @@
 #define UNIT_OCCLUSION 13           // linear: R
 #define UNIT_EMISSIVE 14            // sRGB
 #define UNIT_HDR_COLOR 15           // the linear HDR target, read by the tone-map pass
+// The cascaded shadow map (sampler2DArrayShadow, one layer per cascade), sampled by the shading steps; it shares the
+// HDR colour's unit, which only the tone-map step samples (and no step samples both: the shading steps draw into it).
+#define UNIT_SHADOW_MAP UNIT_HDR_COLOR
 // The environment (image-based lighting and the background).
 #define UNIT_ENV_PREFILTERED 9  // samplerCube RGBA16F: radiance pre-filtered for GGX, one roughness per mip
 #define UNIT_ENV_DFG 10         // sampler2D RG32F: the split-sum DFG terms by (N.V, roughness)
@@ -106,6 +111,7 @@
 #define VIEW_OCCLUSION 12u  // grey (Blinn-Phong: 1)
 #define VIEW_IRRADIANCE 13u  // the environment's SH irradiance / pi at the pixel's normal (linear; black without one)
 #define VIEW_REFLECTION 14u  // the pre-filtered environment in the reflected direction at the surface's roughness
+#define VIEW_CASCADES 15u    // the shadow cascade each pixel reads, one colour per cascade, darker where shadowed
 
 // Environment flags (Frame::u_counts.w).
 #define ENV_ON 1u                   // image-based lighting replaces the flat ambient term
@@ -119,6 +125,7 @@
 // slower), and the pass counts it. No light is ever dropped.
 #define LIGHT_GRID_ALL_LIGHTS 0xFFFFFFFFu
 #define MAX_DIRECTIONAL_LIGHTS 4
+#define MAX_SHADOW_CASCADES 4
 // How a point light falls off with distance d (PointLight.color.w; scene Light::Falloff; docs/scene-format.md):
 // WINDOW, the lecture's radius lights: (1 - (d/r)^2)^2, no 1/d^2 (OBJ and built-in scenes, the bench);
 // INVERSE_SQUARE, physical lights (glTF KHR_lights_punctual, intensity in candela): max(min(1 - (d/r)^4, 1), 0) / d^2,

@@ -3,6 +3,7 @@
 #include "common/frame.glsl"
 #include "common/surface.glsl"
 #include "common/environment.glsl"
+#include "common/shadows.glsl"
 
 vec3 srgb_to_linear(vec3 c) {
     return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(vec3(0.04045), c));
@@ -42,7 +43,16 @@ vec3 debug_view_color(uint view, Surface s, float depth, uint light_count) {
     else if (view == VIEW_OCCLUSION) c = vec3(s.occlusion);
     // Linear radiance as lighting uses it (black without an environment).
     else if (view == VIEW_IRRADIANCE) return environment_on() ? environment_irradiance(s.normal) : vec3(0.0);
-    else if (view == VIEW_REFLECTION) {
+    else if (view == VIEW_CASCADES) {
+        // One colour per cascade (red, green, blue, yellow; grey past the last), at a third where shadowed.
+        const vec3 colors[5] = vec3[5](vec3(1, 0.25, 0.25), vec3(0.25, 1, 0.25), vec3(0.3, 0.45, 1), vec3(1, 1, 0.25),
+                                       vec3(0.5));
+        if (!shadows_on() || u_counts.y <= u_shadow_info.y) return vec3(0.0);
+        uint cascade = shadow_cascade(-(u_view * vec4(s.position, 1.0)).z);
+        vec3 L = normalize(u_dir_direction[u_shadow_info.y].xyz);
+        float lit = directional_shadow(u_shadow_info.y, s.position, s.normal, L);
+        return colors[min(cascade, 4u)] * (0.33 + 0.67 * lit);
+    } else if (view == VIEW_REFLECTION) {
         float roughness = environment_roughness(s);
         vec3 R = environment_reflection(s.normal, view_vector(s.position), roughness);
         return environment_on() ? environment_radiance(R, roughness) : vec3(0.0);

@@ -4,6 +4,7 @@
 #include "common/frame.glsl"
 #include "common/surface.glsl"
 #include "common/environment.glsl"
+#include "common/shadows.glsl"
 
 vec3 blinn_phong(Surface s, vec3 L, vec3 radiance, vec3 V) {
     float ndl = max(dot(s.normal, L), 0.0);
@@ -115,12 +116,17 @@ vec3 shade_ambient_directional(Surface s, vec3 V) {
             c = mix(c, (environment_on() ? environment_clearcoat(s, V) : u_ambient.rgb) * s.occlusion,
                     clearcoat_weight(s, V));
 #endif
-        for (uint i = 0u; i < u_counts.y; ++i)
-            c += gltf_brdf(s, normalize(u_dir_direction[i].xyz), u_dir_color[i].rgb, V);
+        for (uint i = 0u; i < u_counts.y; ++i) {
+            vec3 L = normalize(u_dir_direction[i].xyz);
+            c += gltf_brdf(s, L, u_dir_color[i].rgb * directional_shadow(i, s.position, s.normal, L), V);
+        }
         return c;
     }
     vec3 c = (environment_on() ? environment_blinn_phong(s, V) : u_ambient.rgb * s.albedo) + s.emission;
-    for (uint i = 0u; i < u_counts.y; ++i) c += blinn_phong(s, normalize(u_dir_direction[i].xyz), u_dir_color[i].rgb, V);
+    for (uint i = 0u; i < u_counts.y; ++i) {
+        vec3 L = normalize(u_dir_direction[i].xyz);
+        c += blinn_phong(s, L, u_dir_color[i].rgb * directional_shadow(i, s.position, s.normal, L), V);
+    }
     return c;
 }
 

@@ -73,6 +73,20 @@ void add_display_options(CLI::App* command, DisplayOptions& display) {
                      "with --background environment: 0 (sharp) to 1 (the roughest pre-filtered mip)")
         ->check(CLI::Range(0.0f, 1.0f));
     command
+        ->add_option("--shadows", display.shadows.enabled, "on or off: cascaded shadows of the first directional light")
+        ->capture_default_str();
+    command->add_option("--shadow-resolution", display.shadows.resolution, "texels per side of each shadow cascade")
+        ->check(CLI::Range(16, 8192))
+        ->capture_default_str();
+    command->add_option("--shadow-cascades", display.shadows.cascades, "cascades of the directional shadow map")
+        ->check(CLI::Range(1, MAX_SHADOW_CASCADES))
+        ->capture_default_str();
+    command
+        ->add_option("--shadow-filter", display.shadows.filter,
+                     "percentage-closer filter: 1, 3 or 5 hardware-compared bilinear taps per side")
+        ->check(CLI::IsMember({1, 3, 5}))
+        ->capture_default_str();
+    command
         ->add_option("--energy-compensation", display.energy_compensation,
                      "on or off: the environment's multiple-scattering compensation of rough specular (Filament's; "
                      "the Khronos Sample Viewer has none)")
@@ -137,6 +151,7 @@ void apply_display(const DisplayOptions& display, const Scene& scene, RenderSett
         settings.background = Background::Color;  // nothing to show: the grey (or the colour given before)
     settings.background_blur = display.background_blur ? *display.background_blur : scene.background_blur;
     settings.energy_compensation = display.energy_compensation;
+    settings.shadows = display.shadows;
 }
 
 Camera choose_camera(const Scene& scene, const std::string& camera_option, float aspect) {
@@ -180,7 +195,7 @@ ViewMode parse_view(const std::string& text) {
         {"gridslices", ViewMode::GridSlices}, {"basecolor", ViewMode::BaseColor},
         {"roughness", ViewMode::Roughness},   {"metallic", ViewMode::Metallic},
         {"occlusion", ViewMode::Occlusion},   {"irradiance", ViewMode::Irradiance},
-        {"reflection", ViewMode::Reflection}};
+        {"reflection", ViewMode::Reflection}, {"cascades", ViewMode::Cascades}};
     for (auto [name, mode] : names)
         if (text == name) return mode;
     throw Error("--view '" + text + "': expected " + std::string(kViewNames));

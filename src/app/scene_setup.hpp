@@ -23,6 +23,7 @@ struct DisplayOptions {
     std::string background;
     std::optional<float> background_blur;
     bool energy_compensation = true;  // multiple-scattering compensation of the environment's GGX specular
+    ShadowSettings shadows;           // --shadows, --shadow-* (docs/shadows.md)
 };
 
 // The background when neither the options nor the scene choose one: a neutral mid grey (sRGB 0.5, as f3d and the
@@ -76,6 +77,7 @@ MtlColors parse_mtl_colors(const std::string& text);  // "linear" | "srgb"
 inline constexpr const char* kViewNames =
     "final, albedo, normal, specular, depth, position, lightcount, gridlights (lights per tile/cluster; tiled and "
     "clustered modes), gridslices (cluster depth slices), basecolor, roughness, metallic, occlusion, irradiance (the "
-    "environment's SH irradiance at the normal) or reflection (its pre-filtered reflection)";
+    "environment's SH irradiance at the normal), reflection (its pre-filtered reflection) or cascades (the shadow "
+    "cascade of each pixel)";
 
 }  // namespace lucerna

@@ -11,6 +11,7 @@
 #include "render/passes/light_cull_pass.hpp"
 #include "render/passes/light_volume_pass.hpp"
 #include "render/passes/multipass_forward_pass.hpp"
+#include "render/passes/shadow_pass.hpp"
 #include "render/passes/tonemap_pass.hpp"
 #include "render/passes/transparent_pass.hpp"
 
@@ -18,6 +19,7 @@ namespace lucerna {
 
 struct FramePasses {
     DeformPass deform;
+    ShadowPass shadows;
     GBufferPass gbuffer;
     DepthPrepass depth_prepass;
     LightCullPass light_cull;

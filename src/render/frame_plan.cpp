@@ -29,6 +29,8 @@ const char* resource_name(FrameResource resource) {
             return "output";
         case FrameResource::Vertices:
             return "deformed-vertices";
+        case FrameResource::ShadowMap:
+            return "shadow-map";
     }
     return "?";
 }
@@ -75,6 +77,9 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     auto add = [&](PlannedPass step) { plan.steps.push_back(std::move(step)); };
     // Skinned and morphed vertices before anything draws them.
     if (f.deform > 0) add(passes.deform.plan(f));
+    // The sun's shadow map before anything is shaded (opaque meshes cast, every shading step samples it).
+    const bool shadows = f.shadow_cascades > 0 && (f.forward_opaque || f.deferred_opaque);
+    if (shadows) add(passes.shadows.plan(f));
     // Deferred meshes first: they fill the depth buffer that forward and transparent meshes then test against.
     if (f.deferred_opaque) add(passes.gbuffer.plan(f));
     // The pre-pass and light culling follow: tiled culling reads the whole opaque depth.
@@ -93,6 +98,11 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
             if (step.pass == &passes.compose || step.pass == &passes.forward ||
                 step.pass == &passes.forward_multipass || step.pass == &passes.transparent)
                 step.reads.push_back(FrameResource::Environment);
+    if (shadows)
+        for (PlannedPass& step : plan.steps)
+            if (step.pass == &passes.compose || step.pass == &passes.forward ||
+                step.pass == &passes.forward_multipass || step.pass == &passes.transparent)
+                step.samples.push_back(FrameResource::ShadowMap);
     if (f.hdr) add(passes.tonemap.plan(f));
     // The heat map's scale, over everything (debug views never tone map).
     if (f.light_grid && s.view == ViewMode::GridLights) add(passes.grid_legend.plan(f));

@@ -29,6 +29,7 @@ enum class FrameResource {
     LightGrid,          // per-tile/cluster light lists (BINDING_LIGHT_GRID*)
     Environment,        // image-based lighting: pre-filtered cube, DFG table, SH irradiance, the map (UNIT_ENV_*)
     Vertices,           // deformed objects' own vertex buffers (skins, morph targets), drawn by every mesh step
+    ShadowMap,          // the directional light's cascades (UNIT_SHADOW_MAP), drawn first, sampled by shading
     Output,             // the sRGB image read back or shown (== Color without tone mapping)
 };
 const char* resource_name(FrameResource resource);
@@ -63,6 +64,7 @@ struct FrameFacts {
     bool environment = false;             // the scene has an environment map (made for the GPU)
     const char* shading_model = nullptr;  // SceneResources::shading_model_define()
     bool clearcoat = false;               // some material has a clearcoat layer (SceneResources::any_clearcoat)
+    int shadow_cascades = 0;              // cascades of the shadowed directional light (0: no shadows this frame)
     int width = 0, height = 0;
 
     // Decisions.

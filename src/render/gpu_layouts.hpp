@@ -38,6 +38,16 @@ struct PointLightGpu {  // std430, buffer PointLights: point and spot lights
 };
 static_assert(sizeof(PointLightGpu) == 48);
 
+struct ShadowUniforms {                        // std140, uniform Shadows (shaders/common/shadows.glsl)
+    glm::mat4 view_proj[MAX_SHADOW_CASCADES];  // world -> each cascade's clip space
+    glm::vec4 splits;                          // view distance where each cascade ends
+    glm::vec4 texel;                           // world size of a texel of each cascade
+    glm::vec4 params;  // x normal offset (texels), y depth bias (texels), z blend band (share), w map size (texels)
+    glm::uvec4 info;   // x cascades (0: off), y the shadowed directional light's index, z filter width, w fade out
+};
+static_assert(offsetof(ShadowUniforms, splits) == 256);
+static_assert(sizeof(ShadowUniforms) == 320);
+
 struct MaterialGpu {  // std140 (vec4s only: the same bytes as std430), uniform Materials, one per scene material
     glm::vec4 diffuse_opacity;
     glm::vec4 specular_shininess;      // a: max(Ns, 1)
@@ -68,6 +78,7 @@ enum class ViewMode : std::uint32_t {
     Occlusion = VIEW_OCCLUSION,
     Irradiance = VIEW_IRRADIANCE,
     Reflection = VIEW_REFLECTION,
+    Cascades = VIEW_CASCADES,
 };
 
 }  // namespace lucerna

@@ -34,6 +34,20 @@ enum class Background { Color, Environment, Transparent };
 // filtered maps; 1 = off. Maps whose glTF sampler asks for NEAREST filtering never get it.
 inline constexpr float kDefaultAnisotropy = 8.0f;
 
+// Cascaded shadow maps for the first directional light that casts shadows (docs/shadows.md).
+struct ShadowSettings {
+    bool enabled = true;
+    int cascades = 4;            // 1..MAX_SHADOW_CASCADES
+    int resolution = 1024;       // texels per side of each cascade
+    float split_lambda = 0.75f;  // practical split scheme: 0 uniform .. 1 logarithmic
+    int filter = 3;              // PCF taps per side (1, 3 or 5), each a hardware-compared 2x2 bilinear lookup
+    float normal_offset = 1.5f;  // texels along the normal (the receiver pushed out of the surface: no acne)
+    float depth_bias = 1.0f;     // texels of depth
+    float blend = 0.1f;          // share of each cascade over which it fades into the next
+    float max_distance = 0.0f;   // shadows end here (view distance; 0: where the scene ends, at most the far plane)
+    bool operator==(const ShadowSettings&) const = default;
+};
+
 struct RenderSettings {
     MaterialToggles toggles;
     ModeOverride mode = ModeOverride::Scene;
@@ -61,6 +75,7 @@ struct RenderSettings {
     float exposure = 0.0f;
     Tonemap tonemap = Tonemap::None;
     float anisotropy = kDefaultAnisotropy;  // 1..16 (clamped to the driver's maximum)
+    ShadowSettings shadows;
     bool hdr() const { return view == ViewMode::Final && (tonemap != Tonemap::None || exposure != 0.0f); }
 };
 
@@ -79,6 +94,9 @@ struct FrameStats {
     std::size_t light_list_max = 0;
     int light_list_grown = 0;
     std::size_t deformed_vertices = 0;  // written by the deform step (skins, morph targets)
+    int shadowed_lights = 0;            // lights whose shadows were drawn this frame (0 or 1: the sun)
+    int shadow_cascades = 0;
+    std::size_t shadow_map_bytes = 0;  // the shadow map's memory (depth 32F, every cascade)
     bool light_culled = false;  // the frame ran the light-cull pass (the light_list_* figures are read when asked)
     void reset() { *this = FrameStats{}; }
 };

@@ -1,5 +1,6 @@
 #include "render/renderer.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "gl/pipeline_state.hpp"
@@ -65,6 +66,48 @@ void Renderer::upload_lights(const Scene& scene, const RenderSettings& settings)
                                                  : ls_point_spot()});
 }
 
+void Renderer::prepare_shadows(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+    const ShadowSettings& s = settings.shadows;
+    ShadowUniforms u{};
+    shadow_cascades_ = 0;
+    // The directional lights in the order frame_uniforms() lists them: the first that casts shadows is the sun.
+    int index = 0, shadowed = -1;
+    glm::vec3 to_light{0.0f, 1.0f, 0.0f};
+    for (const Light& light : scene.lights) {
+        if (light.type != Light::Type::Directional || index >= kMaxDirectionalLights) continue;
+        if (light.default_rig && image_lighting(scene, settings)) continue;
+        if (light.casts_shadows && shadowed < 0 && light.intensity > 0.0f) {
+            shadowed = index;
+            to_light = light.direction;
+        }
+        ++index;
+    }
+    const bool wanted = settings.view == ViewMode::Final || settings.view == ViewMode::Cascades;
+    if (s.enabled && wanted && shadowed >= 0 && glm::length(to_light) > 0.0f) {
+        const int count = std::clamp(s.cascades, 1, MAX_SHADOW_CASCADES);
+        const int resolution = std::clamp(s.resolution, 16, 8192);  // GL 4.5 promises 16384
+        const float aspect = float(target_.width()) / float(std::max(target_.height(), 1));
+        cascades_ = fit_cascades(
+            camera, aspect, glm::normalize(to_light), scene.bounds(),
+            {.count = count, .resolution = resolution, .lambda = s.split_lambda, .max_distance = s.max_distance});
+        shadow_map_.ensure(resolution, count);
+        shadow_cascades_ = count;
+        for (int i = 0; i < MAX_SHADOW_CASCADES; ++i) {
+            const ShadowCascade& c = cascades_[std::size_t(std::min(i, count - 1))];
+            u.view_proj[i] = c.view_proj;
+            u.splits[i] = c.split_far;
+            u.texel[i] = c.texel;
+        }
+        const int filter = s.filter <= 1 ? 1 : s.filter <= 3 ? 3 : 5;
+        u.params = glm::vec4(s.normal_offset, s.depth_bias, std::clamp(s.blend, 0.0f, 0.5f), float(resolution));
+        // Fade the last cascade out only where shadows end before the scene does (max_distance or the far plane).
+        const bool cut = cascades_[std::size_t(count - 1)].split_far < shadow_distance(camera, scene.bounds(), 0.0f);
+        u.info = glm::uvec4(std::uint32_t(count), std::uint32_t(shadowed), std::uint32_t(filter), cut ? 1u : 0u);
+    }
+    shadow_map_.upload(u);
+    shadow_map_.bind_uniforms();
+}
+
 void Renderer::clear(const RenderSettings& settings) {
     target_.bind();
     gl::apply(gl::PipelineState{});  // clears honour the depth and colour write masks
@@ -81,6 +124,7 @@ void Renderer::prepare_frame(const Scene& scene, const Camera& camera, const Ren
     upload_lights(scene, settings);
     frame_.upload(frame_uniforms(scene, camera, settings), light_scratch_);
     frame_.bind();
+    prepare_shadows(scene, camera, settings);
     environment_.bind(true);
     build_draw_lists(scene, resources_, camera.eye, settings.mode, lists_);
 }
@@ -103,6 +147,7 @@ FrameFacts Renderer::frame_facts(const RenderSettings& settings) const {
             .environment = environment_.on(),
             .shading_model = resources_.shading_model_define(),
             .clearcoat = resources_.any_clearcoat(),
+            .shadow_cascades = shadow_cascades_,
             .width = target_.width(),
             .height = target_.height()};
 }
@@ -122,7 +167,9 @@ FrameContext Renderer::frame_context(const Camera& camera, const RenderSettings&
             .proj = camera.projection(float(target_.width()) / float(std::max(target_.height(), 1))),
             .near_plane = camera.near_plane,
             .far_plane = camera.far_plane,
-            .environment_mips = environment_.prefiltered_mips()};
+            .environment_mips = environment_.prefiltered_mips(),
+            .shadow_map = shadow_map_,
+            .cascades = std::span<const ShadowCascade>(cascades_.data(), std::size_t(shadow_cascades_))};
 }
 
 void Renderer::bind_target(PassTarget target, bool clear) {
@@ -183,6 +230,9 @@ void Renderer::bind_resource(FrameResource resource, bool bind) {
             break;  // read back after the frame, never sampled
         case FrameResource::Vertices:
             break;  // vertex buffers, bound by the draws
+        case FrameResource::ShadowMap:
+            glBindTextureUnit(UNIT_SHADOW_MAP, bind ? shadow_map_.texture() : 0);
+            break;
     }
 }
 
@@ -213,6 +263,9 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     plan_ = plan(scene, camera, settings);
     clear(settings);
     FrameContext frame = frame_context(camera, settings, stats_);
+    stats_.shadowed_lights = shadow_cascades_ > 0 ? 1 : 0;
+    stats_.shadow_cascades = shadow_cascades_;
+    stats_.shadow_map_bytes = shadow_cascades_ > 0 ? shadow_map_.bytes() : 0;
     execute(plan_, frame, true);
 }
 

@@ -17,6 +17,7 @@
 #include "render/render_target.hpp"
 #include "render/scene_resources.hpp"
 #include "render/shader_library.hpp"
+#include "render/shadow_map.hpp"
 #include "scene/scene.hpp"
 
 namespace lucerna {
@@ -65,6 +66,8 @@ private:
     void bind_resource(FrameResource resource, bool bind);
     FrameUniforms frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const;
     void upload_lights(const Scene& scene, const RenderSettings& settings);
+    // Picks the shadowed directional light, fits its cascades and uploads the shadow uniforms (off: info.x = 0).
+    void prepare_shadows(const Scene& scene, const Camera& camera, const RenderSettings& settings);
     // What every frame does before its passes: sync the scene's GPU resources, upload the frame's uniforms and
     // lights, build the draw lists.
     void prepare_frame(const Scene& scene, const Camera& camera, const RenderSettings& settings);
@@ -83,6 +86,9 @@ private:
     DrawLists lists_;  // reused every frame
     FramePasses passes_;
     FramePlan plan_;
+    ShadowMap shadow_map_;
+    std::array<ShadowCascade, MAX_SHADOW_CASCADES> cascades_{};
+    int shadow_cascades_ = 0;  // this frame's (0: no shadows)
 };
 
 }  // namespace lucerna

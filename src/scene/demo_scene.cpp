@@ -94,7 +94,7 @@ Scene make_demo_scene(AssetCache& assets) {
     moon.type = Light::Type::Directional;
     moon.direction = glm::normalize(glm::vec3(0.3f, 1.0f, 0.5f));
     moon.color = glm::vec3(0.6f, 0.65f, 0.8f);
-    moon.intensity = 0.25f;
+    moon.intensity = 0.6f;  // strong enough that its shadows ground the sphere and the cube (docs/shadows.md)
     scene.lights.push_back(moon);
     scene.ambient = glm::vec3(0.04f);
 

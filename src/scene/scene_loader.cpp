@@ -239,9 +239,9 @@ void read_gltf_object(const Reader& r, const json& j, const std::string& where, 
 
 Light read_light(const Reader& r, const json& j, const std::string& where) {
     if (!j.is_object()) r.fail(where, "expected an object");
-    r.check_keys(
-        j, where,
-        {"type", "position", "direction", "color", "intensity", "radius", "falloff", "inner_angle", "outer_angle"});
+    r.check_keys(j, where,
+                 {"type", "position", "direction", "color", "intensity", "radius", "falloff", "inner_angle",
+                  "outer_angle", "shadows"});
     Light light;
     const std::string type = j.contains("type") ? r.string(j["type"], where + ".type") : "point";
     if (type == "point")
@@ -277,6 +277,7 @@ Light read_light(const Reader& r, const json& j, const std::string& where) {
     if (j.contains("color")) light.color = r.vec3(j["color"], where + ".color");
     if (j.contains("intensity")) light.intensity = r.number(j["intensity"], where + ".intensity");
     if (j.contains("radius")) light.radius = r.number(j["radius"], where + ".radius");
+    if (j.contains("shadows")) light.casts_shadows = r.boolean(j["shadows"], where + ".shadows");
     if (j.contains("falloff")) {
         const std::string falloff = r.string(j["falloff"], where + ".falloff");
         if (falloff == "window")

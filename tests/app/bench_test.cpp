@@ -311,16 +311,17 @@ TEST(BenchCli, PassTimesOnlyForPassesThatRan) {
                                         "--modes forward,deferred,tiled-deferred,clustered-forward --json '" +
                                         (dir / "out.json").string() + "'");
     ASSERT_EQ(r.exit_code, 0) << r.output;
+    // The demo's moon casts shadows: every row draws the shadow map first.
     const std::map<std::pair<std::string, int>, std::vector<std::string>> expected{
-        {{"forward", 0}, {"forward"}},
-        {{"forward", 16}, {"forward"}},
-        {{"deferred", 0}, {"gbuffer", "lights", "compose"}},
-        {{"deferred", 16}, {"gbuffer", "lights", "compose"}},
+        {{"forward", 0}, {"shadows", "forward"}},
+        {{"forward", 16}, {"shadows", "forward"}},
+        {{"deferred", 0}, {"shadows", "gbuffer", "lights", "compose"}},
+        {{"deferred", 16}, {"shadows", "gbuffer", "lights", "compose"}},
         // Without point lights a culled mode runs as its plain form (no culling).
-        {{"tiled-deferred", 0}, {"gbuffer", "lights", "compose"}},
-        {{"tiled-deferred", 16}, {"gbuffer", "light-cull", "compose"}},
-        {{"clustered-forward", 0}, {"forward"}},
-        {{"clustered-forward", 16}, {"light-cull", "forward"}},
+        {{"tiled-deferred", 0}, {"shadows", "gbuffer", "lights", "compose"}},
+        {{"tiled-deferred", 16}, {"shadows", "gbuffer", "light-cull", "compose"}},
+        {{"clustered-forward", 0}, {"shadows", "forward"}},
+        {{"clustered-forward", 16}, {"shadows", "light-cull", "forward"}},
     };
     const json j = json::parse(read_text(dir / "out.json"));
     ASSERT_EQ(j.at("results").size(), expected.size());

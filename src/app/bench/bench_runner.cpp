@@ -34,6 +34,8 @@ RenderSettings settings_for(const ModeSpec& mode, bool environment = true) {
     settings.background = g_display.background;
     settings.background_blur = g_display.background_blur;
     settings.clear_color = g_display.clear_color;
+    settings.energy_compensation = g_display.energy_compensation;
+    settings.shadows = g_display.shadows;
     apply_mode(mode, settings);
     return settings;
 }

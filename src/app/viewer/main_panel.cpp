@@ -121,7 +121,7 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
     static const char* views[] = {"final",          "albedo",      "normal",      "specular",
                                   "depth",          "position",    "light count", "lights per tile/cluster",
                                   "cluster slices", "base colour", "roughness",   "metallic",
-                                  "occlusion",      "irradiance",  "reflection"};  // ViewMode order
+                                  "occlusion",      "irradiance",  "reflection",  "shadow cascades"};  // ViewMode order
     int view = int(s.view);
     if (ImGui::Combo("view", &view, views, IM_ARRAYSIZE(views))) s.view = ViewMode(view);
     ImGui::Checkbox("diffuse maps", &s.toggles.diffuse_maps);
@@ -195,6 +195,7 @@ UiRequests draw_main_panel(UiContext& ui) {
     if (ImGui::CollapsingHeader("Camera")) camera_section(ui);
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) rendering_section(ui, requests);
     if (ImGui::CollapsingHeader("Environment")) environment_section(ui);
+    if (ImGui::CollapsingHeader("Shadows")) shadow_section(ui);
     if (!ui.scene.rigs.empty() && ImGui::CollapsingHeader("Animation", ImGuiTreeNodeFlags_DefaultOpen))
         animation_section(ui);
     if (ImGui::CollapsingHeader("Lights")) lights_section(ui);

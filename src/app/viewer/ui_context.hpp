@@ -88,6 +88,7 @@ struct UiRequests {
 // The panels, one file each: scene/camera/rendering/lights/shaders, materials, stats, light markers.
 UiRequests draw_main_panel(UiContext& ui);
 void environment_section(UiContext& ui);  // part of the main panel (environment_panel.cpp)
+void shadow_section(UiContext& ui);       // part of the main panel (shadow_panel.cpp)
 void animation_section(UiContext& ui);    // part of the main panel, for scenes with clips (animation_panel.cpp)
 void draw_material_panel(UiContext& ui);
 void draw_stats_panel(UiContext& ui);

@@ -1,0 +1,28 @@
+#pragma once
+// The shadow step (docs/shadows.md): every opaque mesh, depth only, into each cascade of the shadow map, from the
+// shadowed directional light, before anything is shaded. Slope-scaled polygon offset keeps surfaces at a grazing
+// angle to the light from shadowing themselves; the receivers' normal offset (common/shadows.glsl) does the rest.
+#include "gl/pipeline_state.hpp"
+#include "render/passes/render_pass.hpp"
+
+namespace lucerna {
+
+class ShadowPass : public RenderPass {
+public:
+    static constexpr gl::PipelineState kState{.color_mask = {false, false, false, false}};
+
+    const char* name() const override { return "shadows"; }
+    PlannedPass plan(const FrameFacts& f) {
+        return {.pass = this,
+                .program = f.program("mesh.vert", "depth_only.frag", {"SHADOW_CASTER"}),
+                .state = kState,
+                .target = PassTarget::None,  // the shadow map's layers, bound by execute()
+                .draws = PassDraws::AllMeshes,
+                .writes = {FrameResource::ShadowMap},
+                .note = std::to_string(f.shadow_cascades) + " cascades of " + std::to_string(f.settings.shadows.resolution) +
+                        "^2, opaque meshes only"};
+    }
+    void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
+};
+
+}  // namespace lucerna

@@ -1,0 +1,189 @@
+// Directional shadows (cascaded shadow maps, docs/shadows.md) against a CPU ray cast: a box above (and a box resting
+// on) the lit plane, lit by a directional light at about 45 degrees. The shadowed plane pixels equal the ray cast's
+// within a one-pixel border (IoU >= 0.98) in forward and deferred; no acne on a plane with nothing above it (shadows
+// on = off within 1/255, also with the light grazing it); the resting box's shadow touches its base (no
+// peter-panning); every mode draws the same shadows as forward.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+#include "render/render_modes.hpp"
+#include "scene/procedural_meshes.hpp"
+#include "support/gl_fixture.hpp"
+#include "support/image_compare.hpp"
+#include "support/lit_plane.hpp"
+
+namespace lucerna::test {
+namespace {
+
+constexpr int kSize = 128;
+constexpr float kDistance = 6.0f;
+constexpr float kFov = 40.0f;
+
+Material matte(const char* name, glm::vec3 colour) {
+    Material m;
+    m.name = name;
+    m.diffuse = colour;
+    m.specular = glm::vec3(0.0f);
+    return m;
+}
+
+struct BoxScene {
+    glm::vec3 box_centre{-0.3f, 0.2f, 0.9f};
+    float box_size = 0.8f;
+    glm::vec3 to_light = glm::normalize(glm::vec3(0.7f, 0.35f, 1.0f));  // about 45 degrees from the plane's normal
+
+    Scene scene(const std::string& name, bool shadows_cast = true) const {
+        PlaneLights lights;
+        lights.point_color = glm::vec3(0.0f);
+        lights.sun_direction = to_light;
+        lights.sun_color = glm::vec3(0.9f);
+        lights.ambient = glm::vec3(0.1f);
+        Scene s = lit_plane_scene(name, matte("plane", glm::vec3(0.8f)), 10.0f, lights);
+        s.lights[1].casts_shadows = shadows_cast;
+        Scene box = single_mesh_scene(name + "_box", make_cube(box_size, matte("box", glm::vec3(0.3f, 0.5f, 0.9f))));
+        box.objects[0].transform.translation = box_centre;
+        s.append(std::move(box));
+        return s;
+    }
+    // The ray o + t d (t > 0) against the box (slab test).
+    bool hits_box(glm::dvec3 o, glm::dvec3 d) const {
+        const glm::dvec3 lo = glm::dvec3(box_centre) - 0.5 * double(box_size), hi = glm::dvec3(box_centre) + 0.5 * double(box_size);
+        double t0 = 1e-6, t1 = 1e30;
+        for (int a = 0; a < 3; ++a) {
+            if (std::abs(d[a]) < 1e-12) {
+                if (o[a] < lo[a] || o[a] > hi[a]) return false;
+                continue;
+            }
+            double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+            if (ta > tb) std::swap(ta, tb);
+            t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+            if (t0 > t1) return false;
+        }
+        return true;
+    }
+    // Per pixel: nullopt where the camera sees the box, else whether the plane point is in the box's shadow.
+    std::optional<bool> cpu_shadowed(int x, int y) const {
+        const glm::dvec3 p = plane_point(x, y, kSize, kDistance, kFov), eye(0, 0, kDistance);
+        if (hits_box(eye, p - eye)) return std::nullopt;
+        return hits_box(p, glm::dvec3(to_light));
+    }
+};
+
+// Shadowed: darker than half-way between the lit and the ambient-only plane (in sRGB bytes).
+bool gpu_shadowed(const Image& image, int x, int y, const BoxScene& s) {
+    const double ambient = 0.8 * 0.1, lit = ambient + 0.8 * 0.9 * double(s.to_light.z);
+    return image.at(x, y)[0] < (to_srgb_byte(ambient) + to_srgb_byte(lit)) / 2;
+}
+
+class Shadows : public GlTest {
+protected:
+    static Image shade(const Scene& scene, const RenderModeInfo& mode = forward_mode(), bool shadows = true) {
+        RenderSettings settings;
+        apply_mode(mode, settings);
+        settings.shadows.enabled = shadows;
+        return render(scene, camera_looking_at_origin(kDistance, kFov), settings, kSize, kSize);
+    }
+    // IoU of the shadowed plane pixels, GPU against CPU, leaving out the pixels whose 3x3 neighbourhood the CPU
+    // classifies both ways (the one-pixel border) and the box's own pixels.
+    static double shadow_iou(const Image& image, const BoxScene& s, int* shadowed_count = nullptr) {
+        int inter = 0, uni = 0, cpu_count = 0;
+        for (int y = 1; y < kSize - 1; ++y)
+            for (int x = 1; x < kSize - 1; ++x) {
+                bool any = false, all = true, box = false;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        const std::optional<bool> c = s.cpu_shadowed(x + dx, y + dy);
+                        if (!c) box = true;
+                        any |= c.value_or(false), all &= c.value_or(false);
+                    }
+                if (box || any != all) continue;
+                const bool gpu = gpu_shadowed(image, x, y, s);
+                inter += gpu && all ? 1 : 0;
+                uni += gpu || all ? 1 : 0;
+                cpu_count += all ? 1 : 0;
+            }
+        if (shadowed_count) *shadowed_count = cpu_count;
+        return uni > 0 ? double(inter) / double(uni) : 0.0;
+    }
+};
+
+TEST_F(Shadows, ABoxShadowEqualsTheCpuRayCastInForwardAndDeferred) {
+    const BoxScene s;
+    for (const RenderModeInfo* mode : {&forward_mode(), &render_mode("deferred")}) {
+        const Image image = shade(s.scene("shadow_box"), *mode);
+        expect_not_blank(std::string("shadow_box_") + mode->name, image, 0.5);
+        int shadowed = 0;
+        const double iou = shadow_iou(image, s, &shadowed);
+        EXPECT_GT(shadowed, 300) << "the shadow is in view";
+        EXPECT_GE(iou, 0.98) << mode->name;
+        ::testing::Test::RecordProperty(std::string("iou_") + mode->name, std::to_string(iou));
+        // Without shadows the same pixels are lit: the test can fail.
+        EXPECT_LT(shadow_iou(shade(s.scene("shadow_box"), *mode, false), s), 0.05) << mode->name;
+    }
+}
+
+TEST_F(Shadows, ARestingBoxShadowTouchesItsBase) {
+    BoxScene s;
+    s.box_centre = glm::vec3(-0.3f, 0.2f, 0.4f);  // its base on the plane
+    const Image image = shade(s.scene("shadow_resting"));
+    EXPECT_GE(shadow_iou(image, s), 0.98);
+    // Plane pixels next to the box that the ray cast shadows: lit ones there would be peter-panning (a gap).
+    int next_to_box = 0, gaps = 0;
+    for (int y = 2; y < kSize - 2; ++y)
+        for (int x = 2; x < kSize - 2; ++x) {
+            const std::optional<bool> c = s.cpu_shadowed(x, y);
+            if (!c || !*c) continue;
+            bool near_box = false;
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx) near_box |= !s.cpu_shadowed(x + dx, y + dy).has_value();
+            if (!near_box) continue;
+            ++next_to_box;
+            gaps += gpu_shadowed(image, x, y, s) ? 0 : 1;
+        }
+    EXPECT_GT(next_to_box, 10);
+    EXPECT_LE(gaps, next_to_box / 20) << gaps << " of " << next_to_box << " contact pixels lit";
+}
+
+// Nothing above the plane: shadows on must equal off (no self-shadowing "acne"), facing the light and grazing it.
+TEST_F(Shadows, APlaneWithNothingAboveItHasNoAcne) {
+    for (float degrees : {30.0f, 70.0f}) {
+        PlaneLights lights;
+        lights.point_color = glm::vec3(0.4f);  // an unshadowed gradient, so the picture is not one flat colour
+        const float a = glm::radians(degrees);
+        lights.sun_direction = glm::vec3(std::sin(a), 0.0f, std::cos(a));
+        lights.sun_color = glm::vec3(1.0f);
+        const Scene scene = lit_plane_scene("acne_" + std::to_string(int(degrees)), matte("plane", glm::vec3(0.8f)),
+                                            10.0f, lights);
+        const Image on = shade(scene), off = shade(scene, forward_mode(), false);
+        EXPECT_IMAGES_CLOSE("acne_" + std::to_string(int(degrees)), on, off, 1, 0.0);
+        EXPECT_EQ(renderer().stats().shadowed_lights, 0) << "off";
+    }
+}
+
+TEST_F(Shadows, EveryModeDrawsTheSameShadows) {
+    const BoxScene s;
+    Scene scene = s.scene("shadow_modes");
+    for (int i = 0; i < 4; ++i) {
+        Light l;
+        l.position = glm::vec3(-1.5f + float(i), 1.0f - 0.5f * float(i), 0.6f);
+        l.radius = 2.5f;
+        l.color = glm::vec3(0.5f, 0.4f + 0.1f * float(i), 0.3f);
+        scene.lights.push_back(l);
+    }
+    const Image reference = shade(scene);
+    EXPECT_EQ(renderer().stats().shadowed_lights, 1);
+    EXPECT_GT(renderer().stats().shadow_map_bytes, 0u);
+    for (const RenderModeInfo* mode : uniform_render_modes()) {
+        EXPECT_IMAGES_CLOSE(std::string("shadow_modes_") + mode->name, shade(scene, *mode), reference, 2, 0.001);
+        bool sampled = false;
+        for (const PlannedPass& step : renderer().last_plan().steps) sampled |= step.samples_resource(FrameResource::ShadowMap);
+        EXPECT_TRUE(sampled) << mode->name;
+    }
+    // A light that casts no shadows (scene files: "shadows": false) draws none.
+    EXPECT_LT(shadow_iou(shade(s.scene("shadow_off_light", false)), s), 0.05);
+}
+
+}  // namespace
+}  // namespace lucerna::test
