@@ -39,14 +39,19 @@ glm::vec2 scene_depth_range(const Camera& camera, const Bounds& scene) {
 
 // Distances on a grid of 2^(1/8) steps (9%): a camera that moves a little keeps its splits, and so its cascades' sizes
 // (the snapping below then keeps the map steady), until a distance crosses a step.
-float grid_up(float d) { return std::exp2(std::ceil(std::log2(d) * 8.0f) / 8.0f); }
-float grid_down(float d) { return std::exp2(std::floor(std::log2(d) * 8.0f) / 8.0f); }
+float grid_up(float d) {
+    return std::exp2(std::ceil(std::log2(d) * 8.0f) / 8.0f);
+}
+float grid_down(float d) {
+    return std::exp2(std::floor(std::log2(d) * 8.0f) / 8.0f);
+}
 }  // namespace
 
 float shadow_distance(const Camera& camera, const Bounds& scene, float max_distance) {
-    // Beyond the scene's far end (on the grid): a surface on the bounds (a floor's far edge) is inside the last cascade.
-    float d = std::clamp(grid_up(std::max(scene_depth_range(camera, scene).y * 1.01f, 1e-4f)),
-                         camera.near_plane * 2.0f, camera.far_plane);
+    // Beyond the scene's far end (on the grid): a surface on the bounds (a floor's far edge) is inside the last
+    // cascade.
+    float d = std::clamp(grid_up(std::max(scene_depth_range(camera, scene).y * 1.01f, 1e-4f)), camera.near_plane * 2.0f,
+                         camera.far_plane);
     if (max_distance > 0.0f) d = std::min(d, std::max(max_distance, camera.near_plane * 2.0f));
     return d;
 }
@@ -78,7 +83,7 @@ void slice_sphere(const Camera& camera, float aspect, float n, float f, float& c
 }  // namespace
 
 std::array<ShadowCascade, MAX_SHADOW_CASCADES> fit_cascades(const Camera& camera, float aspect, glm::vec3 to_light,
-                                                             const Bounds& scene, const CascadeSetup& setup) {
+                                                            const Bounds& scene, const CascadeSetup& setup) {
     std::array<ShadowCascade, MAX_SHADOW_CASCADES> out{};
     const int count = std::clamp(setup.count, 1, MAX_SHADOW_CASCADES);
     const float far_plane = shadow_distance(camera, scene, setup.max_distance);
@@ -107,8 +112,7 @@ std::array<ShadowCascade, MAX_SHADOW_CASCADES> fit_cascades(const Camera& camera
         // the far side of the slice's sphere (receivers).
         const float z_near = std::max(centre.z + r, scene_centre.z + scene_radius);
         const float z_far = centre.z - r;
-        const glm::mat4 proj =
-            glm::ortho(centre.x - r, centre.x + r, centre.y - r, centre.y + r, -z_near, -z_far);
+        const glm::mat4 proj = glm::ortho(centre.x - r, centre.x + r, centre.y - r, centre.y + r, -z_near, -z_far);
         cascade.view_proj = proj * light_rotation;
         cascade.split_near = near_split;
         cascade.split_far = far_split;

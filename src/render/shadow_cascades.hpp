@@ -20,10 +20,10 @@
 namespace lucerna {
 
 struct ShadowCascade {
-    glm::mat4 view_proj{1.0f};  // world -> clip, orthographic
+    glm::mat4 view_proj{1.0f};                  // world -> clip, orthographic
     float split_near = 0.0f, split_far = 0.0f;  // the view distances it covers
-    float radius = 0.0f;        // of the slice's bounding sphere (the projection is 2 radius wide)
-    float texel = 0.0f;         // world size of one texel: 2 radius / resolution
+    float radius = 0.0f;                        // of the slice's bounding sphere (the projection is 2 radius wide)
+    float texel = 0.0f;                         // world size of one texel: 2 radius / resolution
 };
 
 struct CascadeSetup {
@@ -46,6 +46,6 @@ float shadow_start(const Camera& camera, const Bounds& scene, float shadow_far);
 
 // The cascades for `camera` (its picture's aspect) and a directional light shining from `to_light` (unit).
 std::array<ShadowCascade, MAX_SHADOW_CASCADES> fit_cascades(const Camera& camera, float aspect, glm::vec3 to_light,
-                                                             const Bounds& scene, const CascadeSetup& setup);
+                                                            const Bounds& scene, const CascadeSetup& setup);
 
 }  // namespace lucerna

@@ -21,7 +21,9 @@ public:
     GLuint texture() const { return texture_.id(); }
     int resolution() const { return resolution_; }
     int cascades() const { return cascades_; }
-    std::size_t bytes() const { return std::size_t(resolution_) * std::size_t(resolution_) * std::size_t(cascades_) * 4; }
+    std::size_t bytes() const {
+        return std::size_t(resolution_) * std::size_t(resolution_) * std::size_t(cascades_) * 4;
+    }
 
 private:
     gl::Handle<gl::detail::delete_texture> texture_;

@@ -49,7 +49,8 @@ struct BoxScene {
     }
     // The ray o + t d (t > 0) against the box (slab test).
     bool hits_box(glm::dvec3 o, glm::dvec3 d) const {
-        const glm::dvec3 lo = glm::dvec3(box_centre) - 0.5 * double(box_size), hi = glm::dvec3(box_centre) + 0.5 * double(box_size);
+        const glm::dvec3 lo = glm::dvec3(box_centre) - 0.5 * double(box_size),
+                         hi = glm::dvec3(box_centre) + 0.5 * double(box_size);
         double t0 = 1e-6, t1 = 1e30;
         for (int a = 0; a < 3; ++a) {
             if (std::abs(d[a]) < 1e-12) {
@@ -154,8 +155,8 @@ TEST_F(Shadows, APlaneWithNothingAboveItHasNoAcne) {
         const float a = glm::radians(degrees);
         lights.sun_direction = glm::vec3(std::sin(a), 0.0f, std::cos(a));
         lights.sun_color = glm::vec3(1.0f);
-        const Scene scene = lit_plane_scene("acne_" + std::to_string(int(degrees)), matte("plane", glm::vec3(0.8f)),
-                                            10.0f, lights);
+        const Scene scene =
+            lit_plane_scene("acne_" + std::to_string(int(degrees)), matte("plane", glm::vec3(0.8f)), 10.0f, lights);
         const Image on = shade(scene), off = shade(scene, forward_mode(), false);
         EXPECT_IMAGES_CLOSE("acne_" + std::to_string(int(degrees)), on, off, 1, 0.0);
         EXPECT_EQ(renderer().stats().shadowed_lights, 0) << "off";
@@ -178,7 +179,8 @@ TEST_F(Shadows, EveryModeDrawsTheSameShadows) {
     for (const RenderModeInfo* mode : uniform_render_modes()) {
         EXPECT_IMAGES_CLOSE(std::string("shadow_modes_") + mode->name, shade(scene, *mode), reference, 2, 0.001);
         bool sampled = false;
-        for (const PlannedPass& step : renderer().last_plan().steps) sampled |= step.samples_resource(FrameResource::ShadowMap);
+        for (const PlannedPass& step : renderer().last_plan().steps)
+            sampled |= step.samples_resource(FrameResource::ShadowMap);
         EXPECT_TRUE(sampled) << mode->name;
     }
     // A light that casts no shadows (scene files: "shadows": false) draws none.

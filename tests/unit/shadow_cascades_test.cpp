@@ -1,11 +1,11 @@
 // The cascade math of render/shadow_cascades.hpp (no GL): the practical split scheme, every slice of the view inside
 // its cascade, a cascade's size independent of where the camera looks, and texel snapping (a camera moved by less
 // than a texel moves the shadow map by whole texels only, so the shadow mask does not shimmer).
+#include "render/shadow_cascades.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "render/shadow_cascades.hpp"
 
 namespace lucerna {
 namespace {

@@ -21,7 +21,10 @@ void shadow_section(UiContext& ui) {
         s.resolution = sizes[size_index];
     ImGui::SliderFloat("split lambda", &s.split_lambda, 0.0f, 1.0f, "%.2f");
     int filter = s.filter <= 1 ? 0 : s.filter <= 3 ? 1 : 2;
-    if (ImGui::Combo("filter", &filter, "1 tap\0" "2x2 taps (3x3 texels)\0" "4x4 taps (5x5 texels)\0"))
+    if (ImGui::Combo("filter", &filter,
+                     "1 tap\0"
+                     "2x2 taps (3x3 texels)\0"
+                     "4x4 taps (5x5 texels)\0"))
         s.filter = 1 + 2 * filter;
     ImGui::SliderFloat("normal offset", &s.normal_offset, 0.0f, 5.0f, "%.2f texels");
     ImGui::SliderFloat("depth bias", &s.depth_bias, 0.0f, 5.0f, "%.2f texels");

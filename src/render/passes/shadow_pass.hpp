@@ -19,8 +19,8 @@ public:
                 .target = PassTarget::None,  // the shadow map's layers, bound by execute()
                 .draws = PassDraws::AllMeshes,
                 .writes = {FrameResource::ShadowMap},
-                .note = std::to_string(f.shadow_cascades) + " cascades of " + std::to_string(f.settings.shadows.resolution) +
-                        "^2, opaque meshes only"};
+                .note = std::to_string(f.shadow_cascades) + " cascades of " +
+                        std::to_string(f.settings.shadows.resolution) + "^2, opaque meshes only"};
     }
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 };
