@@ -82,7 +82,10 @@ void Renderer::prepare_shadows(const Scene& scene, const Camera& camera, const R
         }
         ++index;
     }
-    const bool wanted = settings.view == ViewMode::Final || settings.view == ViewMode::Cascades;
+    // Debug views other than the cascades show no lighting; without opaque meshes nothing casts (transparent ones do
+    // not), and the plan has no shadow step to draw the map the shaders would read.
+    const bool casters = !lists_.forward_opaque.empty() || !lists_.deferred_opaque.empty();
+    const bool wanted = casters && (settings.view == ViewMode::Final || settings.view == ViewMode::Cascades);
     if (s.enabled && wanted && shadowed >= 0 && glm::length(to_light) > 0.0f) {
         const int count = std::clamp(s.cascades, 1, MAX_SHADOW_CASCADES);
         const int resolution = std::clamp(s.resolution, 16, 8192);  // GL 4.5 promises 16384
@@ -124,9 +127,9 @@ void Renderer::prepare_frame(const Scene& scene, const Camera& camera, const Ren
     upload_lights(scene, settings);
     frame_.upload(frame_uniforms(scene, camera, settings), light_scratch_);
     frame_.bind();
-    prepare_shadows(scene, camera, settings);
     environment_.bind(true);
     build_draw_lists(scene, resources_, camera.eye, settings.mode, lists_);
+    prepare_shadows(scene, camera, settings);  // after the lists: without opaque casters there is no shadow step
 }
 
 const FrameStats& Renderer::stats() const {

@@ -163,6 +163,20 @@ TEST_F(Shadows, APlaneWithNothingAboveItHasNoAcne) {
     }
 }
 
+// Only transparent meshes (which cast no shadows): no shadow step, and the picture is the one without shadows (the
+// shaders must not read a map nobody drew).
+TEST_F(Shadows, OnlyTransparentMeshesDrawNoShadows) {
+    Material glass = matte("glass", glm::vec3(0.6f, 0.7f, 0.8f));
+    glass.opacity = 0.5f;
+    PlaneLights lights;
+    lights.sun_direction = glm::normalize(glm::vec3(0.3f, 0.2f, 1.0f));
+    const Scene scene = lit_plane_scene("shadow_transparent", glass, 10.0f, lights);
+    const Image on = shade(scene);
+    EXPECT_EQ(renderer().stats().shadowed_lights, 0);
+    for (const PlannedPass& step : renderer().last_plan().steps) EXPECT_STRNE(step.name(), "shadows");
+    EXPECT_IMAGES_CLOSE("shadow_transparent", on, shade(scene, forward_mode(), false), 0, 0.0);
+}
+
 TEST_F(Shadows, EveryModeDrawsTheSameShadows) {
     const BoxScene s;
     Scene scene = s.scene("shadow_modes");
