@@ -99,6 +99,23 @@ TEST(ObjDifferential, UsemtlBeforeTheDefiningMtllibIsNotCompared) {
     for (const auto& m : c.mismatches) ADD_FAILURE() << m;
 }
 
+// Found by fuzz_obj_differential (CI, 2026-12-22): "mtllib x cornell_box.obj cornell_box.mtl". We read every library
+// named (the .obj read as an MTL adds nothing, the .mtl its materials); tinyobjloader stops at the first file that
+// opens, the .obj, and knows none. A deliberate difference, not compared.
+TEST(ObjDifferential, MtllibNamingSeveralFilesIsNotCompared) {
+    LUCERNA_REQUIRE_ASSETS();
+    const auto dir = test::assets_or_empty() / "obj_fixtures";
+    const std::string text =
+        "mtllib missing5869 cornell_box.obj cornell_box.mtl\nv 0 0 0\nv 1 0 0\nv 1 1 0\nusemtl green\nf 1 2 3\n";
+    const MeshData ours = load_obj_from_string(text, "fuzz.obj", dir);
+    ASSERT_FALSE(ours.sets.empty());
+    EXPECT_EQ(ours.materials.at(ours.sets[0].material).name, "green") << "we read cornell_box.mtl";
+    const test::OracleComparison c = test::compare_with_tinyobj(text, dir, ours);
+    EXPECT_FALSE(c.compared);
+    EXPECT_NE(c.skipped.find("mtllib naming several files"), std::string::npos) << c.skipped;
+    for (const auto& m : c.mismatches) ADD_FAILURE() << m;
+}
+
 // Found by fuzz_obj_differential (1.27M executions): -0e500000 is exactly -0, which we read without a warning;
 // tinyobjloader multiplies by pow(10, 500000) and reads nan. Not compared, and our value is the exact one.
 TEST(ObjDifferential, HugeExponentOnAnExactValueIsNotCompared) {

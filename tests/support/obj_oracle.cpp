@@ -90,7 +90,7 @@ bool has_glued_keyword(const std::string& obj) {
 }
 
 // Why the input is not compared ("" when it is).
-std::string skip_reason(const std::string& obj, const MeshData& ours) {
+std::string skip_reason(const std::string& obj, const MeshData& ours, const std::filesystem::path& base_dir) {
     for (const Diagnostic& d : ours.diagnostics.items())
         for (const char* k : kDifferentOnPurpose)
             if (d.message.find(k) != std::string::npos) return "our warning: " + d.message;
@@ -112,6 +112,16 @@ std::string skip_reason(const std::string& obj, const MeshData& ours) {
         // fuzz_obj_differential).
         const auto name = line.find_first_not_of(" \t", 6);
         if (name != std::string::npos && line[name] == '/') return "absolute mtllib path";
+        // "mtllib a b": we read every library named, tinyobjloader only the first file that opens: they differ when
+        // two of the names are files (found by fuzz_obj_differential: "mtllib x cornell_box.obj cornell_box.mtl",
+        // where it stopped at the .obj).
+        int files = 0;
+        std::istringstream names(line.substr(6));
+        for (std::string n; names >> n;) {
+            std::error_code ec;
+            files += std::filesystem::is_regular_file(base_dir / n, ec) ? 1 : 0;
+        }
+        if (files >= 2) return "mtllib naming several files";
     }
     return "";
 }
@@ -166,7 +176,7 @@ void compare_materials(const std::vector<tinyobj::material_t>& theirs, const Mes
 OracleComparison compare_with_tinyobj(const std::string& obj_text, const std::filesystem::path& base_dir,
                                       const MeshData& ours) {
     OracleComparison r;
-    r.skipped = skip_reason(obj_text, ours);
+    r.skipped = skip_reason(obj_text, ours, base_dir);
     if (!r.skipped.empty()) return r;
 
     tinyobj::attrib_t attrib;
