@@ -23,10 +23,11 @@ namespace {
 // header, so the lines are there.
 std::size_t hdr_pixel_offset(const std::uint8_t* d, std::size_t size) {
     std::size_t p = 0;
-    // One stb token; true if it is empty (stb takes a line's last byte before the end of the data as the end).
+    // One stb token; true if it is empty. stb compares the token as a C string, so a line starting with a NUL byte
+    // is empty to it (and ends the header), and it takes a line's last byte before the end of the data as the end.
     auto line = [&]() {
         if (p >= size) return true;
-        const bool empty = d[p] == '\n' || p + 1 == size;
+        const bool empty = d[p] == '\n' || d[p] == '\0' || p + 1 == size;
         while (p < size && d[p] != '\n') ++p;
         if (p < size) ++p;
         return empty;

@@ -177,6 +177,31 @@ TEST(HdrImage, ZeroLengthRunIsRefused) {
     EXPECT_TRUE(d.contains("zero-length run"));
 }
 
+TEST(HdrImage, HeaderLineStartingWithNulEndsTheHeader) {
+    // stb reads a header line as a C string: one starting with a NUL byte is the empty line that ends the header.
+    // Found by fuzz_hdr in CI (a libFuzzer timeout): our scanline walk took the header to end at the next empty
+    // line, here inside row 0's literal bytes, found flat pixels enough for the image after it and passed the file;
+    // stb read run-length rows from the real start, ran out of data in row 60 and, reading zeros past the end as
+    // zero-length counts, never returned. Read alike, the walk finds the file truncated.
+    const std::string header = std::string("#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n") + '\0' + "\n-Y 64 +X 16\n";
+    std::vector<std::uint8_t> bytes(header.begin(), header.end());
+    for (int row = 0; row < 61; ++row) {
+        bytes.insert(bytes.end(), {2, 2, 0, 16});
+        for (int channel = 0; channel < (row < 60 ? 4 : 1); ++channel) {
+            bytes.push_back(16);  // a dump of 16 literal bytes
+            if (row == 0 && channel == 0) {
+                bytes.insert(bytes.end(), {'a', '\n', '\n', 'b', '\n'});  // "lines" where the header seemed to end
+                bytes.insert(bytes.end(), 11, 100);
+            } else {
+                bytes.insert(bytes.end(), 16, 100);
+            }
+        }
+    }
+    Diagnostics d;
+    EXPECT_FALSE(load(bytes, d));
+    EXPECT_TRUE(d.contains("truncated")) << (d.empty() ? "" : d.items()[0].message);
+}
+
 TEST(HdrImage, RunLengthThenFlatScanlinesAreRefused) {
     // Row 0 run-length, row 1 flat: stb would restart at row 0 reading flat pixels, a shifted picture.
     auto bytes = hdr_bytes(gradient(8, 1), "one_row.hdr");
