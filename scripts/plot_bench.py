@@ -84,9 +84,12 @@ def load_run(file):
         if at(r, p, file, "skipped", kind=bool):
             continue
         image = at(r, p, file, "image", kind=dict)
+        mode = at(r, p, file, "mode", kind=str)
         points.append(
             {
-                "mode": at(r, p, file, "mode", kind=str),
+                "mode": mode,
+                # mode + environment / shadows variant ("forward +studio -shadows"); older files have only the mode
+                "label": r.get("label", mode) if isinstance(r.get("label", mode), str) else mode,
                 "lights": at(r, p, file, "lights", kind=int),
                 "median": at(r, p, file, "frame_ms", "median", kind=number),
                 "min": at(r, p, file, "frame_ms", "min", kind=number),
@@ -179,10 +182,18 @@ def plot(runs, labels, out, title):
     any_hollow = False
     xs_seen = set()
     for k, (run, label) in enumerate(zip(runs, labels)):
-        style = RUN_STYLES[k % len(RUN_STYLES)]
         prefix = f"{label}: " if label else ""
+        # One line per row label: a mode's variants (environment, shadows on/off) share its colour and marker and
+        # take the next line styles.
+        series = []
         for name in [m["name"] for m in run["modes"]]:
-            pts = sorted((p for p in run["points"] if p["mode"] == name), key=lambda p: p["lights"])
+            for p in run["points"]:
+                if p["mode"] == name and (name, p["label"]) not in series:
+                    series.append((name, p["label"]))
+        for name, series_label in series:
+            variant = [s for s in series if s[0] == name].index((name, series_label))
+            style = RUN_STYLES[(k + variant) % len(RUN_STYLES)]
+            pts = sorted((p for p in run["points"] if p["label"] == series_label), key=lambda p: p["lights"])
             colour = colours[name]
             floor = [p for p in pts if p["lights"] == 0]
             pts = [p for p in pts if p["lights"] > 0 and p["median"] > 0]
@@ -199,11 +210,11 @@ def plot(runs, labels, out, title):
                     ax.plot(p["lights"], p["median"], marker=markers[name], ms=7, color=colour, mec=colour, mew=1.8,
                             mfc="white" if p["differs"] else colour, linestyle="none", zorder=4)
                 handles.append(Line2D([], [], color=colour, linestyle=style, lw=2.2, marker=markers[name], ms=7,
-                                      label=prefix + name))
+                                      label=prefix + series_label))
             if floor and floor[0]["median"] > 0:
                 ax.axhline(floor[0]["median"], color=colour, linestyle=FLOOR_STYLE, lw=1.3, alpha=0.85, zorder=2)
                 handles.append(Line2D([], [], color=colour, linestyle=FLOOR_STYLE, lw=1.3,
-                                      label=f"{prefix}{name}, 0 lights (floor): {floor[0]['median']:.3g} ms"))
+                                      label=f"{prefix}{series_label}, 0 lights (floor): {floor[0]['median']:.3g} ms"))
     note = "hollow marker: image differs from forward" if any_hollow else None
 
     ax.set_xscale("log")

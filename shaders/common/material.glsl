@@ -114,6 +114,14 @@ void clearcoat_layer(MaterialGpu m, inout Surface s, vec3 N, vec3 P, vec2 uv0, v
 }
 #endif
 
+// glTF base colour: factor x COLOR_0 x texture (its texture coordinate set through its transform). Its alpha is what
+// MASK compares with the cutoff, here and in the depth-only steps (depth_only.frag).
+vec4 base_color(MaterialGpu m, vec2 uv_in, vec2 uv1, vec4 color) {
+    vec4 base = m.diffuse_opacity * color;
+    if ((m.flags.x & MAT_DIFFUSE_MAP) != 0u) base *= texture(u_diffuse_map, slot_uv(m, UV_SLOT_BASE, uv_in, uv1));
+    return base;
+}
+
 // glTF metallic-roughness: base colour x texture x COLOR_0, metal (B) and roughness (G), occlusion (R) with its strength,
 // emissive x texture (strength already in the factor), MASK discards below the cutoff. Back faces of double-sided
 // materials get the flipped normal, as the spec asks (single-sided ones are culled by the draw loop).
@@ -127,8 +135,7 @@ Surface metallic_roughness_surface(MaterialGpu m, vec3 P, vec3 N_interp, vec2 uv
     if ((flags & MAT_NORMAL_MAP) != 0u && m.emission_normal_factor.a != 0.0)
         s.normal = perturb_normal(m, N, P, slot_uv(m, UV_SLOT_NORMAL, uv_in, uv1), tangent, front_facing);
     s.position = P;
-    vec4 base = m.diffuse_opacity * color;
-    if ((flags & MAT_DIFFUSE_MAP) != 0u) base *= texture(u_diffuse_map, slot_uv(m, UV_SLOT_BASE, uv_in, uv1));
+    vec4 base = base_color(m, uv_in, uv1, color);
     if ((flags & MAT_ALPHA_MASK) != 0u && base.a < m.pbr.w) discard;
     s.albedo = base.rgb;
     s.opacity = (flags & MAT_ALPHA_BLEND) != 0u ? base.a : 1.0;

@@ -41,7 +41,7 @@ int choose_clip(const Scene& scene, const std::string& animation) {
                     (clips.empty() ? std::string("it has none") : "it has " + list) + "; or none)");
 }
 
-void add_display_options(CLI::App* command, DisplayOptions& display) {
+void add_display_options(CLI::App* command, DisplayOptions& display, std::vector<std::string>* shadows_axis) {
     command->add_option("--exposure", display.exposure, "exposure in EV (colours x 2^EV); default: the scene's, 0")
         ->check(checked_by("--exposure", [](const std::string& v) { parse_exposure(v); }));
     command
@@ -72,9 +72,19 @@ void add_display_options(CLI::App* command, DisplayOptions& display) {
         ->add_option("--background-blur", display.background_blur,
                      "with --background environment: 0 (sharp) to 1 (the roughest pre-filtered mip)")
         ->check(CLI::Range(0.0f, 1.0f));
-    command
-        ->add_option("--shadows", display.shadows.enabled, "on or off: cascaded shadows of the first directional light")
-        ->capture_default_str();
+    if (shadows_axis)
+        command
+            ->add_option("--shadows", *shadows_axis,
+                         "on, off or both (on,off): cascaded shadows of the first directional light; with both, every "
+                         "mode runs with and without, interleaved")
+            ->delimiter(',')
+            ->check(CLI::IsMember({"on", "off"}))
+            ->capture_default_str();
+    else
+        command
+            ->add_option("--shadows", display.shadows.enabled,
+                         "on or off: cascaded shadows of the first directional light")
+            ->capture_default_str();
     command->add_option("--shadow-resolution", display.shadows.resolution, "texels per side of each shadow cascade")
         ->check(CLI::Range(16, 8192))
         ->capture_default_str();

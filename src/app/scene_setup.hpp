@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "assets/obj_loader.hpp"
 #include "render/render_modes.hpp"
@@ -48,7 +49,8 @@ Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets);
 // lucerna::Error listing the clips for an index or a name it does not have.
 int choose_clip(const Scene& scene, const std::string& animation);
 // Registers --exposure, --tonemap, --anisotropy, --environment*, --background* on `command`.
-void add_display_options(CLI::App* command, DisplayOptions& display);
+// With `shadows_axis` (lucerna bench), --shadows takes a list (on,off) into it instead of one value.
+void add_display_options(CLI::App* command, DisplayOptions& display, std::vector<std::string>* shadows_axis = nullptr);
 // Exposure and tone map: the options where given, else the scene's (scene files' keys; glTF files default to
 // khronos-neutral, everything else to none and 0 EV). Throws lucerna::Error on bad values.
 void apply_display(const DisplayOptions& display, const Scene& scene, RenderSettings& settings);

@@ -2,7 +2,23 @@
 
 namespace lucerna {
 
-void draw_items(const gl::Program& program, const std::vector<DrawItem>& items, const gl::PipelineState& state,
+namespace {
+std::size_t solid_count(const std::vector<DrawItem>& items) {
+    std::size_t n = items.size();
+    while (n > 0 && items[n - 1].alpha_tested) --n;
+    return n;
+}
+}  // namespace
+
+std::span<const DrawItem> solid_items(const std::vector<DrawItem>& items) {
+    return std::span<const DrawItem>(items).first(solid_count(items));
+}
+
+std::span<const DrawItem> alpha_tested_items(const std::vector<DrawItem>& items) {
+    return std::span<const DrawItem>(items).subspan(solid_count(items));
+}
+
+void draw_items(const gl::Program& program, std::span<const DrawItem> items, const gl::PipelineState& state,
                 FrameContext& frame) {
     gl::Cull cull = state.cull;
     gl::Winding winding = state.front_face;

@@ -21,9 +21,12 @@ void build_draw_lists(const Scene& scene, const SceneResources& resources, const
                               (mode == ModeOverride::Scene && mesh.render_mode == RenderMode::Deferred);
         for (std::uint32_t set = 0; set < geometry->set_count(); ++set) {
             if (geometry->set(set).index_count == 0 || set >= mesh.materials.size()) continue;
-            const DrawItem item{geometry, set,           mesh.materials[set],
-                                model,    normal_matrix, glm::length(center - camera_position)};
-            const SceneMaterial& material = scene.materials[item.material];
+            const SceneMaterial& material = scene.materials[mesh.materials[set]];
+            const DrawItem item{geometry, set, mesh.materials[set], model, normal_matrix,
+                                glm::length(center - camera_position),
+                                // the shading that discards (glTF's; OBJ materials have no alpha mode)
+                                material.desc.alpha_mode == AlphaMode::Mask &&
+                                    material.desc.shading == ShadingModel::MetallicRoughness};
             if (material.transparent())
                 lists.transparent.push_back(item);
             else if (material.forward_only() || geometry->set(set).primitive != Primitive::Triangles)
@@ -33,6 +36,7 @@ void build_draw_lists(const Scene& scene, const SceneResources& resources, const
         }
     }
     auto by_material = [](const DrawItem& a, const DrawItem& b) {
+        if (a.alpha_tested != b.alpha_tested) return b.alpha_tested;
         return a.material != b.material ? a.material < b.material : a.geometry < b.geometry;
     };
     std::stable_sort(lists.forward_opaque.begin(), lists.forward_opaque.end(), by_material);

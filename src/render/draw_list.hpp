@@ -1,6 +1,7 @@
 #pragma once
 // The draws of a frame: one per (object, material set). Opaque draws are sorted by material so each material is set
-// once per run; transparent draws back to front for blending.
+// once per run, the alpha-tested (MASK) ones last, so that depth-only steps draw them apart with their alpha-testing
+// program (render/draw_items.hpp); transparent draws back to front for blending.
 #include <glm/glm.hpp>
 #include <vector>
 
@@ -17,7 +18,8 @@ struct DrawItem {
     MaterialHandle material = 0;
     glm::mat4 model{1.0f};
     glm::mat3 normal_matrix{1.0f};
-    float view_depth = 0.0f;  // distance of the object's centre from the camera
+    float view_depth = 0.0f;    // distance of the object's centre from the camera
+    bool alpha_tested = false;  // a MASK material: cut away where its alpha is below the cutoff
 };
 
 struct DrawLists {

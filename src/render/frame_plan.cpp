@@ -222,6 +222,8 @@ std::string describe_plan(const FramePlan& plan) {
     int index = 1;
     for (const PlannedPass& step : plan.steps) {
         out << "  " << index++ << ". " << step.name() << ": " << describe_program(step.program) << "\n";
+        if (!step.alpha_test_program.fragment.empty())
+            out << "     MASK materials' draws: " << describe_program(step.alpha_test_program) << "\n";
         if (step.draws == PassDraws::Compute)
             out << "     dispatches compute work (no target, no raster state)\n";
         else

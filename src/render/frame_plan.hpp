@@ -42,6 +42,8 @@ enum class PassDraws { None, ForwardOpaque, DeferredOpaque, Transparent, AllMesh
 struct PlannedPass {
     RenderPass* pass = nullptr;
     ProgramKey program;  // complete: the shading-model define is in it
+    // Depth-only steps: the ALPHA_TEST variant their MASK materials' draws use (empty: none in the frame).
+    ProgramKey alpha_test_program;
     gl::PipelineState state;
     PassTarget target = PassTarget::None;
     bool clear_target = false;  // the target's colour attachments are cleared to 0 first
@@ -59,6 +61,7 @@ struct PlannedPass {
 struct FrameFacts {
     RenderSettings settings;
     bool forward_opaque = false, deferred_opaque = false, transparent = false;  // non-empty draw lists
+    bool alpha_tested = false;  // some opaque draw has a MASK material (forward or deferred list)
     int point_lights = 0;
     int deform = 0;                       // deformed objects whose pose changed since their vertices were written
     bool environment = false;             // the scene has an environment map (made for the GPU)

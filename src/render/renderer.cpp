@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "gl/pipeline_state.hpp"
+#include "render/draw_items.hpp"
 #include "render/light_shape.hpp"
 
 namespace lucerna {
@@ -145,6 +146,8 @@ FrameFacts Renderer::frame_facts(const RenderSettings& settings) const {
             .forward_opaque = !lists_.forward_opaque.empty(),
             .deferred_opaque = !lists_.deferred_opaque.empty(),
             .transparent = !lists_.transparent.empty(),
+            .alpha_tested = !alpha_tested_items(lists_.forward_opaque).empty() ||
+                            !alpha_tested_items(lists_.deferred_opaque).empty(),
             .point_lights = int(light_scratch_.size()),
             .deform = int(resources_.deformer().pending()),
             .environment = environment_.on(),

@@ -4,6 +4,7 @@
 // their structure: counts, min <= median <= max); they depend on the machine.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <map>
@@ -393,8 +394,11 @@ TEST(BenchCli, ReferenceModeReplacesForwardInTheImageCheck) {
     EXPECT_TRUE(fs::exists(dir / "img" / "demo_16_tiled-deferred.png"));
     const std::vector<std::string> lines = split(read_text(dir / "out.csv"), '\n');
     ASSERT_GE(lines.size(), 2u);
-    EXPECT_NE(lines[0].find("image_reference"), std::string::npos) << lines[0];
-    EXPECT_EQ(lines[1].substr(lines[1].rfind(',') + 1), "deferred") << lines[1];
+    const std::vector<std::string> header = split(lines[0], ','), first = split(lines[1], ',');
+    const auto column = std::find(header.begin(), header.end(), "image_reference");
+    ASSERT_NE(column, header.end()) << lines[0];
+    ASSERT_EQ(first.size(), header.size()) << lines[1];
+    EXPECT_EQ(first[std::size_t(column - header.begin())], "deferred") << lines[1];
     // The saved run reads back with its reference.
     const CommandResult replot = run_command(lucerna_exe() + " bench --replot '" + (dir / "out.json").string() + "'");
     ASSERT_EQ(replot.exit_code, 0) << replot.output;
@@ -451,6 +455,47 @@ TEST(BenchCli, StoppedRunKeepsTheLightCountsThatFinished) {
     EXPECT_NE(replot.output.find("Incomplete"), std::string::npos) << replot.output;
 }
 
+// --shadows on,off and --environment none,studio are axes: every mode runs under each combination, interleaved,
+// each row named by its label, compared with its own variant's floor and forward, and the shadow table pairs each
+// "+shadows" row with its "-shadows" twin. The shadows must change the picture (the demo's sun casts them).
+TEST(BenchCli, ShadowsAndEnvironmentAreAxes) {
+    const auto dir = temp_dir("bench_axes");
+    const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress --size 160x90 --lights 0,4 " +
+                                        "--modes forward,deferred --shadows off,on --environment none,studio --json '" +
+                                        (dir / "out.json").string() + "' --csv '" + (dir / "out.csv").string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* text : {"Shadows: every mode with and without", "Shadows (--shadows on,off", "forward +shadows",
+                             "deferred -shadows", "forward +studio +shadows", "deferred +studio -shadows"})
+        EXPECT_NE(r.output.find(text), std::string::npos) << "missing '" << text << "' in:\n" << r.output;
+    const json j = json::parse(read_text(dir / "out.json"));
+    EXPECT_EQ(j.at("config").at("shadows"), json::array({"on", "off"}));  // on first, whatever the order given
+    const json& results = j.at("results");
+    ASSERT_EQ(results.size(), 16u);  // 2 light counts x 2 environments x 2 shadows x 2 modes
+    std::map<std::string, const json*> by_label;
+    for (const json& row : results) {
+        const std::string label =
+            row.at("label").get<std::string>() + " " + std::to_string(row.at("lights").get<int>());
+        EXPECT_TRUE(by_label.emplace(label, &row).second) << "two rows named " << label;
+        const bool on = row.at("shadows").get<bool>();
+        EXPECT_EQ(row.at("shadow_map_bytes").get<std::size_t>() > 0, on) << label;
+        EXPECT_EQ(row.at("gpu_ms").at("passes").contains("shadows"), on) << label;
+        EXPECT_TRUE(row.at("image").at("matches").get<bool>()) << label;  // against forward of the same variant
+        if (row.at("lights").get<int>() > 0) {
+            EXPECT_TRUE(row.at("frame_ms").at("over_floor").is_number()) << label;
+        }
+    }
+    for (const char* label : {"forward", "forward +studio"}) {
+        const std::string base = label;
+        ASSERT_TRUE(by_label.count(base + " +shadows 4") && by_label.count(base + " -shadows 4")) << base;
+        EXPECT_NE(by_label[base + " +shadows 4"]->at("image").at("hash_fnv1a64"),
+                  by_label[base + " -shadows 4"]->at("image").at("hash_fnv1a64"))
+            << base << ": shadows on and off rendered the same picture";
+    }
+    const std::vector<std::string> lines = split(read_text(dir / "out.csv"), '\n');
+    ASSERT_GE(lines.size(), 17u);
+    EXPECT_NE(lines[0].find(",shadows,shadow_cascades,shadow_map_bytes"), std::string::npos) << lines[0];
+}
+
 TEST(BenchCli, BadOptionsFailWithAMessage) {
     struct Case {
         const char* args;
@@ -458,7 +503,7 @@ TEST(BenchCli, BadOptionsFailWithAMessage) {
     };
     for (const Case& c :
          {Case{"--modes forward,tiledx", "unknown mode 'tiledx'"}, Case{"--lights -1,16", "out of range"},
-          Case{"--size 12", "--size"}, Case{"--frames 0", "--frames"}}) {
+          Case{"--size 12", "--size"}, Case{"--frames 0", "--frames"}, Case{"--shadows on,maybe", "--shadows"}}) {
         const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress " + c.args);
         EXPECT_NE(r.exit_code, 0) << c.args;
         EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << ":\n" << r.output;

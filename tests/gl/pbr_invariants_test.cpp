@@ -1,6 +1,7 @@
 // Invariants of glTF metallic-roughness materials: pairs of renders that must agree, forward = deferred, MASK.
 #include <gtest/gtest.h>
 
+#include "render/render_modes.hpp"
 #include "scene/procedural_meshes.hpp"
 #include "scene/procedural_textures.hpp"
 #include "support/gl_fixture.hpp"
@@ -89,6 +90,50 @@ TEST_F(PbrInvariants, MaskDiscardsBelowCutoffAndKeepsAbove) {
         const Image kept = render_plane(above, settings);
         EXPECT_GT(lit_pixels(kept), 96 * 96 / 2) << int(mode);
         EXPECT_IMAGES_CLOSE("pbr_mask_above", kept, render_plane(opaque, settings), 0, 0.0);
+    }
+}
+
+// A MASK quad with a checker of kept and cut-away texels in front of a plane: every mode equals forward without a
+// depth pre-pass, so the pre-passes (forward's --depth-prepass, the tiled modes' own) write no depth where the
+// texels are cut away and the plane shows through the holes, and the tile depth ranges include it.
+TEST_F(PbrInvariants, MaskHolesShowWhatIsBehindInEveryMode) {
+    Material back = base_material();
+    back.base_color = glm::vec4(0.8f, 0.2f, 0.1f, 1.0f);
+    Material front = base_material();
+    front.base_color = glm::vec4(0.2f, 0.6f, 0.9f, 1.0f);
+    front.alpha_mode = AlphaMode::Mask;
+    front.alpha_cutoff = 0.5f;
+    front.double_sided = true;
+    front.diffuse_map = texture("test:mask_holes", make_checker(64, 4, {255, 255, 255, 255}, {255, 255, 255, 0}));
+    front.diffuse_map->sampler.mag_filter = TextureFilter::Nearest;
+    PlaneLights lights;
+    lights.point_position = glm::vec3(0.4f, 0.3f, 1.5f);
+    lights.point_radius = 4.0f;
+    Scene scene = lit_plane_scene("mask_holes", back, 4.0f, lights);
+    Scene quad = single_mesh_scene("mask_holes_quad", make_plane(2.0f, 2.0f, front));
+    quad.objects[0].transform.translation = glm::vec3(0.0f, 0.0f, 0.6f);
+    scene.append(std::move(quad));
+    const Camera camera = camera_looking_at_origin(5.0f, 30.0f);
+    const Image reference = render(scene, camera, {}, 96, 96);
+    expect_not_blank("mask_holes", reference, 0.5);
+    // Through the holes: the plane's red; on the kept texels: the quad's blue. Both in view.
+    int red = 0, blue = 0;
+    for (int y = 30; y < 66; ++y)
+        for (int x = 30; x < 66; ++x) {
+            const std::uint8_t* p = reference.at(x, y);
+            red += p[0] > p[2] + 40 ? 1 : 0;
+            blue += p[2] > p[0] + 40 ? 1 : 0;
+        }
+    EXPECT_GT(red, 36 * 36 / 5);
+    EXPECT_GT(blue, 36 * 36 / 5);
+    RenderSettings prepass;
+    prepass.depth_prepass = true;
+    EXPECT_IMAGES_CLOSE("mask_holes_prepass", render(scene, camera, prepass, 96, 96), reference, 1, 0.0);
+    for (const RenderModeInfo* mode : uniform_render_modes()) {
+        RenderSettings settings;
+        apply_mode(*mode, settings);
+        EXPECT_IMAGES_CLOSE(std::string("mask_holes_") + mode->name, render(scene, camera, settings, 96, 96), reference,
+                            2, 0.002);
     }
 }
 

@@ -10,6 +10,7 @@
 
 #include "render/render_modes.hpp"
 #include "scene/procedural_meshes.hpp"
+#include "scene/procedural_textures.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/image_compare.hpp"
 #include "support/lit_plane.hpp"
@@ -34,6 +35,8 @@ struct BoxScene {
     float box_size = 0.8f;
     glm::vec3 to_light = glm::normalize(glm::vec3(0.7f, 0.35f, 1.0f));  // about 45 degrees from the plane's normal
 
+    std::optional<Material> box_material;  // else a matte blue
+
     Scene scene(const std::string& name, bool shadows_cast = true) const {
         PlaneLights lights;
         lights.point_color = glm::vec3(0.0f);
@@ -42,7 +45,8 @@ struct BoxScene {
         lights.ambient = glm::vec3(0.1f);
         Scene s = lit_plane_scene(name, matte("plane", glm::vec3(0.8f)), 10.0f, lights);
         s.lights[1].casts_shadows = shadows_cast;
-        Scene box = single_mesh_scene(name + "_box", make_cube(box_size, matte("box", glm::vec3(0.3f, 0.5f, 0.9f))));
+        Scene box = single_mesh_scene(
+            name + "_box", make_cube(box_size, box_material.value_or(matte("box", glm::vec3(0.3f, 0.5f, 0.9f)))));
         box.objects[0].transform.translation = box_centre;
         s.append(std::move(box));
         return s;
@@ -160,6 +164,51 @@ TEST_F(Shadows, APlaneWithNothingAboveItHasNoAcne) {
         const Image on = shade(scene), off = shade(scene, forward_mode(), false);
         EXPECT_IMAGES_CLOSE("acne_" + std::to_string(int(degrees)), on, off, 1, 0.0);
         EXPECT_EQ(renderer().stats().shadowed_lights, 0) << "off";
+    }
+}
+
+// MASK casters cast the shadow of what their cutoff keeps, like their shading shows them (the shadow step draws them
+// with an alpha-testing program): wholly cut away, no shadow (the picture equals shadows off); wholly kept, the
+// box's; a checker of kept and cut-away texels on every face, about half of it (each shadow ray enters the
+// single-sided box through one face, and half of each face is cut away). Forward and deferred.
+TEST_F(Shadows, MaskCastersCastWhatTheirCutoffKeeps) {
+    Material mask;
+    mask.name = "mask";
+    mask.shading = ShadingModel::MetallicRoughness;
+    mask.base_color = glm::vec4(0.3f, 0.5f, 0.9f, 1.0f);
+    mask.roughness = 0.8f;
+    mask.alpha_mode = AlphaMode::Mask;
+    mask.alpha_cutoff = 0.5f;
+    for (const RenderModeInfo* mode : {&forward_mode(), &render_mode("deferred")}) {
+        SCOPED_TRACE(mode->name);
+        BoxScene s;
+        s.box_material = mask;
+        s.box_material->base_color.a = 0.45f;  // below the cutoff: nothing drawn, nothing cast
+        const Scene cut_away = s.scene("shadow_mask_cut");
+        const Image none = shade(cut_away, *mode);
+        // The plane alone, lit evenly: one colour (so not the image macro, which refuses flat pictures).
+        EXPECT_GT(none.at(kSize / 2, kSize / 2)[0], 100) << "the lit plane";
+        EXPECT_LE(compare_images(none, shade(cut_away, *mode, false), 1).max_difference, 1);
+
+        s.box_material->base_color.a = 0.55f;
+        int shadowed = 0;
+        EXPECT_GE(shadow_iou(shade(s.scene("shadow_mask_kept"), *mode), s, &shadowed), 0.98);
+        EXPECT_GT(shadowed, 300);
+
+        s.box_material->base_color.a = 1.0f;
+        s.box_material->diffuse_map = test_texture(assets(), "test:shadow_mask_checker",
+                                                   make_checker(64, 4, {255, 255, 255, 255}, {255, 255, 255, 0}), true);
+        const Image holes = shade(s.scene("shadow_mask_checker"), *mode);
+        int cpu = 0, gpu = 0;
+        for (int y = 0; y < kSize; ++y)
+            for (int x = 0; x < kSize; ++x)
+                if (s.cpu_shadowed(x, y).value_or(false)) {
+                    ++cpu;
+                    gpu += gpu_shadowed(holes, x, y, s) ? 1 : 0;
+                }
+        ASSERT_GT(cpu, 300);
+        EXPECT_GT(double(gpu) / cpu, 0.3) << gpu << " of " << cpu;
+        EXPECT_LT(double(gpu) / cpu, 0.7) << gpu << " of " << cpu;
     }
 }
 

@@ -31,6 +31,13 @@ BenchConfig make_config(const BenchOptions& options) {
         }
         config.display.environment.clear();
     }
+    if (options.shadows.empty()) throw Error("--shadows: give on, off or on,off");
+    config.shadows.clear();
+    for (const bool on : {true, false})
+        if (std::find(options.shadows.begin(), options.shadows.end(), on ? "on" : "off") != options.shadows.end())
+            config.shadows.push_back(on);
+    for (const std::string& value : options.shadows)
+        if (value != "on" && value != "off") throw Error("--shadows: '" + value + "' is not on or off");
     config.seed = options.seed;
     config.obj = options.obj;
     std::tie(config.width, config.height) = parse_size(options.size);

@@ -17,7 +17,8 @@ struct BenchOptions {
     unsigned seed = 1;
     std::vector<int> lights{0, 1, 16, 64, 256, 1024, 4096};  // 0: the floor (no point lights)
     std::vector<std::string> modes{"forward", "forward-multipass", "deferred"};
-    std::string reference = "forward";  // the mode every image is checked against
+    std::vector<std::string> shadows{"on"};  // --shadows on,off: an axis like --environment none,studio
+    std::string reference = "forward";       // the mode every image is checked against
     std::string size = "1280x720";
     int frames = 60;
     int warmup = 10;
@@ -55,6 +56,8 @@ struct BenchConfig {
     // --environment as a list ("none,studio"): every mode runs under each, interleaved, in one run; "" = none. At
     // most one map per run (several names but one map: the lists differ only in whether it lights the frame).
     std::vector<std::string> environments;
+    // --shadows as a list: every mode runs with each (on first), interleaved; one entry is not an axis.
+    std::vector<bool> shadows{true};
     unsigned seed = 1;
     std::vector<int> lights;  // ascending, unique
     std::vector<ModeRun> modes;

@@ -12,6 +12,21 @@ const LightSet& BenchReport::light_set(int lights) const {
     throw Error("bench: no light set for " + std::to_string(lights) + " lights");
 }
 
+std::string ModeResult::label() const {
+    std::string text = mode->name;
+    if (!environment.empty()) text += " +" + environment;
+    if (shadows_axis) text += shadows ? " +shadows" : " -shadows";
+    return text;
+}
+
+const ModeResult* BenchReport::other_shadows(const ModeResult& r) const {
+    if (!r.shadows_axis) return nullptr;
+    for (const ModeResult& o : results)
+        if (o.mode == r.mode && o.lights == r.lights && o.environment == r.environment && o.shadows != r.shadows)
+            return &o;
+    return nullptr;
+}
+
 const ModeResult* BenchReport::find(const std::string& mode, int lights) const {
     for (const ModeResult& r : results)
         if (r.label() == mode && r.lights == lights) return &r;
@@ -21,7 +36,7 @@ const ModeResult* BenchReport::find(const std::string& mode, int lights) const {
 std::optional<double> BenchReport::over_floor_ms(const ModeResult& r) const {
     if (r.skipped || r.lights == 0) return std::nullopt;
     for (const ModeResult& floor : results)
-        if (floor.mode == r.mode && floor.environment == r.environment && floor.lights == 0 && !floor.skipped)
+        if (floor.mode == r.mode && floor.same_variant(r) && floor.lights == 0 && !floor.skipped)
             return r.frame_ms.median - floor.frame_ms.median;
     return std::nullopt;
 }

@@ -42,9 +42,14 @@ struct LightListResult {
 struct ModeResult {
     const ModeSpec* mode = nullptr;
     int lights = 0;
-    std::string environment;  // "" = none (the flat ambient term); else the run's environment lights the frame
-    // "forward" or "forward +studio": what tables, CSV and the plot call the row.
-    std::string label() const { return environment.empty() ? mode->name : mode->name + " +" + environment; }
+    std::string environment;    // "" = none (the flat ambient term); else the run's environment lights the frame
+    bool shadows = true;        // the directional light's shadows (--shadows)
+    bool shadows_axis = false;  // the run compared shadows on and off (--shadows on,off): the label says which
+    // "forward", "forward +studio", "forward +shadows", "forward +studio -shadows": what tables, CSV and the plot
+    // call the row.
+    std::string label() const;
+    // Rendered alike but for the mode: the same environment and shadows (rows compared with each other).
+    bool same_variant(const ModeResult& o) const { return environment == o.environment && shadows == o.shadows; }
     bool skipped = false;  // above the mode's light limit
     std::vector<double> frame_samples_ms;
     Summary frame_ms;               // wall time of render() + gl::finish()
@@ -52,8 +57,10 @@ struct ModeResult {
     std::vector<PassTimes> passes;  // in the order the renderer issues them
     ImageCheck image;
     LightListResult light_lists;
-    std::optional<double> speedup;  // reference median / this median, only where the image matches
-    double speedup_unchecked = 0;   // the same ratio regardless of the image (JSON only)
+    int shadow_cascades = 0;           // of the checked frame (0: it drew no shadows)
+    std::size_t shadow_map_bytes = 0;  // the shadow maps' memory then
+    std::optional<double> speedup;     // reference median / this median, only where the image matches
+    double speedup_unchecked = 0;      // the same ratio regardless of the image (JSON only)
 };
 
 struct SceneInfo {
@@ -77,6 +84,8 @@ struct BenchReport {
 
     const LightSet& light_set(int lights) const;
     const ModeResult* find(const std::string& mode, int lights) const;
+    // `r`'s twin with the other shadows setting, in a run with --shadows on,off (else nullptr).
+    const ModeResult* other_shadows(const ModeResult& r) const;
     // What the lights cost: this row's median frame time minus its mode's 0-light floor row (nullopt without one,
     // for the floor itself and for skipped rows).
     std::optional<double> over_floor_ms(const ModeResult& r) const;

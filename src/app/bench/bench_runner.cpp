@@ -24,8 +24,14 @@ using Clock = std::chrono::steady_clock;
 // Exposure and tone map of the run (the options, else the scene's), the same for every mode.
 RenderSettings g_display;
 
-// With an environment axis (--environment none,studio), whether the run's environment lights this frame.
-RenderSettings settings_for(const ModeSpec& mode, bool environment = true) {
+// What a row varies besides the mode: with an environment axis (--environment none,studio), whether the run's
+// environment lights the frame ("" = none); with a shadows axis (--shadows on,off), whether the sun casts shadows.
+struct Variant {
+    std::string environment;
+    bool shadows = true;
+};
+
+RenderSettings settings_for(const ModeSpec& mode, bool environment = true, bool shadows = true) {
     RenderSettings settings;
     settings.environment_lighting = environment;
     settings.exposure = g_display.exposure;
@@ -36,6 +42,7 @@ RenderSettings settings_for(const ModeSpec& mode, bool environment = true) {
     settings.clear_color = g_display.clear_color;
     settings.energy_compensation = g_display.energy_compensation;
     settings.shadows = g_display.shadows;
+    settings.shadows.enabled = shadows;
     apply_mode(mode, settings);
     return settings;
 }
@@ -99,10 +106,12 @@ void summarize(ModeResult& result) {
 }
 
 std::string image_name(const std::string& dir, const BenchConfig& config, const ModeSpec& mode, int lights,
-                       const std::string& environment) {
-    const std::string env = environment.empty() ? "" : "_" + std::filesystem::path(environment).stem().string();
+                       const Variant& variant) {
+    const std::string env =
+        variant.environment.empty() ? "" : "_" + std::filesystem::path(variant.environment).stem().string();
+    const std::string shadows = config.shadows.size() < 2 ? "" : variant.shadows ? "_shadows" : "_noshadows";
     return (std::filesystem::path(dir) /
-            (config.scene_label + "_" + std::to_string(lights) + "_" + mode.name + env + ".png"))
+            (config.scene_label + "_" + std::to_string(lights) + "_" + mode.name + env + shadows + ".png"))
         .string();
 }
 
@@ -134,6 +143,10 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     if (environments.empty()) environments = {scene.environment.on() ? scene.environment.name : ""};
     for (std::string& e : environments)  // rows are labelled by a built-in's name or the file's stem
         if (!is_builtin_environment(e)) e = std::filesystem::path(e).stem().string();
+    // The axes: environment major, then shadows (on first).
+    std::vector<Variant> variants;
+    for (const std::string& e : environments)
+        for (bool shadows : config.shadows) variants.push_back({e, shadows});
     // The benchmark's lights replace the scene's point lights, so "N lights" is exactly N; directional lights stay.
     std::erase_if(scene.lights, [](const Light& l) { return l.local(); });
     const std::vector<Light> base_lights = scene.lights;
@@ -152,7 +165,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
 
     // Depth does not depend on the lights: rebuild the visible surface once.
     const ModeSpec& reference = *config.reference;
-    renderer.render(scene, camera, settings_for(reference));
+    renderer.render(scene, camera, settings_for(reference, true, config.shadows.front()));
     gl::finish();
     report.scene.triangles = renderer.stats().triangles;
     const float aspect = float(config.width) / float(config.height);
@@ -169,7 +182,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                  .max_seconds = config.max_seconds};
     for (int n : config.lights) {
         plan.counts.push_back({n, {}});
-        for (std::size_t e = 0; e < environments.size(); ++e)
+        for (std::size_t v = 0; v < variants.size(); ++v)
             for (std::size_t i = 0; i < config.modes.size(); ++i)
                 if (config.modes[i].runs_at(n)) plan.counts.back().modes.push_back(i);
     }
@@ -210,18 +223,20 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
         // Validation: one untimed frame per mode (it also compiles the mode's shaders), compared with the
         // reference mode's (single-pass forward unless --reference says otherwise).
         std::vector<ModeResult> results;
-        for (const std::string& environment : environments) {
-            const bool lit = !environment.empty();
-            renderer.render(scene, camera, settings_for(reference, lit));
+        for (const Variant& variant : variants) {
+            const bool lit = !variant.environment.empty();
+            renderer.render(scene, camera, settings_for(reference, lit, variant.shadows));
             const Image reference_image = renderer.read_color();
             const FrameStats reference_stats = renderer.stats();
             if (!config.save_images.empty())
-                write_png(image_name(config.save_images, config, reference, n, environment), reference_image);
+                write_png(image_name(config.save_images, config, reference, n, variant), reference_image);
             for (const ModeRun& m : config.modes) {
                 ModeResult result;
                 result.mode = m.spec;
                 result.lights = n;
-                result.environment = environment;
+                result.environment = variant.environment;
+                result.shadows = variant.shadows;
+                result.shadows_axis = config.shadows.size() > 1;
                 if (!m.runs_at(n)) {
                     result.skipped = true;
                     results.push_back(std::move(result));
@@ -229,17 +244,19 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 }
                 const std::string what = std::to_string(n) + " lights, " + result.label();
                 Image image = reference_image;
+                FrameStats stats = reference_stats;
                 if (m.spec != &reference) {
-                    renderer.render(scene, camera, settings_for(*m.spec, lit));
+                    renderer.render(scene, camera, settings_for(*m.spec, lit, variant.shadows));
                     image = renderer.read_color();
-                    note_light_lists(result.light_lists, renderer.stats());
-                } else {
-                    note_light_lists(result.light_lists, reference_stats);
+                    stats = renderer.stats();
                 }
+                note_light_lists(result.light_lists, stats);
+                result.shadow_cascades = stats.shadow_cascades;
+                result.shadow_map_bytes = stats.shadow_map_bytes;
                 result.image = check_image(image, reference_image, check_tolerance(*m.spec, reference));
                 result.image.reference = m.spec == &reference;
                 if (!config.save_images.empty() && m.spec != &reference)
-                    write_png(image_name(config.save_images, config, *m.spec, n, environment), image);
+                    write_png(image_name(config.save_images, config, *m.spec, n, variant), image);
                 progress.checked(n, mode_index(m.spec), what + " (check)");
                 results.push_back(std::move(result));
             }
@@ -258,8 +275,8 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
             }
             for (ModeResult& result : results) {
                 if (result.skipped) continue;
-                const Frame frame =
-                    timed_frame(renderer, scene, camera, settings_for(*result.mode, !result.environment.empty()));
+                const Frame frame = timed_frame(
+                    renderer, scene, camera, settings_for(*result.mode, !result.environment.empty(), result.shadows));
                 if (round >= config.warmup) record(result, frame);
                 note_light_lists(result.light_lists, renderer.stats());
                 progress.framed(
@@ -268,13 +285,13 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
             }
         }
 
-        // Speed-ups are against single-pass forward (under the same environment) whichever mode the images are
-        // checked against.
+        // Speed-ups are against single-pass forward (under the same environment and shadows) whichever mode the
+        // images are checked against.
         for (ModeResult& result : results) summarize(result);
         for (ModeResult& result : results) {
             const ModeResult* forward = nullptr;
             for (const ModeResult& f : results)
-                if (f.mode == &forward_mode() && !f.skipped && f.environment == result.environment) forward = &f;
+                if (f.mode == &forward_mode() && !f.skipped && f.same_variant(result)) forward = &f;
             if (result.skipped || !forward || result.frame_ms.median <= 0) continue;
             result.speedup_unchecked = forward->frame_ms.median / result.frame_ms.median;
             if (result.image.matches) result.speedup = result.speedup_unchecked;

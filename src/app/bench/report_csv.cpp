@@ -31,7 +31,8 @@ std::string to_csv(const BenchReport& report) {
     out +=
         ",speedup_vs_forward,image_hash,image_max_diff,image_mean_signed_diff,image_fraction_over_2,image_matches,"
         "light_list_longest,light_list_entries,light_list_capacity,light_list_overflowed_cells_max,"
-        "light_list_overflowed_frames,light_list_grown_frames,image_reference\n";
+        "light_list_overflowed_frames,light_list_grown_frames,image_reference,shadows,shadow_cascades,"
+        "shadow_map_bytes\n";
     for (const ModeResult& r : report.results) {
         const LightSet& set = report.light_set(r.lights);
         std::string row = field(report.scene.label) + "," + std::to_string(report.config.width) + "," +
@@ -65,7 +66,8 @@ std::string to_csv(const BenchReport& report) {
                    std::to_string(l.overflowed_frames) + "," + std::to_string(l.grown);
         else
             row += ",,,,,,";
-        row += "," + field(report.config.reference->name);
+        row += "," + field(report.config.reference->name) + "," + (r.shadows ? "on" : "off");
+        row += r.skipped ? ",," : "," + std::to_string(r.shadow_cascades) + "," + std::to_string(r.shadow_map_bytes);
         out += row + "\n";
     }
     return out;

@@ -55,6 +55,8 @@ std::string to_json(const BenchReport& report) {
                           {{"channel", m.spec->tolerance.channel},
                            {"fraction", m.spec->tolerance.fraction},
                            {"why", m.spec->tolerance.why}}}});
+    json shadows = json::array();  // the --shadows axis, on first
+    for (bool on : c.shadows) shadows.push_back(on ? "on" : "off");
     root["config"] = {{"scene", report.scene.label},
                       {"scene_path", report.scene.path},
                       {"objects", report.scene.objects},
@@ -71,6 +73,7 @@ std::string to_json(const BenchReport& report) {
                       {"target_lights_per_pixel", c.lights_per_pixel > 0 ? json(c.lights_per_pixel) : json(nullptr)},
                       {"lights", c.lights},
                       {"reference", c.reference->name},
+                      {"shadows", shadows},
                       {"modes", modes}};
     json sets = json::array();
     for (const LightSet& s : report.light_sets)
@@ -85,7 +88,11 @@ std::string to_json(const BenchReport& report) {
     for (const ModeResult& r : report.results) {
         json row{{"mode", r.mode->name}, {"lights", r.lights}, {"skipped", r.skipped}};
         if (!r.environment.empty()) row["environment"] = r.environment;
+        row["shadows"] = r.shadows;
+        row["label"] = r.label();  // the row's name in tables and plots (mode, environment, shadows)
         if (!r.skipped) {
+            row["shadow_cascades"] = r.shadow_cascades;
+            row["shadow_map_bytes"] = r.shadow_map_bytes;
             row["frame_ms"] = summary_json(r.frame_ms);
             row["frame_ms"]["samples"] = r.frame_samples_ms;
             const std::optional<double> over_floor = report.over_floor_ms(r);

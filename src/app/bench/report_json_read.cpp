@@ -60,6 +60,9 @@ BenchReport report_from_json(const std::string& path) {
             config.light_radius = c.at("light_radius_scale").get<float>();
         if (c.contains("target_lights_per_pixel") && c.at("target_lights_per_pixel").is_number())
             config.lights_per_pixel = c.at("target_lights_per_pixel").get<double>();
+        config.shadows.clear();
+        for (const std::string& value : c.value("shadows", std::vector<std::string>{"on"}))
+            config.shadows.push_back(value == "on");
         config.reference = find_mode(c.value("reference", reference_mode().name));
         if (!config.reference) throw Error(path, 0, "unknown reference mode '" + c.at("reference").dump() + "'");
         for (const auto& m : c.at("modes")) {
@@ -79,7 +82,11 @@ BenchReport report_from_json(const std::string& path) {
             result.lights = r.at("lights").get<int>();
             result.skipped = r.at("skipped").get<bool>();
             result.environment = r.value("environment", std::string());
+            result.shadows = r.value("shadows", true);
+            result.shadows_axis = config.shadows.size() > 1;
             if (!result.skipped) {
+                result.shadow_cascades = r.value("shadow_cascades", 0);
+                result.shadow_map_bytes = r.value("shadow_map_bytes", std::size_t(0));
                 result.frame_ms = summary_from(r.at("frame_ms"));
                 result.frame_samples_ms = r.at("frame_ms").value("samples", std::vector<double>{});
                 result.gpu_ms = summary_from(r.at("gpu_ms"));

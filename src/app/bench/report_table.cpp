@@ -118,6 +118,16 @@ std::string format_header(const BenchReport& report) {
     if (report.scene.depth_complexity > 0)
         out += format("Depth complexity: %.2f fragments per covered pixel (every mesh, no depth test)\n",
                       report.scene.depth_complexity);
+    const ModeResult* shadowed = nullptr;
+    for (const ModeResult& r : report.results)
+        if (!shadowed && r.shadow_map_bytes > 0) shadowed = &r;
+    const std::string map = shadowed ? format("the sun's, %d cascades, %.1f MiB", shadowed->shadow_cascades,
+                                              double(shadowed->shadow_map_bytes) / (1024.0 * 1024.0))
+                                     : std::string("none drawn: no directional light casts them");
+    if (c.shadows.size() > 1)
+        out += "Shadows: every mode with and without (--shadows on,off), interleaved; map: " + map + "\n";
+    else
+        out += c.shadows.front() ? "Shadows: on (" + map + ")\n" : std::string("Shadows: off\n");
     const std::string& ref = c.reference->name;
     if (c.reference == &reference_mode())
         out += "Reference: " + ref + " (every image is checked against single-pass forward's)\n";
@@ -195,6 +205,32 @@ std::string format_light_list_table(const BenchReport& report) {
     return any ? table.str() : std::string();
 }
 
+std::string mib(std::size_t bytes) {
+    return format("%.1f MiB", double(bytes) / (1024.0 * 1024.0));
+}
+
+// What shadows cost each mode: with --shadows on,off, each "+shadows" row against its "-shadows" twin (same mode,
+// lights and environment, timed in the same interleaved rounds).
+std::string format_shadow_table(const BenchReport& report) {
+    Table table({"lights", "mode", "shadows off ms", "shadows on ms", "added", "shadows pass ms", "cascades", "map"},
+                {false, true, false, false, false, false, false, false});
+    bool any = false;
+    for (const ModeResult& on : report.results) {
+        if (on.skipped || !on.shadows) continue;
+        const ModeResult* off = report.other_shadows(on);
+        if (!off || off->skipped) continue;
+        any = true;
+        const auto pass =
+            std::find_if(on.passes.begin(), on.passes.end(), [](const PassTimes& p) { return p.name == "shadows"; });
+        const double added = off->frame_ms.median > 0 ? on.frame_ms.median / off->frame_ms.median - 1.0 : 0.0;
+        std::string name = on.mode->name + (on.environment.empty() ? "" : " +" + on.environment);
+        table.add({std::to_string(on.lights), name, ms(off->frame_ms.median), ms(on.frame_ms.median),
+                   format("%+.0f%%", 100.0 * added), pass == on.passes.end() ? "-" : median_range(pass->ms),
+                   std::to_string(on.shadow_cascades), on.shadow_map_bytes ? mib(on.shadow_map_bytes) : "-"});
+    }
+    return any ? table.str() : std::string();
+}
+
 std::string format_report(const BenchReport& report) {
     std::string out = format_header(report) + "\n" + format_table(report) +
                       "\nGPU time per pass (GL_TIME_ELAPSED), ms "
@@ -206,6 +242,12 @@ std::string format_report(const BenchReport& report) {
             "Light lists (checked and timed frames; an overflowed cell loops over every light that frame, the "
             "lists grow for the next)\n" +
             lists + "\n";
+    const std::string shadows = format_shadow_table(report);
+    if (!shadows.empty())
+        out +=
+            "Shadows (--shadows on,off: the same mode timed with and without in the same rounds; medians; the map is "
+            "the shadow map's memory, depth 32F, every cascade)\n" +
+            shadows + "\n";
     out += "Speed-up: forward's median frame time / the mode's, shown only where the image matches " +
            report.config.reference->name + "'s.\n";
     if (!report.light_sets.empty() && report.light_sets.front().lights == 0)

@@ -2,6 +2,8 @@
 // The shadow step (docs/shadows.md): every opaque mesh, depth only, into each cascade of the shadow map, from the
 // shadowed directional light, before anything is shaded. Slope-scaled polygon offset keeps surfaces at a grazing
 // angle to the light from shadowing themselves; the receivers' normal offset (common/shadows.glsl) does the rest.
+// MASK materials cast the shadow of what is left of them: their draws go after the others with the ALPHA_TEST
+// variant, in each cascade.
 #include "gl/pipeline_state.hpp"
 #include "render/passes/render_pass.hpp"
 
@@ -15,12 +17,16 @@ public:
     PlannedPass plan(const FrameFacts& f) {
         return {.pass = this,
                 .program = f.program("mesh.vert", "depth_only.frag", {"SHADOW_CASTER"}),
+                .alpha_test_program = f.alpha_tested
+                                          ? f.program("mesh.vert", "depth_only.frag", {"SHADOW_CASTER", "ALPHA_TEST"})
+                                          : ProgramKey{},
                 .state = kState,
                 .target = PassTarget::None,  // the shadow map's layers, bound by execute()
                 .draws = PassDraws::AllMeshes,
                 .writes = {FrameResource::ShadowMap},
                 .note = std::to_string(f.shadow_cascades) + " cascades of " +
-                        std::to_string(f.settings.shadows.resolution) + "^2, opaque meshes only"};
+                        std::to_string(f.settings.shadows.resolution) + "^2, opaque meshes only" +
+                        (f.alpha_tested ? " (MASK materials alpha-tested)" : "")};
     }
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 };
