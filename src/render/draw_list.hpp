@@ -18,8 +18,10 @@ struct DrawItem {
     MaterialHandle material = 0;
     glm::mat4 model{1.0f};
     glm::mat3 normal_matrix{1.0f};
-    float view_depth = 0.0f;    // distance of the object's centre from the camera
-    bool alpha_tested = false;  // a MASK material: cut away where its alpha is below the cutoff
+    float view_depth = 0.0f;       // distance of the object's centre from the camera
+    bool alpha_tested = false;     // a MASK material: cut away where its alpha is below the cutoff
+    glm::vec3 world_centre{0.0f};  // a sphere around the object in the world (its posed bounds), for culling
+    float world_radius = 0.0f;
 };
 
 struct DrawLists {

@@ -97,6 +97,8 @@ struct FrameStats {
     int shadowed_lights = 0;            // lights whose shadows were drawn this frame (0 or 1: the sun)
     int shadow_cascades = 0;
     std::size_t shadow_map_bytes = 0;  // the shadow map's memory (depth 32F, every cascade)
+    // Opaque draws into the cascades, summed over them, and those left out because they cannot reach a cascade.
+    int shadow_casters_drawn = 0, shadow_casters_culled = 0;
     bool light_culled = false;  // the frame ran the light-cull pass (the light_list_* figures are read when asked)
     void reset() { *this = FrameStats{}; }
 };

@@ -46,6 +46,7 @@ public:
     // The last frame's counters. The light-list figures are read from the culling pass on the first call after a
     // culled frame (that waits for the frame: call it after reading the image or finishing, not mid-frame).
     const FrameStats& stats() const;
+    const DrawLists& draw_lists() const { return lists_; }  // the last frame's
     const LightCullPass& light_cull_pass() const { return passes_.light_cull; }
     GpuTimer& timer() { return timer_; }
     ShaderLibrary& shaders() { return shaders_; }

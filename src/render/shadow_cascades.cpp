@@ -123,4 +123,12 @@ std::array<ShadowCascade, MAX_SHADOW_CASCADES> fit_cascades(const Camera& camera
     return out;
 }
 
+bool caster_in_cascade(const ShadowCascade& cascade, glm::vec3 centre, float radius) {
+    const glm::mat4& m = cascade.view_proj;  // orthographic: clip w = 1, each clip axis affine in the position
+    const glm::vec4 c = m * glm::vec4(centre, 1.0f);
+    auto extent = [&](int axis) { return radius * glm::length(glm::vec3(m[0][axis], m[1][axis], m[2][axis])); };
+    if (std::abs(c.x) > 1.0f + extent(0) || std::abs(c.y) > 1.0f + extent(1)) return false;
+    return c.z - extent(2) <= 1.0f;
+}
+
 }  // namespace lucerna

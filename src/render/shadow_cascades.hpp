@@ -44,6 +44,12 @@ float shadow_distance(const Camera& camera, const Bounds& scene, float max_dista
 // most half the shadow distance.
 float shadow_start(const Camera& camera, const Bounds& scene, float shadow_far);
 
+// Whether a caster inside the sphere (world centre, radius) can shadow anything `cascade` covers: it overlaps the
+// cascade's projection across the light and is not wholly behind the cascade's far side (casters before its near
+// side do not occur: it starts at the light's side of the scene's bounds). Conservative, from the sphere's extent
+// along each axis of the orthographic projection: a caster it leaves out would draw no texel of the cascade.
+bool caster_in_cascade(const ShadowCascade& cascade, glm::vec3 centre, float radius);
+
 // The cascades for `camera` (its picture's aspect) and a directional light shining from `to_light` (unit).
 std::array<ShadowCascade, MAX_SHADOW_CASCADES> fit_cascades(const Camera& camera, float aspect, glm::vec3 to_light,
                                                             const Bounds& scene, const CascadeSetup& setup);

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "render/render_modes.hpp"
+#include "scene/hall_setup.hpp"
 #include "scene/procedural_meshes.hpp"
 #include "scene/procedural_textures.hpp"
 #include "support/gl_fixture.hpp"
@@ -210,6 +211,42 @@ TEST_F(Shadows, MaskCastersCastWhatTheirCutoffKeeps) {
         EXPECT_GT(double(gpu) / cpu, 0.3) << gpu << " of " << cpu;
         EXPECT_LT(double(gpu) / cpu, 0.7) << gpu << " of " << cpu;
     }
+}
+
+// Each cascade draws only the casters that can reach it: along a row of 24 boxes running 60 m away from a camera
+// that looks down it, the near cascades leave the far boxes out, and the counts add up. (That nothing which reaches
+// a cascade is left out is ShadowCascades.CasterCullingKeepsEverySphereThatReachesACascade; every picture above is
+// drawn with the culling.)
+TEST_F(Shadows, CascadesDrawOnlyTheCastersThatReachThem) {
+    PlaneLights lights;
+    lights.point_color = glm::vec3(0.0f);
+    Scene scene = lit_plane_scene("shadow_row", matte("plane", glm::vec3(0.8f)), 140.0f, lights);
+    constexpr int kBoxes = 24;
+    for (int i = 0; i < kBoxes; ++i) {
+        Scene box = single_mesh_scene("shadow_row_box", make_cube(0.8f, matte("box", glm::vec3(0.3f, 0.5f, 0.9f))));
+        box.objects[0].transform.translation = glm::vec3(0.0f, 2.5f * float(i), 0.4f);
+        scene.append(std::move(box));
+    }
+    Camera camera;
+    camera.eye = glm::vec3(0.0f, -3.0f, 2.0f);
+    camera.target = glm::vec3(0.0f, 10.0f, 0.0f);
+    camera.up = glm::vec3(0.0f, 0.0f, 1.0f);
+    camera.far_plane = 200.0f;
+    const Image image = render(scene, camera, {}, 160, 90);
+    int box_pixels = 0;  // the boxes are blue, the plane grey
+    for (int y = 0; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) box_pixels += image.at(x, y)[2] > image.at(x, y)[0] + 40 ? 1 : 0;
+    EXPECT_GT(box_pixels, 100);
+    const FrameStats& stats = renderer().stats();
+    ASSERT_EQ(stats.shadow_cascades, 4);
+    const DrawLists& lists = renderer().draw_lists();
+    const int opaque = int(lists.forward_opaque.size() + lists.deferred_opaque.size());
+    EXPECT_EQ(opaque, kBoxes + 1);
+    EXPECT_EQ(stats.shadow_casters_drawn + stats.shadow_casters_culled, 4 * opaque);
+    EXPECT_GT(stats.shadow_casters_culled, opaque) << stats.shadow_casters_drawn << " drawn";
+    EXPECT_GE(stats.shadow_casters_drawn, opaque) << "each caster is in at least one cascade here";
+    ::testing::Test::RecordProperty("caster_draws",
+                                    std::to_string(stats.shadow_casters_drawn) + " of " + std::to_string(4 * opaque));
 }
 
 // Only transparent meshes (which cast no shadows): no shadow step, and the picture is the one without shadows (the

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace lucerna {
 namespace {
@@ -106,6 +107,50 @@ TEST(ShadowCascades, SmallCameraMovesShiftTheMapByWholeTexels) {
             }
         }
     }
+}
+
+// Caster culling is conservative: a sphere any of whose sampled points lands in a cascade's box (clip x, y in
+// [-1, 1], z <= 1) is kept; and it culls: spheres well beside a cascade, or wholly behind its far side, are left out.
+TEST(ShadowCascades, CasterCullingKeepsEverySphereThatReachesACascade) {
+    const Camera camera = test_camera();
+    const auto cascades = fit_cascades(camera, 16.0f / 9.0f, kToLight, kScene, {.count = 4, .resolution = 1024});
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> position(-12.0f, 12.0f), size(0.05f, 3.0f), unit(-1.0f, 1.0f);
+    int kept = 0, culled = 0;
+    for (int n = 0; n < 4000; ++n) {
+        const glm::vec3 centre(position(rng), position(rng) * 0.5f + 1.5f, position(rng));
+        const float radius = size(rng);
+        for (int i = 0; i < 4; ++i) {
+            const ShadowCascade& c = cascades[std::size_t(i)];
+            bool reaches = false;
+            for (int k = 0; k < 200 && !reaches; ++k) {
+                glm::vec3 d(unit(rng), unit(rng), unit(rng));
+                if (glm::length(d) > 1.0f) continue;
+                const glm::vec4 p = c.view_proj * glm::vec4(centre + radius * d, 1.0f);
+                reaches = std::abs(p.x) <= 1.0f && std::abs(p.y) <= 1.0f && p.z <= 1.0f;
+            }
+            const bool in = caster_in_cascade(c, centre, radius);
+            if (reaches) {
+                EXPECT_TRUE(in) << "cascade " << i << " centre " << centre.x << "," << centre.y << "," << centre.z
+                                << " radius " << radius;
+            }
+            kept += in ? 1 : 0;
+            culled += in ? 0 : 1;
+        }
+    }
+    EXPECT_GT(culled, 4000);  // most of this space is outside the small near cascades
+    EXPECT_GT(kept, 1000);
+    // Beside the first cascade (its projection is 2 radius wide): out; on its centre: in.
+    const ShadowCascade& first = cascades[0];
+    const glm::vec3 middle = glm::vec3(glm::inverse(first.view_proj) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    EXPECT_TRUE(caster_in_cascade(first, middle, 0.01f));
+    const glm::vec3 across = glm::normalize(glm::cross(kToLight, glm::vec3(0.0f, 0.0f, 1.0f)));
+    EXPECT_FALSE(caster_in_cascade(first, middle + across * (2.5f * first.radius), 0.1f * first.radius));
+    EXPECT_TRUE(caster_in_cascade(first, middle + across * (1.05f * first.radius), 0.1f * first.radius));
+    // Behind its far side, as seen from the light: out.
+    const glm::vec3 behind = glm::vec3(glm::inverse(first.view_proj) * glm::vec4(0.0f, 0.0f, 1.0f, 1.0f));
+    EXPECT_FALSE(caster_in_cascade(first, behind - kToLight * 1.0f, 0.5f));
+    EXPECT_TRUE(caster_in_cascade(first, behind - kToLight * 0.4f, 0.5f));
 }
 
 }  // namespace

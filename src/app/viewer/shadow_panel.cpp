@@ -33,6 +33,7 @@ void shadow_section(UiContext& ui) {
     const FrameStats& stats = ui.renderer.stats();
     ImGui::Text("%d light shadowed, %d cascades, %.1f MiB", stats.shadowed_lights, stats.shadow_cascades,
                 double(stats.shadow_map_bytes) / (1024.0 * 1024.0));
+    ImGui::Text("caster draws %d (%d culled by cascade)", stats.shadow_casters_drawn, stats.shadow_casters_culled);
 }
 
 }  // namespace lucerna::viewer

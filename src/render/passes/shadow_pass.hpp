@@ -3,9 +3,14 @@
 // shadowed directional light, before anything is shaded. Slope-scaled polygon offset keeps surfaces at a grazing
 // angle to the light from shadowing themselves; the receivers' normal offset (common/shadows.glsl) does the rest.
 // MASK materials cast the shadow of what is left of them: their draws go after the others with the ALPHA_TEST
-// variant, in each cascade.
+// variant, in each cascade. Each cascade draws only the casters whose bounding sphere can reach what it covers
+// (caster_in_cascade): the near cascades are small, so most of a large scene is drawn into one or two.
+#include <span>
+#include <vector>
+
 #include "gl/pipeline_state.hpp"
 #include "render/passes/render_pass.hpp"
+#include "render/shadow_cascades.hpp"
 
 namespace lucerna {
 
@@ -29,6 +34,10 @@ public:
                         (f.alpha_tested ? " (MASK materials alpha-tested)" : "")};
     }
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
+
+private:
+    static void gather(const ShadowCascade& cascade, std::span<const DrawItem> items, std::vector<DrawItem>& into);
+    std::vector<DrawItem> solid_, masked_;  // one cascade's casters (kept: no allocation per frame)
 };
 
 }  // namespace lucerna
