@@ -213,6 +213,103 @@ TEST_F(Shadows, MaskCastersCastWhatTheirCutoffKeeps) {
     }
 }
 
+// A rail 43 m long running away from the camera, its shadow a stripe on the plane through all four cascades: the
+// shadowed pixels equal a CPU ray cast's within a one-pixel border in every cascade, and no row (no view distance)
+// has more than 2 pixels that disagree, so the stripe has no step where one cascade hands over to the next.
+TEST_F(Shadows, AShadowThroughEveryCascadeHasNoStepAtTheirBoundaries) {
+    constexpr int kW = 192, kH = 128;
+    const glm::dvec3 lo(-1.0, -3.0, 1.2), hi(0.0, 40.0, 1.6);  // the rail's box
+    const glm::vec3 to_light = glm::normalize(glm::vec3(0.8f, 0.1f, 1.0f));
+    PlaneLights lights;
+    lights.point_color = glm::vec3(0.0f);
+    lights.sun_direction = to_light;
+    lights.sun_color = glm::vec3(0.9f);
+    lights.ambient = glm::vec3(0.1f);
+    Scene scene = lit_plane_scene("shadow_rail", matte("plane", glm::vec3(0.8f)), 90.0f, lights);
+    Scene rail = single_mesh_scene("shadow_rail_bar", make_cube(1.0f, matte("rail", glm::vec3(0.3f, 0.5f, 0.9f))));
+    rail.objects[0].transform.translation = glm::vec3((lo + hi) * 0.5);
+    rail.objects[0].transform.scale = glm::vec3(hi - lo);
+    scene.append(std::move(rail));
+    Camera camera;
+    camera.eye = glm::vec3(-3.5f, -6.0f, 2.2f);  // on the side the shadow falls (the light is towards +x)
+    camera.target = glm::vec3(-1.5f, 6.0f, 0.0f);
+    camera.up = glm::vec3(0.0f, 0.0f, 1.0f);
+    camera.far_plane = 200.0f;
+
+    auto hits_rail = [&](glm::dvec3 o, glm::dvec3 d) {
+        double t0 = 1e-6, t1 = 1e30;
+        for (int a = 0; a < 3; ++a) {
+            if (std::abs(d[a]) < 1e-12) {
+                if (o[a] < lo[a] || o[a] > hi[a]) return false;
+                continue;
+            }
+            double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+            if (ta > tb) std::swap(ta, tb);
+            t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+            if (t0 > t1) return false;
+        }
+        return true;
+    };
+    const glm::dmat4 inv = glm::inverse(glm::dmat4(camera.projection(float(kW) / float(kH)) * camera.view()));
+    // nullopt: the rail or no plane in that pixel; else whether the plane point there is in the rail's shadow.
+    auto cpu_shadowed = [&](int x, int y) -> std::optional<bool> {
+        const double nx = (x + 0.5) / kW * 2.0 - 1.0, ny = (y + 0.5) / kH * 2.0 - 1.0;
+        const glm::dvec4 a = inv * glm::dvec4(nx, ny, -1.0, 1.0), b = inv * glm::dvec4(nx, ny, 1.0, 1.0);
+        const glm::dvec3 eye = glm::dvec3(a) / a.w, dir = glm::dvec3(b) / b.w - eye;
+        if (hits_rail(eye, dir) || dir.z >= 0.0) return std::nullopt;
+        const glm::dvec3 p = eye - dir * (eye.z / dir.z);
+        if (std::abs(p.x) > 44.0 || std::abs(p.y) > 44.0) return std::nullopt;
+        return hits_rail(p, glm::dvec3(to_light));
+    };
+    const Image image = render(scene, camera, {}, kW, kH);
+    RenderSettings cascades_view;
+    cascades_view.view = ViewMode::Cascades;
+    const Image cascade = render(scene, camera, cascades_view, kW, kH);
+    ASSERT_EQ(renderer().stats().shadow_cascades, 4);
+    const double ambient = 0.8 * 0.1, lit = ambient + 0.8 * 0.9 * double(to_light.z);
+    const int threshold = (to_srgb_byte(ambient) + to_srgb_byte(lit)) / 2;
+
+    int inter = 0, uni = 0, worst_row = 0;
+    int per_cascade[4] = {0, 0, 0, 0};
+    for (int y = 1; y < kH - 1; ++y) {
+        int row_misses = 0;
+        for (int x = 1; x < kW - 1; ++x) {
+            bool any = false, all = true, other = false;
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const std::optional<bool> c = cpu_shadowed(x + dx, y + dy);
+                    if (!c) other = true;
+                    any |= c.value_or(false), all &= c.value_or(false);
+                }
+            if (other || any != all) continue;
+            const bool gpu = image.at(x, y)[0] < threshold;
+            inter += gpu && all ? 1 : 0;
+            uni += gpu || all ? 1 : 0;
+            row_misses += gpu != all ? 1 : 0;
+            if (all) {  // which cascade shades it (red, green, blue, yellow in the cascade view)
+                const int r = cascade.at(x, y)[0], g = cascade.at(x, y)[1], b = cascade.at(x, y)[2];
+                const int c = r > b + 20 && g > b + 20   ? 3
+                              : r > g + 20 && r > b + 20 ? 0
+                              : g > r + 20 && g > b + 20 ? 1
+                              : b > r + 20 && b > g + 20 ? 2
+                                                         : -1;
+                if (c >= 0) ++per_cascade[c];
+            }
+        }
+        worst_row = std::max(worst_row, row_misses);
+    }
+    for (int c = 0; c < 4; ++c)
+        EXPECT_GE(per_cascade[c], 15) << "shadowed pixels in cascade " << c
+                                      << save_for_inspection("rail", image, cascade);
+    EXPECT_GE(uni > 0 ? double(inter) / uni : 0.0, 0.97);
+    EXPECT_LE(worst_row, 2);
+    ::testing::Test::RecordProperty("rail", "IoU " + std::to_string(uni > 0 ? double(inter) / uni : 0.0) +
+                                                ", worst row " + std::to_string(worst_row) + ", per cascade " +
+                                                std::to_string(per_cascade[0]) + "/" + std::to_string(per_cascade[1]) +
+                                                "/" + std::to_string(per_cascade[2]) + "/" +
+                                                std::to_string(per_cascade[3]));
+}
+
 // Each cascade draws only the casters that can reach it: along a row of 24 boxes running 60 m away from a camera
 // that looks down it, the near cascades leave the far boxes out, and the counts add up. (That nothing which reaches
 // a cascade is left out is ShadowCascades.CasterCullingKeepsEverySphereThatReachesACascade; every picture above is
