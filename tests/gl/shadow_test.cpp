@@ -31,6 +31,22 @@ Material matte(const char* name, glm::vec3 colour) {
     return m;
 }
 
+// The ray o + t d (t > 0) against the box lo..hi (slab test).
+bool ray_hits_box(glm::dvec3 lo, glm::dvec3 hi, glm::dvec3 o, glm::dvec3 d) {
+    double t0 = 1e-6, t1 = 1e30;
+    for (int a = 0; a < 3; ++a) {
+        if (std::abs(d[a]) < 1e-12) {
+            if (o[a] < lo[a] || o[a] > hi[a]) return false;
+            continue;
+        }
+        double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
+        if (ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta), t1 = std::min(t1, tb);
+        if (t0 > t1) return false;
+    }
+    return true;
+}
+
 struct BoxScene {
     glm::vec3 box_centre{-0.3f, 0.2f, 0.9f};
     float box_size = 0.8f;
@@ -52,22 +68,9 @@ struct BoxScene {
         s.append(std::move(box));
         return s;
     }
-    // The ray o + t d (t > 0) against the box (slab test).
     bool hits_box(glm::dvec3 o, glm::dvec3 d) const {
-        const glm::dvec3 lo = glm::dvec3(box_centre) - 0.5 * double(box_size),
-                         hi = glm::dvec3(box_centre) + 0.5 * double(box_size);
-        double t0 = 1e-6, t1 = 1e30;
-        for (int a = 0; a < 3; ++a) {
-            if (std::abs(d[a]) < 1e-12) {
-                if (o[a] < lo[a] || o[a] > hi[a]) return false;
-                continue;
-            }
-            double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
-            if (ta > tb) std::swap(ta, tb);
-            t0 = std::max(t0, ta), t1 = std::min(t1, tb);
-            if (t0 > t1) return false;
-        }
-        return true;
+        return ray_hits_box(glm::dvec3(box_centre) - 0.5 * double(box_size),
+                            glm::dvec3(box_centre) + 0.5 * double(box_size), o, d);
     }
     // Per pixel: nullopt where the camera sees the box, else whether the plane point is in the box's shadow.
     std::optional<bool> cpu_shadowed(int x, int y) const {
@@ -236,20 +239,7 @@ TEST_F(Shadows, AShadowThroughEveryCascadeHasNoStepAtTheirBoundaries) {
     camera.up = glm::vec3(0.0f, 0.0f, 1.0f);
     camera.far_plane = 200.0f;
 
-    auto hits_rail = [&](glm::dvec3 o, glm::dvec3 d) {
-        double t0 = 1e-6, t1 = 1e30;
-        for (int a = 0; a < 3; ++a) {
-            if (std::abs(d[a]) < 1e-12) {
-                if (o[a] < lo[a] || o[a] > hi[a]) return false;
-                continue;
-            }
-            double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
-            if (ta > tb) std::swap(ta, tb);
-            t0 = std::max(t0, ta), t1 = std::min(t1, tb);
-            if (t0 > t1) return false;
-        }
-        return true;
-    };
+    auto hits_rail = [&](glm::dvec3 o, glm::dvec3 d) { return ray_hits_box(lo, hi, o, d); };
     const glm::dmat4 inv = glm::inverse(glm::dmat4(camera.projection(float(kW) / float(kH)) * camera.view()));
     // nullopt: the rail or no plane in that pixel; else whether the plane point there is in the rail's shadow.
     auto cpu_shadowed = [&](int x, int y) -> std::optional<bool> {
