@@ -30,6 +30,7 @@ struct FrameContext {
     int environment_mips = 0;  // pre-filtered mips of the environment (0: none)
     ShadowMap& shadow_map;
     std::span<const ShadowCascade> cascades;  // this frame's (the shadow step draws them)
+    unsigned shadow_redraw = ~0u;             // the cascades the shadow step draws (bit i); the rest are kept
 
     // Looks a program up (building it on first use), makes it current and counts the change. The key is complete
     // (the plan added the frame's shading-model define, FrameFacts::program).

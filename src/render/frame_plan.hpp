@@ -68,6 +68,7 @@ struct FrameFacts {
     const char* shading_model = nullptr;  // SceneResources::shading_model_define()
     bool clearcoat = false;               // some material has a clearcoat layer (SceneResources::any_clearcoat)
     int shadow_cascades = 0;              // cascades of the shadowed directional light (0: no shadows this frame)
+    unsigned shadow_redraw = ~0u;         // the cascades drawn this frame (bit i; the rest kept from earlier frames)
     int width = 0, height = 0;
 
     // Decisions.

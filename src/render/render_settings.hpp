@@ -45,6 +45,9 @@ struct ShadowSettings {
     float depth_bias = 1.0f;     // texels of depth
     float blend = 0.1f;          // share of each cascade over which it fades into the next
     float max_distance = 0.0f;   // shadows end here (view distance; 0: where the scene ends, at most the far plane)
+    // Keep the cascades drawn earlier and draw again only those whose projection or casters changed (off: every
+    // frame draws every cascade, as the bench times them: the cost of a moving camera).
+    bool cache = true;
     bool operator==(const ShadowSettings&) const = default;
 };
 
@@ -99,7 +102,8 @@ struct FrameStats {
     std::size_t shadow_map_bytes = 0;  // the shadow map's memory (depth 32F, every cascade)
     // Opaque draws into the cascades, summed over them, and those left out because they cannot reach a cascade.
     int shadow_casters_drawn = 0, shadow_casters_culled = 0;
-    bool light_culled = false;  // the frame ran the light-cull pass (the light_list_* figures are read when asked)
+    int shadow_cascades_drawn = 0;  // cascades drawn this frame (the rest kept from earlier frames)
+    bool light_culled = false;      // the frame ran the light-cull pass (the light_list_* figures are read when asked)
     void reset() { *this = FrameStats{}; }
 };
 

@@ -71,6 +71,7 @@ void Renderer::prepare_shadows(const Scene& scene, const Camera& camera, const R
     const ShadowSettings& s = settings.shadows;
     ShadowUniforms u{};
     shadow_cascades_ = 0;
+    shadow_redraw_ = 0;
     // The directional lights in the order frame_uniforms() lists them: the first that casts shadows is the sun.
     int index = 0, shadowed = -1;
     glm::vec3 to_light{0.0f, 1.0f, 0.0f};
@@ -96,6 +97,11 @@ void Renderer::prepare_shadows(const Scene& scene, const Camera& camera, const R
             {.count = count, .resolution = resolution, .lambda = s.split_lambda, .max_distance = s.max_distance});
         shadow_map_.ensure(resolution, count);
         shadow_cascades_ = count;
+        // A deformed caster's vertices are written this frame (its pose changed): every cascade again.
+        shadow_redraw_ =
+            shadow_cache_.update(std::span<const ShadowCascade>(cascades_.data(), std::size_t(count)), resolution,
+                                 shadow_casters_key(lists_, resources_.version() + shaders_.reloads()),
+                                 !s.cache || resources_.deformer().pending() > 0);
         for (int i = 0; i < MAX_SHADOW_CASCADES; ++i) {
             const ShadowCascade& c = cascades_[std::size_t(std::min(i, count - 1))];
             u.view_proj[i] = c.view_proj;
@@ -154,6 +160,7 @@ FrameFacts Renderer::frame_facts(const RenderSettings& settings) const {
             .shading_model = resources_.shading_model_define(),
             .clearcoat = resources_.any_clearcoat(),
             .shadow_cascades = shadow_cascades_,
+            .shadow_redraw = shadow_redraw_,
             .width = target_.width(),
             .height = target_.height()};
 }
@@ -175,7 +182,8 @@ FrameContext Renderer::frame_context(const Camera& camera, const RenderSettings&
             .far_plane = camera.far_plane,
             .environment_mips = environment_.prefiltered_mips(),
             .shadow_map = shadow_map_,
-            .cascades = std::span<const ShadowCascade>(cascades_.data(), std::size_t(shadow_cascades_))};
+            .cascades = std::span<const ShadowCascade>(cascades_.data(), std::size_t(shadow_cascades_)),
+            .shadow_redraw = shadow_redraw_};
 }
 
 void Renderer::bind_target(PassTarget target, bool clear) {

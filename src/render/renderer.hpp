@@ -17,6 +17,7 @@
 #include "render/render_target.hpp"
 #include "render/scene_resources.hpp"
 #include "render/shader_library.hpp"
+#include "render/shadow_cache.hpp"
 #include "render/shadow_map.hpp"
 #include "scene/scene.hpp"
 
@@ -89,7 +90,9 @@ private:
     FramePlan plan_;
     ShadowMap shadow_map_;
     std::array<ShadowCascade, MAX_SHADOW_CASCADES> cascades_{};
-    int shadow_cascades_ = 0;  // this frame's (0: no shadows)
+    int shadow_cascades_ = 0;     // this frame's (0: no shadows)
+    ShadowCache shadow_cache_;    // what the map's layers hold from earlier frames
+    unsigned shadow_redraw_ = 0;  // this frame's cascades to draw (bit i: cascade i)
 };
 
 }  // namespace lucerna

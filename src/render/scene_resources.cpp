@@ -113,7 +113,7 @@ void SceneResources::sync(const Scene& scene, const MaterialToggles& toggles, fl
             object.deformed() ? deformer_.sync(i, object.mesh.data, object.pose) : sync_geometry(object.mesh.data);
     }
     deformer_.end_sync();
-    std::erase_if(geometries_, [this](const auto& item) { return item.second.used != frame_; });
+    if (std::erase_if(geometries_, [this](const auto& item) { return item.second.used != frame_; }) > 0) ++version_;
     sync_materials(scene, toggles);
 }
 
@@ -128,6 +128,7 @@ const Geometry* SceneResources::sync_geometry(const std::shared_ptr<const MeshDa
     if (!entry.geometry || !same_mesh || entry.mesh.expired()) {
         entry.geometry = std::make_unique<Geometry>(*mesh, mesh->source.empty() ? "geometry" : mesh->source);
         entry.mesh = mesh;
+        ++version_;
     }
     entry.used = frame_;
     return entry.geometry.get();
@@ -174,8 +175,14 @@ void SceneResources::sync_materials(const Scene& scene, const MaterialToggles& t
                                   sampler(d.clearcoat_roughness_map, gltf), sampler(d.clearcoat_normal_map, gltf)});
     }
     textures_.end_frame();
-    bound_page_ = ~std::size_t(0);                         // bind again at the first draw of the frame
+    bound_page_ = ~std::size_t(0);  // bind again at the first draw of the frame
+    if (units_ != previous_units_ || single_sided_ != previous_single_sided_) {
+        ++version_;
+        previous_units_ = units_;
+        previous_single_sided_ = single_sided_;
+    }
     if (packed_ == uploaded_ && material_buffer_) return;  // nothing edited: no upload
+    ++version_;
     if (packed_.size() > material_capacity_ || !material_buffer_) {
         // Whole pages, so every page bound as a uniform block is fully backed by the buffer.
         const std::size_t pages =

@@ -49,6 +49,9 @@ public:
     const char* shading_model_define() const;
     // Some material has a KHR_materials_clearcoat layer: the forward programs are built with CLEARCOAT.
     bool any_clearcoat() const { return any_clearcoat_; }
+    // Changes whenever a geometry is made or dropped, or a material's data, maps or face culling change: what draws
+    // alike from frame to frame (the shadow cache keys on it, render/shadow_cache.hpp).
+    std::uint64_t version() const { return version_; }
 
 private:
     struct GeometryEntry {
@@ -72,6 +75,9 @@ private:
     std::vector<std::array<unsigned, kMaterialUnits>> units_;
     std::vector<std::array<unsigned, kMaterialUnits>> sampler_units_;
     std::vector<char> single_sided_;
+    std::vector<std::array<unsigned, kMaterialUnits>> previous_units_;  // last frame's, to see them change
+    std::vector<char> previous_single_sided_;
+    std::uint64_t version_ = 0;
     bool any_blinn_phong_ = false, any_metallic_roughness_ = false, any_clearcoat_ = false;
     std::vector<std::pair<std::pair<SamplerDesc, float>, gl::Sampler>> samplers_;  // few distinct ones per scene
     gl::Buffer material_buffer_;

@@ -52,6 +52,7 @@ std::string ShaderLibrary::reload_changed() {
         try {
             // Move-assign into the existing Entry so references handed out by get() stay valid.
             *entry = build(key);
+            ++reloads_;
         } catch (const Error& e) {
             entry->newest = newest_time(entry->files);  // do not retry until the file changes again
             errors += std::string(e.what()) + "\n";

@@ -2,6 +2,7 @@
 // Programs built from shader files, cached by (stage files, defines): vertex + fragment programs for drawing and
 // compute programs for GPU work that is not drawing (light culling). reload_changed() rebuilds the programs whose
 // files changed on disk; a program that fails to rebuild keeps the old one and reports the error.
+#include <cstdint>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -31,9 +32,12 @@ public:
     const gl::Program& get(const ProgramKey& key);
     // Rebuilds programs whose source files changed; returns the error text of those that failed ("" if none).
     std::string reload_changed();
+    // Counts the rebuilds reload_changed() made: what was drawn with the old programs may differ (the shadow cache).
+    std::uint64_t reloads() const { return reloads_; }
     const std::filesystem::path& root() const { return root_; }
 
 private:
+    std::uint64_t reloads_ = 0;
     struct Entry {
         gl::Program program;
         std::vector<std::filesystem::path> files;

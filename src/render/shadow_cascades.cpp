@@ -109,9 +109,10 @@ std::array<ShadowCascade, MAX_SHADOW_CASCADES> fit_cascades(const Camera& camera
         centre.x = std::floor(centre.x / texel) * texel;  // whole texels: a moving camera moves the map by texels
         centre.y = std::floor(centre.y / texel) * texel;
         // Light space looks down -z: larger z is nearer the light. From the scene's light-side extent (casters) to
-        // the far side of the slice's sphere (receivers).
-        const float z_near = std::max(centre.z + r, scene_centre.z + scene_radius);
-        const float z_far = centre.z - r;
+        // the far side of the slice's sphere (receivers), rounded outwards to whole texels as well, so that a camera
+        // moved by less than a texel keeps the whole projection (and the shadow cache the layer it drew).
+        const float z_near = std::max(std::ceil((centre.z + r) / texel) * texel, scene_centre.z + scene_radius);
+        const float z_far = std::floor((centre.z - r) / texel) * texel;
         const glm::mat4 proj = glm::ortho(centre.x - r, centre.x + r, centre.y - r, centre.y + r, -z_near, -z_far);
         cascade.view_proj = proj * light_rotation;
         cascade.split_near = near_split;

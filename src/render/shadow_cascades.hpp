@@ -7,7 +7,8 @@
 //     slice's distances, the field of view and the aspect, not on where the camera looks, so turning the camera
 //     leaves the cascade's size unchanged.
 //   - Stable: the sphere's centre, seen from the light, is snapped to whole texels, so moving the camera moves the
-//     shadow map by whole texels and shadow edges do not shimmer.
+//     shadow map by whole texels and shadow edges do not shimmer; the depth range ends on whole texels too, so a
+//     camera moved by less than a texel keeps the projection exactly (render/shadow_cache.hpp keeps its layer).
 //   - Depth: from the light's side of the scene's bounding sphere (every caster that can shadow the slice) to the
 //     far side of the cascade's sphere.
 #include <array>

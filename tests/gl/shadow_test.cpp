@@ -336,6 +336,69 @@ TEST_F(Shadows, CascadesDrawOnlyTheCastersThatReachThem) {
                                     std::to_string(stats.shadow_casters_drawn) + " of " + std::to_string(4 * opaque));
 }
 
+// The shadow cache: a frame like the last draws no cascade (and plans no shadow step) and shows the same picture;
+// moving a caster, cutting it away (its MASK material's alpha), or changing the map's size draws every cascade again;
+// a camera moved by a fraction of a texel keeps the texel-snapped cascades. Each cached picture equals the one drawn
+// without the cache (every cascade drawn).
+TEST_F(Shadows, TheCacheDrawsOnlyTheCascadesThatChanged) {
+    BoxScene s;
+    Material mask;
+    mask.name = "mask";
+    mask.shading = ShadingModel::MetallicRoughness;
+    mask.base_color = glm::vec4(0.3f, 0.5f, 0.9f, 0.55f);
+    mask.alpha_mode = AlphaMode::Mask;
+    mask.alpha_cutoff = 0.5f;
+    s.box_material = mask;
+    Scene scene = s.scene("shadow_cache");
+    Camera camera = camera_looking_at_origin(kDistance, kFov);
+    RenderSettings cached, uncached;
+    uncached.shadows.cache = false;
+    auto frame = [&](const RenderSettings& settings) { return render(scene, camera, settings, kSize, kSize); };
+    auto has_shadow_step = [&] {
+        for (const PlannedPass& step : renderer().last_plan().steps)
+            if (std::string(step.name()) == "shadows") return true;
+        return false;
+    };
+    auto expect_as_uncached = [&](const std::string& name, const Image& image) {
+        const Image reference = frame(uncached);
+        EXPECT_EQ(renderer().stats().shadow_cascades_drawn, 4) << name;
+        EXPECT_EQ(compare_images(image, reference, 0).max_difference, 0) << name;
+    };
+
+    const Image first = frame(cached);
+    EXPECT_EQ(renderer().stats().shadow_cascades_drawn, 4);
+    EXPECT_GT(shadow_iou(first, s), 0.98);
+    const Image again = frame(cached);
+    EXPECT_EQ(renderer().stats().shadow_cascades_drawn, 0);
+    EXPECT_FALSE(has_shadow_step());
+    EXPECT_EQ(compare_images(again, first, 0).max_difference, 0);
+
+    scene.objects[1].transform.translation.x += 0.3f;  // the box moves
+    const Image moved = frame(cached);
+    EXPECT_EQ(renderer().stats().shadow_cascades_drawn, 4);
+    EXPECT_GT(compare_images(moved, first, 2).fraction_over, 0.01) << "the shadow moved";
+    expect_as_uncached("moved", moved);
+
+    scene.materials[scene.objects[1].mesh.materials[0]].desc.base_color.a = 0.45f;  // now cut away: no shadow
+    const Image cut = frame(cached);
+    EXPECT_EQ(renderer().stats().shadow_cascades_drawn, 4);
+    EXPECT_LT(shadow_iou(cut, s), 0.05);
+    expect_as_uncached("cut away", cut);
+
+    scene.materials[scene.objects[1].mesh.materials[0]].desc.base_color.a = 0.55f;
+    frame(cached);
+    camera.eye.x += 1e-4f;  // far less than a texel of the first cascade
+    const Image nudged = frame(cached);
+    EXPECT_LT(renderer().stats().shadow_cascades_drawn, 4);
+    expect_as_uncached("camera nudged", nudged);
+
+    cached.shadows.resolution = 512;
+    const Image smaller = frame(cached);
+    EXPECT_EQ(renderer().stats().shadow_cascades_drawn, 4) << "a new map";
+    uncached.shadows.resolution = 512;
+    expect_as_uncached("resolution", smaller);
+}
+
 // Only transparent meshes (which cast no shadows): no shadow step, and the picture is the one without shadows (the
 // shaders must not read a map nobody drew).
 TEST_F(Shadows, OnlyTransparentMeshesDrawNoShadows) {

@@ -107,6 +107,17 @@ TEST(ShadowCascades, SmallCameraMovesShiftTheMapByWholeTexels) {
             }
         }
     }
+    // Far less than a texel: the projections stay exactly as they were (depth range included), but where the move
+    // happens to cross a texel's edge; the shadow cache then keeps those layers.
+    Camera nudged = a;
+    nudged.eye.x += 1e-5f;
+    nudged.target.x += 1e-5f;
+    const CascadeSetup setup{.count = 4, .resolution = 1024};
+    const auto before = fit_cascades(a, 1.0f, kToLight, kScene, setup),
+               after = fit_cascades(nudged, 1.0f, kToLight, kScene, setup);
+    int same = 0;
+    for (int i = 0; i < 4; ++i) same += before[std::size_t(i)].view_proj == after[std::size_t(i)].view_proj ? 1 : 0;
+    EXPECT_GE(same, 3);
 }
 
 // Caster culling is conservative: a sphere any of whose sampled points lands in a cascade's box (clip x, y in

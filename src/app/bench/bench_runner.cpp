@@ -43,6 +43,7 @@ RenderSettings settings_for(const ModeSpec& mode, bool environment = true, bool 
     settings.energy_compensation = g_display.energy_compensation;
     settings.shadows = g_display.shadows;
     settings.shadows.enabled = shadows;
+    settings.shadows.cache = false;  // the cost of drawing them every frame, as for a moving camera
     apply_mode(mode, settings);
     return settings;
 }

@@ -13,6 +13,7 @@ void shadow_section(UiContext& ui) {
     if (ImGui::Checkbox("show cascades", &cascades_view))
         ui.state.settings.view = cascades_view ? ViewMode::Cascades : ViewMode::Final;
     ImGui::SliderInt("cascades", &s.cascades, 1, MAX_SHADOW_CASCADES);
+    ImGui::Checkbox("keep unchanged cascades", &s.cache);
     static const int sizes[] = {256, 512, 1024, 2048, 4096};
     int size_index = 2;
     for (int i = 0; i < 5; ++i)
@@ -33,7 +34,8 @@ void shadow_section(UiContext& ui) {
     const FrameStats& stats = ui.renderer.stats();
     ImGui::Text("%d light shadowed, %d cascades, %.1f MiB", stats.shadowed_lights, stats.shadow_cascades,
                 double(stats.shadow_map_bytes) / (1024.0 * 1024.0));
-    ImGui::Text("caster draws %d (%d culled by cascade)", stats.shadow_casters_drawn, stats.shadow_casters_culled);
+    ImGui::Text("cascades drawn %d of %d, caster draws %d (%d culled by cascade)", stats.shadow_cascades_drawn,
+                stats.shadow_cascades, stats.shadow_casters_drawn, stats.shadow_casters_culled);
 }
 
 }  // namespace lucerna::viewer

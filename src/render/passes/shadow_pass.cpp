@@ -16,6 +16,8 @@ void ShadowPass::execute(FrameContext& frame, const PlannedPass& step, const gl:
     const gl::Program* current = &program;
     const std::size_t casters = frame.lists.forward_opaque.size() + frame.lists.deferred_opaque.size();
     for (int i = 0; i < frame.shadow_map.cascades(); ++i) {
+        if ((frame.shadow_redraw & (1u << i)) == 0) continue;  // its layer holds this frame's map (the cache)
+        ++frame.stats.shadow_cascades_drawn;
         const ShadowCascade& cascade = frame.cascades[std::size_t(i)];
         solid_.clear();
         masked_.clear();

@@ -29,13 +29,21 @@ public:
                 .target = PassTarget::None,  // the shadow map's layers, bound by execute()
                 .draws = PassDraws::AllMeshes,
                 .writes = {FrameResource::ShadowMap},
-                .note = std::to_string(f.shadow_cascades) + " cascades of " +
-                        std::to_string(f.settings.shadows.resolution) + "^2, opaque meshes only" +
-                        (f.alpha_tested ? " (MASK materials alpha-tested)" : "")};
+                .note = drawn_note(f) + " of " + std::to_string(f.settings.shadows.resolution) +
+                        "^2, opaque meshes only" + (f.alpha_tested ? " (MASK materials alpha-tested)" : "")};
     }
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 
 private:
+    // "4 cascades", or "1 of 4 cascades (3 kept from earlier frames)" when the cache keeps some.
+    static std::string drawn_note(const FrameFacts& f) {
+        int drawn = 0;
+        for (int i = 0; i < f.shadow_cascades; ++i) drawn += (f.shadow_redraw >> i) & 1u;
+        const std::string all = std::to_string(f.shadow_cascades) + " cascades";
+        if (drawn == f.shadow_cascades) return all;
+        return std::to_string(drawn) + " of " + all + " (" + std::to_string(f.shadow_cascades - drawn) +
+               " kept from earlier frames)";
+    }
     static void gather(const ShadowCascade& cascade, std::span<const DrawItem> items, std::vector<DrawItem>& into);
     std::vector<DrawItem> solid_, masked_;  // one cascade's casters (kept: no allocation per frame)
 };

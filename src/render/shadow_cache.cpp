@@ -1,0 +1,54 @@
+#include "render/shadow_cache.hpp"
+
+#include <cstring>
+
+namespace lucerna {
+
+namespace {
+
+// FNV-1a over raw bytes: the key only has to differ when anything in it does.
+struct Hasher {
+    std::uint64_t h = 1469598103934665603ull;
+    template <typename T>
+    void add(const T& value) {
+        unsigned char bytes[sizeof(T)];
+        std::memcpy(bytes, &value, sizeof(T));
+        for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
+    }
+};
+
+}  // namespace
+
+std::uint64_t shadow_casters_key(const DrawLists& lists, std::uint64_t resources_version) {
+    Hasher hash;
+    hash.add(resources_version);
+    for (const auto* list : {&lists.forward_opaque, &lists.deferred_opaque}) {
+        hash.add(list->size());
+        for (const DrawItem& item : *list) {
+            hash.add(item.geometry);
+            hash.add(item.set);
+            hash.add(item.material);
+            hash.add(item.model);
+            hash.add(item.alpha_tested);
+        }
+    }
+    return hash.h;
+}
+
+unsigned ShadowCache::update(std::span<const ShadowCascade> cascades, int resolution, std::uint64_t casters,
+                             bool force) {
+    const int count = int(cascades.size());
+    const bool all = force || casters != casters_ || resolution != resolution_ || count != count_;
+    unsigned redraw = 0;
+    for (int i = 0; i < count; ++i)
+        if (all || cascades[std::size_t(i)].view_proj != view_proj_[std::size_t(i)]) {
+            redraw |= 1u << i;
+            view_proj_[std::size_t(i)] = cascades[std::size_t(i)].view_proj;
+        }
+    casters_ = casters;
+    resolution_ = resolution;
+    count_ = count;
+    return redraw;
+}
+
+}  // namespace lucerna

@@ -1,0 +1,36 @@
+#pragma once
+// What the shadow map's layers hold from earlier frames (docs/shadows.md): a cascade is drawn again only when its
+// projection or the casters changed. A still camera draws no cascade; a moving one redraws those whose texel-snapped
+// projection moved (the far cascades, with larger texels, move less often); any change to a caster (an object, its
+// transform, material or pose) redraws them all.
+#include <array>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <span>
+
+#include "render/draw_list.hpp"
+#include "render/shadow_cascades.hpp"
+
+namespace lucerna {
+
+// One number for everything that decides what the casters draw into a map: each opaque draw (geometry, material set,
+// material, model matrix, alpha test) in list order, and `resources_version` (geometries made or dropped, material
+// data or maps changed: SceneResources::version()).
+std::uint64_t shadow_casters_key(const DrawLists& lists, std::uint64_t resources_version);
+
+class ShadowCache {
+public:
+    // The cascades to draw this frame (bit i: cascade i): those whose projection differs from what their layer holds,
+    // all of them when the casters, the map's size or the cascade count changed, or `force`. They are then taken as
+    // drawn.
+    unsigned update(std::span<const ShadowCascade> cascades, int resolution, std::uint64_t casters, bool force);
+    // Nothing held (the map was not drawn this frame, or its contents are gone).
+    void clear() { *this = ShadowCache{}; }
+
+private:
+    std::uint64_t casters_ = 0;
+    int resolution_ = 0, count_ = 0;
+    std::array<glm::mat4, MAX_SHADOW_CASCADES> view_proj_{};
+};
+
+}  // namespace lucerna
