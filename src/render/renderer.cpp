@@ -98,10 +98,12 @@ void Renderer::prepare_shadows(const Scene& scene, const Camera& camera, const R
         shadow_map_.ensure(resolution, count);
         shadow_cascades_ = count;
         // A deformed caster's vertices are written this frame (its pose changed): every cascade again.
+        shadow_key_ = shadow_casters_key(lists_, resources_.version() + shaders_.reloads());
+        const bool all = !s.cache || resources_.deformer().pending() > 0;
         shadow_redraw_ =
-            shadow_cache_.update(std::span<const ShadowCascade>(cascades_.data(), std::size_t(count)), resolution,
-                                 shadow_casters_key(lists_, resources_.version() + shaders_.reloads()),
-                                 !s.cache || resources_.deformer().pending() > 0);
+            all ? (1u << count) - 1u
+                : shadow_cache_.redraw(std::span<const ShadowCascade>(cascades_.data(), std::size_t(count)), resolution,
+                                       shadow_key_);
         for (int i = 0; i < MAX_SHADOW_CASCADES; ++i) {
             const ShadowCascade& c = cascades_[std::size_t(std::min(i, count - 1))];
             u.view_proj[i] = c.view_proj;
@@ -281,6 +283,9 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     stats_.shadow_cascades = shadow_cascades_;
     stats_.shadow_map_bytes = shadow_cascades_ > 0 ? shadow_map_.bytes() : 0;
     execute(plan_, frame, true);
+    if (shadow_cascades_ > 0)  // the shadow step (if planned) drew what the cache lacked: the layers hold this frame's
+        shadow_cache_.keep(std::span<const ShadowCascade>(cascades_.data(), std::size_t(shadow_cascades_)),
+                           shadow_map_.resolution(), shadow_key_);
 }
 
 std::uint64_t Renderer::count_fragments(const Scene& scene, const Camera& camera) {

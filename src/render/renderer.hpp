@@ -90,9 +90,10 @@ private:
     FramePlan plan_;
     ShadowMap shadow_map_;
     std::array<ShadowCascade, MAX_SHADOW_CASCADES> cascades_{};
-    int shadow_cascades_ = 0;     // this frame's (0: no shadows)
-    ShadowCache shadow_cache_;    // what the map's layers hold from earlier frames
-    unsigned shadow_redraw_ = 0;  // this frame's cascades to draw (bit i: cascade i)
+    int shadow_cascades_ = 0;       // this frame's (0: no shadows)
+    ShadowCache shadow_cache_;      // what the map's layers hold from earlier frames
+    unsigned shadow_redraw_ = 0;    // this frame's cascades to draw (bit i: cascade i)
+    std::uint64_t shadow_key_ = 0;  // this frame's casters (shadow_casters_key)
 };
 
 }  // namespace lucerna

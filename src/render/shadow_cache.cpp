@@ -35,20 +35,20 @@ std::uint64_t shadow_casters_key(const DrawLists& lists, std::uint64_t resources
     return hash.h;
 }
 
-unsigned ShadowCache::update(std::span<const ShadowCascade> cascades, int resolution, std::uint64_t casters,
-                             bool force) {
+unsigned ShadowCache::redraw(std::span<const ShadowCascade> cascades, int resolution, std::uint64_t casters) const {
     const int count = int(cascades.size());
-    const bool all = force || casters != casters_ || resolution != resolution_ || count != count_;
+    const bool all = casters != casters_ || resolution != resolution_ || count != count_;
     unsigned redraw = 0;
     for (int i = 0; i < count; ++i)
-        if (all || cascades[std::size_t(i)].view_proj != view_proj_[std::size_t(i)]) {
-            redraw |= 1u << i;
-            view_proj_[std::size_t(i)] = cascades[std::size_t(i)].view_proj;
-        }
+        if (all || cascades[std::size_t(i)].view_proj != view_proj_[std::size_t(i)]) redraw |= 1u << i;
+    return redraw;
+}
+
+void ShadowCache::keep(std::span<const ShadowCascade> cascades, int resolution, std::uint64_t casters) {
+    for (std::size_t i = 0; i < cascades.size() && i < view_proj_.size(); ++i) view_proj_[i] = cascades[i].view_proj;
     casters_ = casters;
     resolution_ = resolution;
-    count_ = count;
-    return redraw;
+    count_ = int(cascades.size());
 }
 
 }  // namespace lucerna

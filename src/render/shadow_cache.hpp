@@ -21,11 +21,11 @@ std::uint64_t shadow_casters_key(const DrawLists& lists, std::uint64_t resources
 class ShadowCache {
 public:
     // The cascades to draw this frame (bit i: cascade i): those whose projection differs from what their layer holds,
-    // all of them when the casters, the map's size or the cascade count changed, or `force`. They are then taken as
-    // drawn.
-    unsigned update(std::span<const ShadowCascade> cascades, int resolution, std::uint64_t casters, bool force);
-    // Nothing held (the map was not drawn this frame, or its contents are gone).
-    void clear() { *this = ShadowCache{}; }
+    // all of them when the casters, the map's size or the cascade count changed. Changes nothing: planning a frame
+    // that is not drawn (`lucerna render --print-plan`) must not count as drawing it.
+    unsigned redraw(std::span<const ShadowCascade> cascades, int resolution, std::uint64_t casters) const;
+    // After the shadow step drew what redraw() asked (or more): every layer now holds these cascades.
+    void keep(std::span<const ShadowCascade> cascades, int resolution, std::uint64_t casters);
 
 private:
     std::uint64_t casters_ = 0;

@@ -174,6 +174,9 @@ TEST_F(FramePlanTest, TheRendererRunsThePlanItDescribes) {
         SCOPED_TRACE(mode.name);
         RenderSettings settings;
         apply_mode(mode, settings);
+        // Without the shadow cache: with it, planning the frame just drawn again rightly leaves the shadow step out
+        // (Shadows.TheCacheDrawsOnlyTheCascadesThatChanged).
+        settings.shadows.cache = false;
         render(demo, demo.camera, settings, 64, 36);
         const FramePlan& ran = renderer().last_plan();
         const FramePlan planned = renderer().plan(demo, demo.camera, settings);

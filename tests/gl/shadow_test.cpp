@@ -354,8 +354,8 @@ TEST_F(Shadows, TheCacheDrawsOnlyTheCascadesThatChanged) {
     RenderSettings cached, uncached;
     uncached.shadows.cache = false;
     auto frame = [&](const RenderSettings& settings) { return render(scene, camera, settings, kSize, kSize); };
-    auto has_shadow_step = [&] {
-        for (const PlannedPass& step : renderer().last_plan().steps)
+    auto has_shadow_step_in = [](const FramePlan& plan) {
+        for (const PlannedPass& step : plan.steps)
             if (std::string(step.name()) == "shadows") return true;
         return false;
     };
@@ -368,9 +368,13 @@ TEST_F(Shadows, TheCacheDrawsOnlyTheCascadesThatChanged) {
     const Image first = frame(cached);
     EXPECT_EQ(renderer().stats().shadow_cascades_drawn, 4);
     EXPECT_GT(shadow_iou(first, s), 0.98);
+    // Planning a frame draws nothing, so it must not count as drawn (`--print-plan`).
+    scene.objects[1].transform.translation.x += 0.3f;
+    EXPECT_TRUE(has_shadow_step_in(renderer().plan(scene, camera, cached)));
+    scene.objects[1].transform.translation.x -= 0.3f;
     const Image again = frame(cached);
     EXPECT_EQ(renderer().stats().shadow_cascades_drawn, 0);
-    EXPECT_FALSE(has_shadow_step());
+    EXPECT_FALSE(has_shadow_step_in(renderer().last_plan()));
     EXPECT_EQ(compare_images(again, first, 0).max_difference, 0);
 
     scene.objects[1].transform.translation.x += 0.3f;  // the box moves
