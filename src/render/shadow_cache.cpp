@@ -1,26 +1,11 @@
 #include "render/shadow_cache.hpp"
 
-#include <cstring>
+#include "core/fnv1a.hpp"
 
 namespace lucerna {
 
-namespace {
-
-// FNV-1a over raw bytes: the key only has to differ when anything in it does.
-struct Hasher {
-    std::uint64_t h = 1469598103934665603ull;
-    template <typename T>
-    void add(const T& value) {
-        unsigned char bytes[sizeof(T)];
-        std::memcpy(bytes, &value, sizeof(T));
-        for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
-    }
-};
-
-}  // namespace
-
 std::uint64_t shadow_casters_key(const DrawLists& lists, std::uint64_t resources_version) {
-    Hasher hash;
+    Fnv1a hash;
     hash.add(resources_version);
     for (const auto* list : {&lists.forward_opaque, &lists.deferred_opaque}) {
         hash.add(list->size());
@@ -32,7 +17,7 @@ std::uint64_t shadow_casters_key(const DrawLists& lists, std::uint64_t resources
             hash.add(item.alpha_tested);
         }
     }
-    return hash.h;
+    return hash.value;
 }
 
 unsigned ShadowCache::redraw(std::span<const ShadowCascade> cascades, int resolution, std::uint64_t casters) const {

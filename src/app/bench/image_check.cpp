@@ -4,16 +4,14 @@
 #include <cstdlib>
 
 #include "core/error.hpp"
+#include "core/fnv1a.hpp"
 
 namespace lucerna::bench {
 
 std::uint64_t fnv1a(const Image& image) {
-    std::uint64_t h = 14695981039346656037ull;
-    for (std::uint8_t byte : image.pixels) {
-        h ^= byte;
-        h *= 1099511628211ull;
-    }
-    return h;
+    Fnv1a hash;
+    hash.add_bytes(image.pixels.data(), image.pixels.size());
+    return hash.value;
 }
 
 ImageCheck check_image(const Image& image, const Image& reference, const ImageTolerance& tolerance) {
