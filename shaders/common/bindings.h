@@ -20,6 +20,8 @@
 #define BINDING_LIGHT_GRID_CONES 7
 // Directional shadows (src/render/shadow_map.hpp, common/shadows.glsl, docs/shadows.md).
 #define BINDING_SHADOWS 16  // uniform Shadows (std140 ShadowUniforms)
+// Point and spot light shadows: each shadowed light's faces in the atlas (src/render/shadow_atlas.hpp).
+#define BINDING_LOCAL_SHADOWS 17  // uniform LocalShadows (std140 LocalShadowUniforms)
 // Image-based lighting (src/render/environment_maps.hpp, common/environment.glsl, docs/environment.md).
 #define BINDING_ENVIRONMENT_SH 10  // buffer EnvironmentSH (std430 vec4[9]: irradiance / pi as SH, written by env_sh.comp)
 // Skins and morph targets (deform.comp, src/render/mesh_deformer.hpp): std430 arrays of 32-bit words.
@@ -126,7 +128,12 @@
 #define LIGHT_GRID_ALL_LIGHTS 0xFFFFFFFFu
 #define MAX_DIRECTIONAL_LIGHTS 4
 #define MAX_SHADOW_CASCADES 4
-// How a point light falls off with distance d (PointLight.color.w; scene Light::Falloff; docs/scene-format.md):
+// Point and spot lights with shadows in one frame (--shadow-lights), and their faces: 6 for a point light (a cube),
+// 1 for a spot. Sized so that LocalShadowUniforms fits the 16 KiB uniform block GL promises.
+#define MAX_SHADOW_LIGHTS 32
+#define MAX_SHADOW_FACES 192
+// How a point light falls off with distance d (PointLight.color.w with its shadow slot, common/light_shape.h; scene
+// Light::Falloff; docs/scene-format.md):
 // WINDOW, the lecture's radius lights: (1 - (d/r)^2)^2, no 1/d^2 (OBJ and built-in scenes, the bench);
 // INVERSE_SQUARE, physical lights (glTF KHR_lights_punctual, intensity in candela): max(min(1 - (d/r)^4, 1), 0) / d^2,
 // the extension's recommended range window, as the Khronos Sample Viewer draws it.

@@ -7,6 +7,8 @@
 //   recommended smooth falloff); the angular attenuation is clamp(dot(spot.xyz, -L) + spot.w, 0, 1)^2, with L the
 //   unit vector from the surface towards the light.
 // A point light has spot = (0, 0, 0, 1): the attenuation is 1 everywhere.
+// color.w holds two small integers as one float: the falloff (LIGHT_FALLOFF_*, bit 0) and the light's shadow slot
+// plus one (the rest; 0: no shadows), so that a shadowed light needs no extra bytes in the 48-byte record.
 // C++ includes <glm/glm.hpp> before this file (src/render/light_shape.hpp).
 #ifndef LUCERNA_LIGHT_SHAPE_H
 #define LUCERNA_LIGHT_SHAPE_H
@@ -18,6 +20,10 @@ using namespace glm;
 #else
 #define LS_FN
 #endif
+
+LS_FN float ls_pack_falloff(int falloff, int shadow_slot) { return float(falloff + 2 * (shadow_slot + 1)); }
+LS_FN int ls_falloff(float w) { return int(w) & 1; }
+LS_FN int ls_shadow_slot(float w) { return (int(w) >> 1) - 1; }  // -1: the light casts no shadows
 
 LS_FN vec4 ls_point_spot() { return vec4(0.0f, 0.0f, 0.0f, 1.0f); }
 

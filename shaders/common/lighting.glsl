@@ -89,13 +89,16 @@ float point_attenuation(float distance, float radius, float falloff) {
     return w * w;
 }
 
-// Point and spot lights: a spot's cone multiplies the falloff (1 for a point light, with no branch on the type).
+// Point and spot lights: a spot's cone multiplies the falloff (1 for a point light, with no branch on the type), and
+// the light's shadow (common/shadows.glsl) where it has one.
 vec3 shade_point_light(Surface s, PointLight light, vec3 V) {
     vec3 to_light = light.position_radius.xyz - s.position;
     float d = length(to_light);
     vec3 L = to_light / max(d, 1e-6);
-    float att = point_attenuation(d, light.position_radius.w, light.color.w) * ls_spot_attenuation(light.spot, L);
+    float att = point_attenuation(d, light.position_radius.w, float(ls_falloff(light.color.w))) *
+                ls_spot_attenuation(light.spot, L);
     if (att <= 0.0) return vec3(0.0);
+    att *= local_shadow(light, s.position, s.normal, L);  // 1 for a light without shadows
     return surface_brdf(s, L, light.color.rgb * att, V);
 }
 

@@ -9,6 +9,7 @@
 #include "core/paths.hpp"
 #include "core/srgb.hpp"
 #include "render/render_modes.hpp"
+#include "render/shadow_atlas.hpp"
 #include "scene/demo_scene.hpp"
 #include "scene/hall_setup.hpp"
 #include "scene/scene_environment.hpp"
@@ -75,21 +76,33 @@ void add_display_options(CLI::App* command, DisplayOptions& display, std::vector
     if (shadows_axis)
         command
             ->add_option("--shadows", *shadows_axis,
-                         "on, off or both (on,off): cascaded shadows of the first directional light; with both, every "
-                         "mode runs with and without, interleaved")
+                         "on, off or both (on,off): cascaded shadows of the first directional light and shadows of the "
+                         "--shadow-lights most important point and spot lights; with both, every mode runs with and "
+                         "without, interleaved")
             ->delimiter(',')
             ->check(CLI::IsMember({"on", "off"}))
             ->capture_default_str();
     else
         command
             ->add_option("--shadows", display.shadows.enabled,
-                         "on or off: cascaded shadows of the first directional light")
+                         "on or off: cascaded shadows of the first directional light and shadows of the "
+                         "--shadow-lights most important point and spot lights")
             ->capture_default_str();
     command->add_option("--shadow-resolution", display.shadows.resolution, "texels per side of each shadow cascade")
         ->check(CLI::Range(16, 8192))
         ->capture_default_str();
     command->add_option("--shadow-cascades", display.shadows.cascades, "cascades of the directional shadow map")
         ->check(CLI::Range(1, MAX_SHADOW_CASCADES))
+        ->capture_default_str();
+    command
+        ->add_option("--shadow-lights", display.shadows.local_lights,
+                     "point and spot lights with shadows, the most important this many (0: none)")
+        ->check(CLI::Range(0, MAX_SHADOW_LIGHTS))
+        ->capture_default_str();
+    command
+        ->add_option("--shadow-light-resolution", display.shadows.local_resolution,
+                     "texels per side of the most important light's shadow faces (the others smaller)")
+        ->check(CLI::Range(kMinShadowTile, 8192))
         ->capture_default_str();
     command
         ->add_option("--shadow-filter", display.shadows.filter,

@@ -10,7 +10,7 @@
 #include "render/render_target.hpp"
 #include "render/scene_resources.hpp"
 #include "render/shader_library.hpp"
-#include "render/shadow_map.hpp"
+#include "render/shadow_frame.hpp"
 
 namespace lucerna {
 
@@ -28,9 +28,7 @@ struct FrameContext {
     glm::mat4 view{1.0f}, proj{1.0f};       // the camera's (light culling)
     float near_plane = 0.05f, far_plane = 100.0f;
     int environment_mips = 0;  // pre-filtered mips of the environment (0: none)
-    ShadowMap& shadow_map;
-    std::span<const ShadowCascade> cascades;  // this frame's (the shadow step draws them)
-    unsigned shadow_redraw = ~0u;             // the cascades the shadow step draws (bit i); the rest are kept
+    ShadowFrame& shadows;      // this frame's cascades and shadowed lights (the shadow step draws what they lack)
 
     // Looks a program up (building it on first use), makes it current and counts the change. The key is complete
     // (the plan added the frame's shading-model define, FrameFacts::program).

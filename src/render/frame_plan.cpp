@@ -77,11 +77,12 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     auto add = [&](PlannedPass step) { plan.steps.push_back(std::move(step)); };
     // Skinned and morphed vertices before anything draws them.
     if (f.deform > 0) add(passes.deform.plan(f));
-    // The sun's shadow map before anything is shaded (opaque meshes cast, every shading step samples it); no step
-    // when every cascade holds this frame's map already (the shadow cache: nothing moved).
-    const bool shadows = f.shadow_cascades > 0 && (f.forward_opaque || f.deferred_opaque);
+    // Shadow maps before anything is shaded (opaque meshes cast, every shading step samples them); no step when every
+    // cascade and face holds this frame's map already (the shadow cache: nothing moved).
+    const bool shadows =
+        (f.shadow_cascades > 0 || f.shadowed_local_lights > 0) && (f.forward_opaque || f.deferred_opaque);
     const unsigned all_cascades = (1u << f.shadow_cascades) - 1u;
-    if (shadows && (f.shadow_redraw & all_cascades) != 0) add(passes.shadows.plan(f));
+    if (shadows && ((f.shadow_redraw & all_cascades) != 0 || f.shadow_faces_to_draw > 0)) add(passes.shadows.plan(f));
     // Deferred meshes first: they fill the depth buffer that forward and transparent meshes then test against.
     if (f.deferred_opaque) add(passes.gbuffer.plan(f));
     // The pre-pass and light culling follow: tiled culling reads the whole opaque depth.
@@ -102,7 +103,7 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
                 step.reads.push_back(FrameResource::Environment);
     if (shadows)
         for (PlannedPass& step : plan.steps)
-            if (step.pass == &passes.compose || step.pass == &passes.forward ||
+            if (step.pass == &passes.compose || step.pass == &passes.light_volumes || step.pass == &passes.forward ||
                 step.pass == &passes.forward_multipass || step.pass == &passes.transparent)
                 step.samples.push_back(FrameResource::ShadowMap);
     if (f.hdr) add(passes.tonemap.plan(f));

@@ -69,6 +69,8 @@ struct FrameFacts {
     bool clearcoat = false;               // some material has a clearcoat layer (SceneResources::any_clearcoat)
     int shadow_cascades = 0;              // cascades of the shadowed directional light (0: no shadows this frame)
     unsigned shadow_redraw = ~0u;         // the cascades drawn this frame (bit i; the rest kept from earlier frames)
+    int shadowed_local_lights = 0;        // point and spot lights with a shadow slot this frame
+    int shadow_faces_to_draw = 0;         // their faces the shadow step draws (the rest kept, or out of view)
     int width = 0, height = 0;
 
     // Decisions.

@@ -48,6 +48,14 @@ struct ShadowUniforms {                        // std140, uniform Shadows (shade
 static_assert(offsetof(ShadowUniforms, splits) == 256);
 static_assert(sizeof(ShadowUniforms) == 320);
 
+struct LocalShadowUniforms {                     // std140, uniform LocalShadows (shaders/common/shadows.glsl)
+    glm::mat4 face_view_proj[MAX_SHADOW_FACES];  // world -> the face's clip space
+    glm::vec4 face_rect[MAX_SHADOW_FACES];       // xy the tile's corner (uv), z its size (uv), w its layer
+    glm::vec4 light[MAX_SHADOW_LIGHTS];          // x first face, y faces, z texel size one unit away, w near plane
+    glm::vec4 params;  // x normal offset (texels), y depth bias (texels), z filter width, w layer size (texels)
+};
+static_assert(sizeof(LocalShadowUniforms) <= 16384, "GL promises uniform blocks of 16 KiB");
+
 struct MaterialGpu {  // std140 (vec4s only: the same bytes as std430), uniform Materials, one per scene material
     glm::vec4 diffuse_opacity;
     glm::vec4 specular_shininess;      // a: max(Ns, 1)

@@ -8,7 +8,10 @@
 
 namespace lucerna {
 using light_shape::ls_bounding_sphere;
+using light_shape::ls_falloff;
+using light_shape::ls_pack_falloff;
 using light_shape::ls_point_spot;
+using light_shape::ls_shadow_slot;
 using light_shape::ls_spot;
 using light_shape::ls_spot_attenuation;
 

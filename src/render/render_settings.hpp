@@ -34,7 +34,8 @@ enum class Background { Color, Environment, Transparent };
 // filtered maps; 1 = off. Maps whose glTF sampler asks for NEAREST filtering never get it.
 inline constexpr float kDefaultAnisotropy = 8.0f;
 
-// Cascaded shadow maps for the first directional light that casts shadows (docs/shadows.md).
+// Cascaded shadow maps for the first directional light that casts shadows, and an atlas for the most important point
+// and spot lights (docs/shadows.md).
 struct ShadowSettings {
     bool enabled = true;
     int cascades = 4;            // 1..MAX_SHADOW_CASCADES
@@ -45,8 +46,13 @@ struct ShadowSettings {
     float depth_bias = 1.0f;     // texels of depth
     float blend = 0.1f;          // share of each cascade over which it fades into the next
     float max_distance = 0.0f;   // shadows end here (view distance; 0: where the scene ends, at most the far plane)
-    // Keep the cascades drawn earlier and draw again only those whose projection or casters changed (off: every
-    // frame draws every cascade, as the bench times them: the cost of a moving camera).
+    // Point and spot lights: the `local_lights` most important (shadow_atlas.hpp) get shadows (0: none), the first
+    // one's faces `local_resolution` texels wide, in at most `atlas_layers` more layers of the shadow texture.
+    int local_lights = 8;
+    int local_resolution = 512;
+    int atlas_layers = 4;
+    // Keep the cascades and faces drawn earlier and draw again only those whose projection or casters changed (off:
+    // every frame draws every cascade and visible face, as the bench times them: the cost of a moving camera).
     bool cache = true;
     bool operator==(const ShadowSettings&) const = default;
 };
@@ -97,10 +103,14 @@ struct FrameStats {
     std::size_t light_list_max = 0;
     int light_list_grown = 0;
     std::size_t deformed_vertices = 0;  // written by the deform step (skins, morph targets)
-    int shadowed_lights = 0;            // lights whose shadows were drawn this frame (0 or 1: the sun)
+    int shadowed_lights = 0;            // lights with shadows this frame (the sun and the local ones)
+    int shadowed_local_lights = 0;      // point and spot lights among them
+    int shadow_faces = 0;               // their faces in the atlas
+    int shadow_faces_drawn = 0;         // faces drawn this frame (the rest kept from earlier frames or out of view)
+    int shadow_faces_hidden = 0;        // faces nothing in view can read (not drawn)
     int shadow_cascades = 0;
-    std::size_t shadow_map_bytes = 0;  // the shadow map's memory (depth 32F, every cascade)
-    // Opaque draws into the cascades, summed over them, and those left out because they cannot reach a cascade.
+    std::size_t shadow_map_bytes = 0;  // the shadow texture's memory (depth 32F: every cascade and atlas layer)
+    // Opaque draws into the cascades and faces, summed over them, and those left out because they cannot reach one.
     int shadow_casters_drawn = 0, shadow_casters_culled = 0;
     int shadow_cascades_drawn = 0;  // cascades drawn this frame (the rest kept from earlier frames)
     bool light_culled = false;      // the frame ran the light-cull pass (the light_list_* figures are read when asked)

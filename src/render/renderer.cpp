@@ -56,68 +56,42 @@ FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera,
 
 void Renderer::upload_lights(const Scene& scene, const RenderSettings& settings) {
     light_scratch_.clear();
-    for (const Light& light : scene.lights)
-        if (light.local() && !(light.default_rig && image_lighting(scene, settings)))
-            light_scratch_.push_back(
-                {glm::vec4(light.position, light.radius),
-                 glm::vec4(light.color * light.intensity, light.falloff == Light::Falloff::InverseSquare
-                                                              ? float(LIGHT_FALLOFF_INVERSE_SQUARE)
-                                                              : float(LIGHT_FALLOFF_WINDOW)),
-                 light.type == Light::Type::Spot ? spot_record(light.spot_axis, light.inner_cone, light.outer_cone)
-                                                 : ls_point_spot()});
+    shadow_candidates_.clear();
+    shadow_candidate_index_.clear();
+    for (const Light& light : scene.lights) {
+        if (!light.local() || (light.default_rig && image_lighting(scene, settings))) continue;
+        const bool inverse_square = light.falloff == Light::Falloff::InverseSquare;
+        const glm::vec4 spot = light.type == Light::Type::Spot
+                                   ? spot_record(light.spot_axis, light.inner_cone, light.outer_cone)
+                                   : ls_point_spot();
+        const int falloff = inverse_square ? LIGHT_FALLOFF_INVERSE_SQUARE : LIGHT_FALLOFF_WINDOW;
+        // No shadow slot yet (prepare_shadows gives the chosen lights theirs).
+        light_scratch_.push_back({glm::vec4(light.position, light.radius),
+                                  glm::vec4(light.color * light.intensity, ls_pack_falloff(falloff, -1)), spot});
+        if (light.casts_shadows && light.intensity > 0.0f) {
+            shadow_candidates_.push_back(
+                {.position = light.position,
+                 .radius = light.radius,
+                 .spot = spot,
+                 .brightness = local_shadow_brightness(light.color * light.intensity, inverse_square, light.radius)});
+            shadow_candidate_index_.push_back(int(light_scratch_.size()) - 1);
+        }
+    }
 }
 
 void Renderer::prepare_shadows(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
-    const ShadowSettings& s = settings.shadows;
-    ShadowUniforms u{};
-    shadow_cascades_ = 0;
-    shadow_redraw_ = 0;
-    // The directional lights in the order frame_uniforms() lists them: the first that casts shadows is the sun.
-    int index = 0, shadowed = -1;
-    glm::vec3 to_light{0.0f, 1.0f, 0.0f};
-    for (const Light& light : scene.lights) {
-        if (light.type != Light::Type::Directional || index >= kMaxDirectionalLights) continue;
-        if (light.default_rig && image_lighting(scene, settings)) continue;
-        if (light.casts_shadows && shadowed < 0 && light.intensity > 0.0f) {
-            shadowed = index;
-            to_light = light.direction;
-        }
-        ++index;
-    }
-    // Debug views other than the cascades show no lighting; without opaque meshes nothing casts (transparent ones do
-    // not), and the plan has no shadow step to draw the map the shaders would read.
-    const bool casters = !lists_.forward_opaque.empty() || !lists_.deferred_opaque.empty();
-    const bool wanted = casters && (settings.view == ViewMode::Final || settings.view == ViewMode::Cascades);
-    if (s.enabled && wanted && shadowed >= 0 && glm::length(to_light) > 0.0f) {
-        const int count = std::clamp(s.cascades, 1, MAX_SHADOW_CASCADES);
-        const int resolution = std::clamp(s.resolution, 16, 8192);  // GL 4.5 promises 16384
-        const float aspect = float(target_.width()) / float(std::max(target_.height(), 1));
-        cascades_ = fit_cascades(
-            camera, aspect, glm::normalize(to_light), scene.bounds(),
-            {.count = count, .resolution = resolution, .lambda = s.split_lambda, .max_distance = s.max_distance});
-        shadow_map_.ensure(resolution, count);
-        shadow_cascades_ = count;
-        // A deformed caster's vertices are written this frame (its pose changed): every cascade again.
-        shadow_key_ = shadow_casters_key(lists_, resources_.version() + shaders_.reloads());
-        const bool all = !s.cache || resources_.deformer().pending() > 0;
-        shadow_redraw_ =
-            all ? (1u << count) - 1u
-                : shadow_cache_.redraw(std::span<const ShadowCascade>(cascades_.data(), std::size_t(count)), resolution,
-                                       shadow_key_);
-        for (int i = 0; i < MAX_SHADOW_CASCADES; ++i) {
-            const ShadowCascade& c = cascades_[std::size_t(std::min(i, count - 1))];
-            u.view_proj[i] = c.view_proj;
-            u.splits[i] = c.split_far;
-            u.texel[i] = c.texel;
-        }
-        const int filter = s.filter <= 1 ? 1 : s.filter <= 3 ? 3 : 5;
-        u.params = glm::vec4(s.normal_offset, s.depth_bias, std::clamp(s.blend, 0.0f, 0.5f), float(resolution));
-        // Fade the last cascade out only where shadows end before the scene does (max_distance or the far plane).
-        const bool cut = cascades_[std::size_t(count - 1)].split_far < shadow_distance(camera, scene.bounds(), 0.0f);
-        u.info = glm::uvec4(std::uint32_t(count), std::uint32_t(shadowed), std::uint32_t(filter), cut ? 1u : 0u);
-    }
-    shadow_map_.upload(u);
-    shadow_map_.bind_uniforms();
+    shadows_.prepare({.scene = scene,
+                      .camera = camera,
+                      .settings = settings,
+                      .aspect = float(target_.width()) / float(std::max(target_.height(), 1)),
+                      .screen_pixels = target_.width() * target_.height(),
+                      .lists = lists_,
+                      .image_lighting = image_lighting(scene, settings),
+                      .casters_version = resources_.version() + shaders_.reloads(),
+                      .posed = resources_.deformer().pending() > 0,
+                      .local = shadow_candidates_,
+                      .local_index = shadow_candidate_index_},
+                     light_scratch_);
 }
 
 void Renderer::clear(const RenderSettings& settings) {
@@ -134,11 +108,12 @@ void Renderer::prepare_frame(const Scene& scene, const Camera& camera, const Ren
     resources_.sync(scene, settings.toggles, settings.anisotropy);
     environment_.sync(shaders_, scene.environment.on() ? scene.environment.map : nullptr);
     upload_lights(scene, settings);
+    build_draw_lists(scene, resources_, camera.eye, settings.mode, lists_);
+    // After the lists (without opaque casters there is no shadow step), before the lights go up (their shadow slots).
+    prepare_shadows(scene, camera, settings);
     frame_.upload(frame_uniforms(scene, camera, settings), light_scratch_);
     frame_.bind();
     environment_.bind(true);
-    build_draw_lists(scene, resources_, camera.eye, settings.mode, lists_);
-    prepare_shadows(scene, camera, settings);  // after the lists: without opaque casters there is no shadow step
 }
 
 const FrameStats& Renderer::stats() const {
@@ -161,8 +136,10 @@ FrameFacts Renderer::frame_facts(const RenderSettings& settings) const {
             .environment = environment_.on(),
             .shading_model = resources_.shading_model_define(),
             .clearcoat = resources_.any_clearcoat(),
-            .shadow_cascades = shadow_cascades_,
-            .shadow_redraw = shadow_redraw_,
+            .shadow_cascades = shadows_.cascades(),
+            .shadow_redraw = shadows_.cascade_redraw(),
+            .shadowed_local_lights = int(shadows_.local().lights.size()),
+            .shadow_faces_to_draw = shadows_.faces_to_draw(),
             .width = target_.width(),
             .height = target_.height()};
 }
@@ -183,9 +160,7 @@ FrameContext Renderer::frame_context(const Camera& camera, const RenderSettings&
             .near_plane = camera.near_plane,
             .far_plane = camera.far_plane,
             .environment_mips = environment_.prefiltered_mips(),
-            .shadow_map = shadow_map_,
-            .cascades = std::span<const ShadowCascade>(cascades_.data(), std::size_t(shadow_cascades_)),
-            .shadow_redraw = shadow_redraw_};
+            .shadows = shadows_};
 }
 
 void Renderer::bind_target(PassTarget target, bool clear) {
@@ -247,7 +222,7 @@ void Renderer::bind_resource(FrameResource resource, bool bind) {
         case FrameResource::Vertices:
             break;  // vertex buffers, bound by the draws
         case FrameResource::ShadowMap:
-            glBindTextureUnit(UNIT_SHADOW_MAP, bind ? shadow_map_.texture() : 0);
+            glBindTextureUnit(UNIT_SHADOW_MAP, bind ? shadows_.map().texture() : 0);
             break;
     }
 }
@@ -279,13 +254,14 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     plan_ = plan(scene, camera, settings);
     clear(settings);
     FrameContext frame = frame_context(camera, settings, stats_);
-    stats_.shadowed_lights = shadow_cascades_ > 0 ? 1 : 0;
-    stats_.shadow_cascades = shadow_cascades_;
-    stats_.shadow_map_bytes = shadow_cascades_ > 0 ? shadow_map_.bytes() : 0;
+    stats_.shadowed_local_lights = int(shadows_.local().lights.size());
+    stats_.shadowed_lights = (shadows_.cascades() > 0 ? 1 : 0) + stats_.shadowed_local_lights;
+    stats_.shadow_cascades = shadows_.cascades();
+    stats_.shadow_faces = int(shadows_.local().faces.size());
+    stats_.shadow_faces_hidden = shadows_.faces_hidden();
+    stats_.shadow_map_bytes = shadows_.any() ? shadows_.map().bytes() : 0;
     execute(plan_, frame, true);
-    if (shadow_cascades_ > 0)  // the shadow step (if planned) drew what the cache lacked: the layers hold this frame's
-        shadow_cache_.keep(std::span<const ShadowCascade>(cascades_.data(), std::size_t(shadow_cascades_)),
-                           shadow_map_.resolution(), shadow_key_);
+    shadows_.frame_done();  // the shadow step (if planned) drew what the cache lacked
 }
 
 std::uint64_t Renderer::count_fragments(const Scene& scene, const Camera& camera) {

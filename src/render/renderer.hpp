@@ -17,8 +17,7 @@
 #include "render/render_target.hpp"
 #include "render/scene_resources.hpp"
 #include "render/shader_library.hpp"
-#include "render/shadow_cache.hpp"
-#include "render/shadow_map.hpp"
+#include "render/shadow_frame.hpp"
 #include "scene/scene.hpp"
 
 namespace lucerna {
@@ -56,6 +55,8 @@ public:
     const EnvironmentMaps& environment() const { return environment_; }
     int width() const { return target_.width(); }
     int height() const { return target_.height(); }
+    // The last frame's shadows: the sun's cascades, the shadowed point and spot lights and their faces.
+    const ShadowFrame& shadows() const { return shadows_; }
 
 private:
     // The facts plan_frame decides from (after prepare_frame).
@@ -68,7 +69,8 @@ private:
     void bind_resource(FrameResource resource, bool bind);
     FrameUniforms frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const;
     void upload_lights(const Scene& scene, const RenderSettings& settings);
-    // Picks the shadowed directional light, fits its cascades and uploads the shadow uniforms (off: info.x = 0).
+    // Decides the frame's shadows (render/shadow_frame.hpp): the sun's cascades and the shadowed local lights, whose
+    // slots go into light_scratch_ before it is uploaded.
     void prepare_shadows(const Scene& scene, const Camera& camera, const RenderSettings& settings);
     // What every frame does before its passes: sync the scene's GPU resources, upload the frame's uniforms and
     // lights, build the draw lists.
@@ -85,15 +87,12 @@ private:
     mutable FrameStats stats_;
     mutable bool light_stats_read_ = false;
     std::vector<PointLightGpu> light_scratch_;
-    DrawLists lists_;  // reused every frame
+    std::vector<LocalShadowLight> shadow_candidates_;  // the local lights that cast shadows ...
+    std::vector<int> shadow_candidate_index_;          // ... and their index in light_scratch_
+    DrawLists lists_;                                  // reused every frame
     FramePasses passes_;
     FramePlan plan_;
-    ShadowMap shadow_map_;
-    std::array<ShadowCascade, MAX_SHADOW_CASCADES> cascades_{};
-    int shadow_cascades_ = 0;       // this frame's (0: no shadows)
-    ShadowCache shadow_cache_;      // what the map's layers hold from earlier frames
-    unsigned shadow_redraw_ = 0;    // this frame's cascades to draw (bit i: cascade i)
-    std::uint64_t shadow_key_ = 0;  // this frame's casters (shadow_casters_key)
+    ShadowFrame shadows_;
 };
 
 }  // namespace lucerna

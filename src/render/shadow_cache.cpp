@@ -1,5 +1,7 @@
 #include "render/shadow_cache.hpp"
 
+#include <algorithm>
+
 #include "core/fnv1a.hpp"
 
 namespace lucerna {
@@ -34,6 +36,33 @@ void ShadowCache::keep(std::span<const ShadowCascade> cascades, int resolution, 
     casters_ = casters;
     resolution_ = resolution;
     count_ = int(cascades.size());
+}
+
+namespace {
+bool same_face(const ShadowFace& a, const ShadowFace& b) {
+    return a.layer == b.layer && a.origin == b.origin && a.size == b.size && a.view_proj == b.view_proj;
+}
+}  // namespace
+
+void ShadowCache::redraw_faces(std::span<const ShadowFace> faces, std::span<const std::uint8_t> visible,
+                               std::uint64_t casters, std::vector<std::uint8_t>& redraw) const {
+    redraw.assign(faces.size(), 0);
+    for (std::size_t i = 0; i < faces.size(); ++i) {
+        if (!visible[i]) continue;
+        bool held = casters == face_casters_;
+        if (held)
+            held =
+                std::any_of(faces_.begin(), faces_.end(), [&](const ShadowFace& f) { return same_face(f, faces[i]); });
+        redraw[i] = held ? 0 : 1;
+    }
+}
+
+void ShadowCache::keep_faces(std::span<const ShadowFace> faces, std::span<const std::uint8_t> visible,
+                             std::uint64_t casters) {
+    faces_.clear();
+    for (std::size_t i = 0; i < faces.size(); ++i)
+        if (visible[i]) faces_.push_back(faces[i]);
+    face_casters_ = casters;
 }
 
 }  // namespace lucerna

@@ -54,7 +54,8 @@ struct Light {
     // Part of the default rig, added because the scene brought no lights (add_default_lights): it stands in for an
     // environment, so frames lit by one leave these lights out (as the Khronos Sample Viewer lights such files).
     bool default_rig = false;
-    // Directional lights: the first one that casts shadows gets cascaded shadow maps (docs/shadows.md).
+    // Directional lights: the first one that casts shadows gets cascaded shadow maps; point and spot lights that cast
+    // them compete for the atlas by importance (render/shadow_atlas.hpp, docs/shadows.md).
     bool casts_shadows = true;
 
     bool local() const { return type != Type::Directional; }

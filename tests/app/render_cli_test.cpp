@@ -97,7 +97,7 @@ TEST(RenderCli, MalformedObjIsAnErrorNamingFileAndLine) {
 
 TEST(RenderCli, BadOptionValuesAreErrors) {
     for (const char* args : {"--size 0x0", "--size big", "--camera 1,2:3", "--tangents sideways", "--mode both",
-                             "--view everything", "--lights -3"}) {
+                             "--view everything", "--lights -3", "--shadow-lights 33", "--shadow-light-resolution 8"}) {
         const CommandResult r = run_command(lucerna_exe() + " render -o /tmp/x.png " + args);
         EXPECT_NE(r.exit_code, 0) << args;
         EXPECT_FALSE(r.output.empty()) << args;
@@ -121,6 +121,14 @@ TEST(RenderCli, PrintPlanForEveryMode) {
             << mode.name << ": " << r.output;  // the demo's own meshes are forward
     }
     EXPECT_FALSE(std::filesystem::exists(out));
+    // The demo's point lights get shadow faces in the atlas; --shadow-lights 0 leaves only the sun's cascades.
+    const CommandResult lit =
+        run_command(lucerna_exe() + " render --print-plan --size 64x36 -o '" + out.string() + "'");
+    EXPECT_NE(lit.output.find("point and spot lights in the atlas"), std::string::npos) << lit.output;
+    const CommandResult none =
+        run_command(lucerna_exe() + " render --print-plan --size 64x36 --shadow-lights 0 -o '" + out.string() + "'");
+    EXPECT_EQ(none.output.find("in the atlas"), std::string::npos) << none.output;
+    EXPECT_NE(none.output.find("4 cascades"), std::string::npos) << none.output;
 }
 
 // The light-grid views where there is no grid to show are refused (they used to give a black or flat picture).

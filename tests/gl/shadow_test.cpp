@@ -15,6 +15,8 @@
 #include "support/gl_fixture.hpp"
 #include "support/image_compare.hpp"
 #include "support/lit_plane.hpp"
+#include "support/ray_box.hpp"
+#include "support/shadow_iou.hpp"
 
 namespace lucerna::test {
 namespace {
@@ -29,22 +31,6 @@ Material matte(const char* name, glm::vec3 colour) {
     m.diffuse = colour;
     m.specular = glm::vec3(0.0f);
     return m;
-}
-
-// The ray o + t d (t > 0) against the box lo..hi (slab test).
-bool ray_hits_box(glm::dvec3 lo, glm::dvec3 hi, glm::dvec3 o, glm::dvec3 d) {
-    double t0 = 1e-6, t1 = 1e30;
-    for (int a = 0; a < 3; ++a) {
-        if (std::abs(d[a]) < 1e-12) {
-            if (o[a] < lo[a] || o[a] > hi[a]) return false;
-            continue;
-        }
-        double ta = (lo[a] - o[a]) / d[a], tb = (hi[a] - o[a]) / d[a];
-        if (ta > tb) std::swap(ta, tb);
-        t0 = std::max(t0, ta), t1 = std::min(t1, tb);
-        if (t0 > t1) return false;
-    }
-    return true;
 }
 
 struct BoxScene {
@@ -94,27 +80,10 @@ protected:
         settings.shadows.enabled = shadows;
         return render(scene, camera_looking_at_origin(kDistance, kFov), settings, kSize, kSize);
     }
-    // IoU of the shadowed plane pixels, GPU against CPU, leaving out the pixels whose 3x3 neighbourhood the CPU
-    // classifies both ways (the one-pixel border) and the box's own pixels.
     static double shadow_iou(const Image& image, const BoxScene& s, int* shadowed_count = nullptr) {
-        int inter = 0, uni = 0, cpu_count = 0;
-        for (int y = 1; y < kSize - 1; ++y)
-            for (int x = 1; x < kSize - 1; ++x) {
-                bool any = false, all = true, box = false;
-                for (int dy = -1; dy <= 1; ++dy)
-                    for (int dx = -1; dx <= 1; ++dx) {
-                        const std::optional<bool> c = s.cpu_shadowed(x + dx, y + dy);
-                        if (!c) box = true;
-                        any |= c.value_or(false), all &= c.value_or(false);
-                    }
-                if (box || any != all) continue;
-                const bool gpu = gpu_shadowed(image, x, y, s);
-                inter += gpu && all ? 1 : 0;
-                uni += gpu || all ? 1 : 0;
-                cpu_count += all ? 1 : 0;
-            }
-        if (shadowed_count) *shadowed_count = cpu_count;
-        return uni > 0 ? double(inter) / double(uni) : 0.0;
+        return test::shadow_iou(
+            kSize, kSize, [&](int x, int y) { return s.cpu_shadowed(x, y); },
+            [&](int x, int y) { return gpu_shadowed(image, x, y, s); }, shadowed_count);
     }
 };
 
@@ -428,7 +397,9 @@ TEST_F(Shadows, EveryModeDrawsTheSameShadows) {
         scene.lights.push_back(l);
     }
     const Image reference = shade(scene);
-    EXPECT_EQ(renderer().stats().shadowed_lights, 1);
+    EXPECT_EQ(renderer().stats().shadowed_lights, 5) << "the sun and the four point lights";
+    EXPECT_EQ(renderer().stats().shadowed_local_lights, 4);
+    EXPECT_EQ(renderer().stats().shadow_cascades, 4);
     EXPECT_GT(renderer().stats().shadow_map_bytes, 0u);
     for (const RenderModeInfo* mode : uniform_render_modes()) {
         EXPECT_IMAGES_CLOSE(std::string("shadow_modes_") + mode->name, shade(scene, *mode), reference, 2, 0.001);

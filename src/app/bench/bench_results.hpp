@@ -43,7 +43,7 @@ struct ModeResult {
     const ModeSpec* mode = nullptr;
     int lights = 0;
     std::string environment;    // "" = none (the flat ambient term); else the run's environment lights the frame
-    bool shadows = true;        // the directional light's shadows (--shadows)
+    bool shadows = true;        // shadows: the directional light's and the local lights' (--shadows)
     bool shadows_axis = false;  // the run compared shadows on and off (--shadows on,off): the label says which
     // "forward", "forward +studio", "forward +shadows", "forward +studio -shadows": what tables, CSV and the plot
     // call the row.
@@ -59,6 +59,8 @@ struct ModeResult {
     LightListResult light_lists;
     int shadow_cascades = 0;           // of the checked frame (0: it drew no shadows)
     std::size_t shadow_map_bytes = 0;  // the shadow maps' memory then
+    int shadowed_local_lights = 0;     // point and spot lights with shadows in the checked frame (--shadow-lights)
+    int shadow_faces = 0;              // their faces in the atlas
     std::optional<double> speedup;     // reference median / this median, only where the image matches
     double speedup_unchecked = 0;      // the same ratio regardless of the image (JSON only)
 };

@@ -254,6 +254,8 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 note_light_lists(result.light_lists, stats);
                 result.shadow_cascades = stats.shadow_cascades;
                 result.shadow_map_bytes = stats.shadow_map_bytes;
+                result.shadowed_local_lights = stats.shadowed_local_lights;
+                result.shadow_faces = stats.shadow_faces;
                 result.image = check_image(image, reference_image, check_tolerance(*m.spec, reference));
                 result.image.reference = m.spec == &reference;
                 if (!config.save_images.empty() && m.spec != &reference)

@@ -93,6 +93,8 @@ std::string to_json(const BenchReport& report) {
         if (!r.skipped) {
             row["shadow_cascades"] = r.shadow_cascades;
             row["shadow_map_bytes"] = r.shadow_map_bytes;
+            row["shadowed_local_lights"] = r.shadowed_local_lights;
+            row["shadow_faces"] = r.shadow_faces;
             row["frame_ms"] = summary_json(r.frame_ms);
             row["frame_ms"]["samples"] = r.frame_samples_ms;
             const std::optional<double> over_floor = report.over_floor_ms(r);

@@ -87,6 +87,8 @@ BenchReport report_from_json(const std::string& path) {
             if (!result.skipped) {
                 result.shadow_cascades = r.value("shadow_cascades", 0);
                 result.shadow_map_bytes = r.value("shadow_map_bytes", std::size_t(0));
+                result.shadowed_local_lights = r.value("shadowed_local_lights", 0);
+                result.shadow_faces = r.value("shadow_faces", 0);
                 result.frame_ms = summary_from(r.at("frame_ms"));
                 result.frame_samples_ms = r.at("frame_ms").value("samples", std::vector<double>{});
                 result.gpu_ms = summary_from(r.at("gpu_ms"));

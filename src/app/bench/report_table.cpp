@@ -121,9 +121,14 @@ std::string format_header(const BenchReport& report) {
     const ModeResult* shadowed = nullptr;
     for (const ModeResult& r : report.results)
         if (!shadowed && r.shadow_map_bytes > 0) shadowed = &r;
-    const std::string map = shadowed ? format("the sun's, %d cascades, %.1f MiB", shadowed->shadow_cascades,
-                                              double(shadowed->shadow_map_bytes) / (1024.0 * 1024.0))
-                                     : std::string("none drawn: no directional light casts them");
+    std::string map = "none drawn: no light casts them";
+    if (shadowed) {
+        map = shadowed->shadow_cascades > 0 ? format("the sun's %d cascades", shadowed->shadow_cascades) : "";
+        if (shadowed->shadowed_local_lights > 0)
+            map += format("%s%d point and spot lights (%d faces in the atlas)", map.empty() ? "" : " and ",
+                          shadowed->shadowed_local_lights, shadowed->shadow_faces);
+        map += format(", %.1f MiB", double(shadowed->shadow_map_bytes) / (1024.0 * 1024.0));
+    }
     if (c.shadows.size() > 1)
         out += "Shadows: every mode with and without (--shadows on,off), interleaved; map: " + map + "\n";
     else
@@ -212,8 +217,9 @@ std::string mib(std::size_t bytes) {
 // What shadows cost each mode: with --shadows on,off, each "+shadows" row against its "-shadows" twin (same mode,
 // lights and environment, timed in the same interleaved rounds).
 std::string format_shadow_table(const BenchReport& report) {
-    Table table({"lights", "mode", "shadows off ms", "shadows on ms", "added", "shadows pass ms", "cascades", "map"},
-                {false, true, false, false, false, false, false, false});
+    Table table({"lights", "mode", "shadows off ms", "shadows on ms", "added", "shadows pass ms", "cascades",
+                 "shadowed lights", "map"},
+                {false, true, false, false, false, false, false, false, false});
     bool any = false;
     for (const ModeResult& on : report.results) {
         if (on.skipped || !on.shadows) continue;
@@ -226,7 +232,8 @@ std::string format_shadow_table(const BenchReport& report) {
         std::string name = on.mode->name + (on.environment.empty() ? "" : " +" + on.environment);
         table.add({std::to_string(on.lights), name, ms(off->frame_ms.median), ms(on.frame_ms.median),
                    format("%+.0f%%", 100.0 * added), pass == on.passes.end() ? "-" : median_range(pass->ms),
-                   std::to_string(on.shadow_cascades), on.shadow_map_bytes ? mib(on.shadow_map_bytes) : "-"});
+                   std::to_string(on.shadow_cascades), std::to_string(on.shadowed_local_lights),
+                   on.shadow_map_bytes ? mib(on.shadow_map_bytes) : "-"});
     }
     return any ? table.str() : std::string();
 }
