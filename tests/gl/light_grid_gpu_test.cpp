@@ -36,6 +36,7 @@ protected:
         RenderSettings settings;
         apply_mode(render_mode(mode), settings);
         settings.light_list_limit = limit;
+        settings.shadows.enabled = false;  // the lists are the subject: shadows change none of them, and cost time
         render(scene, scene.camera, settings, w, h);
         render(scene, scene.camera, settings, w, h);
         const bool tiled = settings.culling == LightCulling::Tiled;
