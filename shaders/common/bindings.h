@@ -57,6 +57,9 @@
 // The cascaded shadow map (sampler2DArrayShadow, one layer per cascade), sampled by the shading steps; it shares the
 // HDR colour's unit, which only the tone-map step samples (and no step samples both: the shading steps draw into it).
 #define UNIT_SHADOW_MAP UNIT_HDR_COLOR
+// The finished sRGB picture, read by the anti-aliasing step (fxaa.frag), which shades nothing and reads no HDR colour.
+#define UNIT_PICTURE UNIT_HDR_COLOR
+#define UNIT_FXAA_LUMA UNIT_EMISSIVE  // the picture's luma (R8), made by the anti-aliasing step, which draws no materials
 // The environment (image-based lighting and the background).
 #define UNIT_ENV_PREFILTERED 9  // samplerCube RGBA16F: radiance pre-filtered for GGX, one roughness per mip
 #define UNIT_ENV_DFG 10         // sampler2D RG32F: the split-sum DFG terms by (N.V, roughness)

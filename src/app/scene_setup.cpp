@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "app/cli_checks.hpp"
@@ -42,7 +43,8 @@ int choose_clip(const Scene& scene, const std::string& animation) {
                     (clips.empty() ? std::string("it has none") : "it has " + list) + "; or none)");
 }
 
-void add_display_options(CLI::App* command, DisplayOptions& display, std::vector<std::string>* shadows_axis) {
+void add_display_options(CLI::App* command, DisplayOptions& display, std::vector<std::string>* shadows_axis,
+                         std::vector<std::string>* aa_axis) {
     command->add_option("--exposure", display.exposure, "exposure in EV (colours x 2^EV); default: the scene's, 0")
         ->check(checked_by("--exposure", [](const std::string& v) { parse_exposure(v); }));
     command
@@ -109,6 +111,22 @@ void add_display_options(CLI::App* command, DisplayOptions& display, std::vector
                      "percentage-closer filter: 1, 3 or 5 hardware-compared bilinear taps per side")
         ->check(CLI::IsMember({1, 3, 5}))
         ->capture_default_str();
+    if (aa_axis)
+        command
+            ->add_option("--aa", *aa_axis,
+                         "none, fxaa or both (none,fxaa): post-process anti-aliasing; with both, every mode runs with "
+                         "and without, interleaved")
+            ->delimiter(',')
+            ->check(CLI::IsMember({"none", "fxaa"}))
+            ->capture_default_str();
+    else
+        command
+            ->add_option("--aa", display.aa,
+                         "post-process anti-aliasing of the final picture, the same in every mode: none or fxaa")
+            ->transform(CLI::CheckedTransformer(
+                std::map<std::string, AntiAliasing>{{"none", AntiAliasing::None}, {"fxaa", AntiAliasing::Fxaa}},
+                CLI::ignore_case))
+            ->capture_default_str();
     command
         ->add_option("--energy-compensation", display.energy_compensation,
                      "on or off: the environment's multiple-scattering compensation of rough specular (Filament's; "
@@ -175,6 +193,7 @@ void apply_display(const DisplayOptions& display, const Scene& scene, RenderSett
     settings.background_blur = display.background_blur ? *display.background_blur : scene.background_blur;
     settings.energy_compensation = display.energy_compensation;
     settings.shadows = display.shadows;
+    settings.aa = display.aa;
 }
 
 Camera choose_camera(const Scene& scene, const std::string& camera_option, float aspect) {

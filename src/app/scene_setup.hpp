@@ -23,8 +23,9 @@ struct DisplayOptions {
     std::optional<float> environment_intensity, environment_rotation;
     std::string background;
     std::optional<float> background_blur;
-    bool energy_compensation = true;  // multiple-scattering compensation of the environment's GGX specular
-    ShadowSettings shadows;           // --shadows, --shadow-* (docs/shadows.md)
+    bool energy_compensation = true;       // multiple-scattering compensation of the environment's GGX specular
+    ShadowSettings shadows;                // --shadows, --shadow-* (docs/shadows.md)
+    AntiAliasing aa = AntiAliasing::None;  // --aa (docs/antialiasing.md)
 };
 
 // The background when neither the options nor the scene choose one: a neutral mid grey (sRGB 0.5, as f3d and the
@@ -50,7 +51,9 @@ Scene load_scene_or_demo(const SceneOptions& options, AssetCache& assets);
 int choose_clip(const Scene& scene, const std::string& animation);
 // Registers --exposure, --tonemap, --anisotropy, --environment*, --background* on `command`.
 // With `shadows_axis` (lucerna bench), --shadows takes a list (on,off) into it instead of one value.
-void add_display_options(CLI::App* command, DisplayOptions& display, std::vector<std::string>* shadows_axis = nullptr);
+// The bench passes `shadows_axis` and `aa_axis`: --shadows and --aa take lists there (every mode under each).
+void add_display_options(CLI::App* command, DisplayOptions& display, std::vector<std::string>* shadows_axis = nullptr,
+                         std::vector<std::string>* aa_axis = nullptr);
 // Exposure and tone map: the options where given, else the scene's (scene files' keys; glTF files default to
 // khronos-neutral, everything else to none and 0 EV). Throws lucerna::Error on bad values.
 void apply_display(const DisplayOptions& display, const Scene& scene, RenderSettings& settings);

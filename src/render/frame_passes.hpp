@@ -6,6 +6,7 @@
 #include "render/passes/depth_complexity_pass.hpp"
 #include "render/passes/depth_prepass.hpp"
 #include "render/passes/forward_pass.hpp"
+#include "render/passes/fxaa_pass.hpp"
 #include "render/passes/gbuffer_pass.hpp"
 #include "render/passes/grid_legend_pass.hpp"
 #include "render/passes/light_cull_pass.hpp"
@@ -30,6 +31,7 @@ struct FramePasses {
     BackgroundPass background;
     TransparentPass transparent;
     TonemapPass tonemap;
+    FxaaPass fxaa;
     GridLegendPass grid_legend;
     DepthComplexityPass depth_complexity;  // not part of a frame: Renderer::count_fragments plans it alone
 };

@@ -25,6 +25,8 @@ const char* resource_name(FrameResource resource) {
             return "light-grid";
         case FrameResource::Environment:
             return "environment";
+        case FrameResource::Picture:
+            return "picture";
         case FrameResource::Output:
             return "output";
         case FrameResource::Vertices:
@@ -63,6 +65,7 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     const RenderSettings& s = f.settings;
     const bool culled = s.culling != LightCulling::None;
     f.hdr = s.hdr();
+    f.fxaa = s.fxaa();
     // Without point lights a culled mode shades like its plain form, except that the light-grid views still show
     // the (empty) lists, culled in this frame like any other.
     f.light_grid = culled && (f.point_lights > 0 || grid_view(s.view));
@@ -107,6 +110,8 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
                 step.pass == &passes.forward_multipass || step.pass == &passes.transparent)
                 step.samples.push_back(FrameResource::ShadowMap);
     if (f.hdr) add(passes.tonemap.plan(f));
+    // Anti-aliasing filters the finished picture (tone mapped, transparent meshes in) into the output.
+    if (f.fxaa) add(passes.fxaa.plan(f));
     // The heat map's scale, over everything (debug views never tone map).
     if (f.light_grid && s.view == ViewMode::GridLights) add(passes.grid_legend.plan(f));
     return plan;
@@ -123,6 +128,8 @@ const char* target_name(PassTarget target, bool hdr) {
             return "g-buffer";
         case PassTarget::LightAccumulation:
             return "light accumulation (RGBA32F)";
+        case PassTarget::Picture:
+            return "picture (sRGB8)";
         case PassTarget::Output:
             return "output (sRGB8)";
     }

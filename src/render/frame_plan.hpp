@@ -30,12 +30,13 @@ enum class FrameResource {
     Environment,        // image-based lighting: pre-filtered cube, DFG table, SH irradiance, the map (UNIT_ENV_*)
     Vertices,           // deformed objects' own vertex buffers (skins, morph targets), drawn by every mesh step
     ShadowMap,          // the directional light's cascades (UNIT_SHADOW_MAP), drawn first, sampled by shading
-    Output,             // the sRGB image read back or shown (== Color without tone mapping)
+    Picture,            // the sRGB picture before anti-aliasing (its own target only with a post-process AA step)
+    Output,             // the sRGB image read back or shown (== Color without tone mapping or anti-aliasing)
 };
 const char* resource_name(FrameResource resource);
 
 // The framebuffer a step draws into (compute steps draw into none).
-enum class PassTarget { None, Color, GBuffer, LightAccumulation, Output };
+enum class PassTarget { None, Color, GBuffer, LightAccumulation, Picture, Output };
 // The meshes a step draws (from the frame's DrawLists), or what else it issues.
 enum class PassDraws { None, ForwardOpaque, DeferredOpaque, Transparent, AllMeshes, LightVolumes, FullScreen, Compute };
 
@@ -74,7 +75,8 @@ struct FrameFacts {
     int width = 0, height = 0;
 
     // Decisions.
-    bool hdr = false;              // passes draw into the HDR target; a tone-map step ends the frame
+    bool hdr = false;              // passes draw into the HDR target; a tone-map step makes the picture
+    bool fxaa = false;             // an anti-aliasing step filters the picture into the output (final view only)
     bool depth_prepass = false;    // forward opaque meshes write depth first (asked for, or tiled culling)
     bool cull_lights = false;      // the light-cull compute step runs (a culled mode with point lights)
     bool light_grid = false;       // shading reads the light grid (culled with lights, or a light-grid view)

@@ -57,6 +57,10 @@ struct ShadowSettings {
     bool operator==(const ShadowSettings&) const = default;
 };
 
+// A post-process anti-aliasing step over the final picture (docs/antialiasing.md): none, or FXAA (render/passes/
+// fxaa_pass.hpp), the same for every mode. Debug views never get it.
+enum class AntiAliasing { None, Fxaa };
+
 struct RenderSettings {
     MaterialToggles toggles;
     ModeOverride mode = ModeOverride::Scene;
@@ -85,6 +89,8 @@ struct RenderSettings {
     Tonemap tonemap = Tonemap::None;
     float anisotropy = kDefaultAnisotropy;  // 1..16 (clamped to the driver's maximum)
     ShadowSettings shadows;
+    AntiAliasing aa = AntiAliasing::None;
+    bool fxaa() const { return view == ViewMode::Final && aa == AntiAliasing::Fxaa; }
     bool hdr() const { return view == ViewMode::Final && (tonemap != Tonemap::None || exposure != 0.0f); }
 };
 

@@ -11,6 +11,28 @@ void RenderTarget::resize(int width, int height) {
     framebuffer_.set_depth(width, height, GL_DEPTH_COMPONENT32F, "final depth");
     framebuffer_.finish();
     if (hdr_.id()) make_hdr();
+    if (picture_.id()) make_picture();
+}
+
+void RenderTarget::make_picture() {
+    picture_ = gl::Framebuffer::create("picture target");
+    picture_.add_color(width_, height_, GL_SRGB8_ALPHA8, "picture color");
+    picture_.attach_depth(framebuffer_.depth());
+    picture_.finish();
+    // Anti-aliasing reads it between pixels: bilinear (in linear light, after the sRGB decode), clamped at the border.
+    const GLuint id = picture_.color(0).id();
+    glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTextureParameteri(id, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+void RenderTarget::set_post_aa(bool on) {
+    if (on == post_aa()) return;
+    if (on)
+        make_picture();
+    else
+        picture_ = gl::Framebuffer{};
 }
 
 void RenderTarget::make_hdr() {

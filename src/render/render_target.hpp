@@ -2,6 +2,8 @@
 // The frame's output: an sRGB colour target and a 32-bit float depth target. Lighting is linear; the sRGB target
 // encodes on write (GL_FRAMEBUFFER_SRGB), and blending happens in linear space. With HDR on (exposure or tone
 // mapping) the passes draw into a linear RGBA16F target sharing the depth, and the tone-map pass writes the sRGB one.
+// With a post-process anti-aliasing step, the picture is made in a second sRGB target (sharing the depth too) that
+// the step reads and filters into the output.
 #include <vector>
 
 #include "core/image.hpp"
@@ -16,11 +18,17 @@ public:
     // Allocates (or frees) the HDR target; nothing happens when it is already so.
     void set_hdr(bool on);
     bool hdr() const { return hdr_.id() != 0; }
-    // Where the passes draw: the HDR target when on, else the sRGB target.
+    // Allocates (or frees) the picture target read by the anti-aliasing step.
+    void set_post_aa(bool on);
+    bool post_aa() const { return picture_.id() != 0; }
+    // Where the passes draw: the HDR target when on, else the picture target (anti-aliasing), else the output.
     void bind() const;
     void bind_output() const;  // the sRGB target (the tone-map pass)
     const gl::Texture& hdr_color() const { return hdr_.color(0); }
-    const gl::Framebuffer& draw_framebuffer() const { return hdr() ? hdr_ : framebuffer_; }
+    const gl::Framebuffer& draw_framebuffer() const { return hdr() ? hdr_ : picture_framebuffer(); }
+    // The sRGB picture before anti-aliasing (the output itself without it): where the tone-map step writes.
+    const gl::Framebuffer& picture_framebuffer() const { return post_aa() ? picture_ : framebuffer_; }
+    const gl::Texture& picture_color() const { return picture_.color(0); }
     Image read_color() const;
     // The depth buffer as floats (0 near .. 1 far), bottom row first.
     std::vector<float> read_depth() const;
@@ -30,8 +38,10 @@ public:
 
 private:
     void make_hdr();
+    void make_picture();
     gl::Framebuffer framebuffer_;
     gl::Framebuffer hdr_;
+    gl::Framebuffer picture_;
     int width_ = 0, height_ = 0;
 };
 

@@ -178,6 +178,9 @@ void Renderer::bind_target(PassTarget target, bool clear) {
         case PassTarget::LightAccumulation:
             fb = &gbuffer_.lights();
             break;
+        case PassTarget::Picture:
+            fb = &target_.picture_framebuffer();
+            break;
         case PassTarget::Output:
             fb = &target_.framebuffer();
             break;
@@ -217,6 +220,9 @@ void Renderer::bind_resource(FrameResource resource, bool bind) {
             break;
         case FrameResource::Environment:
             break;  // bound for the whole frame (prepare_frame)
+        case FrameResource::Picture:
+            unit(UNIT_PICTURE, target_.picture_color());
+            break;
         case FrameResource::Output:
             break;  // read back after the frame, never sampled
         case FrameResource::Vertices:
@@ -244,6 +250,7 @@ void Renderer::execute(const FramePlan& plan, FrameContext& frame, bool timed) {
 FramePlan Renderer::plan(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
     prepare_frame(scene, camera, settings);
     target_.set_hdr(settings.hdr());
+    target_.set_post_aa(settings.fxaa());
     return plan_frame(frame_facts(settings), passes_);
 }
 

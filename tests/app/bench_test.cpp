@@ -496,6 +496,35 @@ TEST(BenchCli, ShadowsAndEnvironmentAreAxes) {
     EXPECT_NE(lines[0].find(",shadows,shadow_cascades,shadow_map_bytes"), std::string::npos) << lines[0];
 }
 
+// --aa none,fxaa is an axis too: every mode with and without FXAA, interleaved; the fxaa step is timed only in the
+// "+fxaa" rows, their pictures differ from the unfiltered ones, and each is checked against forward's of its kind.
+TEST(BenchCli, AntiAliasingIsAnAxis) {
+    const auto dir = temp_dir("bench_aa");
+    const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress --size 160x90 --lights 0 " +
+                                        "--modes forward,deferred --aa fxaa,none --json '" +
+                                        (dir / "out.json").string() + "' --csv '" + (dir / "out.csv").string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* text : {"forward +fxaa", "deferred -fxaa", "+fxaa rows: at least 0.5%"})
+        EXPECT_NE(r.output.find(text), std::string::npos) << "missing '" << text << "' in:\n" << r.output;
+    const json j = json::parse(read_text(dir / "out.json"));
+    EXPECT_EQ(j.at("config").at("aa"), json::array({"none", "fxaa"}));  // none first, whatever the order given
+    const json& results = j.at("results");
+    ASSERT_EQ(results.size(), 4u);
+    std::map<std::string, std::string> hashes;
+    for (const json& row : results) {
+        const std::string label = row.at("label").get<std::string>();
+        const bool fxaa = row.at("aa") == "fxaa";
+        EXPECT_EQ(label.find(fxaa ? "+fxaa" : "-fxaa") != std::string::npos, true) << label;
+        EXPECT_EQ(row.at("gpu_ms").at("passes").contains("fxaa"), fxaa) << label;
+        EXPECT_TRUE(row.at("image").at("matches").get<bool>()) << label;
+        hashes[label] = row.at("image").at("hash_fnv1a64").dump();
+    }
+    EXPECT_NE(hashes["forward +fxaa"], hashes["forward -fxaa"]) << "FXAA changed nothing";
+    const std::vector<std::string> lines = split(read_text(dir / "out.csv"), '\n');
+    ASSERT_GE(lines.size(), 5u);
+    EXPECT_NE(lines[0].find(",aa"), std::string::npos) << lines[0];
+}
+
 TEST(BenchCli, BadOptionsFailWithAMessage) {
     struct Case {
         const char* args;
@@ -503,7 +532,8 @@ TEST(BenchCli, BadOptionsFailWithAMessage) {
     };
     for (const Case& c :
          {Case{"--modes forward,tiledx", "unknown mode 'tiledx'"}, Case{"--lights -1,16", "out of range"},
-          Case{"--size 12", "--size"}, Case{"--frames 0", "--frames"}, Case{"--shadows on,maybe", "--shadows"}}) {
+          Case{"--size 12", "--size"}, Case{"--frames 0", "--frames"}, Case{"--shadows on,maybe", "--shadows"},
+          Case{"--aa none,msaa", "--aa"}}) {
         const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress " + c.args);
         EXPECT_NE(r.exit_code, 0) << c.args;
         EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << ":\n" << r.output;

@@ -96,8 +96,9 @@ TEST(RenderCli, MalformedObjIsAnErrorNamingFileAndLine) {
 }
 
 TEST(RenderCli, BadOptionValuesAreErrors) {
-    for (const char* args : {"--size 0x0", "--size big", "--camera 1,2:3", "--tangents sideways", "--mode both",
-                             "--view everything", "--lights -3", "--shadow-lights 33", "--shadow-light-resolution 8"}) {
+    for (const char* args :
+         {"--size 0x0", "--size big", "--camera 1,2:3", "--tangents sideways", "--mode both", "--view everything",
+          "--lights -3", "--aa msaa", "--shadow-lights 33", "--shadow-light-resolution 8"}) {
         const CommandResult r = run_command(lucerna_exe() + " render -o /tmp/x.png " + args);
         EXPECT_NE(r.exit_code, 0) << args;
         EXPECT_FALSE(r.output.empty()) << args;

@@ -20,6 +20,9 @@ const ModeSpec& reference_mode();
 // The tolerance `mode`'s image is checked with against `reference`'s: the mode's own (each bounds the mode's drift
 // from forward), except forward's against another reference, which has none of its own and takes the reference's.
 const ImageTolerance& check_tolerance(const ModeSpec& mode, const ModeSpec& reference);
+// FXAA rows allow this share of pixels over the mode's threshold: FXAA's edge tests are thresholds, so a pixel 1/255
+// off in the mode's picture can take a different edge decision and a different blend.
+inline constexpr double kFxaaFraction = 0.005;
 // nullptr when there is no such bench mode.
 const ModeSpec* find_mode(std::string_view name);
 // "forward, forward-multipass, deferred, ..."

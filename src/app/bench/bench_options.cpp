@@ -38,6 +38,12 @@ BenchConfig make_config(const BenchOptions& options) {
             config.shadows.push_back(on);
     for (const std::string& value : options.shadows)
         if (value != "on" && value != "off") throw Error("--shadows: '" + value + "' is not on or off");
+    if (options.aa.empty()) throw Error("--aa: give none, fxaa or none,fxaa");
+    config.aa.clear();
+    for (const auto& [name, value] : {std::pair{"none", AntiAliasing::None}, std::pair{"fxaa", AntiAliasing::Fxaa}})
+        if (std::find(options.aa.begin(), options.aa.end(), name) != options.aa.end()) config.aa.push_back(value);
+    for (const std::string& value : options.aa)
+        if (value != "none" && value != "fxaa") throw Error("--aa: '" + value + "' is not none or fxaa");
     config.seed = options.seed;
     config.obj = options.obj;
     std::tie(config.width, config.height) = parse_size(options.size);

@@ -18,6 +18,7 @@ struct BenchOptions {
     std::vector<int> lights{0, 1, 16, 64, 256, 1024, 4096};  // 0: the floor (no point lights)
     std::vector<std::string> modes{"forward", "forward-multipass", "deferred"};
     std::vector<std::string> shadows{"on"};  // --shadows on,off: an axis like --environment none,studio
+    std::vector<std::string> aa{"none"};     // --aa none,fxaa: an axis too
     std::string reference = "forward";       // the mode every image is checked against
     std::string size = "1280x720";
     int frames = 60;
@@ -58,6 +59,8 @@ struct BenchConfig {
     std::vector<std::string> environments;
     // --shadows as a list: every mode runs with each (on first), interleaved; one entry is not an axis.
     std::vector<bool> shadows{true};
+    // --aa as a list: every mode runs with each (none first), interleaved; one entry is not an axis.
+    std::vector<AntiAliasing> aa{AntiAliasing::None};
     unsigned seed = 1;
     std::vector<int> lights;  // ascending, unique
     std::vector<ModeRun> modes;

@@ -16,13 +16,15 @@ std::string ModeResult::label() const {
     std::string text = mode->name;
     if (!environment.empty()) text += " +" + environment;
     if (shadows_axis) text += shadows ? " +shadows" : " -shadows";
+    if (aa_axis) text += aa == AntiAliasing::Fxaa ? " +fxaa" : " -fxaa";
     return text;
 }
 
 const ModeResult* BenchReport::other_shadows(const ModeResult& r) const {
     if (!r.shadows_axis) return nullptr;
     for (const ModeResult& o : results)
-        if (o.mode == r.mode && o.lights == r.lights && o.environment == r.environment && o.shadows != r.shadows)
+        if (o.mode == r.mode && o.lights == r.lights && o.environment == r.environment && o.aa == r.aa &&
+            o.shadows != r.shadows)
             return &o;
     return nullptr;
 }

@@ -45,11 +45,15 @@ struct ModeResult {
     std::string environment;    // "" = none (the flat ambient term); else the run's environment lights the frame
     bool shadows = true;        // shadows: the directional light's and the local lights' (--shadows)
     bool shadows_axis = false;  // the run compared shadows on and off (--shadows on,off): the label says which
+    AntiAliasing aa = AntiAliasing::None;  // --aa
+    bool aa_axis = false;                  // the run compared anti-aliasing choices (--aa none,fxaa)
     // "forward", "forward +studio", "forward +shadows", "forward +studio -shadows": what tables, CSV and the plot
     // call the row.
     std::string label() const;
     // Rendered alike but for the mode: the same environment and shadows (rows compared with each other).
-    bool same_variant(const ModeResult& o) const { return environment == o.environment && shadows == o.shadows; }
+    bool same_variant(const ModeResult& o) const {
+        return environment == o.environment && shadows == o.shadows && aa == o.aa;
+    }
     bool skipped = false;  // above the mode's light limit
     std::vector<double> frame_samples_ms;
     Summary frame_ms;               // wall time of render() + gl::finish()

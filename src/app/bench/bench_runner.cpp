@@ -29,9 +29,11 @@ RenderSettings g_display;
 struct Variant {
     std::string environment;
     bool shadows = true;
+    AntiAliasing aa = AntiAliasing::None;
 };
 
-RenderSettings settings_for(const ModeSpec& mode, bool environment = true, bool shadows = true) {
+RenderSettings settings_for(const ModeSpec& mode, bool environment = true, bool shadows = true,
+                            AntiAliasing aa = AntiAliasing::None) {
     RenderSettings settings;
     settings.environment_lighting = environment;
     settings.exposure = g_display.exposure;
@@ -41,6 +43,7 @@ RenderSettings settings_for(const ModeSpec& mode, bool environment = true, bool 
     settings.background_blur = g_display.background_blur;
     settings.clear_color = g_display.clear_color;
     settings.energy_compensation = g_display.energy_compensation;
+    settings.aa = aa;
     settings.shadows = g_display.shadows;
     settings.shadows.enabled = shadows;
     settings.shadows.cache = false;  // the cost of drawing them every frame, as for a moving camera
@@ -111,8 +114,9 @@ std::string image_name(const std::string& dir, const BenchConfig& config, const 
     const std::string env =
         variant.environment.empty() ? "" : "_" + std::filesystem::path(variant.environment).stem().string();
     const std::string shadows = config.shadows.size() < 2 ? "" : variant.shadows ? "_shadows" : "_noshadows";
+    const std::string aa = config.aa.size() < 2 ? "" : variant.aa == AntiAliasing::Fxaa ? "_fxaa" : "_noaa";
     return (std::filesystem::path(dir) /
-            (config.scene_label + "_" + std::to_string(lights) + "_" + mode.name + env + shadows + ".png"))
+            (config.scene_label + "_" + std::to_string(lights) + "_" + mode.name + env + shadows + aa + ".png"))
         .string();
 }
 
@@ -144,10 +148,11 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     if (environments.empty()) environments = {scene.environment.on() ? scene.environment.name : ""};
     for (std::string& e : environments)  // rows are labelled by a built-in's name or the file's stem
         if (!is_builtin_environment(e)) e = std::filesystem::path(e).stem().string();
-    // The axes: environment major, then shadows (on first).
+    // The axes: environment major, then shadows (on first), then anti-aliasing (none first).
     std::vector<Variant> variants;
     for (const std::string& e : environments)
-        for (bool shadows : config.shadows) variants.push_back({e, shadows});
+        for (bool shadows : config.shadows)
+            for (AntiAliasing aa : config.aa) variants.push_back({e, shadows, aa});
     // The benchmark's lights replace the scene's point lights, so "N lights" is exactly N; directional lights stay.
     std::erase_if(scene.lights, [](const Light& l) { return l.local(); });
     const std::vector<Light> base_lights = scene.lights;
@@ -166,7 +171,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
 
     // Depth does not depend on the lights: rebuild the visible surface once.
     const ModeSpec& reference = *config.reference;
-    renderer.render(scene, camera, settings_for(reference, true, config.shadows.front()));
+    renderer.render(scene, camera, settings_for(reference, true, config.shadows.front(), config.aa.front()));
     gl::finish();
     report.scene.triangles = renderer.stats().triangles;
     const float aspect = float(config.width) / float(config.height);
@@ -226,7 +231,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
         std::vector<ModeResult> results;
         for (const Variant& variant : variants) {
             const bool lit = !variant.environment.empty();
-            renderer.render(scene, camera, settings_for(reference, lit, variant.shadows));
+            renderer.render(scene, camera, settings_for(reference, lit, variant.shadows, variant.aa));
             const Image reference_image = renderer.read_color();
             const FrameStats reference_stats = renderer.stats();
             if (!config.save_images.empty())
@@ -238,6 +243,8 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 result.environment = variant.environment;
                 result.shadows = variant.shadows;
                 result.shadows_axis = config.shadows.size() > 1;
+                result.aa = variant.aa;
+                result.aa_axis = config.aa.size() > 1;
                 if (!m.runs_at(n)) {
                     result.skipped = true;
                     results.push_back(std::move(result));
@@ -247,7 +254,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 Image image = reference_image;
                 FrameStats stats = reference_stats;
                 if (m.spec != &reference) {
-                    renderer.render(scene, camera, settings_for(*m.spec, lit, variant.shadows));
+                    renderer.render(scene, camera, settings_for(*m.spec, lit, variant.shadows, variant.aa));
                     image = renderer.read_color();
                     stats = renderer.stats();
                 }
@@ -256,7 +263,9 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 result.shadow_map_bytes = stats.shadow_map_bytes;
                 result.shadowed_local_lights = stats.shadowed_local_lights;
                 result.shadow_faces = stats.shadow_faces;
-                result.image = check_image(image, reference_image, check_tolerance(*m.spec, reference));
+                ImageTolerance tolerance = check_tolerance(*m.spec, reference);
+                if (variant.aa == AntiAliasing::Fxaa) tolerance.fraction = std::max(tolerance.fraction, kFxaaFraction);
+                result.image = check_image(image, reference_image, tolerance);
                 result.image.reference = m.spec == &reference;
                 if (!config.save_images.empty() && m.spec != &reference)
                     write_png(image_name(config.save_images, config, *m.spec, n, variant), image);
@@ -278,8 +287,9 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
             }
             for (ModeResult& result : results) {
                 if (result.skipped) continue;
-                const Frame frame = timed_frame(
-                    renderer, scene, camera, settings_for(*result.mode, !result.environment.empty(), result.shadows));
+                const Frame frame =
+                    timed_frame(renderer, scene, camera,
+                                settings_for(*result.mode, !result.environment.empty(), result.shadows, result.aa));
                 if (round >= config.warmup) record(result, frame);
                 note_light_lists(result.light_lists, renderer.stats());
                 progress.framed(

@@ -57,6 +57,8 @@ std::string to_json(const BenchReport& report) {
                            {"why", m.spec->tolerance.why}}}});
     json shadows = json::array();  // the --shadows axis, on first
     for (bool on : c.shadows) shadows.push_back(on ? "on" : "off");
+    json aa = json::array();  // the --aa axis, none first
+    for (AntiAliasing a : c.aa) aa.push_back(a == AntiAliasing::Fxaa ? "fxaa" : "none");
     root["config"] = {{"scene", report.scene.label},
                       {"scene_path", report.scene.path},
                       {"objects", report.scene.objects},
@@ -74,6 +76,7 @@ std::string to_json(const BenchReport& report) {
                       {"lights", c.lights},
                       {"reference", c.reference->name},
                       {"shadows", shadows},
+                      {"aa", aa},
                       {"modes", modes}};
     json sets = json::array();
     for (const LightSet& s : report.light_sets)
@@ -89,7 +92,8 @@ std::string to_json(const BenchReport& report) {
         json row{{"mode", r.mode->name}, {"lights", r.lights}, {"skipped", r.skipped}};
         if (!r.environment.empty()) row["environment"] = r.environment;
         row["shadows"] = r.shadows;
-        row["label"] = r.label();  // the row's name in tables and plots (mode, environment, shadows)
+        row["aa"] = r.aa == AntiAliasing::Fxaa ? "fxaa" : "none";
+        row["label"] = r.label();  // the row's name in tables and plots (mode, environment, shadows, aa)
         if (!r.skipped) {
             row["shadow_cascades"] = r.shadow_cascades;
             row["shadow_map_bytes"] = r.shadow_map_bytes;

@@ -63,6 +63,9 @@ BenchReport report_from_json(const std::string& path) {
         config.shadows.clear();
         for (const std::string& value : c.value("shadows", std::vector<std::string>{"on"}))
             config.shadows.push_back(value == "on");
+        config.aa.clear();
+        for (const std::string& value : c.value("aa", std::vector<std::string>{"none"}))
+            config.aa.push_back(value == "fxaa" ? AntiAliasing::Fxaa : AntiAliasing::None);
         config.reference = find_mode(c.value("reference", reference_mode().name));
         if (!config.reference) throw Error(path, 0, "unknown reference mode '" + c.at("reference").dump() + "'");
         for (const auto& m : c.at("modes")) {
@@ -84,6 +87,8 @@ BenchReport report_from_json(const std::string& path) {
             result.environment = r.value("environment", std::string());
             result.shadows = r.value("shadows", true);
             result.shadows_axis = config.shadows.size() > 1;
+            result.aa = r.value("aa", std::string("none")) == "fxaa" ? AntiAliasing::Fxaa : AntiAliasing::None;
+            result.aa_axis = config.aa.size() > 1;
             if (!result.skipped) {
                 result.shadow_cascades = r.value("shadow_cascades", 0);
                 result.shadow_map_bytes = r.value("shadow_map_bytes", std::size_t(0));

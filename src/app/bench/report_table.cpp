@@ -266,6 +266,11 @@ std::string format_report(const BenchReport& report) {
     for (const ModeRun& m : report.config.modes)
         if (m.spec != &reference)
             out += format("  %-18s %s\n", m.spec->name.c_str(), check_tolerance(*m.spec, reference).why.c_str());
+    if (std::find(report.config.aa.begin(), report.config.aa.end(), AntiAliasing::Fxaa) != report.config.aa.end())
+        out += format(
+            "  +fxaa rows: at least %.1f%% of pixels may differ (FXAA's edge thresholds turn a 1/255 "
+            "difference into another edge decision)\n",
+            100.0 * kFxaaFraction);
     for (const ModeRun& m : report.config.modes)
         if (m.max_lights > 0 && report.config.lights.back() > m.max_lights)
             out +=

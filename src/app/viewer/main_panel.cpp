@@ -139,6 +139,8 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
     int tonemap = int(s.tonemap);
     if (ImGui::Combo("tone map", &tonemap, tonemaps, IM_ARRAYSIZE(tonemaps))) s.tonemap = Tonemap(tonemap);
     ImGui::SliderFloat("exposure (EV)", &s.exposure, -6.0f, 6.0f, "%.1f");
+    bool fxaa = s.aa == AntiAliasing::Fxaa;
+    if (ImGui::Checkbox("FXAA", &fxaa)) s.aa = fxaa ? AntiAliasing::Fxaa : AntiAliasing::None;
     ImGui::Checkbox("vsync", &ui.state.vsync);
     ImGui::SameLine();
     bool& with_ui = ui.memory.screenshot_with_ui;
