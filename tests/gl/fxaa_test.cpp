@@ -97,11 +97,7 @@ TEST_F(Fxaa, ASmoothPicturePassesUnchanged) {
 TEST_F(Fxaa, TiltedBoxEdgesComeCloserToASupersampledReference) {
     // A matte box turned against the pixel grid, lit by a sun and ambient light, on black: every silhouette is a
     // staircase without AA.
-    Material m;
-    m.name = "box";
-    m.diffuse = glm::vec3(0.9f, 0.85f, 0.8f);
-    m.specular = glm::vec3(0.0f);
-    Scene scene = single_mesh_scene("fxaa_box", make_cube(1.4f, m));
+    Scene scene = single_mesh_scene("fxaa_box", make_cube(1.4f, matte("box", glm::vec3(0.9f, 0.85f, 0.8f))));
     scene.objects[0].transform.rotation = glm::angleAxis(glm::radians(17.0f), glm::vec3(0, 0, 1)) *
                                           glm::angleAxis(glm::radians(28.0f), glm::vec3(0, 1, 0));
     Light sun;

@@ -27,14 +27,6 @@ constexpr float kDistance = 6.0f;
 constexpr float kFov = 40.0f;
 constexpr double kAlbedo = 0.8, kAmbient = 0.08;
 
-Material matte(const char* name, glm::vec3 colour) {
-    Material m;
-    m.name = name;
-    m.diffuse = colour;
-    m.specular = glm::vec3(0.0f);
-    return m;
-}
-
 struct LocalBoxScene {
     glm::vec3 light{0.8f, 0.5f, 2.6f};
     float radius = 8.0f;

@@ -25,14 +25,6 @@ constexpr int kSize = 128;
 constexpr float kDistance = 6.0f;
 constexpr float kFov = 40.0f;
 
-Material matte(const char* name, glm::vec3 colour) {
-    Material m;
-    m.name = name;
-    m.diffuse = colour;
-    m.specular = glm::vec3(0.0f);
-    return m;
-}
-
 struct BoxScene {
     glm::vec3 box_centre{-0.3f, 0.2f, 0.9f};
     float box_size = 0.8f;

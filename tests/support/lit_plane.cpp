@@ -34,6 +34,14 @@ PlaneLights specular_lobe_lights(float point) {
     return lights;
 }
 
+Material matte(const std::string& name, glm::vec3 colour) {
+    Material m;
+    m.name = name;
+    m.diffuse = colour;
+    m.specular = glm::vec3(0.0f);
+    return m;
+}
+
 Material black_dielectric(const std::string& name, float roughness) {
     Material m;
     m.name = name;

@@ -28,6 +28,9 @@ Scene lit_plane_scene(const std::string& name, const Material& material, float s
 // A point light of `point` (colour x intensity) close to the plane and a sun nearly behind a camera on +Z, no
 // ambient: a black dielectric shows only its specular lobes (the material-extension tests).
 PlaneLights specular_lobe_lights(float point);
+// A Blinn-Phong material of diffuse `colour` and no specular (the shadow tests' plane and casters).
+Material matte(const std::string& name, glm::vec3 colour);
+
 // A double-sided black glTF dielectric (base colour 0, metallic 0): under those lights, its specular lobe alone.
 Material black_dielectric(const std::string& name, float roughness);
 

@@ -118,6 +118,9 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
         ImGui::EndCombo();
     }
     ImGui::Checkbox("depth pre-pass", &s.depth_prepass);
+    ImGui::SameLine();
+    bool fxaa = s.aa == AntiAliasing::Fxaa;
+    if (ImGui::Checkbox("FXAA", &fxaa)) s.aa = fxaa ? AntiAliasing::Fxaa : AntiAliasing::None;
     static const char* views[] = {"final",          "albedo",      "normal",      "specular",
                                   "depth",          "position",    "light count", "lights per tile/cluster",
                                   "cluster slices", "base colour", "roughness",   "metallic",
@@ -139,8 +142,6 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
     int tonemap = int(s.tonemap);
     if (ImGui::Combo("tone map", &tonemap, tonemaps, IM_ARRAYSIZE(tonemaps))) s.tonemap = Tonemap(tonemap);
     ImGui::SliderFloat("exposure (EV)", &s.exposure, -6.0f, 6.0f, "%.1f");
-    bool fxaa = s.aa == AntiAliasing::Fxaa;
-    if (ImGui::Checkbox("FXAA", &fxaa)) s.aa = fxaa ? AntiAliasing::Fxaa : AntiAliasing::None;
     ImGui::Checkbox("vsync", &ui.state.vsync);
     ImGui::SameLine();
     bool& with_ui = ui.memory.screenshot_with_ui;
