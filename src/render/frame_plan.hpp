@@ -29,9 +29,9 @@ enum class FrameResource {
     LightGrid,          // per-tile/cluster light lists (BINDING_LIGHT_GRID*)
     Environment,        // image-based lighting: pre-filtered cube, DFG table, SH irradiance, the map (UNIT_ENV_*)
     Vertices,           // deformed objects' own vertex buffers (skins, morph targets), drawn by every mesh step
-    ShadowMap,          // the directional light's cascades (UNIT_SHADOW_MAP), drawn first, sampled by shading
-    Picture,            // the sRGB picture before anti-aliasing (its own target only with a post-process AA step)
-    Output,             // the sRGB image read back or shown (== Color without tone mapping or anti-aliasing)
+    ShadowMap,  // the sun's cascades and the local lights' atlas (UNIT_SHADOW_MAP), drawn first, sampled by shading
+    Picture,    // the sRGB picture before anti-aliasing (its own target only with a post-process AA step)
+    Output,     // the sRGB image read back or shown (== Color without tone mapping or anti-aliasing)
 };
 const char* resource_name(FrameResource resource);
 

@@ -15,10 +15,7 @@ void RenderTarget::resize(int width, int height) {
 }
 
 void RenderTarget::make_picture() {
-    picture_ = gl::Framebuffer::create("picture target");
-    picture_.add_color(width_, height_, GL_SRGB8_ALPHA8, "picture color");
-    picture_.attach_depth(framebuffer_.depth());
-    picture_.finish();
+    picture_ = sharing_depth("picture target", GL_SRGB8_ALPHA8, "picture color");
     // Anti-aliasing reads it between pixels: bilinear (in linear light, after the sRGB decode), clamped at the border.
     const GLuint id = picture_.color(0).id();
     glTextureParameteri(id, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
@@ -35,11 +32,17 @@ void RenderTarget::set_post_aa(bool on) {
         picture_ = gl::Framebuffer{};
 }
 
+// A colour target of the output's size drawing with the output's depth (the HDR and the picture targets).
+gl::Framebuffer RenderTarget::sharing_depth(const char* name, GLenum format, const char* color_name) const {
+    gl::Framebuffer fb = gl::Framebuffer::create(name);
+    fb.add_color(width_, height_, format, color_name);
+    fb.attach_depth(framebuffer_.depth());
+    fb.finish();
+    return fb;
+}
+
 void RenderTarget::make_hdr() {
-    hdr_ = gl::Framebuffer::create("hdr target");
-    hdr_.add_color(width_, height_, GL_RGBA16F, "hdr color");
-    hdr_.attach_depth(framebuffer_.depth());
-    hdr_.finish();
+    hdr_ = sharing_depth("hdr target", GL_RGBA16F, "hdr color");
 }
 
 void RenderTarget::set_hdr(bool on) {

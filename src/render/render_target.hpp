@@ -37,6 +37,7 @@ public:
     const gl::Framebuffer& framebuffer() const { return framebuffer_; }
 
 private:
+    gl::Framebuffer sharing_depth(const char* name, GLenum format, const char* color_name) const;
     void make_hdr();
     void make_picture();
     gl::Framebuffer framebuffer_;

@@ -72,8 +72,8 @@ private:
     // Decides the frame's shadows (render/shadow_frame.hpp): the sun's cascades and the shadowed local lights, whose
     // slots go into light_scratch_ before it is uploaded.
     void prepare_shadows(const Scene& scene, const Camera& camera, const RenderSettings& settings);
-    // What every frame does before its passes: sync the scene's GPU resources, upload the frame's uniforms and
-    // lights, build the draw lists.
+    // What every frame does before its passes: sync the scene's GPU resources, gather the lights, build the draw
+    // lists, decide the shadows (which give lights their slots), then upload the frame's uniforms and lights.
     void prepare_frame(const Scene& scene, const Camera& camera, const RenderSettings& settings);
     void clear(const RenderSettings& settings);
 

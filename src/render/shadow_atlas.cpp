@@ -89,12 +89,14 @@ bool face_visible(const ShadowFace& face, const std::array<glm::vec4, 6>& camera
     return true;
 }
 
-float light_screen_share(const LocalShadowLight& light, const Camera& camera, float aspect) {
+namespace {
+// light_screen_share with the view's planes given (plan_local_shadows makes them once for every light).
+float screen_share(const LocalShadowLight& light, const Camera& camera, float aspect,
+                   const std::array<glm::vec4, 6>& view) {
     const glm::vec4 sphere = light_shape::ls_bounding_sphere(glm::vec4(light.position, light.radius), light.spot);
     const glm::vec3 centre(sphere);
     const float r = sphere.w;
-    aspect = std::max(aspect, 1e-3f);
-    if (!sphere_in_frustum(frustum_planes(camera.projection(aspect) * camera.view()), centre, r)) return 0.0f;
+    if (!sphere_in_frustum(view, centre, r)) return 0.0f;
     constexpr float kPi = 3.14159265f;
     float share = 1.0f;
     if (camera.orthographic) {
@@ -112,6 +114,16 @@ float light_screen_share(const LocalShadowLight& light, const Camera& camera, fl
     return std::min(share, 1.0f);
 }
 
+float clamp_aspect(float aspect) {
+    return std::max(aspect, 1e-3f);
+}
+}  // namespace
+
+float light_screen_share(const LocalShadowLight& light, const Camera& camera, float aspect) {
+    aspect = clamp_aspect(aspect);
+    return screen_share(light, camera, aspect, frustum_planes(camera.projection(aspect) * camera.view()));
+}
+
 float light_importance(const LocalShadowLight& light, const Camera& camera, float aspect) {
     return std::max(light.brightness, 0.0f) * light_screen_share(light, camera, aspect);
 }
@@ -121,9 +133,11 @@ LocalShadowPlan plan_local_shadows(std::span<const LocalShadowLight> lights, con
     LocalShadowPlan plan;
     const int wanted = std::clamp(setup.lights, 0, MAX_SHADOW_LIGHTS);
     if (wanted == 0 || lights.empty() || setup.max_layers <= 0) return plan;
+    aspect = clamp_aspect(aspect);
+    const std::array<glm::vec4, 6> view = frustum_planes(camera.projection(aspect) * camera.view());
     std::vector<float> importance(lights.size()), share(lights.size());
     for (std::size_t i = 0; i < lights.size(); ++i) {
-        share[i] = light_screen_share(lights[i], camera, aspect);
+        share[i] = screen_share(lights[i], camera, aspect, view);
         importance[i] = std::max(lights[i].brightness, 0.0f) * share[i];
     }
     std::vector<int> order(lights.size());
@@ -170,11 +184,13 @@ LocalShadowPlan plan_local_shadows(std::span<const LocalShadowLight> lights, con
         const LocalShadowLight& light = lights[std::size_t(s.light)];
         const float widen = float(s.size) / float(std::max(s.size - 2 * kShadowFaceBorder, 1));
         float tan_half = widen;  // a cube face covers 45 degrees either side of its axis
-        std::vector<FaceBasis> bases(kCubeFaces.begin(), kCubeFaces.end());
+        std::span<const FaceBasis> bases = kCubeFaces;
+        FaceBasis spot_basis{};
         if (s.faces == 1) {
             const glm::vec3 axis = glm::normalize(glm::vec3(light.spot));
             const glm::vec3 up = std::abs(axis.y) > 0.99f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-            bases = {{axis, up}};
+            spot_basis = {axis, up};
+            bases = std::span<const FaceBasis>(&spot_basis, 1);
             const float c = std::clamp(light_shape::ls_cos_outer(light.spot), kSingleFaceCosOuter, 1.0f);
             tan_half = std::max(std::sqrt(1.0f - c * c) / c, 1e-3f) * widen;
         }

@@ -16,15 +16,12 @@ void FxaaPass::execute(FrameContext& frame, const PlannedPass&, const gl::Progra
         glTextureParameteri(id, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
         glTextureParameteri(id, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     }
-    // First the picture's luma, once per pixel (FXAA reads each pixel's up to 20 times): its own target, then back
-    // to the output the plan bound.
-    GLint output = 0;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &output);
+    // First the picture's luma, once per pixel (FXAA reads each pixel's up to 20 times): its own target (the
+    // output's size, so the viewport stands), then the output the plan names.
     luma_.bind();
-    const gl::Program& luma = frame.use_program({.vertex = "fullscreen.vert", .fragment = "fxaa_luma.frag"});
+    frame.use_program({.vertex = "fullscreen.vert", .fragment = "fxaa_luma.frag"});
     triangle_.draw(frame.stats);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(output));
-    (void)luma;
+    frame.target.framebuffer().bind();
     program.use();
     ++frame.stats.program_changes;
     glBindTextureUnit(UNIT_FXAA_LUMA, luma_.color(0).id());
