@@ -1,6 +1,7 @@
 // Deferred resolve: ambient and directional lights from the G-buffer plus the accumulated point lights, written to
 // the final target. Pixels without deferred geometry are left alone. With LIGHT_GRID (tiled- and clustered-deferred)
-// there is no accumulation target: the pixel loops over its light-grid cell's lights here.
+// there is no accumulation target: the pixel loops over its light-grid cell's lights here. With MSAA, once per pixel
+// where its samples agree and PER_SAMPLE where they differ (the stencil marks them; gbuffer.glsl).
 #include "common/frame.glsl"
 #include "common/surface.glsl"
 #include "common/lighting.glsl"
@@ -10,7 +11,11 @@
 #include "common/light_grid_shading.glsl"
 #endif
 
+#ifdef MSAA
+layout(binding = UNIT_LIGHT_ACCUMULATION) uniform sampler2DMS u_light_accumulation;
+#else
 layout(binding = UNIT_LIGHT_ACCUMULATION) uniform sampler2D u_light_accumulation;
+#endif
 
 layout(early_fragment_tests) in;  // uncovered pixels fail the depth test before shading (ComposePass::kState)
 
@@ -18,23 +23,29 @@ layout(location = 0) out vec4 o_color;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    float depth = texelFetch(u_gbuffer_depth, pixel, 0).r;
+    float depth = gbuffer_depth(pixel);
     if (depth >= 1.0) discard;
-    Surface s = gbuffer_surface(pixel, gl_FragCoord.xy, depth);
+    Surface s = gbuffer_surface(pixel, gbuffer_frag_coord(), depth);
     uint view = u_counts.z;
 #ifdef LIGHT_GRID
     vec4 points = vec4(0.0);
-    if (view == VIEW_FINAL) points.rgb = light_grid_shade(s, view_vector(s.position), gl_FragCoord.xy);
+    if (final_shading(view)) points.rgb = light_grid_shade(s, view_vector(s.position), gl_FragCoord.xy);
     if (view == VIEW_LIGHT_COUNT) points.a = float(light_grid_reaching(s, gl_FragCoord.xy));
     if (is_light_grid_view(view)) {
         o_color = vec4(light_grid_view_color(view, s, gl_FragCoord.xy), 1.0);
         return;
     }
 #else
-    vec4 points = texelFetch(u_light_accumulation, pixel, 0);
+    vec4 points = GBUFFER_FETCH(u_light_accumulation, pixel);
 #endif
-    if (view == VIEW_FINAL) {
-        o_color = vec4(shade_ambient_directional(s, view_vector(s.position)) + points.rgb, 1.0);
+    if (final_shading(view)) {
+        vec3 c = shade_ambient_directional(s, view_vector(s.position)) + points.rgb;
+#ifdef PER_SAMPLE
+        if (view == VIEW_MSAA_EDGES) c = msaa_edges_view(c, true);
+#else
+        if (view == VIEW_MSAA_EDGES) c = msaa_edges_view(c, false);
+#endif
+        o_color = vec4(c, 1.0);
     } else {
         o_color = vec4(debug_view_color(view, s, depth, uint(points.a + 0.5)), 1.0);
     }

@@ -1,6 +1,7 @@
 // Point-light volumes: shade the G-buffer pixel with one light, added into a float accumulation target.
 // Back faces are drawn with depth test GEQUAL, so a pixel is touched only where the scene surface lies in front of
-// the volume's far side — this stays correct with the camera inside the volume.
+// the volume's far side — this stays correct with the camera inside the volume. With MSAA the accumulation target is
+// multisampled: once per pixel where its samples agree, PER_SAMPLE where they differ (gbuffer.glsl).
 #include "common/frame.glsl"
 #include "common/surface.glsl"
 #include "common/lighting.glsl"
@@ -12,9 +13,9 @@ layout(location = 0) out vec4 o_light;  // rgb: light, a: 1 per light that reach
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
-    float depth = texelFetch(u_gbuffer_depth, pixel, 0).r;
+    float depth = gbuffer_depth(pixel);
     if (depth >= 1.0) discard;  // background
-    Surface s = gbuffer_surface(pixel, gl_FragCoord.xy, depth);
+    Surface s = gbuffer_surface(pixel, gbuffer_frag_coord(), depth);
     PointLight light = u_point_lights[v_light];
     if (!point_light_reaches(s, light)) discard;
     o_light = vec4(shade_point_light(s, light, view_vector(s.position)), 1.0);

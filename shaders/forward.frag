@@ -30,13 +30,13 @@ void main() {
                                  gl_FrontFacing);
     vec3 V = view_vector(s.position);
     uint view = u_counts.z;
-    if (view == VIEW_FINAL && (u_materials[u_material].flags.x & MAT_UNLIT) != 0u) {
+    if (final_shading(view) && (u_materials[u_material].flags.x & MAT_UNLIT) != 0u) {
 #ifdef FORWARD_MULTIPASS
         o_color = vec4(u_light_index < 0 ? s.albedo : vec3(0.0), s.opacity);  // the light passes add nothing
 #else
         o_color = vec4(s.albedo, s.opacity);
 #endif
-    } else if (view == VIEW_FINAL) {
+    } else if (final_shading(view)) {
 #ifdef FORWARD_MULTIPASS
         vec3 c = u_light_index < 0 ? shade_ambient_directional(s, V)
                                    : shade_point_light(s, u_point_lights[u_light_index], V);
@@ -46,6 +46,8 @@ void main() {
         vec3 c = shade_ambient_directional(s, V);
         for (uint i = 0u; i < u_counts.x; ++i) c += shade_point_light(s, u_point_lights[i], V);
 #endif
+        // Forward shades once per pixel and triangle: no pixel of it is shaded per sample.
+        if (view == VIEW_MSAA_EDGES) c = msaa_edges_view(c, false);
         o_color = vec4(c, s.opacity);
     } else {
         uint count = 0u;

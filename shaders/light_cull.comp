@@ -59,7 +59,12 @@ shared CellBounds s_bounds[LIGHT_GRID_SLICES];
 shared uint s_slice_count[LIGHT_GRID_SLICES], s_slice_offset[LIGHT_GRID_SLICES];
 #endif
 #ifdef LIGHT_GRID_TILED
+#ifdef MSAA
+// Multisampled depth: the tile's range spans every sample (an edge pixel's samples may lie on different surfaces).
+layout(binding = UNIT_GBUFFER_DEPTH) uniform sampler2DMS u_depth;
+#else
 layout(binding = UNIT_GBUFFER_DEPTH) uniform sampler2D u_depth;
+#endif
 shared uint s_min_bits, s_max_bits;  // raw depth in [0, 1): positive floats, whose bits order like the values
 #endif
 
@@ -96,10 +101,17 @@ void main() {
     for (uint k = 0u; k < 4u; ++k) {
         uvec2 px = base + uvec2(k & 1u, k >> 1u);
         if (all(lessThan(px, uvec2(u_grid_viewport.xy)))) {
-            float d = texelFetch(u_depth, ivec2(px), 0).r;
-            if (d < 1.0) {
-                lo = min(lo, d);
-                hi = max(hi, d);
+#ifdef MSAA
+            for (int i = 0; i < textureSamples(u_depth); ++i) {
+                float d = texelFetch(u_depth, ivec2(px), i).r;
+#else
+            {
+                float d = texelFetch(u_depth, ivec2(px), 0).r;
+#endif
+                if (d < 1.0) {
+                    lo = min(lo, d);
+                    hi = max(hi, d);
+                }
             }
         }
     }

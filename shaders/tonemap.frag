@@ -1,8 +1,16 @@
 // Exposure and tone mapping, the frame's last pass: the linear HDR target (RGBA16F) into the sRGB output, which
 // encodes on write. Runs only when exposure != 0 or a tone map is chosen, and never for debug views.
+// MSAA (the resolve step): the multisampled colour, each sample exposed, tone mapped and clamped to the display's
+// range, then the samples averaged in linear light. Tone mapping before averaging keeps an edge between a bright
+// highlight and a dark surface as smooth as one between mid tones (averaging HDR values first lets one sample of
+// 20.0 turn the whole pixel white). Without HDR the same step averages the sRGB samples in linear light.
 #include "common/bindings.h"
 
+#ifdef MSAA
+layout(binding = UNIT_HDR_COLOR) uniform sampler2DMS u_hdr;
+#else
 layout(binding = UNIT_HDR_COLOR) uniform sampler2D u_hdr;
+#endif
 uniform float u_exposure_scale;  // 2^EV
 uniform int u_tonemap;           // TONEMAP_*
 
@@ -35,10 +43,24 @@ vec3 tonemap_khronos_neutral(vec3 c) {
     return mix(c, vec3(new_peak), g);
 }
 
-void main() {
-    vec4 hdr = texelFetch(u_hdr, ivec2(gl_FragCoord.xy), 0);
-    vec3 c = max(hdr.rgb, vec3(0.0)) * u_exposure_scale;
+vec3 display(vec3 hdr) {
+    vec3 c = max(hdr, vec3(0.0)) * u_exposure_scale;
     if (u_tonemap == TONEMAP_ACES) c = tonemap_aces(c);
     else if (u_tonemap == TONEMAP_KHRONOS_NEUTRAL) c = tonemap_khronos_neutral(c);
-    o_color = vec4(c, hdr.a);
+    return c;
+}
+
+void main() {
+#ifdef MSAA
+    int n = textureSamples(u_hdr);
+    vec4 sum = vec4(0.0);
+    for (int i = 0; i < n; ++i) {
+        vec4 hdr = texelFetch(u_hdr, ivec2(gl_FragCoord.xy), i);
+        sum += vec4(clamp(display(hdr.rgb), 0.0, 1.0), hdr.a);
+    }
+    o_color = sum / float(n);
+#else
+    vec4 hdr = texelFetch(u_hdr, ivec2(gl_FragCoord.xy), 0);
+    o_color = vec4(display(hdr.rgb), hdr.a);
+#endif
 }

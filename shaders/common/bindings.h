@@ -116,6 +116,7 @@
 #define VIEW_OCCLUSION 12u  // grey (Blinn-Phong: 1)
 #define VIEW_IRRADIANCE 13u  // the environment's SH irradiance / pi at the pixel's normal (linear; black without one)
 #define VIEW_REFLECTION 14u  // the pre-filtered environment in the reflected direction at the surface's roughness
+#define VIEW_MSAA_EDGES 16u  // the final picture in grey, magenta where deferred MSAA shaded per sample
 #define VIEW_CASCADES 15u    // the shadow cascade each pixel reads, one colour per cascade, darker where shadowed
 
 // Environment flags (Frame::u_counts.w).

@@ -17,6 +17,15 @@ vec3 light_count_color(uint count) {
                    : mix(vec3(0.0, 1.0, 0.0), vec3(1.0, 0.0, 0.0), t * 2.0 - 1.0);
 }
 
+// The final picture is shaded in views that show it tinted (VIEW_MSAA_EDGES).
+bool final_shading(uint view) { return view == VIEW_FINAL || view == VIEW_MSAA_EDGES; }
+
+// VIEW_MSAA_EDGES: the final colour as grey, or magenta over it where the pixel was shaded per sample.
+vec3 msaa_edges_view(vec3 final_color, bool per_sample) {
+    float grey = dot(final_color, vec3(0.2126, 0.7152, 0.0722)) * 0.6;
+    return per_sample ? mix(vec3(grey), vec3(1.0, 0.0, 1.0), 0.8) : vec3(grey);
+}
+
 float linear_depth01(float depth) {
     // u_proj is a standard perspective matrix: recover view-space distance and map near..far to 0..1.
     float z_ndc = depth * 2.0 - 1.0;

@@ -39,10 +39,50 @@ float decode_shininess(float hi, float lo) {
     return q / 65535.0 * GBUFFER_MAX_SHININESS;
 }
 
+// MSAA: the G-buffer is multisampled. A pixel's samples that lie on one surface hold the same values (the G-buffer
+// pass shades once per pixel and triangle), so a pass shading the pixel once reads sample 0 (and the mean depth of its
+// samples, the depth at the pixel centre on a plane); PER_SAMPLE passes (the pixels whose samples differ, marked in
+// the stencil) run once per sample and read their own.
+#ifdef MSAA
+layout(binding = UNIT_GBUFFER_ALBEDO) uniform sampler2DMS u_gbuffer_albedo;
+layout(binding = UNIT_GBUFFER_SPECULAR) uniform sampler2DMS u_gbuffer_specular;
+layout(binding = UNIT_GBUFFER_NORMAL) uniform sampler2DMS u_gbuffer_normal;
+layout(binding = UNIT_GBUFFER_DEPTH) uniform sampler2DMS u_gbuffer_depth;
+#ifdef PER_SAMPLE
+#define GBUFFER_SAMPLE gl_SampleID
+#else
+#define GBUFFER_SAMPLE 0
+#endif
+#define GBUFFER_FETCH(map, pixel) texelFetch(map, pixel, GBUFFER_SAMPLE)
+#else
 layout(binding = UNIT_GBUFFER_ALBEDO) uniform sampler2D u_gbuffer_albedo;
 layout(binding = UNIT_GBUFFER_SPECULAR) uniform sampler2D u_gbuffer_specular;
 layout(binding = UNIT_GBUFFER_NORMAL) uniform sampler2D u_gbuffer_normal;
 layout(binding = UNIT_GBUFFER_DEPTH) uniform sampler2D u_gbuffer_depth;
+#define GBUFFER_FETCH(map, pixel) texelFetch(map, pixel, 0)
+#endif
+
+// The depth a pass shades the pixel (or, PER_SAMPLE, the sample) at.
+float gbuffer_depth(ivec2 pixel) {
+#if defined(MSAA) && !defined(PER_SAMPLE)
+    // Where any sample is background the pixel is marked (it never reaches here but as all background).
+    int n = textureSamples(u_gbuffer_depth);
+    float sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += texelFetch(u_gbuffer_depth, pixel, i).r;
+    return sum / float(n);
+#else
+    return GBUFFER_FETCH(u_gbuffer_depth, pixel).r;
+#endif
+}
+
+// The window position that depth belongs to: the pixel centre, or PER_SAMPLE the sample's position.
+vec2 gbuffer_frag_coord() {
+#ifdef PER_SAMPLE
+    return floor(gl_FragCoord.xy) + gl_SamplePosition;
+#else
+    return gl_FragCoord.xy;
+#endif
+}
 
 // World position of a pixel from its depth.
 vec3 reconstruct_position(vec2 frag_coord, float depth) {
@@ -53,13 +93,13 @@ vec3 reconstruct_position(vec2 frag_coord, float depth) {
 
 // The surface stored at a pixel (the same Surface the forward pass shades).
 Surface gbuffer_surface(ivec2 pixel, vec2 frag_coord, float depth) {
-    vec4 a = texelFetch(u_gbuffer_albedo, pixel, 0);
-    vec4 s = texelFetch(u_gbuffer_specular, pixel, 0);
+    vec4 a = GBUFFER_FETCH(u_gbuffer_albedo, pixel);
+    vec4 s = GBUFFER_FETCH(u_gbuffer_specular, pixel);
     Surface surface;
     surface.albedo = a.rgb;
     surface.specular = s.rgb;
     surface.shininess = max(decode_shininess(a.a, s.a), 1.0);
-    surface.normal = decode_normal(texelFetch(u_gbuffer_normal, pixel, 0).xy);
+    surface.normal = decode_normal(GBUFFER_FETCH(u_gbuffer_normal, pixel).xy);
     surface.position = reconstruct_position(frag_coord, depth);
     surface.emission = vec3(0.0);
     surface.opacity = 1.0;

@@ -54,8 +54,18 @@ ImageFileType image_file_type(const std::string& option, const std::string& path
     throw UsageError(option + " '" + path + "': expected a .png, .jpg or .jpeg file name");
 }
 
-std::uint64_t render_memory_estimate(int width, int height) {
-    return std::uint64_t(std::max(width, 0)) * std::uint64_t(std::max(height, 0)) * kRenderBytesPerPixel;
+std::uint64_t render_memory_estimate(int width, int height, int samples) {
+    const std::uint64_t per_pixel =
+        kRenderBytesPerPixel + (samples > 1 ? std::uint64_t(samples) * kMsaaBytesPerSample : 0);
+    return std::uint64_t(std::max(width, 0)) * std::uint64_t(std::max(height, 0)) * per_pixel;
+}
+
+void check_msaa_against_driver(const std::string& option, int samples, const std::vector<int>& offered) {
+    if (std::find(offered.begin(), offered.end(), samples) != offered.end()) return;
+    std::string list;
+    for (int n : offered) list += (list.empty() ? "" : ", ") + std::to_string(n);
+    throw UsageError(option + " " + std::to_string(samples) + ": this driver offers " + list +
+                     " samples per pixel for every target of a multisampled frame");
 }
 
 std::string format_bytes(std::uint64_t bytes) {
@@ -67,15 +77,17 @@ std::string format_bytes(std::uint64_t bytes) {
     return text;
 }
 
-void check_render_memory(const std::string& option, int width, int height) {
-    const std::uint64_t bytes = render_memory_estimate(width, height);
+void check_render_memory(const std::string& option, int width, int height, int samples) {
+    const std::uint64_t bytes = render_memory_estimate(width, height, samples);
     if (bytes <= kMaxRenderBytes) return;
-    const int side = int(std::sqrt(double(kMaxRenderBytes / kRenderBytesPerPixel)));
+    const std::uint64_t per_pixel = render_memory_estimate(1, 1, samples);
+    const int side = int(std::sqrt(double(kMaxRenderBytes / per_pixel)));
     throw UsageError(option + " " + std::to_string(width) + "x" + std::to_string(height) + ": about " +
-                     format_bytes(bytes) + " for one frame (" + std::to_string(kRenderBytesPerPixel) +
-                     " B per pixel: targets, G-buffer, read-back), more than the limit of " +
-                     format_bytes(kMaxRenderBytes) + " (e.g. at most " + std::to_string(side) + "x" +
-                     std::to_string(side) + ", or 7680x4320)");
+                     format_bytes(bytes) + " for one frame (" + std::to_string(per_pixel) +
+                     " B per pixel: targets, G-buffer, read-back" +
+                     (samples > 1 ? ", " + std::to_string(samples) + " samples" : std::string()) +
+                     "), more than the limit of " + format_bytes(kMaxRenderBytes) + " (e.g. at most " +
+                     std::to_string(side) + "x" + std::to_string(side) + ", or 7680x4320)");
 }
 
 void check_render_size_against_driver(const std::string& option, int width, int height,

@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/error.hpp"
 #include "gl/limits.hpp"
@@ -49,15 +50,21 @@ ImageFileType image_file_type(const std::string& option, const std::string& path
 // Memory for one frame at width x height: the final colour (4 B/px) and depth (4), the G-buffer (12 besides the
 // shared depth) and its light accumulation (16), the HDR target of tone-mapped scenes (8), the read-back image (4).
 inline constexpr std::uint64_t kRenderBytesPerPixel = 48;
+// With MSAA, per sample: the multisampled colour (8, RGBA16F with HDR) and depth-stencil (8), the G-buffer (12) and
+// the light accumulation (16).
+inline constexpr std::uint64_t kMsaaBytesPerSample = 44;
 inline constexpr std::uint64_t kMaxRenderBytes = 2'000'000'000;
 // Above this estimate `render` says on stderr what stage it is in.
 inline constexpr std::uint64_t kProgressRenderBytes = std::uint64_t(128) << 20;
-std::uint64_t render_memory_estimate(int width, int height);
+std::uint64_t render_memory_estimate(int width, int height, int samples = 1);
 std::string format_bytes(std::uint64_t bytes);  // "1.6 GB", "310 MB"
 // Throws UsageError when the estimate is above kMaxRenderBytes (the message gives the estimate and the limit).
-void check_render_memory(const std::string& option, int width, int height);
+void check_render_memory(const std::string& option, int width, int height, int samples = 1);
 // Throws UsageError when a side is beyond the driver's texture, renderbuffer, viewport or framebuffer limits
 // (gl::target_limits() of the current context).
 void check_render_size_against_driver(const std::string& option, int width, int height, const gl::TargetLimits& limits);
+// Throws UsageError when `samples` is not among the counts the driver offers for every target of a multisampled
+// frame (gl::msaa_sample_counts()), naming those.
+void check_msaa_against_driver(const std::string& option, int samples, const std::vector<int>& offered);
 
 }  // namespace lucerna

@@ -94,7 +94,7 @@ int run_render(const RenderCommandOptions& options) {
     RenderSettings settings;
     const auto [width, height] = as_usage_error([&] {
         const auto size = parse_size(options.size);
-        check_render_memory("--size", size.first, size.second);
+        check_render_memory("--size", size.first, size.second, options.display.msaa);
         settings.toggles.normal_maps = !options.no_normal_maps;
         settings.toggles.specular_maps = !options.no_specular_maps;
         if (!options.tangents.empty()) {
@@ -108,7 +108,7 @@ int run_render(const RenderCommandOptions& options) {
     });
     const ImageFileType file_type = image_file_type("-o", options.output);
     check_file_writable("-o", options.output);  // before the render, which can take long
-    const std::uint64_t memory = render_memory_estimate(width, height);
+    const std::uint64_t memory = render_memory_estimate(width, height, options.display.msaa);
     const Progress progress{
         .on = !options.quiet && memory > kProgressRenderBytes,
         .size = std::to_string(width) + "x" + std::to_string(height) + ", about " + format_bytes(memory)};
@@ -141,6 +141,7 @@ int run_render(const RenderCommandOptions& options) {
     if (!options.display.environment.empty())
         timer.end("load environment", "(--environment: a built-in made, or the .hdr decoded)");
     apply_display(options.display, scene, settings);  // after the environment: a background may show it
+    as_usage_error([&] { check_msaa_against_driver("--msaa", settings.msaa, gl::msaa_sample_counts()); });
 
     progress.stage("rendering");
     Renderer renderer(shader_dir());
@@ -179,6 +180,10 @@ int run_render(const RenderCommandOptions& options) {
                 "light lists: %zu entries of %zu, longest %zu, %zu cells overflowed (all lights), grown %d times\n",
                 stats.light_list_entries, stats.light_list_capacity, stats.light_list_max,
                 stats.light_list_overflowed_cells, stats.light_list_grown);
+        if (stats.msaa_edges_counted)
+            std::printf("msaa: %d samples, %zu deferred pixels shaded per sample (%.2f%% of the picture)\n",
+                        settings.msaa, stats.msaa_edge_pixels,
+                        100.0 * double(stats.msaa_edge_pixels) / double(std::max(width * height, 1)));
     }
     timer.print();
     if (debug && gl::debug_error_count() > 0) {

@@ -44,7 +44,7 @@ int choose_clip(const Scene& scene, const std::string& animation) {
 }
 
 void add_display_options(CLI::App* command, DisplayOptions& display, std::vector<std::string>* shadows_axis,
-                         std::vector<std::string>* aa_axis) {
+                         std::vector<std::string>* aa_axis, std::vector<int>* msaa_axis) {
     command->add_option("--exposure", display.exposure, "exposure in EV (colours x 2^EV); default: the scene's, 0")
         ->check(checked_by("--exposure", [](const std::string& v) { parse_exposure(v); }));
     command
@@ -127,6 +127,19 @@ void add_display_options(CLI::App* command, DisplayOptions& display, std::vector
                 std::map<std::string, AntiAliasing>{{"none", AntiAliasing::None}, {"fxaa", AntiAliasing::Fxaa}},
                 CLI::ignore_case))
             ->capture_default_str();
+    const char* msaa_help =
+        "multisample anti-aliasing, samples per pixel: 1 (off), 2, 4 or 8 (as the driver offers), in every mode: "
+        "forward shades once per pixel and triangle, deferred per sample where a pixel's samples differ";
+    if (msaa_axis)
+        command
+            ->add_option("--msaa", *msaa_axis,
+                         std::string(msaa_help) + "; a list (1,4) runs every mode at each, interleaved")
+            ->delimiter(',')
+            ->check(CLI::IsMember({1, 2, 4, 8}))
+            ->capture_default_str();
+    else
+        command->add_option("--msaa", display.msaa, std::string(msaa_help) + " (default: the scene file's, else 1)")
+            ->check(CLI::IsMember({1, 2, 4, 8}));
     command
         ->add_option("--energy-compensation", display.energy_compensation,
                      "on or off: the environment's multiple-scattering compensation of rough specular (Filament's; "
@@ -194,6 +207,7 @@ void apply_display(const DisplayOptions& display, const Scene& scene, RenderSett
     settings.energy_compensation = display.energy_compensation;
     settings.shadows = display.shadows;
     settings.aa = display.aa;
+    settings.msaa = display.msaa > 0 ? display.msaa : scene.msaa > 0 ? scene.msaa : 1;
 }
 
 Camera choose_camera(const Scene& scene, const std::string& camera_option, float aspect) {
@@ -237,7 +251,8 @@ ViewMode parse_view(const std::string& text) {
         {"gridslices", ViewMode::GridSlices}, {"basecolor", ViewMode::BaseColor},
         {"roughness", ViewMode::Roughness},   {"metallic", ViewMode::Metallic},
         {"occlusion", ViewMode::Occlusion},   {"irradiance", ViewMode::Irradiance},
-        {"reflection", ViewMode::Reflection}, {"cascades", ViewMode::Cascades}};
+        {"reflection", ViewMode::Reflection}, {"cascades", ViewMode::Cascades},
+        {"msaa-edges", ViewMode::MsaaEdges}};
     for (auto [name, mode] : names)
         if (text == name) return mode;
     throw Error("--view '" + text + "': expected " + std::string(kViewNames));

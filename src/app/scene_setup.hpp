@@ -26,6 +26,7 @@ struct DisplayOptions {
     bool energy_compensation = true;       // multiple-scattering compensation of the environment's GGX specular
     ShadowSettings shadows;                // --shadows, --shadow-* (docs/shadows.md)
     AntiAliasing aa = AntiAliasing::None;  // --aa (docs/antialiasing.md)
+    int msaa = 0;                          // --msaa samples per pixel (0: the scene file's "msaa", else 1)
 };
 
 // The background when neither the options nor the scene choose one: a neutral mid grey (sRGB 0.5, as f3d and the
@@ -52,8 +53,9 @@ int choose_clip(const Scene& scene, const std::string& animation);
 // Registers --exposure, --tonemap, --anisotropy, --environment*, --background* on `command`.
 // With `shadows_axis` (lucerna bench), --shadows takes a list (on,off) into it instead of one value.
 // The bench passes `shadows_axis` and `aa_axis`: --shadows and --aa take lists there (every mode under each).
+// The bench passes `msaa_axis` too: --msaa 1,4.
 void add_display_options(CLI::App* command, DisplayOptions& display, std::vector<std::string>* shadows_axis = nullptr,
-                         std::vector<std::string>* aa_axis = nullptr);
+                         std::vector<std::string>* aa_axis = nullptr, std::vector<int>* msaa_axis = nullptr);
 // Exposure and tone map: the options where given, else the scene's (scene files' keys; glTF files default to
 // khronos-neutral, everything else to none and 0 EV). Throws lucerna::Error on bad values.
 void apply_display(const DisplayOptions& display, const Scene& scene, RenderSettings& settings);
@@ -82,7 +84,8 @@ MtlColors parse_mtl_colors(const std::string& text);  // "linear" | "srgb"
 inline constexpr const char* kViewNames =
     "final, albedo, normal, specular, depth, position, lightcount, gridlights (lights per tile/cluster; tiled and "
     "clustered modes), gridslices (cluster depth slices), basecolor, roughness, metallic, occlusion, irradiance (the "
-    "environment's SH irradiance at the normal), reflection (its pre-filtered reflection) or cascades (the shadow "
-    "cascade of each pixel)";
+    "environment's SH irradiance at the normal), reflection (its pre-filtered reflection), cascades (the shadow "
+    "cascade of each pixel) or msaa-edges (with --msaa: the picture in grey, magenta where deferred shading ran per "
+    "sample)";
 
 }  // namespace lucerna

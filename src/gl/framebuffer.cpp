@@ -6,7 +6,7 @@ namespace lucerna::gl {
 
 namespace {
 // Render targets are sampled texel for texel (texelFetch) or blitted: one level, nearest, clamped.
-TextureDesc attachment(int width, int height, GLenum internal_format, const char* debug_name) {
+TextureDesc attachment(int width, int height, GLenum internal_format, const char* debug_name, int samples) {
     return TextureDesc{.width = width,
                        .height = height,
                        .internal_format = internal_format,
@@ -14,7 +14,12 @@ TextureDesc attachment(int width, int height, GLenum internal_format, const char
                        .min_filter = GL_NEAREST,
                        .mag_filter = GL_NEAREST,
                        .wrap = GL_CLAMP_TO_EDGE,
-                       .debug_name = debug_name};
+                       .debug_name = debug_name,
+                       .samples = samples};
+}
+
+bool has_stencil(GLenum format) {
+    return format == GL_DEPTH32F_STENCIL8 || format == GL_DEPTH24_STENCIL8;
 }
 }  // namespace
 
@@ -27,20 +32,23 @@ Framebuffer Framebuffer::create(const char* debug_name) {
     return fb;
 }
 
-const Texture& Framebuffer::add_color(int width, int height, GLenum internal_format, const char* debug_name) {
-    colors_.emplace_back(attachment(width, height, internal_format, debug_name));
+const Texture& Framebuffer::add_color(int width, int height, GLenum internal_format, const char* debug_name,
+                                      int samples) {
+    colors_.emplace_back(attachment(width, height, internal_format, debug_name, samples));
     glNamedFramebufferTexture(handle_.id(), GLenum(GL_COLOR_ATTACHMENT0 + colors_.size() - 1), colors_.back().id(), 0);
     return colors_.back();
 }
 
-const Texture& Framebuffer::set_depth(int width, int height, GLenum internal_format, const char* debug_name) {
-    depth_ = Texture(attachment(width, height, internal_format, debug_name));
-    glNamedFramebufferTexture(handle_.id(), GL_DEPTH_ATTACHMENT, depth_.id(), 0);
+const Texture& Framebuffer::set_depth(int width, int height, GLenum internal_format, const char* debug_name,
+                                      int samples) {
+    depth_ = Texture(attachment(width, height, internal_format, debug_name, samples));
+    attach_depth(depth_);
     return depth_;
 }
 
 void Framebuffer::attach_depth(const Texture& depth) {
-    glNamedFramebufferTexture(handle_.id(), GL_DEPTH_ATTACHMENT, depth.id(), 0);
+    glNamedFramebufferTexture(
+        handle_.id(), has_stencil(depth.format()) ? GL_DEPTH_STENCIL_ATTACHMENT : GL_DEPTH_ATTACHMENT, depth.id(), 0);
 }
 
 void Framebuffer::finish() {

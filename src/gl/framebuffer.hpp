@@ -13,10 +13,12 @@ public:
     Framebuffer() = default;
     static Framebuffer create(const char* debug_name = nullptr);
 
-    // Adds a colour attachment (index = order of calls) or the depth attachment; returns the texture.
-    const Texture& add_color(int width, int height, GLenum internal_format, const char* debug_name = nullptr);
+    // Adds a colour attachment (index = order of calls) or the depth attachment (a depth-stencil format attaches as
+    // both); returns the texture. `samples` > 1: multisampled.
+    const Texture& add_color(int width, int height, GLenum internal_format, const char* debug_name = nullptr,
+                             int samples = 1);
     const Texture& set_depth(int width, int height, GLenum internal_format = GL_DEPTH_COMPONENT32F,
-                             const char* debug_name = nullptr);
+                             const char* debug_name = nullptr, int samples = 1);
     // Shares a depth texture owned elsewhere (e.g. the forward target reusing the G-buffer's depth).
     void attach_depth(const Texture& depth);
     // Enables all colour attachments for drawing and checks completeness (throws on an incomplete framebuffer).

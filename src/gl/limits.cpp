@@ -29,4 +29,27 @@ TargetLimits target_limits() {
             .max_height = smallest_reported({texture, renderbuffer, framebuffer_height, viewport[1]})};
 }
 
+std::vector<int> msaa_sample_counts() {
+    GLint max_samples = 0;
+    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+    GLint color = 0, depth = 0;
+    glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &color);
+    glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &depth);
+    std::vector<int> counts{1};
+    for (int n = 2; n <= std::min({max_samples, color, depth}); n *= 2) {
+        bool everywhere = true;
+        for (GLenum format : {GLenum(GL_RGBA16F), GLenum(GL_SRGB8_ALPHA8), GLenum(GL_RG16), GLenum(GL_RGBA32F),
+                              GLenum(GL_DEPTH32F_STENCIL8)}) {
+            GLint number = 0;
+            glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, format, GL_NUM_SAMPLE_COUNTS, 1, &number);
+            std::vector<GLint> offered(std::size_t(std::max(number, 0)));
+            if (number > 0)
+                glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, format, GL_SAMPLES, number, offered.data());
+            if (std::find(offered.begin(), offered.end(), n) == offered.end()) everywhere = false;
+        }
+        if (everywhere) counts.push_back(n);
+    }
+    return counts;
+}
+
 }  // namespace lucerna::gl

@@ -1,6 +1,8 @@
 #pragma once
 // What the driver allows for render targets (asked of the current context).
 
+#include <vector>
+
 namespace lucerna::gl {
 
 struct TargetLimits {
@@ -12,5 +14,9 @@ struct TargetLimits {
 
 // Needs a current context. A limit the driver does not report (0) is left out of the minimum.
 TargetLimits target_limits();
+
+// The multisample counts (1 first, then 2, 4, 8, ...) that every render-target format of a multisampled frame
+// supports (its colour, the G-buffer's, the light accumulation's and the depth-stencil), as the driver reports them.
+std::vector<int> msaa_sample_counts();
 
 }  // namespace lucerna::gl

@@ -24,6 +24,16 @@ void apply(const PipelineState& s) {
     apply_faces(s.cull, s.front_face);
     glColorMaski(0, s.color_mask.r, s.color_mask.g, s.color_mask.b, s.color_mask.a);
     enable(GL_FRAMEBUFFER_SRGB, s.srgb_write);
+    enable(GL_STENCIL_TEST, s.stencil != Stencil::Off);
+    // Off leaves the bit writable, so that clears (which honour the write mask) reset it.
+    glStencilMask(s.stencil == Stencil::Off || s.stencil == Stencil::Mark ? 0x1u : 0x0u);
+    if (s.stencil == Stencil::Mark) {
+        glStencilFunc(GL_ALWAYS, 1, 0x1u);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
+    } else if (s.stencil != Stencil::Off) {
+        glStencilFunc(GL_EQUAL, s.stencil == Stencil::Marked ? 1 : 0, 0x1u);
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+    }
 }
 
 void apply_faces(Cull cull, Winding front_face) {

@@ -13,6 +13,14 @@ enum class Blend {
 enum class Cull { None, Back, Front };
 enum class Winding { CounterClockwise, Clockwise };  // which winding is the front face
 
+// The stencil as one bit per pixel, "marked" (the deferred MSAA steps: pixels whose samples differ, shaded per sample).
+enum class Stencil {
+    Off,
+    Mark,      // every fragment drawn sets the bit (no test)
+    Unmarked,  // draw only where the bit is clear
+    Marked,    // draw only where it is set
+};
+
 struct ColorMask {
     bool r = true, g = true, b = true, a = true;
     static constexpr ColorMask rgb() { return {true, true, true, false}; }
@@ -28,6 +36,7 @@ struct PipelineState {
     Winding front_face = Winding::CounterClockwise;
     ColorMask color_mask{};  // draw buffer 0
     bool srgb_write = true;  // encode linear colour into sRGB targets
+    Stencil stencil = Stencil::Off;
 };
 
 // Sets every field of `state` (a few cheap calls; done once per pass, not per draw).

@@ -11,9 +11,19 @@ int Texture::full_mip_levels(int width, int height) {
     return int(std::bit_width(unsigned(std::max(1, std::max(width, height)))));
 }
 
-Texture::Texture(const TextureDesc& desc) : width_(desc.width), height_(desc.height), format_(desc.internal_format) {
-    levels_ = desc.levels > 0 ? desc.levels : full_mip_levels(desc.width, desc.height);
+Texture::Texture(const TextureDesc& desc)
+    : width_(desc.width), height_(desc.height), samples_(desc.samples), format_(desc.internal_format) {
     GLuint id = 0;
+    if (desc.samples > 1) {
+        // Fixed sample locations: every attachment of a target samples the same points (the resolve and the
+        // per-sample passes rely on it).
+        glCreateTextures(GL_TEXTURE_2D_MULTISAMPLE, 1, &id);
+        handle_ = Handle<detail::delete_texture>(id);
+        glTextureStorage2DMultisample(id, desc.samples, desc.internal_format, desc.width, desc.height, GL_TRUE);
+        if (desc.debug_name) label(GL_TEXTURE, id, desc.debug_name);
+        return;
+    }
+    levels_ = desc.levels > 0 ? desc.levels : full_mip_levels(desc.width, desc.height);
     glCreateTextures(desc.target, 1, &id);
     handle_ = Handle<detail::delete_texture>(id);
     glTextureStorage2D(id, levels_, desc.internal_format, desc.width, desc.height);

@@ -15,6 +15,8 @@ struct TextureDesc {
     GLenum wrap = GL_REPEAT;
     float anisotropy = 1.0f;  // clamped to the driver's maximum
     const char* debug_name = nullptr;
+    // > 1: a multisampled render target (GL_TEXTURE_2D_MULTISAMPLE, fixed sample locations; no filtering, no mips).
+    int samples = 1;
 };
 
 // A 2D texture with immutable storage (glTextureStorage2D).
@@ -32,13 +34,14 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
     GLenum format() const { return format_; }
+    int samples() const { return samples_; }
     explicit operator bool() const { return bool(handle_); }
 
     static int full_mip_levels(int width, int height);
 
 private:
     Handle<detail::delete_texture> handle_;
-    int width_ = 0, height_ = 0, levels_ = 1;
+    int width_ = 0, height_ = 0, levels_ = 1, samples_ = 1;
     GLenum format_ = GL_RGBA8;
 };
 

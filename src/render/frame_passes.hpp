@@ -11,7 +11,9 @@
 #include "render/passes/grid_legend_pass.hpp"
 #include "render/passes/light_cull_pass.hpp"
 #include "render/passes/light_volume_pass.hpp"
+#include "render/passes/msaa_edges_pass.hpp"
 #include "render/passes/multipass_forward_pass.hpp"
+#include "render/passes/resolve_pass.hpp"
 #include "render/passes/shadow_pass.hpp"
 #include "render/passes/tonemap_pass.hpp"
 #include "render/passes/transparent_pass.hpp"
@@ -24,13 +26,17 @@ struct FramePasses {
     GBufferPass gbuffer;
     DepthPrepass depth_prepass;
     LightCullPass light_cull;
+    MsaaEdgesPass msaa_edges;
     LightVolumePass light_volumes;
+    LightVolumePass light_volume_edges{true};  // MSAA: the marked pixels, per sample
     ComposePass compose;
+    ComposePass compose_edges{true};
     ForwardPass forward;
     MultipassForwardPass forward_multipass;
     BackgroundPass background;
     TransparentPass transparent;
     TonemapPass tonemap;
+    ResolvePass resolve;
     FxaaPass fxaa;
     GridLegendPass grid_legend;
     DepthComplexityPass depth_complexity;  // not part of a frame: Renderer::count_fragments plans it alone

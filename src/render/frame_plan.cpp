@@ -27,6 +27,8 @@ const char* resource_name(FrameResource resource) {
             return "environment";
         case FrameResource::Picture:
             return "picture";
+        case FrameResource::EdgeMask:
+            return "msaa-edge-mask";
         case FrameResource::Output:
             return "output";
         case FrameResource::Vertices:
@@ -66,6 +68,7 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     const bool culled = s.culling != LightCulling::None;
     f.hdr = s.hdr();
     f.fxaa = s.fxaa();
+    f.msaa = s.multisampled();
     // Without point lights a culled mode shades like its plain form, except that the light-grid views still show
     // the (empty) lists, culled in this frame like any other.
     f.light_grid = culled && (f.point_lights > 0 || grid_view(s.view));
@@ -88,12 +91,18 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     if (shadows && ((f.shadow_redraw & all_cascades) != 0 || f.shadow_faces_to_draw > 0)) add(passes.shadows.plan(f));
     // Deferred meshes first: they fill the depth buffer that forward and transparent meshes then test against.
     if (f.deferred_opaque) add(passes.gbuffer.plan(f));
+    // MSAA: which deferred pixels are shaded per sample, decided from the G-buffer alone (before forward meshes add
+    // their depth).
+    if (f.deferred_opaque && f.msaa) add(passes.msaa_edges.plan(f));
     // The pre-pass and light culling follow: tiled culling reads the whole opaque depth.
     if (f.depth_prepass) add(passes.depth_prepass.plan(f));
     if (f.cull_lights) add(passes.light_cull.plan(f));
     // Plain deferred adds point lights with light volumes; culled deferred loops over the lists in compose.
+    // With MSAA each runs twice: once per pixel where the samples agree, then per sample at the marked pixels.
     if (f.deferred_opaque && !f.light_grid) add(passes.light_volumes.plan(f));
+    if (f.deferred_opaque && !f.light_grid && f.msaa && f.point_lights > 0) add(passes.light_volume_edges.plan(f));
     if (f.deferred_opaque) add(passes.compose.plan(f));
+    if (f.deferred_opaque && f.msaa) add(passes.compose_edges.plan(f));
     if (f.forward_opaque) add(s.forward_multipass ? passes.forward_multipass.plan(f) : passes.forward.plan(f));
     // The background after the opaque meshes (it fills only what they left) and before transparent ones blend.
     if (f.background_pass) add(passes.background.plan(f));
@@ -101,15 +110,21 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     // Shading steps read the environment (bound for the whole frame: no pass writes it).
     if (f.image_lighting)
         for (PlannedPass& step : plan.steps)
-            if (step.pass == &passes.compose || step.pass == &passes.forward ||
+            if (step.pass == &passes.compose || step.pass == &passes.compose_edges || step.pass == &passes.forward ||
                 step.pass == &passes.forward_multipass || step.pass == &passes.transparent)
                 step.reads.push_back(FrameResource::Environment);
     if (shadows)
         for (PlannedPass& step : plan.steps)
-            if (step.pass == &passes.compose || step.pass == &passes.light_volumes || step.pass == &passes.forward ||
-                step.pass == &passes.forward_multipass || step.pass == &passes.transparent)
+            if (step.pass == &passes.compose || step.pass == &passes.compose_edges ||
+                step.pass == &passes.light_volumes || step.pass == &passes.light_volume_edges ||
+                step.pass == &passes.forward || step.pass == &passes.forward_multipass ||
+                step.pass == &passes.transparent)
                 step.samples.push_back(FrameResource::ShadowMap);
-    if (f.hdr) add(passes.tonemap.plan(f));
+    // The multisampled colour resolved (tone mapped per sample), or the HDR colour tone mapped.
+    if (f.msaa)
+        add(passes.resolve.plan(f));
+    else if (f.hdr)
+        add(passes.tonemap.plan(f));
     // Anti-aliasing filters the finished picture (tone mapped, transparent meshes in) into the output.
     if (f.fxaa) add(passes.fxaa.plan(f));
     // The heat map's scale, over everything (debug views never tone map).
@@ -118,16 +133,18 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
 }
 
 namespace {
-const char* target_name(PassTarget target, bool hdr) {
+std::string target_name(PassTarget target, const FrameFacts& f) {
+    const bool hdr = f.hdr;
+    const std::string samples = f.msaa ? ", " + std::to_string(f.settings.msaa) + " samples" : "";
     switch (target) {
         case PassTarget::None:
             return "none";
         case PassTarget::Color:
-            return hdr ? "color (RGBA16F, HDR)" : "color (sRGB8)";
+            return std::string(hdr ? "color (RGBA16F, HDR" : "color (sRGB8") + samples + ")";
         case PassTarget::GBuffer:
-            return "g-buffer";
+            return "g-buffer" + (f.msaa ? " (" + samples.substr(2) + ")" : std::string());
         case PassTarget::LightAccumulation:
-            return "light accumulation (RGBA32F)";
+            return "light accumulation (RGBA32F" + samples + ")";
         case PassTarget::Picture:
             return "picture (sRGB8)";
         case PassTarget::Output:
@@ -187,6 +204,9 @@ std::string describe_state(const gl::PipelineState& s) {
     if (s.blend == gl::Blend::Additive) out << ", additive";
     if (s.cull == gl::Cull::Back) out << ", cull back";
     if (s.cull == gl::Cull::Front) out << ", cull front";
+    if (s.stencil == gl::Stencil::Mark) out << ", stencil: marks the pixels drawn";
+    if (s.stencil == gl::Stencil::Marked) out << ", stencil: marked pixels only";
+    if (s.stencil == gl::Stencil::Unmarked) out << ", stencil: unmarked pixels only";
     const gl::ColorMask m = s.color_mask;
     if (!m.r && !m.g && !m.b && !m.a)
         out << ", no colour";
@@ -228,7 +248,8 @@ std::string describe_plan(const FramePlan& plan) {
         out << "  environment: image-based lighting in every shading step (pre-filtered cube, DFG table, SH "
                "irradiance; bound for the whole frame)\n";
     const char* clear_to = background_name(f);
-    out << "  0. clear: color (" << (f.hdr ? "RGBA16F, HDR" : "sRGB8") << ") to " << clear_to << ", depth to 1\n";
+    out << "  0. clear: " << target_name(PassTarget::Color, f) << " to " << clear_to << ", depth to 1"
+        << (f.msaa ? ", stencil to 0" : "") << "\n";
     int index = 1;
     for (const PlannedPass& step : plan.steps) {
         out << "  " << index++ << ". " << step.name() << ": " << describe_program(step.program) << "\n";
@@ -237,7 +258,7 @@ std::string describe_plan(const FramePlan& plan) {
         if (step.draws == PassDraws::Compute)
             out << "     dispatches compute work (no target, no raster state)\n";
         else
-            out << "     draws " << draws_name(step.draws) << " into " << target_name(step.target, f.hdr)
+            out << "     draws " << draws_name(step.draws) << " into " << target_name(step.target, f)
                 << (step.clear_target ? " (cleared)" : "") << "; " << describe_state(step.state) << "\n";
         if (!step.samples.empty()) out << "     samples " << list(step.samples) << "\n";
         if (!step.reads.empty()) out << "     reads " << list(step.reads) << "\n";

@@ -20,7 +20,7 @@ class RenderPass;
 // What passes hand each other within a frame. Textures are sampled on the unit bindings.h gives them; the light
 // grid is a set of storage buffers at its binding points.
 enum class FrameResource {
-    Color,              // where passes draw: the HDR target when tone mapping, else the sRGB output
+    Color,              // where passes draw: the multisampled target (MSAA), the HDR target, else the sRGB output
     Depth,              // the one depth buffer every pass tests against
     GBufferAlbedo,      // sampled on UNIT_GBUFFER_ALBEDO
     GBufferSpecular,    // UNIT_GBUFFER_SPECULAR
@@ -31,6 +31,7 @@ enum class FrameResource {
     Vertices,           // deformed objects' own vertex buffers (skins, morph targets), drawn by every mesh step
     ShadowMap,  // the sun's cascades and the local lights' atlas (UNIT_SHADOW_MAP), drawn first, sampled by shading
     Picture,    // the sRGB picture before anti-aliasing (its own target only with a post-process AA step)
+    EdgeMask,   // MSAA: the stencil bit marking the pixels deferred steps shade per sample
     Output,     // the sRGB image read back or shown (== Color without tone mapping or anti-aliasing)
 };
 const char* resource_name(FrameResource resource);
@@ -77,6 +78,7 @@ struct FrameFacts {
     // Decisions.
     bool hdr = false;              // passes draw into the HDR target; a tone-map step makes the picture
     bool fxaa = false;             // an anti-aliasing step filters the picture into the output (final view only)
+    bool msaa = false;             // passes draw multisampled (settings.msaa samples); a resolve step makes the picture
     bool depth_prepass = false;    // forward opaque meshes write depth first (asked for, or tiled culling)
     bool cull_lights = false;      // the light-cull compute step runs (a culled mode with point lights)
     bool light_grid = false;       // shading reads the light grid (culled with lights, or a light-grid view)

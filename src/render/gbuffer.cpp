@@ -9,14 +9,15 @@ void GBuffer::resize(int width, int height, const gl::Texture& depth) {
     width_ = width;
     height_ = height;
     depth_id_ = depth.id();
+    const int n = depth.samples();  // multisampled like the depth it shares
     geometry_ = gl::Framebuffer::create("g-buffer");
-    geometry_.add_color(width, height, kAlbedoFormat, "g-buffer albedo + shininess hi");
-    geometry_.add_color(width, height, kSpecularFormat, "g-buffer specular + shininess lo");
-    geometry_.add_color(width, height, kNormalFormat, "g-buffer octahedral normal");
+    geometry_.add_color(width, height, kAlbedoFormat, "g-buffer albedo + shininess hi", n);
+    geometry_.add_color(width, height, kSpecularFormat, "g-buffer specular + shininess lo", n);
+    geometry_.add_color(width, height, kNormalFormat, "g-buffer octahedral normal", n);
     geometry_.attach_depth(depth);
     geometry_.finish();
     lights_ = gl::Framebuffer::create("light accumulation");
-    lights_.add_color(width, height, GL_RGBA32F, "light accumulation");
+    lights_.add_color(width, height, GL_RGBA32F, "light accumulation", n);
     lights_.attach_depth(depth);
     lights_.finish();
 }

@@ -13,7 +13,8 @@ public:
     static constexpr GLenum kNormalFormat = GL_RG16;
     static constexpr int kBytesPerPixel = 4 + 4 + 4 + 4;  // three colour targets + the shared DEPTH32F
 
-    // `depth` is the final target's depth texture; must be called again whenever that target is re-created.
+    // `depth` is the frame's depth texture; must be called again whenever that target is re-created. The targets
+    // have as many samples as it has (MSAA).
     void resize(int width, int height, const gl::Texture& depth);
     const gl::Framebuffer& geometry() const { return geometry_; }
     const gl::Framebuffer& lights() const { return lights_; }

@@ -87,6 +87,7 @@ enum class ViewMode : std::uint32_t {
     Irradiance = VIEW_IRRADIANCE,
     Reflection = VIEW_REFLECTION,
     Cascades = VIEW_CASCADES,
+    MsaaEdges = VIEW_MSAA_EDGES,
 };
 
 }  // namespace lucerna

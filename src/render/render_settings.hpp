@@ -90,6 +90,13 @@ struct RenderSettings {
     float anisotropy = kDefaultAnisotropy;  // 1..16 (clamped to the driver's maximum)
     ShadowSettings shadows;
     AntiAliasing aa = AntiAliasing::None;
+    // Multisample anti-aliasing (docs/antialiasing.md): samples per pixel, 1 (off), 2, 4 or 8, every mode and view.
+    // Forward shades once per pixel and triangle; deferred once per pixel where its samples agree and per sample at
+    // the edges between surfaces. A resolve step tone maps each sample and averages.
+    int msaa = 1;
+    bool multisampled() const { return msaa > 1; }
+    // Views whose pixels are shaded as the final picture (the msaa-edges view tints them).
+    bool final_shading() const { return view == ViewMode::Final || view == ViewMode::MsaaEdges; }
     bool fxaa() const { return view == ViewMode::Final && aa == AntiAliasing::Fxaa; }
     bool hdr() const { return view == ViewMode::Final && (tonemap != Tonemap::None || exposure != 0.0f); }
 };
@@ -120,6 +127,9 @@ struct FrameStats {
     int shadow_casters_drawn = 0, shadow_casters_culled = 0;
     int shadow_cascades_drawn = 0;  // cascades drawn this frame (the rest kept from earlier frames)
     bool light_culled = false;      // the frame ran the light-cull pass (the light_list_* figures are read when asked)
+    // Deferred MSAA: pixels whose samples differ (shaded per sample), counted when asked (msaa_edges_counted).
+    std::size_t msaa_edge_pixels = 0;
+    bool msaa_edges_counted = false;  // the frame classified its deferred pixels (msaa_edge_pixels is read when asked)
     void reset() { *this = FrameStats{}; }
 };
 

@@ -12,6 +12,25 @@ void RenderTarget::resize(int width, int height) {
     framebuffer_.finish();
     if (hdr_.id()) make_hdr();
     if (picture_.id()) make_picture();
+    if (msaa_.id()) make_msaa();
+}
+
+void RenderTarget::make_msaa() {
+    msaa_ = gl::Framebuffer::create("multisampled target");
+    msaa_.add_color(width_, height_, msaa_hdr_ ? GL_RGBA16F : GL_SRGB8_ALPHA8, "multisampled color", samples_);
+    msaa_.set_depth(width_, height_, GL_DEPTH32F_STENCIL8, "multisampled depth-stencil", samples_);
+    msaa_.finish();
+}
+
+void RenderTarget::set_msaa(int samples, bool hdr) {
+    if (samples <= 1) hdr = false;
+    if (samples == samples_ && hdr == msaa_hdr_ && (samples <= 1 || msaa_.id())) return;
+    samples_ = samples;
+    msaa_hdr_ = hdr;
+    if (samples > 1)
+        make_msaa();
+    else
+        msaa_ = gl::Framebuffer{};
 }
 
 void RenderTarget::make_picture() {
@@ -66,7 +85,18 @@ void RenderTarget::bind_output() const {
 std::vector<float> RenderTarget::read_depth() const {
     std::vector<float> depth(std::size_t(width_) * std::size_t(height_));
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glGetTextureImage(framebuffer_.depth().id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(depth.size() * sizeof(float)),
+    gl::Framebuffer resolved;
+    const gl::Texture* source = &framebuffer_.depth();
+    if (msaa()) {
+        // A depth blit needs the same format on both sides and takes one sample per pixel (depth is not averaged).
+        resolved = gl::Framebuffer::create("resolved depth");
+        resolved.set_depth(width_, height_, GL_DEPTH32F_STENCIL8, "resolved depth");
+        resolved.finish();
+        glBlitNamedFramebuffer(msaa_.id(), resolved.id(), 0, 0, width_, height_, 0, 0, width_, height_,
+                               GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+        source = &resolved.depth();
+    }
+    glGetTextureImage(source->id(), 0, GL_DEPTH_COMPONENT, GL_FLOAT, GLsizei(depth.size() * sizeof(float)),
                       depth.data());
     return depth;
 }

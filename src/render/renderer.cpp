@@ -21,7 +21,7 @@ Renderer::~Renderer() = default;
 
 void Renderer::resize(int width, int height) {
     target_.resize(width, height);
-    gbuffer_.resize(width, height, target_.framebuffer().depth());
+    gbuffer_.resize(width, height, target_.scene_depth());
 }
 
 FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const {
@@ -100,8 +100,12 @@ void Renderer::clear(const RenderSettings& settings) {
     const glm::vec4 color =
         settings.background == Background::Transparent ? glm::vec4(0.0f) : glm::vec4(settings.clear_color, 1.0f);
     glClearNamedFramebufferfv(target_.draw_framebuffer().id(), GL_COLOR, 0, &color.x);
-    const float one = 1.0f;
-    glClearNamedFramebufferfv(target_.draw_framebuffer().id(), GL_DEPTH, 0, &one);
+    if (target_.msaa())
+        glClearNamedFramebufferfi(target_.draw_framebuffer().id(), GL_DEPTH_STENCIL, 0, 1.0f, 0);
+    else {
+        const float one = 1.0f;
+        glClearNamedFramebufferfv(target_.draw_framebuffer().id(), GL_DEPTH, 0, &one);
+    }
 }
 
 void Renderer::prepare_frame(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
@@ -120,6 +124,10 @@ const FrameStats& Renderer::stats() const {
     if (stats_.light_culled && !light_stats_read_) {
         passes_.light_cull.fill_stats(stats_);
         light_stats_read_ = true;
+    }
+    if (stats_.msaa_edges_counted && !edge_stats_read_) {
+        stats_.msaa_edge_pixels = passes_.msaa_edges.marked_pixels();
+        edge_stats_read_ = true;
     }
     return stats_;
 }
@@ -172,7 +180,7 @@ void Renderer::bind_target(PassTarget target, bool clear) {
             fb = &target_.draw_framebuffer();
             break;
         case PassTarget::GBuffer:
-            gbuffer_.resize(target_.width(), target_.height(), target_.framebuffer().depth());
+            gbuffer_.resize(target_.width(), target_.height(), target_.scene_depth());
             fb = &gbuffer_.geometry();
             break;
         case PassTarget::LightAccumulation:
@@ -198,10 +206,10 @@ void Renderer::bind_resource(FrameResource resource, bool bind) {
     auto unit = [bind](GLuint index, const gl::Texture& texture) { glBindTextureUnit(index, bind ? texture.id() : 0); };
     switch (resource) {
         case FrameResource::Color:
-            unit(UNIT_HDR_COLOR, target_.hdr_color());
+            unit(UNIT_HDR_COLOR, target_.scene_color());
             break;
         case FrameResource::Depth:
-            unit(UNIT_GBUFFER_DEPTH, target_.framebuffer().depth());
+            unit(UNIT_GBUFFER_DEPTH, target_.scene_depth());
             break;
         case FrameResource::GBufferAlbedo:
             unit(UNIT_GBUFFER_ALBEDO, gbuffer_.geometry().color(0));
@@ -225,6 +233,8 @@ void Renderer::bind_resource(FrameResource resource, bool bind) {
             break;
         case FrameResource::Output:
             break;  // read back after the frame, never sampled
+        case FrameResource::EdgeMask:
+            break;  // the stencil of the multisampled target: tested, never sampled
         case FrameResource::Vertices:
             break;  // vertex buffers, bound by the draws
         case FrameResource::ShadowMap:
@@ -249,7 +259,9 @@ void Renderer::execute(const FramePlan& plan, FrameContext& frame, bool timed) {
 
 FramePlan Renderer::plan(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
     prepare_frame(scene, camera, settings);
-    target_.set_hdr(settings.hdr());
+    // With MSAA the multisampled target holds the HDR colour (no single-sampled HDR target).
+    target_.set_msaa(settings.msaa, settings.hdr());
+    target_.set_hdr(settings.hdr() && !settings.multisampled());
     target_.set_post_aa(settings.fxaa());
     return plan_frame(frame_facts(settings), passes_);
 }
@@ -257,6 +269,7 @@ FramePlan Renderer::plan(const Scene& scene, const Camera& camera, const RenderS
 void Renderer::render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
     stats_.reset();
     light_stats_read_ = false;
+    edge_stats_read_ = false;
     timer_.begin_frame();
     plan_ = plan(scene, camera, settings);
     clear(settings);

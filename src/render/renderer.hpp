@@ -86,6 +86,7 @@ private:
     GpuTimer timer_;
     mutable FrameStats stats_;
     mutable bool light_stats_read_ = false;
+    mutable bool edge_stats_read_ = false;
     std::vector<PointLightGpu> light_scratch_;
     std::vector<LocalShadowLight> shadow_candidates_;  // the local lights that cast shadows ...
     std::vector<int> shadow_candidate_index_;          // ... and their index in light_scratch_

@@ -91,10 +91,10 @@ void ShadowFrame::prepare(const ShadowInputs& in, std::span<PointLightGpu> light
     // Debug views other than the cascades show no lighting; without opaque meshes nothing casts (transparent ones do
     // not), and the plan has no shadow step to draw the map the shaders would read.
     const bool casters = !in.lists.forward_opaque.empty() || !in.lists.deferred_opaque.empty();
-    const bool wanted = casters && (in.settings.view == ViewMode::Final || in.settings.view == ViewMode::Cascades);
+    const bool wanted = casters && (in.settings.final_shading() || in.settings.view == ViewMode::Cascades);
     if (s.enabled && wanted) {
         prepare_sun(in, sun);
-        if (in.settings.view == ViewMode::Final) prepare_local(in, lights, local);
+        if (in.settings.final_shading()) prepare_local(in, lights, local);
     }
     if (any()) {
         map_.ensure(std::clamp(s.resolution, 16, 8192), cascades_, local_.layers);

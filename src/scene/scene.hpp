@@ -49,6 +49,7 @@ struct Scene {
     float exposure = 0.0f;
     std::string background;  // display default ("" = the command's): "environment", "transparent" or "R,G,B"
     float background_blur = 0.0f;
+    int msaa = 0;  // display default (0 = the command's): samples per pixel, 1, 2, 4 or 8
     // Light culling for the scene's own per-mesh modes (`--mode scene`): "" (none), "tiled" or "clustered".
     std::string light_culling;
     std::vector<AnimationRig> rigs;  // imported files with skins, morph targets or animations

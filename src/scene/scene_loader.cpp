@@ -345,7 +345,7 @@ Scene parse_json_scene(const std::string& text, const std::filesystem::path& pat
     if (!root.is_object()) r.fail("(root)", "expected an object");
     r.check_keys(root, "(root)",
                  {"objects", "lights", "camera", "ambient", "name", "tonemap", "exposure", "light_culling",
-                  "environment", "background", "background_blur"});
+                  "environment", "background", "background_blur", "msaa"});
     Scene scene;
     scene.name = path.filename().string();
     if (root.contains("objects")) {
@@ -373,6 +373,12 @@ Scene parse_json_scene(const std::string& text, const std::filesystem::path& pat
         scene.background_blur = r.number(root["background_blur"], "background_blur");
         if (!(scene.background_blur >= 0.0f && scene.background_blur <= 1.0f))
             r.fail("background_blur", "expected a number from 0 (sharp) to 1 (the roughest mip)");
+    }
+    if (root.contains("msaa")) {
+        const float samples = r.number(root["msaa"], "msaa");
+        if (samples != 1.0f && samples != 2.0f && samples != 4.0f && samples != 8.0f)
+            r.fail("msaa", "expected 1, 2, 4 or 8 samples per pixel");
+        scene.msaa = int(samples);
     }
     if (root.contains("light_culling")) {
         const std::string culling = r.string(root["light_culling"], "light_culling");

@@ -4,8 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "app/viewer/ui_context.hpp"
+#include "gl/limits.hpp"
 #include "render/render_modes.hpp"
 
 namespace lucerna::viewer {
@@ -121,10 +124,20 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
     ImGui::SameLine();
     bool fxaa = s.aa == AntiAliasing::Fxaa;
     if (ImGui::Checkbox("FXAA", &fxaa)) s.aa = fxaa ? AntiAliasing::Fxaa : AntiAliasing::None;
+    // MSAA: the sample counts this driver offers for every target (asked once).
+    static const std::vector<int> offered = gl::msaa_sample_counts();
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 3.0f);
+    if (ImGui::BeginCombo("MSAA", (std::to_string(s.msaa) + "x").c_str())) {
+        for (int n : offered)
+            if (ImGui::Selectable((std::to_string(n) + "x").c_str(), n == s.msaa)) s.msaa = n;
+        ImGui::EndCombo();
+    }
     static const char* views[] = {"final",          "albedo",      "normal",      "specular",
                                   "depth",          "position",    "light count", "lights per tile/cluster",
                                   "cluster slices", "base colour", "roughness",   "metallic",
-                                  "occlusion",      "irradiance",  "reflection",  "shadow cascades"};  // ViewMode order
+                                  "occlusion",      "irradiance",  "reflection",  "shadow cascades",
+                                  "msaa per-sample"};  // ViewMode order
     int view = int(s.view);
     if (ImGui::Combo("view", &view, views, IM_ARRAYSIZE(views))) s.view = ViewMode(view);
     ImGui::Checkbox("diffuse maps", &s.toggles.diffuse_maps);

@@ -10,12 +10,14 @@
 #include <cstdio>
 #include <ctime>
 
+#include "app/cli_checks.hpp"
 #include "app/viewer/window_pixels.hpp"
 #include "core/error.hpp"
 #include "core/paths.hpp"
 #include "gl/debug.hpp"
 #include "gl/finish.hpp"
 #include "gl/headless_context.hpp"
+#include "gl/limits.hpp"
 #include "scene/demo_scene.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -32,6 +34,8 @@ ViewerApp::ViewerApp(const ViewerOptions& options, const ViewerState& state)
     vsync_applied_ = state_.vsync;
     if (options.frames > 0 && !state_.animation.play_set) state_.animation.playing = false;
     glfwGetCursorPos(window_.handle(), &last_cursor_.x, &last_cursor_.y);
+    if (state_.display.msaa > 0)
+        check_msaa_against_driver("--msaa", state_.display.msaa, gl::msaa_sample_counts());  // a usage error
 
     // The first scene is loaded exactly as `lucerna render` loads it; the seeded extra lights go through the light
     // rig (the same add_random_point_lights call) so the Lights panel can change their count later.
@@ -58,6 +62,12 @@ void ViewerApp::install_scene(Scene scene, const std::string& source, const std:
                       height > 0 ? float(width) / float(height) : 0.0f);  // may throw: nothing has changed yet
     apply_environment(state_.display, scene);
     apply_display(state_.display, scene, state_.settings);  // glTF scenes: khronos-neutral unless told
+    if (const std::vector<int> offered = gl::msaa_sample_counts();
+        std::find(offered.begin(), offered.end(), state_.settings.msaa) == offered.end()) {
+        std::fprintf(stderr, "lucerna: warning: the scene's msaa %d is not offered by this driver; using %d\n",
+                     state_.settings.msaa, offered.back());
+        state_.settings.msaa = offered.back();
+    }
     // The file's light culling for its per-mesh modes (scene-tiled / scene-clustered; the mode combo can change it).
     if (state_.settings.mode == ModeOverride::Scene && !scene.light_culling.empty())
         state_.settings.culling = scene_mode(scene.light_culling).culling;

@@ -1,7 +1,8 @@
 #pragma once
 // Deferred, step 3: ambient and directional light from the G-buffer plus the point lights (accumulated by the light
 // volumes, or looped over from the light grid in the culled modes), written to the frame's colour target with one
-// full-screen triangle. Pixels without deferred geometry are left alone.
+// full-screen triangle. Pixels without deferred geometry are left alone. With MSAA there are two: the pixels whose
+// samples agree, shaded once (sample 0), and the pixels the classification marked, shaded per sample ("compose-edges").
 #include "gl/pipeline_state.hpp"
 #include "render/fullscreen_triangle.hpp"
 #include "render/passes/forward_pass.hpp"
@@ -16,11 +17,12 @@ public:
     static constexpr gl::PipelineState kState{
         .depth_test = true, .depth_write = false, .depth_func = GL_GREATER, .depth_clamp = true};
 
-    const char* name() const override { return "compose"; }
+    explicit ComposePass(bool per_sample = false) : per_sample_(per_sample) {}
+    const char* name() const override { return per_sample_ ? "compose-edges" : "compose"; }
     PlannedPass plan(const FrameFacts& f) {
         PlannedPass step{.pass = this,
-                         .program = f.program("fullscreen.vert", "deferred_compose.frag", ForwardPass::grid_defines(f)),
-                         .state = kState,
+                         .program = f.program("fullscreen.vert", "deferred_compose.frag", msaa_defines(f, per_sample_)),
+                         .state = msaa_state(kState, f, per_sample_),
                          .target = PassTarget::Color,
                          .draws = PassDraws::FullScreen,
                          .samples = {FrameResource::GBufferAlbedo, FrameResource::GBufferSpecular,
@@ -31,11 +33,30 @@ public:
             step.reads.push_back(FrameResource::LightGrid);
         else
             step.samples.push_back(FrameResource::LightAccumulation);
+        if (f.msaa) {
+            step.reads.push_back(FrameResource::EdgeMask);
+            step.note =
+                per_sample_ ? "per sample, the marked pixels only (stencil)" : "once per pixel, unmarked pixels";
+        }
         return step;
     }
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 
+    // The light grid's define, and with MSAA the multisampled reads (and PER_SAMPLE for the edge step).
+    static std::vector<std::string> msaa_defines(const FrameFacts& f, bool per_sample) {
+        std::vector<std::string> defines = ForwardPass::grid_defines(f);
+        if (f.msaa) defines.emplace_back("MSAA");
+        if (f.msaa && per_sample) defines.emplace_back("PER_SAMPLE");
+        return defines;
+    }
+    // With MSAA a deferred shading step draws where the stencil's edge bit is clear, its per-sample twin where set.
+    static gl::PipelineState msaa_state(gl::PipelineState state, const FrameFacts& f, bool per_sample) {
+        if (f.msaa) state.stencil = per_sample ? gl::Stencil::Marked : gl::Stencil::Unmarked;
+        return state;
+    }
+
 private:
+    bool per_sample_ = false;
     FullScreenTriangle triangle_;
 };
 

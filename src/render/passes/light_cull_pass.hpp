@@ -29,14 +29,15 @@ public:
     const char* name() const override { return "light-cull"; }
     PlannedPass plan(const FrameFacts& f) {
         const bool tiled = f.settings.culling == LightCulling::Tiled;
-        PlannedPass step{
-            .pass = this,
-            .program = ProgramKey::compute_program(
-                "light_cull.comp", tiled ? std::vector<std::string>{"LIGHT_GRID_TILED"} : std::vector<std::string>{}),
-            .draws = PassDraws::Compute,
-            .writes = {FrameResource::LightGrid},
-            .note = tiled ? "one work group per 16x16 tile, depth range from the depth buffer"
-                          : "one work group per 16x16 tile, 24 exponential depth slices"};
+        std::vector<std::string> defines;
+        if (tiled) defines.emplace_back("LIGHT_GRID_TILED");
+        if (tiled && f.msaa) defines.emplace_back("MSAA");  // the tile depth range over every sample
+        PlannedPass step{.pass = this,
+                         .program = ProgramKey::compute_program("light_cull.comp", std::move(defines)),
+                         .draws = PassDraws::Compute,
+                         .writes = {FrameResource::LightGrid},
+                         .note = tiled ? "one work group per 16x16 tile, depth range from the depth buffer"
+                                       : "one work group per 16x16 tile, 24 exponential depth slices"};
         if (tiled) step.samples.push_back(FrameResource::Depth);
         return step;
     }

@@ -15,7 +15,7 @@ public:
 
     const char* name() const override { return "forward"; }
     PlannedPass plan(const FrameFacts& f) {
-        const bool lights = f.settings.view == ViewMode::Final && f.point_lights > 0;
+        const bool lights = f.settings.final_shading() && f.point_lights > 0;
         return {.pass = this,
                 .program = f.program("mesh.vert", "forward.frag", {"FORWARD_MULTIPASS"}),
                 .state = kBaseState,

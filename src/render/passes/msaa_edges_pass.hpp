@@ -1,0 +1,42 @@
+#pragma once
+// Deferred MSAA, the step after the G-buffer: marks in the stencil the pixels whose samples lie on different surfaces
+// (shaders/msaa_edges.frag says how it decides), so that the deferred shading steps shade those per sample and every
+// other pixel once. One full-screen triangle, no colour; an occlusion query counts the marked pixels.
+#include "gl/pipeline_state.hpp"
+#include "gl/query.hpp"
+#include "render/fullscreen_triangle.hpp"
+#include "render/passes/render_pass.hpp"
+
+namespace lucerna {
+
+class MsaaEdgesPass : public RenderPass {
+public:
+    // No depth test (every pixel is classified), the triangle kept at the far plane by depth clamp, no colour writes.
+    static constexpr gl::PipelineState kState{.depth_test = false,
+                                              .depth_write = false,
+                                              .depth_clamp = true,
+                                              .color_mask = {false, false, false, false},
+                                              .stencil = gl::Stencil::Mark};
+    const char* name() const override { return "msaa-edges"; }
+    PlannedPass plan(const FrameFacts& f) {
+        return {.pass = this,
+                .program = f.program("fullscreen.vert", "msaa_edges.frag", {"MSAA"}),
+                .state = kState,
+                .target = PassTarget::Color,
+                .draws = PassDraws::FullScreen,
+                .samples = {FrameResource::GBufferAlbedo, FrameResource::GBufferSpecular, FrameResource::GBufferNormal,
+                            FrameResource::Depth},
+                .writes = {FrameResource::EdgeMask},
+                .note = "marks the pixels whose samples differ in coverage, depth, normal or material"};
+    }
+    void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
+    // The pixels the last frame marked (waits for that frame's query: stats and tests only).
+    std::size_t marked_pixels() const;
+
+private:
+    FullScreenTriangle triangle_;
+    gl::Query query_;
+    int samples_ = 1;
+};
+
+}  // namespace lucerna
