@@ -3,22 +3,45 @@
 // Samples of one triangle in a pixel hold the same G-buffer values (the G-buffer pass shades once per pixel and
 // triangle), so the test compares every sample with sample 0:
 //   - coverage: some samples are background and others are not;
-//   - depth: view distances more than 1% apart (a surface in front of another; a plane seen at under ~6 degrees from
-//     grazing can pass this too, which costs per-sample shading there, never a wrong pixel);
+//   - depth: the samples' window depths do not lie on one plane (window depth is affine in x, y over a triangle):
+//     with 4 or more samples, a least-squares plane through them leaves a residual above 1% of their depth range
+//     (u_plane_fit is the fit's matrix for the driver's sample positions, made on the CPU); with 2, the step between
+//     them is more than twice what the depth's slope across neighbouring pixels explains. A slanted plane passes at
+//     any angle and resolution; a surface in front of another does not;
 //   - normal: more than ~5 degrees apart (creases, the seams of flat-shaded meshes);
 //   - material: albedo, specular or shininess (the alpha bytes) beyond 1.5/255.
 // The marked pixels are counted by an occlusion query (FrameStats::msaa_edge_pixels).
 #include "common/gbuffer.glsl"
 
-const float kDepthTolerance = 0.01;
+const float kPlaneTolerance = 0.01;  // of the samples' depth range
+const float kDepthFloor = 1e-6;      // window depth: ~16 float steps below 1, what the rasterizer's rounding may leave
 const float kNormalCos = 0.996;
 const float kMaterialTolerance = 1.5 / 255.0;
 
-// Distance along the view axis (perspective or orthographic).
-float view_distance(float depth) {
-    float z_ndc = depth * 2.0 - 1.0;
-    if (u_proj[2][3] == 0.0) return abs((z_ndc - u_proj[3][2]) / u_proj[2][2]);
-    return abs(u_proj[3][2] / (z_ndc + u_proj[2][2]));
+uniform vec2 u_sample_positions[8];  // within the pixel, 0..1 (glGetMultisamplefv)
+uniform mat3 u_plane_fit;            // inverse of the normal equations' matrix of a plane z = a x + b y + c
+
+// Whether the samples' depths lie off one plane (all samples are on geometry).
+bool depth_breaks(ivec2 pixel, int n, float d0, float slope) {
+    if (n < 4) {
+        float d1 = texelFetch(u_gbuffer_depth, pixel, 1).r;
+        return abs(d1 - d0) > 2.0 * slope * length(u_sample_positions[1] - u_sample_positions[0]) + kDepthFloor;
+    }
+    vec3 moments = vec3(0.0);  // sums of x z, y z, z
+    float lo = d0, hi = d0;
+    for (int i = 0; i < n; ++i) {
+        float d = texelFetch(u_gbuffer_depth, pixel, i).r;
+        moments += vec3(u_sample_positions[i], 1.0) * d;
+        lo = min(lo, d);
+        hi = max(hi, d);
+    }
+    vec3 plane = u_plane_fit * moments;
+    float tolerance = kPlaneTolerance * (hi - lo) + kDepthFloor;
+    for (int i = 0; i < n; ++i) {
+        float d = texelFetch(u_gbuffer_depth, pixel, i).r;
+        if (abs(dot(plane, vec3(u_sample_positions[i], 1.0)) - d) > tolerance) return true;
+    }
+    return false;
 }
 
 bool differs(vec4 a, vec4 b) {
@@ -29,8 +52,9 @@ void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     int n = textureSamples(u_gbuffer_depth);
     float d0 = texelFetch(u_gbuffer_depth, pixel, 0).r;
+    // The depth's slope across neighbouring pixels (before any discard: derivatives need the whole quad).
+    float slope = abs(dFdxFine(d0)) + abs(dFdyFine(d0));
     bool background0 = d0 >= 1.0;
-    float z0 = view_distance(d0);
     vec3 n0 = decode_normal(texelFetch(u_gbuffer_normal, pixel, 0).xy);
     vec4 a0 = texelFetch(u_gbuffer_albedo, pixel, 0);
     vec4 s0 = texelFetch(u_gbuffer_specular, pixel, 0);
@@ -40,11 +64,11 @@ void main() {
         if ((d >= 1.0) != background0) {
             edge = true;
         } else if (!background0) {
-            edge = abs(view_distance(d) - z0) > kDepthTolerance * z0 ||
-                   dot(decode_normal(texelFetch(u_gbuffer_normal, pixel, i).xy), n0) < kNormalCos ||
+            edge = dot(decode_normal(texelFetch(u_gbuffer_normal, pixel, i).xy), n0) < kNormalCos ||
                    differs(texelFetch(u_gbuffer_albedo, pixel, i), a0) ||
                    differs(texelFetch(u_gbuffer_specular, pixel, i), s0);
         }
     }
+    if (!edge && !background0) edge = depth_breaks(pixel, n, d0, slope);
     if (!edge) discard;
 }

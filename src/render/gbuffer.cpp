@@ -4,11 +4,13 @@
 
 namespace lucerna {
 
-void GBuffer::resize(int width, int height, const gl::Texture& depth) {
-    if (width == width_ && height == height_ && depth.id() == depth_id_) return;
+void GBuffer::resize(int width, int height, const gl::Texture& depth, unsigned depth_generation) {
+    if (width == width_ && height == height_ && depth.id() == depth_id_ && depth_generation == depth_generation_)
+        return;
     width_ = width;
     height_ = height;
     depth_id_ = depth.id();
+    depth_generation_ = depth_generation;
     const int n = depth.samples();  // multisampled like the depth it shares
     geometry_ = gl::Framebuffer::create("g-buffer");
     geometry_.add_color(width, height, kAlbedoFormat, "g-buffer albedo + shininess hi", n);

@@ -15,7 +15,8 @@ public:
 
     // `depth` is the frame's depth texture; must be called again whenever that target is re-created. The targets
     // have as many samples as it has (MSAA).
-    void resize(int width, int height, const gl::Texture& depth);
+    // `depth_generation` tells re-created depth textures apart (GL may give a new texture a freed one's name).
+    void resize(int width, int height, const gl::Texture& depth, unsigned depth_generation);
     const gl::Framebuffer& geometry() const { return geometry_; }
     const gl::Framebuffer& lights() const { return lights_; }
     // Binds the G-buffer targets and `depth` to their units (UNIT_GBUFFER_* in shaders/common/bindings.h).
@@ -31,6 +32,7 @@ private:
     gl::Framebuffer lights_;
     int width_ = 0, height_ = 0;
     GLuint depth_id_ = 0;
+    unsigned depth_generation_ = ~0u;
 };
 
 }  // namespace lucerna

@@ -9,6 +9,7 @@ void RenderTarget::resize(int width, int height) {
     framebuffer_ = gl::Framebuffer::create("final target");
     framebuffer_.add_color(width, height, GL_SRGB8_ALPHA8, "final color");
     framebuffer_.set_depth(width, height, GL_DEPTH_COMPONENT32F, "final depth");
+    ++depth_generation_;
     framebuffer_.finish();
     if (hdr_.id()) make_hdr();
     if (picture_.id()) make_picture();
@@ -19,6 +20,7 @@ void RenderTarget::make_msaa() {
     msaa_ = gl::Framebuffer::create("multisampled target");
     msaa_.add_color(width_, height_, msaa_hdr_ ? GL_RGBA16F : GL_SRGB8_ALPHA8, "multisampled color", samples_);
     msaa_.set_depth(width_, height_, GL_DEPTH32F_STENCIL8, "multisampled depth-stencil", samples_);
+    ++depth_generation_;
     msaa_.finish();
 }
 
@@ -27,10 +29,12 @@ void RenderTarget::set_msaa(int samples, bool hdr) {
     if (samples == samples_ && hdr == msaa_hdr_ && (samples <= 1 || msaa_.id())) return;
     samples_ = samples;
     msaa_hdr_ = hdr;
-    if (samples > 1)
+    if (samples > 1) {
         make_msaa();
-    else
+    } else {
         msaa_ = gl::Framebuffer{};
+        ++depth_generation_;  // scene_depth() is the output's again
+    }
 }
 
 void RenderTarget::make_picture() {

@@ -36,6 +36,8 @@ public:
     const gl::Texture& scene_color() const { return msaa() ? msaa_.color(0) : hdr_.color(0); }
     // The depth every drawing pass tests against (multisampled with MSAA).
     const gl::Texture& scene_depth() const { return msaa() ? msaa_.depth() : framebuffer_.depth(); }
+    // Counts the depth textures made: targets sharing scene_depth() re-attach when it changes.
+    unsigned depth_generation() const { return depth_generation_; }
     const gl::Framebuffer& draw_framebuffer() const { return msaa() ? msaa_ : hdr() ? hdr_ : picture_framebuffer(); }
 
     // The sRGB picture before anti-aliasing (the output itself without it): where the tone-map step writes.
@@ -57,6 +59,7 @@ private:
     gl::Framebuffer framebuffer_;
     gl::Framebuffer msaa_;
     int samples_ = 1;
+    unsigned depth_generation_ = 0;
     bool msaa_hdr_ = false;
     gl::Framebuffer hdr_;
     gl::Framebuffer picture_;

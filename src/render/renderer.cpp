@@ -21,7 +21,7 @@ Renderer::~Renderer() = default;
 
 void Renderer::resize(int width, int height) {
     target_.resize(width, height);
-    gbuffer_.resize(width, height, target_.scene_depth());
+    gbuffer_.resize(width, height, target_.scene_depth(), target_.depth_generation());
 }
 
 FrameUniforms Renderer::frame_uniforms(const Scene& scene, const Camera& camera, const RenderSettings& settings) const {
@@ -180,7 +180,7 @@ void Renderer::bind_target(PassTarget target, bool clear) {
             fb = &target_.draw_framebuffer();
             break;
         case PassTarget::GBuffer:
-            gbuffer_.resize(target_.width(), target_.height(), target_.scene_depth());
+            gbuffer_.resize(target_.width(), target_.height(), target_.scene_depth(), target_.depth_generation());
             fb = &gbuffer_.geometry();
             break;
         case PassTarget::LightAccumulation:
@@ -197,6 +197,8 @@ void Renderer::bind_target(PassTarget target, bool clear) {
     glViewport(0, 0, target_.width(), target_.height());
     if (!clear) return;
     const float zero[4] = {0, 0, 0, 0};
+    // Clears honour the colour write mask, which is still the previous step's (the MSAA classification writes none).
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     for (int i = 0; i < fb->color_count(); ++i) glClearNamedFramebufferfv(fb->id(), GL_COLOR, i, zero);
 }
 

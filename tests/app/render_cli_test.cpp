@@ -214,5 +214,25 @@ TEST(RenderCli, TimingsPrintEachPhase) {
     EXPECT_EQ(without.output.find("lucerna: timings"), std::string::npos) << without.output;
 }
 
+// --msaa: 1, 2, 4 or 8 (else a usage error naming them), and never more than the driver offers (a usage error
+// naming what it offers); a multisampled render says how many deferred pixels it shaded per sample.
+TEST(RenderCli, MsaaCountsAreCheckedAndReported) {
+    const auto dir = temp_dir("cli_msaa");
+    const std::string out = (dir / "m.png").string();
+    const CommandResult three = run_command(lucerna_exe() + " render --msaa 3 -o '" + out + "'");
+    EXPECT_EQ(three.exit_code, 2) << three.output;
+    EXPECT_NE(three.output.find("{1,2,4,8}"), std::string::npos) << three.output;
+    const CommandResult r =
+        run_command(lucerna_exe() + " render --mode deferred --msaa 4 --size 160x90 --debug-gl -o '" + out + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("msaa: 4 samples"), std::string::npos) << r.output;
+    // llvmpipe offers 1 and 4: 8 is refused naming those (a driver with 8 renders it).
+    const CommandResult eight = run_command(lucerna_exe() + " render --msaa 8 --size 64x36 -o '" + out + "'");
+    if (eight.exit_code != 0) {
+        EXPECT_EQ(eight.exit_code, 2) << eight.output;
+        EXPECT_NE(eight.output.find("--msaa 8: this driver offers 1"), std::string::npos) << eight.output;
+    }
+}
+
 }  // namespace
 }  // namespace lucerna::test

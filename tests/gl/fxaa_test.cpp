@@ -14,63 +14,12 @@
 #include "support/gl_fixture.hpp"
 #include "support/image_compare.hpp"
 #include "support/lit_plane.hpp"
+#include "support/supersample.hpp"
 
 namespace lucerna::test {
 namespace {
 
 constexpr int kW = 128, kH = 72, kSuper = 4;
-
-// The big picture box-filtered by kSuper in linear light (what an ideal resolve of kSuper^2 samples gives).
-Image box_down(const Image& big) {
-    Image small(kW, kH, 4);
-    for (int y = 0; y < kH; ++y)
-        for (int x = 0; x < kW; ++x)
-            for (int c = 0; c < 4; ++c) {
-                double sum = 0.0;
-                for (int dy = 0; dy < kSuper; ++dy)
-                    for (int dx = 0; dx < kSuper; ++dx) {
-                        const int v = big.at(x * kSuper + dx, y * kSuper + dy)[c];
-                        sum += c < 3 ? srgb_byte_to_linear(v) : v / 255.0;
-                    }
-                sum /= double(kSuper * kSuper);
-                small.at(x, y)[c] = std::uint8_t(c < 3 ? to_srgb_byte(sum) : int(sum * 255.0 + 0.5));
-            }
-    return small;
-}
-
-// The pixels on a silhouette (what anti-aliasing is for): a 4-neighbour's view depth differs by more than 10%, or
-// one of the two is background. From the depth buffer of the unfiltered frame (window depth, bottom row first).
-std::vector<bool> silhouettes(const std::vector<float>& depth, const Camera& camera) {
-    const float n = camera.near_plane, f = camera.far_plane;
-    auto view_depth = [&](int x, int y) {
-        const float d = depth[std::size_t(y) * kW + std::size_t(x)];
-        return d >= 1.0f ? -1.0f : n * f / (f - d * (f - n));
-    };
-    std::vector<bool> edge(std::size_t(kW) * kH, false);
-    for (int y = 1; y < kH - 1; ++y)
-        for (int x = 1; x < kW - 1; ++x) {
-            const float z = view_depth(x, y);
-            for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
-                const float o = view_depth(x + dx, y + dy);
-                if ((z < 0.0f) != (o < 0.0f) || (z > 0.0f && std::abs(z - o) > 0.1f * std::min(z, o)))
-                    edge[std::size_t(y) * kW + std::size_t(x)] = true;
-            }
-        }
-    return edge;
-}
-
-// Mean absolute RGB difference (bytes) of `image` against `reference` over the edge pixels.
-double edge_difference(const Image& image, const Image& reference, const std::vector<bool>& edge) {
-    double sum = 0.0;
-    int count = 0;
-    for (int y = 0; y < kH; ++y)
-        for (int x = 0; x < kW; ++x) {
-            if (!edge[std::size_t(y) * kW + std::size_t(x)]) continue;
-            ++count;
-            for (int c = 0; c < 3; ++c) sum += std::abs(image.at(x, y)[c] - reference.at(x, y)[c]) / 3.0;
-        }
-    return count > 0 ? sum / count : 0.0;
-}
 
 class Fxaa : public GlTest {
 protected:
@@ -108,13 +57,13 @@ TEST_F(Fxaa, TiltedBoxEdgesComeCloserToASupersampledReference) {
     const Camera camera = camera_looking_at_origin(4.0f, 40.0f);
     for (const RenderModeInfo* mode : {&forward_mode(), &render_mode("deferred")}) {
         const Image reference =
-            box_down(render(scene, camera, settings(*mode, AntiAliasing::None), kW * kSuper, kH * kSuper));
+            box_down(render(scene, camera, settings(*mode, AntiAliasing::None), kW * kSuper, kH * kSuper), kSuper);
         const Image plain = render(scene, camera, settings(*mode, AntiAliasing::None), kW, kH);
-        const std::vector<bool> edge = silhouettes(renderer().target().read_depth(), camera);
+        const std::vector<bool> edge = silhouettes(renderer().target().read_depth(), kW, kH, camera);
         const Image filtered = render(scene, camera, settings(*mode, AntiAliasing::Fxaa), kW, kH);
         expect_not_blank(std::string("fxaa_box_") + mode->name, filtered, 0.1);
-        const double before = edge_difference(plain, reference, edge);
-        const double after = edge_difference(filtered, reference, edge);
+        const double before = masked_difference(plain, reference, edge);
+        const double after = masked_difference(filtered, reference, edge);
         EXPECT_GT(std::count(edge.begin(), edge.end(), true), 100);
         EXPECT_LT(after, 0.7 * before) << mode->name << ": " << before << " -> " << after;
         ::testing::Test::RecordProperty(std::string("box_edge_mad_") + mode->name,
@@ -128,13 +77,13 @@ TEST_F(Fxaa, DemoEdgesComeCloserToASupersampledReference) {
     const Scene demo = make_demo_scene(assets());
     for (const RenderModeInfo* mode : {&forward_mode(), &render_mode("deferred")}) {
         const Image reference =
-            box_down(render(demo, demo.camera, settings(*mode, AntiAliasing::None), kW * kSuper, kH * kSuper));
+            box_down(render(demo, demo.camera, settings(*mode, AntiAliasing::None), kW * kSuper, kH * kSuper), kSuper);
         const Image plain = render(demo, demo.camera, settings(*mode, AntiAliasing::None), kW, kH);
-        const std::vector<bool> edge = silhouettes(renderer().target().read_depth(), demo.camera);
+        const std::vector<bool> edge = silhouettes(renderer().target().read_depth(), kW, kH, demo.camera);
         const Image filtered = render(demo, demo.camera, settings(*mode, AntiAliasing::Fxaa), kW, kH);
         expect_not_blank(std::string("fxaa_demo_") + mode->name, filtered);
-        const double before = edge_difference(plain, reference, edge);
-        const double after = edge_difference(filtered, reference, edge);
+        const double before = masked_difference(plain, reference, edge);
+        const double after = masked_difference(filtered, reference, edge);
         EXPECT_GT(std::count(edge.begin(), edge.end(), true), 100) << "the demo has silhouettes";
         EXPECT_LT(after, 0.99 * before) << mode->name << ": " << before << " -> " << after;
         ::testing::Test::RecordProperty(std::string("edge_mad_") + mode->name,

@@ -44,5 +44,15 @@ TEST(CliChecks, OutputTypesByExtension) {
     EXPECT_NE(usage_message([] { image_file_type("-o", "noext"); }), "no usage error");
 }
 
+TEST(CliChecks, MsaaBeyondTheDriverIsRefusedNamingWhatItOffers) {
+    EXPECT_NO_THROW(check_msaa_against_driver("--msaa", 4, {1, 2, 4}));
+    EXPECT_NO_THROW(check_msaa_against_driver("--msaa", 1, {1}));
+    const std::string m = usage_message([] { check_msaa_against_driver("--msaa", 8, {1, 2, 4}); });
+    EXPECT_NE(m.find("--msaa 8: this driver offers 1, 2, 4 samples"), std::string::npos) << m;
+    // Multisampled targets count in the memory estimate.
+    EXPECT_GT(render_memory_estimate(1280, 720, 8), render_memory_estimate(1280, 720, 4));
+    EXPECT_EQ(render_memory_estimate(1280, 720, 1), render_memory_estimate(1280, 720));
+}
+
 }  // namespace
 }  // namespace lucerna::test

@@ -181,6 +181,9 @@ TEST_F(SceneFile, EnvironmentErrorsNameThePlace) {
               std::string::npos);
     EXPECT_NE(message("env_blur", R"({"objects": [{"mesh": "cube"}], "background_blur": 2})").find("background_blur"),
               std::string::npos);
+    EXPECT_NE(message("msaa", R"({"objects": [{"mesh": "cube"}], "msaa": 3})").find("msaa: expected 1, 2, 4 or 8"),
+              std::string::npos);
+    EXPECT_EQ(load("msaa_ok", R"({"objects": [{"mesh": "cube"}], "msaa": 4})").msaa, 4);
     // A file that is there but is no .hdr: a warning and the studio (as a missing texture: load what can be loaded).
     const auto dir = temp_dir("scene_env_text");
     write_file(dir / "text.hdr", "not an image");
