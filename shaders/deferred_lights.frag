@@ -9,6 +9,10 @@
 
 flat in uint v_light;
 
+// Depth and stencil tested before shading (the pass writes neither): with MSAA the per-sample pass then never runs
+// for the pixels the stencil leaves out, despite the discards below.
+layout(early_fragment_tests) in;
+
 layout(location = 0) out vec4 o_light;  // rgb: light, a: 1 per light that reaches the pixel (light count view)
 
 void main() {

@@ -33,6 +33,7 @@ public:
     void bind() const;
     void bind_output() const;  // the sRGB target (the tone-map pass)
     // What the tone-map or resolve step reads: the multisampled colour, else the HDR colour.
+    const gl::Texture& hdr_color() const { return hdr_.color(0); }  // with hdr()
     const gl::Texture& scene_color() const { return msaa() ? msaa_.color(0) : hdr_.color(0); }
     // The depth every drawing pass tests against (multisampled with MSAA).
     const gl::Texture& scene_depth() const { return msaa() ? msaa_.depth() : framebuffer_.depth(); }

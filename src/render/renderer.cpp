@@ -286,6 +286,11 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     shadows_.frame_done();  // the shadow step (if planned) drew what the cache lacked
 }
 
+FrameMemory Renderer::memory() const {
+    return measure_frame_memory(plan_, target_, gbuffer_, stats_.light_culled ? passes_.light_cull.list_bytes() : 0,
+                                shadows_.any() ? shadows_.map().bytes() : 0);
+}
+
 std::uint64_t Renderer::count_fragments(const Scene& scene, const Camera& camera) {
     RenderSettings settings;
     settings.mode = ModeOverride::AllForward;

@@ -8,6 +8,7 @@
 #include "core/image.hpp"
 #include "render/draw_list.hpp"
 #include "render/environment_maps.hpp"
+#include "render/frame_memory.hpp"
 #include "render/frame_passes.hpp"
 #include "render/frame_plan.hpp"
 #include "render/frame_resources.hpp"
@@ -43,6 +44,8 @@ public:
 
     const RenderTarget& target() const { return target_; }
     const GBuffer& gbuffer() const { return gbuffer_; }
+    // The last frame's GPU memory and estimated traffic (render/frame_memory.hpp).
+    FrameMemory memory() const;
     // The last frame's counters. The light-list figures are read from the culling pass on the first call after a
     // culled frame (that waits for the frame: call it after reading the image or finishing, not mid-frame).
     const FrameStats& stats() const;

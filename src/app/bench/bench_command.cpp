@@ -126,7 +126,7 @@ Command add_bench_command(CLI::App& app) {
     cmd->add_option("--seed", options->seed, "seed for the light positions and colours")->capture_default_str();
     cmd->add_option("--camera", options->camera, "auto (frame the bounds) or EYE:TARGET as x,y,z:x,y,z")
         ->check(checked_by("--camera", [](const std::string& v) { parse_camera(v, Bounds{}); }));
-    add_display_options(cmd, options->display, &options->shadows, &options->aa);
+    add_display_options(cmd, options->display, &options->shadows, &options->aa, &options->msaa);
     cmd->add_option("--light-radius", options->light_radius,
                     "every light's radius as a multiple of the scene's bounding-sphere radius")
         ->capture_default_str();

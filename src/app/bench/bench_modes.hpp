@@ -23,6 +23,9 @@ const ImageTolerance& check_tolerance(const ModeSpec& mode, const ModeSpec& refe
 // FXAA rows allow this share of pixels over the mode's threshold: FXAA's edge tests are thresholds, so a pixel 1/255
 // off in the mode's picture can take a different edge decision and a different blend.
 inline constexpr double kFxaaFraction = 0.005;
+// MSAA rows: deferred shades per sample where a pixel's samples differ, forward once per pixel and triangle at its
+// centre; at those pixels (0.03% of the hall at 1280x720, 1-2% at 320x180) the two may differ beyond 2/255.
+inline constexpr double kMsaaFraction = 0.02;
 // nullptr when there is no such bench mode.
 const ModeSpec* find_mode(std::string_view name);
 // "forward, forward-multipass, deferred, ..."

@@ -44,6 +44,12 @@ BenchConfig make_config(const BenchOptions& options) {
         if (std::find(options.aa.begin(), options.aa.end(), name) != options.aa.end()) config.aa.push_back(value);
     for (const std::string& value : options.aa)
         if (value != "none" && value != "fxaa") throw Error("--aa: '" + value + "' is not none or fxaa");
+    if (options.msaa.empty()) throw Error("--msaa: give sample counts, e.g. 1,4");
+    for (int n : options.msaa)
+        if (n != 1 && n != 2 && n != 4 && n != 8) throw Error("--msaa: " + std::to_string(n) + " is not 1, 2, 4 or 8");
+    config.msaa = options.msaa;
+    std::sort(config.msaa.begin(), config.msaa.end());
+    config.msaa.erase(std::unique(config.msaa.begin(), config.msaa.end()), config.msaa.end());
     config.seed = options.seed;
     config.obj = options.obj;
     std::tie(config.width, config.height) = parse_size(options.size);

@@ -19,6 +19,7 @@ struct BenchOptions {
     std::vector<std::string> modes{"forward", "forward-multipass", "deferred"};
     std::vector<std::string> shadows{"on"};  // --shadows on,off: an axis like --environment none,studio
     std::vector<std::string> aa{"none"};     // --aa none,fxaa: an axis too
+    std::vector<int> msaa{1};                // --msaa 1,4: an axis too
     std::string reference = "forward";       // the mode every image is checked against
     std::string size = "1280x720";
     int frames = 60;
@@ -61,6 +62,8 @@ struct BenchConfig {
     std::vector<bool> shadows{true};
     // --aa as a list: every mode runs with each (none first), interleaved; one entry is not an axis.
     std::vector<AntiAliasing> aa{AntiAliasing::None};
+    // --msaa as a list: every mode runs at each sample count (ascending), interleaved; one entry is not an axis.
+    std::vector<int> msaa{1};
     unsigned seed = 1;
     std::vector<int> lights;  // ascending, unique
     std::vector<ModeRun> modes;

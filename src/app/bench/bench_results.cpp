@@ -17,6 +17,7 @@ std::string ModeResult::label() const {
     if (!environment.empty()) text += " +" + environment;
     if (shadows_axis) text += shadows ? " +shadows" : " -shadows";
     if (aa_axis) text += aa == AntiAliasing::Fxaa ? " +fxaa" : " -fxaa";
+    if (msaa_axis) text += " msaa" + std::to_string(msaa);
     return text;
 }
 
@@ -24,7 +25,7 @@ const ModeResult* BenchReport::other_shadows(const ModeResult& r) const {
     if (!r.shadows_axis) return nullptr;
     for (const ModeResult& o : results)
         if (o.mode == r.mode && o.lights == r.lights && o.environment == r.environment && o.aa == r.aa &&
-            o.shadows != r.shadows)
+            o.msaa == r.msaa && o.shadows != r.shadows)
             return &o;
     return nullptr;
 }

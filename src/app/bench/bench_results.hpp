@@ -9,6 +9,7 @@
 #include "app/bench/environment.hpp"
 #include "app/bench/image_check.hpp"
 #include "app/bench/statistics.hpp"
+#include "render/frame_memory.hpp"
 
 namespace lucerna::bench {
 
@@ -47,12 +48,16 @@ struct ModeResult {
     bool shadows_axis = false;  // the run compared shadows on and off (--shadows on,off): the label says which
     AntiAliasing aa = AntiAliasing::None;  // --aa
     bool aa_axis = false;                  // the run compared anti-aliasing choices (--aa none,fxaa)
+    int msaa = 1;                          // --msaa: samples per pixel
+    bool msaa_axis = false;                // the run compared sample counts (--msaa 1,4)
+    FrameMemory memory;                    // of the checked frame: targets, lists, shadow maps, traffic estimate
+    std::size_t msaa_edge_pixels = 0;      // deferred MSAA: pixels shaded per sample in the checked frame
     // "forward", "forward +studio", "forward +shadows", "forward +studio -shadows": what tables, CSV and the plot
     // call the row.
     std::string label() const;
     // Rendered alike but for the mode: the same environment and shadows (rows compared with each other).
     bool same_variant(const ModeResult& o) const {
-        return environment == o.environment && shadows == o.shadows && aa == o.aa;
+        return environment == o.environment && shadows == o.shadows && aa == o.aa && msaa == o.msaa;
     }
     bool skipped = false;  // above the mode's light limit
     std::vector<double> frame_samples_ms;

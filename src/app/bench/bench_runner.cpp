@@ -7,10 +7,12 @@
 
 #include "app/bench/bench_coverage.hpp"
 #include "app/bench/progress.hpp"
+#include "app/cli_checks.hpp"
 #include "app/scene_setup.hpp"
 #include "core/paths.hpp"
 #include "gl/finish.hpp"
 #include "gl/headless_context.hpp"
+#include "gl/limits.hpp"
 #include "render/light_coverage.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene_environment.hpp"
@@ -30,10 +32,11 @@ struct Variant {
     std::string environment;
     bool shadows = true;
     AntiAliasing aa = AntiAliasing::None;
+    int msaa = 1;
 };
 
 RenderSettings settings_for(const ModeSpec& mode, bool environment = true, bool shadows = true,
-                            AntiAliasing aa = AntiAliasing::None) {
+                            AntiAliasing aa = AntiAliasing::None, int msaa = 1) {
     RenderSettings settings;
     settings.environment_lighting = environment;
     settings.exposure = g_display.exposure;
@@ -44,6 +47,7 @@ RenderSettings settings_for(const ModeSpec& mode, bool environment = true, bool 
     settings.clear_color = g_display.clear_color;
     settings.energy_compensation = g_display.energy_compensation;
     settings.aa = aa;
+    settings.msaa = msaa;
     settings.shadows = g_display.shadows;
     settings.shadows.enabled = shadows;
     settings.shadows.cache = false;  // the cost of drawing them every frame, as for a moving camera
@@ -115,8 +119,9 @@ std::string image_name(const std::string& dir, const BenchConfig& config, const 
         variant.environment.empty() ? "" : "_" + std::filesystem::path(variant.environment).stem().string();
     const std::string shadows = config.shadows.size() < 2 ? "" : variant.shadows ? "_shadows" : "_noshadows";
     const std::string aa = config.aa.size() < 2 ? "" : variant.aa == AntiAliasing::Fxaa ? "_fxaa" : "_noaa";
+    const std::string msaa = config.msaa.size() < 2 ? "" : "_msaa" + std::to_string(variant.msaa);
     return (std::filesystem::path(dir) /
-            (config.scene_label + "_" + std::to_string(lights) + "_" + mode.name + env + shadows + aa + ".png"))
+            (config.scene_label + "_" + std::to_string(lights) + "_" + mode.name + env + shadows + aa + msaa + ".png"))
         .string();
 }
 
@@ -131,6 +136,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
 
     gl::HeadlessContext context;
     report.environment = capture_environment(context.platform());
+    for (int n : config.msaa) check_msaa_against_driver("--msaa", n, gl::msaa_sample_counts());
 
     AssetCache assets;
     SceneOptions scene_options;
@@ -148,11 +154,12 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     if (environments.empty()) environments = {scene.environment.on() ? scene.environment.name : ""};
     for (std::string& e : environments)  // rows are labelled by a built-in's name or the file's stem
         if (!is_builtin_environment(e)) e = std::filesystem::path(e).stem().string();
-    // The axes: environment major, then shadows (on first), then anti-aliasing (none first).
+    // The axes: environment major, then shadows (on first), then anti-aliasing (none first), then MSAA (ascending).
     std::vector<Variant> variants;
     for (const std::string& e : environments)
         for (bool shadows : config.shadows)
-            for (AntiAliasing aa : config.aa) variants.push_back({e, shadows, aa});
+            for (AntiAliasing aa : config.aa)
+                for (int msaa : config.msaa) variants.push_back({e, shadows, aa, msaa});
     // The benchmark's lights replace the scene's point lights, so "N lights" is exactly N; directional lights stay.
     std::erase_if(scene.lights, [](const Light& l) { return l.local(); });
     const std::vector<Light> base_lights = scene.lights;
@@ -231,9 +238,10 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
         std::vector<ModeResult> results;
         for (const Variant& variant : variants) {
             const bool lit = !variant.environment.empty();
-            renderer.render(scene, camera, settings_for(reference, lit, variant.shadows, variant.aa));
+            renderer.render(scene, camera, settings_for(reference, lit, variant.shadows, variant.aa, variant.msaa));
             const Image reference_image = renderer.read_color();
             const FrameStats reference_stats = renderer.stats();
+            const FrameMemory reference_memory = renderer.memory();
             if (!config.save_images.empty())
                 write_png(image_name(config.save_images, config, reference, n, variant), reference_image);
             for (const ModeRun& m : config.modes) {
@@ -245,6 +253,8 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 result.shadows_axis = config.shadows.size() > 1;
                 result.aa = variant.aa;
                 result.aa_axis = config.aa.size() > 1;
+                result.msaa = variant.msaa;
+                result.msaa_axis = config.msaa.size() > 1;
                 if (!m.runs_at(n)) {
                     result.skipped = true;
                     results.push_back(std::move(result));
@@ -253,11 +263,16 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 const std::string what = std::to_string(n) + " lights, " + result.label();
                 Image image = reference_image;
                 FrameStats stats = reference_stats;
+                FrameMemory memory = reference_memory;
                 if (m.spec != &reference) {
-                    renderer.render(scene, camera, settings_for(*m.spec, lit, variant.shadows, variant.aa));
+                    renderer.render(scene, camera,
+                                    settings_for(*m.spec, lit, variant.shadows, variant.aa, variant.msaa));
                     image = renderer.read_color();
                     stats = renderer.stats();
+                    memory = renderer.memory();
                 }
+                result.memory = memory;
+                result.msaa_edge_pixels = stats.msaa_edge_pixels;
                 note_light_lists(result.light_lists, stats);
                 result.shadow_cascades = stats.shadow_cascades;
                 result.shadow_map_bytes = stats.shadow_map_bytes;
@@ -265,6 +280,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 result.shadow_faces = stats.shadow_faces;
                 ImageTolerance tolerance = check_tolerance(*m.spec, reference);
                 if (variant.aa == AntiAliasing::Fxaa) tolerance.fraction = std::max(tolerance.fraction, kFxaaFraction);
+                if (variant.msaa > 1) tolerance.fraction = std::max(tolerance.fraction, kMsaaFraction);
                 result.image = check_image(image, reference_image, tolerance);
                 result.image.reference = m.spec == &reference;
                 if (!config.save_images.empty() && m.spec != &reference)
@@ -287,9 +303,9 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
             }
             for (ModeResult& result : results) {
                 if (result.skipped) continue;
-                const Frame frame =
-                    timed_frame(renderer, scene, camera,
-                                settings_for(*result.mode, !result.environment.empty(), result.shadows, result.aa));
+                const Frame frame = timed_frame(
+                    renderer, scene, camera,
+                    settings_for(*result.mode, !result.environment.empty(), result.shadows, result.aa, result.msaa));
                 if (round >= config.warmup) record(result, frame);
                 note_light_lists(result.light_lists, renderer.stats());
                 progress.framed(

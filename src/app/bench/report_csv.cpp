@@ -32,7 +32,8 @@ std::string to_csv(const BenchReport& report) {
         ",speedup_vs_forward,image_hash,image_max_diff,image_mean_signed_diff,image_fraction_over_2,image_matches,"
         "light_list_longest,light_list_entries,light_list_capacity,light_list_overflowed_cells_max,"
         "light_list_overflowed_frames,light_list_grown_frames,image_reference,shadows,shadow_cascades,"
-        "shadow_map_bytes,shadowed_local_lights,shadow_faces,aa\n";
+        "shadow_map_bytes,shadowed_local_lights,shadow_faces,aa,msaa,memory_total_bytes,memory_target_bytes,"
+        "written_bytes_per_frame,read_bytes_per_frame,msaa_edge_pixels\n";
     for (const ModeResult& r : report.results) {
         const LightSet& set = report.light_set(r.lights);
         std::string row = field(report.scene.label) + "," + std::to_string(report.config.width) + "," +
@@ -71,6 +72,11 @@ std::string to_csv(const BenchReport& report) {
                          : "," + std::to_string(r.shadow_cascades) + "," + std::to_string(r.shadow_map_bytes) + "," +
                                std::to_string(r.shadowed_local_lights) + "," + std::to_string(r.shadow_faces);
         row += r.aa == AntiAliasing::Fxaa ? ",fxaa" : ",none";
+        row += "," + std::to_string(r.msaa);
+        row += r.skipped ? ",,,,,"
+                         : "," + std::to_string(r.memory.total()) + "," + std::to_string(r.memory.targets()) + "," +
+                               std::to_string(r.memory.written) + "," + std::to_string(r.memory.read) + "," +
+                               std::to_string(r.msaa_edge_pixels);
         out += row + "\n";
     }
     return out;

@@ -77,6 +77,7 @@ std::string to_json(const BenchReport& report) {
                       {"reference", c.reference->name},
                       {"shadows", shadows},
                       {"aa", aa},
+                      {"msaa", c.msaa},
                       {"modes", modes}};
     json sets = json::array();
     for (const LightSet& s : report.light_sets)
@@ -93,12 +94,25 @@ std::string to_json(const BenchReport& report) {
         if (!r.environment.empty()) row["environment"] = r.environment;
         row["shadows"] = r.shadows;
         row["aa"] = r.aa == AntiAliasing::Fxaa ? "fxaa" : "none";
+        row["msaa"] = r.msaa;
         row["label"] = r.label();  // the row's name in tables and plots (mode, environment, shadows, aa)
         if (!r.skipped) {
             row["shadow_cascades"] = r.shadow_cascades;
             row["shadow_map_bytes"] = r.shadow_map_bytes;
             row["shadowed_local_lights"] = r.shadowed_local_lights;
             row["shadow_faces"] = r.shadow_faces;
+            const FrameMemory& m = r.memory;
+            row["memory"] = {{"color_bytes", m.color},
+                             {"depth_bytes", m.depth},
+                             {"post_bytes", m.post},
+                             {"gbuffer_bytes", m.gbuffer},
+                             {"light_accumulation_bytes", m.light_accumulation},
+                             {"light_list_bytes", m.light_lists},
+                             {"shadow_map_bytes", m.shadow_maps},
+                             {"total_bytes", m.total()},
+                             {"written_bytes_per_frame", m.written},
+                             {"read_bytes_per_frame", m.read}};
+            row["msaa_edge_pixels"] = r.msaa_edge_pixels;
             row["frame_ms"] = summary_json(r.frame_ms);
             row["frame_ms"]["samples"] = r.frame_samples_ms;
             const std::optional<double> over_floor = report.over_floor_ms(r);

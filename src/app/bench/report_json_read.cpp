@@ -66,6 +66,7 @@ BenchReport report_from_json(const std::string& path) {
         config.aa.clear();
         for (const std::string& value : c.value("aa", std::vector<std::string>{"none"}))
             config.aa.push_back(value == "fxaa" ? AntiAliasing::Fxaa : AntiAliasing::None);
+        config.msaa = c.value("msaa", std::vector<int>{1});
         config.reference = find_mode(c.value("reference", reference_mode().name));
         if (!config.reference) throw Error(path, 0, "unknown reference mode '" + c.at("reference").dump() + "'");
         for (const auto& m : c.at("modes")) {
@@ -89,11 +90,27 @@ BenchReport report_from_json(const std::string& path) {
             result.shadows_axis = config.shadows.size() > 1;
             result.aa = r.value("aa", std::string("none")) == "fxaa" ? AntiAliasing::Fxaa : AntiAliasing::None;
             result.aa_axis = config.aa.size() > 1;
+            result.msaa = r.value("msaa", 1);
+            result.msaa_axis = config.msaa.size() > 1;
             if (!result.skipped) {
                 result.shadow_cascades = r.value("shadow_cascades", 0);
                 result.shadow_map_bytes = r.value("shadow_map_bytes", std::size_t(0));
                 result.shadowed_local_lights = r.value("shadowed_local_lights", 0);
                 result.shadow_faces = r.value("shadow_faces", 0);
+                result.msaa_edge_pixels = r.value("msaa_edge_pixels", std::size_t(0));
+                if (r.contains("memory")) {
+                    const auto& m = r.at("memory");
+                    auto bytes = [&](const char* key) { return m.value(key, std::size_t(0)); };
+                    result.memory = {.color = bytes("color_bytes"),
+                                     .depth = bytes("depth_bytes"),
+                                     .post = bytes("post_bytes"),
+                                     .gbuffer = bytes("gbuffer_bytes"),
+                                     .light_accumulation = bytes("light_accumulation_bytes"),
+                                     .light_lists = bytes("light_list_bytes"),
+                                     .shadow_maps = bytes("shadow_map_bytes"),
+                                     .written = bytes("written_bytes_per_frame"),
+                                     .read = bytes("read_bytes_per_frame")};
+                }
                 result.frame_ms = summary_from(r.at("frame_ms"));
                 result.frame_samples_ms = r.at("frame_ms").value("samples", std::vector<double>{});
                 result.gpu_ms = summary_from(r.at("gpu_ms"));

@@ -238,6 +238,39 @@ std::string format_shadow_table(const BenchReport& report) {
     return any ? table.str() : std::string();
 }
 
+// The memory each mode keeps (targets x samples, light lists, shadow maps) and the traffic its plan implies
+// (render/frame_memory.hpp says how it is estimated), at the run's largest light count; with --msaa 1,4, each row's
+// frame time against its mode's MSAA-1 twin and, for deferred, the share of pixels shaded per sample.
+std::string format_memory_table(const BenchReport& report) {
+    if (report.results.empty()) return {};
+    const int lights = report.config.lights.back();
+    const double pixels = double(report.config.width) * double(report.config.height);
+    Table table({"lights", "mode", "msaa", "targets", "light lists", "shadow maps", "total", "written/frame",
+                 "read/frame", "per-sample px", "ms", "x msaa 1"},
+                {false, true, false, false, false, false, false, false, false, false, false, false});
+    bool any = false;
+    for (const ModeResult& r : report.results) {
+        if (r.skipped || r.lights != lights) continue;
+        any = true;
+        const ModeResult* single = nullptr;
+        for (const ModeResult& o : report.results)
+            if (o.mode == r.mode && o.lights == r.lights && o.environment == r.environment && o.shadows == r.shadows &&
+                o.aa == r.aa && o.msaa == 1 && !o.skipped)
+                single = &o;
+        const bool deferred = r.memory.gbuffer > 0;
+        table.add({std::to_string(r.lights), r.label(), std::to_string(r.msaa), mib(r.memory.targets()),
+                   r.memory.light_lists ? mib(r.memory.light_lists) : "-",
+                   r.memory.shadow_maps ? mib(r.memory.shadow_maps) : "-", mib(r.memory.total()), mib(r.memory.written),
+                   mib(r.memory.read),
+                   deferred && r.msaa > 1 ? format("%.2f%%", 100.0 * double(r.msaa_edge_pixels) / pixels) : "-",
+                   ms(r.frame_ms.median),
+                   single && r.msaa > 1 && single->frame_ms.median > 0
+                       ? format("%.2fx", r.frame_ms.median / single->frame_ms.median)
+                       : "-"});
+    }
+    return any ? table.str() : std::string();
+}
+
 std::string format_report(const BenchReport& report) {
     std::string out = format_header(report) + "\n" + format_table(report) +
                       "\nGPU time per pass (GL_TIME_ELAPSED), ms "
@@ -255,6 +288,12 @@ std::string format_report(const BenchReport& report) {
             "Shadows (--shadows on,off: the same mode timed with and without in the same rounds; medians; the map is "
             "the shadow map's memory, depth 32F, every cascade)\n" +
             shadows + "\n";
+    const std::string memory = format_memory_table(report);
+    if (!memory.empty())
+        out +=
+            "Memory (targets x samples, light lists, shadow maps) and traffic per frame (estimated from the plan: "
+            "every step writes what it draws into and reads what it samples, once, in full)\n" +
+            memory + "\n";
     out += "Speed-up: forward's median frame time / the mode's, shown only where the image matches " +
            report.config.reference->name + "'s.\n";
     if (!report.light_sets.empty() && report.light_sets.front().lights == 0)
@@ -271,6 +310,11 @@ std::string format_report(const BenchReport& report) {
             "  +fxaa rows: at least %.1f%% of pixels may differ (FXAA's edge thresholds turn a 1/255 "
             "difference into another edge decision)\n",
             100.0 * kFxaaFraction);
+    if (report.config.msaa.back() > 1)
+        out += format(
+            "  msaa rows: at least %.1f%% of pixels may differ (deferred shades per sample where a pixel's samples "
+            "differ, forward once per pixel and triangle)\n",
+            100.0 * kMsaaFraction);
     for (const ModeRun& m : report.config.modes)
         if (m.max_lights > 0 && report.config.lights.back() > m.max_lights)
             out +=

@@ -49,6 +49,8 @@ public:
     std::uint32_t index_capacity() const { return last().capacity; }
     const gl::Buffer& cells() const { return last().cells; }
     const gl::Buffer& indices() const { return last().indices; }
+    // The last culled frame's lists in memory: cells and indices.
+    std::size_t list_bytes() const { return last().cells.size() + last().indices.size(); }
     // The last culled frame's counters, read now (waits for that frame's culling: stats and tests only).
     LightGridCounters counters() const;
     // Fills the light_list_* statistics of the last culled frame (reads the counters: see counters()).
