@@ -2,12 +2,15 @@
 """Plots `lucerna bench --json` runs: median frame time against point lights, log-log, one line per mode and run.
 
     scripts/plot_bench.py run.json [more.json ...] -o plot.png|svg|pdf [--label NAME ...] [--title TEXT]
+    scripts/plot_bench.py run.json --x msaa -o msaa.png   # a run with --msaa 1,4: frame time against samples
 
 Several runs are overlaid (llvmpipe vs a GPU, before vs after a change): colour and marker say the mode, the line
 style says the run, and the legend names run and mode. Whiskers span min-max; a hollow marker means that mode's
 image differs from the run's reference (forward unless --reference) beyond its tolerance. A 0-light row (the floor:
 no point lights) has no place on a log x axis, so it is drawn as a dashed horizontal line in its mode's colour. The
-legend sits outside the axes so it never hides data. `--check` only tests that matplotlib can be imported (exit
+legend sits outside the axes so it never hides data. With `--x msaa` (runs with `lucerna bench --msaa 1,4`) the x axis
+is the samples per pixel instead: one line per mode and light count, the trade-off MSAA decides (forward pays for
+the larger targets, deferred for them and for shading its edge pixels per sample). `--check` only tests that matplotlib can be imported (exit
 status 3 when it cannot).
 
 Uses Debian's python3-matplotlib (scripts/setup.sh installs it); run with /usr/bin/python3 where another python3
@@ -96,6 +99,7 @@ def load_run(file):
                 "max": at(r, p, file, "frame_ms", "max", kind=number),
                 "count": at(r, p, file, "frame_ms", "count", kind=int),
                 "differs": not image.get("reference", False) and not image.get("matches", True),
+                "msaa": r.get("msaa", 1) if isinstance(r.get("msaa", 1), int) else 1,
             }
         )
     return {
@@ -263,12 +267,75 @@ def plot(runs, labels, out, title):
     plt.close(fig)
 
 
+def plot_msaa(runs, labels, out, title):
+    """Frame time against samples per pixel: one line per mode (and variant) and light count."""
+    plt, Line2D, FuncFormatter, LogLocator, NullFormatter = import_pyplot()
+    fig, ax = plt.subplots(figsize=(10.5, 6.0), dpi=100)
+    extra = iter(EXTRA_COLOURS * 4)
+    handles = []
+    samples_seen = set()
+    for k, (run, label) in enumerate(zip(runs, labels)):
+        prefix = f"{label}: " if label else ""
+        colours = {m["name"]: m["colour"] or FALLBACK_COLOURS.get(m["name"]) or next(extra) for m in run["modes"]}
+        markers = {m["name"]: MARKERS[i % len(MARKERS)] for i, m in enumerate(run["modes"])}
+        counts = sorted({p["lights"] for p in run["points"]})
+        series = []
+        for p in run["points"]:
+            base = p["label"].rsplit(" msaa", 1)[0]
+            if (p["mode"], base) not in series:
+                series.append((p["mode"], base))
+        for mode, base in series:
+            for j, lights in enumerate(counts):
+                pts = sorted((p for p in run["points"] if p["mode"] == mode and p["lights"] == lights and
+                              p["label"].rsplit(" msaa", 1)[0] == base), key=lambda p: p["msaa"])
+                if len(pts) < 2:
+                    continue
+                xs = [p["msaa"] for p in pts]
+                samples_seen.update(xs)
+                style = RUN_STYLES[(k + j) % len(RUN_STYLES)]
+                ax.plot(xs, [p["median"] for p in pts], color=colours[mode], linestyle=style, lw=2.2,
+                        marker=markers[mode], ms=7, zorder=3)
+                ax.errorbar(xs, [p["median"] for p in pts],
+                            yerr=[[max(p["median"] - p["min"], 0) for p in pts],
+                                  [max(p["max"] - p["median"], 0) for p in pts]],
+                            fmt="none", ecolor=colours[mode], alpha=0.55, capsize=3, lw=1.2)
+                ratio = pts[-1]["median"] / pts[0]["median"] if pts[0]["median"] > 0 else 0
+                handles.append(Line2D([], [], color=colours[mode], linestyle=style, lw=2.2, marker=markers[mode],
+                                      ms=7, label=f"{prefix}{base}, {lights} lights ({ratio:.2f}x at {xs[-1]})"))
+    if not handles:
+        raise BadInput("no mode has rows at two or more sample counts (run lucerna bench with --msaa 1,4)")
+    ax.set_xscale("log", base=2)
+    ax.set_yscale("log")
+    ticks = sorted(samples_seen)
+    ax.set_xticks(ticks)
+    ax.set_xlim(ticks[0] / 1.3, ticks[-1] * 1.3)
+    ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.xaxis.set_minor_formatter(NullFormatter())
+    ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
+    ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _: f"{v:g}"))
+    ax.yaxis.set_minor_formatter(NullFormatter())
+    ax.grid(True, which="major", color="#d4d4d4", lw=0.8)
+    ax.set_axisbelow(True)
+    ax.set_xlabel("MSAA samples per pixel")
+    ax.set_ylabel("frame time (ms)")
+    scenes = sorted({f"{run['scene']}, {run['size']}" for run in runs})
+    fig.suptitle(title or "Frame time vs MSAA: " + " / ".join(scenes), x=0.01, ha="left", fontweight="bold",
+                 fontsize=13)
+    ax.set_title("\n".join(" ".join(describe(run)) for run in runs), loc="left", fontsize=9, color="#555555")
+    ax.legend(handles=handles, loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize=9)
+    fig.tight_layout()
+    fig.savefig(out, bbox_inches="tight")
+    plt.close(fig)
+
+
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("runs", nargs="*", metavar="run.json", help="lucerna bench --json files")
     parser.add_argument("-o", "--output", help="the plot: .png, .svg or .pdf")
     parser.add_argument("--label", action="append", default=[], help="a run's legend label, once per run, in order")
     parser.add_argument("--title", help="replace the title")
+    parser.add_argument("--x", choices=("lights", "msaa"), default="lights",
+                        help="the x axis: point lights (default) or MSAA samples per pixel")
     parser.add_argument("--check", action="store_true", help="only check that matplotlib can be imported")
     args = parser.parse_args(argv)
     if args.check:
@@ -280,7 +347,8 @@ def main(argv):
         parser.error(f"{args.output}: expected a .png, .svg or .pdf file name")
     try:
         runs = [load_run(f) for f in args.runs]
-        plot(runs, run_labels(runs, args.label), args.output, args.title)
+        draw = plot_msaa if args.x == "msaa" else plot
+        draw(runs, run_labels(runs, args.label), args.output, args.title)
     except BadInput as e:
         print(f"plot_bench.py: {e}", file=sys.stderr)
         return 1

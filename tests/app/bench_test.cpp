@@ -525,6 +525,47 @@ TEST(BenchCli, AntiAliasingIsAnAxis) {
     EXPECT_NE(lines[0].find(",aa"), std::string::npos) << lines[0];
 }
 
+// --msaa 1,4 is an axis: every mode at each sample count, interleaved, checked against forward's picture at the same
+// count; each row carries its memory (the multisampled targets are 4x larger; deferred's G-buffer counts, forward's
+// has none) and deferred MSAA rows the pixels shaded per sample; the Memory table compares each row with its
+// MSAA-1 twin.
+TEST(BenchCli, MsaaIsAnAxisWithAMemoryReport) {
+    const auto dir = temp_dir("bench_msaa");
+    const CommandResult r = run_command(lucerna_exe() + " bench --quick --no-progress --size 160x90 --lights 16 " +
+                                        "--modes forward,deferred --msaa 4,1 --json '" + (dir / "out.json").string() +
+                                        "' --csv '" + (dir / "out.csv").string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* text : {"forward msaa4", "deferred msaa1", "Memory (targets", "x msaa 1", "msaa rows: at least"})
+        EXPECT_NE(r.output.find(text), std::string::npos) << "missing '" << text << "' in:\n" << r.output;
+    const json j = json::parse(read_text(dir / "out.json"));
+    EXPECT_EQ(j.at("config").at("msaa"), json::array({1, 4}));  // ascending, whatever the order given
+    std::map<std::string, json> rows;
+    for (const json& row : j.at("results")) {
+        rows[row.at("label").get<std::string>()] = row;
+        EXPECT_TRUE(row.at("image").at("matches").get<bool>()) << row.at("label");
+    }
+    ASSERT_EQ(rows.size(), 4u);
+    const auto bytes = [&](const char* label, const char* key) {
+        return rows[label].at("memory").at(key).get<std::size_t>();
+    };
+    // 160x90: the forward MSAA-4 target adds 4 samples of sRGB8 colour (4 B) and depth-stencil (8 B) per pixel.
+    EXPECT_EQ(bytes("forward msaa4", "color_bytes") - bytes("forward msaa1", "color_bytes"), 160u * 90u * 4u * 4u);
+    EXPECT_EQ(bytes("forward msaa1", "gbuffer_bytes"), 0u);
+    EXPECT_EQ(bytes("deferred msaa4", "gbuffer_bytes"), 4u * bytes("deferred msaa1", "gbuffer_bytes"));
+    EXPECT_GT(bytes("deferred msaa1", "gbuffer_bytes"), 0u);
+    EXPECT_GT(bytes("deferred msaa4", "written_bytes_per_frame"), bytes("deferred msaa1", "written_bytes_per_frame"));
+    EXPECT_GT(rows["deferred msaa4"].at("msaa_edge_pixels").get<std::size_t>(), 0u);
+    EXPECT_EQ(rows["deferred msaa1"].at("msaa_edge_pixels").get<std::size_t>(), 0u);
+    EXPECT_TRUE(rows["deferred msaa4"].at("gpu_ms").at("passes").contains("compose-edges"));
+    const std::vector<std::string> lines = split(read_text(dir / "out.csv"), '\n');
+    ASSERT_GE(lines.size(), 5u);
+    EXPECT_NE(lines[0].find(",msaa,memory_total_bytes"), std::string::npos) << lines[0];
+    // A count the driver does not offer is a usage error naming what it offers (llvmpipe: 1 and 4).
+    const CommandResult eight =
+        run_command(lucerna_exe() + " bench --quick --no-progress --size 64x36 --lights 0 --modes forward --msaa 8");
+    if (eight.exit_code != 0) EXPECT_NE(eight.output.find("this driver offers"), std::string::npos) << eight.output;
+}
+
 TEST(BenchCli, BadOptionsFailWithAMessage) {
     struct Case {
         const char* args;
@@ -577,6 +618,32 @@ TEST(BenchCli, UnwritableOutputsFailBeforeTheRun) {
     EXPECT_NE(no_script.output.find("/nonexistent/plot_bench.py: the plot script is missing"), std::string::npos)
         << no_script.output;
     EXPECT_FALSE(fs::exists(dir / "p.png"));
+}
+
+// --x msaa: frame time against samples per pixel, one line per mode and light count (a run with --msaa 1,4); a run
+// without the axis is refused with a message.
+TEST(BenchPlot, MsaaAxisPlotsFrameTimeAgainstSamples) {
+    REQUIRE_MATPLOTLIB();
+    const auto dir = temp_dir("bench_plot_msaa");
+    const std::string run = "'" + (dir / "msaa.json").string() + "'";
+    ASSERT_EQ(run_command(lucerna_exe() + " bench --quick --no-progress --size 96x54 --lights 0,4 --modes forward," +
+                          "deferred --msaa 1,4 --json " + run)
+                  .exit_code,
+              0);
+    const CommandResult svg =
+        run_command(python() + " " + plot_script() + " " + run + " --x msaa -o '" + (dir / "m.svg").string() + "'");
+    ASSERT_EQ(svg.exit_code, 0) << svg.output;
+    const std::string text = read_text(dir / "m.svg");
+    for (const char* want : {"MSAA samples per pixel", "forward, 4 lights", "deferred, 0 lights", "at 4)"})
+        EXPECT_NE(text.find(want), std::string::npos) << "the plot lacks '" << want << "'";
+    ASSERT_EQ(run_command(lucerna_exe() + " bench --quick --no-progress --size 64x36 --lights 0 --json '" +
+                          (dir / "plain.json").string() + "'")
+                  .exit_code,
+              0);
+    const CommandResult plain = run_command(python() + " " + plot_script() + " '" + (dir / "plain.json").string() +
+                                            "' --x msaa -o '" + (dir / "p.png").string() + "'");
+    EXPECT_EQ(plain.exit_code, 1);
+    EXPECT_NE(plain.output.find("--msaa 1,4"), std::string::npos) << plain.output;
 }
 
 // scripts/plot_bench.py on --quick runs: one run gives a PNG with every mode; two runs overlay (their labels come
