@@ -1,7 +1,8 @@
 // Deferred resolve: ambient and directional lights from the G-buffer plus the accumulated point lights, written to
 // the final target. Pixels without deferred geometry are left alone. With LIGHT_GRID (tiled- and clustered-deferred)
 // there is no accumulation target: the pixel loops over its light-grid cell's lights here. With MSAA, once per pixel
-// where its samples agree and PER_SAMPLE where they differ (the stencil marks them; gbuffer.glsl).
+// where its samples agree (the stencil leaves out the others) and PER_SAMPLE at the pixels the classification listed,
+// drawn as points (msaa_edge_points.vert; gbuffer.glsl).
 #include "common/frame.glsl"
 #include "common/surface.glsl"
 #include "common/lighting.glsl"
@@ -34,6 +35,17 @@ void main() {
     if (is_light_grid_view(view)) {
         o_color = vec4(light_grid_view_color(view, s, gl_FragCoord.xy), 1.0);
         return;
+    }
+#elif defined(PER_SAMPLE)
+    // Plain deferred at a marked pixel: the light volumes shaded it once per pixel only where its samples agree, so
+    // each sample here adds every light that reaches it (what a per-sample volume pass would, without drawing every
+    // volume again).
+    vec4 points = vec4(0.0);
+    vec3 V = view_vector(s.position);
+    for (uint i = 0u; i < u_counts.x; ++i) {
+        PointLight light = u_point_lights[i];
+        if (!point_light_reaches(s, light)) continue;
+        points += vec4(shade_point_light(s, light, V), 1.0);
     }
 #else
     vec4 points = GBUFFER_FETCH(u_light_accumulation, pixel);

@@ -14,9 +14,20 @@ in VertexData {
     vec2 uv1;
 } v_in;
 
+#ifdef ALPHA_TO_COVERAGE
+// MSAA pre-pass: the same coverage the forward step gives the fragment (common/material.glsl), as alpha.
+layout(location = 0) out vec4 o_coverage;
+#endif
+
 void main() {
     MaterialGpu m = u_materials[u_material];
+#ifdef ALPHA_TO_COVERAGE
+    float coverage = mask_coverage(base_color(m, v_in.uv, v_in.uv1, v_in.color).a, m.pbr.w);
+    if (coverage <= 0.0) discard;
+    o_coverage = vec4(0.0, 0.0, 0.0, coverage);
+#else
     if (base_color(m, v_in.uv, v_in.uv1, v_in.color).a < m.pbr.w) discard;
+#endif
 }
 #else
 void main() {}

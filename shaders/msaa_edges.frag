@@ -10,8 +10,15 @@
 //     any angle and resolution; a surface in front of another does not;
 //   - normal: more than ~5 degrees apart (creases, the seams of flat-shaded meshes);
 //   - material: albedo, specular or shininess (the alpha bytes) beyond 1.5/255.
-// The marked pixels are counted by an occlusion query (FrameStats::msaa_edge_pixels).
+// The marked pixels are also appended to a list (BINDING_MSAA_EDGES), from which the per-sample steps draw one point
+// per pixel: only those pixels run the per-sample shader (its length is FrameStats::msaa_edge_pixels).
 #include "common/gbuffer.glsl"
+
+layout(std430, binding = BINDING_MSAA_EDGES) buffer MsaaEdges {
+    uint u_edge_count;  // a DrawArraysIndirectCommand: count, instance count (1), first, base instance
+    uint u_edge_instances, u_edge_first, u_edge_base_instance;
+    uint u_edge_pixels[];
+};
 
 const float kPlaneTolerance = 0.01;  // of the samples' depth range
 const float kDepthFloor = 1e-6;      // window depth: ~16 float steps below 1, what the rasterizer's rounding may leave
@@ -71,4 +78,7 @@ void main() {
     }
     if (!edge && !background0) edge = depth_breaks(pixel, n, d0, slope);
     if (!edge) discard;
+    // A rasterizer may split the full-screen triangle (guard-band clipping): a pixel on the seam is then shaded once
+    // per part, each covering some of its samples. The part that covers sample 0 lists it.
+    if ((gl_SampleMaskIn[0] & 1) != 0) u_edge_pixels[atomicAdd(u_edge_count, 1u)] = uint(pixel.x) | (uint(pixel.y) << 16);
 }

@@ -29,6 +29,9 @@
 #define BINDING_DEFORM_OUT 12         // float[12 per vertex]: the object's own vertex buffer, written
 #define BINDING_DEFORM_INFLUENCES 13  // uint[2 x influences per vertex]: joint, weight (float bits)
 #define BINDING_DEFORM_DELTAS 14      // float[targets][attributes][vertices][3]: position, normal, tangent deltas
+// Deferred MSAA: the pixels whose samples differ, appended by msaa_edges.frag: a DrawArraysIndirectCommand (its count
+// the number of pixels) then one uint per pixel (x | y << 16), drawn as points by msaa_edge_points.vert.
+#define BINDING_MSAA_EDGES 18
 #define BINDING_DEFORM_POSE 15        // float[]: per joint its matrix (16, column-major) and normal matrix (9), then the morph weights
 #define DEFORM_JOINT_FLOATS 25
 #define DEFORM_GROUP_SIZE 64

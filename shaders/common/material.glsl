@@ -122,6 +122,13 @@ vec4 base_color(MaterialGpu m, vec2 uv_in, vec2 uv1, vec4 color) {
     return base;
 }
 
+// ALPHA_TO_COVERAGE (MSAA, forward steps): a MASK fragment's share of samples. The alpha is sharpened to a ramp one
+// pixel wide around the cutoff (its screen-space rate of change), so the cut-out edge is as sharp as with the alpha
+// test but its pixels are covered in part, as geometry edges are; the pipeline turns it into a sample mask.
+float mask_coverage(float alpha, float cutoff) {
+    return clamp((alpha - cutoff) / max(fwidth(alpha), 1e-4) + 0.5, 0.0, 1.0);
+}
+
 // glTF metallic-roughness: base colour x texture x COLOR_0, metal (B) and roughness (G), occlusion (R) with its strength,
 // emissive x texture (strength already in the factor), MASK discards below the cutoff. Back faces of double-sided
 // materials get the flipped normal, as the spec asks (single-sided ones are culled by the draw loop).
@@ -136,9 +143,17 @@ Surface metallic_roughness_surface(MaterialGpu m, vec3 P, vec3 N_interp, vec2 uv
         s.normal = perturb_normal(m, N, P, slot_uv(m, UV_SLOT_NORMAL, uv_in, uv1), tangent, front_facing);
     s.position = P;
     vec4 base = base_color(m, uv_in, uv1, color);
+#ifdef ALPHA_TO_COVERAGE
+    float coverage = (flags & MAT_ALPHA_MASK) != 0u ? mask_coverage(base.a, m.pbr.w) : 1.0;
+    if (coverage <= 0.0) discard;
+#else
     if ((flags & MAT_ALPHA_MASK) != 0u && base.a < m.pbr.w) discard;
+#endif
     s.albedo = base.rgb;
     s.opacity = (flags & MAT_ALPHA_BLEND) != 0u ? base.a : 1.0;
+#ifdef ALPHA_TO_COVERAGE
+    s.opacity = (flags & MAT_ALPHA_MASK) != 0u ? coverage : s.opacity;
+#endif
     s.metallic = m.pbr.x;
     s.roughness = m.pbr.y;
     if ((flags & MAT_METALLIC_ROUGHNESS_MAP) != 0u) {

@@ -24,6 +24,8 @@ void apply(const PipelineState& s) {
     apply_faces(s.cull, s.front_face);
     glColorMaski(0, s.color_mask.r, s.color_mask.g, s.color_mask.b, s.color_mask.a);
     enable(GL_FRAMEBUFFER_SRGB, s.srgb_write);
+    enable(GL_SAMPLE_ALPHA_TO_COVERAGE, s.alpha_to_coverage);
+    enable(GL_SAMPLE_ALPHA_TO_ONE, s.alpha_to_coverage);
     enable(GL_STENCIL_TEST, s.stencil != Stencil::Off);
     // Off leaves the bit writable, so that clears (which honour the write mask) reset it.
     glStencilMask(s.stencil == Stencil::Off || s.stencil == Stencil::Mark ? 0x1u : 0x0u);

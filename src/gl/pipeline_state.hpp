@@ -37,6 +37,9 @@ struct PipelineState {
     ColorMask color_mask{};  // draw buffer 0
     bool srgb_write = true;  // encode linear colour into sRGB targets
     Stencil stencil = Stencil::Off;
+    // MSAA: the fragment's alpha (draw buffer 0) becomes its sample coverage, and the stored alpha 1 (MASK materials'
+    // cut-out edges anti-aliased like geometry edges).
+    bool alpha_to_coverage = false;
 };
 
 // Sets every field of `state` (a few cheap calls; done once per pass, not per draw).

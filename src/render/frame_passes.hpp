@@ -28,9 +28,8 @@ struct FramePasses {
     LightCullPass light_cull;
     MsaaEdgesPass msaa_edges;
     LightVolumePass light_volumes;
-    LightVolumePass light_volume_edges{true};  // MSAA: the marked pixels, per sample
     ComposePass compose;
-    ComposePass compose_edges{true};
+    ComposePass compose_edges{true};  // MSAA: the listed pixels, per sample
     ForwardPass forward;
     MultipassForwardPass forward_multipass;
     BackgroundPass background;

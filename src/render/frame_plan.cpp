@@ -98,9 +98,8 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     if (f.depth_prepass) add(passes.depth_prepass.plan(f));
     if (f.cull_lights) add(passes.light_cull.plan(f));
     // Plain deferred adds point lights with light volumes; culled deferred loops over the lists in compose.
-    // With MSAA each runs twice: once per pixel where the samples agree, then per sample at the marked pixels.
+    // With MSAA, compose runs twice: once per pixel where the samples agree, then per sample at the listed pixels.
     if (f.deferred_opaque && !f.light_grid) add(passes.light_volumes.plan(f));
-    if (f.deferred_opaque && !f.light_grid && f.msaa && f.point_lights > 0) add(passes.light_volume_edges.plan(f));
     if (f.deferred_opaque) add(passes.compose.plan(f));
     if (f.deferred_opaque && f.msaa) add(passes.compose_edges.plan(f));
     if (f.forward_opaque) add(s.forward_multipass ? passes.forward_multipass.plan(f) : passes.forward.plan(f));
@@ -116,9 +115,8 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     if (shadows)
         for (PlannedPass& step : plan.steps)
             if (step.pass == &passes.compose || step.pass == &passes.compose_edges ||
-                step.pass == &passes.light_volumes || step.pass == &passes.light_volume_edges ||
-                step.pass == &passes.forward || step.pass == &passes.forward_multipass ||
-                step.pass == &passes.transparent)
+                step.pass == &passes.light_volumes || step.pass == &passes.forward ||
+                step.pass == &passes.forward_multipass || step.pass == &passes.transparent)
                 step.samples.push_back(FrameResource::ShadowMap);
     // The multisampled colour resolved (tone mapped per sample), or the HDR colour tone mapped.
     if (f.msaa)
@@ -169,6 +167,8 @@ const char* draws_name(PassDraws draws) {
             return "one light volume per point light (instanced)";
         case PassDraws::FullScreen:
             return "one full-screen triangle";
+        case PassDraws::EdgePoints:
+            return "one point per listed pixel (indirect)";
         case PassDraws::Compute:
             return "compute work";
     }
@@ -204,6 +204,7 @@ std::string describe_state(const gl::PipelineState& s) {
     if (s.blend == gl::Blend::Additive) out << ", additive";
     if (s.cull == gl::Cull::Back) out << ", cull back";
     if (s.cull == gl::Cull::Front) out << ", cull front";
+    if (s.alpha_to_coverage) out << ", alpha to coverage";
     if (s.stencil == gl::Stencil::Mark) out << ", stencil: marks the pixels drawn";
     if (s.stencil == gl::Stencil::Marked) out << ", stencil: marked pixels only";
     if (s.stencil == gl::Stencil::Unmarked) out << ", stencil: unmarked pixels only";

@@ -31,7 +31,8 @@ enum class FrameResource {
     Vertices,           // deformed objects' own vertex buffers (skins, morph targets), drawn by every mesh step
     ShadowMap,  // the sun's cascades and the local lights' atlas (UNIT_SHADOW_MAP), drawn first, sampled by shading
     Picture,    // the sRGB picture before anti-aliasing (its own target only with a post-process AA step)
-    EdgeMask,   // MSAA: the stencil bit marking the pixels deferred steps shade per sample
+    EdgeMask,   // MSAA: the pixels deferred steps shade per sample, marked in the stencil and listed
+                // (BINDING_MSAA_EDGES)
     Output,     // the sRGB image read back or shown (== Color without tone mapping or anti-aliasing)
 };
 const char* resource_name(FrameResource resource);
@@ -39,7 +40,17 @@ const char* resource_name(FrameResource resource);
 // The framebuffer a step draws into (compute steps draw into none).
 enum class PassTarget { None, Color, GBuffer, LightAccumulation, Picture, Output };
 // The meshes a step draws (from the frame's DrawLists), or what else it issues.
-enum class PassDraws { None, ForwardOpaque, DeferredOpaque, Transparent, AllMeshes, LightVolumes, FullScreen, Compute };
+enum class PassDraws {
+    None,
+    ForwardOpaque,
+    DeferredOpaque,
+    Transparent,
+    AllMeshes,
+    LightVolumes,
+    FullScreen,
+    EdgePoints,  // one point per pixel the MSAA classification listed (an indirect draw)
+    Compute
+};
 
 struct PlannedPass {
     RenderPass* pass = nullptr;

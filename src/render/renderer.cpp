@@ -236,7 +236,8 @@ void Renderer::bind_resource(FrameResource resource, bool bind) {
         case FrameResource::Output:
             break;  // read back after the frame, never sampled
         case FrameResource::EdgeMask:
-            break;  // the stencil of the multisampled target: tested, never sampled
+            if (bind) passes_.msaa_edges.bind_list();  // the stencil is tested; the list drawn from
+            break;
         case FrameResource::Vertices:
             break;  // vertex buffers, bound by the draws
         case FrameResource::ShadowMap:
@@ -251,6 +252,7 @@ void Renderer::execute(const FramePlan& plan, FrameContext& frame, bool timed) {
         bind_target(step.target, step.clear_target);
         for (FrameResource r : step.samples) bind_resource(r, true);
         if (step.reads_resource(FrameResource::LightGrid)) bind_resource(FrameResource::LightGrid, true);
+        if (step.reads_resource(FrameResource::EdgeMask)) bind_resource(FrameResource::EdgeMask, true);
         gl::apply(step.state);
         const gl::Program& program = frame.use_program(step.program);
         step.pass->execute(frame, step, program);

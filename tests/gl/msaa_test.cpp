@@ -199,14 +199,13 @@ TEST_F(Msaa, ThePlanClassifiesShadesPerSampleAndResolves) {
         const bool deferred = mode->meshes == ModeOverride::AllDeferred;
         EXPECT_EQ(has("msaa-edges"), deferred) << mode->name;
         EXPECT_EQ(has("compose-edges"), deferred) << mode->name;
-        EXPECT_EQ(has("lights-edges"), deferred && mode->culling == LightCulling::None) << mode->name;
+        EXPECT_FALSE(has("lights-edges")) << mode->name;  // plain deferred's edge samples loop over the lights
         ASSERT_GE(names.size(), 2u);
         EXPECT_EQ(names[names.size() - 2], "resolve") << mode->name;
         EXPECT_EQ(names.back(), "fxaa") << mode->name;
         for (const PlannedPass& step : renderer().last_plan().steps) {
             const std::string name = step.name();
-            if (name == "compose-edges" || name == "lights-edges")
-                EXPECT_EQ(step.state.stencil, gl::Stencil::Marked) << name;
+            if (name == "compose-edges") EXPECT_EQ(step.draws, PassDraws::EdgePoints) << name;
             if (name == "compose" || name == "lights") EXPECT_EQ(step.state.stencil, gl::Stencil::Unmarked) << name;
         }
         EXPECT_EQ(renderer().stats().msaa_edges_counted, deferred) << mode->name;

@@ -2,8 +2,11 @@
 // Deferred, step 3: ambient and directional light from the G-buffer plus the point lights (accumulated by the light
 // volumes, or looped over from the light grid in the culled modes), written to the frame's colour target with one
 // full-screen triangle. Pixels without deferred geometry are left alone. With MSAA there are two: the pixels whose
-// samples agree, shaded once (sample 0), and the pixels the classification marked, shaded per sample ("compose-edges").
+// samples agree, shaded once (sample 0; the stencil leaves out the others), and the pixels the classification listed,
+// shaded per sample ("compose-edges": one point per listed pixel, an indirect draw; plain deferred's there loop over
+// every light, the volumes having left them out).
 #include "gl/pipeline_state.hpp"
+#include "gl/vertex_array.hpp"
 #include "render/fullscreen_triangle.hpp"
 #include "render/passes/forward_pass.hpp"
 
@@ -21,10 +24,11 @@ public:
     const char* name() const override { return per_sample_ ? "compose-edges" : "compose"; }
     PlannedPass plan(const FrameFacts& f) {
         PlannedPass step{.pass = this,
-                         .program = f.program("fullscreen.vert", "deferred_compose.frag", msaa_defines(f, per_sample_)),
+                         .program = f.program(per_sample_ ? "msaa_edge_points.vert" : "fullscreen.vert",
+                                              "deferred_compose.frag", msaa_defines(f, per_sample_)),
                          .state = msaa_state(kState, f, per_sample_),
                          .target = PassTarget::Color,
-                         .draws = PassDraws::FullScreen,
+                         .draws = per_sample_ ? PassDraws::EdgePoints : PassDraws::FullScreen,
                          .samples = {FrameResource::GBufferAlbedo, FrameResource::GBufferSpecular,
                                      FrameResource::GBufferNormal, FrameResource::Depth},
                          .reads = {FrameResource::Depth},
@@ -49,15 +53,17 @@ public:
         if (f.msaa && per_sample) defines.emplace_back("PER_SAMPLE");
         return defines;
     }
-    // With MSAA a deferred shading step draws where the stencil's edge bit is clear, its per-sample twin where set.
+    // With MSAA a once-per-pixel deferred step draws where the stencil's edge bit is clear (the per-sample step
+    // draws the listed pixels' points: no stencil test needed).
     static gl::PipelineState msaa_state(gl::PipelineState state, const FrameFacts& f, bool per_sample) {
-        if (f.msaa) state.stencil = per_sample ? gl::Stencil::Marked : gl::Stencil::Unmarked;
+        if (f.msaa && !per_sample) state.stencil = gl::Stencil::Unmarked;
         return state;
     }
 
 private:
     bool per_sample_ = false;
     FullScreenTriangle triangle_;
+    gl::VertexArray points_;
 };
 
 }  // namespace lucerna

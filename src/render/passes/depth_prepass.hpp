@@ -17,13 +17,24 @@ public:
         return {.pass = this,
                 .program = f.program("mesh.vert", "depth_only.frag"),
                 .alpha_test_program =
-                    f.alpha_tested ? f.program("mesh.vert", "depth_only.frag", {"ALPHA_TEST"}) : ProgramKey{},
-                .state = kState,
+                    f.alpha_tested ? f.program("mesh.vert", "depth_only.frag", alpha_defines(f)) : ProgramKey{},
+                .state = alpha_state(kState, f),
                 .target = PassTarget::Color,
                 .draws = PassDraws::ForwardOpaque,
                 .writes = {FrameResource::Depth}};
     }
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
+
+    // MSAA: MASK materials' coverage from their alpha (alpha to coverage), in the pre-pass as in the forward step.
+    static bool alpha_to_coverage(const FrameFacts& f) { return f.msaa && f.alpha_tested; }
+    static std::vector<std::string> alpha_defines(const FrameFacts& f) {
+        if (alpha_to_coverage(f)) return {"ALPHA_TEST", "ALPHA_TO_COVERAGE"};
+        return {"ALPHA_TEST"};
+    }
+    static gl::PipelineState alpha_state(gl::PipelineState state, const FrameFacts& f) {
+        state.alpha_to_coverage = alpha_to_coverage(f);
+        return state;
+    }
 };
 
 }  // namespace lucerna

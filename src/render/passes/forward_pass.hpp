@@ -2,7 +2,7 @@
 // Forward shading of the opaque forward meshes: every light in one shader (lights from a storage buffer), or the
 // lights of the pixel's light-grid cell in the culled modes.
 #include "gl/pipeline_state.hpp"
-#include "render/passes/render_pass.hpp"
+#include "render/passes/depth_prepass.hpp"
 
 namespace lucerna {
 
@@ -17,9 +17,11 @@ public:
 
     const char* name() const override { return "forward"; }
     PlannedPass plan(const FrameFacts& f) {
+        std::vector<std::string> defines = grid_defines(f);
+        if (DepthPrepass::alpha_to_coverage(f)) defines.emplace_back("ALPHA_TO_COVERAGE");
         PlannedPass step{.pass = this,
-                         .program = f.program("mesh.vert", "forward.frag", grid_defines(f)),
-                         .state = f.depth_prepass ? kAfterPrepassState : kState,
+                         .program = f.program("mesh.vert", "forward.frag", std::move(defines)),
+                         .state = DepthPrepass::alpha_state(f.depth_prepass ? kAfterPrepassState : kState, f),
                          .target = PassTarget::Color,
                          .draws = PassDraws::ForwardOpaque,
                          .writes = {FrameResource::Color}};

@@ -1,8 +1,8 @@
 #pragma once
 // Deferred, step 2: each point light's volume (an instanced icosphere) adds that light into a float target, shading
 // the G-buffer pixels it covers. Back faces with depth test GEQUAL touch a pixel only where the scene surface lies in
-// front of the volume's far side, which stays correct with the camera inside the volume. With MSAA twice: once per
-// pixel where the samples agree (it clears the target), then per sample at the marked pixels ("lights-edges").
+// front of the volume's far side, which stays correct with the camera inside the volume. With MSAA, once per pixel
+// where the samples agree (the stencil leaves the marked pixels out: compose-edges adds their lights per sample).
 #include "gl/pipeline_state.hpp"
 #include "render/light_volume.hpp"
 #include "render/passes/compose_pass.hpp"
@@ -17,28 +17,26 @@ public:
                                               .blend = gl::Blend::Additive,
                                               .cull = gl::Cull::Front};
 
-    explicit LightVolumePass(bool per_sample = false) : per_sample_(per_sample) {}
-    const char* name() const override { return per_sample_ ? "lights-edges" : "lights"; }
+    const char* name() const override { return "lights"; }
     // Without point lights the target is only cleared (compose adds nothing from it).
     PlannedPass plan(const FrameFacts& f) {
-        PlannedPass step{.pass = this,
-                         .program = f.program("deferred_lights.vert", "deferred_lights.frag",
-                                              ComposePass::msaa_defines(f, per_sample_)),
-                         .state = ComposePass::msaa_state(kState, f, per_sample_),
-                         .target = PassTarget::LightAccumulation,
-                         .clear_target = !per_sample_,
-                         .draws = f.point_lights > 0 ? PassDraws::LightVolumes : PassDraws::None,
-                         .samples = {FrameResource::GBufferAlbedo, FrameResource::GBufferSpecular,
-                                     FrameResource::GBufferNormal, FrameResource::Depth},
-                         .reads = {FrameResource::Depth},
-                         .writes = {FrameResource::LightAccumulation}};
+        PlannedPass step{
+            .pass = this,
+            .program = f.program("deferred_lights.vert", "deferred_lights.frag", ComposePass::msaa_defines(f, false)),
+            .state = ComposePass::msaa_state(kState, f, false),
+            .target = PassTarget::LightAccumulation,
+            .clear_target = true,
+            .draws = f.point_lights > 0 ? PassDraws::LightVolumes : PassDraws::None,
+            .samples = {FrameResource::GBufferAlbedo, FrameResource::GBufferSpecular, FrameResource::GBufferNormal,
+                        FrameResource::Depth},
+            .reads = {FrameResource::Depth},
+            .writes = {FrameResource::LightAccumulation}};
         if (f.msaa) step.reads.push_back(FrameResource::EdgeMask);
         return step;
     }
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 
 private:
-    bool per_sample_ = false;
     LightVolumeMesh volume_;
 };
 

@@ -1,9 +1,10 @@
 #pragma once
 // Deferred MSAA, the step after the G-buffer: marks in the stencil the pixels whose samples lie on different surfaces
-// (shaders/msaa_edges.frag says how it decides), so that the deferred shading steps shade those per sample and every
-// other pixel once. One full-screen triangle, no colour; an occlusion query counts the marked pixels.
+// (shaders/msaa_edges.frag says how it decides), so that the once-per-pixel deferred steps leave them out, and lists
+// them (FrameResource::EdgeMask: the stencil and the list) for the per-sample steps, which draw one point per listed
+// pixel (an indirect draw: the list's length never comes back to the CPU). One full-screen triangle, no colour.
+#include "gl/buffer.hpp"
 #include "gl/pipeline_state.hpp"
-#include "gl/query.hpp"
 #include "render/fullscreen_triangle.hpp"
 #include "render/passes/render_pass.hpp"
 
@@ -30,13 +31,15 @@ public:
                 .note = "marks the pixels whose samples differ in coverage, depth, normal or material"};
     }
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
-    // The pixels the last frame marked (waits for that frame's query: stats and tests only).
+    // The pixels the last frame marked (waits for that frame's classification: stats and tests only).
     std::size_t marked_pixels() const;
+    // Binds the list (storage buffer and indirect draw command) for a step that draws its points.
+    void bind_list() const;
 
 private:
     FullScreenTriangle triangle_;
-    gl::Query query_;
-    int samples_ = 1;
+    gl::Buffer list_;  // DrawArraysIndirectCommand, then one uint per marked pixel
+    std::size_t list_pixels_ = 0;
 };
 
 }  // namespace lucerna
