@@ -15,6 +15,7 @@
 #include "scene/demo_scene.hpp"
 #include "scene/hall_setup.hpp"
 #include "scene/procedural_meshes.hpp"
+#include "scene/procedural_textures.hpp"
 #include "support/gl_fixture.hpp"
 #include "support/image_compare.hpp"
 #include "support/lit_plane.hpp"
@@ -183,6 +184,64 @@ TEST_F(Msaa, DemoEdgesComeCloserToASupersampledReference) {
         ::testing::Test::RecordProperty("edge_mad_" + mode->name,
                                         std::to_string(before) + " -> " + std::to_string(after));
     }
+}
+
+// Alpha to coverage: a MASK quad whose checker of kept and cut-away texels (bilinear: the alpha ramps across each
+// border) lies in front of a red plane. With MSAA the forward steps turn the alpha into coverage, so the holes'
+// borders get pixels between the two colours, as geometry edges do (the alpha test alone leaves none); the tiled
+// mode's pre-pass gives the same coverage (its picture equals forward's).
+TEST_F(Msaa, MaskMaterialsGetAlphaToCoverage) {
+    Material back;
+    back.name = "a2c_back";
+    back.shading = ShadingModel::MetallicRoughness;
+    back.base_color = glm::vec4(0.8f, 0.1f, 0.1f, 1.0f);
+    back.roughness = 1.0f;
+    back.metallic = 0.0f;
+    Material front = back;
+    front.name = "a2c_front";
+    front.base_color = glm::vec4(0.1f, 0.1f, 0.8f, 1.0f);
+    front.alpha_mode = AlphaMode::Mask;
+    front.alpha_cutoff = 0.5f;
+    front.double_sided = true;
+    front.diffuse_map =
+        test_texture(assets(), "test:a2c_holes", make_checker(8, 4, {255, 255, 255, 255}, {255, 255, 255, 0}), true);
+    Scene scene = single_mesh_scene("a2c_back", make_plane(4.0f, 4.0f, back));
+    Scene quad = single_mesh_scene("a2c_quad", make_plane(2.0f, 2.0f, front));
+    quad.objects[0].transform.translation = glm::vec3(0.0f, 0.0f, 0.5f);
+    quad.objects[0].transform.rotation = glm::angleAxis(glm::radians(20.0f), glm::vec3(0, 0, 1));
+    scene.append(std::move(quad));
+    scene.ambient = glm::vec3(1.0f);
+    const Camera camera = camera_looking_at_origin(5.0f, 30.0f);
+    // Pixels mixing the two colours: both red and blue well above what either surface alone has.
+    auto mixed = [](const Image& image) {
+        int n = 0;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) {
+                const std::uint8_t* p = image.at(x, y);
+                n += p[0] > 120 && p[2] > 120 ? 1 : 0;
+            }
+        return n;
+    };
+    const Image tested = render(scene, camera, msaa_settings(forward_mode(), 1), 96, 96);
+    const Image covered = render(scene, camera, msaa_settings(forward_mode(), 4), 96, 96);
+    // Not blank: both surfaces in view (flat colours under ambient light alone: few distinct values).
+    int red = 0, blue = 0;
+    for (int y = 0; y < covered.height; ++y)
+        for (int x = 0; x < covered.width; ++x) {
+            red += covered.at(x, y)[0] > 200 && covered.at(x, y)[2] < 100 ? 1 : 0;
+            blue += covered.at(x, y)[2] > 200 && covered.at(x, y)[0] < 100 ? 1 : 0;
+        }
+    EXPECT_GT(red, 1000);
+    EXPECT_GT(blue, 1000);
+    const PlannedPass* forward = nullptr;
+    for (const PlannedPass& step : renderer().last_plan().steps)
+        if (std::string(step.name()) == "forward") forward = &step;
+    ASSERT_NE(forward, nullptr);
+    EXPECT_TRUE(forward->state.alpha_to_coverage);
+    EXPECT_GT(mixed(covered), 3 * std::max(mixed(tested), 10)) << mixed(tested) << " -> " << mixed(covered);
+    const Image tiled = render(scene, camera, msaa_settings(render_mode("tiled-forward"), 4), 96, 96);
+    const ImageDiff diff = compare_images(tiled, covered, 2);
+    EXPECT_LE(diff.fraction_over, 0.002) << "max " << diff.max_difference;
 }
 
 // The plan: deferred meshes get the classification after the G-buffer and a per-sample twin of each shading step;
