@@ -12,11 +12,8 @@
 #include "common/light_grid_shading.glsl"
 #endif
 
-#ifdef MSAA
-layout(binding = UNIT_LIGHT_ACCUMULATION) uniform sampler2DMS u_light_accumulation;
-#else
+// One sample per pixel, with MSAA too (the volumes shade the pixels whose samples agree once).
 layout(binding = UNIT_LIGHT_ACCUMULATION) uniform sampler2D u_light_accumulation;
-#endif
 
 layout(early_fragment_tests) in;  // uncovered pixels fail the depth test before shading (ComposePass::kState)
 
@@ -48,7 +45,7 @@ void main() {
         points += vec4(shade_point_light(s, light, V), 1.0);
     }
 #else
-    vec4 points = GBUFFER_FETCH(u_light_accumulation, pixel);
+    vec4 points = texelFetch(u_light_accumulation, pixel, 0);
 #endif
     if (final_shading(view)) {
         vec3 c = shade_ambient_directional(s, view_vector(s.position)) + points.rgb;

@@ -1,7 +1,8 @@
 // Point-light volumes: shade the G-buffer pixel with one light, added into a float accumulation target.
 // Back faces are drawn with depth test GEQUAL, so a pixel is touched only where the scene surface lies in front of
-// the volume's far side — this stays correct with the camera inside the volume. With MSAA the accumulation target is
-// multisampled: once per pixel where its samples agree, PER_SAMPLE where they differ (gbuffer.glsl).
+// the volume's far side — this stays correct with the camera inside the volume. With MSAA the G-buffer is
+// multisampled and read at sample 0 (gbuffer.glsl); the accumulation has one sample per pixel and the pixels whose
+// samples differ are left out by the stencil (compose-edges lights them per sample).
 #include "common/frame.glsl"
 #include "common/surface.glsl"
 #include "common/lighting.glsl"

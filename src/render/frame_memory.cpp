@@ -74,7 +74,10 @@ FrameMemory measure_frame_memory(const FramePlan& plan, const RenderTarget& targ
     m.gbuffer = resource_bytes(FrameResource::GBufferAlbedo) + resource_bytes(FrameResource::GBufferSpecular) +
                 resource_bytes(FrameResource::GBufferNormal);
     m.light_accumulation =
-        used(FrameResource::LightAccumulation) ? resource_bytes(FrameResource::LightAccumulation) : 0;
+        used(FrameResource::LightAccumulation)
+            ? resource_bytes(FrameResource::LightAccumulation) +
+                  (target.msaa() ? texture_bytes(gbuffer.light_accumulation_depth()) : 0)  // its own depth-stencil
+            : 0;
     m.light_lists = used(FrameResource::LightGrid) ? light_list_bytes : 0;
     m.shadow_maps = used(FrameResource::ShadowMap) ? shadow_map_bytes : 0;
     for (const PlannedPass& step : plan.steps) {

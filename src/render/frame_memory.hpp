@@ -18,7 +18,7 @@ struct FrameMemory {
     std::size_t depth = 0;               // the depth (-stencil with MSAA) the passes test against, and the output's
     std::size_t post = 0;                // the HDR target and the picture target of a post-process step
     std::size_t gbuffer = 0;             // deferred: albedo, specular, normal (x samples)
-    std::size_t light_accumulation = 0;  // deferred light volumes' RGBA32F (x samples)
+    std::size_t light_accumulation = 0;  // deferred light volumes' RGBA32F (one sample; with MSAA its depth-stencil)
     std::size_t light_lists = 0;         // culled modes: cells and index list
     std::size_t shadow_maps = 0;         // the cascades and the local lights' atlas
     std::size_t written = 0, read = 0;   // per frame, estimated (above)

@@ -142,7 +142,7 @@ std::string target_name(PassTarget target, const FrameFacts& f) {
         case PassTarget::GBuffer:
             return "g-buffer" + (f.msaa ? " (" + samples.substr(2) + ")" : std::string());
         case PassTarget::LightAccumulation:
-            return "light accumulation (RGBA32F" + samples + ")";
+            return std::string("light accumulation (RGBA32F") + (f.msaa ? ", one sample" : "") + ")";
         case PassTarget::Picture:
             return "picture (sRGB8)";
         case PassTarget::Output:

@@ -18,9 +18,15 @@ void GBuffer::resize(int width, int height, const gl::Texture& depth, unsigned d
     geometry_.add_color(width, height, kNormalFormat, "g-buffer octahedral normal", n);
     geometry_.attach_depth(depth);
     geometry_.finish();
+    // The light volumes shade once per pixel (with MSAA, only where the samples agree; the per-sample pixels get
+    // their lights in compose-edges), so the accumulation has one sample per pixel, and with MSAA its own depth and
+    // stencil: a copy of one sample of each pixel (LightVolumePass copies them in).
     lights_ = gl::Framebuffer::create("light accumulation");
-    lights_.add_color(width, height, GL_RGBA32F, "light accumulation", n);
-    lights_.attach_depth(depth);
+    lights_.add_color(width, height, GL_RGBA32F, "light accumulation");
+    if (n > 1)
+        lights_.set_depth(width, height, GL_DEPTH32F_STENCIL8, "light accumulation depth-stencil (one sample)");
+    else
+        lights_.attach_depth(depth);
     lights_.finish();
 }
 

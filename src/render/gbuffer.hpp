@@ -24,6 +24,8 @@ public:
     // Unbinds them again, so passes that then write depth have no feedback loop.
     void unbind_textures() const;
     const gl::Texture& light_accumulation() const { return lights_.color(0); }
+    // With MSAA the accumulation's own one-sample depth-stencil (empty without: it shares the frame's).
+    const gl::Texture& light_accumulation_depth() const { return lights_.depth(); }
     int width() const { return width_; }
     int height() const { return height_; }
 

@@ -2,7 +2,8 @@
 // Deferred, step 2: each point light's volume (an instanced icosphere) adds that light into a float target, shading
 // the G-buffer pixels it covers. Back faces with depth test GEQUAL touch a pixel only where the scene surface lies in
 // front of the volume's far side, which stays correct with the camera inside the volume. With MSAA, once per pixel
-// where the samples agree (the stencil leaves the marked pixels out: compose-edges adds their lights per sample).
+// where the samples agree (the stencil leaves the marked pixels out: compose-edges adds their lights per sample),
+// into a one-sample accumulation target with a copy of one sample's depth and stencil.
 #include "gl/pipeline_state.hpp"
 #include "render/light_volume.hpp"
 #include "render/passes/compose_pass.hpp"
