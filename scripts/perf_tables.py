@@ -9,6 +9,7 @@ Inputs (each written by the command shown in the table it feeds; docs/data/READM
     load_gltf.json                         build/release/bench/gltf_load_bench --json
     culling_<scene>.json                   lucerna bench <scene> --lights-per-pixel 4 ... --json
     fwd_def_<scene>.json                   lucerna bench <scene> (fixed light radius) ... --json
+    msaa_<scene>.json                      lucerna bench <scene> --lights-per-pixel 4 --msaa 1,4 ... --json
     frame_plan/<scene>_<before|after>_<k>.json   the same bench with the binary before and after a change, alternating
 Only the text between the BEGIN and END markers is generated; the rest of the file is written by hand.
 """
@@ -202,9 +203,48 @@ def frame_plan_section():
     return out + [""]
 
 
+def msaa_section():
+    """MSAA 1 against 4 per mode and light count, with the memory each keeps (docs/antialiasing.md)."""
+    paths = sorted(glob.glob(os.path.join(DATA, "msaa_*.json")),
+                   key=lambda p: list(SCENE_NAMES).index(os.path.basename(p)[5:-5])
+                   if os.path.basename(p)[5:-5] in SCENE_NAMES else 99)
+    if not paths:
+        return []
+    reports = [load(p) for p in paths]
+    env = reports[0]["environment"]
+    cfg = reports[0]["config"]
+    commits = sorted({r["environment"]["commit"] for r in reports})
+    mib = lambda b: f"{b / 1048576:.0f}"
+    out = [f"**MSAA 4 against none, {cfg['target_lights_per_pixel']:g} lights per covered pixel** ({cfg['width']}×"
+           f"{cfg['height']}, commit {', '.join(commits)}, {env['date_utc'][:10]}, {machine(env)}; the commands are in "
+           f"{', '.join('`' + rel(p) + '`' for p in paths)}). Frame ms (median) at 1 and 4 samples, their ratio, the "
+           f"memory the mode keeps (targets, light lists, shadow maps; MiB) and, for deferred, the pixels shaded per "
+           f"sample; ✗: the image did not match the reference's at the same sample count:", "",
+           "| scene | lights | mode | msaa 1 | msaa 4 | × | memory 1 → 4 | per-sample px |",
+           "|---|---:|---|---:|---:|---:|---:|---:|"]
+    for path, rep in zip(paths, reports):
+        scene = SCENE_NAMES.get(os.path.basename(path)[5:-5], rep["config"]["scene"])
+        pixels = rep["config"]["width"] * rep["config"]["height"]
+        res = {(r["mode"], r["lights"], r.get("msaa", 1)): r for r in rep["results"] if not r.get("skipped")}
+        for lights in rep["config"]["lights"]:
+            for m in [m["name"] for m in rep["config"]["modes"]]:
+                one, four = res.get((m, lights, 1)), res.get((m, lights, 4))
+                if not one or not four:
+                    continue
+                ratio = four["frame_ms"]["median"] / one["frame_ms"]["median"]
+                mark = lambda r: "" if r["image"]["matches"] else " ✗"
+                edges = four.get("msaa_edge_pixels", 0)
+                out.append(f"| {scene} | {lights} | {m} | {one['frame_ms']['median']:.0f}{mark(one)} | "
+                           f"{four['frame_ms']['median']:.0f}{mark(four)} | {ratio:.2f}× | "
+                           f"{mib(one['memory']['total_bytes'])} → {mib(four['memory']['total_bytes'])} | "
+                           + (f"{100 * edges / pixels:.2f}%" if four["memory"]["gbuffer_bytes"] else "–") + " |")
+    return out + [""]
+
+
 def generated():
     lines = [BEGIN, ""]
-    for section in (load_section, gltf_load_section, fwd_def_section, culling_section, frame_plan_section):
+    for section in (load_section, gltf_load_section, fwd_def_section, culling_section, msaa_section,
+                    frame_plan_section):
         lines += section()
     return "\n".join(lines + [END])
 

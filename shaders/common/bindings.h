@@ -32,6 +32,7 @@
 // Deferred MSAA: the pixels whose samples differ, appended by msaa_edges.frag: a DrawArraysIndirectCommand (its count
 // the number of pixels) then one uint per pixel (x | y << 16), drawn as points by msaa_edge_points.vert.
 #define BINDING_MSAA_EDGES 18
+#define BINDING_PICTURE_DIFF 19  // the viewer's split view: max and sum of |A - B| (picture_diff.comp)
 #define BINDING_DEFORM_POSE 15        // float[]: per joint its matrix (16, column-major) and normal matrix (9), then the morph weights
 #define DEFORM_JOINT_FLOATS 25
 #define DEFORM_GROUP_SIZE 64

@@ -271,6 +271,59 @@ TEST(Viewer, ModeAndDebugViewMatchRender) {
     expect_matches("specular view", t);
 }
 
+// The split view: the window shows forward (A) left of the divider and deferred MSAA 4 (B) right of it, each half
+// what `lucerna render` draws in that mode; the difference image of forward against deferred (no MSAA) is near black
+// and says so in the exit line (max and mean |A - B|), while MSAA 4 against none differs at the edges.
+TEST(Viewer, SplitViewShowsTwoModesAndTheirDifference) {
+    REQUIRE_DISPLAY();
+    const fs::path dir = temp_dir("viewer_split");
+    const RunResult split =
+        lucerna("view " + kSize + " --frames 3 --debug-gl --mode forward --set split=on --set split_mode=deferred " +
+                    "--set split_msaa=4 --window-screenshot '" + (dir / "split.png").string() + "'",
+                dir);
+    ASSERT_EQ(split.code, 0) << split.output;
+    const RunResult a = lucerna("render " + kSize + " -q --mode forward -o '" + (dir / "a.png").string() + "'", dir);
+    const RunResult b =
+        lucerna("render " + kSize + " -q --mode deferred --msaa 4 -o '" + (dir / "b.png").string() + "'", dir);
+    ASSERT_EQ(a.code, 0) << a.output;
+    ASSERT_EQ(b.code, 0) << b.output;
+    const Image window = load_png(dir / "split.png"), left = load_png(dir / "a.png"), right = load_png(dir / "b.png");
+    ASSERT_EQ(window.width, 400);
+    // Each half against its mode's picture (the 3 columns about the divider are the line).
+    auto half = [](const Image& image, int x0, int x1) {
+        Image out(x1 - x0, image.height, 4);
+        for (int y = 0; y < image.height; ++y)
+            for (int x = x0; x < x1; ++x)
+                for (int c = 0; c < 4; ++c) out.at(x - x0, y)[c] = c == 3 ? 255 : image.at(x, y)[c];
+        return out;
+    };
+    EXPECT_IMAGES_CLOSE("split left = forward", half(window, 0, 198), half(left, 0, 198), kTolerance, kFraction);
+    EXPECT_IMAGES_CLOSE("split right = deferred msaa 4", half(window, 202, 400), half(right, 202, 400), kTolerance,
+                        kFraction);
+    EXPECT_NE(split.output.find("split view: forward | deferred msaa 4"), std::string::npos) << split.output;
+
+    // The difference image: forward against deferred is within a few bytes everywhere.
+    const RunResult same = lucerna("view " + kSize + " --frames 2 --set split=on --set split_difference=on " +
+                                       "--window-screenshot '" + (dir / "diff.png").string() + "'",
+                                   dir);
+    ASSERT_EQ(same.code, 0) << same.output;
+    const Image diff = load_png(dir / "diff.png");
+    int bright = 0;
+    for (int y = 0; y < diff.height; ++y)
+        for (int x = 0; x < diff.width; ++x) bright += diff.at(x, y)[0] > 128 || diff.at(x, y)[1] > 128 ? 1 : 0;
+    EXPECT_LT(bright, diff.width * diff.height / 200) << "forward and deferred differ on many pixels";
+    const auto at = same.output.find("max |A-B| ");
+    ASSERT_NE(at, std::string::npos) << same.output;
+    EXPECT_LE(std::stoi(same.output.substr(at + 10)), 60) << same.output;
+    // MSAA 4 against none: the edges differ.
+    const RunResult msaa =
+        lucerna("view " + kSize + " --frames 2 --set split=on --set split_mode=forward " + "--set split_msaa=4", dir);
+    ASSERT_EQ(msaa.code, 0) << msaa.output;
+    const auto m = msaa.output.find("max |A-B| ");
+    ASSERT_NE(m, std::string::npos) << msaa.output;
+    EXPECT_GT(std::stoi(msaa.output.substr(m + 10)), 30) << msaa.output;
+}
+
 TEST(Viewer, UiDrawsWithoutGlErrors) {
     REQUIRE_DISPLAY();
     const fs::path dir = temp_dir("viewer_ui");

@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "app/viewer/ui_context.hpp"
+#include "gl/limits.hpp"
+#include "render/render_modes.hpp"
 
 namespace lucerna::viewer {
 
@@ -109,6 +111,35 @@ void draw_stats_panel(UiContext& ui) {
         for (std::size_t i = 0; i < steps.size(); ++i) ImGui::TextWrapped("%zu. %s", i + 1, steps[i].c_str());
         ImGui::PopTextWrapPos();
         if (steps.empty()) ImGui::TextUnformatted("(nothing to draw)");
+    }
+    // Split view (V; B: the difference image): a second picture of the same frame with another mode, MSAA, FXAA.
+    SplitSettings& split = ui.state.split;
+    if (ImGui::CollapsingHeader("split view (V)", split.on ? ImGuiTreeNodeFlags_DefaultOpen : 0)) {
+        ImGui::Checkbox("A | B", &split.on);
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("A: the main panel's settings, left of the divider (drag it); B: these, right of it");
+        ImGui::SameLine();
+        ImGui::Checkbox("|A-B| (B)", &split.difference);
+        ImGui::SetNextItemWidth(kWidth * 0.5f);
+        if (ImGui::BeginCombo("B mode", split.mode_b.c_str())) {
+            for (const RenderModeInfo& mode : render_modes())
+                if (ImGui::Selectable(mode.name.c_str(), mode.name == split.mode_b)) split.mode_b = mode.name;
+            ImGui::EndCombo();
+        }
+        static const std::vector<int> offered = gl::msaa_sample_counts();
+        ImGui::SetNextItemWidth(ImGui::GetFontSize() * 3.0f);
+        if (ImGui::BeginCombo("B MSAA", (std::to_string(split.msaa_b) + "x").c_str())) {
+            for (int n : offered)
+                if (ImGui::Selectable((std::to_string(n) + "x").c_str(), n == split.msaa_b)) split.msaa_b = n;
+            ImGui::EndCombo();
+        }
+        ImGui::SameLine();
+        ImGui::Checkbox("B FXAA", &split.fxaa_b);
+        if (split.difference) {
+            ImGui::SetNextItemWidth(kWidth * 0.6f);
+            ImGui::SliderFloat("gain", &split.gain, 1.0f, 64.0f, "x%.0f");
+        }
+        if (split.on) ImGui::Text("|A-B| max %d/255, mean %.3f", split.max_difference, split.mean_difference);
     }
     const float* data = h.frame_ms_data();
     const float top = std::max(1.0f, *std::max_element(data, data + FrameHistory::kSize)) * 1.1f;

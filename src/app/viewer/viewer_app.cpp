@@ -18,6 +18,7 @@
 #include "gl/finish.hpp"
 #include "gl/headless_context.hpp"
 #include "gl/limits.hpp"
+#include "render/render_modes.hpp"
 #include "scene/demo_scene.hpp"
 #include "scene/scene_loader.hpp"
 
@@ -122,6 +123,10 @@ void ViewerApp::handle_keys(const WindowEvents& events) {
             camera_.reset();
         else if (key == GLFW_KEY_SPACE)
             state_.animation.playing = !state_.animation.playing;
+        else if (key == GLFW_KEY_V)
+            state_.split.on = !state_.split.on;
+        else if (key == GLFW_KEY_B)
+            state_.split.difference = !state_.split.difference;
     }
 }
 
@@ -156,7 +161,21 @@ void ViewerApp::handle_camera(const WindowEvents& events, float seconds) {
     auto button = [w](int b) { return glfwGetMouseButton(w, b) == GLFW_PRESS; };
     const bool shift = key(GLFW_KEY_LEFT_SHIFT) || key(GLFW_KEY_RIGHT_SHIFT);
 
-    if (!(state_.show_ui && imgui_.wants_mouse())) {
+    // The split view's divider: a left drag that starts on it moves it (and does not orbit).
+    const bool left_down = button(GLFW_MOUSE_BUTTON_LEFT);
+    int window_width = 0;
+    glfwGetWindowSize(w, &window_width, nullptr);
+    if (state_.split.on && !state_.split.difference && window_width > 0) {
+        const double divider_x = double(state_.split.divider) * window_width;
+        if (left_down && !left_was_down_ && std::abs(cursor.x - divider_x) < 8.0 &&
+            !(state_.show_ui && imgui_.wants_mouse()))
+            dragging_divider_ = true;
+    }
+    if (!left_down) dragging_divider_ = false;
+    left_was_down_ = left_down;
+    if (dragging_divider_) {
+        state_.split.divider = float(std::clamp(cursor.x / std::max(window_width, 1), 0.0, 1.0));
+    } else if (!(state_.show_ui && imgui_.wants_mouse())) {
         const bool left = button(GLFW_MOUSE_BUTTON_LEFT), right = button(GLFW_MOUSE_BUTTON_RIGHT),
                    middle = button(GLFW_MOUSE_BUTTON_MIDDLE);
         if (delta != glm::vec2(0.0f)) {
@@ -248,6 +267,14 @@ void ViewerApp::frame(bool last) {
         renderer_.resize(width, height);
         renderer_.timer().set_sync(state_.sync_timing);
         renderer_.render(scene_, camera_.camera(), state_.settings);
+        if (state_.split.on) {
+            // Picture A kept, then B drawn (the stats panel shows B's frame), compared and shown beside A.
+            split_.capture(renderer_.target());
+            renderer_.render(scene_, camera_.camera(), split_settings(state_));
+            const PictureDifference d = split_.measure(renderer_.shaders(), renderer_.target());
+            state_.split.max_difference = d.max;
+            state_.split.mean_difference = d.mean;
+        }
         if (frames_drawn_ > 1)
             for (const auto& [pass, ms] : renderer_.timer().cpu_results()) {
                 auto& sums = after_first_.pass_cpu_ms;
@@ -255,7 +282,11 @@ void ViewerApp::frame(bool last) {
                 if (it == sums.end()) it = sums.insert(sums.end(), {pass, 0.0});
                 it->second += ms;
             }
-        present_to_window(renderer_.target().framebuffer(), width, height);
+        if (state_.split.on)
+            split_.present(renderer_.shaders(), renderer_.target(), state_.split.divider, state_.split.difference,
+                           state_.split.gain);
+        else
+            present_to_window(renderer_.target().framebuffer(), width, height);
         if (state_.show_ui) {
             imgui_.begin_frame();
             const bool relayout = width != laid_out_for_.x || height != laid_out_for_.y;
@@ -358,6 +389,18 @@ int ViewerApp::run() {
                         after_first_.frames, after_first_.cpu_ms, after_first_.pass_cpu_ms, state_.sync_timing,
                         renderer_.timer().results(), gl::renderer_string());
         std::fputs(summary.c_str(), stdout);
+        if (state_.split.on) {
+            // "split view: forward | deferred msaa 4: max |A-B| 12/255, mean 0.041"
+            auto describe = [](const RenderSettings& s) {
+                const RenderModeInfo* mode = mode_of(s);
+                return (mode ? mode->name : std::string("custom")) +
+                       (s.msaa > 1 ? " msaa " + std::to_string(s.msaa) : "") +
+                       (s.aa == AntiAliasing::Fxaa ? " fxaa" : "");
+            };
+            std::printf("split view: %s | %s: max |A-B| %d/255, mean %.3f\n", describe(state_.settings).c_str(),
+                        describe(split_settings(state_)).c_str(), state_.split.max_difference,
+                        state_.split.mean_difference);
+        }
         if (state_.show_ui) std::printf("ui: %s\n", panel_report(panels_, width, height).c_str());
     }
     if (options_.debug_gl && gl::debug_error_count() > 0) {

@@ -12,6 +12,7 @@
 #include "app/viewer/gui_layer.hpp"
 #include "app/viewer/light_rig.hpp"
 #include "app/viewer/shader_watcher.hpp"
+#include "app/viewer/split_view.hpp"
 #include "app/viewer/thumbnails.hpp"
 #include "app/viewer/ui_context.hpp"
 #include "app/viewer/viewer_state.hpp"
@@ -67,6 +68,8 @@ private:
     std::vector<PanelRect> panels_;  // where the panels were last drawn (the scripted run's "ui:" line)
     Stopwatch run_clock_, frame_clock_;
     glm::dvec2 last_cursor_{0.0};
+    SplitView split_;
+    bool dragging_divider_ = false, left_was_down_ = false;
     glm::ivec2 laid_out_for_{0};  // window size the panels were last placed for
     bool vsync_applied_ = false;
     int posed_clip_ = -2;  // what scene_ was last posed at (animate)

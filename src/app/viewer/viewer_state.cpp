@@ -75,11 +75,38 @@ void apply_setting(ViewerState& state, const std::string& key_value) {
     } else if (key == "exposure") {
         state.settings.exposure = parse_float(key, value, -20.0f, 20.0f);
         state.display.exposure = value;
-    } else
+    } else if (key == "split")
+        state.split.on = parse_on_off(key, value);
+    else if (key == "split_mode") {
+        render_mode(value, "split_mode");  // throws naming every mode
+        state.split.mode_b = value;
+    } else if (key == "split_msaa") {
+        const float n = parse_float(key, value, 1.0f, 8.0f);
+        if (n != 1.0f && n != 2.0f && n != 4.0f && n != 8.0f)
+            throw Error("--set " + key + "=" + value + ": expected 1, 2, 4 or 8");
+        state.split.msaa_b = int(n);
+    } else if (key == "split_fxaa")
+        state.split.fxaa_b = parse_on_off(key, value);
+    else if (key == "split_difference")
+        state.split.difference = parse_on_off(key, value);
+    else if (key == "split_divider")
+        state.split.divider = parse_float(key, value, 0.0f, 1.0f);
+    else if (key == "split_gain")
+        state.split.gain = parse_float(key, value, 1.0f, 255.0f);
+    else
         throw Error("--set '" + key_value +
                     "': unknown key (normal_maps, specular_maps, diffuse_maps, mode, view, tangents, normal_factor, "
                     "vsync, timing, ui, animate, play, animation_speed, markers, light_radius, light_intensity, "
-                    "tonemap, exposure)");
+                    "tonemap, exposure, split, split_mode, split_msaa, split_fxaa, split_difference, split_divider, "
+                    "split_gain)");
+}
+
+RenderSettings split_settings(const ViewerState& state) {
+    RenderSettings b = state.settings;
+    apply_mode(render_mode(state.split.mode_b, "split_mode"), b);
+    b.msaa = state.split.msaa_b;
+    b.aa = state.split.fxaa_b ? AntiAliasing::Fxaa : AntiAliasing::None;
+    return b;
 }
 
 }  // namespace lucerna::viewer

@@ -29,6 +29,21 @@ struct AnimationSettings {
     bool play_set = false;  // --set play=on|off was given
 };
 
+// The split view (app/viewer/split_view.hpp): picture A is drawn with the panel's settings, B with them and its own
+// mode, MSAA and FXAA; side by side at the divider, or their difference x gain; the measured difference of the last
+// frame.
+struct SplitSettings {
+    bool on = false;
+    std::string mode_b = "deferred";  // a render mode's name (render/render_modes.hpp)
+    int msaa_b = 1;
+    bool fxaa_b = false;
+    float divider = 0.5f;  // of the window's width: A left of it, B right
+    bool difference = false;
+    float gain = 8.0f;
+    int max_difference = 0;        // bytes, the last frame's
+    double mean_difference = 0.0;  // bytes, over every pixel's RGB
+};
+
 struct ViewerState {
     RenderSettings settings;
     bool vsync = true;
@@ -38,13 +53,18 @@ struct ViewerState {
     AnimationSettings animation;
     std::optional<float> normal_factor;  // --set normal_factor=F: applied to every material of each loaded scene
     DisplayOptions display;              // --exposure / --tonemap; each loaded scene's own defaults where not given
+    SplitSettings split;
 };
+
+// Picture B's settings: A's with the split view's mode, MSAA and FXAA.
+RenderSettings split_settings(const ViewerState& state);
 
 // Applies one "key=value" (the --set option). Throws lucerna::Error naming the key or value when it is not one of:
 // normal_maps, specular_maps, diffuse_maps, animate, markers = on|off; mode = forward|deferred|scene;
 // view = final|albedo|normal|specular|depth|position|lightcount; tangents = derivative|vertex|material;
 // normal_factor = F; vsync, ui = on|off; light_radius, light_intensity = F (scales); timing = sync|async;
-// play = on|off (animated files), animation_speed = F.
+// play = on|off (animated files), animation_speed = F; split = on|off, split_mode = MODE, split_msaa = 1|2|4|8,
+// split_fxaa, split_difference = on|off, split_divider = 0..1, split_gain = F.
 void apply_setting(ViewerState& state, const std::string& key_value);
 
 }  // namespace lucerna::viewer
