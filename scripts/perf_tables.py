@@ -85,10 +85,16 @@ def result_map(report):
     return {(r["mode"], r["lights"]): r for r in report["results"] if not r.get("skipped")}
 
 
+def scene_files(prefix):
+    """docs/data/<prefix><scene>.json, in SCENE_NAMES order (others last)."""
+    def order(path):
+        scene = os.path.basename(path)[len(prefix):-5]
+        return list(SCENE_NAMES).index(scene) if scene in SCENE_NAMES else 99
+    return sorted(glob.glob(os.path.join(DATA, prefix + "*.json")), key=order)
+
+
 def culling_section():
-    paths = sorted(glob.glob(os.path.join(DATA, "culling_*.json")),
-                   key=lambda p: list(SCENE_NAMES).index(os.path.basename(p)[8:-5])
-                   if os.path.basename(p)[8:-5] in SCENE_NAMES else 99)
+    paths = scene_files("culling_")
     if not paths:
         return []
     reports = [load(p) for p in paths]
@@ -205,9 +211,7 @@ def frame_plan_section():
 
 def msaa_section():
     """MSAA 1 against 4 per mode and light count, with the memory each keeps (docs/antialiasing.md)."""
-    paths = sorted(glob.glob(os.path.join(DATA, "msaa_*.json")),
-                   key=lambda p: list(SCENE_NAMES).index(os.path.basename(p)[5:-5])
-                   if os.path.basename(p)[5:-5] in SCENE_NAMES else 99)
+    paths = scene_files("msaa_")
     if not paths:
         return []
     reports = [load(p) for p in paths]

@@ -297,6 +297,7 @@ std::uint64_t Renderer::count_fragments(const Scene& scene, const Camera& camera
     RenderSettings settings;
     settings.mode = ModeOverride::AllForward;
     prepare_frame(scene, camera, settings);
+    target_.set_msaa(1, false);  // fragments, not samples: a single-sampled target whatever the last frame had
     FramePlan plan{.facts = frame_facts(settings), .steps = {}};
     if (plan.facts.deform > 0) plan.steps.push_back(passes_.deform.plan(plan.facts));
     plan.steps.push_back(passes_.depth_complexity.plan(plan.facts));
