@@ -12,6 +12,10 @@
 //   - material: albedo, specular or shininess (the alpha bytes) beyond 1.5/255.
 // The marked pixels are also appended to a list (BINDING_MSAA_EDGES), from which the per-sample steps draw one point
 // per pixel: only those pixels run the per-sample shader (its length is FrameStats::msaa_edge_pixels).
+// Only ever built for a multisampled G-buffer (the plan adds MSAA; so does this, for a build of the file alone).
+#ifndef MSAA
+#define MSAA
+#endif
 #include "common/gbuffer.glsl"
 
 layout(std430, binding = BINDING_MSAA_EDGES) buffer MsaaEdges {

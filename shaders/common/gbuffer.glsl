@@ -75,14 +75,13 @@ float gbuffer_depth(ivec2 pixel) {
 #endif
 }
 
-// The window position that depth belongs to: the pixel centre, or PER_SAMPLE the sample's position.
-vec2 gbuffer_frag_coord() {
+// The window position that depth belongs to: the pixel centre, or PER_SAMPLE the sample's position. A macro, not a
+// function: it names fragment-only built-ins, and compute shaders include this file too (it expands only where used).
 #ifdef PER_SAMPLE
-    return floor(gl_FragCoord.xy) + gl_SamplePosition;
+#define gbuffer_frag_coord() (floor(gl_FragCoord.xy) + gl_SamplePosition)
 #else
-    return gl_FragCoord.xy;
+#define gbuffer_frag_coord() (gl_FragCoord.xy)
 #endif
-}
 
 // World position of a pixel from its depth.
 vec3 reconstruct_position(vec2 frag_coord, float depth) {

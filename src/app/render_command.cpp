@@ -102,6 +102,11 @@ int run_render(const RenderCommandOptions& options) {
             settings.toggles.tangents = parse_tangents(options.tangents);
         }
         apply_mode(render_mode(options.mode), settings);  // an unknown mode fails before anything loads
+        if (settings.culling == LightCulling::Oracle && options.display.msaa > 1)
+            throw Error(
+                "--mode oracle: its light lists are per pixel, so it renders single-sampled only (--msaa 1, "
+                "not " +
+                std::to_string(options.display.msaa) + ")");
         settings.depth_prepass = options.depth_prepass;
         settings.view = parse_view(options.view);
         return size;

@@ -13,6 +13,7 @@
 #include "render/passes/light_volume_pass.hpp"
 #include "render/passes/msaa_edges_pass.hpp"
 #include "render/passes/multipass_forward_pass.hpp"
+#include "render/passes/oracle_lists_pass.hpp"
 #include "render/passes/resolve_pass.hpp"
 #include "render/passes/shadow_pass.hpp"
 #include "render/passes/tonemap_pass.hpp"
@@ -26,6 +27,7 @@ struct FramePasses {
     GBufferPass gbuffer;
     DepthPrepass depth_prepass;
     LightCullPass light_cull;
+    OracleListsPass oracle_lists;  // the oracle mode's, in place of light_cull
     MsaaEdgesPass msaa_edges;
     LightVolumePass light_volumes;
     ComposePass compose;

@@ -78,7 +78,9 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
 
     // Tiled culling takes its tile depth ranges from the opaque depth, so forward meshes get a pre-pass; without
     // point lights there is nothing to cull and none is needed.
-    f.depth_prepass = f.forward_opaque && (s.depth_prepass || (s.culling == LightCulling::Tiled && f.light_grid));
+    // The oracle's per-pixel lists are built from that depth too.
+    const bool needs_depth = s.culling == LightCulling::Tiled || s.culling == LightCulling::Oracle;
+    f.depth_prepass = f.forward_opaque && (s.depth_prepass || (needs_depth && f.light_grid));
     FramePlan plan{.facts = f, .steps = {}};
     auto add = [&](PlannedPass step) { plan.steps.push_back(std::move(step)); };
     // Skinned and morphed vertices before anything draws them.
@@ -96,7 +98,7 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
     if (f.deferred_opaque && f.msaa) add(passes.msaa_edges.plan(f));
     // The pre-pass and light culling follow: tiled culling reads the whole opaque depth.
     if (f.depth_prepass) add(passes.depth_prepass.plan(f));
-    if (f.cull_lights) add(passes.light_cull.plan(f));
+    if (f.cull_lights) add(s.culling == LightCulling::Oracle ? passes.oracle_lists.plan(f) : passes.light_cull.plan(f));
     // Plain deferred adds point lights with light volumes; culled deferred loops over the lists in compose.
     // With MSAA, compose runs twice: once per pixel where the samples agree, then per sample at the listed pixels.
     if (f.deferred_opaque && !f.light_grid) add(passes.light_volumes.plan(f));
@@ -171,6 +173,8 @@ const char* draws_name(PassDraws draws) {
             return "one point per listed pixel (indirect)";
         case PassDraws::Compute:
             return "compute work";
+        case PassDraws::Upload:
+            return "nothing (CPU work)";
     }
     return "?";
 }
@@ -217,6 +221,7 @@ std::string describe_state(const gl::PipelineState& s) {
 }
 
 std::string describe_program(const ProgramKey& key) {
+    if (key == ProgramKey{}) return "no program (CPU)";
     std::string text = key.compute.empty() ? key.vertex + " + " + key.fragment : key.compute;
     if (!key.defines.empty()) {
         text += " [";
@@ -258,6 +263,8 @@ std::string describe_plan(const FramePlan& plan) {
             out << "     MASK materials' draws: " << describe_program(step.alpha_test_program) << "\n";
         if (step.draws == PassDraws::Compute)
             out << "     dispatches compute work (no target, no raster state)\n";
+        else if (step.draws == PassDraws::Upload)
+            out << "     works on the CPU and uploads buffers (no GPU work of its own)\n";
         else
             out << "     draws " << draws_name(step.draws) << " into " << target_name(step.target, f)
                 << (step.clear_target ? " (cleared)" : "") << "; " << describe_state(step.state) << "\n";

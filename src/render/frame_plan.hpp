@@ -49,7 +49,8 @@ enum class PassDraws {
     LightVolumes,
     FullScreen,
     EdgePoints,  // one point per pixel the MSAA classification listed (an indirect draw)
-    Compute
+    Compute,
+    Upload  // CPU work and a buffer upload: no program, no target (the oracle's lists)
 };
 
 struct PlannedPass {

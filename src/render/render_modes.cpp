@@ -45,6 +45,10 @@ const std::vector<RenderModeInfo> kModes{
                    M::AllDeferred, C::Tiled, false, kGBuffer, 0, 0xe377c2},
     RenderModeInfo{"clustered-deferred", "G-buffer, per-cluster light lists, one full-screen shading pass",
                    M::AllDeferred, C::Clustered, false, kGBuffer, 0, 0x17becf},
+    // Perfect culling, for measuring the others against: each pixel shades exactly the lights that reach it.
+    RenderModeInfo{"oracle",
+                   "exact per-pixel light lists built on the CPU from a depth pre-pass (the bench's bound for culling)",
+                   M::AllForward, C::Oracle, false, kReordered, 0, 0x000000},
     // Each mesh's own render_mode (scene files; transparent materials are always forward).
     RenderModeInfo{"scene", "each mesh's own render_mode, every point light per pixel", M::Scene, C::None, false,
                    kMixed, 0, 0x7f7f7f},
@@ -72,6 +76,15 @@ const RenderModeInfo* find_render_mode(std::string_view name) {
 const RenderModeInfo& render_mode(std::string_view name, std::string_view option) {
     if (const RenderModeInfo* mode = find_render_mode(name)) return *mode;
     throw Error(std::string(option) + " '" + std::string(name) + "': expected one of " + render_mode_names());
+}
+
+const RenderModeInfo& viewer_mode(std::string_view name, std::string_view option) {
+    const RenderModeInfo& mode = render_mode(name, option);
+    if (!mode.interactive())
+        throw Error(std::string(option) + " '" + mode.name +
+                    "': a measuring mode of `lucerna bench` and `lucerna render` (its lists are built on the CPU "
+                    "whenever the camera moves), not offered by the viewer");
+    return mode;
 }
 
 void apply_mode(const RenderModeInfo& mode, RenderSettings& settings) {

@@ -30,6 +30,9 @@ struct RenderModeInfo {
     int default_max_lights = 0;  // 0: no limit; above it the bench skips the mode (slow by construction)
     std::uint32_t colour = 0;    // 0xRRGGBB in bench plots
     bool uniform() const { return meshes != ModeOverride::Scene; }  // every mesh drawn one way (bench modes)
+    // Offered by the viewer: every mode but the oracle, whose CPU-built lists would be rebuilt whenever the camera
+    // moves (a measuring instrument for bench and render).
+    bool interactive() const { return culling != LightCulling::Oracle; }
 };
 
 // Every mode, in the order they are listed and benchmarked. The first is single-pass forward, the reference.
@@ -39,6 +42,8 @@ const RenderModeInfo& forward_mode();
 const RenderModeInfo* find_render_mode(std::string_view name);
 // The mode's name, throwing lucerna::Error naming `option` and every mode when there is none.
 const RenderModeInfo& render_mode(std::string_view name, std::string_view option = "--mode");
+// render_mode, refusing the modes the viewer does not offer (RenderModeInfo::interactive), naming why.
+const RenderModeInfo& viewer_mode(std::string_view name, std::string_view option = "--mode");
 // The settings that select the mode (mesh modes, culling, multipass); everything else is left as it is.
 void apply_mode(const RenderModeInfo& mode, RenderSettings& settings);
 // The mode `settings` select, or nullptr when none does.

@@ -23,7 +23,10 @@ enum class ModeOverride { Scene, AllForward, AllDeferred };
 
 // Point-light culling (docs/light-culling.md): every light per pixel, the lights of the pixel's screen tile (depth
 // range from a depth pre-pass or the G-buffer), or those of its cluster (tile x depth slice, no pre-pass needed).
-enum class LightCulling { None, Tiled, Clustered };
+// Oracle: the exact lights of each pixel, built on the CPU from the pre-pass depth
+// (render/passes/oracle_lists_pass.hpp): perfect culling, what the bench measures the others against; forward meshes
+// only, single-sampled.
+enum class LightCulling { None, Tiled, Clustered, Oracle };
 enum class Tonemap : int { None = TONEMAP_NONE, Aces = TONEMAP_ACES, KhronosNeutral = TONEMAP_KHRONOS_NEUTRAL };
 
 // What the pixels no geometry covers show: clear_color, the scene's environment (a colour where it has none), or

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/error.hpp"
 #include "gl/pipeline_state.hpp"
 #include "render/draw_items.hpp"
 #include "render/light_shape.hpp"
@@ -122,7 +123,10 @@ void Renderer::prepare_frame(const Scene& scene, const Camera& camera, const Ren
 
 const FrameStats& Renderer::stats() const {
     if (stats_.light_culled && !light_stats_read_) {
-        passes_.light_cull.fill_stats(stats_);
+        if (oracle_lists())
+            passes_.oracle_lists.fill_stats(stats_);
+        else
+            passes_.light_cull.fill_stats(stats_);
         light_stats_read_ = true;
     }
     if (stats_.msaa_edges_counted && !edge_stats_read_) {
@@ -226,7 +230,10 @@ void Renderer::bind_resource(FrameResource resource, bool bind) {
             unit(UNIT_LIGHT_ACCUMULATION, gbuffer_.light_accumulation());
             break;
         case FrameResource::LightGrid:
-            if (bind) passes_.light_cull.bind_lists();
+            if (bind && oracle_lists())
+                passes_.oracle_lists.bind_lists();
+            else if (bind)
+                passes_.light_cull.bind_lists();
             break;
         case FrameResource::Environment:
             break;  // bound for the whole frame (prepare_frame)
@@ -254,7 +261,8 @@ void Renderer::execute(const FramePlan& plan, FrameContext& frame, bool timed) {
         if (step.reads_resource(FrameResource::LightGrid)) bind_resource(FrameResource::LightGrid, true);
         if (step.reads_resource(FrameResource::EdgeMask)) bind_resource(FrameResource::EdgeMask, true);
         gl::apply(step.state);
-        const gl::Program& program = frame.use_program(step.program);
+        static const gl::Program kNoProgram;  // CPU steps (PassDraws::Upload) have none
+        const gl::Program& program = step.program == ProgramKey{} ? kNoProgram : frame.use_program(step.program);
         step.pass->execute(frame, step, program);
         for (FrameResource r : step.samples) bind_resource(r, false);
         if (timed) timer_.end();
@@ -262,6 +270,9 @@ void Renderer::execute(const FramePlan& plan, FrameContext& frame, bool timed) {
 }
 
 FramePlan Renderer::plan(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+    if (settings.culling == LightCulling::Oracle && settings.multisampled())
+        throw Error("the oracle mode's lists are per pixel: it renders single-sampled only (MSAA 1), not " +
+                    std::to_string(settings.msaa) + " samples");
     prepare_frame(scene, camera, settings);
     // With MSAA the multisampled target holds the HDR colour (no single-sampled HDR target).
     target_.set_msaa(settings.msaa, settings.hdr());
@@ -288,9 +299,16 @@ void Renderer::render(const Scene& scene, const Camera& camera, const RenderSett
     shadows_.frame_done();  // the shadow step (if planned) drew what the cache lacked
 }
 
+double Renderer::lights_tested_per_pixel(const DepthImage& depth) const {
+    if (!stats_.light_culled) return 0.0;
+    return oracle_lists() ? passes_.oracle_lists.mean_list_per_pixel() : passes_.light_cull.mean_list_per_pixel(depth);
+}
+
 FrameMemory Renderer::memory() const {
-    return measure_frame_memory(plan_, target_, gbuffer_, stats_.light_culled ? passes_.light_cull.list_bytes() : 0,
-                                shadows_.any() ? shadows_.map().bytes() : 0);
+    const std::size_t list_bytes = !stats_.light_culled ? 0
+                                   : oracle_lists()     ? passes_.oracle_lists.list_bytes()
+                                                        : passes_.light_cull.list_bytes();
+    return measure_frame_memory(plan_, target_, gbuffer_, list_bytes, shadows_.any() ? shadows_.map().bytes() : 0);
 }
 
 std::uint64_t Renderer::count_fragments(const Scene& scene, const Camera& camera) {

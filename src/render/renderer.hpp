@@ -51,6 +51,10 @@ public:
     const FrameStats& stats() const;
     const DrawLists& draw_lists() const { return lists_; }  // the last frame's
     const LightCullPass& light_cull_pass() const { return passes_.light_cull; }
+    const OracleListsPass& oracle_lists_pass() const { return passes_.oracle_lists; }
+    // The last frame's light lists: how many lights each covered pixel of `depth` (that frame's) looped over, on
+    // average (0 when it used none). Reads the lists back.
+    double lights_tested_per_pixel(const DepthImage& depth) const;
     GpuTimer& timer() { return timer_; }
     ShaderLibrary& shaders() { return shaders_; }
     SceneResources& resources() { return resources_; }
@@ -89,6 +93,8 @@ private:
     GpuTimer timer_;
     mutable FrameStats stats_;
     mutable bool light_stats_read_ = false;
+    // The last frame's lists are the oracle's (built on the CPU), not the culling pass's.
+    bool oracle_lists() const { return plan_.facts.settings.culling == LightCulling::Oracle; }
     mutable bool edge_stats_read_ = false;
     std::vector<PointLightGpu> light_scratch_;
     std::vector<LocalShadowLight> shadow_candidates_;  // the local lights that cast shadows ...

@@ -116,7 +116,9 @@ TEST(RenderCli, PrintPlanForEveryMode) {
         EXPECT_NE(r.output.find("mode " + mode.name + "\n"), std::string::npos) << r.output;
         EXPECT_NE(r.output.find("frame plan: 64x36"), std::string::npos) << r.output;
         EXPECT_NE(r.output.find("1. "), std::string::npos) << r.output;
-        EXPECT_EQ(r.output.find("light-cull") != std::string::npos, mode.culling != LightCulling::None)
+        const bool gpu_culled = mode.culling == LightCulling::Tiled || mode.culling == LightCulling::Clustered;
+        EXPECT_EQ(r.output.find("light-cull") != std::string::npos, gpu_culled) << mode.name << ": " << r.output;
+        EXPECT_EQ(r.output.find("oracle-lists") != std::string::npos, mode.culling == LightCulling::Oracle)
             << mode.name << ": " << r.output;
         EXPECT_EQ(r.output.find("gbuffer") != std::string::npos, mode.meshes == ModeOverride::AllDeferred)
             << mode.name << ": " << r.output;  // the demo's own meshes are forward

@@ -24,11 +24,13 @@ constexpr int kTolerance = 2;
 constexpr double kFraction = 0.001;
 constexpr int kW = 160, kH = 90;
 
-// The culled modes of the render-mode table (render/render_modes.hpp), each drawing every mesh one way.
+// The GPU-culled modes of the render-mode table (render/render_modes.hpp), each drawing every mesh one way (the
+// oracle's CPU lists have tests of their own: oracle_test.cpp).
 std::vector<const RenderModeInfo*> culled_modes() {
     std::vector<const RenderModeInfo*> modes;
     for (const RenderModeInfo& m : render_modes())
-        if (m.uniform() && m.culling != LightCulling::None) modes.push_back(&m);
+        if (m.uniform() && (m.culling == LightCulling::Tiled || m.culling == LightCulling::Clustered))
+            modes.push_back(&m);
     return modes;
 }
 

@@ -34,6 +34,7 @@ const std::map<std::string, std::vector<std::string>> kExpected{
     {"clustered-forward", {"light-cull", "forward"}},
     {"tiled-deferred", {"gbuffer", "light-cull", "compose"}},
     {"clustered-deferred", {"gbuffer", "light-cull", "compose"}},
+    {"oracle", {"depth-prepass", "oracle-lists", "forward"}},
     {"scene", {"gbuffer", "lights", "compose", "forward"}},
     {"scene-tiled", {"gbuffer", "depth-prepass", "light-cull", "compose", "forward"}},
     {"scene-clustered", {"gbuffer", "light-cull", "compose", "forward"}},
@@ -119,8 +120,9 @@ TEST_F(FramePlanTest, CulledShadingReadsTheGridAndTiledTransparencyDoesNot) {
         for (const PlannedPass& step : plan.steps) {
             const std::string name = step.name();
             if (name != "forward" && name != "compose" && name != "transparent") continue;
-            // Transparent surfaces may lie in front of a tile's opaque depth range: every light there.
-            const bool grid = !(name == "transparent" && mode.culling == LightCulling::Tiled);
+            // Transparent surfaces may lie in front of a tile's opaque depth range, and the oracle's lists are the
+            // opaque surface's: every light there.
+            const bool grid = !(name == "transparent" && mode.culling != LightCulling::Clustered);
             EXPECT_EQ(step.reads_resource(FrameResource::LightGrid), grid) << name;
             const auto& d = step.program.defines;
             EXPECT_EQ(std::find(d.begin(), d.end(), "LIGHT_GRID") != d.end(), grid) << name;
@@ -188,9 +190,10 @@ TEST_F(FramePlanTest, TheRendererRunsThePlanItDescribes) {
             const std::string file = step.program.compute.empty() ? step.program.fragment : step.program.compute;
             EXPECT_NE(text.find(file), std::string::npos) << text;
         }
-        // The demo is Blinn-Phong only: every drawing program carries that define.
+        // The demo is Blinn-Phong only: every drawing program carries that define (CPU steps have no program).
         for (const PlannedPass& step : ran.steps)
-            if (step.program.compute.empty() && step.name() != std::string("tonemap")) {
+            if (step.program.compute.empty() && step.draws != PassDraws::Upload &&
+                step.name() != std::string("tonemap")) {
                 const auto& d = step.program.defines;
                 EXPECT_NE(std::find(d.begin(), d.end(), "ONLY_BLINN_PHONG"), d.end()) << step.name();
             }

@@ -152,6 +152,7 @@ TEST_F(Msaa, EveryModeEqualsForwardWithMsaa) {
         const Image reference = render(*scene, scene->camera, msaa_settings(forward_mode(), 4), 480, 270);
         expect_not_blank(scene->name + "_msaa_forward", reference);
         for (const RenderModeInfo* mode : uniform_render_modes()) {
+            if (mode->culling == LightCulling::Oracle) continue;  // single-sampled only (its lists are per pixel)
             const Image image = render(*scene, scene->camera, msaa_settings(*mode, 4), 480, 270);
             EXPECT_IMAGES_CLOSE(scene->name + "_msaa_" + mode->name, image, reference, 2, 0.005);
         }
@@ -165,6 +166,7 @@ TEST_F(Msaa, DemoEdgesComeCloserToASupersampledReference) {
     constexpr int kW = 128, kH = 72, kSuper = 4;
     const Scene demo = make_demo_scene(assets());
     for (const RenderModeInfo* mode : uniform_render_modes()) {
+        if (mode->culling == LightCulling::Oracle) continue;  // single-sampled only (its lists are per pixel)
         auto msaa_settings = [](const RenderModeInfo& m, int samples) {
             RenderSettings s = test::msaa_settings(m, samples);
             s.toggles.diffuse_maps = s.toggles.normal_maps = s.toggles.specular_maps = false;
@@ -249,6 +251,7 @@ TEST_F(Msaa, MaskMaterialsGetAlphaToCoverage) {
 TEST_F(Msaa, ThePlanClassifiesShadesPerSampleAndResolves) {
     const Scene demo = make_demo_scene(assets());
     for (const RenderModeInfo* mode : uniform_render_modes()) {
+        if (mode->culling == LightCulling::Oracle) continue;  // single-sampled only (its lists are per pixel)
         RenderSettings s = msaa_settings(*mode, 4);
         s.aa = AntiAliasing::Fxaa;
         render(demo, demo.camera, s, 64, 36);
@@ -264,11 +267,17 @@ TEST_F(Msaa, ThePlanClassifiesShadesPerSampleAndResolves) {
         EXPECT_EQ(names.back(), "fxaa") << mode->name;
         for (const PlannedPass& step : renderer().last_plan().steps) {
             const std::string name = step.name();
-            if (name == "compose-edges") EXPECT_EQ(step.draws, PassDraws::EdgePoints) << name;
-            if (name == "compose" || name == "lights") EXPECT_EQ(step.state.stencil, gl::Stencil::Unmarked) << name;
+            if (name == "compose-edges") {
+                EXPECT_EQ(step.draws, PassDraws::EdgePoints) << name;
+            }
+            if (name == "compose" || name == "lights") {
+                EXPECT_EQ(step.state.stencil, gl::Stencil::Unmarked) << name;
+            }
         }
         EXPECT_EQ(renderer().stats().msaa_edges_counted, deferred) << mode->name;
-        if (deferred) EXPECT_GT(renderer().stats().msaa_edge_pixels, 0u) << mode->name;
+        if (deferred) {
+            EXPECT_GT(renderer().stats().msaa_edge_pixels, 0u) << mode->name;
+        }
     }
 }
 

@@ -44,6 +44,21 @@ std::optional<double> BenchReport::over_floor_ms(const ModeResult& r) const {
     return std::nullopt;
 }
 
+const ModeResult* BenchReport::oracle_for(const ModeResult& r) const {
+    for (const ModeResult& o : results)
+        if (o.mode->culling == LightCulling::Oracle && o.lights == r.lights && o.same_variant(r) && !o.skipped)
+            return &o;
+    return nullptr;
+}
+
+std::optional<double> BenchReport::culling_efficiency(const ModeResult& r) const {
+    const ModeResult* oracle = oracle_for(r);
+    if (!oracle) return std::nullopt;
+    const std::optional<double> ideal = over_floor_ms(*oracle), actual = over_floor_ms(r);
+    if (!ideal || !actual || *actual <= 0.0) return std::nullopt;
+    return std::max(*ideal, 0.0) / *actual;
+}
+
 std::vector<std::string> BenchReport::pass_names() const {
     // Merged so every result's own order is kept: a new name goes before the next of its passes already listed.
     std::vector<std::string> names;

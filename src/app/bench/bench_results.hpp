@@ -38,6 +38,9 @@ struct LightListResult {
     std::size_t overflowed_cells = 0;  // the most cells that fell back to every light in one frame
     int overflowed_frames = 0;         // frames (checked and timed) with any such cell
     int grown = 0;                     // frames that started by growing the lists
+    // Lights a covered pixel loops over in the checked frame: its cell's list length, averaged over the covered
+    // pixels (against the light set's exact lights_per_pixel: the surplus culling leaves).
+    double tested_per_pixel = 0;
 };
 
 struct ModeResult {
@@ -100,6 +103,11 @@ struct BenchReport {
     // What the lights cost: this row's median frame time minus its mode's 0-light floor row (nullopt without one,
     // for the floor itself and for skipped rows).
     std::optional<double> over_floor_ms(const ModeResult& r) const;
+    // The oracle row (perfect culling) of r's light count and variant, or nullptr.
+    const ModeResult* oracle_for(const ModeResult& r) const;
+    // Culling efficiency (docs/light-culling.md): what the lights cost with perfect culling over what they cost in
+    // r's mode, (oracle - its floor) / (r - its floor); nullopt without an oracle row, floors or light cost.
+    std::optional<double> culling_efficiency(const ModeResult& r) const;
     // Names of every pass any result timed, in first-seen order.
     std::vector<std::string> pass_names() const;
 };

@@ -55,6 +55,12 @@ RenderSettings settings_for(const ModeSpec& mode, bool environment = true, bool 
     return settings;
 }
 
+// Whether a mode runs at this light count and variant: under its light limit, and the oracle single-sampled only
+// (its lists are per pixel).
+bool runs(const ModeRun& m, int lights, const Variant& variant) {
+    return m.runs_at(lights) && !(m.spec->culling == LightCulling::Oracle && variant.msaa > 1);
+}
+
 // One frame as the benchmark times it: render() and gl::finish(), then that frame's GPU pass times (the queries are
 // done once the finish returns, so resolving them now does not stall anything that is timed).
 struct Frame {
@@ -183,9 +189,9 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
     report.scene.triangles = renderer.stats().triangles;
     const float aspect = float(config.width) / float(config.height);
     const glm::mat4 inv_view_proj = glm::inverse(camera.projection(aspect) * camera.view());
-    const std::vector<glm::vec3> positions =
-        surface_from_depth({config.width, config.height, renderer.target().read_depth()}, inv_view_proj)
-            .covered_positions();
+    // Kept: the light lists' tested-per-pixel figure looks each covered pixel's cell up from it.
+    const DepthImage depth{config.width, config.height, renderer.target().read_depth()};
+    const std::vector<glm::vec3> positions = surface_from_depth(depth, inv_view_proj).covered_positions();
     if (!positions.empty())
         report.scene.depth_complexity = double(renderer.count_fragments(scene, camera)) / double(positions.size());
 
@@ -197,7 +203,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
         plan.counts.push_back({n, {}});
         for (std::size_t v = 0; v < variants.size(); ++v)
             for (std::size_t i = 0; i < config.modes.size(); ++i)
-                if (config.modes[i].runs_at(n)) plan.counts.back().modes.push_back(i);
+                if (runs(config.modes[i], n, variants[v])) plan.counts.back().modes.push_back(i);
     }
     Progress progress(plan, config.progress);
     const auto mode_index = [&](const ModeSpec* spec) {
@@ -241,6 +247,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
             renderer.render(scene, camera, settings_for(reference, lit, variant.shadows, variant.aa, variant.msaa));
             const Image reference_image = renderer.read_color();
             const FrameStats reference_stats = renderer.stats();
+            const double reference_tested = renderer.lights_tested_per_pixel(depth);
             const FrameMemory reference_memory = renderer.memory();
             if (!config.save_images.empty())
                 write_png(image_name(config.save_images, config, reference, n, variant), reference_image);
@@ -255,7 +262,7 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 result.aa_axis = config.aa.size() > 1;
                 result.msaa = variant.msaa;
                 result.msaa_axis = config.msaa.size() > 1;
-                if (!m.runs_at(n)) {
+                if (!runs(m, n, variant)) {
                     result.skipped = true;
                     results.push_back(std::move(result));
                     continue;
@@ -264,16 +271,19 @@ BenchReport run_benchmark(const BenchConfig& config, const std::string& command_
                 Image image = reference_image;
                 FrameStats stats = reference_stats;
                 FrameMemory memory = reference_memory;
+                double tested = reference_tested;
                 if (m.spec != &reference) {
                     renderer.render(scene, camera,
                                     settings_for(*m.spec, lit, variant.shadows, variant.aa, variant.msaa));
                     image = renderer.read_color();
                     stats = renderer.stats();
                     memory = renderer.memory();
+                    tested = renderer.lights_tested_per_pixel(depth);
                 }
                 result.memory = memory;
                 result.msaa_edge_pixels = stats.msaa_edge_pixels;
                 note_light_lists(result.light_lists, stats);
+                result.light_lists.tested_per_pixel = tested;
                 result.shadow_cascades = stats.shadow_cascades;
                 result.shadow_map_bytes = stats.shadow_map_bytes;
                 result.shadowed_local_lights = stats.shadowed_local_lights;

@@ -33,7 +33,8 @@ std::string to_csv(const BenchReport& report) {
         "light_list_longest,light_list_entries,light_list_capacity,light_list_overflowed_cells_max,"
         "light_list_overflowed_frames,light_list_grown_frames,image_reference,shadows,shadow_cascades,"
         "shadow_map_bytes,shadowed_local_lights,shadow_faces,aa,msaa,memory_total_bytes,memory_target_bytes,"
-        "written_bytes_per_frame,read_bytes_per_frame,msaa_edge_pixels\n";
+        "written_bytes_per_frame,read_bytes_per_frame,msaa_edge_pixels,light_list_tested_per_pixel,"
+        "culling_efficiency\n";
     for (const ModeResult& r : report.results) {
         const LightSet& set = report.light_set(r.lights);
         std::string row = field(report.scene.label) + "," + std::to_string(report.config.width) + "," +
@@ -77,6 +78,9 @@ std::string to_csv(const BenchReport& report) {
                          : "," + std::to_string(r.memory.total()) + "," + std::to_string(r.memory.targets()) + "," +
                                std::to_string(r.memory.written) + "," + std::to_string(r.memory.read) + "," +
                                std::to_string(r.msaa_edge_pixels);
+        row += "," + (l.culled ? number(l.tested_per_pixel) : std::string());
+        const std::optional<double> efficiency = report.culling_efficiency(r);
+        row += "," + (efficiency ? number(*efficiency) : std::string());
         out += row + "\n";
     }
     return out;

@@ -142,8 +142,11 @@ std::string to_json(const BenchReport& report) {
                                       {"capacity", l.capacity},
                                       {"overflowed_cells_max", l.overflowed_cells},
                                       {"overflowed_frames", l.overflowed_frames},
-                                      {"grown_frames", l.grown}};
+                                      {"grown_frames", l.grown},
+                                      {"tested_per_pixel", l.tested_per_pixel}};
             }
+            const std::optional<double> efficiency = report.culling_efficiency(r);
+            row["culling_efficiency"] = efficiency ? json(*efficiency) : json(nullptr);
         }
         results.push_back(std::move(row));
     }

@@ -141,7 +141,8 @@ BenchReport report_from_json(const std::string& path) {
                                           .capacity = l.value("capacity", std::size_t(0)),
                                           .overflowed_cells = l.value("overflowed_cells_max", std::size_t(0)),
                                           .overflowed_frames = l.value("overflowed_frames", 0),
-                                          .grown = l.value("grown_frames", 0)};
+                                          .grown = l.value("grown_frames", 0),
+                                          .tested_per_pixel = l.value("tested_per_pixel", 0.0)};
                 }
             }
             report.results.push_back(std::move(result));

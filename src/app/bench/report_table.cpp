@@ -157,8 +157,10 @@ std::string format_table(const BenchReport& report) {
         const LightSet& set = report.light_set(r.lights);
         std::vector<std::string> row{std::to_string(r.lights), per_pixel(set.lights_per_pixel), r.label()};
         if (r.skipped) {
-            row.insert(row.end(),
-                       {"-", "skipped", "", "", "", format("(above %d lights)", max_lights(report, *r.mode))});
+            const std::string why = r.mode->culling == LightCulling::Oracle && r.msaa > 1
+                                        ? std::string("(single-sampled only)")
+                                        : format("(above %d lights)", max_lights(report, *r.mode));
+            row.insert(row.end(), {"-", "skipped", "", "", "", why});
         } else {
             row.push_back(std::to_string(r.frame_ms.count));
             row.push_back(median_range(r.frame_ms));
@@ -206,6 +208,29 @@ std::string format_light_list_table(const BenchReport& report) {
         table.add({std::to_string(r.lights), r.label(), std::to_string(l.max_list),
                    std::to_string(l.entries) + " / " + std::to_string(l.capacity), std::to_string(l.overflowed_cells),
                    std::to_string(l.overflowed_frames), std::to_string(l.grown)});
+    }
+    return any ? table.str() : std::string();
+}
+
+// Culled modes against perfect culling: what the lights cost each mode over the floor against what they cost the
+// oracle (exact per-pixel lists), and how many lights a visible pixel loops over against how many reach it.
+std::string format_culling_table(const BenchReport& report) {
+    Table table(
+        {"lights", "mode", "ms over 0 lights", "oracle over 0", "efficiency", "tested/px", "exact/px", "surplus"},
+        {false, true, false, false, false, false, false, false});
+    bool any = false;
+    for (const ModeResult& r : report.results) {
+        if (r.skipped || !r.light_lists.culled || r.lights == 0) continue;
+        any = true;
+        const double exact = report.light_set(r.lights).lights_per_pixel;
+        const std::optional<double> over = report.over_floor_ms(r);
+        const ModeResult* oracle = report.oracle_for(r);
+        const std::optional<double> ideal = oracle ? report.over_floor_ms(*oracle) : std::nullopt;
+        const std::optional<double> efficiency = report.culling_efficiency(r);
+        const double tested = r.light_lists.tested_per_pixel;
+        table.add({std::to_string(r.lights), r.label(), over ? ms(*over) : "-", ideal ? ms(*ideal) : "-",
+                   efficiency ? format("%.2f", *efficiency) : "-", format("%.2f", tested), format("%.2f", exact),
+                   exact > 0 ? format("%.2fx", tested / exact) : "-"});
     }
     return any ? table.str() : std::string();
 }
@@ -282,6 +307,13 @@ std::string format_report(const BenchReport& report) {
             "Light lists (checked and timed frames; an overflowed cell loops over every light that frame, the "
             "lists grow for the next)\n" +
             lists + "\n";
+    const std::string culling = format_culling_table(report);
+    const bool oracle = std::any_of(report.results.begin(), report.results.end(),
+                                    [](const ModeResult& r) { return r.mode->culling == LightCulling::Oracle; });
+    if (!culling.empty())
+        out += std::string("Culling against the oracle (efficiency: the oracle's ms over 0 lights / the mode's") +
+               (oracle ? "" : ", with oracle in --modes") +
+               "; tested/px: the lights a covered pixel loops over, exact/px: those that reach it)\n" + culling + "\n";
     const std::string shadows = format_shadow_table(report);
     if (!shadows.empty())
         out +=

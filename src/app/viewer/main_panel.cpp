@@ -115,6 +115,7 @@ void rendering_section(UiContext& ui, UiRequests& requests) {
     const RenderModeInfo* current = mode_of(s);
     if (ImGui::BeginCombo("mode", current ? current->name.c_str() : "(custom)")) {
         for (const RenderModeInfo& mode : render_modes()) {
+            if (!mode.interactive()) continue;
             if (ImGui::Selectable(mode.name.c_str(), &mode == current)) apply_mode(mode, s);
             if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", mode.description.c_str());
         }

@@ -123,7 +123,8 @@ void draw_stats_panel(UiContext& ui) {
         ImGui::SetNextItemWidth(kWidth * 0.5f);
         if (ImGui::BeginCombo("B mode", split.mode_b.c_str())) {
             for (const RenderModeInfo& mode : render_modes())
-                if (ImGui::Selectable(mode.name.c_str(), mode.name == split.mode_b)) split.mode_b = mode.name;
+                if (mode.interactive() && ImGui::Selectable(mode.name.c_str(), mode.name == split.mode_b))
+                    split.mode_b = mode.name;
             ImGui::EndCombo();
         }
         static const std::vector<int> offered = gl::msaa_sample_counts();

@@ -29,7 +29,7 @@ int run_view(ViewCommandOptions& options) {
     viewer::ViewerState state;
     as_usage_error([&] {  // fail before a window opens
         std::tie(options.viewer.width, options.viewer.height) = parse_size(options.size);
-        apply_mode(render_mode(options.mode), state.settings);
+        apply_mode(viewer_mode(options.mode), state.settings);
         state.settings.view = parse_view(options.view);
         state.display = options.display;
         parse_tonemap(options.display.tonemap.empty() ? "none" : options.display.tonemap);
@@ -53,7 +53,7 @@ Command add_view_command(CLI::App& app) {
         ->check(checked_by("--size", [](const std::string& text) { parse_size(text); }));
     cmd->add_option("--mode", options->mode, mode_help())
         ->capture_default_str()
-        ->check(checked_by("--mode", [](const std::string& text) { render_mode(text); }));
+        ->check(checked_by("--mode", [](const std::string& text) { viewer_mode(text); }));
     cmd->add_option("--view", options->view, kViewNames)
         ->capture_default_str()
         ->check(checked_by("--view", [](const std::string& text) { parse_view(text); }));

@@ -12,12 +12,12 @@
 #include "app/viewer/gui_layer.hpp"
 #include "app/viewer/light_rig.hpp"
 #include "app/viewer/shader_watcher.hpp"
-#include "app/viewer/split_view.hpp"
 #include "app/viewer/thumbnails.hpp"
 #include "app/viewer/ui_context.hpp"
 #include "app/viewer/viewer_state.hpp"
 #include "app/viewer/window.hpp"
 #include "render/renderer.hpp"
+#include "render/split_view.hpp"
 #include "scene/asset_cache.hpp"
 
 namespace lucerna::viewer {

@@ -40,7 +40,7 @@ void apply_setting(ViewerState& state, const std::string& key_value) {
     else if (key == "diffuse_maps")
         toggles.diffuse_maps = parse_on_off(key, value);
     else if (key == "mode") {
-        apply_mode(render_mode(value, "mode"), state.settings);
+        apply_mode(viewer_mode(value, "mode"), state.settings);
     } else if (key == "view")
         state.settings.view = parse_view(value);
     else if (key == "tangents") {
@@ -78,7 +78,7 @@ void apply_setting(ViewerState& state, const std::string& key_value) {
     } else if (key == "split")
         state.split.on = parse_on_off(key, value);
     else if (key == "split_mode") {
-        render_mode(value, "split_mode");  // throws naming every mode
+        viewer_mode(value, "split_mode");  // throws naming every mode
         state.split.mode_b = value;
     } else if (key == "split_msaa") {
         const float n = parse_float(key, value, 1.0f, 8.0f);

@@ -29,7 +29,7 @@ struct AnimationSettings {
     bool play_set = false;  // --set play=on|off was given
 };
 
-// The split view (app/viewer/split_view.hpp): picture A is drawn with the panel's settings, B with them and its own
+// The split view (render/split_view.hpp): picture A is drawn with the panel's settings, B with them and its own
 // mode, MSAA and FXAA; side by side at the divider, or their difference x gain; the measured difference of the last
 // frame.
 struct SplitSettings {

@@ -34,6 +34,26 @@ LightGridCounters LightCullPass::counters() const {
     return c;
 }
 
+double LightCullPass::mean_list_per_pixel(const DepthImage& depth) const {
+    if (!last().cells || last_config_.width != depth.width || last_config_.height != depth.height) return 0.0;
+    const LightGrid layout(last_config_, last_proj_);
+    std::vector<LightGridCell> cells(layout.cell_count());
+    glGetNamedBufferSubData(last().cells.id(), 0, GLsizeiptr(cells.size() * sizeof(LightGridCell)), cells.data());
+    const glm::mat4 inv_proj = glm::inverse(last_proj_);
+    double sum = 0.0;
+    std::size_t covered = 0;
+    for (int y = 0; y < depth.height; ++y)
+        for (int x = 0; x < depth.width; ++x) {
+            const float d = depth.at(x, y);
+            if (!(d < 1.0f)) continue;
+            const glm::ivec2 tile = layout.tile_of_pixel(x, y);
+            const int slice = layout.slices() == 1 ? 0 : layout.slice_of(view_distance_from_depth(d, inv_proj));
+            sum += double(cells[layout.cell_index(tile.x, tile.y, slice)].count);
+            ++covered;
+        }
+    return covered ? sum / double(covered) : 0.0;
+}
+
 void LightCullPass::fill_stats(FrameStats& stats) const {
     const LightGridCounters c = counters();
     stats.light_list_entries = std::min<std::size_t>(c.requested, last().capacity);
@@ -133,6 +153,8 @@ void LightCullPass::upload_shapes(const FrameContext& frame) {
 
 void LightCullPass::execute(FrameContext& frame, const PlannedPass&, const gl::Program&) {
     const LightGrid layout(light_grid_config(frame), frame.proj);
+    last_config_ = layout.config();
+    last_proj_ = frame.proj;
     const std::size_t lights = frame.lights.size();
     if (!uniforms_)
         uniforms_ = gl::Buffer(sizeof(LightGridUniforms), nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid uniforms");

@@ -14,6 +14,7 @@
 #include "gl/buffer.hpp"
 #include "gl/pipeline_state.hpp"
 #include "render/light_bins.hpp"
+#include "render/light_coverage.hpp"
 #include "render/light_grid.hpp"
 #include "render/passes/render_pass.hpp"
 
@@ -55,6 +56,9 @@ public:
     LightGridCounters counters() const;
     // Fills the light_list_* statistics of the last culled frame (reads the counters: see counters()).
     void fill_stats(FrameStats& stats) const;
+    // The lights each covered pixel of `depth` (that frame's, read back) loops over: its cell's list length, averaged
+    // (reads the cells back: stats and the bench only).
+    double mean_list_per_pixel(const DepthImage& depth) const;
 
 private:
     // Lists and their sizing, kept per culling kind so that alternating tiled and clustered frames (the bench
@@ -83,6 +87,8 @@ private:
     bool spots_ = false;
     std::array<Grid, 2> grids_;  // tiled, clustered
     int last_ = 0;
+    LightGridConfig last_config_;  // the last culled frame's grid
+    glm::mat4 last_proj_{1.0f};
 };
 
 // The grid a frame culls on: the target's size, the camera's projection, one slice for tiled culling.

@@ -14,9 +14,10 @@ public:
 
     const char* name() const override { return "transparent"; }
     PlannedPass plan(const FrameFacts& f) {
-        // Transparent surfaces may lie in front of the tile depth ranges of tiled culling (taken from opaque depth):
-        // in tiled modes they loop over every light; clusters cover every depth.
-        const bool grid = f.light_grid && f.settings.culling != LightCulling::Tiled;
+        // Transparent surfaces may lie in front of the tile depth ranges of tiled culling (taken from opaque depth),
+        // and the oracle's lists are for the opaque surface: there they loop over every light; clusters cover every
+        // depth.
+        const bool grid = f.light_grid && f.settings.culling == LightCulling::Clustered;
         PlannedPass step{
             .pass = this,
             .program = f.program("mesh.vert", "forward.frag",

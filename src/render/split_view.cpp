@@ -1,11 +1,11 @@
-#include "app/viewer/split_view.hpp"
+#include "render/split_view.hpp"
 
 #include <cstdint>
 
 #include "gl/pipeline_state.hpp"
 #include "render/gpu_layouts.hpp"
 
-namespace lucerna::viewer {
+namespace lucerna {
 
 void SplitView::capture(const RenderTarget& target) {
     const gl::Texture& output = target.framebuffer().color(0);
@@ -68,4 +68,4 @@ PictureDifference SplitView::measure(ShaderLibrary& shaders, const RenderTarget&
     return {.max = int(result[0]), .mean = values > 0 ? double(result[1]) / values : 0.0};
 }
 
-}  // namespace lucerna::viewer
+}  // namespace lucerna

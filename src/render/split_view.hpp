@@ -1,7 +1,8 @@
 #pragma once
 // The viewer's split view: the scene rendered twice per frame with two sets of settings (A: the panel's, B: A with
 // its own mode, MSAA and FXAA), shown side by side with a divider, or as the difference |A - B| x gain; the largest and
-// mean difference are measured on the GPU every frame (forward vs deferred, MSAA on vs off, any two).
+// mean difference are measured on the GPU every frame (forward vs deferred, MSAA on vs off, any two). app/viewer
+// drives it; its GL work lives here, in the render layer, with the rest of the GL calls.
 #include "gl/buffer.hpp"
 #include "gl/texture.hpp"
 #include "gl/texture_view.hpp"
@@ -9,7 +10,7 @@
 #include "render/render_target.hpp"
 #include "render/shader_library.hpp"
 
-namespace lucerna::viewer {
+namespace lucerna {
 
 struct PictureDifference {
     int max = 0;        // largest channel difference, bytes
@@ -35,4 +36,4 @@ private:
     gl::VertexArray vao_;
 };
 
-}  // namespace lucerna::viewer
+}  // namespace lucerna
