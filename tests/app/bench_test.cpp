@@ -563,7 +563,50 @@ TEST(BenchCli, MsaaIsAnAxisWithAMemoryReport) {
     // A count the driver does not offer is a usage error naming what it offers (llvmpipe: 1 and 4).
     const CommandResult eight =
         run_command(lucerna_exe() + " bench --quick --no-progress --size 64x36 --lights 0 --modes forward --msaa 8");
-    if (eight.exit_code != 0) EXPECT_NE(eight.output.find("this driver offers"), std::string::npos) << eight.output;
+    if (eight.exit_code != 0) {
+        EXPECT_NE(eight.output.find("this driver offers"), std::string::npos) << eight.output;
+    }
+}
+
+// The oracle (exact per-pixel lists): its picture matches, its lists are the exact lights per pixel, every culled
+// mode's lists hold at least those, each culled row gets its efficiency against it, and it skips MSAA rows.
+TEST(BenchCli, OracleGivesCulledModesTheirEfficiency) {
+    const auto dir = temp_dir("bench_oracle");
+    const CommandResult r =
+        run_command(lucerna_exe() + " bench --quick --no-progress --size 160x90 --lights 0,64 " +
+                    "--lights-per-pixel 4 --modes tiled-forward,clustered-deferred,oracle " + "--msaa 1,4 --json '" +
+                    (dir / "out.json").string() + "' --csv '" + (dir / "out.csv").string() + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    for (const char* text : {"Culling against the oracle", "efficiency", "tested/px", "(single-sampled only)"})
+        EXPECT_NE(r.output.find(text), std::string::npos) << "missing '" << text << "' in:\n" << r.output;
+    const json j = json::parse(read_text(dir / "out.json"));
+    double exact = 0;
+    for (const json& set : j.at("light_sets"))
+        if (set.at("lights") == 64) exact = set.at("lights_per_pixel").get<double>();
+    ASSERT_GT(exact, 2.0);
+    std::map<std::string, json> rows;
+    for (const json& row : j.at("results"))
+        if (row.at("lights") == 64) rows[row.at("label").get<std::string>()] = row;
+    ASSERT_TRUE(rows.count("oracle msaa4"));
+    EXPECT_TRUE(rows["oracle msaa4"].at("skipped").get<bool>());
+    const json& oracle = rows["oracle msaa1"];
+    ASSERT_FALSE(oracle.at("skipped").get<bool>());
+    EXPECT_TRUE(oracle.at("image").at("matches").get<bool>());
+    const double oracle_tested = oracle.at("light_lists").at("tested_per_pixel").get<double>();
+    EXPECT_NEAR(oracle_tested, exact, 0.01 * exact);
+    if (oracle.at("culling_efficiency").is_number()) {
+        EXPECT_DOUBLE_EQ(oracle.at("culling_efficiency").get<double>(), 1.0);
+    }
+    for (const char* label : {"tiled-forward msaa1", "clustered-deferred msaa1"}) {
+        const json& row = rows.at(label);
+        EXPECT_TRUE(row.at("image").at("matches").get<bool>()) << label;
+        EXPECT_GE(row.at("light_lists").at("tested_per_pixel").get<double>(), 0.99 * oracle_tested) << label;
+        EXPECT_TRUE(row.contains("culling_efficiency")) << label;  // a number, or null where a floor was not slower
+    }
+    EXPECT_TRUE(rows["tiled-forward msaa4"].at("culling_efficiency").is_null());  // no oracle row at MSAA 4
+    const std::vector<std::string> lines = split(read_text(dir / "out.csv"), '\n');
+    ASSERT_FALSE(lines.empty());
+    EXPECT_NE(lines[0].find("light_list_tested_per_pixel,culling_efficiency"), std::string::npos) << lines[0];
 }
 
 TEST(BenchCli, BadOptionsFailWithAMessage) {

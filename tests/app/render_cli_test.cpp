@@ -236,5 +236,21 @@ TEST(RenderCli, MsaaCountsAreCheckedAndReported) {
     }
 }
 
+// The oracle renders (and reports its exact lists), single-sampled only; the viewer does not offer it.
+TEST(RenderCli, OracleRendersSingleSampledAndIsNotAViewerMode) {
+    const auto dir = temp_dir("cli_oracle");
+    const std::string out = (dir / "o.png").string();
+    const CommandResult r = run_command(lucerna_exe() + " render --mode oracle --size 160x90 -o '" + out + "'");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("light lists:"), std::string::npos) << r.output;
+    EXPECT_TRUE(std::filesystem::exists(out));
+    const CommandResult msaa = run_command(lucerna_exe() + " render --mode oracle --msaa 4 -o '" + out + "'");
+    EXPECT_EQ(msaa.exit_code, 2) << msaa.output;
+    EXPECT_NE(msaa.output.find("single-sampled"), std::string::npos) << msaa.output;
+    const CommandResult view = run_command(lucerna_exe() + " view --mode oracle --frames 1");
+    EXPECT_EQ(view.exit_code, 2) << view.output;
+    EXPECT_NE(view.output.find("not offered by the viewer"), std::string::npos) << view.output;
+}
+
 }  // namespace
 }  // namespace lucerna::test
