@@ -10,6 +10,7 @@ Inputs (each written by the command shown in the table it feeds; docs/data/READM
     culling_<scene>.json                   lucerna bench <scene> --lights-per-pixel 4 ... --json
     fwd_def_<scene>.json                   lucerna bench <scene> (fixed light radius) ... --json
     msaa_<scene>.json                      lucerna bench <scene> --lights-per-pixel 4 --msaa 1,4 ... --json
+    oracle_<scene>.json                    lucerna bench <scene> --lights-per-pixel 4 --modes ...,oracle ... --json
     frame_plan/<scene>_<before|after>_<k>.json   the same bench with the binary before and after a change, alternating
 Only the text between the BEGIN and END markers is generated; the rest of the file is written by hand.
 """
@@ -245,10 +246,53 @@ def msaa_section():
     return out + [""]
 
 
+def oracle_section():
+    """Every culled mode against the oracle (perfect culling): efficiency and list lengths (docs/light-culling.md)."""
+    paths = scene_files("oracle_")
+    if not paths:
+        return []
+    reports = [load(p) for p in paths]
+    env = reports[0]["environment"]
+    cfg = reports[0]["config"]
+    commits = sorted({r["environment"]["commit"] for r in reports})
+    out = [f"**Culling against the oracle, {cfg['target_lights_per_pixel']:g} lights per covered pixel** "
+           f"({cfg['width']}×{cfg['height']}, commit {', '.join(commits)}, {env['date_utc'][:10]}, {machine(env)}; the "
+           f"commands are in {', '.join('`' + rel(p) + '`' for p in paths)}). Frame ms (median), what the lights add "
+           f"over the mode's 0-light floor, efficiency = the oracle's added ms / the mode's, the lights a covered pixel "
+           f"loops over (tested) against those that reach it (exact), and the lists' memory; **bold**: the most "
+           f"efficient culled mode; ✗: the image did not match the reference's:", "",
+           "| scene | lights | mode | frame ms | over floor | efficiency | tested/px | exact/px | lists MiB |",
+           "|---|---:|---|---:|---:|---:|---:|---:|---:|"]
+    for path, rep in zip(paths, reports):
+        scene = SCENE_NAMES.get(os.path.basename(path)[7:-5], rep["config"]["scene"])
+        res = result_map(rep)
+        exact = {s["lights"]: s["lights_per_pixel"] for s in rep["light_sets"]}
+        modes = [m["name"] for m in rep["config"]["modes"]]
+        for lights in rep["config"]["lights"]:
+            if lights == 0:
+                continue
+            rows = [(m, res[(m, lights)]) for m in modes if (m, lights) in res]
+            culled = [r.get("culling_efficiency") or 0 for m, r in rows if m != "oracle"]
+            best = max(culled) if culled else None
+            for m, r in rows:
+                eff = r.get("culling_efficiency")
+                eff_text = f"{eff:.2f}" if eff is not None else "–"
+                if m != "oracle" and eff is not None and eff == best:
+                    eff_text = f"**{eff_text}**"
+                over = r["frame_ms"].get("over_floor")
+                lists = r.get("light_lists", {})
+                mark = "" if r["image"]["matches"] else " ✗"
+                out.append(f"| {scene} | {lights} | {m} | {r['frame_ms']['median']:.0f}{mark} | "
+                           + (f"+{over:.0f}" if over is not None else "–") + f" | {eff_text} | "
+                           f"{lists.get('tested_per_pixel', 0):.2f} | {exact[lights]:.2f} | "
+                           f"{r['memory']['light_list_bytes'] / 1048576:.1f} |")
+    return out + [""]
+
+
 def generated():
     lines = [BEGIN, ""]
-    for section in (load_section, gltf_load_section, fwd_def_section, culling_section, msaa_section,
-                    frame_plan_section):
+    for section in (load_section, gltf_load_section, fwd_def_section, culling_section, oracle_section,
+                    msaa_section, frame_plan_section):
         lines += section()
     return "\n".join(lines + [END])
 
