@@ -27,10 +27,10 @@ void main() {
     uint view = u_counts.z;
 #ifdef LIGHT_GRID
     vec4 points = vec4(0.0);
-    if (final_shading(view)) points.rgb = light_grid_shade(s, view_vector(s.position), gl_FragCoord.xy);
-    if (view == VIEW_LIGHT_COUNT) points.a = float(light_grid_reaching(s, gl_FragCoord.xy));
+    if (final_shading(view)) points.rgb = light_grid_shade(s, view_vector(s.position), vec3(gl_FragCoord.xy, depth));
+    if (view == VIEW_LIGHT_COUNT) points.a = float(light_grid_reaching(s, vec3(gl_FragCoord.xy, depth)));
     if (is_light_grid_view(view)) {
-        o_color = vec4(light_grid_view_color(view, s, gl_FragCoord.xy), 1.0);
+        o_color = vec4(light_grid_view_color(view, s, vec3(gl_FragCoord.xy, depth)), 1.0);
         return;
     }
 #elif defined(PER_SAMPLE)

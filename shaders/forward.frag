@@ -41,7 +41,7 @@ void main() {
         vec3 c = u_light_index < 0 ? shade_ambient_directional(s, V)
                                    : shade_point_light(s, u_point_lights[u_light_index], V);
 #elif defined(LIGHT_GRID)
-        vec3 c = shade_ambient_directional(s, V) + light_grid_shade(s, V, gl_FragCoord.xy);
+        vec3 c = shade_ambient_directional(s, V) + light_grid_shade(s, V, gl_FragCoord.xyz);
 #else
         vec3 c = shade_ambient_directional(s, V);
         for (uint i = 0u; i < u_counts.x; ++i) c += shade_point_light(s, u_point_lights[i], V);
@@ -52,9 +52,9 @@ void main() {
     } else {
         uint count = 0u;
 #ifdef LIGHT_GRID
-        if (view == VIEW_LIGHT_COUNT) count = light_grid_reaching(s, gl_FragCoord.xy);
+        if (view == VIEW_LIGHT_COUNT) count = light_grid_reaching(s, gl_FragCoord.xyz);
         if (is_light_grid_view(view)) {
-            o_color = vec4(light_grid_view_color(view, s, gl_FragCoord.xy), 1.0);
+            o_color = vec4(light_grid_view_color(view, s, gl_FragCoord.xyz), 1.0);
             return;
         }
 #else

@@ -4,6 +4,9 @@
 //   LIGHT_GRID_TILED: the tile's depth range comes from the depth buffer (depth pre-pass or G-buffer); one cell per
 //   tile, none for a tile without covered pixels.
 //   otherwise (clustered): the tile's frustum near..far, then each depth slice's cluster tests the tile's lights.
+//   LIGHT_GRID_TIGHT (clustered, with the opaque depth: a depth pre-pass or the G-buffer, no transparent meshes and
+//   no MSAA in the frame): only the clusters that covered pixels fall into get lights (Olsson's occupied clusters),
+//   each bounded by those pixels' depth range instead of its whole slice, and the tile's pre-list by its range.
 // Both use the shared geometry and test of common/light_grid_geometry.h, so the lists equal the CPU reference's.
 // Cost on CPU drivers (llvmpipe) is what shaped this: small groups (barriers switch every 8-lane batch), lights in
 // view space once per frame (u_grid_spheres, uploaded by the pass), one global atomic per tile rather than per cell,
@@ -57,6 +60,20 @@ shared uint s_total, s_offset, s_max;  // the tile's entries over all its cells,
 #ifndef LIGHT_GRID_TILED
 shared CellBounds s_bounds[LIGHT_GRID_SLICES];
 shared uint s_slice_count[LIGHT_GRID_SLICES], s_slice_offset[LIGHT_GRID_SLICES];
+#ifdef LIGHT_GRID_TIGHT
+layout(binding = UNIT_GBUFFER_DEPTH) uniform sampler2D u_depth;
+// Per slice and for the whole tile, the raw depth range of the covered pixels (positive floats: bits order as values).
+shared uint s_lo_bits[LIGHT_GRID_SLICES], s_hi_bits[LIGHT_GRID_SLICES];
+shared uint s_tile_lo_bits, s_tile_hi_bits;
+bool occupied(uint k) { return s_lo_bits[k] != floatBitsToUint(1.0); }
+CellBounds depth_bounds(uvec2 tile, uint lo_bits, uint hi_bits) {
+    float z0 = max(light_grid_view_distance(uintBitsToFloat(lo_bits)), u_grid_depth.x);
+    float z1 = max(light_grid_view_distance(uintBitsToFloat(hi_bits)), u_grid_depth.x);
+    return light_grid_tile_bounds(tile, z0, z1);
+}
+#else
+bool occupied(uint k) { return true; }
+#endif
 #endif
 #ifdef LIGHT_GRID_TILED
 #ifdef MSAA
@@ -128,6 +145,39 @@ void main() {
     float z0 = max(light_grid_view_distance(uintBitsToFloat(s_min_bits)), u_grid_depth.x);
     float z1 = max(light_grid_view_distance(uintBitsToFloat(s_max_bits)), u_grid_depth.x);
     CellBounds tile_bounds = light_grid_tile_bounds(tile, z0, z1);
+#elif defined(LIGHT_GRID_TIGHT)
+    // Which clusters the tile's covered pixels fall into, and their depth ranges: 8 pixels per invocation.
+    if (local < u_grid_dims.z) {
+        s_lo_bits[local] = floatBitsToUint(1.0);
+        s_hi_bits[local] = 0u;
+    }
+    if (local == 0u) {
+        s_tile_lo_bits = floatBitsToUint(1.0);
+        s_tile_hi_bits = 0u;
+    }
+    barrier();
+    for (uint j = local; j < uint(LIGHT_GRID_TILE_SIZE * LIGHT_GRID_TILE_SIZE); j += GROUP_SIZE) {
+        uvec2 px = tile * uint(LIGHT_GRID_TILE_SIZE) + uvec2(j % uint(LIGHT_GRID_TILE_SIZE), j / uint(LIGHT_GRID_TILE_SIZE));
+        if (any(greaterThanEqual(px, uvec2(u_grid_viewport.xy)))) continue;
+        float d = texelFetch(u_depth, ivec2(px), 0).r;
+        if (!(d < 1.0)) continue;
+        float z = light_grid_view_distance(d);
+        uint bits = floatBitsToUint(d);
+        uint k0 = light_grid_slice(z * (1.0 - LG_SLICE_MARGIN)), k1 = light_grid_slice(z * (1.0 + LG_SLICE_MARGIN));
+        for (uint k = k0; k <= k1; ++k) {
+            atomicMin(s_lo_bits[k], bits);
+            atomicMax(s_hi_bits[k], bits);
+        }
+        atomicMin(s_tile_lo_bits, bits);
+        atomicMax(s_tile_hi_bits, bits);
+    }
+    barrier();
+    if (s_tile_lo_bits == floatBitsToUint(1.0)) {  // no covered pixel: no cluster needs a light
+        for (uint k = local; k < u_grid_dims.z; k += GROUP_SIZE)
+            u_grid_cells[light_grid_cell_index(tile, k)] = LightGridCell(0u, 0u);
+        return;
+    }
+    CellBounds tile_bounds = depth_bounds(tile, s_tile_lo_bits, s_tile_hi_bits);
 #else
     CellBounds tile_bounds = light_grid_tile_bounds(tile, u_grid_depth.x, u_grid_depth.y);
 #endif
@@ -163,7 +213,11 @@ void main() {
     // after one reservation for the whole tile. The slices' bounds are built once, by one invocation each.
     uint slices = u_grid_dims.z;
     if (local < slices) {
+#ifdef LIGHT_GRID_TIGHT
+        if (occupied(local)) s_bounds[local] = depth_bounds(tile, s_lo_bits[local], s_hi_bits[local]);
+#else
         s_bounds[local] = light_grid_cluster_bounds(tile, local);
+#endif
         s_slice_count[local] = 0u;
     }
     barrier();
@@ -173,7 +227,7 @@ void main() {
         vec4 l = u_grid_spheres[light];
         uint s0 = light_grid_slice(-l.z - l.w), s1 = min(light_grid_slice(-l.z + l.w) + 1u, slices - 1u);
         for (uint k = s0 > 0u ? s0 - 1u : 0u; k <= s1; ++k)
-            if (light_touches(light, l, s_bounds[k])) atomicAdd(s_slice_count[k], 1u);
+            if (occupied(k) && light_touches(light, l, s_bounds[k])) atomicAdd(s_slice_count[k], 1u);
     }
     barrier();
     uint slice = local;
@@ -207,7 +261,7 @@ void main() {
         vec4 l = u_grid_spheres[light];
         uint s0 = light_grid_slice(-l.z - l.w), s1 = min(light_grid_slice(-l.z + l.w) + 1u, slices - 1u);
         for (uint k = s0 > 0u ? s0 - 1u : 0u; k <= s1; ++k)
-            if (light_touches(light, l, s_bounds[k]))
+            if (occupied(k) && light_touches(light, l, s_bounds[k]))
                 u_light_indices[s_slice_offset[k] + atomicAdd(s_slice_count[k], 1u)] = light;
     }
 #endif

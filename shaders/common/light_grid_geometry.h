@@ -26,6 +26,9 @@ using uint = std::uint32_t;
 // Relative slack added to every cell's bounds so that float differences between the pass that builds the lists and
 // the shader that picks a pixel's cell can only add lights, never lose one.
 LG_CONST float LG_BOUNDS_SLACK = 1e-4f;
+// Tight clusters (bounded by their pixels' depths): a pixel bounds the clusters of its view distance x (1 -+ this),
+// so that the slice the shading computes from the same depth, in another program, is always one it bounded.
+LG_CONST float LG_SLICE_MARGIN = 1e-5f;
 
 // A cell's view-space bounds: the AABB of its frustum piece and its four side planes (through the eye, normals
 // pointing inwards). Both are conservative; a sphere must pass both to be listed.

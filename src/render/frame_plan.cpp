@@ -78,8 +78,9 @@ FramePlan plan_frame(FrameFacts f, FramePasses& passes) {
 
     // Tiled culling takes its tile depth ranges from the opaque depth, so forward meshes get a pre-pass; without
     // point lights there is nothing to cull and none is needed.
-    // The oracle's per-pixel lists are built from that depth too.
-    const bool needs_depth = s.culling == LightCulling::Tiled || s.culling == LightCulling::Oracle;
+    f.tight_clusters = s.culling == LightCulling::Clustered && f.light_grid && !f.transparent && !f.msaa;
+    // The oracle's per-pixel lists and tight clusters are built from that depth too.
+    const bool needs_depth = s.culling == LightCulling::Tiled || s.culling == LightCulling::Oracle || f.tight_clusters;
     f.depth_prepass = f.forward_opaque && (s.depth_prepass || (needs_depth && f.light_grid));
     FramePlan plan{.facts = f, .steps = {}};
     auto add = [&](PlannedPass step) { plan.steps.push_back(std::move(step)); };

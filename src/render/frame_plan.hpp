@@ -88,12 +88,16 @@ struct FrameFacts {
     int width = 0, height = 0;
 
     // Decisions.
-    bool hdr = false;              // passes draw into the HDR target; a tone-map step makes the picture
-    bool fxaa = false;             // an anti-aliasing step filters the picture into the output (final view only)
-    bool msaa = false;             // passes draw multisampled (settings.msaa samples); a resolve step makes the picture
-    bool depth_prepass = false;    // forward opaque meshes write depth first (asked for, or tiled culling)
-    bool cull_lights = false;      // the light-cull compute step runs (a culled mode with point lights)
-    bool light_grid = false;       // shading reads the light grid (culled with lights, or a light-grid view)
+    bool hdr = false;            // passes draw into the HDR target; a tone-map step makes the picture
+    bool fxaa = false;           // an anti-aliasing step filters the picture into the output (final view only)
+    bool msaa = false;           // passes draw multisampled (settings.msaa samples); a resolve step makes the picture
+    bool depth_prepass = false;  // forward opaque meshes write depth first (asked for, or tiled culling)
+    bool cull_lights = false;    // the light-cull compute step runs (a culled mode with point lights)
+    bool light_grid = false;     // shading reads the light grid (culled with lights, or a light-grid view)
+    // Clustered culling with the opaque depth (a pre-pass for forward meshes): only the clusters covered pixels fall
+    // into get lights, bounded by those pixels' depths. Not with transparent meshes (they need the clusters in front
+    // of the opaque surfaces) nor MSAA (forward shades a pixel's centre, whose depth no sample stored).
+    bool tight_clusters = false;
     bool image_lighting = false;   // the environment lights the shading steps (in place of the flat ambient term)
     bool background_pass = false;  // the environment is drawn behind the opaque geometry
     // The drawing program for these files and defines, with the frame's shading-model define added, and CLEARCOAT

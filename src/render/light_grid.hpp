@@ -45,7 +45,7 @@ struct LightGridUniforms {  // std140, binding light_grid::kGridUniformBinding
     glm::mat4 inv_proj;     // cell corners are unprojected with it, as on the CPU
     glm::uvec4 dims;        // tiles_x, tiles_y, slices, tile_size
     glm::vec4 depth;        // near, far, slice_scale, slice_bias: slice = floor(log(z) * scale + bias)
-    glm::uvec4 counts;      // x: index capacity, y: cell count, zw: unused
+    glm::uvec4 counts;      // x: index capacity, y: cell count, z: spots in the frame, w: tight clusters
     glm::vec4 viewport;     // width, height, 1 / width, 1 / height
 };
 static_assert(offsetof(LightGridUniforms, dims) == 64);

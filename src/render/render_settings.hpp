@@ -22,7 +22,8 @@ struct MaterialToggles {
 enum class ModeOverride { Scene, AllForward, AllDeferred };
 
 // Point-light culling (docs/light-culling.md): every light per pixel, the lights of the pixel's screen tile (depth
-// range from a depth pre-pass or the G-buffer), or those of its cluster (tile x depth slice, no pre-pass needed).
+// range from a depth pre-pass or the G-buffer), or those of its cluster (tile x depth slice; only occupied clusters,
+// bounded by their pixels' depths, when the frame has the opaque depth and no transparent meshes: FrameFacts).
 // Oracle: the exact lights of each pixel, built on the CPU from the pre-pass depth
 // (render/passes/oracle_lists_pass.hpp): perfect culling, what the bench measures the others against; forward meshes
 // only, single-sampled.

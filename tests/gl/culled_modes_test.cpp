@@ -279,7 +279,11 @@ TEST_F(CulledModes, ClusterListsEqualTheCpuReference) {
     const LightGrid grid(
         {.width = kW, .height = kH, .near_plane = hall.camera.near_plane, .far_plane = hall.camera.far_plane}, proj);
     const std::vector<LightSphere> lights = culling_lights(hall.lights);
-    const CellLightSets cpu = cull_clusters(grid, hall.camera.view(), lights);
+    // Without transparent meshes the pass culls the occupied clusters only, bounded by the pre-pass depth.
+    ASSERT_TRUE(renderer().last_plan().facts.tight_clusters);
+    const DepthImage depth{kW, kH, renderer().target().read_depth()};
+    const std::vector<TileDepthRange> ranges = cluster_depth_ranges(grid, depth, proj);
+    const CellLightSets cpu = cull_clusters(grid, hall.camera.view(), lights, &ranges);
     const CellLightSets unpacked = read_lists(pass, grid.cell_count()).unpack(lights.size());
     std::size_t differing = 0;
     for (std::size_t c = 0; c < cpu.size(); ++c) {
@@ -316,6 +320,7 @@ TEST_F(CulledModes, ListsAreConservativeAgainstExactCoverage) {
     const std::vector<LightSphere> lights = culling_lights(hall.lights);
     const glm::mat4 view = hall.camera.view(), proj = hall.camera.projection(float(kW) / float(kH));
     const Image reference = forward(hall);
+    double tiled_per_pixel = 0;
     for (LightCulling culling : {LightCulling::Tiled, LightCulling::Clustered}) {
         const bool tiled = culling == LightCulling::Tiled;
         SCOPED_TRACE(tiled ? "tiled" : "clustered");
@@ -342,12 +347,21 @@ TEST_F(CulledModes, ListsAreConservativeAgainstExactCoverage) {
         EXPECT_GT(cmp.exact, 0u);
         // Bounded surplus: the loops visit at most 4x the lights that reach the cells (pixel-weighted).
         EXPECT_LE(cmp.pixel_listed, 4 * cmp.pixel_exact + cmp.pixels);
+        // Tight clusters are never looser than the depth-bounded tile around them: no longer loops per pixel.
+        const double per_pixel = double(cmp.pixel_listed) / double(std::max<std::uint64_t>(cmp.pixels, 1));
+        if (tiled) {
+            tiled_per_pixel = per_pixel;
+        } else {
+            EXPECT_LE(per_pixel, tiled_per_pixel);
+        }
         std::printf("[ %s ] lists %zu pairs, exact %zu, extra %zu; per pixel: %.2f listed vs %.2f reaching\n",
                     tiled ? "tiled" : "clustered", cmp.listed, cmp.exact, cmp.extra,
                     double(cmp.pixel_listed) / double(std::max<std::uint64_t>(cmp.pixels, 1)),
                     double(cmp.pixel_exact) / double(std::max<std::uint64_t>(cmp.pixels, 1)));
         if (!tiled) {
-            const CellLightSets cpu = cull_clusters(grid, view, lights);
+            ASSERT_TRUE(renderer().last_plan().facts.tight_clusters);
+            const std::vector<TileDepthRange> ranges = cluster_depth_ranges(grid, depth, proj);
+            const CellLightSets cpu = cull_clusters(grid, view, lights, &ranges);
             std::size_t differing = 0;
             for (std::size_t c = 0; c < cpu.size(); ++c) differing += lists[c] != cpu[c];
             EXPECT_EQ(differing, 0u);

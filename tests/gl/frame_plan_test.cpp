@@ -25,19 +25,20 @@ std::vector<std::string> names(const FramePlan& plan) {
 }
 
 // What a frame of each mode runs with point lights, for a scene whose meshes the mode draws forward and/or deferred
-// (scene modes: both kinds). Every row of the mode table must be here: a new mode needs its expected plan.
+// (scene modes: both kinds), none of them transparent (clustered modes then cull tight clusters, from the pre-pass's
+// depth for forward meshes). Every row of the mode table must be here: a new mode needs its expected plan.
 const std::map<std::string, std::vector<std::string>> kExpected{
     {"forward", {"forward"}},
     {"forward-multipass", {"forward"}},
     {"deferred", {"gbuffer", "lights", "compose"}},
     {"tiled-forward", {"depth-prepass", "light-cull", "forward"}},
-    {"clustered-forward", {"light-cull", "forward"}},
+    {"clustered-forward", {"depth-prepass", "light-cull", "forward"}},
     {"tiled-deferred", {"gbuffer", "light-cull", "compose"}},
     {"clustered-deferred", {"gbuffer", "light-cull", "compose"}},
     {"oracle", {"depth-prepass", "oracle-lists", "forward"}},
     {"scene", {"gbuffer", "lights", "compose", "forward"}},
     {"scene-tiled", {"gbuffer", "depth-prepass", "light-cull", "compose", "forward"}},
-    {"scene-clustered", {"gbuffer", "light-cull", "compose", "forward"}},
+    {"scene-clustered", {"gbuffer", "depth-prepass", "light-cull", "compose", "forward"}},
 };
 
 FrameFacts facts_for(const RenderModeInfo& mode, int lights, bool transparent = false) {
@@ -73,7 +74,10 @@ TEST_F(FramePlanTest, EveryModeRunsItsPasses) {
         const std::vector<std::string> expected = kExpected.at(mode.name);
         EXPECT_EQ(names(plan_frame(facts_for(mode, 8), passes())), expected);
         // Transparent materials are drawn last (before tone mapping), forward.
+        // Clustered: without tight clusters then (transparent surfaces need those in front of the opaque depth), so
+        // forward meshes need no pre-pass.
         std::vector<std::string> with_transparent = expected;
+        if (mode.culling == LightCulling::Clustered) std::erase(with_transparent, "depth-prepass");
         with_transparent.push_back("transparent");
         EXPECT_EQ(names(plan_frame(facts_for(mode, 8, true), passes())), with_transparent);
         // Tone mapping ends the frame.

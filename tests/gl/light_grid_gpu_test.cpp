@@ -61,13 +61,19 @@ protected:
         out.gpu.counters = pass.counters();
         const DepthImage depth{w, h, renderer().target().read_depth()};
         const std::vector<TileDepthRange> ranges = tile_depth_ranges(grid, depth, proj);
+        // Clustered frames without transparent meshes or MSAA cull only the occupied clusters, depth-bounded.
+        const bool tight = renderer().last_plan().facts.tight_clusters;
+        const std::vector<TileDepthRange> cluster_ranges =
+            tight ? cluster_depth_ranges(grid, depth, proj) : std::vector<TileDepthRange>{};
         const auto lists = [&](float scale) {
             std::vector<LightSphere> scaled = lights;
             for (LightSphere& l : scaled) {
                 l.radius *= scale;
                 l.spot.w *= 2.0f - scale;  // a spot's cos(outer) the other way: its cone a little narrower or wider
             }
-            return tiled ? cull_tiles(grid, view, scaled, &ranges) : cull_clusters(grid, view, scaled);
+            return tiled   ? cull_tiles(grid, view, scaled, &ranges)
+                   : tight ? cull_clusters(grid, view, scaled, &cluster_ranges)
+                           : cull_clusters(grid, view, scaled);
         };
         out.cpu = lists(1.0f);
         out.tight = lists(1.0f - 1e-4f);

@@ -1,6 +1,7 @@
 #include "support/light_oracle.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iterator>
 #include <numeric>
 #include <tuple>
@@ -92,13 +93,45 @@ std::vector<LightSphere> culling_lights(const std::vector<Light>& lights) {
     return out;
 }
 
-CellLightSets cull_clusters(const LightGrid& grid, const glm::mat4& view, std::span<const LightSphere> lights) {
+CellLightSets cull_clusters(const LightGrid& grid, const glm::mat4& view, std::span<const LightSphere> lights,
+                            const std::vector<TileDepthRange>* depth) {
+    if (depth && depth->size() != grid.cell_count())
+        throw Error("light oracle: " + std::to_string(depth->size()) + " cluster depth ranges for " +
+                    std::to_string(grid.cell_count()) + " clusters");
     const std::vector<ViewLight> view_space = view_lights(view, lights);
     CellLightSets lists(grid.cell_count());
-    for (int k = 0; k < grid.slices(); ++k)
-        for (int ty = 0; ty < grid.tiles_y(); ++ty)
-            for (int tx = 0; tx < grid.tiles_x(); ++tx)
-                cull_cell(grid.cluster_bounds(tx, ty, k), view_space, lists[grid.cell_index(tx, ty, k)]);
+    if (!depth) {
+        for (int k = 0; k < grid.slices(); ++k)
+            for (int ty = 0; ty < grid.tiles_y(); ++ty)
+                for (int tx = 0; tx < grid.tiles_x(); ++tx)
+                    cull_cell(grid.cluster_bounds(tx, ty, k), view_space, lists[grid.cell_index(tx, ty, k)]);
+        return lists;
+    }
+    // As the pass: the tile's lights first (bounded by the whole tile's depth range), then each occupied cluster
+    // tests those. The spot test is conservative but not monotonic in the bounds, so the order matters.
+    for (int ty = 0; ty < grid.tiles_y(); ++ty)
+        for (int tx = 0; tx < grid.tiles_x(); ++tx) {
+            float z0 = INFINITY, z1 = -INFINITY;
+            for (int k = 0; k < grid.slices(); ++k) {
+                const TileDepthRange& range = (*depth)[grid.cell_index(tx, ty, k)];
+                if (range.empty) continue;
+                z0 = std::min(z0, range.min_z);
+                z1 = std::max(z1, range.max_z);
+            }
+            if (!(z0 <= z1)) continue;
+            std::vector<std::uint32_t> tile;
+            cull_cell(grid.tile_bounds(tx, ty, z0, z1), view_space, tile);
+            std::vector<ViewLight> tile_lights;
+            for (std::uint32_t i : tile) tile_lights.push_back(view_space[i]);
+            for (int k = 0; k < grid.slices(); ++k) {
+                const std::size_t c = grid.cell_index(tx, ty, k);
+                const TileDepthRange& range = (*depth)[c];
+                if (range.empty) continue;
+                std::vector<std::uint32_t> local;
+                cull_cell(grid.tile_bounds(tx, ty, range.min_z, range.max_z), tile_lights, local);
+                for (std::uint32_t j : local) lists[c].push_back(tile[j]);
+            }
+        }
     return lists;
 }
 
@@ -285,6 +318,34 @@ std::vector<TileDepthRange> tile_depth_ranges(const LightGrid& grid, const Depth
             hi[i] = std::max(hi[i], d);
         }
     std::vector<TileDepthRange> ranges(grid.tile_count());
+    const float near_plane = grid.config().near_plane;
+    for (std::size_t i = 0; i < ranges.size(); ++i) {
+        if (!(hi[i] >= 0.0f)) continue;
+        ranges[i] = {std::max(view_distance_from_depth(lo[i], inv_proj), near_plane),
+                     std::max(view_distance_from_depth(hi[i], inv_proj), near_plane), false};
+    }
+    return ranges;
+}
+
+std::vector<TileDepthRange> cluster_depth_ranges(const LightGrid& grid, const DepthImage& depth,
+                                                 const glm::mat4& proj) {
+    require_matching(grid, depth);
+    const glm::mat4 inv_proj = glm::inverse(proj);
+    std::vector<float> lo(grid.cell_count(), 1.0f), hi(grid.cell_count(), -1.0f);
+    const float margin = light_grid_geometry::LG_SLICE_MARGIN;
+    for (int y = 0; y < depth.height; ++y)
+        for (int x = 0; x < depth.width; ++x) {
+            const float d = depth.at(x, y);
+            if (!(d < 1.0f)) continue;
+            const glm::ivec2 t = grid.tile_of_pixel(x, y);
+            const float z = view_distance_from_depth(d, inv_proj);
+            for (int k = grid.slice_of(z * (1.0f - margin)); k <= grid.slice_of(z * (1.0f + margin)); ++k) {
+                const std::size_t i = grid.cell_index(t.x, t.y, k);
+                lo[i] = std::min(lo[i], d);
+                hi[i] = std::max(hi[i], d);
+            }
+        }
+    std::vector<TileDepthRange> ranges(grid.cell_count());
     const float near_plane = grid.config().near_plane;
     for (std::size_t i = 0; i < ranges.size(); ++i) {
         if (!(hi[i] >= 0.0f)) continue;

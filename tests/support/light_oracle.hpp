@@ -22,8 +22,11 @@ std::vector<LightSphere> culling_lights(const std::vector<Light>& lights);
 // Per cell, the sorted indices of its lights.
 using CellLightSets = std::vector<std::vector<std::uint32_t>>;
 
-// Cluster lists (grid.cell_count() cells) by sphere_overlaps_cell, without depth information.
-CellLightSets cull_clusters(const LightGrid& grid, const glm::mat4& view, std::span<const LightSphere> lights);
+// Cluster lists (grid.cell_count() cells) by sphere_overlaps_cell: each cluster its whole slice of the tile, or with
+// `depth` (cluster_depth_ranges) only the occupied clusters, each bounded by its pixels' depth range (the pass's
+// LIGHT_GRID_TIGHT).
+CellLightSets cull_clusters(const LightGrid& grid, const glm::mat4& view, std::span<const LightSphere> lights,
+                            const std::vector<TileDepthRange>* depth = nullptr);
 // Tile lists (grid.tile_count() cells). With `depth`, each tile is bounded by its covered pixels' depth range and
 // an empty tile gets no light; without, tiles span near..far.
 CellLightSets cull_tiles(const LightGrid& grid, const glm::mat4& view, std::span<const LightSphere> lights,
@@ -56,6 +59,10 @@ std::vector<std::string> check_gpu_lists(const LightLists& gpu, const CellLightS
 // Per-tile view-distance range of the covered pixels, as the tiled pass reduces it: min and max raw depth of the
 // tile's pixels with depth < 1, each turned into a view distance no nearer than the near plane.
 std::vector<TileDepthRange> tile_depth_ranges(const LightGrid& grid, const DepthImage& depth, const glm::mat4& proj);
+
+// Per-cluster view-distance range of the covered pixels as the tight clustered pass reduces it: each pixel bounds the
+// clusters of its view distance x (1 -+ LG_SLICE_MARGIN); a cluster no pixel falls into is empty.
+std::vector<TileDepthRange> cluster_depth_ranges(const LightGrid& grid, const DepthImage& depth, const glm::mat4& proj);
 
 // Ground truth: every covered pixel's world position (surface_from_depth) and the lights reaching it
 // (LightBuckets::lights_at), added to the pixel's tile and to its cluster (the slice of the pixel's view distance).

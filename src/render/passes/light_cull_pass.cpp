@@ -107,6 +107,7 @@ void LightCullPass::prepare(Grid& g, const LightGrid& layout, std::size_t lights
 void LightCullPass::dispatch(const LightGrid& layout, Grid& g) {
     LightGridUniforms u = layout.uniforms(g.capacity);
     u.counts.z = spots_ ? 1u : 0u;  // light_cull.comp reads the cones only then
+    u.counts.w = tight_ ? 1u : 0u;  // the shading takes a pixel's slice from its depth, as the pass did
     uniforms_.update(0, sizeof u, &u);
     const LightGridCounters zero{};
     if (g.fence) {  // an earlier copy not read yet: this frame's counters replace it
@@ -151,7 +152,7 @@ void LightCullPass::upload_shapes(const FrameContext& frame) {
     if (!cone_scratch_.empty()) cones_.update(0, cone_scratch_.size() * sizeof(glm::vec4), cone_scratch_.data());
 }
 
-void LightCullPass::execute(FrameContext& frame, const PlannedPass&, const gl::Program&) {
+void LightCullPass::execute(FrameContext& frame, const PlannedPass& step, const gl::Program&) {
     const LightGrid layout(light_grid_config(frame), frame.proj);
     last_config_ = layout.config();
     last_proj_ = frame.proj;
@@ -179,6 +180,8 @@ void LightCullPass::execute(FrameContext& frame, const PlannedPass&, const gl::P
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kSphereBinding, spheres_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kConeBinding, cones_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kBinBinding, bins_.id());
+    const auto& d = step.program.defines;
+    tight_ = std::find(d.begin(), d.end(), "LIGHT_GRID_TIGHT") != d.end();
     dispatch(layout, g);
     frame.stats.light_list_capacity = g.capacity;
     frame.stats.light_list_grown = g.grown;

@@ -33,13 +33,17 @@ public:
         std::vector<std::string> defines;
         if (tiled) defines.emplace_back("LIGHT_GRID_TILED");
         if (tiled && f.msaa) defines.emplace_back("MSAA");  // the tile depth range over every sample
+        if (f.tight_clusters) defines.emplace_back("LIGHT_GRID_TIGHT");
         PlannedPass step{.pass = this,
                          .program = ProgramKey::compute_program("light_cull.comp", std::move(defines)),
                          .draws = PassDraws::Compute,
                          .writes = {FrameResource::LightGrid},
                          .note = tiled ? "one work group per 16x16 tile, depth range from the depth buffer"
-                                       : "one work group per 16x16 tile, 24 exponential depth slices"};
-        if (tiled) step.samples.push_back(FrameResource::Depth);
+                                 : f.tight_clusters
+                                     ? "one work group per 16x16 tile, 24 exponential depth slices: only the clusters "
+                                       "covered pixels fall into, each bounded by their depths"
+                                     : "one work group per 16x16 tile, 24 exponential depth slices"};
+        if (tiled || f.tight_clusters) step.samples.push_back(FrameResource::Depth);
         return step;
     }
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
@@ -85,6 +89,7 @@ private:
     std::vector<glm::vec4> sphere_scratch_;
     std::vector<glm::vec4> cone_scratch_;  // 2 per light when the frame has spots, else empty
     bool spots_ = false;
+    bool tight_ = false;         // this frame's clusters are bounded by their pixels' depths (LIGHT_GRID_TIGHT)
     std::array<Grid, 2> grids_;  // tiled, clustered
     int last_ = 0;
     LightGridConfig last_config_;  // the last culled frame's grid
