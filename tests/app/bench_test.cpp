@@ -322,7 +322,8 @@ TEST(BenchCli, PassTimesOnlyForPassesThatRan) {
         {{"tiled-deferred", 0}, {"shadows", "gbuffer", "lights", "compose"}},
         {{"tiled-deferred", 16}, {"shadows", "gbuffer", "light-cull", "compose"}},
         {{"clustered-forward", 0}, {"shadows", "forward"}},
-        {{"clustered-forward", 16}, {"shadows", "light-cull", "forward"}},
+        // Tight clusters (no transparent meshes) are bounded by the pre-pass's depth.
+        {{"clustered-forward", 16}, {"shadows", "depth-prepass", "light-cull", "forward"}},
     };
     const json j = json::parse(read_text(dir / "out.json"));
     ASSERT_EQ(j.at("results").size(), expected.size());
