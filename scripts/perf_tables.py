@@ -94,6 +94,19 @@ def scene_files(prefix):
     return sorted(glob.glob(os.path.join(DATA, prefix + "*.json")), key=order)
 
 
+def bench_runs(prefix):
+    """The saved runs docs/data/<prefix><scene>.json and what a table's caption says of them: (paths, reports, the
+    first run's config, "W×H, commit C, DATE, MACHINE", the files as `a`, `b`); None when there are none."""
+    paths = scene_files(prefix)
+    if not paths:
+        return None
+    reports = [load(p) for p in paths]
+    env, cfg = reports[0]["environment"], reports[0]["config"]
+    commits = sorted({r["environment"]["commit"] for r in reports})
+    where = f"{cfg['width']}×{cfg['height']}, commit {', '.join(commits)}, {env['date_utc'][:10]}, {machine(env)}"
+    return paths, reports, cfg, where, ", ".join("`" + rel(p) + "`" for p in paths)
+
+
 def culling_section():
     paths = scene_files("culling_")
     if not paths:
@@ -212,17 +225,13 @@ def frame_plan_section():
 
 def msaa_section():
     """MSAA 1 against 4 per mode and light count, with the memory each keeps (docs/antialiasing.md)."""
-    paths = scene_files("msaa_")
-    if not paths:
+    runs = bench_runs("msaa_")
+    if not runs:
         return []
-    reports = [load(p) for p in paths]
-    env = reports[0]["environment"]
-    cfg = reports[0]["config"]
-    commits = sorted({r["environment"]["commit"] for r in reports})
+    paths, reports, cfg, where, files = runs
     mib = lambda b: f"{b / 1048576:.0f}"
-    out = [f"**MSAA 4 against none, {cfg['target_lights_per_pixel']:g} lights per covered pixel** ({cfg['width']}×"
-           f"{cfg['height']}, commit {', '.join(commits)}, {env['date_utc'][:10]}, {machine(env)}; the commands are in "
-           f"{', '.join('`' + rel(p) + '`' for p in paths)}). Frame ms (median) at 1 and 4 samples, their ratio, the "
+    out = [f"**MSAA 4 against none, {cfg['target_lights_per_pixel']:g} lights per covered pixel** ({where}; the "
+           f"commands are in {files}). Frame ms (median) at 1 and 4 samples, their ratio, the "
            f"memory the mode keeps (targets, light lists, shadow maps; MiB) and, for deferred, the pixels shaded per "
            f"sample; ✗: the image did not match the reference's at the same sample count:", "",
            "| scene | lights | mode | msaa 1 | msaa 4 | × | memory 1 → 4 | per-sample px |",
@@ -248,16 +257,12 @@ def msaa_section():
 
 def oracle_section():
     """Every culled mode against the oracle (perfect culling): efficiency and list lengths (docs/light-culling.md)."""
-    paths = scene_files("oracle_")
-    if not paths:
+    runs = bench_runs("oracle_")
+    if not runs:
         return []
-    reports = [load(p) for p in paths]
-    env = reports[0]["environment"]
-    cfg = reports[0]["config"]
-    commits = sorted({r["environment"]["commit"] for r in reports})
+    paths, reports, cfg, where, files = runs
     out = [f"**Culling against the oracle, {cfg['target_lights_per_pixel']:g} lights per covered pixel** "
-           f"({cfg['width']}×{cfg['height']}, commit {', '.join(commits)}, {env['date_utc'][:10]}, {machine(env)}; the "
-           f"commands are in {', '.join('`' + rel(p) + '`' for p in paths)}). Frame ms (median), what the lights add "
+           f"({where}; the commands are in {files}). Frame ms (median), what the lights add "
            f"over the mode's 0-light floor, efficiency = the oracle's added ms / the mode's, the lights a covered pixel "
            f"loops over (tested) against those that reach it (exact), and the lists' memory; **bold**: the most "
            f"efficient culled mode; ✗: the image did not match the reference's:", "",

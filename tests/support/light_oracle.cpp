@@ -304,20 +304,26 @@ std::vector<std::string> check_gpu_lists(const LightLists& gpu, const CellLightS
     return problems;
 }
 
-std::vector<TileDepthRange> tile_depth_ranges(const LightGrid& grid, const DepthImage& depth, const glm::mat4& proj) {
+namespace {
+
+// The raw depth range of the covered pixels per cell, each pixel going into the cells cells_of(x, y, view distance,
+// add) adds, then turned into view distances no nearer than the near plane (as the passes reduce them).
+template <typename CellsOf>
+std::vector<TileDepthRange> depth_ranges(const LightGrid& grid, const DepthImage& depth, const glm::mat4& proj,
+                                         std::size_t cells, CellsOf&& cells_of) {
     require_matching(grid, depth);
     const glm::mat4 inv_proj = glm::inverse(proj);
-    std::vector<float> lo(grid.tile_count(), 1.0f), hi(grid.tile_count(), -1.0f);
+    std::vector<float> lo(cells, 1.0f), hi(cells, -1.0f);
     for (int y = 0; y < depth.height; ++y)
         for (int x = 0; x < depth.width; ++x) {
             const float d = depth.at(x, y);
             if (!(d < 1.0f)) continue;
-            const glm::ivec2 t = grid.tile_of_pixel(x, y);
-            const std::size_t i = grid.tile_index(t.x, t.y);
-            lo[i] = std::min(lo[i], d);
-            hi[i] = std::max(hi[i], d);
+            cells_of(x, y, view_distance_from_depth(d, inv_proj), [&](std::size_t i) {
+                lo[i] = std::min(lo[i], d);
+                hi[i] = std::max(hi[i], d);
+            });
         }
-    std::vector<TileDepthRange> ranges(grid.tile_count());
+    std::vector<TileDepthRange> ranges(cells);
     const float near_plane = grid.config().near_plane;
     for (std::size_t i = 0; i < ranges.size(); ++i) {
         if (!(hi[i] >= 0.0f)) continue;
@@ -327,32 +333,23 @@ std::vector<TileDepthRange> tile_depth_ranges(const LightGrid& grid, const Depth
     return ranges;
 }
 
+}  // namespace
+
+std::vector<TileDepthRange> tile_depth_ranges(const LightGrid& grid, const DepthImage& depth, const glm::mat4& proj) {
+    return depth_ranges(grid, depth, proj, grid.tile_count(), [&](int x, int y, float, auto&& add) {
+        const glm::ivec2 t = grid.tile_of_pixel(x, y);
+        add(grid.tile_index(t.x, t.y));
+    });
+}
+
 std::vector<TileDepthRange> cluster_depth_ranges(const LightGrid& grid, const DepthImage& depth,
                                                  const glm::mat4& proj) {
-    require_matching(grid, depth);
-    const glm::mat4 inv_proj = glm::inverse(proj);
-    std::vector<float> lo(grid.cell_count(), 1.0f), hi(grid.cell_count(), -1.0f);
     const float margin = light_grid_geometry::LG_SLICE_MARGIN;
-    for (int y = 0; y < depth.height; ++y)
-        for (int x = 0; x < depth.width; ++x) {
-            const float d = depth.at(x, y);
-            if (!(d < 1.0f)) continue;
-            const glm::ivec2 t = grid.tile_of_pixel(x, y);
-            const float z = view_distance_from_depth(d, inv_proj);
-            for (int k = grid.slice_of(z * (1.0f - margin)); k <= grid.slice_of(z * (1.0f + margin)); ++k) {
-                const std::size_t i = grid.cell_index(t.x, t.y, k);
-                lo[i] = std::min(lo[i], d);
-                hi[i] = std::max(hi[i], d);
-            }
-        }
-    std::vector<TileDepthRange> ranges(grid.cell_count());
-    const float near_plane = grid.config().near_plane;
-    for (std::size_t i = 0; i < ranges.size(); ++i) {
-        if (!(hi[i] >= 0.0f)) continue;
-        ranges[i] = {std::max(view_distance_from_depth(lo[i], inv_proj), near_plane),
-                     std::max(view_distance_from_depth(hi[i], inv_proj), near_plane), false};
-    }
-    return ranges;
+    return depth_ranges(grid, depth, proj, grid.cell_count(), [&](int x, int y, float z, auto&& add) {
+        const glm::ivec2 t = grid.tile_of_pixel(x, y);
+        for (int k = grid.slice_of(z * (1.0f - margin)); k <= grid.slice_of(z * (1.0f + margin)); ++k)
+            add(grid.cell_index(t.x, t.y, k));
+    });
 }
 
 ExactCoverage exact_light_coverage(const LightGrid& grid, const DepthImage& depth, const glm::mat4& view,
