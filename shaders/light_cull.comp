@@ -85,6 +85,19 @@ layout(binding = UNIT_GBUFFER_DEPTH) uniform sampler2D u_depth;
 shared uint s_min_bits, s_max_bits;  // raw depth in [0, 1): positive floats, whose bits order like the values
 #endif
 
+// In a bin's sorted lights [lo, hi): the first whose view distance is >= d (after: > d), by bisection.
+uint first_beyond(uint bin_lights, uint lo, uint hi, float d, bool after) {
+    while (lo < hi) {
+        uint mid = (lo + hi) / 2u;
+        float m = -u_grid_spheres[u_grid_bins[bin_lights + mid]].z;
+        if (after ? m <= d : m < d)
+            lo = mid + 1u;
+        else
+            hi = mid;
+    }
+    return lo;
+}
+
 // Reserves the tile's `total` entries with one global atomic (none when it has none): the tile's base offset, or
 // LIGHT_GRID_ALL_LIGHTS when they do not fit (then every cell of the tile falls back to all lights).
 uint reserve_tile(uint total, uint longest, uint cells_with_lights, bool fits) {
@@ -184,8 +197,13 @@ void main() {
     uint bins_x = (u_grid_dims.x + BIN_TILES - 1u) / BIN_TILES, bins_y = (u_grid_dims.y + BIN_TILES - 1u) / BIN_TILES;
     uint bin = (tile.y / BIN_TILES) * bins_x + tile.x / BIN_TILES;
     uint bin_lights = bins_x * bins_y + 1u;  // where the index part starts
-    uint bin_end = u_grid_bins[bin + 1u];
-    for (uint b = u_grid_bins[bin] + local; b < bin_end; b += GROUP_SIZE) {
+    uint bin_begin = u_grid_bins[bin], bin_end = u_grid_bins[bin + 1u];
+    // The bin's lights come sorted by the view distance of their centres, and the largest radius follows the lists
+    // (render/light_bins.hpp): only lights within that radius of the tile bounds' depth range can pass the test.
+    float reach = uintBitsToFloat(u_grid_bins[bin_lights + u_grid_bins[bins_x * bins_y]]) * 1.001 + 1e-6;
+    bin_begin = first_beyond(bin_lights, bin_begin, bin_end, -tile_bounds.hi.z - reach, false);
+    bin_end = first_beyond(bin_lights, bin_begin, bin_end, -tile_bounds.lo.z + reach, true);
+    for (uint b = bin_begin + local; b < bin_end; b += GROUP_SIZE) {
         uint i = u_grid_bins[bin_lights + b];
         vec4 l = u_grid_spheres[i];
         if (light_touches(i, l, tile_bounds)) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace lucerna {
 
@@ -51,7 +52,18 @@ void bin_lights(std::span<const glm::vec4> spheres, const glm::mat4& proj, float
     std::vector<TileRect> rects;
     rects.reserve(spheres.size());
     std::vector<std::uint32_t> counts(bins + 1, 0);
+    // Nearest first: filling the bins in this order leaves every bin's list sorted by view distance (-z).
+    std::vector<std::uint32_t> order(spheres.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(i);
+    // (A NaN centre sorts last, as the shader's bisection treats it: farther than anything.)
+    const auto distance = [&](std::uint32_t i) { return std::isnan(spheres[i].z) ? INFINITY : -spheres[i].z; };
+    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        const float da = distance(a), db = distance(b);
+        return da != db ? da < db : a < b;
+    });
+    float max_radius = 0.0f;
     for (const glm::vec4& s : spheres) {
+        max_radius = std::max(max_radius, s.w);
         TileRect t = tile_rect(s, proj, near_plane, tiles_x, tiles_y, tile_size, width, height);
         if (t.x0 <= t.x1 && t.y0 <= t.y1) t = {t.x0 / n, t.y0 / n, t.x1 / n, t.y1 / n};
         rects.push_back(t);
@@ -65,14 +77,16 @@ void bin_lights(std::span<const glm::vec4> spheres, const glm::mat4& proj, float
         total += counts[b];
     }
     out.packed[bins] = total;
-    out.packed.resize(bins + 1 + total);
+    out.packed.resize(bins + 1 + total + 1);
     std::vector<std::uint32_t> cursor(out.packed.begin(), out.packed.begin() + std::ptrdiff_t(bins));
-    for (std::size_t i = 0; i < rects.size(); ++i) {
+    for (const std::uint32_t i : order) {
         const TileRect& t = rects[i];
         for (int by = t.y0; by <= t.y1; ++by)
             for (int bx = t.x0; bx <= t.x1; ++bx)
-                out.packed[bins + 1 + cursor[std::size_t(by * out.bins_x + bx)]++] = std::uint32_t(i);
+                out.packed[bins + 1 + cursor[std::size_t(by * out.bins_x + bx)]++] = i;
     }
+    out.max_radius = max_radius;
+    std::memcpy(&out.packed.back(), &max_radius, sizeof max_radius);
 }
 
 }  // namespace lucerna

@@ -17,8 +17,11 @@ struct LightBins {
     static constexpr int kBinTiles = LIGHT_GRID_BIN_TILES;  // 128 px bins with 16 px tiles
     int bins_x = 0, bins_y = 0;
     // Packed as the shader reads it (BINDING_LIGHT_GRID_BINS): bins + 1 offsets into the index part, which
-    // starts right after them, then the light indices of every bin, one list after another.
+    // starts right after them, then the light indices of every bin, one list after another, each sorted by the view
+    // distance of the spheres' centres (nearest first), and last the largest radius (float bits): a tile bisects its
+    // bin to the lights within that radius of its depth range.
     std::vector<std::uint32_t> packed;
+    float max_radius = 0.0f;
     std::uint32_t begin(int bin) const { return packed[std::size_t(bin)]; }
     std::uint32_t end(int bin) const { return packed[std::size_t(bin) + 1]; }
     std::uint32_t light(std::uint32_t i) const { return packed[std::size_t(bins_x * bins_y + 1) + i]; }

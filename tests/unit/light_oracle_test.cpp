@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <optional>
@@ -280,6 +281,17 @@ TEST(LightBins, EveryTileLightIsInItsBin) {
                         missing += !std::binary_search(in_bin.begin(), in_bin.end(), l);
                 }
             EXPECT_EQ(missing, 0u);
+            // Each bin nearest first (the pass bisects it by depth), and the largest radius after the lists.
+            std::size_t unsorted = 0;
+            for (int b = 0; b < bins.bins_x * bins.bins_y; ++b)
+                for (std::uint32_t i = bins.begin(b) + 1; i < bins.end(b); ++i)
+                    unsorted += -spheres[bins.light(i - 1)].z > -spheres[bins.light(i)].z;
+            EXPECT_EQ(unsorted, 0u);
+            float largest = 0.0f, stored = 0.0f;
+            for (const glm::vec4& s : spheres) largest = std::max(largest, s.w);
+            std::memcpy(&stored, &bins.packed.back(), sizeof stored);
+            EXPECT_EQ(stored, largest);
+            EXPECT_EQ(bins.max_radius, largest);
             const std::size_t pairs = bins.end(bins.bins_x * bins.bins_y - 1);
             EXPECT_LE(pairs, lights.size() * std::size_t(bins.bins_x * bins.bins_y));
         }
