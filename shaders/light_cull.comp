@@ -56,6 +56,7 @@ const uint SHARED_LIGHTS = 1024u;  // tile pre-list; a tile touched by more ligh
 
 shared uint s_count;
 shared uint s_lights[SHARED_LIGHTS];
+shared uint s_bin_begin, s_bin_end;  // the tile's part of its bin (first_beyond)
 shared uint s_total, s_offset, s_max;  // the tile's entries over all its cells, its base offset, its longest list
 #ifndef LIGHT_GRID_TILED
 shared CellBounds s_bounds[LIGHT_GRID_SLICES];
@@ -197,13 +198,20 @@ void main() {
     uint bins_x = (u_grid_dims.x + BIN_TILES - 1u) / BIN_TILES, bins_y = (u_grid_dims.y + BIN_TILES - 1u) / BIN_TILES;
     uint bin = (tile.y / BIN_TILES) * bins_x + tile.x / BIN_TILES;
     uint bin_lights = bins_x * bins_y + 1u;  // where the index part starts
-    uint bin_begin = u_grid_bins[bin], bin_end = u_grid_bins[bin + 1u];
     // The bin's lights come sorted by the view distance of their centres, and the largest radius follows the lists
     // (render/light_bins.hpp): only lights within that radius of the tile bounds' depth range can pass the test.
-    float reach = uintBitsToFloat(u_grid_bins[bin_lights + u_grid_bins[bins_x * bins_y]]) * 1.001 + 1e-6;
-    bin_begin = first_beyond(bin_lights, bin_begin, bin_end, -tile_bounds.hi.z - reach, false);
-    bin_end = first_beyond(bin_lights, bin_begin, bin_end, -tile_bounds.lo.z + reach, true);
-    for (uint b = bin_begin + local; b < bin_end; b += GROUP_SIZE) {
+    // One invocation bisects (all 64 doing the same dependent loads cost more than the tests they save, at 1024
+    // lights on llvmpipe).
+    if (local == 0u) {
+        uint lo = u_grid_bins[bin], hi = u_grid_bins[bin + 1u];
+        float reach = uintBitsToFloat(u_grid_bins[bin_lights + u_grid_bins[bins_x * bins_y]]) * 1.001 + 1e-6;
+        lo = first_beyond(bin_lights, lo, hi, -tile_bounds.hi.z - reach, false);
+        s_bin_begin = lo;
+        s_bin_end = first_beyond(bin_lights, lo, hi, -tile_bounds.lo.z + reach, true);
+    }
+    barrier();
+    uint bin_end = s_bin_end;
+    for (uint b = s_bin_begin + local; b < bin_end; b += GROUP_SIZE) {
         uint i = u_grid_bins[bin_lights + b];
         vec4 l = u_grid_spheres[i];
         if (light_touches(i, l, tile_bounds)) {
