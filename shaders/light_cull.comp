@@ -67,11 +67,6 @@ layout(binding = UNIT_GBUFFER_DEPTH) uniform sampler2D u_depth;
 shared uint s_lo_bits[LIGHT_GRID_SLICES], s_hi_bits[LIGHT_GRID_SLICES];
 shared uint s_tile_lo_bits, s_tile_hi_bits;
 bool occupied(uint k) { return s_lo_bits[k] != floatBitsToUint(1.0); }
-CellBounds depth_bounds(uvec2 tile, uint lo_bits, uint hi_bits) {
-    float z0 = max(light_grid_view_distance(uintBitsToFloat(lo_bits)), u_grid_depth.x);
-    float z1 = max(light_grid_view_distance(uintBitsToFloat(hi_bits)), u_grid_depth.x);
-    return light_grid_tile_bounds(tile, z0, z1);
-}
 #else
 bool occupied(uint k) { return true; }
 #endif
@@ -85,6 +80,13 @@ layout(binding = UNIT_GBUFFER_DEPTH) uniform sampler2D u_depth;
 #endif
 shared uint s_min_bits, s_max_bits;  // raw depth in [0, 1): positive floats, whose bits order like the values
 #endif
+
+// The bounds of a tile between two raw depths (as float bits), each no nearer than the near plane.
+CellBounds depth_bounds(uvec2 tile, uint lo_bits, uint hi_bits) {
+    float z0 = max(light_grid_view_distance(uintBitsToFloat(lo_bits)), u_grid_depth.x);
+    float z1 = max(light_grid_view_distance(uintBitsToFloat(hi_bits)), u_grid_depth.x);
+    return light_grid_tile_bounds(tile, z0, z1);
+}
 
 // In a bin's sorted lights [lo, hi): the first whose view distance is >= d (after: > d), by bisection.
 uint first_beyond(uint bin_lights, uint lo, uint hi, float d, bool after) {
@@ -156,9 +158,7 @@ void main() {
         if (local == 0u) u_grid_cells[cell] = LightGridCell(0u, 0u);
         return;
     }
-    float z0 = max(light_grid_view_distance(uintBitsToFloat(s_min_bits)), u_grid_depth.x);
-    float z1 = max(light_grid_view_distance(uintBitsToFloat(s_max_bits)), u_grid_depth.x);
-    CellBounds tile_bounds = light_grid_tile_bounds(tile, z0, z1);
+    CellBounds tile_bounds = depth_bounds(tile, s_min_bits, s_max_bits);
 #elif defined(LIGHT_GRID_TIGHT)
     // Which clusters the tile's covered pixels fall into, and their depth ranges: 8 pixels per invocation.
     if (local < u_grid_dims.z) {

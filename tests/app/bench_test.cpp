@@ -602,7 +602,15 @@ TEST(BenchCli, OracleGivesCulledModesTheirEfficiency) {
         const json& row = rows.at(label);
         EXPECT_TRUE(row.at("image").at("matches").get<bool>()) << label;
         EXPECT_GE(row.at("light_lists").at("tested_per_pixel").get<double>(), 0.99 * oracle_tested) << label;
-        EXPECT_TRUE(row.contains("culling_efficiency")) << label;  // a number, or null where a floor was not slower
+        // The oracle's added ms over this row's, where both added time (a --quick run's floor may not be slower).
+        const json& over = row.at("frame_ms").at("over_floor");
+        const json& ideal = oracle.at("frame_ms").at("over_floor");
+        if (over.is_number() && ideal.is_number() && over.get<double>() > 0.0 && ideal.get<double>() > 0.0) {
+            EXPECT_NEAR(row.at("culling_efficiency").get<double>(), ideal.get<double>() / over.get<double>(), 1e-9)
+                << label;
+        } else {
+            EXPECT_TRUE(row.contains("culling_efficiency")) << label;
+        }
     }
     EXPECT_TRUE(rows["tiled-forward msaa4"].at("culling_efficiency").is_null());  // no oracle row at MSAA 4
     const std::vector<std::string> lines = split(read_text(dir / "out.csv"), '\n');
