@@ -8,7 +8,7 @@
 #   minimum roughness, no geometric specular anti-aliasing, occlusion on indirect specular as Lucerna does it),
 #   results.jsonl
 #
-#   scripts/reference/run_all.sh [CASE_FILTER]        # e.g. run_all.sh mirror
+#   scripts/reference/run_all.sh [CASE_FILTER]        # a bash regex on case names, e.g. mirror or "punctual|back"
 #
 # Environment: LUCERNA (default build/release/src/lucerna), LUCERNA_ASSETS (default ../shared/assets),
 # REFERENCE_TIMEOUT_S (seconds per outside picture, default 300; the Sample Viewer needs more on a busy machine).
@@ -35,11 +35,23 @@ if [[ ! -f "$assets/nanosuit.gltf" ]]; then
     if ! command -v gltfpack > /dev/null; then
         (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq gltfpack) >&2
     fi
-    # -noq: no KHR_mesh_quantization (Lucerna refuses it). gltfpack keeps map_Kd only (base colour textures,
-    # metallic 0, roughness 1 by default); the image URIs are bare file names, so link the textures beside it.
+    # -noq: float attributes, the baseline the packed forms below are compared with. gltfpack keeps map_Kd only
+    # (base colour textures, metallic 0, roughness 1 by default); the image URIs are bare file names, so link the
+    # textures beside it.
     gltfpack -i "$shared/nanosuit/nanosuit.obj" -o "$assets/nanosuit.gltf" -noq >&2
 fi
 for f in "$shared"/nanosuit/*.png; do [[ -e "$assets/$(basename "$f")" ]] || ln -sf "$f" "$assets/$(basename "$f")"; done
+# what other tools write (issue 22, item 5): gltfpack's default (KHR_mesh_quantization), gltfpack -c
+# (EXT_meshopt_compression; .glb, as its fallback buffer has no uri) and Debian draco's transcoder (Draco)
+[[ -f "$assets/nanosuit_q.gltf" ]] || gltfpack -i "$shared/nanosuit/nanosuit.obj" -o "$assets/nanosuit_q.gltf" >&2
+[[ -f "$assets/nanosuit_meshopt.glb" ]] || gltfpack -i "$shared/nanosuit/nanosuit.obj" -o "$assets/nanosuit_meshopt.glb" -c >&2
+if [[ ! -f "$assets/nanosuit_draco.gltf" ]]; then
+    command -v draco_transcoder > /dev/null ||
+        (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq draco) >&2
+    draco_transcoder -i "$assets/nanosuit.gltf" -o "$assets/nanosuit_draco.gltf" >&2
+fi
+# KHR_lights_punctual (item 1): spheres on a floor under the file's own point and spot light
+[[ -f "$assets/punctual.glb" ]] || $py "$here/make_spheres.py" punctual "$assets/punctual.glb"
 env="$assets/env.hdr"
 
 # Two directional lights for the no-environment cases (direction towards the light; lux).
@@ -49,11 +61,13 @@ fill_dir=-0.7,0.3,0.4; fill_col=0.8,0.9,1;  fill_lux=1
 results="$out/results.jsonl"
 : > "$results"
 
-# run_case NAME MODEL SIZE CAMERA MODE [EXTRA...]   MODE: env | lights | env-rot90
+# run_case NAME MODEL SIZE CAMERA MODE [EXTRA...]   MODE: env | lights | env-rot90 | file-lights
+# file-lights: the file's own KHR_lights_punctual lights and nothing else (Lucerna: --environment none --ambient 0
+# --shadows off, as neither reference draws shadows of them); the Sample Viewer renders these too.
 run_case() {
     local name="$1" model="$2" size="$3" camera="$4" mode="$5"
     shift 5
-    [[ -z "$filter" || "$name" == *"$filter"* ]] || return 0
+    [[ -z "$filter" || "$name" =~ $filter ]] || return 0
     local l="$out/${name}_lucerna.png" t="$out/${name}_three.png" d="$out/${name}_diff.png"
     local sv="$out/${name}_sample_viewer.png" dsv="$out/${name}_diff_sample_viewer.png"
     local tg="$out/${name}_three_diag.png" dg="$out/${name}_diff_diag.png"
@@ -76,8 +90,19 @@ run_case() {
         "$here/three_gltf.sh" "$model" "$sv" "${common[@]}" "${three_camera[@]}" --environment "$env" \
             --environment-rotation "$rot" --sample-viewer "$@" 2> "$out/${name}_sample_viewer.log" || rm -f "$sv"
         ;;
+    file-lights)
+        "$lucerna" render "$model" -o "$l" "${common[@]}" --environment none --ambient 0 --shadows off -q "$@"
+        "$here/three_gltf.sh" "$model" "$t" "${common[@]}" "${three_camera[@]}" --environment none "$@" \
+            2> "$out/${name}_three.log"
+        "$here/three_gltf.sh" "$model" "$tg" "${common[@]}" "${three_camera[@]}" --environment none "${diag[@]}" "$@" \
+            2>> "$out/${name}_three.log"
+        "$here/three_gltf.sh" "$model" "$sv" "${common[@]}" "${three_camera[@]}" --environment none --sample-viewer \
+            "$@" 2> "$out/${name}_sample_viewer.log" || rm -f "$sv"
+        ;;
     lights)
         local scene="$out/${name}_scene.json"
+        local key_dir=$key_dir fill_dir=$fill_dir
+        if [[ -n "${LIGHTS_BEHIND:-}" ]]; then key_dir=-0.5,0.8,-0.6; fill_dir=0.7,0.3,-0.4; fi
         cat > "$scene" <<EOF
 {
   "ambient": [0, 0, 0],
@@ -121,6 +146,15 @@ for m in NormalTangentTest NormalTangentMirrorTest; do
     run_case "${m}_env" "$gltf/$m.glb" 256x256 0.5,0.25,3.9:0,-0.08,0 env
     run_case "${m}_lights" "$gltf/$m.glb" 256x256 0.5,0.25,3.9:0,-0.08,0 lights
 done
+# back faces of the double-sided, normal-mapped mirror test (item 2), seen from behind; under lights the key light
+# is moved behind it too (LIGHTS_BEHIND), so the back faces are lit
+if [[ -f "$gltf/NormalTangentMirrorTest.glb" ]]; then
+    run_case NormalTangentMirrorTest_back_env "$gltf/NormalTangentMirrorTest.glb" 256x256 -0.5,0.25,-3.9:0,-0.08,0 env
+    LIGHTS_BEHIND=1 run_case NormalTangentMirrorTest_back_lights "$gltf/NormalTangentMirrorTest.glb" 256x256 \
+        -0.5,0.25,-3.9:0,-0.08,0 lights
+fi
+# KHR_lights_punctual: a point light without range and a spot with one, from the file (item 1)
+run_case punctual_file_lights "$assets/punctual.glb" 384x256 0,1.6,4.2:0,0,0 file-lights
 # skins, morph targets and animation (EXTRA goes to both renderers): assimp's test models (Debian assimp-testmodels)
 am="${ASSIMP_MODELS:-/usr/share/assimp/models/glTF2}"
 if [[ -d "$am" ]]; then
@@ -160,6 +194,18 @@ run_case "skinned_cylinder_lights_t0.7" "$root/fuzz/corpus/gltf/skin.glb" 256x25
 run_case "skinned_cylinder_lift_t1.3" "$root/fuzz/corpus/gltf/skin.glb" 256x256 0,1.2,5:-0.3,1,0 env --animation 1 --time 1.3
 run_case nanosuit_env "$assets/nanosuit.gltf" 256x256 6,9.5,19:0,7.7,0 env
 run_case nanosuit_lights "$assets/nanosuit.gltf" 256x256 6,9.5,19:0,7.7,0 lights
+for v in q meshopt draco; do
+    f="$assets/nanosuit_$v.gltf"
+    [[ -f "$f" ]] || f="$assets/nanosuit_$v.glb"
+    run_case "nanosuit_${v}_env" "$f" 256x256 6,9.5,19:0,7.7,0 env
+    run_case "nanosuit_${v}_lights" "$f" 256x256 6,9.5,19:0,7.7,0 lights
+done
+# BoxTextured (item 7: texture filtering and anisotropy on magnified, slanted texels); assimp-testmodels' copy
+box="${ASSIMP_MODELS:-/usr/share/assimp/models/glTF2}/BoxTextured-glTF/BoxTextured.gltf"
+if [[ -f "$box" ]]; then
+    run_case BoxTextured_env "$box" 256x256 1.1,0.9,1.5:0,0,0 env
+    run_case BoxTextured_lights "$box" 256x256 1.1,0.9,1.5:0,0,0 lights
+fi
 
 $py - "$results" <<'EOF'
 import json, sys

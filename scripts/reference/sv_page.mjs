@@ -32,8 +32,16 @@ async function main() {
     });
     const view = new GltfView(gl);
     const state = view.createState();
-    // Draco files are decoded by Lucerna's own tests elsewhere; the viewer's Draco module is not loaded (a warning).
-    const loader = view.createResourceLoader(undefined, undefined, '/sv/libs/');
+    // The npm package ships no Draco decoder: three's (the same Google decoder, a classic script defining
+    // DracoDecoderModule) is given to it.
+    await new Promise((ok, fail) => {
+        const script = document.createElement('script');
+        script.src = '/three/examples/jsm/libs/draco/draco_decoder.js';
+        script.onload = ok;
+        script.onerror = () => fail(new Error('draco_decoder.js did not load'));
+        document.head.appendChild(script);
+    });
+    const loader = view.createResourceLoader(DracoDecoderModule, undefined, '/sv/libs/');
     state.gltf = await loader.loadGltf(o.modelUrl);
     state.sceneIndex = state.gltf.scene ?? 0;
     const p = state.renderingParameters;
@@ -44,11 +52,12 @@ async function main() {
                  : Array.isArray(o.background) ? [...o.background.map((c) => Math.round(255 * c)), 255] : [0, 0, 0, 255];
     p.renderEnvironmentMap = o.background === 'environment';
     p.blurEnvironmentMap = false;
+    // The sheen albedo table ships with the viewer's web front end, not the npm package; no material here uses
+    // KHR_materials_sheen, so a 1 x 1 white PNG stands in for it. Without --environment the driver serves a black
+    // map: the renderer reads an environment's maps even with IBL off.
+    const white = 'data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8/5+hHgAHggJ/PchI7wAAAABJRU5ErkJggg==';
+    state.environment = await loader.loadEnvironment('/environment.hdr', { lut_sheen_E_file: white });
     if (o.environment) {
-        // The sheen albedo table ships with the viewer's web front end, not the npm package; no material here uses
-        // KHR_materials_sheen, so a 1 x 1 white PNG stands in for it.
-        const white = 'data:image/png;base64,iVBORw0KGgoAAAANSUhEUgAAAAEAAAABCAYAAAAfFcSJAAAADUlEQVR42mP8/5+hHgAHggJ/PchI7wAAAABJRU5ErkJggg==';
-        state.environment = await loader.loadEnvironment('/environment.hdr', { lut_sheen_E_file: white });
         p.useIBL = true;
         p.iblIntensity = o.environmentIntensity;
         p.environmentRotation = ROTATION_OFFSET - o.environmentRotation;  // it turns the other way

@@ -4,6 +4,8 @@
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { HDRLoader } from 'three/addons/loaders/HDRLoader.js';
+import { DRACOLoader } from 'three/addons/loaders/DRACOLoader.js';
+import { MeshoptDecoder } from 'three/addons/libs/meshopt_decoder.module.js';
 
 const o = JSON.parse(new URLSearchParams(location.search).get('o'));
 
@@ -46,7 +48,10 @@ async function main() {
     log('three r' + THREE.REVISION, gl.getParameter(gl.VERSION), info ? gl.getParameter(info.UNMASKED_RENDERER_WEBGL) : '');
 
     const scene = new THREE.Scene();
-    const gltf = await new GLTFLoader().loadAsync('/model');
+    // Compressed files (KHR_draco_mesh_compression, EXT_meshopt_compression) through three's own decoders;
+    // KHR_mesh_quantization needs none.
+    const draco = new DRACOLoader().setDecoderPath('/three/examples/jsm/libs/draco/gltf/');
+    const gltf = await new GLTFLoader().setDRACOLoader(draco).setMeshoptDecoder(MeshoptDecoder).loadAsync('/model');
     scene.add(gltf.scene);
     if (o.animation !== undefined && gltf.animations[o.animation]) {  // the clip at --time (within its duration)
         const mixer = new THREE.AnimationMixer(gltf.scene);

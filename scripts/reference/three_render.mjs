@@ -82,6 +82,12 @@ const page_html = `<!doctype html><html><head><meta charset="utf-8"><style>body{
 <script type="importmap">{"imports":{"three":"/three/build/three.module.js","three/addons/":"/three/examples/jsm/"}}</script>
 </head><body><script type="module" src="/page.mjs"></script></body></html>`;
 
+// A Radiance .hdr of black pixels (flat scanlines: RGBE 0,0,0,0).
+function blackHdr(w, h) {
+    const header = Buffer.from(`#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y ${h} +X ${w}\n`, 'latin1');
+    return Buffer.concat([header, Buffer.alloc(4 * w * h)]);
+}
+
 function route(url) {
     const p = decodeURIComponent(url.split('?')[0]);
     if (p === '/' || p === '/index.html') return { body: page_html, type: 'text/html' };
@@ -91,6 +97,9 @@ function route(url) {
         return { file: model, type: types[path.extname(model).toLowerCase()] };
     if (p.startsWith('/sv/')) return { file: path.join(modules, '@khronosgroup', 'gltf-viewer', 'dist', p.slice(4)) };
     if (p === '/environment.hdr' && envFile) return { file: envFile };
+    // The Sample Viewer reads its environment's maps even with image-based lighting off (a TypeError without one),
+    // so a run without --environment gives it a black 16 x 8 map, which it pre-filters in moments, and turns IBL off.
+    if (p === '/environment.hdr' && o.sampleViewer) return { body: blackHdr(16, 8), type: 'application/octet-stream' };
     if (p.startsWith('/three/')) return { file: path.join(modules, 'three', p.slice(7)) };
     // anything else: a file next to the model (a .gltf's .bin and images)
     return { file: path.join(path.dirname(model), p.slice(1)) };

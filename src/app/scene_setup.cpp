@@ -64,6 +64,11 @@ void add_display_options(CLI::App* command, DisplayOptions& display, std::vector
     command->add_option("--environment-rotation", display.environment_rotation,
                         "turns the environment about +Y, degrees (counter-clockwise seen from above)");
     command
+        ->add_option("--ambient", display.ambient,
+                     "the flat ambient term where there is no environment: a linear grey or R,G,B (0 for none, as "
+                     "the outside references draw a file's own lights); default: the scene's")
+        ->check(checked_by("--ambient", [](const std::string& v) { parse_ambient(v); }));
+    command
         ->add_option("--background", display.background,
                      "environment, transparent (RGBA PNG, straight alpha) or R,G,B in sRGB 0..1; default: the "
                      "scene's, else mid grey")
@@ -155,6 +160,19 @@ void apply_environment(const DisplayOptions& display, Scene& scene) {
     }
     if (display.environment_intensity) scene.environment.intensity = *display.environment_intensity;
     if (display.environment_rotation) scene.environment.rotation_degrees = *display.environment_rotation;
+    if (!display.ambient.empty()) scene.ambient = parse_ambient(display.ambient);
+}
+
+glm::vec3 parse_ambient(const std::string& text) {
+    float c[3] = {0, 0, 0};
+    char extra = 0;
+    const int n = std::sscanf(text.c_str(), "%f,%f,%f%c", &c[0], &c[1], &c[2], &extra);
+    if (n == 1) c[1] = c[2] = c[0];
+    const bool ok = (n == 1 && text.find(',') == std::string::npos) || n == 3;
+    for (float v : c)
+        if (!ok || !std::isfinite(v) || v < 0.0f || v > 1e6f)
+            throw Error("--ambient '" + text + "': expected a linear grey or R,G,B, each 0 or more (e.g. 0 or 0.03)");
+    return {c[0], c[1], c[2]};
 }
 
 void parse_background(const std::string& text, RenderSettings& settings) {

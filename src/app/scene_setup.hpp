@@ -21,6 +21,7 @@ struct DisplayOptions {
     // The environment and background (docs/environment.md); "" / unset: the scene's.
     std::string environment;
     std::optional<float> environment_intensity, environment_rotation;
+    std::string ambient;  // --ambient F or R,G,B (linear): the flat ambient term; "": the scene's
     std::string background;
     std::optional<float> background_blur;
     bool energy_compensation = true;       // multiple-scattering compensation of the environment's GGX specular
@@ -56,6 +57,8 @@ int choose_clip(const Scene& scene, const std::string& animation);
 // The bench passes `msaa_axis` too: --msaa 1,4.
 void add_display_options(CLI::App* command, DisplayOptions& display, std::vector<std::string>* shadows_axis = nullptr,
                          std::vector<std::string>* aa_axis = nullptr, std::vector<int>* msaa_axis = nullptr);
+// --ambient's value: one linear grey or R,G,B, each in [0, 1e6]. Throws lucerna::Error naming the option.
+glm::vec3 parse_ambient(const std::string& text);
 // Exposure and tone map: the options where given, else the scene's (scene files' keys; glTF files default to
 // khronos-neutral, everything else to none and 0 EV). Throws lucerna::Error on bad values.
 void apply_display(const DisplayOptions& display, const Scene& scene, RenderSettings& settings);

@@ -77,14 +77,40 @@ TEST(EnvironmentCli, BadHdrFilesWarnAndFallBackToTheStudio) {
 
 TEST(EnvironmentCli, BadOptionValuesAreUsageErrors) {
     const auto out = temp_dir("cli_env_usage") / "x.png";
-    for (const std::string args : {"--background purple", "--background 2,0,0", "--background-blur 3",
-                                   "--environment-intensity -1", "--energy-compensation maybe"}) {
+    for (const std::string args :
+         {"--background purple", "--background 2,0,0", "--background-blur 3", "--environment-intensity -1",
+          "--energy-compensation maybe", "--ambient -1", "--ambient 0,1", "--ambient grey"}) {
         const CommandResult r = render(args, out);
         EXPECT_NE(r.exit_code, 0) << args;
         // The message names the option that was wrong.
         const std::string option = args.substr(0, args.find(' '));
         EXPECT_NE(r.output.find(option), std::string::npos) << args << ": " << r.output;
     }
+}
+
+// --ambient replaces the scene's flat ambient term (what lights a frame without an environment besides its lights):
+// more of it brightens every surface pixel and never darkens one; the background stays as it is.
+TEST(EnvironmentCli, AmbientOptionReplacesTheScenesFlatTerm) {
+    const auto dir = temp_dir("cli_env_ambient");
+    const auto none = dir / "none.png", some = dir / "some.png";
+    ASSERT_EQ(render("--environment none --ambient 0 --background transparent", none).exit_code, 0);
+    ASSERT_EQ(render("--environment none --ambient 0.3,0.3,0.3 --background transparent", some).exit_code, 0);
+    const Image a = read_png(none), b = read_png(some);
+    ASSERT_EQ(a.width, 96);
+    ASSERT_EQ(b.width, 96);
+    long surface = 0, brighter = 0, darker = 0;
+    for (int y = 0; y < a.height; ++y)
+        for (int x = 0; x < a.width; ++x) {
+            if (a.at(x, y)[3] == 0) continue;
+            ++surface;
+            const int da = a.at(x, y)[0] + a.at(x, y)[1] + a.at(x, y)[2];
+            const int db = b.at(x, y)[0] + b.at(x, y)[1] + b.at(x, y)[2];
+            brighter += db > da + 3;
+            darker += db < da;
+        }
+    EXPECT_GT(surface, 1000);  // not blank
+    EXPECT_EQ(darker, 0);
+    EXPECT_GT(brighter, surface * 9 / 10);
 }
 
 // Transparent: alpha 0 exactly where nothing is drawn (the corners of the demo sit on its floor, so a sphere from far

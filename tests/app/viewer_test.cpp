@@ -451,18 +451,23 @@ TEST(Viewer, SyncTimingMeasuresEachPass) {
 // (labels used to be cut: "occlusion streng"; the panels covered 54%). The viewer reports its panels' rectangles
 // ("ui:" line); the screenshot against the bare scene checks the share independently (a lower bound: panel pixels
 // over a background of the panel's own colour do not differ).
-void expect_panels_fit(const std::string& name, const std::string& scene) {
+// No two panels cover each other either, also with the Stats panel's split-view section open (`extra`), which
+// makes it tall: it then stops above the Materials panel and scrolls.
+void expect_panels_fit(const std::string& name, const std::string& scene, const std::string& extra = "",
+                       double max_share = 35.0) {
     const fs::path dir = temp_dir("viewer_panels_" + name);
-    const RunResult run = lucerna(
-        "view " + scene + " --frames 4 --show-ui --set vsync=off --screenshot '" + (dir / "ui.png").string() + "'",
-        dir);
+    const RunResult run = lucerna("view " + scene + " --frames 4 --show-ui --set vsync=off " + extra +
+                                      " --screenshot '" + (dir / "ui.png").string() + "'",
+                                  dir);
     ASSERT_EQ(run.code, 0) << run.output;
     std::smatch m;
-    ASSERT_TRUE(
-        std::regex_search(run.output, m, std::regex(R"(ui: panels cover ([0-9.]+)% of 1280x720 .*; cut off: (.*))")))
+    ASSERT_TRUE(std::regex_search(
+        run.output, m, std::regex(R"(ui: panels cover ([0-9.]+)% of 1280x720 .*; cut off: (.*); overlaps: (.*))")))
         << run.output;
-    EXPECT_LE(std::stod(m[1]), 35.0) << run.output;
+    EXPECT_LE(std::stod(m[1]), max_share) << run.output;
     EXPECT_EQ(m[2].str(), "none") << run.output;
+    EXPECT_EQ(m[3].str(), "none") << run.output;
+    if (!extra.empty()) return;  // the bare render below has no split view
     const RunResult bare = lucerna("render " + scene + " -q -o '" + (dir / "bare.png").string() + "'", dir);
     ASSERT_EQ(bare.code, 0) << bare.output;
     const auto diff = compare_images(load_png(dir / "ui.png"), load_png(dir / "bare.png"), 8);
@@ -474,6 +479,11 @@ void expect_panels_fit(const std::string& name, const std::string& scene) {
 TEST(Viewer, PanelsLeaveMostOfTheWindowFree) {
     REQUIRE_DISPLAY();
     expect_panels_fit("demo", "");
+}
+
+TEST(Viewer, PanelsStayApartWithTheSplitViewSectionOpen) {
+    REQUIRE_DISPLAY();
+    expect_panels_fit("split", "", "--set split=on --set split_difference=on", 45.0);
 }
 
 TEST(Viewer, GltfMaterialPanelFitsAt1280x720) {

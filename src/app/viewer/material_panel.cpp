@@ -146,6 +146,8 @@ void draw_material_panel(UiContext& ui) {
     }
     ImGui::PopStyleVar();
     report_panel(ui, "Materials");
+    ui.memory.materials_rect =
+        ImVec4(ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowWidth(), ImGui::GetWindowHeight());
     ImGui::End();
 }
 

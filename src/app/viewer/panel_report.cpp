@@ -39,10 +39,22 @@ std::string panel_report(const std::vector<PanelRect>& panels, int width, int he
             cut += text;
         }
     }
+    std::string overlaps;
+    for (std::size_t i = 0; i < panels.size(); ++i)
+        for (std::size_t j = i + 1; j < panels.size(); ++j) {
+            const PanelRect &a = panels[i], &b = panels[j];
+            const float w = std::min(a.x + a.width, b.x + b.width) - std::max(a.x, b.x);
+            const float h = std::min(a.y + a.height, b.y + b.height) - std::max(a.y, b.y);
+            if (w < 0.5f || h < 0.5f) continue;
+            std::snprintf(text, sizeof text, "%s%s/%s %.0fx%.0f", overlaps.empty() ? "" : ", ", a.name.c_str(),
+                          b.name.c_str(), w, h);
+            overlaps += text;
+        }
     const double share =
         covered.empty() ? 0.0 : double(std::count(covered.begin(), covered.end(), 1)) / double(covered.size());
     std::snprintf(text, sizeof text, "panels cover %.1f%% of %dx%d (", 100.0 * share, width, height);
-    return text + sizes + "); cut off: " + (cut.empty() ? "none" : cut);
+    return text + sizes + "); cut off: " + (cut.empty() ? "none" : cut) +
+           "; overlaps: " + (overlaps.empty() ? "none" : overlaps);
 }
 
 }  // namespace lucerna::viewer

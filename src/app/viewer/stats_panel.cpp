@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,13 @@ void cell(double ms) {
 void draw_stats_panel(UiContext& ui) {
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowPos(ImVec2(display.x - kWidth - 26, 10), layout_condition(ui));
+    // It sizes itself to what is open (the split view's section makes it tall); where the Materials panel lies below
+    // it in the same columns, it stops 10 px above that panel and scrolls instead of covering it.
+    const ImVec4 stats = ui.memory.stats_rect, materials = ui.memory.materials_rect;
+    if (stats.z > 0 && materials.z > 0 && stats.x < materials.x + materials.z && materials.x < stats.x + stats.z &&
+        materials.y > stats.y)
+        ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0),
+                                            ImVec2(FLT_MAX, std::max(120.0f, materials.y - 10 - stats.y)));
     ImGui::Begin("Stats", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
     const FrameHistory& h = ui.history;
     ImGui::Text("%.1f FPS = %.1f ms per frame", h.fps(), h.mean_frame_ms());
@@ -149,6 +157,8 @@ void draw_stats_panel(UiContext& ui) {
     ImGui::PlotLines("##frames", data, int(FrameHistory::kSize), h.offset(), overlay, 0.0f, top,
                      ImVec2(kWidth, 40));  // a fixed width: -1 means nothing in an auto-sized window
     report_panel(ui, "Stats");
+    ui.memory.stats_rect =
+        ImVec4(ImGui::GetWindowPos().x, ImGui::GetWindowPos().y, ImGui::GetWindowWidth(), ImGui::GetWindowHeight());
     ImGui::End();
 }
 

@@ -37,6 +37,9 @@ struct PanelMemory {
     gl::Texture thumbnail;
     std::shared_ptr<const FloatImage> thumbnail_map;
     float thumbnail_intensity = 0.0f;
+    // Last frame's Stats and Materials rectangles (x, y, width, height; width 0: not drawn yet): the Stats panel,
+    // which grows with its open sections, stops above the Materials panel where the two share columns.
+    ImVec4 stats_rect{0, 0, 0, 0}, materials_rect{0, 0, 0, 0};
 };
 
 // Where a panel ended up this frame, for the scripted run's report (how much of the window the interface covers,
@@ -69,7 +72,9 @@ struct UiContext {
 
 // Records the current panel's rectangle and horizontal overflow; call just before ImGui::End().
 void report_panel(UiContext& ui, const char* name);
-// "panels cover 31.2% of 1280x720 (...); cut off: none": the union of the rectangles, clipped to the window.
+// "panels cover 31.2% of 1280x720 (...); cut off: none; overlaps: none": the union of the rectangles, clipped to the
+// window, the panels whose items reach past their right edge, and the pairs of panels that cover each other
+// ("Stats/Materials 120x40").
 std::string panel_report(const std::vector<PanelRect>& panels, int width, int height);
 
 // The condition for SetNextWindowPos/Size: forced on relayout, else only the first time (the user may move them).
