@@ -18,10 +18,13 @@ TileRect tile_rect(const glm::vec4& s, const glm::mat4& proj, float near_plane, 
     const glm::vec3 c(s);
     const float r = s.w;
     if (!(-c.z - r > near_plane)) return all;  // reaches the near plane or behind it (also NaN): everywhere
+    // The box's corners in clip space: the centre's image plus or minus the radius times each of the first three
+    // columns (one matrix product instead of eight; the one-tile margin below absorbs the different rounding).
+    const glm::vec4 qc = proj * glm::vec4(c, 1.0f);
+    const glm::vec4 ax = r * proj[0], ay = r * proj[1], az = r * proj[2];
     glm::vec2 lo(1e30f), hi(-1e30f);
     for (int k = 0; k < 8; ++k) {
-        const glm::vec3 p = c + glm::vec3(k & 1 ? r : -r, k & 2 ? r : -r, k & 4 ? r : -r);
-        const glm::vec4 q = proj * glm::vec4(p, 1.0f);
+        const glm::vec4 q = qc + (k & 1 ? ax : -ax) + (k & 2 ? ay : -ay) + (k & 4 ? az : -az);
         const glm::vec2 ndc = glm::vec2(q) / q.w;
         lo = glm::min(lo, ndc);
         hi = glm::max(hi, ndc);
@@ -43,6 +46,34 @@ TileRect tile_rect(const glm::vec4& s, const glm::mat4& proj, float near_plane, 
 
 }  // namespace
 
+// A stable LSD radix sort on the distance's float bits made monotonic as unsigned integers, four passes of 8 bits.
+void sort_by_view_distance(std::span<const glm::vec4> spheres, std::vector<std::uint32_t>& order,
+                           std::vector<std::uint32_t>& scratch) {
+    const std::size_t n = spheres.size();
+    std::vector<std::uint32_t> keys(n), keys_out(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const float d = std::isnan(spheres[i].z) ? INFINITY : -spheres[i].z + 0.0f;  // + 0: -0 becomes +0
+        std::uint32_t bits;
+        std::memcpy(&bits, &d, sizeof bits);
+        keys[i] = bits & 0x80000000u ? ~bits : bits | 0x80000000u;
+    }
+    order.resize(n);
+    scratch.resize(n);
+    for (std::size_t i = 0; i < n; ++i) order[i] = std::uint32_t(i);
+    for (int shift = 0; shift < 32; shift += 8) {
+        std::uint32_t start[257] = {};
+        for (std::size_t i = 0; i < n; ++i) ++start[((keys[i] >> shift) & 0xffu) + 1];
+        for (int b = 0; b < 256; ++b) start[b + 1] += start[b];
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::uint32_t at = start[(keys[i] >> shift) & 0xffu]++;
+            keys_out[at] = keys[i];
+            scratch[at] = order[i];
+        }
+        keys.swap(keys_out);
+        order.swap(scratch);
+    }
+}
+
 void bin_lights(std::span<const glm::vec4> spheres, const glm::mat4& proj, float near_plane, int tiles_x, int tiles_y,
                 int tile_size, int width, int height, LightBins& out) {
     const int n = LightBins::kBinTiles;
@@ -53,14 +84,8 @@ void bin_lights(std::span<const glm::vec4> spheres, const glm::mat4& proj, float
     rects.reserve(spheres.size());
     std::vector<std::uint32_t> counts(bins + 1, 0);
     // Nearest first: filling the bins in this order leaves every bin's list sorted by view distance (-z).
-    std::vector<std::uint32_t> order(spheres.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = std::uint32_t(i);
-    // (A NaN centre sorts last, as the shader's bisection treats it: farther than anything.)
-    const auto distance = [&](std::uint32_t i) { return std::isnan(spheres[i].z) ? INFINITY : -spheres[i].z; };
-    std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
-        const float da = distance(a), db = distance(b);
-        return da != db ? da < db : a < b;
-    });
+    std::vector<std::uint32_t> order, scratch;
+    sort_by_view_distance(spheres, order, scratch);
     float max_radius = 0.0f;
     for (const glm::vec4& s : spheres) {
         max_radius = std::max(max_radius, s.w);

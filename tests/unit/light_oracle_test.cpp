@@ -241,6 +241,32 @@ TEST(LightCullingOracle, ListsAreConservativeForEveryScenarioAndCamera) {
     }
 }
 
+// The bins' order (a radix sort on float bits): the same as a stable sort by -z, with ties (±0 among them) in index
+// order, lights behind the camera first and NaN centres last, over sizes that exercise every digit.
+TEST(LightBins, SortByViewDistanceEqualsAStableSort) {
+    Rng rng(7);
+    for (const std::size_t n : {std::size_t(0), std::size_t(1), std::size_t(17), std::size_t(5000)}) {
+        std::vector<glm::vec4> spheres;
+        for (std::size_t i = 0; i < n; ++i) {
+            const float roll = rng.range(0.0f, 1.0f);
+            float z = roll < 0.1f    ? 0.0f
+                      : roll < 0.15f ? -0.0f
+                      : roll < 0.2f  ? std::nanf("")
+                      : roll < 0.3f  ? float(int(rng.range(-5.0f, 5.0f)))  // many exact ties
+                      : roll < 0.35f ? rng.range(-1e30f, 1e30f)
+                                     : rng.range(-200.0f, 20.0f);
+            spheres.emplace_back(0.0f, 0.0f, z, 1.0f);
+        }
+        std::vector<std::uint32_t> expected(n), order, scratch;
+        for (std::size_t i = 0; i < n; ++i) expected[i] = std::uint32_t(i);
+        const auto distance = [&](std::uint32_t i) { return std::isnan(spheres[i].z) ? INFINITY : -spheres[i].z; };
+        std::stable_sort(expected.begin(), expected.end(),
+                         [&](std::uint32_t a, std::uint32_t b) { return distance(a) < distance(b); });
+        sort_by_view_distance(spheres, order, scratch);
+        EXPECT_EQ(order, expected) << n << " lights";
+    }
+}
+
 // The coarse bins the culling pass reads (render/light_bins.hpp) hold every light that the reference puts in any
 // tile of the bin (near..far tiles and every cluster are within a tile's frustum), for every scenario: lights
 // around and behind the camera, across the near plane, huge and tiny. They also cull: far fewer pairs than
