@@ -13,6 +13,17 @@ const normalize = (v) => { const l = Math.hypot(...v); return v.map((x) => x / l
 // and 99.99% of pixels within 8/255; +90 gave 71.8%).
 const ROTATION_OFFSET = 0;
 
+// Loads a classic (non-module) script, whose globals the renderer expects.
+function classic_script(src) {
+    return new Promise((ok, fail) => {
+        const script = document.createElement('script');
+        script.src = src;
+        script.onload = ok;
+        script.onerror = () => fail(new Error(src + ' did not load'));
+        document.head.appendChild(script);
+    });
+}
+
 async function main() {
     const canvas = document.createElement('canvas');
     canvas.width = o.width;
@@ -23,24 +34,12 @@ async function main() {
     if (!gl) throw new Error('no WebGL 2 context');
     log(gl.getParameter(gl.VERSION), gl.getParameter(gl.RENDERER));
     // The KTX2 decoder is a classic script defining LIBKTX; the renderer expects it global.
-    await new Promise((ok, fail) => {
-        const script = document.createElement('script');
-        script.src = '/sv/libs/libktx.js';
-        script.onload = ok;
-        script.onerror = () => fail(new Error('/sv/libs/libktx.js did not load'));
-        document.head.appendChild(script);
-    });
+    await classic_script('/sv/libs/libktx.js');
     const view = new GltfView(gl);
     const state = view.createState();
     // The npm package ships no Draco decoder: three's (the same Google decoder, a classic script defining
     // DracoDecoderModule) is given to it.
-    await new Promise((ok, fail) => {
-        const script = document.createElement('script');
-        script.src = '/three/examples/jsm/libs/draco/draco_decoder.js';
-        script.onload = ok;
-        script.onerror = () => fail(new Error('draco_decoder.js did not load'));
-        document.head.appendChild(script);
-    });
+    await classic_script('/three/examples/jsm/libs/draco/draco_decoder.js');
     const loader = view.createResourceLoader(DracoDecoderModule, undefined, '/sv/libs/');
     state.gltf = await loader.loadGltf(o.modelUrl);
     state.sceneIndex = state.gltf.scene ?? 0;

@@ -139,7 +139,7 @@ try {
     else {
         const url = await page.evaluate(() => window.__result);
         fs.writeFileSync(out, Buffer.from(url.split(',')[1], 'base64'));
-        console.error(`${out}: ${o.width}x${o.height} (three.js)`);
+        console.error(`${out}: ${o.width}x${o.height} (${o.sampleViewer ? 'the Sample Viewer' : 'three.js'})`);
     }
 } finally {
     await browser.close();

@@ -178,6 +178,37 @@ TEST_F(CulledModes, OverflowFallsBackToAllLightsWithTheSamePicture) {
     }
 }
 
+// At 65,536 lights (issue 21's scale; the demo's radius for about 4 lights per covered pixel at 1280x720, as the
+// bench chose it), lists too small for them: the overflowed cells loop over all 65,536 lights and the picture is
+// still forward's, in every culled mode; then, without the limit, the grown lists give it too. At 32x18, as
+// forward and every overflowed cell loop over all 65,536 lights per pixel. This found llvmpipe's cap on a shader
+// invocation's loop iterations (shaders/common/lighting.glsl, add_every_point_light): forward's loop had stopped
+// after about 21,800 lights, and the pictures differed by up to 89/255.
+TEST_F(CulledModes, OverflowAt65536LightsStillGivesTheRightPicture) {
+    constexpr int w = 32, h = 18;
+    Scene demo = with_point_lights(make_demo_scene(assets()), 65536, 23);
+    for (Light& l : demo.lights)
+        if (l.type == Light::Type::Point) l.radius = 0.1878f;
+    RenderSettings all_forward;
+    all_forward.mode = ModeOverride::AllForward;
+    const Image reference = render(demo, demo.camera, all_forward, w, h);
+    expect_not_blank("overflow65536_forward", reference);
+    for (const RenderModeInfo* mode : culled_modes()) {
+        const RenderModeInfo& m = *mode;
+        RenderSettings small;
+        small.light_list_limit = 1024;
+        apply_mode(m, small);
+        const Image image = render(demo, demo.camera, small, w, h);
+        EXPECT_GT(renderer().stats().light_list_overflowed_cells, 0u) << m.name;
+        expect_not_blank("overflow65536_" + m.name, image);
+        EXPECT_IMAGES_CLOSE("overflow65536_" + m.name, reference, image, kTolerance, kFraction);
+        RenderSettings roomy;
+        apply_mode(m, roomy);
+        const Image grown = render(demo, demo.camera, roomy, w, h);  // grown from the limited frame's counters
+        EXPECT_IMAGES_CLOSE("grown65536_" + m.name, reference, grown, kTolerance, kFraction);
+    }
+}
+
 // Without a limit, a frame whose lists do not fit still gives the right picture (its overflowed cells loop over
 // every light) and the next frame has grown the lists from that frame's counters: nothing overflows any more.
 TEST_F(CulledModes, ListsGrowToTheNeed) {
