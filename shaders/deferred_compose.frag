@@ -37,14 +37,12 @@ void main() {
     // Plain deferred at a marked pixel: the light volumes shaded it once per pixel only where its samples agree, so
     // each sample here adds every light that reaches it (what a per-sample volume pass would, without drawing every
     // volume again).
-    // (Two lights per iteration, for llvmpipe's cap on loop iterations: lighting.glsl, add_every_point_light.)
     vec4 points = vec4(0.0);
     vec3 V = view_vector(s.position);
-    uint n = u_counts.x;
-    for (uint i = 0u; i < n; i += 2u) {
-        if (point_light_reaches(s, u_point_lights[i])) points += vec4(shade_point_light(s, u_point_lights[i], V), 1.0);
-        if (i + 1u < n && point_light_reaches(s, u_point_lights[i + 1u]))
-            points += vec4(shade_point_light(s, u_point_lights[i + 1u], V), 1.0);
+    for (uint i = 0u; i < u_counts.x; ++i) {
+        PointLight light = u_point_lights[i];
+        if (!point_light_reaches(s, light)) continue;
+        points += vec4(shade_point_light(s, light, V), 1.0);
     }
 #else
     vec4 points = texelFetch(u_light_accumulation, pixel, 0);

@@ -21,7 +21,7 @@ vec3 light_grid_shade(Surface s, vec3 V, vec3 frag) {
     LightGridCell cell = light_grid_pixel_list(s, frag);
     vec3 c = vec3(0.0);
     if (cell.offset == LIGHT_GRID_ALL_LIGHTS) {  // the cell's list did not fit: every light (counted by the pass)
-        c = add_every_point_light(c, s, V);
+        for (uint i = 0u; i < cell.count; ++i) c += shade_point_light(s, u_point_lights[i], V);
     } else {
         for (uint i = 0u; i < cell.count; ++i)
             c += shade_point_light(s, u_point_lights[u_light_indices[cell.offset + i]], V);

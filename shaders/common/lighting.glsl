@@ -102,19 +102,6 @@ vec3 shade_point_light(Surface s, PointLight light, vec3 V) {
     return surface_brdf(s, L, light.color.rgb * att, V);
 }
 
-// `c` plus every point light, in index order (forward without culling; a light-grid cell whose list did not fit).
-// Two lights per iteration, and shade_point_light has no loop: llvmpipe ends a shader invocation's loops after 65,535
-// iterations of all its loops together (see shadow_pcf), which cut this loop short, silently, from about 21,800
-// lights when it ran one light per iteration with the shadow filter's loops inside. Now up to about 131,000 lights.
-vec3 add_every_point_light(vec3 c, Surface s, vec3 V) {
-    uint n = u_counts.x;
-    for (uint i = 0u; i < n; i += 2u) {
-        c += shade_point_light(s, u_point_lights[i], V);
-        if (i + 1u < n) c += shade_point_light(s, u_point_lights[i + 1u], V);
-    }
-    return c;
-}
-
 bool point_light_reaches(Surface s, PointLight light) {
     vec3 to_light = light.position_radius.xyz - s.position;
     float d = length(to_light);

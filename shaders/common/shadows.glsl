@@ -24,35 +24,17 @@ layout(std140, binding = BINDING_LOCAL_SHADOWS) uniform LocalShadows {  // mirro
 };
 layout(binding = UNIT_SHADOW_MAP) uniform sampler2DArrayShadow u_shadow_map;
 
-// One hardware-compared bilinear tap `offset` texels from uv, kept within lo..hi.
-float shadow_tap(vec2 uv, vec2 offset, float layer, float ref, float texel_uv, vec2 lo, vec2 hi) {
-    return texture(u_shadow_map, vec4(clamp(uv + offset * texel_uv, lo, hi), layer, ref));
-}
-
-// `sum` plus a row of taps at x = -1.5, -0.5, 0.5, 1.5 texels (in that order), or the middle two (`four` false).
-float shadow_tap_row(float sum, vec2 uv, float y, bool four, float layer, float ref, float texel_uv, vec2 lo, vec2 hi) {
-    if (four) sum += shadow_tap(uv, vec2(-1.5, y), layer, ref, texel_uv, lo, hi);
-    sum += shadow_tap(uv, vec2(-0.5, y), layer, ref, texel_uv, lo, hi);
-    sum += shadow_tap(uv, vec2(0.5, y), layer, ref, texel_uv, lo, hi);
-    if (four) sum += shadow_tap(uv, vec2(1.5, y), layer, ref, texel_uv, lo, hi);
-    return sum;
-}
-
 // Percentage-closer filtering around uv in `layer`: a width x width texel footprint from hardware-compared bilinear
 // taps (each weighs 2x2 texels): width 1 is one tap, 3 is 2x2 taps half a texel either side of the point (4
 // lookups), 5 is 4x4 taps (16). Taps stay within lo..hi (a tile of the atlas; the whole layer for a cascade).
-// Written without loops: llvmpipe ends a shader invocation's loops after 65,535 iterations of all its loops together
-// (gallivm's LP_MAX_TGSI_LOOP_ITERATIONS) and counts each inner loop at least once per iteration of a loop around it,
-// run or not, so the two loops here cost every light of a light loop 2 more (forward stopped after ~21,800 lights).
 float shadow_pcf(vec2 uv, float layer, float ref, uint width, float texel_uv, vec2 lo, vec2 hi) {
-    if (width < 3u) return shadow_tap(uv, vec2(0.0), layer, ref, texel_uv, lo, hi);
-    bool four = width >= 5u;  // 4 x 4 taps, else 2 x 2
+    int taps = max(int(width) - 1, 1);  // per side
+    float first = -0.5 * float(taps - 1);
     float sum = 0.0;
-    if (four) sum = shadow_tap_row(sum, uv, -1.5, true, layer, ref, texel_uv, lo, hi);
-    sum = shadow_tap_row(sum, uv, -0.5, four, layer, ref, texel_uv, lo, hi);
-    sum = shadow_tap_row(sum, uv, 0.5, four, layer, ref, texel_uv, lo, hi);
-    if (four) sum = shadow_tap_row(sum, uv, 1.5, true, layer, ref, texel_uv, lo, hi);
-    return sum / (four ? 16.0 : 4.0);
+    for (int y = 0; y < taps; ++y)
+        for (int x = 0; x < taps; ++x)
+            sum += texture(u_shadow_map, vec4(clamp(uv + (vec2(x, y) + first) * texel_uv, lo, hi), layer, ref));
+    return sum / float(taps * taps);
 }
 
 bool shadows_on() { return u_shadow_info.x > 0u; }
