@@ -107,7 +107,6 @@ int main(int argc, char** argv) {
         std::vector<glm::vec4> spheres;
         lucerna::LightBins bins;
         std::vector<double> transform_ms, bin_ms, sort_ms;
-        std::vector<std::uint32_t> order, scratch;
         for (int r = 0; r < runs; ++r) {
             Clock::time_point t0 = Clock::now();
             spheres.clear();
@@ -119,7 +118,8 @@ int main(int argc, char** argv) {
             lucerna::bin_lights(spheres, proj, scene.camera.near_plane, tiles_x, tiles_y, tile, width, height, bins);
             bin_ms.push_back(ms_since(t0));
             t0 = Clock::now();
-            lucerna::sort_by_view_distance(spheres, order, scratch);  // bin_lights' first step, alone
+            const std::vector<std::uint32_t> order = lucerna::sort_by_view_distance(spheres);  // bin_lights' first step
+            if (order.size() != spheres.size()) return 1;
             sort_ms.push_back(ms_since(t0));
         }
         const Timing t = summarize(transform_ms), b = summarize(bin_ms), o = summarize(sort_ms);

@@ -47,8 +47,7 @@ TileRect tile_rect(const glm::vec4& s, const glm::mat4& proj, float near_plane, 
 }  // namespace
 
 // A stable LSD radix sort on the distance's float bits made monotonic as unsigned integers, four passes of 8 bits.
-void sort_by_view_distance(std::span<const glm::vec4> spheres, std::vector<std::uint32_t>& order,
-                           std::vector<std::uint32_t>& scratch) {
+std::vector<std::uint32_t> sort_by_view_distance(std::span<const glm::vec4> spheres) {
     const std::size_t n = spheres.size();
     std::vector<std::uint32_t> keys(n), keys_out(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -57,8 +56,7 @@ void sort_by_view_distance(std::span<const glm::vec4> spheres, std::vector<std::
         std::memcpy(&bits, &d, sizeof bits);
         keys[i] = bits & 0x80000000u ? ~bits : bits | 0x80000000u;
     }
-    order.resize(n);
-    scratch.resize(n);
+    std::vector<std::uint32_t> order(n), scratch(n);
     for (std::size_t i = 0; i < n; ++i) order[i] = std::uint32_t(i);
     for (int shift = 0; shift < 32; shift += 8) {
         std::uint32_t start[257] = {};
@@ -72,6 +70,7 @@ void sort_by_view_distance(std::span<const glm::vec4> spheres, std::vector<std::
         keys.swap(keys_out);
         order.swap(scratch);
     }
+    return order;
 }
 
 void bin_lights(std::span<const glm::vec4> spheres, const glm::mat4& proj, float near_plane, int tiles_x, int tiles_y,
@@ -84,8 +83,7 @@ void bin_lights(std::span<const glm::vec4> spheres, const glm::mat4& proj, float
     rects.reserve(spheres.size());
     std::vector<std::uint32_t> counts(bins + 1, 0);
     // Nearest first: filling the bins in this order leaves every bin's list sorted by view distance (-z).
-    std::vector<std::uint32_t> order, scratch;
-    sort_by_view_distance(spheres, order, scratch);
+    const std::vector<std::uint32_t> order = sort_by_view_distance(spheres);
     float max_radius = 0.0f;
     for (const glm::vec4& s : spheres) {
         max_radius = std::max(max_radius, s.w);

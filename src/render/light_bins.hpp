@@ -27,11 +27,10 @@ struct LightBins {
     std::uint32_t light(std::uint32_t i) const { return packed[std::size_t(bins_x * bins_y + 1) + i]; }
 };
 
-// `order` = the indices of `spheres` (view-space centres) by view distance -z, nearest first, ties in index order,
-// NaN centres last (the shader's bisection takes them as farther than anything); `scratch` is working space. A radix
-// sort: std::sort with an indirect comparator was most of bin_lights' time at 65,536 lights.
-void sort_by_view_distance(std::span<const glm::vec4> spheres, std::vector<std::uint32_t>& order,
-                           std::vector<std::uint32_t>& scratch);
+// The indices of `spheres` (view-space centres) by view distance -z, nearest first, ties in index order, NaN centres
+// last (the shader's bisection takes them as farther than anything). A radix sort: std::sort with an indirect
+// comparator was about half of bin_lights' time at 65,536 lights.
+std::vector<std::uint32_t> sort_by_view_distance(std::span<const glm::vec4> spheres);
 
 // `spheres`: view-space centre (xyz) and radius (w); `proj`: a perspective projection; `near_plane` its near plane.
 void bin_lights(std::span<const glm::vec4> spheres, const glm::mat4& proj, float near_plane, int tiles_x, int tiles_y,

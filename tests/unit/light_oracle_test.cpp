@@ -257,13 +257,12 @@ TEST(LightBins, SortByViewDistanceEqualsAStableSort) {
                                      : rng.range(-200.0f, 20.0f);
             spheres.emplace_back(0.0f, 0.0f, z, 1.0f);
         }
-        std::vector<std::uint32_t> expected(n), order, scratch;
+        std::vector<std::uint32_t> expected(n);
         for (std::size_t i = 0; i < n; ++i) expected[i] = std::uint32_t(i);
         const auto distance = [&](std::uint32_t i) { return std::isnan(spheres[i].z) ? INFINITY : -spheres[i].z; };
         std::stable_sort(expected.begin(), expected.end(),
                          [&](std::uint32_t a, std::uint32_t b) { return distance(a) < distance(b); });
-        sort_by_view_distance(spheres, order, scratch);
-        EXPECT_EQ(order, expected) << n << " lights";
+        EXPECT_EQ(sort_by_view_distance(spheres), expected) << n << " lights";
     }
 }
 
