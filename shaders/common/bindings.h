@@ -22,8 +22,6 @@
 #define BINDING_SHADOWS 16  // uniform Shadows (std140 ShadowUniforms)
 // Point and spot light shadows: each shadowed light's faces in the atlas (src/render/shadow_atlas.hpp).
 #define BINDING_LOCAL_SHADOWS 17  // uniform LocalShadows (std140 LocalShadowUniforms)
-// Image-based lighting (src/render/environment_maps.hpp, common/environment.glsl, docs/environment.md).
-#define BINDING_ENVIRONMENT_SH 10  // buffer EnvironmentSH (std430 vec4[9]: irradiance / pi as SH, written by env_sh.comp)
 // Skins and morph targets (deform.comp, src/render/mesh_deformer.hpp): std430 arrays of 32-bit words.
 #define BINDING_DEFORM_REST 11        // float[12 per vertex]: the rest vertices (the Vertex layout)
 #define BINDING_DEFORM_OUT 12         // float[12 per vertex]: the object's own vertex buffer, written
@@ -68,6 +66,9 @@
 #define UNIT_ENV_PREFILTERED 9  // samplerCube RGBA16F: radiance pre-filtered for GGX, one roughness per mip
 #define UNIT_ENV_DFG 10         // sampler2D RG32F: the split-sum DFG terms by (N.V, roughness)
 #define UNIT_ENV_EQUIRECT 11    // sampler2D RGBA32F: the source map, sharp (the background without blur)
+// samplerCube RGBA16F: irradiance / pi (env_irradiance.comp). A unit past 15 is a binding point (any below GL's 80
+// combined units); what GL's minimum of 16 limits is the samplers one stage uses, and forward.frag uses 15.
+#define UNIT_ENV_IRRADIANCE 16
 
 // Tone-map operators (tonemap.frag u_tonemap).
 #define TONEMAP_NONE 0

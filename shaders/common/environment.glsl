@@ -1,17 +1,14 @@
-// Image-based lighting: the environment's irradiance (9 spherical-harmonic coefficients, Ramamoorthi & Hanrahan
-// 2001) for diffuse light and its GGX pre-filtered cube map with the DFG table for specular light (Karis 2013, the
+// Image-based lighting: the environment's irradiance (a small cube map of the exact cosine-weighted integral) for
+// diffuse light and its GGX pre-filtered cube map with the DFG table for specular light (Karis 2013, the
 // split sum), with Filament's multiple-scattering energy compensation (Fdez-Aguera 2019). Everything is made once per
 // environment by the env_*.comp shaders (src/render/environment_maps.hpp); the conventions are in docs/environment.md.
 // Included by common/lighting.glsl, so every render path shades the environment with these same functions.
 #include "common/frame.glsl"
 #include "common/surface.glsl"
-#include "common/sh9.glsl"
 
 layout(binding = UNIT_ENV_PREFILTERED) uniform samplerCube u_env_prefiltered;
 layout(binding = UNIT_ENV_DFG) uniform sampler2D u_env_dfg;
-layout(std430, binding = BINDING_ENVIRONMENT_SH) readonly buffer EnvironmentSH {
-    vec4 u_env_sh[9];  // rgb: irradiance / pi, band factors applied
-};
+layout(binding = UNIT_ENV_IRRADIANCE) uniform samplerCube u_env_irradiance;  // rgb: irradiance / pi
 
 bool environment_on() { return (u_counts.w & ENV_ON) != 0u; }
 
@@ -24,11 +21,7 @@ vec3 environment_direction(vec3 d) {
 
 // Irradiance / pi at unit normal n (radiance units: a uniform environment of radiance 1 gives 1), times intensity.
 vec3 environment_irradiance(vec3 n) {
-    float b[9];
-    sh9_basis(environment_direction(n), b);
-    vec3 e = vec3(0.0);
-    for (int k = 0; k < 9; ++k) e += u_env_sh[k].rgb * b[k];
-    return max(e, vec3(0.0)) * u_environment.x;
+    return textureLod(u_env_irradiance, environment_direction(n), 0.0).rgb * u_environment.x;
 }
 
 // Pre-filtered radiance towards `d` for perceptual roughness r: mip r * (mips - 1), as the maps were made.

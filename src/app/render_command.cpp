@@ -163,7 +163,7 @@ int run_render(const RenderCommandOptions& options) {
     timer.end("first frame", "(render, incl. shader variants built on first use)", true);
     if (scene.environment.on())
         timer.split_last("environment maps", renderer.environment().last_build_ms() / 1000.0,
-                         "(GPU pre-computation: cube, GGX pre-filter, SH irradiance, DFG; once per map)");
+                         "(GPU pre-computation: cube, GGX pre-filter, irradiance, DFG; once per map)");
     Image image = renderer.read_color();
     if (settings.background == Background::Transparent) unpremultiply_srgb(image);
     timer.end("read back");

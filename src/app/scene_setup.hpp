@@ -87,7 +87,7 @@ MtlColors parse_mtl_colors(const std::string& text);  // "linear" | "srgb"
 inline constexpr const char* kViewNames =
     "final, albedo, normal, specular, depth, position, lightcount, gridlights (lights per tile/cluster; tiled and "
     "clustered modes), gridslices (cluster depth slices), basecolor, roughness, metallic, occlusion, irradiance (the "
-    "environment's SH irradiance at the normal), reflection (its pre-filtered reflection), cascades (the shadow "
+    "environment's irradiance at the normal), reflection (its pre-filtered reflection), cascades (the shadow "
     "cascade of each pixel) or msaa-edges (with --msaa: the picture in grey, magenta where deferred shading ran per "
     "sample)";
 

@@ -42,6 +42,7 @@ void EnvironmentMaps::sync(ShaderLibrary& shaders, const std::shared_ptr<const F
         equirect_ = {};
         source_ = {};
         prefiltered_ = {};
+        irradiance_ = {};
         prefiltered_mips_ = 0;
         return;
     }
@@ -114,13 +115,20 @@ void EnvironmentMaps::build(ShaderLibrary& shaders, const FloatImage& map) {
         glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
     }
 
-    if (!sh_) sh_ = gl::Buffer(9 * sizeof(glm::vec4), nullptr, 0, "environment SH");
+    // The irradiance from the source cube's mip of kIrradianceSourceSize texels (the source is at least that big).
+    irradiance_ = cube_texture(kIrradianceSize, 1, "environment irradiance");
+    glTextureParameteri(irradiance_.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     {
-        const gl::Program& program = shaders.get(ProgramKey::compute_program("env_sh.comp"));
+        const gl::Program& program = shaders.get(ProgramKey::compute_program("env_irradiance.comp"));
         program.use();
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BINDING_ENVIRONMENT_SH, sh_.id());
-        glDispatchCompute(1, 1, 1);
-        glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+        program.set("u_size", kIrradianceSize);
+        program.set("u_source_size", kIrradianceSourceSize);
+        const int level = std::countr_zero(unsigned(source_size_ / kIrradianceSourceSize));
+        glBindImageTexture(0, irradiance_.id(), 0, GL_TRUE, 0, GL_WRITE_ONLY, GL_RGBA16F);
+        glBindImageTexture(1, source_.id(), level, GL_TRUE, 0, GL_READ_ONLY, GL_RGBA16F);
+        dispatch_faces(kIrradianceSize);
+        glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT);
+        glBindImageTexture(1, 0, 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
     }
     glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_READ_ONLY, GL_RGBA16F);
     glBindTextureUnit(UNIT_ENV_PREFILTERED, 0);
@@ -135,7 +143,7 @@ void EnvironmentMaps::bind(bool on) const {
     glBindTextureUnit(UNIT_ENV_PREFILTERED, on ? prefiltered_.id() : 0);
     glBindTextureUnit(UNIT_ENV_DFG, on ? dfg_.id() : 0);
     glBindTextureUnit(UNIT_ENV_EQUIRECT, on ? equirect_.id() : 0);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, BINDING_ENVIRONMENT_SH, on ? sh_.id() : 0);
+    glBindTextureUnit(UNIT_ENV_IRRADIANCE, on ? irradiance_.id() : 0);
 }
 
 std::size_t EnvironmentMaps::bytes() const {
@@ -147,15 +155,14 @@ std::size_t EnvironmentMaps::bytes() const {
     };
     return std::size_t(map_->width) * map_->height * 12 +
            cube(source_size_, gl::Texture::full_mip_levels(source_size_, source_size_)) +
-           cube(prefiltered_size_, prefiltered_mips_) + 9 * 16 + std::size_t(kDfgSize) * kDfgSize * 8;
+           cube(prefiltered_size_, prefiltered_mips_) + cube(kIrradianceSize, 1) + std::size_t(kDfgSize) * kDfgSize * 8;
 }
 
-std::array<glm::vec3, 9> EnvironmentMaps::read_sh() const {
-    std::array<glm::vec4, 9> raw{};
-    if (sh_) glGetNamedBufferSubData(sh_.id(), 0, sizeof raw, raw.data());
-    std::array<glm::vec3, 9> sh{};
-    for (int k = 0; k < 9; ++k) sh[std::size_t(k)] = glm::vec3(raw[std::size_t(k)]);
-    return sh;
+std::vector<glm::vec4> EnvironmentMaps::read_irradiance(int face) const {
+    std::vector<glm::vec4> texels(std::size_t(kIrradianceSize) * kIrradianceSize);
+    glGetTextureSubImage(irradiance_.id(), 0, 0, 0, face, kIrradianceSize, kIrradianceSize, 1, GL_RGBA, GL_FLOAT,
+                         GLsizei(texels.size() * sizeof(glm::vec4)), texels.data());
+    return texels;
 }
 
 std::vector<glm::vec4> EnvironmentMaps::read_prefiltered(int level, int face) const {

@@ -27,7 +27,7 @@ enum class FrameResource {
     GBufferNormal,      // UNIT_GBUFFER_NORMAL
     LightAccumulation,  // deferred point lights, summed (UNIT_LIGHT_ACCUMULATION)
     LightGrid,          // per-tile/cluster light lists (BINDING_LIGHT_GRID*)
-    Environment,        // image-based lighting: pre-filtered cube, DFG table, SH irradiance, the map (UNIT_ENV_*)
+    Environment,        // image-based lighting: pre-filtered cube, DFG table, irradiance cube, the map (UNIT_ENV_*)
     Vertices,           // deformed objects' own vertex buffers (skins, morph targets), drawn by every mesh step
     ShadowMap,  // the sun's cascades and the local lights' atlas (UNIT_SHADOW_MAP), drawn first, sampled by shading
     Picture,    // the sRGB picture before anti-aliasing (its own target only with a post-process AA step)

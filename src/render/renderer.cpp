@@ -17,7 +17,11 @@ bool image_lighting(const Scene& scene, const RenderSettings& settings) {
 }
 }  // namespace
 
-Renderer::Renderer(const std::filesystem::path& shader_root) : shaders_(shader_root) {}
+Renderer::Renderer(const std::filesystem::path& shader_root) : shaders_(shader_root) {
+    // Cube lookups filter across face edges (GL's default clamps each face: seams in the low mips and the small
+    // irradiance cube). Every engine turns it on; WebGL 2 and Vulkan always filter so.
+    glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+}
 Renderer::~Renderer() = default;
 
 void Renderer::resize(int width, int height) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <optional>
 
@@ -124,12 +125,13 @@ std::shared_ptr<const FloatImage> gradient_map() {
     return map;
 }
 
-// GPU SH coefficients (band factors applied, / pi) evaluated at n: the same basis as env_sh.comp.
-glm::vec3 gpu_irradiance(const std::array<glm::vec3, 9>& c, glm::vec3 d) {
-    return c[0] * 0.282095f + c[1] * (0.488603f * d.y) + c[2] * (0.488603f * d.z) + c[3] * (0.488603f * d.x) +
-           c[4] * (1.092548f * d.x * d.y) + c[5] * (1.092548f * d.y * d.z) +
-           c[6] * (0.315392f * (3.0f * d.z * d.z - 1.0f)) + c[7] * (1.092548f * d.x * d.z) +
-           c[8] * (0.546274f * (d.x * d.x - d.y * d.y));
+// The direction through the centre of texel t of a size x size cube face, as the env_*.comp shaders' cube_direction
+// gives it (OpenGL's face orientation).
+glm::vec3 cube_texel_direction(int face, glm::ivec2 t, int size) {
+    const glm::vec2 c = (glm::vec2(t) + 0.5f) / float(size) * 2.0f - 1.0f;
+    const glm::vec3 dirs[6] = {{1, -c.y, -c.x}, {-1, -c.y, c.x}, {c.x, 1, c.y},
+                               {c.x, -1, -c.y}, {c.x, -c.y, 1},  {-c.x, -c.y, -1}};
+    return glm::normalize(dirs[face]);
 }
 
 // The unit normal of the sphere of radius 1 at the origin seen through the centre of pixel (x, y) of a size x size
@@ -186,24 +188,44 @@ TEST_F(Environment, CoatedWhiteFurnaceSpheresMatchTheBackground) {
     }
 }
 
-// The GPU's SH projection equals the CPU's of the same map (tests/support/ibl_reference.hpp), within 1% of the
-// irradiance's peak, in every direction: uniform, a sky with a sun, and one bright texel.
-TEST_F(Environment, ShIrradianceEqualsTheCpuProjection) {
+// The irradiance cube equals the brute-force integral over every texel of the full map (tests/support/
+// ibl_reference.hpp) at its texels' centres: uniform (1 everywhere), the sky with its sun, and one bright texel (a
+// point light, the hardest case: the cube conversion's 2 x 2 lookups per texel catch its energy within 1.4%), within
+// 2% of the peak; and nearer it than 9 spherical harmonics (what the
+// renderer used before: Ramamoorthi & Hanrahan's band limit is off by up to 7% of the peak on the sky).
+TEST_F(Environment, IrradianceCubeEqualsTheCpuIntegral) {
+    constexpr int n = EnvironmentMaps::kIrradianceSize;
     for (const auto& map : {uniform_, sky_map(), bright_texel_map()}) {
-        const std::array<glm::vec3, 9> gpu = maps_of(map).read_sh();
-        const std::array<glm::vec3, 9> cpu = sh9_project(*map);
-        float peak = 0.0f;
-        for (glm::vec3 d : test_directions()) peak = std::max(peak, glm::length(sh9_irradiance(cpu, d)));
+        const EnvironmentMaps& maps = maps_of(map);
+        std::vector<std::vector<glm::vec4>> faces;
+        for (int face = 0; face < 6; ++face) faces.push_back(maps.read_irradiance(face));
+        const std::array<glm::vec3, 9> sh = sh9_project(*map);
+        float peak = 0.0f, worst = 0.0f, worst_sh = 0.0f;
+        for (int face = 0; face < 6; ++face)
+            for (int y = 1; y < n; y += 5)
+                for (int x = 2; x < n; x += 5)
+                    peak =
+                        std::max(peak, glm::length(irradiance_integral(*map, cube_texel_direction(face, {x, y}, n))));
         ASSERT_GT(peak, 0.0f);
-        for (glm::vec3 d : test_directions()) {
-            const glm::vec3 e = sh9_irradiance(cpu, d), g = gpu_irradiance(gpu, d);
-            EXPECT_LT(glm::length(g - e), 0.01f * peak) << "map " << map->width << " direction " << d.x << "," << d.y
-                                                        << "," << d.z << ": gpu " << g.r << " cpu " << e.r;
-        }
+        for (int face = 0; face < 6; ++face)
+            for (int y = 1; y < n; y += 5)
+                for (int x = 2; x < n; x += 5) {
+                    const glm::vec3 d = cube_texel_direction(face, {x, y}, n);
+                    const glm::vec3 cpu = irradiance_integral(*map, d);
+                    const glm::vec3 gpu = faces[std::size_t(face)][std::size_t(y) * n + x];
+                    worst = std::max(worst, glm::length(gpu - cpu) / peak);
+                    worst_sh = std::max(worst_sh, glm::length(sh9_irradiance(sh, d) - cpu) / peak);
+                    EXPECT_LT(glm::length(gpu - cpu), 0.02f * peak)
+                        << "map " << map->width << " face " << face << " texel " << x << "," << y << ": gpu " << gpu.r
+                        << "," << gpu.g << "," << gpu.b << " cpu " << cpu.r << "," << cpu.g << "," << cpu.b;
+                }
+        std::printf("irradiance vs the integral, map %d wide: cube worst %.2f%% of the peak (%.3f), SH9 %.2f%%\n",
+                    map->width, 100.0f * worst, peak, 100.0f * worst_sh);
+        if (map == uniform_)
+            EXPECT_NEAR(peak, std::sqrt(3.0f), 0.005f);
+        else
+            EXPECT_LT(worst, 0.5f * worst_sh);
     }
-    // And it is the irradiance: a uniform map of 1 gives 1 everywhere.
-    const std::array<glm::vec3, 9> furnace = maps_of(uniform_).read_sh();
-    for (glm::vec3 d : test_directions()) EXPECT_NEAR(gpu_irradiance(furnace, d).g, 1.0f, 0.005f);
 }
 
 // The DFG table against a CPU integral of the same terms (4096 samples against the GPU's 2048).
@@ -233,11 +255,7 @@ TEST_F(Environment, PrefilteredTexelsEqualACpuGgxIntegral) {
         for (int face : {0, 2, 3, 5}) {
             const std::vector<glm::vec4> texels = maps.read_prefiltered(level, face);
             for (glm::ivec2 t : {glm::ivec2(size / 2, size / 2), glm::ivec2(size / 5, size - 1 - size / 4)}) {
-                // The texel's direction, as env_prefilter.comp's cube_direction gives it.
-                const glm::vec2 c = (glm::vec2(t) + 0.5f) / float(size) * 2.0f - 1.0f;
-                const glm::vec3 dirs[6] = {{1, -c.y, -c.x}, {-1, -c.y, c.x}, {c.x, 1, c.y},
-                                           {c.x, -1, -c.y}, {c.x, -c.y, 1},  {-c.x, -c.y, -1}};
-                const glm::vec3 R = glm::normalize(dirs[face]);
+                const glm::vec3 R = cube_texel_direction(face, t, size);
                 const glm::vec3 cpu = prefiltered_reference(*gradient_map(), R, roughness, 16384);
                 const glm::vec3 gpu = texels[std::size_t(t.y) * size + t.x];
                 EXPECT_LT(glm::length(gpu - cpu), 0.02f * glm::length(cpu))
@@ -263,12 +281,11 @@ TEST_F(Environment, SkyIsAboveAndTheSunHighlightFollowsTheRotation) {
     irradiance.view = ViewMode::Irradiance;
     const Camera camera = camera_looking_at_origin(4.0f, 40.0f);
     const Image view = render(diffuse, camera, irradiance, 96, 96);
-    const std::array<glm::vec3, 9> sh = sh9_project(*sky_map());
     double top = 0, bottom = 0;
     for (int y : {18, 30, 48, 66, 78}) {  // bottom to top through the centre column
         const auto hit = sphere_hit(camera, 48, y, 96);
         ASSERT_TRUE(hit);
-        const glm::vec3 expected = 0.5f * sh9_irradiance(sh, hit->first);
+        const glm::vec3 expected = 0.5f * irradiance_integral(*sky_map(), hit->first);
         for (int c = 0; c < 3; ++c)
             EXPECT_NEAR(view.at(48, y)[c], to_srgb_byte(expected[c]), 3) << "row " << y << " channel " << c;
         (y < 48 ? bottom : top) += srgb_byte_to_linear(view.at(48, y)[2]);

@@ -1,5 +1,5 @@
 #pragma once
-// CPU references for the image-based lighting tests: what the GPU's irradiance (SH9), pre-filtered radiance and DFG
+// CPU references for the image-based lighting tests: what the GPU's irradiance, pre-filtered radiance and DFG
 // passes should produce, computed the slow, obvious way on equirectangular maps (scene/environment_source.hpp's
 // direction convention).
 #include <array>
@@ -9,11 +9,12 @@
 
 namespace lucerna::test {
 
-// 9 spherical-harmonic coefficients (bands 0..2, real SH, order: Y00, Y1-1, Y10, Y11, Y2-2, Y2-1, Y20, Y21, Y22) of
-// the equirect map's radiance, each texel weighted by its exact solid angle ((cos theta0 - cos theta1) * dphi),
-// directions from equirect_direction at the texel centre. The basis takes the world axes as they are, with no swap
-// of Y and Z: Y1-1 = 0.488603 y, Y10 = 0.488603 z, Y11 = 0.488603 x, Y2-2 = 1.092548 xy, Y2-1 = 1.092548 yz,
-// Y20 = 0.315392 (3z^2 - 1), Y21 = 1.092548 xz, Y22 = 0.546274 (x^2 - y^2); Y00 = 0.282095.
+// (SH9, what the irradiance was before the cube, kept to show what the cube gains.) 9 spherical-harmonic coefficients
+// (bands 0..2, real SH, order: Y00, Y1-1, Y10, Y11, Y2-2, Y2-1, Y20, Y21, Y22) of the equirect map's radiance, each
+// texel weighted by its exact solid angle ((cos theta0 - cos theta1) * dphi), directions from equirect_direction at the
+// texel centre. The basis takes the world axes as they are, with no swap of Y and Z: Y1-1 = 0.488603 y, Y10 = 0.488603
+// z, Y11 = 0.488603 x, Y2-2 = 1.092548 xy, Y2-1 = 1.092548 yz, Y20 = 0.315392 (3z^2 - 1), Y21 = 1.092548 xz, Y22 =
+// 0.546274 (x^2 - y^2); Y00 = 0.282095.
 std::array<glm::vec3, 9> sh9_project(const FloatImage& equirect);
 // Irradiance / pi at unit normal n from those coefficients (Ramamoorthi & Hanrahan 2001: band factors pi, 2pi/3,
 // pi/4, then / pi), i.e. in radiance units: a uniform map of 1 gives 1.
