@@ -39,11 +39,17 @@ void main() {
     // volume again).
     vec4 points = vec4(0.0);
     vec3 V = view_vector(s.position);
-    for (uint i = 0u; i < u_counts.x; ++i) {
-        PointLight light = u_point_lights[i];
-        if (!point_light_reaches(s, light)) continue;
-        points += vec4(shade_point_light(s, light, V), 1.0);
+    // (Two per iteration and the shadowed lights apart, as common/lighting.glsl's shade_every_point_light; a for
+    // the lightcount view counts every light that reaches.)
+    for (uint i = 0u; i < u_counts.x; i += 2u) {
+        PointLight a = u_point_lights[i];
+        if (point_light_reaches(s, a)) points += vec4(shade_unshadowed_point_light(s, a, V), 1.0);
+        if (i + 1u < u_counts.x) {
+            PointLight b = u_point_lights[i + 1u];
+            if (point_light_reaches(s, b)) points += vec4(shade_unshadowed_point_light(s, b, V), 1.0);
+        }
     }
+    points.rgb += shade_shadowed_lights(s, V);
 #else
     vec4 points = texelFetch(u_light_accumulation, pixel, 0);
 #endif

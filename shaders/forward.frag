@@ -43,8 +43,7 @@ void main() {
 #elif defined(LIGHT_GRID)
         vec3 c = shade_ambient_directional(s, V) + light_grid_shade(s, V, gl_FragCoord.xyz);
 #else
-        vec3 c = shade_ambient_directional(s, V);
-        for (uint i = 0u; i < u_counts.x; ++i) c += shade_point_light(s, u_point_lights[i], V);
+        vec3 c = shade_ambient_directional(s, V) + shade_every_point_light(s, V);
 #endif
         // Forward shades once per pixel and triangle: no pixel of it is shaded per sample.
         if (view == VIEW_MSAA_EDGES) c = msaa_edges_view(c, false);

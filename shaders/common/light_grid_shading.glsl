@@ -19,14 +19,15 @@ LightGridCell light_grid_pixel_list(Surface s, vec3 frag) {
 
 vec3 light_grid_shade(Surface s, vec3 V, vec3 frag) {
     LightGridCell cell = light_grid_pixel_list(s, frag);
+    if (cell.offset == LIGHT_GRID_ALL_LIGHTS) return shade_every_point_light(s, V);  // the list did not fit
+    // Two per iteration and the shadowed lights apart, as shade_every_point_light (common/lighting.glsl).
     vec3 c = vec3(0.0);
-    if (cell.offset == LIGHT_GRID_ALL_LIGHTS) {  // the cell's list did not fit: every light (counted by the pass)
-        for (uint i = 0u; i < cell.count; ++i) c += shade_point_light(s, u_point_lights[i], V);
-    } else {
-        for (uint i = 0u; i < cell.count; ++i)
-            c += shade_point_light(s, u_point_lights[u_light_indices[cell.offset + i]], V);
+    for (uint i = 0u; i < cell.count; i += 2u) {
+        c += shade_unshadowed_point_light(s, u_point_lights[u_light_indices[cell.offset + i]], V);
+        if (i + 1u < cell.count)
+            c += shade_unshadowed_point_light(s, u_point_lights[u_light_indices[cell.offset + i + 1u]], V);
     }
-    return c;
+    return c + shade_shadowed_lights(s, V);
 }
 
 // The `lightcount` view keeps its meaning: lights of the cell that actually reach the pixel.

@@ -89,17 +89,55 @@ float point_attenuation(float distance, float radius, float falloff) {
     return w * w;
 }
 
-// Point and spot lights: a spot's cone multiplies the falloff (1 for a point light, with no branch on the type), and
-// the light's shadow (common/shadows.glsl) where it has one.
-vec3 shade_point_light(Surface s, PointLight light, vec3 V) {
+// Point and spot lights: a spot's cone multiplies the falloff (1 for a point light, with no branch on the type).
+// Returns the attenuation, 0 where the light does not reach; L and the distance through the out parameters.
+float point_light_falloff(Surface s, PointLight light, out vec3 L) {
     vec3 to_light = light.position_radius.xyz - s.position;
     float d = length(to_light);
-    vec3 L = to_light / max(d, 1e-6);
-    float att = point_attenuation(d, light.position_radius.w, float(ls_falloff(light.color.w))) *
-                ls_spot_attenuation(light.spot, L);
+    L = to_light / max(d, 1e-6);
+    return point_attenuation(d, light.position_radius.w, float(ls_falloff(light.color.w))) *
+           ls_spot_attenuation(light.spot, L);
+}
+
+// A point or spot light with its shadow (common/shadows.glsl) where it has one: one light per invocation (the
+// deferred light volumes, the multipass light passes, and the shadowed lights' own loop below).
+vec3 shade_point_light(Surface s, PointLight light, vec3 V) {
+    vec3 L;
+    float att = point_light_falloff(s, light, L);
     if (att <= 0.0) return vec3(0.0);
     att *= local_shadow(light, s.position, s.normal, L);  // 1 for a light without shadows
     return surface_brdf(s, L, light.color.rgb * att, V);
+}
+
+// The loops over many lights (every light, a cell's list) shade a light without its shadow and leave a shadowed one
+// to shade_shadowed_lights: no shadow filter (whose taps are loops) inside them. llvmpipe ends a shader invocation
+// after 65,535 loop iterations of all its loops together and counts each inner loop once per outer iteration even
+// where it does not run, so the filter inside made 3 per light and stopped the loops after ~21,800 lights; on a GPU
+// the loops also carry no shadow code (registers, divergence). docs/light-culling.md.
+vec3 shade_unshadowed_point_light(Surface s, PointLight light, vec3 V) {
+    if (ls_shadow_slot(light.color.w) >= 0) return vec3(0.0);
+    vec3 L;
+    float att = point_light_falloff(s, light, L);
+    return att > 0.0 ? surface_brdf(s, L, light.color.rgb * att, V) : vec3(0.0);
+}
+
+// The lights with a shadow slot this frame (at most MAX_SHADOW_LIGHTS, listed by the shadow step), each once,
+// wherever they reach: what the many-light loops left out.
+vec3 shade_shadowed_lights(Surface s, vec3 V) {
+    vec3 c = vec3(0.0);
+    for (uint k = 0u; k < u_local_count.x; ++k) c += shade_point_light(s, u_point_lights[u_local_light[k >> 2][k & 3u]], V);
+    return c;
+}
+
+// Every point light of the frame, two per iteration (so that 65,536 lights stay within llvmpipe's cap above).
+vec3 shade_every_point_light(Surface s, vec3 V) {
+    vec3 c = vec3(0.0);
+    uint n = u_counts.x;
+    for (uint i = 0u; i < n; i += 2u) {
+        c += shade_unshadowed_point_light(s, u_point_lights[i], V);
+        if (i + 1u < n) c += shade_unshadowed_point_light(s, u_point_lights[i + 1u], V);
+    }
+    return c + shade_shadowed_lights(s, V);
 }
 
 bool point_light_reaches(Surface s, PointLight light) {

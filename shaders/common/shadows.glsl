@@ -21,6 +21,8 @@ layout(std140, binding = BINDING_LOCAL_SHADOWS) uniform LocalShadows {  // mirro
     vec4 u_local_shadow[MAX_SHADOW_LIGHTS];   // per slot: x first face, y faces (6 a cube, 1 a spot), z world size
                                               // of a texel one unit from the light, w the faces' near plane
     vec4 u_local_params;  // x normal offset (texels), y depth bias (texels), z filter width, w layer size (texels)
+    uvec4 u_local_count;  // x: the lights with a shadow slot this frame
+    uvec4 u_local_light[MAX_SHADOW_LIGHTS / 4];  // their indices in the point-light buffer, by slot, 4 per row
 };
 layout(binding = UNIT_SHADOW_MAP) uniform sampler2DArrayShadow u_shadow_map;
 

@@ -53,6 +53,10 @@ struct LocalShadowUniforms {                     // std140, uniform LocalShadows
     glm::vec4 face_rect[MAX_SHADOW_FACES];       // xy the tile's corner (uv), z its size (uv), w its layer
     glm::vec4 light[MAX_SHADOW_LIGHTS];          // x first face, y faces, z texel size one unit away, w near plane
     glm::vec4 params;  // x normal offset (texels), y depth bias (texels), z filter width, w layer size (texels)
+    glm::uvec4 count;  // x: the lights with a shadow slot
+    // Their indices in the point-light buffer by slot, 4 per row: the shaders' many-light loops leave them out and
+    // shade them in a loop of their own (common/lighting.glsl, shade_shadowed_lights).
+    glm::uvec4 light_index[MAX_SHADOW_LIGHTS / 4];
 };
 static_assert(sizeof(LocalShadowUniforms) <= 16384, "GL promises uniform blocks of 16 KiB");
 

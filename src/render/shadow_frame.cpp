@@ -70,11 +70,13 @@ void ShadowFrame::prepare_local(const ShadowInputs& in, std::span<PointLightGpu>
         u.light[slot] = glm::vec4(float(l.first_face), float(l.faces), l.texel_scale, l.near_plane);
         const int buffer_index = in.local_index[std::size_t(l.light)];
         shadowed_.push_back(buffer_index);
+        u.light_index[slot / 4][int(slot % 4)] = std::uint32_t(buffer_index);
         glm::vec4& color = lights[std::size_t(buffer_index)].color;
         color.w = light_shape::ls_pack_falloff(light_shape::ls_falloff(color.w), int(slot));
     }
     const int filter = s.filter <= 1 ? 1 : s.filter <= 3 ? 3 : 5;
     u.params = glm::vec4(s.normal_offset, s.depth_bias, float(filter), float(layer_size));
+    u.count = glm::uvec4(std::uint32_t(local_.lights.size()), 0u, 0u, 0u);
 }
 
 void ShadowFrame::prepare(const ShadowInputs& in, std::span<PointLightGpu> lights) {
@@ -84,6 +86,7 @@ void ShadowFrame::prepare(const ShadowInputs& in, std::span<PointLightGpu> light
     cascades_ = 0;
     cascade_redraw_ = 0;
     local_ = {};
+    local.count = glm::uvec4(0u);
     shadowed_.clear();
     face_redraw_.clear();
     face_visible_.clear();

@@ -66,14 +66,17 @@ void ShadowMap::upload(const ShadowUniforms& uniforms, const LocalShadowUniforms
     if (!local_uniforms_)
         local_uniforms_ =
             gl::Buffer(sizeof(LocalShadowUniforms), nullptr, GL_DYNAMIC_STORAGE_BIT, "local shadow uniforms");
-    // Only the rows in use: a frame without shadowed lights uploads 16 bytes, not 16 KiB.
-    local_uniforms_.update(offsetof(LocalShadowUniforms, params), sizeof local.params, &local.params);
+    // Only the rows in use: a frame without shadowed lights uploads 32 bytes, not 16 KiB.
+    static_assert(offsetof(LocalShadowUniforms, count) == offsetof(LocalShadowUniforms, params) + sizeof(glm::vec4));
+    local_uniforms_.update(offsetof(LocalShadowUniforms, params), 2 * sizeof(glm::vec4), &local.params);
     if (local_faces > 0) {
         local_uniforms_.update(0, sizeof(glm::mat4) * std::size_t(local_faces), local.face_view_proj);
         local_uniforms_.update(offsetof(LocalShadowUniforms, face_rect), sizeof(glm::vec4) * std::size_t(local_faces),
                                local.face_rect);
         local_uniforms_.update(offsetof(LocalShadowUniforms, light), sizeof(glm::vec4) * std::size_t(local_lights),
                                local.light);
+        local_uniforms_.update(offsetof(LocalShadowUniforms, light_index),
+                               sizeof(glm::uvec4) * std::size_t((local_lights + 3) / 4), local.light_index);
     }
 }
 

@@ -179,21 +179,20 @@ TEST_F(CulledModes, OverflowFallsBackToAllLightsWithTheSamePicture) {
 }
 
 // Many lights with lists too small for them: the overflowed cells loop over every light and the picture is still
-// forward's, in every culled mode; then, without the limit, the grown lists give it too. 16,384 lights at the
+// forward's, in every culled mode; then, without the limit, the grown lists give it too. 65,536 lights at the
 // demo's radius for about 4 per pixel at 1280x720 (the bench's), at 32x18, as forward and every overflowed cell loop
-// over all of them per pixel. Not 65,536: on llvmpipe a shader invocation's loops end after 65,535 iterations of all
-// its loops together, and the shadow filter's loops inside the light loop make that 3 per light, so forward and the
-// fallback stop after about 21,800 lights (docs/light-culling.md, "Overflow"); this test at 65,536 lights failed by
-// up to 75/255.
+// over all of them per pixel. On llvmpipe a shader invocation's loops end after 65,535 iterations of all its loops
+// together: this fails (by up to 75/255) where the light loops carry the shadow filter's loops or take one light per
+// iteration (common/lighting.glsl, docs/light-culling.md "Many lights, and llvmpipe's loop cap").
 TEST_F(CulledModes, OverflowAtManyLightsStillGivesTheRightPicture) {
     constexpr int w = 32, h = 18;
-    Scene demo = with_point_lights(make_demo_scene(assets()), 16384, 23);
+    Scene demo = with_point_lights(make_demo_scene(assets()), 65536, 23);
     for (Light& l : demo.lights)
-        if (l.type == Light::Type::Point) l.radius = 0.2981f;
+        if (l.type == Light::Type::Point) l.radius = 0.1878f;
     RenderSettings all_forward;
     all_forward.mode = ModeOverride::AllForward;
     const Image reference = render(demo, demo.camera, all_forward, w, h);
-    expect_not_blank("overflow16384_forward", reference);
+    expect_not_blank("overflow65536_forward", reference);
     for (const RenderModeInfo* mode : culled_modes()) {
         const RenderModeInfo& m = *mode;
         RenderSettings small;
@@ -201,12 +200,12 @@ TEST_F(CulledModes, OverflowAtManyLightsStillGivesTheRightPicture) {
         apply_mode(m, small);
         const Image image = render(demo, demo.camera, small, w, h);
         EXPECT_GT(renderer().stats().light_list_overflowed_cells, 0u) << m.name;
-        expect_not_blank("overflow16384_" + m.name, image);
-        EXPECT_IMAGES_CLOSE("overflow16384_" + m.name, reference, image, kTolerance, kFraction);
+        expect_not_blank("overflow65536_" + m.name, image);
+        EXPECT_IMAGES_CLOSE("overflow65536_" + m.name, reference, image, kTolerance, kFraction);
         RenderSettings roomy;
         apply_mode(m, roomy);
         const Image grown = render(demo, demo.camera, roomy, w, h);  // grown from the limited frame's counters
-        EXPECT_IMAGES_CLOSE("grown16384_" + m.name, reference, grown, kTolerance, kFraction);
+        EXPECT_IMAGES_CLOSE("grown65536_" + m.name, reference, grown, kTolerance, kFraction);
     }
 }
 

@@ -145,15 +145,6 @@ std::optional<std::pair<glm::vec3, glm::vec3>> sphere_hit(const Camera& camera, 
     return std::pair{glm::normalize(camera.eye + ray * (-b - std::sqrt(disc))), ray};  // normal, view ray
 }
 
-std::vector<glm::vec3> test_directions() {
-    std::vector<glm::vec3> dirs = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    for (int i = 0; i < 20; ++i) {  // a spiral over the sphere
-        const float y = 1.0f - 2.0f * (i + 0.5f) / 20.0f, r = std::sqrt(1.0f - y * y), phi = 2.39996f * float(i);
-        dirs.push_back({r * std::cos(phi), y, r * std::sin(phi)});
-    }
-    return dirs;
-}
-
 // White furnace: a white sphere under a uniform environment disappears into it, whatever its metal and roughness,
 // in every mode. Without the multiple-scattering compensation a rough metal loses energy and fails.
 TEST_F(Environment, WhiteFurnaceSpheresMatchTheBackgroundInEveryMode) {
