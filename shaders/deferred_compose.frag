@@ -17,6 +17,17 @@ layout(binding = UNIT_LIGHT_ACCUMULATION) uniform sampler2D u_light_accumulation
 
 layout(early_fragment_tests) in;  // uncovered pixels fail the depth test before shading (ComposePass::kState)
 
+#ifdef EDGE_BINS
+// Plain deferred's edge samples: the coarse bins (render/light_bins.hpp: bins + 1 offsets, then the light indices;
+// what light_cull.comp reads), u_bins_x of them per row.
+layout(std430, binding = BINDING_LIGHT_GRID_BINS) readonly buffer LightGridBins { uint u_grid_bins[]; };
+uniform uint u_bins_x;      // bins per row
+uniform uint u_bin_lights;  // where the light indices start (bins + 1)
+uint edge_light(uint k) { return u_grid_bins[u_bin_lights + k]; }
+#else
+uint edge_light(uint k) { return k; }  // every light of the frame
+#endif
+
 layout(location = 0) out vec4 o_color;
 
 void main() {
@@ -36,16 +47,24 @@ void main() {
 #elif defined(PER_SAMPLE)
     // Plain deferred at a marked pixel: the light volumes shaded it once per pixel only where its samples agree, so
     // each sample here adds every light that reaches it (what a per-sample volume pass would, without drawing every
-    // volume again).
+    // volume again; that pass, tried, cost 3.7x this on llvmpipe). With EDGE_BINS the candidates are the lights of
+    // the pixel's coarse bin (render/light_bins.hpp, built for this step), not every light of the frame. Two per
+    // iteration and the shadowed lights apart, as common/lighting.glsl's shade_every_point_light; a counts the lights
+    // that reach (the lightcount view).
     vec4 points = vec4(0.0);
     vec3 V = view_vector(s.position);
-    // (Two per iteration and the shadowed lights apart, as common/lighting.glsl's shade_every_point_light; a for
-    // the lightcount view counts every light that reaches.)
-    for (uint i = 0u; i < u_counts.x; i += 2u) {
-        PointLight a = u_point_lights[i];
+#ifdef EDGE_BINS
+    uvec2 bin_xy = uvec2(gl_FragCoord.xy) / uint(LIGHT_GRID_BIN_TILES * LIGHT_GRID_TILE_SIZE);
+    uint bin = bin_xy.y * u_bins_x + bin_xy.x;
+    uint first = u_grid_bins[bin], last = u_grid_bins[bin + 1u];
+#else
+    uint first = 0u, last = u_counts.x;
+#endif
+    for (uint k = first; k < last; k += 2u) {
+        PointLight a = u_point_lights[edge_light(k)];
         if (point_light_reaches(s, a)) points += vec4(shade_unshadowed_point_light(s, a, V), 1.0);
-        if (i + 1u < u_counts.x) {
-            PointLight b = u_point_lights[i + 1u];
+        if (k + 1u < last) {
+            PointLight b = u_point_lights[edge_light(k + 1u)];
             if (point_light_reaches(s, b)) points += vec4(shade_unshadowed_point_light(s, b, V), 1.0);
         }
     }

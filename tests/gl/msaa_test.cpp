@@ -159,6 +159,30 @@ TEST_F(Msaa, EveryModeEqualsForwardWithMsaa) {
     }
 }
 
+// Plain deferred's edge samples loop over their pixel's coarse light bin (EDGE_BINS), not every light: with 1024
+// small lights the picture equals forward's at the edge pixels too. The tolerance is a tenth of the edge share, so
+// bins that dropped the lights of edge pixels fail.
+TEST_F(Msaa, PlainDeferredEdgeSamplesTakeTheirBinsLights) {
+    constexpr int kW = 320, kH = 180;
+    Scene demo = make_demo_scene(assets());
+    std::erase_if(demo.lights, [](const Light& l) { return l.type == Light::Type::Point; });
+    add_random_point_lights(demo, 1024, 7);
+    for (Light& l : demo.lights)
+        if (l.type == Light::Type::Point) l.radius = 0.75f;
+    const Image reference = render(demo, demo.camera, msaa_settings(forward_mode(), 4), kW, kH);
+    expect_not_blank("bins_msaa_forward", reference);
+    const Image image = render(demo, demo.camera, msaa_settings(render_mode("deferred"), 4), kW, kH);
+    bool binned = false;
+    for (const PlannedPass& step : renderer().last_plan().steps)
+        if (std::string(step.name()) == "compose-edges")
+            binned = std::find(step.program.defines.begin(), step.program.defines.end(), "EDGE_BINS") !=
+                     step.program.defines.end();
+    EXPECT_TRUE(binned);
+    const double edge_share = double(renderer().stats().msaa_edge_pixels) / (kW * kH);
+    EXPECT_GT(edge_share, 0.002);
+    EXPECT_IMAGES_CLOSE("bins_msaa_deferred", image, reference, 2, 0.1 * edge_share);
+}
+
 // The pixels the demo's silhouettes cross (from the supersampled frame's depth): MSAA 4 is at least twice as close
 // to a 4x4-supersampled frame as no AA, in every mode. With its texture maps off: MSAA samples coverage, not
 // textures, and the 4x frame's finer mips differ inside every pixel (with the maps on, 25.1 -> 14.3, 1.75x).

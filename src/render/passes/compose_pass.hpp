@@ -4,10 +4,11 @@
 // full-screen triangle. Pixels without deferred geometry are left alone. With MSAA there are two: the pixels whose
 // samples agree, shaded once (sample 0; the stencil leaves out the others), and the pixels the classification listed,
 // shaded per sample ("compose-edges": one point per listed pixel, an indirect draw; plain deferred's there loop over
-// every light, the volumes having left them out).
+// the lights of their coarse screen bin, render/light_bins.hpp, the volumes having left them out).
 #include "gl/pipeline_state.hpp"
 #include "gl/vertex_array.hpp"
 #include "render/fullscreen_triangle.hpp"
+#include "render/light_bin_buffer.hpp"
 #include "render/passes/forward_pass.hpp"
 
 namespace lucerna {
@@ -39,8 +40,10 @@ public:
             step.samples.push_back(FrameResource::LightAccumulation);
         if (f.msaa) {
             step.reads.push_back(FrameResource::EdgeMask);
-            step.note =
-                per_sample_ ? "per sample, the marked pixels only (stencil)" : "once per pixel, unmarked pixels";
+            step.note = !per_sample_ ? "once per pixel, unmarked pixels"
+                        : edge_bins(f)
+                            ? "per sample, the marked pixels only (stencil), the point lights of their coarse bin"
+                            : "per sample, the marked pixels only (stencil)";
         }
         return step;
     }
@@ -51,6 +54,7 @@ public:
         std::vector<std::string> defines = ForwardPass::grid_defines(f);
         if (f.msaa) defines.emplace_back("MSAA");
         if (f.msaa && per_sample) defines.emplace_back("PER_SAMPLE");
+        if (f.msaa && per_sample && !f.light_grid && f.point_lights > 0) defines.emplace_back("EDGE_BINS");
         return defines;
     }
     // With MSAA a once-per-pixel deferred step draws where the stencil's edge bit is clear (the per-sample step
@@ -61,7 +65,12 @@ public:
     }
 
 private:
+    // Plain deferred's edge step with point lights: it loops over the coarse bins (built for it in execute).
+    bool edge_bins(const FrameFacts& f) const { return per_sample_ && f.msaa && !f.light_grid && f.point_lights > 0; }
+
     bool per_sample_ = false;
+    LightBinBuffer bins_;
+    std::vector<glm::vec4> spheres_;
     FullScreenTriangle triangle_;
     gl::VertexArray points_;
 };

@@ -125,21 +125,19 @@ void LightCullPass::dispatch(const LightGrid& layout, Grid& g) {
 void LightCullPass::upload_shapes(const FrameContext& frame) {
     // The lights in view space, once per frame (as the CPU reference transforms them).
     const std::size_t lights = frame.lights.size();
-    sphere_scratch_.clear();
     cone_scratch_.clear();
     spots_ = std::any_of(frame.lights.begin(), frame.lights.end(),
                          [](const PointLightGpu& l) { return light_shape::ls_is_spot(l.spot); });
-    for (const PointLightGpu& l : frame.lights) {
-        const glm::vec4 bounds = ls_bounding_sphere(l.position_radius, l.spot);  // a spot's cone: a smaller sphere
-        sphere_scratch_.emplace_back(glm::vec3(frame.view * glm::vec4(glm::vec3(bounds), 1.0f)), bounds.w);
-        if (!spots_) continue;
-        const bool spot = light_shape::ls_is_spot(l.spot);
-        const glm::vec3 apex = glm::vec3(frame.view * glm::vec4(glm::vec3(l.position_radius), 1.0f));
-        const glm::vec3 axis =
-            spot ? glm::normalize(glm::vec3(frame.view * glm::vec4(glm::vec3(l.spot), 0.0f))) : glm::vec3(0.0f);
-        cone_scratch_.emplace_back(apex, l.position_radius.w);
-        cone_scratch_.emplace_back(axis, spot ? light_shape::ls_cos_outer(l.spot) : -2.0f);
-    }
+    light_view_spheres(frame.lights, frame.view, sphere_scratch_);
+    if (spots_)
+        for (const PointLightGpu& l : frame.lights) {
+            const bool spot = light_shape::ls_is_spot(l.spot);
+            const glm::vec3 apex = glm::vec3(frame.view * glm::vec4(glm::vec3(l.position_radius), 1.0f));
+            const glm::vec3 axis =
+                spot ? glm::normalize(glm::vec3(frame.view * glm::vec4(glm::vec3(l.spot), 0.0f))) : glm::vec3(0.0f);
+            cone_scratch_.emplace_back(apex, l.position_radius.w);
+            cone_scratch_.emplace_back(axis, spot ? light_shape::ls_cos_outer(l.spot) : -2.0f);
+        }
     if (lights > sphere_capacity_ || !spheres_) {  // at least one sphere: a light-grid view culls zero lights too
         sphere_capacity_ = std::max<std::size_t>({lights, 2 * sphere_capacity_, 1});
         spheres_ = gl::Buffer(sphere_capacity_ * sizeof(glm::vec4), nullptr, GL_DYNAMIC_STORAGE_BIT, "light spheres");
@@ -161,14 +159,8 @@ void LightCullPass::execute(FrameContext& frame, const PlannedPass& step, const 
         uniforms_ = gl::Buffer(sizeof(LightGridUniforms), nullptr, GL_DYNAMIC_STORAGE_BIT, "light grid uniforms");
     upload_shapes(frame);
     // Coarse bins, so that a tile tests the lights near it rather than every light.
-    bin_lights(sphere_scratch_, frame.proj, frame.near_plane, layout.tiles_x(), layout.tiles_y(),
-               light_grid::kDefaultTileSize, frame.target.width(), frame.target.height(), bin_scratch_);
-    const std::size_t bin_bytes = bin_scratch_.packed.size() * sizeof(std::uint32_t);
-    if (bin_bytes > bin_capacity_ || !bins_) {
-        bin_capacity_ = std::max({bin_bytes, 2 * bin_capacity_, sizeof(std::uint32_t)});
-        bins_ = gl::Buffer(bin_capacity_, nullptr, GL_DYNAMIC_STORAGE_BIT, "light bins");
-    }
-    bins_.update(0, bin_bytes, bin_scratch_.packed.data());
+    bins_.update(sphere_scratch_, frame.proj, frame.near_plane, layout.tiles_x(), layout.tiles_y(),
+                 light_grid::kDefaultTileSize, frame.target.width(), frame.target.height());
 
     last_ = frame.settings.culling == LightCulling::Tiled ? 0 : 1;
     Grid& g = grids_[last_];
@@ -179,7 +171,7 @@ void LightCullPass::execute(FrameContext& frame, const PlannedPass& step, const 
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kIndexBinding, g.indices.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kSphereBinding, spheres_.id());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kConeBinding, cones_.id());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, light_grid::kBinBinding, bins_.id());
+    bins_.bind();
     const auto& d = step.program.defines;
     tight_ = std::find(d.begin(), d.end(), "LIGHT_GRID_TIGHT") != d.end();
     dispatch(layout, g);

@@ -13,7 +13,7 @@
 
 #include "gl/buffer.hpp"
 #include "gl/pipeline_state.hpp"
-#include "render/light_bins.hpp"
+#include "render/light_bin_buffer.hpp"
 #include "render/light_coverage.hpp"
 #include "render/light_grid.hpp"
 #include "render/passes/render_pass.hpp"
@@ -83,9 +83,9 @@ private:
     void upload_shapes(const FrameContext& frame);
     const Grid& last() const { return grids_[last_]; }
 
-    gl::Buffer uniforms_, spheres_, cones_, bins_;
-    std::size_t sphere_capacity_ = 0, cone_capacity_ = 0, bin_capacity_ = 0;
-    LightBins bin_scratch_;
+    gl::Buffer uniforms_, spheres_, cones_;
+    std::size_t sphere_capacity_ = 0, cone_capacity_ = 0;
+    LightBinBuffer bins_;
     std::vector<glm::vec4> sphere_scratch_;
     std::vector<glm::vec4> cone_scratch_;  // 2 per light when the frame has spots, else empty
     bool spots_ = false;
