@@ -90,7 +90,7 @@ float point_attenuation(float distance, float radius, float falloff) {
 }
 
 // Point and spot lights: a spot's cone multiplies the falloff (1 for a point light, with no branch on the type).
-// Returns the attenuation, 0 where the light does not reach; L and the distance through the out parameters.
+// Returns the attenuation, 0 where the light does not reach, and the direction towards the light in L.
 float point_light_falloff(Surface s, PointLight light, out vec3 L) {
     vec3 to_light = light.position_radius.xyz - s.position;
     float d = length(to_light);
@@ -125,7 +125,8 @@ vec3 shade_unshadowed_point_light(Surface s, PointLight light, vec3 V) {
 // wherever they reach: what the many-light loops left out.
 vec3 shade_shadowed_lights(Surface s, vec3 V) {
     vec3 c = vec3(0.0);
-    for (uint k = 0u; k < u_local_count.x; ++k) c += shade_point_light(s, u_point_lights[u_local_light[k >> 2][k & 3u]], V);
+    for (uint k = 0u; k < u_local_count.x; ++k)
+        c += shade_point_light(s, u_point_lights[u_local_light[k >> 2][k & 3u]], V);
     return c;
 }
 
