@@ -1,7 +1,7 @@
 // Environment step 3: the diffuse irradiance / pi as a small cube map, by direct integration of the source cube's
 // mip with u_source_size texels per face: every output texel sums L * max(0, n . l) * solid angle over every source
-// texel. Exact up to the source's resolution, where 9 spherical harmonics undershoot a sharp light by up to 7% of
-// the peak (Ramamoorthi & Hanrahan's band limit; docs/environment.md). The work group loads the source in chunks of
+// texel. Exact up to the source's resolution, where 9 spherical harmonics were off by 6-9% of the peak around a
+// sharp light (Ramamoorthi & Hanrahan's band limit; docs/environment.md). The work group loads the source in chunks of
 // 64 texels into shared memory (radiance times solid angle, direction), so each texel's direction and solid angle
 // are computed once per group, not once per output texel.
 #include "common/environment_maps.glsl"

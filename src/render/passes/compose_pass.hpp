@@ -41,7 +41,7 @@ public:
         if (f.msaa) {
             step.reads.push_back(FrameResource::EdgeMask);
             step.note = !per_sample_ ? "once per pixel, unmarked pixels"
-                        : edge_bins(f)
+                        : edge_bins(f, per_sample_)
                             ? "per sample, the marked pixels only (stencil), the point lights of their coarse bin"
                             : "per sample, the marked pixels only (stencil)";
         }
@@ -49,12 +49,16 @@ public:
     }
     void execute(FrameContext& frame, const PlannedPass& step, const gl::Program& program) override;
 
-    // The light grid's define, and with MSAA the multisampled reads (and PER_SAMPLE for the edge step).
+    // Plain deferred's edge step with point lights: it loops over the coarse bins (built for it in execute).
+    static bool edge_bins(const FrameFacts& f, bool per_sample) {
+        return per_sample && f.msaa && !f.light_grid && f.point_lights > 0;
+    }
+    // The light grid's define, and with MSAA the multisampled reads (and PER_SAMPLE, EDGE_BINS for the edge step).
     static std::vector<std::string> msaa_defines(const FrameFacts& f, bool per_sample) {
         std::vector<std::string> defines = ForwardPass::grid_defines(f);
         if (f.msaa) defines.emplace_back("MSAA");
         if (f.msaa && per_sample) defines.emplace_back("PER_SAMPLE");
-        if (f.msaa && per_sample && !f.light_grid && f.point_lights > 0) defines.emplace_back("EDGE_BINS");
+        if (edge_bins(f, per_sample)) defines.emplace_back("EDGE_BINS");
         return defines;
     }
     // With MSAA a once-per-pixel deferred step draws where the stencil's edge bit is clear (the per-sample step
@@ -65,9 +69,6 @@ public:
     }
 
 private:
-    // Plain deferred's edge step with point lights: it loops over the coarse bins (built for it in execute).
-    bool edge_bins(const FrameFacts& f) const { return per_sample_ && f.msaa && !f.light_grid && f.point_lights > 0; }
-
     bool per_sample_ = false;
     LightBinBuffer bins_;
     std::vector<glm::vec4> spheres_;
